@@ -1,0 +1,43 @@
+# quatdyn — `make demo` and `make test` are the two commands a fresh machine needs.
+CARGO ?= cargo
+CORE := quatdyn-rot
+NOSTD_TARGET := thumbv7em-none-eabihf
+REF_VENV := .venv-ref
+
+.PHONY: demo test test-rust nostd bench lint fmt reference clean
+
+demo:
+	$(CARGO) run --quiet --release -p $(CORE) --example demo
+
+test: test-rust nostd
+
+test-rust:
+	$(CARGO) test --workspace --all-features
+	$(CARGO) test --workspace --doc
+
+# The core must build without std (toolchain note 4: build it alone with -p). The bare-metal target is checked
+# only where it is installed (toolchain note 8).
+nostd:
+	$(CARGO) build -p $(CORE) --no-default-features
+	@if rustup target list --installed 2>/dev/null | grep -qx $(NOSTD_TARGET); then \
+		$(CARGO) build -p $(CORE) --no-default-features --target $(NOSTD_TARGET); \
+	else echo "nostd: $(NOSTD_TARGET) not installed; bare-metal build skipped (host no_std build passed)"; fi
+
+bench:
+	$(CARGO) bench -p $(CORE) --bench rotations
+
+lint:
+	$(CARGO) fmt --all -- --check
+	$(CARGO) clippy --workspace --all-features --all-targets -- -D warnings
+
+fmt:
+	$(CARGO) fmt --all
+
+# Regenerates crates/quatdyn-rot/tests/data/scipy_reference.json (needs PyPI; not part of `make test`).
+reference:
+	python3 -m venv $(REF_VENV)
+	$(REF_VENV)/bin/pip install --quiet "numpy==2.4.*" "scipy==1.17.*" "sympy==1.14.*"
+	$(REF_VENV)/bin/python tools/gen_reference.py
+
+clean:
+	$(CARGO) clean

@@ -1,0 +1,182 @@
+//! Rotations estimated from data: the weighted mean of rotations, Wahba's problem (align vectors), and the
+//! nearest rotation to an arbitrary matrix. Linear algebra by nalgebra (symmetric eigen, SVD).
+
+use nalgebra::{Matrix3, Matrix4, RealField, SymmetricEigen};
+use num_traits::Float;
+
+use crate::vector::{self, cross, dot, Mat3, Vec3};
+use crate::{Quaternion, Real, RotError, UnitQuaternion};
+
+fn to_na<T: Real + RealField>(m: &Mat3<T>) -> Matrix3<T> {
+    Matrix3::new(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2])
+}
+
+fn from_na<T: Real + RealField>(m: &Matrix3<T>) -> Mat3<T> {
+    core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]))
+}
+
+/// The rotation nearest to B in the Frobenius norm, maximizing tr(Rᵀ·B): R = U·diag(1, 1, d)·Vᵀ with
+/// d = det(U·Vᵀ) (Markley 1988, "Attitude determination using vector observations and the SVD", JAS 36(3)).
+/// Also returns the singular values in descending order.
+fn nearest_rotation_svd<T: Real + RealField>(b: &Mat3<T>) -> Option<(Mat3<T>, [T; 3])> {
+    let svd = to_na(b).svd(true, true);
+    let (u, vt) = (svd.u?, svd.v_t?);
+    let s = svd.singular_values;
+    let mut idx = [0usize, 1, 2];
+    idx.sort_unstable_by(|&i, &j| s[j].partial_cmp(&s[i]).unwrap_or(core::cmp::Ordering::Equal));
+    let d = (u * vt).determinant();
+    let mut diag = Matrix3::<T>::identity();
+    diag[(idx[2], idx[2])] = if d < T::zero() { -T::one() } else { T::one() };
+    let r = u * diag * vt;
+    Some((from_na(&r), [s[idx[0]], s[idx[1]], s[idx[2]]]))
+}
+
+/// The answer of [`UnitQuaternion::align_vectors`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Alignment<T> {
+    /// C minimizing Σ wᵢ·|aᵢ − C·bᵢ|².
+    pub rotation: UnitQuaternion<T>,
+    /// √(Σ wᵢ·|aᵢ − C·bᵢ|²) over the finite weights.
+    pub rssd: T,
+    /// False when the data leave a rotation about some axis free (all vectors parallel): C is then the
+    /// shortest-arc answer.
+    pub unique: bool,
+}
+
+impl<T: Real + RealField> UnitQuaternion<T> {
+    /// Projects a nearly orthogonal matrix onto SO(3) (nearest in the Frobenius norm) and returns its quaternion.
+    /// Errors: non-finite entries; det ≤ 0 ([`RotError::Reflection`]).
+    pub fn from_matrix_nearest(m: &Mat3<T>) -> Result<Self, RotError> {
+        if !m.iter().all(|r| r.iter().all(|v| Float::is_finite(*v))) {
+            return Err(RotError::NonFinite);
+        }
+        if vector::det(m) <= T::zero() {
+            return Err(RotError::Reflection);
+        }
+        let (r, _) = nearest_rotation_svd(m).ok_or(RotError::Degenerate)?;
+        Ok(Self::from_matrix_unchecked(&r))
+    }
+
+    /// Weighted mean rotation: the unit eigenvector of M = Σ wᵢ·qᵢ·qᵢᵀ with the largest eigenvalue
+    /// (Markley, Cheng, Crassidis & Oshman 2007, "Averaging Quaternions", JGCD 30(4), eq. 13). Insensitive to the
+    /// signs of the qᵢ. `weights` = None means equal weights. Errors: no rotations, lengths differ, a negative or
+    /// non-finite weight, all weights zero.
+    pub fn mean(rotations: &[Self], weights: Option<&[T]>) -> Result<Self, RotError> {
+        if rotations.is_empty() || weights.is_some_and(|w| w.len() != rotations.len()) {
+            return Err(RotError::Degenerate);
+        }
+        let mut m = Matrix4::<T>::zeros();
+        let mut total = T::zero();
+        for (i, q) in rotations.iter().enumerate() {
+            let w = weights.map_or(T::one(), |w| w[i]);
+            if !Float::is_finite(w) {
+                return Err(RotError::NonFinite);
+            }
+            if w < T::zero() {
+                return Err(RotError::Degenerate);
+            }
+            let a = q.to_array();
+            for r in 0..4 {
+                for c in 0..4 {
+                    m[(r, c)] += w * a[r] * a[c];
+                }
+            }
+            total += w;
+        }
+        if total <= T::zero() {
+            return Err(RotError::Degenerate);
+        }
+        let eig = SymmetricEigen::new(m);
+        let mut best = 0;
+        for i in 1..4 {
+            if eig.eigenvalues[i] > eig.eigenvalues[best] {
+                best = i;
+            }
+        }
+        let v = eig.eigenvectors.column(best);
+        Ok(Self::new_normalize(Quaternion::new(v[0], v[1], v[2], v[3]))?.canonical())
+    }
+
+    /// Wahba's problem: the rotation C minimizing Σ wᵢ·|aᵢ − C·bᵢ|² (a = C·b, scipy's convention), by SVD of
+    /// B = Σ wᵢ·aᵢ·bᵢᵀ (Markley 1988). `weights` = None means 1 each; at most one weight may be +∞: that pair
+    /// is then matched exactly and the others fix the rotation about it. One pair (or all parallel) gives the
+    /// shortest-arc rotation with `unique` = false.
+    pub fn align_vectors(a: &[Vec3<T>], b: &[Vec3<T>], weights: Option<&[T]>) -> Result<Alignment<T>, RotError> {
+        let n = a.len();
+        if n == 0 || b.len() != n || weights.is_some_and(|w| w.len() != n) {
+            return Err(RotError::Degenerate);
+        }
+        let wt = |i: usize| weights.map_or(T::one(), |w| w[i]);
+        let mut primary = None;
+        for i in 0..n {
+            let w = wt(i);
+            if Float::is_nan(w) || w < T::zero() {
+                return Err(RotError::Degenerate);
+            }
+            if !vector::all_finite(&a[i]) || !vector::all_finite(&b[i]) {
+                return Err(RotError::NonFinite);
+            }
+            if Float::is_infinite(w) {
+                if primary.is_some() {
+                    return Err(RotError::Degenerate);
+                }
+                primary = Some(i);
+            }
+        }
+        let rotation;
+        let unique;
+        if let Some(p) = primary {
+            // align the primary exactly, then the best rotation about it for the rest
+            let r1 = Self::from_two_vectors(b[p], a[p])?;
+            let u = vector::normalize(&a[p])?;
+            let (mut sn, mut cs) = (T::zero(), T::zero());
+            for i in (0..n).filter(|&i| i != p) {
+                let bi = r1.rotate_vector(b[i]);
+                let w = wt(i);
+                sn += w * dot(&a[i], &cross(&u, &bi));
+                cs += w * (dot(&a[i], &bi) - dot(&a[i], &u) * dot(&u, &bi));
+            }
+            unique = Float::hypot(sn, cs) > T::epsilon();
+            let theta = if unique { Float::atan2(sn, cs) } else { T::zero() };
+            rotation = Self::from_axis_angle(u, theta)? * r1;
+        } else {
+            let mut bm = [[T::zero(); 3]; 3];
+            for i in 0..n {
+                let w = wt(i);
+                for r in 0..3 {
+                    for c in 0..3 {
+                        bm[r][c] += w * a[i][r] * b[i][c];
+                    }
+                }
+            }
+            let (r, s) = nearest_rotation_svd(&bm).ok_or(RotError::Degenerate)?;
+            if s[0] <= T::zero() {
+                return Err(RotError::Degenerate);
+            }
+            // rank 1: every pair is parallel, the rotation about that direction is free
+            unique = s[1] > T::c(1e3) * T::epsilon() * s[0];
+            rotation = if unique {
+                Self::from_matrix_unchecked(&r)
+            } else {
+                let k = (0..n).max_by(|&i, &j| {
+                    let (ni, nj) = (
+                        wt(i) * vector::norm(&a[i]) * vector::norm(&b[i]),
+                        wt(j) * vector::norm(&a[j]) * vector::norm(&b[j]),
+                    );
+                    ni.partial_cmp(&nj).unwrap_or(core::cmp::Ordering::Equal)
+                });
+                let k = k.ok_or(RotError::Degenerate)?;
+                Self::from_two_vectors(b[k], a[k])?
+            };
+        }
+        let mut ss = T::zero();
+        for i in 0..n {
+            let w = wt(i);
+            if Float::is_finite(w) {
+                let d = vector::sub(&a[i], &rotation.rotate_vector(b[i]));
+                ss += w * dot(&d, &d);
+            }
+        }
+        Ok(Alignment { rotation, rssd: Float::sqrt(ss), unique })
+    }
+}

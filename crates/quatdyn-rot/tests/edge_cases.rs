@@ -1,0 +1,226 @@
+//! Singular branches and bad input: angle 0, 1e-12, π, π − 1e-9, w ≈ −1, NaN, zero, reflections.
+//! Expected values are analytic (closed forms of the rotation about a known axis).
+
+mod common;
+use common::*;
+use quatdyn_rot::vector::any_perpendicular;
+use quatdyn_rot::{EulerSequence, Quaternion, RotError, UnitQuaternion};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+const AX: [f64; 3] = [0.48, -0.6, 0.64]; // unit: 0.2304 + 0.36 + 0.4096 = 1
+
+#[test]
+fn small_and_large_angles_round_trip_analytically() {
+    for &theta in &[0.0, 1e-300, 1e-12, 1e-8, 1e-4, 0.5, PI - 1e-6, PI - 1e-9, PI] {
+        let q = UnitQuaternion::from_axis_angle(AX, theta).unwrap();
+        // analytic: q = (cos θ/2, sin θ/2 · u)
+        let want = Quaternion::new(
+            (theta / 2.0).cos(),
+            0.48 * (theta / 2.0).sin(),
+            -0.6 * (theta / 2.0).sin(),
+            0.64 * (theta / 2.0).sin(),
+        );
+        assert!(q.quaternion().approx_eq(&want, 1e-16 * 4.0), "θ = {theta}");
+        let rv = q.to_rotation_vector();
+        assert!(
+            max_abs(&rv, &[0.48 * theta, -0.6 * theta, 0.64 * theta]) <= 4e-16 * theta.max(1e-300) + 1e-300,
+            "rotvec at θ = {theta}: {rv:?}"
+        );
+        assert!((q.angle() - theta).abs() <= 1e-15 * theta.max(1.0), "angle at {theta}");
+        let m = q.to_matrix();
+        let back = UnitQuaternion::from_matrix(&m).unwrap();
+        assert!(back.angle_to(&q) <= 4e-15, "matrix round trip at {theta}: {}", back.angle_to(&q));
+        let mrp = q.to_mrp();
+        assert!(UnitQuaternion::from_mrp(mrp).unwrap().angle_to(&q) < 1e-15 * 8.0);
+        let r2 = UnitQuaternion::from_rotation_vector(rv).unwrap();
+        assert!(r2.angle_to(&q) < 1e-15 * 8.0);
+    }
+}
+
+#[test]
+fn half_turn_from_matrix_is_exact_on_every_axis() {
+    // R = 2uuᵀ − I for a half turn about u (Rodrigues with θ = π)
+    for u in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], AX] {
+        let m: [[f64; 3]; 3] =
+            std::array::from_fn(|i| std::array::from_fn(|j| 2.0 * u[i] * u[j] - if i == j { 1.0 } else { 0.0 }));
+        let q = UnitQuaternion::from_matrix(&m).unwrap();
+        assert!(q.w().abs() < 1e-16);
+        let (axis, angle) = q.to_axis_angle();
+        assert!((angle - PI).abs() < 1e-15);
+        assert!(max_abs(&axis, &u) < 1e-15 || max_abs(&axis, &u.map(|x| -x)) < 1e-15);
+    }
+}
+
+#[test]
+fn w_near_minus_one_is_canonicalized() {
+    let q = UnitQuaternion::from_wxyz(-1.0, 1e-9, -2e-9, 1e-9).unwrap();
+    let c = q.canonical();
+    assert!(c.w() > 0.0);
+    assert!(c.angle() < 5e-9);
+    let rv = q.to_rotation_vector();
+    assert!(max_abs(&rv, &[-2e-9, 4e-9, -2e-9]) < 1e-22);
+    // canonical rule at w = 0: first non-zero component positive
+    let h = UnitQuaternion::from_wxyz(0.0, 0.0, -1.0, 0.0).unwrap().canonical();
+    assert_eq!(h.to_array(), [0.0, 0.0, 1.0, 0.0]);
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    let nan = f64::NAN;
+    assert_eq!(Quaternion::new(0.0, 0.0, 0.0, 0.0).inverse(), Err(RotError::ZeroNorm));
+    assert_eq!(Quaternion::new(0.0, 0.0, 0.0, 0.0).normalize(), Err(RotError::ZeroNorm));
+    assert_eq!(Quaternion::new(nan, 0.0, 0.0, 1.0).normalize(), Err(RotError::NonFinite));
+    assert_eq!(Quaternion::new(1.0, f64::INFINITY, 0.0, 0.0).inverse(), Err(RotError::NonFinite));
+    assert_eq!(Quaternion::<f64>::zero().log(), Err(RotError::ZeroNorm));
+    assert_eq!(Quaternion::<f64>::zero().powf(-1.0), Err(RotError::ZeroNorm));
+    assert_eq!(Quaternion::new(1.0, 2.0, 3.0, 4.0).div_right(Quaternion::zero()), Err(RotError::ZeroNorm));
+    assert_eq!(UnitQuaternion::from_wxyz(0.0, 0.0, 0.0, 0.0), Err(RotError::ZeroNorm));
+    assert_eq!(UnitQuaternion::from_axis_angle([0.0, 0.0, 0.0], 1.0), Err(RotError::ZeroNorm));
+    assert_eq!(UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], nan), Err(RotError::NonFinite));
+    assert_eq!(UnitQuaternion::from_rotation_vector([nan, 0.0, 0.0]), Err(RotError::NonFinite));
+    assert_eq!(UnitQuaternion::from_mrp([0.0, nan, 0.0]), Err(RotError::NonFinite));
+    let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    assert_eq!(UnitQuaternion::from_matrix(&reflection), Err(RotError::Reflection));
+    assert_eq!(UnitQuaternion::from_matrix_nearest(&reflection), Err(RotError::Reflection));
+    let skewed = [[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    assert_eq!(UnitQuaternion::from_matrix(&skewed), Err(RotError::NotOrthogonal));
+    assert!(UnitQuaternion::from_matrix_nearest(&skewed).is_ok());
+    let with_nan = [[1.0, 0.0, 0.0], [0.0, nan, 0.0], [0.0, 0.0, 1.0]];
+    assert_eq!(UnitQuaternion::from_matrix(&with_nan), Err(RotError::NonFinite));
+    assert_eq!(
+        UnitQuaternion::from_euler(EulerSequence::parse("ZYX").unwrap(), [nan, 0.0, 0.0]),
+        Err(RotError::NonFinite)
+    );
+    for bad in ["", "xy", "xyzz", "xxy", "xYz", "abc", "XYY", "zz z"] {
+        assert_eq!(EulerSequence::parse(bad), Err(RotError::BadSequence), "{bad:?}");
+    }
+    let not_orth = [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    assert_eq!(UnitQuaternion::identity().to_davenport(not_orth, false), Err(RotError::BadAxes));
+    assert_eq!(UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], PI).unwrap().to_gibbs(), Err(RotError::Singular));
+    assert_eq!(UnitQuaternion::<f64>::identity().to_mrp_shadow(), Err(RotError::Singular));
+    assert_eq!(UnitQuaternion::<f64>::mean(&[], None), Err(RotError::Degenerate));
+    let one = [UnitQuaternion::identity()];
+    assert_eq!(UnitQuaternion::mean(&one, Some(&[-1.0])), Err(RotError::Degenerate));
+    assert_eq!(UnitQuaternion::mean(&one, Some(&[0.0])), Err(RotError::Degenerate));
+    assert_eq!(UnitQuaternion::mean(&one, Some(&[nan])), Err(RotError::NonFinite));
+    assert_eq!(UnitQuaternion::align_vectors(&[[1.0, 0.0, 0.0]], &[], None), Err(RotError::Degenerate));
+    let two_inf = [f64::INFINITY, f64::INFINITY];
+    let a = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+    assert_eq!(UnitQuaternion::align_vectors(&a, &a, Some(&two_inf)), Err(RotError::Degenerate));
+}
+
+#[test]
+fn log_sqrt_at_the_negative_real_axis() {
+    // 180° branch: documented choice of the i axis
+    let q = Quaternion::new(-4.0, 0.0, 0.0, 0.0);
+    let l = q.log().unwrap();
+    assert_eq!(l, Quaternion::new(4.0f64.ln(), PI, 0.0, 0.0));
+    assert!(l.exp().approx_eq(&q, 1e-14));
+    let s = q.sqrt().unwrap();
+    assert_eq!(s, Quaternion::new(0.0, 2.0, 0.0, 0.0));
+    // just off the axis the root is continuous and accurate (no cancellation in r + w)
+    let q = Quaternion::new(-1.0f64, 1e-10, 0.0, 0.0);
+    let s = q.sqrt().unwrap();
+    assert!((s * s).approx_eq(&q, 1e-16 * 4.0));
+    assert!((s.w - 5e-11).abs() < 1e-24);
+}
+
+#[test]
+fn exp_log_near_zero_angle_use_the_series() {
+    let q = Quaternion::new(0.0, 1e-9, -1e-9, 2e-9);
+    let e = q.exp();
+    assert!(e.approx_eq(&Quaternion::new(1.0 - 3e-18, 1e-9, -1e-9, 2e-9), 1e-24));
+    assert!(e.log().unwrap().approx_eq(&q, 1e-24));
+}
+
+#[test]
+fn two_vector_rotation_including_opposite_vectors() {
+    let q = UnitQuaternion::from_two_vectors([1.0, 0.0, 0.0], [0.0, 2.0, 0.0]).unwrap();
+    assert!(q.angle_to(&UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], FRAC_PI_2).unwrap()) < 1e-15);
+    for v in [[1.0, 0.0, 0.0], AX, [0.0, 0.0, -3.0]] {
+        let q = UnitQuaternion::from_two_vectors(v, v.map(|x| -x)).unwrap();
+        assert!((q.angle() - PI).abs() < 1e-15);
+        let out = q.rotate_vector(v);
+        assert!(max_abs(&out, &v.map(|x| -x)) < 1e-14);
+        let p = any_perpendicular(&v);
+        assert!(quatdyn_rot::vector::dot(&p, &v).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn slerp_at_180_degrees_and_tiny_separation() {
+    let q0 = UnitQuaternion::identity();
+    let q1 = UnitQuaternion::from_axis_angle(AX, PI).unwrap();
+    let mid = q0.slerp(&q1, 0.5);
+    assert!((mid.angle() - FRAC_PI_2).abs() < 1e-15);
+    let q2 = UnitQuaternion::from_axis_angle(AX, 1e-13).unwrap();
+    let m = q0.slerp(&q2, 0.25);
+    assert!((m.angle() - 0.25e-13).abs() < 1e-28);
+    // nlerp's degenerate point (sum zero) falls back to slerp
+    let opp = UnitQuaternion::new_unchecked(Quaternion::new(0.0, 1.0, 0.0, 0.0));
+    let half = UnitQuaternion::new_unchecked(Quaternion::new(1.0, 0.0, 0.0, 0.0)).nlerp(&opp, 0.5);
+    assert!((half.angle() - FRAC_PI_2).abs() < 1e-15);
+}
+
+#[test]
+fn squad_passes_through_keys_and_is_smooth() {
+    let keys: Vec<_> =
+        (0..5).map(|i| UnitQuaternion::from_axis_angle([1.0, 0.2 * i as f64, 0.3], 0.4 * i as f64).unwrap()).collect();
+    let s: Vec<_> = (1..4).map(|i| keys[i].squad_control_point(&keys[i - 1], &keys[i + 1])).collect();
+    let seg = |t: f64| keys[1].squad(&keys[2], &s[0], &s[1], t);
+    assert!(seg(0.0).angle_to(&keys[1]) < 1e-14);
+    assert!(seg(1.0).angle_to(&keys[2]) < 1e-14);
+    // C¹ at the key: the angular rate just before and after keys[2] agree (finite differences)
+    let next = |t: f64| keys[2].squad(&keys[3], &s[1], &s[2], t);
+    let h = 1e-5;
+    let w_in = seg(1.0 - h).rotation_to(&seg(1.0)).to_rotation_vector();
+    let w_out = next(0.0).rotation_to(&next(h)).to_rotation_vector();
+    assert!(max_abs(&w_in, &w_out) < 1e-8, "{w_in:?} vs {w_out:?}");
+    // a constant-rate rotation about a fixed axis is reproduced exactly
+    let line: Vec<_> = (0..4).map(|i| UnitQuaternion::from_axis_angle(AX, 0.3 * i as f64).unwrap()).collect();
+    let c1 = line[1].squad_control_point(&line[0], &line[2]);
+    let c2 = line[2].squad_control_point(&line[1], &line[3]);
+    let mid = line[1].squad(&line[2], &c1, &c2, 0.5);
+    assert!(mid.angle_to(&UnitQuaternion::from_axis_angle(AX, 0.45).unwrap()) < 1e-14);
+}
+
+#[test]
+fn degenerate_alignments() {
+    let c = UnitQuaternion::from_axis_angle(AX, 1.1).unwrap();
+    // one pair: the shortest arc, flagged non-unique
+    let b = [[1.0, 2.0, 3.0]];
+    let a = [c.rotate_vector(b[0])];
+    let out = UnitQuaternion::align_vectors(&a, &b, None).unwrap();
+    assert!(!out.unique && out.rssd < 1e-14);
+    assert!(max_abs(&out.rotation.rotate_vector(b[0]), &a[0]) < 1e-14);
+    let shortest = UnitQuaternion::from_two_vectors(b[0], a[0]).unwrap();
+    assert!(out.rotation.angle_to(&shortest) < 1e-14);
+    // two non-parallel exact pairs: the rotation itself
+    let b = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+    let a = [c.rotate_vector(b[0]), c.rotate_vector(b[1])];
+    let out = UnitQuaternion::align_vectors(&a, &b, None).unwrap();
+    assert!(out.unique && out.rotation.angle_to(&c) < 1e-14 && out.rssd < 1e-14);
+    // infinite weight: the primary is matched exactly even when the secondary disagrees
+    let a2 = [a[0], [0.3, 0.9, 0.1]];
+    let out = UnitQuaternion::align_vectors(&a2, &b, Some(&[f64::INFINITY, 1.0])).unwrap();
+    assert!(max_abs(&out.rotation.rotate_vector(b[0]), &a2[0]) < 1e-14);
+    // parallel vectors of several pairs
+    let b = [[1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
+    let a = [c.rotate_vector(b[0]), c.rotate_vector(b[1])];
+    let out = UnitQuaternion::align_vectors(&a, &b, None).unwrap();
+    assert!(!out.unique && out.rssd < 1e-13);
+}
+
+#[test]
+fn f32_works_with_f32_tolerances() {
+    let q = UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], std::f32::consts::FRAC_PI_2).unwrap();
+    let v = q.rotate_vector([1.0, 0.0, 0.0]);
+    assert!(v[0].abs() < 1e-7 && (v[1] - 1.0).abs() < 1e-7);
+    let e = q.to_euler(EulerSequence::parse("ZYX").unwrap());
+    assert!((e.angles[0] - std::f32::consts::FRAC_PI_2).abs() < 1e-6 && !e.gimbal_lock);
+    let m = q.to_matrix();
+    assert!(UnitQuaternion::from_matrix(&m).unwrap().angle_to(&q) < 1e-6);
+    assert!(UnitQuaternion::from_rotation_vector([1e-20f32, 0.0, 0.0]).unwrap().angle() < 1e-19);
+    let mean = UnitQuaternion::mean(&[q, q], None).unwrap();
+    assert!(mean.angle_to(&q) < 1e-6);
+}
