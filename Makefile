@@ -3,17 +3,32 @@ CARGO ?= cargo
 CORE := quatdyn-rot
 NOSTD_TARGET := thumbv7em-none-eabihf
 REF_VENV := .venv-ref
+VENV := .venv
+PY := $(VENV)/bin/python
 
-.PHONY: demo test test-rust nostd bench lint fmt reference clean
+.PHONY: demo test test-rust test-python develop nostd bench bench-python lint fmt reference clean
 
 demo:
 	$(CARGO) run --quiet --release -p $(CORE) --example demo
 
-test: test-rust nostd
+test: test-rust nostd test-python
 
+# the pyo3 crate has no Rust tests of its own; pytest drives it through the built package
 test-rust:
-	$(CARGO) test --workspace --all-features
-	$(CARGO) test --workspace --doc
+	$(CARGO) test --workspace --exclude quatdyn-py --all-features
+	$(CARGO) test --workspace --exclude quatdyn-py --doc
+
+$(VENV)/.installed: requirements-dev.txt
+	python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet -r requirements-dev.txt
+	touch $@
+
+# builds the extension into the venv (maturin sets the pyo3 extension-module flags itself)
+develop: $(VENV)/.installed
+	VIRTUAL_ENV=$(CURDIR)/$(VENV) $(VENV)/bin/maturin develop --release --quiet
+
+test-python: develop
+	$(PY) -m pytest python/tests
 
 # The core must build without std (toolchain note 4: build it alone with -p). The bare-metal target is checked
 # only where it is installed (toolchain note 8).
@@ -26,9 +41,13 @@ nostd:
 bench:
 	$(CARGO) bench -p $(CORE) --bench rotations
 
-lint:
+bench-python: develop
+	$(PY) bench/python_peers.py
+
+lint: develop
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-features --all-targets -- -D warnings
+	$(PY) -m mypy.stubtest quatdyn
 
 fmt:
 	$(CARGO) fmt --all

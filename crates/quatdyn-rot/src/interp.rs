@@ -76,7 +76,7 @@ impl<T: Real> UnitQuaternion<T> {
         let a = log_unit(qi * hemi(next));
         let b = log_unit(qi * hemi(prev));
         let e = ((a + b) * T::c(-0.25)).exp();
-        UnitQuaternion::new_unchecked(q * e).normalized_fast()
+        UnitQuaternion::new_unchecked(q * e).renormalized()
     }
 
     /// Spherical cubic (squad) between keys `self` = q_i and `next` = q_{i+1} with control points s_i, s_{i+1}:

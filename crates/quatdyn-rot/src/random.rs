@@ -14,6 +14,6 @@ impl<T: Real> UnitQuaternion<T> {
         let u3 = T::c(rng.random::<f64>()) * tau;
         let (a, b) = ((T::one() - u1).sqrt(), u1.sqrt());
         let q = Quaternion::new(b * u3.cos(), a * u2.sin(), a * u2.cos(), b * u3.sin());
-        UnitQuaternion::new_unchecked(q).normalized_fast()
+        UnitQuaternion::new_unchecked(q).renormalized()
     }
 }

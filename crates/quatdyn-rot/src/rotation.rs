@@ -147,8 +147,19 @@ impl<T: Real> UnitQuaternion<T> {
         UnitQuaternion(Quaternion::new((theta * half).cos(), r[0] * k, r[1] * k, r[2] * k))
     }
 
-    /// Rotation vector θ·u with θ in [0, π] (the log map). 180° branch: the sign of u follows the canonical
-    /// quaternion, so ±π·u are resolved as scipy does.
+    /// The stored quaternion with w ≥ 0 (negated only when w < 0). At exactly w = 0 (the 180° branch) the sign
+    /// is kept, as scipy does for MRPs.
+    #[inline(always)]
+    fn w_nonnegative(&self) -> Quaternion<T> {
+        if self.0.w < T::zero() {
+            -self.0
+        } else {
+            self.0
+        }
+    }
+
+    /// Rotation vector θ·u with θ in [0, π] (the log map). 180° branch: ±π·u are the same rotation; the
+    /// canonical quaternion picks one, as scipy does.
     pub fn to_rotation_vector(&self) -> Vec3<T> {
         let q = self.canonical().0;
         let v = q.vector();
@@ -207,7 +218,7 @@ impl<T: Real> UnitQuaternion<T> {
         if vector::mat_max_abs_diff(&mtm, &vector::identity3()) > tol {
             return Err(RotError::NotOrthogonal);
         }
-        Ok(Self::from_matrix_unchecked(m).normalized_fast())
+        Ok(Self::from_matrix_unchecked(m).renormalized())
     }
 
     /// Quaternion of a matrix assumed orthonormal with det +1, without normalizing. Pivot choice after Day (2015),
@@ -237,9 +248,9 @@ impl<T: Real> UnitQuaternion<T> {
         UnitQuaternion(q * (T::c(0.5) / t.sqrt()).copysign(q.w))
     }
 
-    /// Modified Rodrigues parameters p = v/(1 + w) of the canonical quaternion, so |p| ≤ 1 (angle ≤ 180°).
+    /// Modified Rodrigues parameters p = v/(1 + w) with the sign making w ≥ 0, so |p| ≤ 1 (angle ≤ 180°).
     pub fn to_mrp(&self) -> Vec3<T> {
-        let q = self.canonical().0;
+        let q = self.w_nonnegative();
         vector::scale(&q.vector(), T::one() / (T::one() + q.w))
     }
 
@@ -263,7 +274,7 @@ impl<T: Real> UnitQuaternion<T> {
         let n2 = dot(&p, &p);
         let d = T::one() / (T::one() + n2);
         let q = Quaternion::from_parts((T::one() - n2) * d, vector::scale(&p, T::c(2.0) * d));
-        Ok(UnitQuaternion(q).normalized_fast())
+        Ok(UnitQuaternion(q).renormalized())
     }
 
     /// Gibbs / classical Rodrigues vector g = v/w = tan(θ/2)·u. Singular at 180° (w = 0).
@@ -283,9 +294,10 @@ impl<T: Real> UnitQuaternion<T> {
         Self::new_normalize(Quaternion::from_parts(T::one(), g))
     }
 
-    /// Renormalizes without error checks (input finite and near unit).
+    /// Rescales to unit norm, removing accumulated rounding drift (no checks: the value must be finite and
+    /// non-zero, which every `UnitQuaternion` built by this crate is).
     #[inline(always)]
-    pub(crate) fn normalized_fast(self) -> Self {
+    pub fn renormalized(self) -> Self {
         let n = self.0.norm();
         UnitQuaternion(self.0 / n)
     }

@@ -1,0 +1,13 @@
+"""quatdyn: characterize rotating and spinning bodies with quaternions.
+
+``Rotation``, ``Slerp`` and ``RotationSpline`` are drop-ins for ``scipy.spatial.transform`` (scipy's conventions:
+scalar-last quaternions by default). ``Quaternion`` is the seeds' algebra on numpy arrays, scalar first
+(w, x, y, z), Hamilton product. Conventions: CONVENTIONS.md.
+"""
+
+from ._quatdyn import __version__
+from ._quaternion import Quaternion
+from ._rotation import Rotation, Slerp
+from ._spline import RotationSpline
+
+__all__ = ["Quaternion", "Rotation", "RotationSpline", "Slerp", "__version__"]

@@ -1,0 +1,325 @@
+"""``Quaternion``: the seeds' quaternion algebra on numpy arrays.
+
+Convention (CONVENTIONS.md): scalar first ``(w, x, y, z)``, Hamilton product (ij = k). A ``Quaternion`` holds an
+array of shape ``(*shape, 4)``; every operation broadcasts over the leading shape like numpy.
+``rotate(v)`` is seed 000's point rotation L_Q(v) = q v q⁻¹; ``rotate_frame(v)`` is its frame rotation
+L_Q*(v) = q⁻¹ v q (for unit q, q⁻¹ = q*).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _quatdyn as _k
+from ._arrays import F64, f64, f64c
+
+
+def _pair(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...]]:
+    try:
+        shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1])
+    except ValueError:
+        raise ValueError(f"cannot broadcast {what} shapes {a.shape[:-1]} and {b.shape[:-1]}") from None
+    if not ((a.shape[:-1] == shape or a[..., 0].size == 1) and (b.shape[:-1] == shape or b[..., 0].size == 1)):
+        a = np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:]))
+        b = np.ascontiguousarray(np.broadcast_to(b, shape + b.shape[-1:]))
+    return f64c(a), f64c(b), shape
+
+
+class Quaternion:
+    """Quaternions w + x·i + y·j + z·k, scalar first, of any leading shape.
+
+    ``Quaternion(w, x, y, z)`` with scalars or broadcastable arrays, or ``Quaternion(array[..., 4])``.
+
+    >>> import numpy as np
+    >>> q = Quaternion(3, 1, -2, 1) * Quaternion(2, -1, 2, 3)   # seed 000's example
+    >>> np.asarray(q).tolist()
+    [8.0, -9.0, -2.0, 11.0]
+    >>> r = Quaternion(np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4))  # 90° about z
+    >>> np.round(r.rotate([1.0, 0.0, 0.0]), 12).tolist()            # maps x̂ to ŷ
+    [0.0, 1.0, 0.0]
+    """
+
+    __array_priority__ = 1000.0
+    __hash__ = None  # type: ignore[assignment]
+    _q: F64
+
+    def __init__(self, w: Any, x: Any = None, y: Any = None, z: Any = None) -> None:
+        if x is None and y is None and z is None:
+            if isinstance(w, Quaternion):
+                q = w._q.copy()
+            else:
+                q = np.array(f64(w), dtype=np.float64, order="C", copy=True)
+                if q.ndim == 0 or q.shape[-1] != 4:
+                    raise ValueError(f"Quaternion(array) needs shape (..., 4) in (w, x, y, z) order, got {q.shape}")
+        else:
+            if x is None or y is None or z is None:
+                raise ValueError("Quaternion(w, x, y, z) needs all four components (or one array of shape (..., 4))")
+            parts = np.broadcast_arrays(f64(w), f64(x), f64(y), f64(z))
+            q = np.ascontiguousarray(np.stack(parts, axis=-1))
+        self._q = q
+
+    @classmethod
+    def _raw(cls, q: F64) -> Quaternion:
+        out = cls.__new__(cls)
+        out._q = q
+        return out
+
+    @classmethod
+    def from_parts(cls, scalar: Any, vector: Any) -> Quaternion:
+        """From a scalar part and a vector part (..., 3): ⟨q₀, q⟩."""
+        v = f64(vector)
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"`vector` must have shape (..., 3), got {v.shape}")
+        s = f64(scalar)
+        shape = np.broadcast_shapes(s.shape, v.shape[:-1])
+        q = np.empty(shape + (4,))
+        q[..., 0] = s
+        q[..., 1:] = v
+        return cls._raw(q)
+
+    @classmethod
+    def pure(cls, vector: Any) -> Quaternion:
+        """The pure quaternion ⟨0, v⟩ of a vector (seed 000)."""
+        return cls.from_parts(0.0, vector)
+
+    @classmethod
+    def from_rotation(cls, rotation: Any) -> Quaternion:
+        """From a ``quatdyn.Rotation`` (or scipy's): the unit quaternion, scalar first."""
+        return cls._raw(np.ascontiguousarray(rotation.as_quat(scalar_first=True)))
+
+    def to_rotation(self) -> Any:
+        """As a ``quatdyn.Rotation`` (normalizing; zero quaternions raise ValueError)."""
+        from ._rotation import Rotation
+
+        return Rotation.from_quat(self._q, scalar_first=True)
+
+    # ------------------------------------------------------------------ parts and shape
+    @property
+    def w(self) -> F64:
+        return self._q[..., 0]
+
+    @property
+    def x(self) -> F64:
+        return self._q[..., 1]
+
+    @property
+    def y(self) -> F64:
+        return self._q[..., 2]
+
+    @property
+    def z(self) -> F64:
+        return self._q[..., 3]
+
+    @property
+    def scalar(self) -> F64:
+        return self._q[..., 0]
+
+    @property
+    def vector(self) -> F64:
+        return self._q[..., 1:]
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(self._q.shape[:-1])
+
+    @property
+    def ndim(self) -> int:
+        return self._q.ndim - 1
+
+    def __len__(self) -> int:
+        if self.ndim == 0:
+            raise TypeError("a single Quaternion has no len()")
+        return int(self._q.shape[0])
+
+    def __getitem__(self, index: Any) -> Quaternion:
+        if self.ndim == 0:
+            raise TypeError("a single Quaternion is not subscriptable")
+        return Quaternion._raw(np.ascontiguousarray(self._q[index, ...] if index is not Ellipsis else self._q))
+
+    def __setitem__(self, index: Any, value: Any) -> None:
+        if self.ndim == 0:
+            raise TypeError("a single Quaternion is not subscriptable")
+        self._q[index, ...] = value._q if isinstance(value, Quaternion) else f64(value)
+
+    def __iter__(self) -> Any:
+        for i in range(len(self)):
+            yield self[i]
+
+    def __array__(self, dtype: Any = None, copy: Any = None) -> F64:
+        if copy:
+            return np.array(self._q, dtype=dtype, copy=True)
+        return self._q if dtype is None else self._q.astype(dtype)
+
+    def __repr__(self) -> str:
+        if self.ndim == 0:
+            w, x, y, z = self._q.tolist()
+            return f"Quaternion({w!r}, {x!r}, {y!r}, {z!r})"
+        return f"Quaternion({np.array2string(self._q, separator=', ')})"
+
+    def __getstate__(self) -> F64:
+        return self._q
+
+    def __setstate__(self, state: Any) -> None:
+        self._q = f64c(np.array(state, dtype=np.float64, copy=True))
+
+    # ------------------------------------------------------------------ algebra
+    def _other(self, o: Any) -> F64 | None:
+        if isinstance(o, Quaternion):
+            return o._q
+        return None
+
+    def __add__(self, o: Any) -> Quaternion:
+        q = self._other(o)
+        if q is not None:
+            return Quaternion._raw(self._q + q)
+        out = self._q.copy() if np.ndim(o) == 0 else np.array(np.broadcast_to(self._q, np.broadcast_shapes(self.shape, np.shape(o)) + (4,)))
+        out[..., 0] = out[..., 0] + f64(o)
+        return Quaternion._raw(out)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> Quaternion:
+        return Quaternion._raw(-self._q)
+
+    def __pos__(self) -> Quaternion:
+        return Quaternion._raw(self._q.copy())
+
+    def __sub__(self, o: Any) -> Quaternion:
+        return self + (-o)
+
+    def __rsub__(self, o: Any) -> Quaternion:
+        return (-self) + o
+
+    def __mul__(self, o: Any) -> Quaternion:
+        q = self._other(o)
+        if q is not None:
+            a, b, shape = _pair(self._q, q, "quaternion")
+            return Quaternion._raw(_k.q_mul(a, b).reshape(shape + (4,)))
+        return Quaternion._raw(self._q * f64(o)[..., None])
+
+    def __rmul__(self, o: Any) -> Quaternion:
+        q = self._other(o)
+        if q is not None:
+            return Quaternion._raw(q) * self
+        return Quaternion._raw(f64(o)[..., None] * self._q)
+
+    def __truediv__(self, o: Any) -> Quaternion:
+        """``q / p`` = q ⊗ p⁻¹ (right division, as numpy-quaternion); ``q / s`` divides by a real s."""
+        if isinstance(o, Quaternion):
+            return self.div_right(o)
+        s = f64(o)
+        if np.any(s == 0):
+            raise ZeroDivisionError("division of a quaternion by zero")
+        return Quaternion._raw(self._q / s[..., None])
+
+    def __rtruediv__(self, o: Any) -> Quaternion:
+        return self.inverse() * o
+
+    def div_right(self, p: Quaternion) -> Quaternion:
+        """q ⊗ p⁻¹."""
+        return self * p.inverse()
+
+    def div_left(self, p: Quaternion) -> Quaternion:
+        """p⁻¹ ⊗ q."""
+        return p.inverse() * self
+
+    def __eq__(self, o: object) -> Any:  # type: ignore[override]
+        if not isinstance(o, Quaternion):
+            return NotImplemented
+        eq = np.all(self._q == o._q, axis=-1)
+        return bool(eq) if eq.ndim == 0 else eq
+
+    def __ne__(self, o: object) -> Any:  # type: ignore[override]
+        eq = self.__eq__(o)
+        if eq is NotImplemented:
+            return eq
+        return not eq if isinstance(eq, bool) else ~eq
+
+    def allclose(self, o: Quaternion, rtol: float = 1e-12, atol: float = 1e-12) -> bool:
+        return bool(np.allclose(self._q, o._q, rtol=rtol, atol=atol))
+
+    def conj(self) -> Quaternion:
+        """Q* = q₀ − q (seed 000)."""
+        return Quaternion._raw(self._q * np.array([1.0, -1.0, -1.0, -1.0]))
+
+    conjugate = conj
+
+    def norm(self) -> F64:
+        """Length |Q| = √(q₀² + q₁² + q₂² + q₃²)."""
+        return np.sqrt(self.norm2())
+
+    def norm2(self) -> F64:
+        """The seeds' N(Q) = Q Q* = q₀² + q₁² + q₂² + q₃² — the *squared* length."""
+        return np.einsum("...i,...i->...", self._q, self._q)
+
+    norm_squared = norm2
+
+    def dot(self, o: Quaternion) -> F64:
+        """Euclidean dot product of the 4-vectors."""
+        return np.einsum("...i,...i->...", self._q, o._q)
+
+    def inverse(self) -> Quaternion:
+        """Q⁻¹ = Q*/N(Q). Raises ZeroDivisionError for a zero quaternion."""
+        n = self.norm2()
+        if np.any(n == 0):
+            raise ZeroDivisionError("inverse of a zero quaternion")
+        return Quaternion._raw(self.conj()._q / n[..., None])
+
+    def normalized(self) -> Quaternion:
+        """Q/|Q|. Raises ValueError for zero or non-finite quaternions."""
+        if not np.all(np.isfinite(self._q)):
+            raise ValueError("cannot normalize a quaternion containing NaN or infinity")
+        n = self.norm()
+        if np.any(n == 0):
+            raise ValueError("cannot normalize a zero quaternion")
+        return Quaternion._raw(self._q / n[..., None])
+
+    def _unary(self, op: str, t: float = 0.0) -> Quaternion:
+        return Quaternion._raw(_k.q_unary(f64c(self._q), op, float(t)))
+
+    def exp(self) -> Quaternion:
+        """e^q = e^w (cos|v| + v̂ sin|v|)."""
+        return self._unary("exp")
+
+    def log(self) -> Quaternion:
+        """Principal logarithm ln|q| + v̂·atan2(|v|, w); ValueError for zero (negative reals take the i axis)."""
+        return self._unary("log")
+
+    def sqrt(self) -> Quaternion:
+        """Principal square root (w ≥ 0)."""
+        return self._unary("sqrt")
+
+    def __pow__(self, t: Any) -> Quaternion:
+        """qᵗ = exp(t·log q) for a real scalar t."""
+        if np.ndim(t) != 0:
+            raise ValueError("quaternion power takes a real scalar exponent")
+        return self._unary("pow", float(t))
+
+    def left_matrix(self) -> F64:
+        """4×4 L(q) with q ⊗ p = L(q) p on (w, x, y, z) (seed 001)."""
+        w, x, y, z = (self._q[..., i] for i in range(4))
+        rows = [[w, -x, -y, -z], [x, w, -z, y], [y, z, w, -x], [z, -y, x, w]]
+        return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+
+    def right_matrix(self) -> F64:
+        """4×4 R(p) with q ⊗ p = R(p) q."""
+        w, x, y, z = (self._q[..., i] for i in range(4))
+        rows = [[w, -x, -y, -z], [x, w, z, -y], [y, -z, w, x], [z, y, -x, w]]
+        return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+
+    def rotate(self, v: Any) -> F64:
+        """L_Q(v) = q v q⁻¹: the point rotation of seed 000 (q need not be unit; zero raises ValueError)."""
+        return self._rot(v, frame=False)
+
+    def rotate_frame(self, v: Any) -> F64:
+        """L_Q*(v) = q⁻¹ v q: the coordinates of a fixed vector in the frame rotated by q (seed 000)."""
+        return self._rot(v, frame=True)
+
+    def _rot(self, v: Any, frame: bool) -> F64:
+        vv = f64(v)
+        if vv.ndim == 0 or vv.shape[-1] != 3:
+            raise ValueError(f"vectors must have shape (..., 3), got {vv.shape}")
+        a, b, shape = _pair(self._q, vv, "quaternion/vector")
+        return _k.q_rotate(a, b, frame).reshape(shape + (3,))

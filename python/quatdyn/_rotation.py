@@ -1,0 +1,570 @@
+"""A drop-in for ``scipy.spatial.transform.Rotation`` and ``Slerp`` on quatdyn's native kernels.
+
+Conventions are scipy's (CONVENTIONS.md): quaternions scalar-last ``(x, y, z, w)`` unless ``scalar_first=True``;
+``p * q`` applies q first; ``apply`` rotates vectors (the active reading); Euler strings upper-case intrinsic,
+lower-case extrinsic. Rotations are stored as a float64 array of shape ``(*shape, 4)``; a single rotation has
+``shape == ()``.
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+from collections.abc import Iterable, Iterator
+from typing import Any
+
+import numpy as np
+
+from . import _quatdyn as _k
+from ._arrays import F64, f64, f64c
+
+_DEG = np.pi / 180.0
+_LOCK_MSG = (
+    "Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles."
+)
+
+
+def _parse_seq(seq: Any, exact3: bool) -> tuple[list[int], bool]:
+    if not isinstance(seq, str):
+        raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
+    if exact3 and len(seq) != 3:
+        raise ValueError(f"Expected 3 axes, got {seq}.")
+    if not 1 <= len(seq) <= 3:
+        raise ValueError(f"Expected axis specification to be a non-empty string of upto 3 characters, got {seq}")
+    intrinsic = re.fullmatch(r"[XYZ]{1,3}", seq) is not None
+    extrinsic = re.fullmatch(r"[xyz]{1,3}", seq) is not None
+    if not (intrinsic or extrinsic):
+        raise ValueError(f"Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}")
+    if any(seq[i] == seq[i + 1] for i in range(len(seq) - 1)):
+        raise ValueError(f"Expected consecutive axes to be different, got {seq}")
+    return ["xyz".index(c) for c in seq.lower()], intrinsic
+
+
+def _order(order: Any) -> bool:
+    """True for intrinsic."""
+    if order in ("e", "extrinsic"):
+        return False
+    if order in ("i", "intrinsic"):
+        return True
+    raise ValueError(
+        "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for intrinsic sequences, "
+        f"got {order}"
+    )
+
+
+def _broadcast(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...]]:
+    """Operands (…, k) and (…, m) ready for a kernel that pairs n items with n or 1 items."""
+    sa, sb = a.shape[:-1], b.shape[:-1]
+    try:
+        shape = np.broadcast_shapes(sa, sb)
+    except ValueError:
+        raise ValueError(what.format(sa=sa, sb=sb)) from None
+    na, nb = int(np.prod(sa)), int(np.prod(sb))
+    if not ((sa == shape or na == 1) and (sb == shape or nb == 1)):
+        a = np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:]))
+        b = np.ascontiguousarray(np.broadcast_to(b, shape + b.shape[-1:]))
+    return a, b, shape
+
+
+def _compose(p: F64, q: F64) -> F64:
+    p, q, shape = _broadcast(
+        p, q, "Cannot broadcast {sa} rotations in first to {sb} rotations in second object."
+    )
+    return _k.compose(p, q).reshape(shape + (4,))
+
+
+def _shape(num: int | None, shape: int | tuple[int, ...] | None) -> tuple[int, ...]:
+    if num is not None:
+        return (int(num),)
+    if shape is None:
+        return ()
+    if isinstance(shape, (int, np.integer)):
+        return (int(shape),)
+    return tuple(int(s) for s in shape)
+
+
+def _canonical(q: F64) -> F64:
+    x, y, z, w = (q[..., i] for i in range(4))
+    flip = (w < 0) | ((w == 0) & ((x < 0) | ((x == 0) & ((y < 0) | ((y == 0) & (z < 0))))))
+    return np.where(flip[..., None], -q, q)
+
+
+class Rotation:
+    """Rotations in 3 dimensions, with scipy's interface (``scipy.spatial.transform.Rotation``, scipy 1.17)."""
+
+    _quat: F64
+
+    def __init__(self, quat: Any, normalize: bool = True, copy: bool = True, scalar_first: bool = False) -> None:
+        q = f64(quat)
+        if q.ndim == 0 or q.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
+        if scalar_first:
+            q = np.roll(q, -1, axis=-1)
+        if normalize:
+            q = _k.normalize_quat(f64c(q))
+        elif copy or not (q.flags.c_contiguous and q.flags.aligned):
+            q = np.array(q, dtype=np.float64, order="C", copy=True)
+        self._quat = q
+
+    @classmethod
+    def _raw(cls, quat: F64) -> Rotation:
+        r = cls.__new__(cls)
+        r._quat = quat
+        return r
+
+    # ------------------------------------------------------------------ construction
+    @staticmethod
+    def from_quat(quat: Any, *, scalar_first: bool = False) -> Rotation:
+        return Rotation(quat, normalize=True, scalar_first=scalar_first)
+
+    @staticmethod
+    def from_matrix(matrix: Any, *, assume_valid: bool = False) -> Rotation:
+        m = f64c(matrix)
+        if m.ndim < 2 or m.shape[-2:] != (3, 3):
+            raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
+        return Rotation._raw(_k.from_matrix(m, bool(assume_valid)))
+
+    @staticmethod
+    def from_rotvec(rotvec: Any, degrees: bool = False) -> Rotation:
+        r = f64c(rotvec)
+        if r.ndim == 0 or r.shape[-1] != 3:
+            raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {r.shape}")
+        return Rotation._raw(_k.from_rotvec(r, _DEG if degrees else 1.0))
+
+    @staticmethod
+    def from_mrp(mrp: Any) -> Rotation:
+        p = f64c(mrp)
+        if p.ndim == 0 or p.shape[-1] != 3:
+            raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
+        return Rotation._raw(_k.from_mrp(p))
+
+    @staticmethod
+    def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
+        axes, intrinsic = _parse_seq(seq, exact3=False)
+        a = np.atleast_1d(f64(angles))
+        if a.shape[-1] != len(axes):
+            raise ValueError(
+                "Expected last dimension of `angles` to match number of sequence axes specified, "
+                f"got {a.shape[-1]}."
+            )
+        if len(axes) < 3:
+            # pad with zero angles about axes that keep consecutive axes different
+            while len(axes) < 3:
+                axes.append(next(c for c in range(3) if c != axes[-1]))
+            a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - a.shape[-1],))], axis=-1)
+        q = _k.from_euler(axes, intrinsic, f64c(a), _DEG if degrees else 1.0)
+        return Rotation._raw(q)
+
+    @staticmethod
+    def from_davenport(axes: Any, order: str, angles: Any, degrees: bool = False) -> Rotation:
+        intrinsic = _order(order)
+        ax = f64(axes)
+        if ax.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
+        ax = np.atleast_2d(ax)
+        n_axes = ax.shape[-2]
+        if not 1 <= n_axes <= 3:
+            raise ValueError(f"Expected up to 3 axes, got {n_axes}")
+        norms = np.linalg.norm(ax, axis=-1, keepdims=True)
+        if np.any(norms == 0) or not np.all(np.isfinite(ax)):
+            raise ValueError("Axes must be finite, non-zero vectors.")
+        ax = ax / norms
+        for i in range(n_axes - 1):
+            if np.any(np.abs(np.sum(ax[..., i, :] * ax[..., i + 1, :], axis=-1)) > 1e-7):
+                raise ValueError("Consecutive axes must be orthogonal.")
+        a = np.atleast_1d(f64(angles))
+        if degrees:
+            a = a * _DEG
+        try:
+            np.broadcast_shapes(ax.shape[:-1], a.shape)
+            ok = ax.shape[-2] == a.shape[-1]
+        except ValueError:
+            ok = False
+        if not ok:
+            raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape} axes.")
+        q = np.zeros(a.shape[:-1] + (4,))
+        q[..., 3] = 1.0
+        for i in range(n_axes):
+            qi = _k.from_rotvec(f64c(a[..., i, None] * ax[..., i, :]), 1.0)
+            q = _compose(q, qi) if intrinsic else _compose(qi, q)
+        return Rotation._raw(np.ascontiguousarray(q))
+
+    @staticmethod
+    def identity(num: int | None = None, *, shape: int | tuple[int, ...] | None = None) -> Rotation:
+        if num is not None and shape is not None:
+            raise ValueError("Only one of `num` or `shape` can be specified.")
+        shp = _shape(num, shape)
+        q = np.zeros(shp + (4,))
+        q[..., 3] = 1.0
+        return Rotation._raw(q)
+
+    @staticmethod
+    def random(
+        num: int | None = None,
+        rng: Any = None,
+        *,
+        shape: int | tuple[int, ...] | None = None,
+        random_state: Any = None,
+    ) -> Rotation:
+        """Uniform random rotations: normalized 4-d standard normal samples, as scipy draws them, so the same
+        generator state gives the same rotations."""
+        if num is not None and shape is not None:
+            raise ValueError("Only one of `num` or `shape` can be specified.")
+        if random_state is not None:
+            if rng is not None:
+                raise ValueError("Use only one of `rng` and `random_state`.")
+            gen: Any = (
+                random_state
+                if isinstance(random_state, (np.random.RandomState, np.random.Generator))
+                else np.random.RandomState(random_state)
+            )
+        else:
+            gen = np.random.default_rng(rng)
+        shp = _shape(num, shape)
+        return Rotation(gen.normal(size=shp + (4,)), normalize=True, copy=False)
+
+    @staticmethod
+    def concatenate(rotations: Rotation | Iterable[Rotation]) -> Rotation:
+        if isinstance(rotations, Rotation):
+            return Rotation(rotations.as_quat(), normalize=False, copy=True)
+        rots = list(rotations)
+        if not all(isinstance(x, Rotation) for x in rots):
+            raise TypeError("input must contain Rotation objects only")
+        return Rotation._raw(np.ascontiguousarray(np.concatenate([np.atleast_2d(x._quat) for x in rots])))
+
+    @staticmethod
+    def align_vectors(
+        a: Any, b: Any, weights: Any = None, return_sensitivity: bool = False
+    ) -> tuple[Rotation, float] | tuple[Rotation, float, F64]:
+        """Rotation C minimizing Σ wᵢ |aᵢ − C bᵢ|² (Wahba's problem; SVD per Markley 1988)."""
+        a0, b0 = f64(a), f64(b)
+        a2, b2 = np.atleast_2d(a0), np.atleast_2d(b0)
+        if a2.shape[-1] != 3:
+            raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
+        if b2.shape[-1] != 3:
+            raise ValueError(f"Expected input `b` to have shape (3,) or (N, 3), got {b0.shape}")
+        if a2.shape != b2.shape:
+            raise ValueError(
+                f"Expected inputs `a` and `b` to have same shapes, got {a0.shape} and {b0.shape} respectively."
+            )
+        if a2.ndim > 2:
+            raise ValueError(
+                f"Expected inputs `a` and `b` to have shape (3,) or (N, 3), got {a0.shape} and {b0.shape} "
+                "respectively."
+            )
+        n = a2.shape[0]
+        if weights is None:
+            w = np.ones(n)
+        else:
+            w = f64(weights)
+            if w.ndim != 1:
+                raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+            if n > 1 and w.shape[0] != n:
+                raise ValueError(
+                    "Expected `weights` to have number of values equal to number of input vectors, "
+                    f"got {w.shape[0]} values and {n} vectors."
+                )
+            if np.any(w < 0):
+                raise ValueError("`weights` may not contain negative values")
+            if np.any(np.isnan(w)):
+                raise ValueError("`weights` may not contain NaN")
+        w_user = w
+        inf = np.isinf(w) if n > 1 else np.array([True])
+        if inf.sum() > 1:
+            raise ValueError("Only one infinite weight is allowed")
+        if inf.sum() == 1 and return_sensitivity:
+            raise ValueError("Cannot return sensitivity matrix with an infinite weight or one vector pair")
+        if inf.any():
+            k = int(np.argmax(inf))
+            if np.linalg.norm(a2[k]) == 0 or np.linalg.norm(b2[k]) == 0:
+                raise ValueError("Cannot align zero length primary vectors")
+            w = w.copy()
+            w[k] = np.inf
+        if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))):
+            raise ValueError("`a` and `b` must be finite")
+        q, _ = _k.align_vectors(f64c(a2), f64c(b2), f64c(w[:n] if w.shape[0] >= n else np.repeat(w, n)))
+        rot = Rotation._raw(q)
+        # scipy's rssd: infinite weights count as 0; a lone pair counts with its own (finite) weight
+        w_rssd = np.where(np.isinf(w_user), 0.0, w_user)[:n] if w_user.shape[0] >= n else np.ones(n)
+        rssd = np.sqrt(np.sum(w_rssd * np.sum((a2 - rot.apply(b2)) ** 2, axis=-1)))
+        if not return_sensitivity:
+            return rot, np.float64(rssd)
+        # Markley & Crassidis (2014), Fundamentals of Spacecraft Attitude Determination and Control, eq. 5.68:
+        # covariance of the attitude error ∝ (κ I + B Bᵀ)/ζ with the SVD of the attitude profile matrix B
+        bm = (w[:, None] * a2).T @ b2
+        u, s, vh = np.linalg.svd(bm)
+        if np.linalg.det(u @ vh) < 0:
+            s[-1] = -s[-1]
+        zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0])
+        kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0]
+        sens = np.mean(w) / zeta * (kappa * np.eye(3) + bm @ bm.T)
+        return rot, np.float64(rssd), sens
+
+    @classmethod
+    def create_group(cls, group: str, axis: str = "Z") -> Rotation:
+        from ._groups import create_group
+
+        return Rotation._raw(create_group(group, axis))
+
+    @staticmethod
+    def from_scipy(rotation: Any) -> Rotation:
+        """From a ``scipy.spatial.transform.Rotation`` (scipy need not be installed otherwise)."""
+        q = np.asarray(rotation.as_quat(), dtype=np.float64)
+        return Rotation(q, normalize=False, copy=True)
+
+    def to_scipy(self) -> Any:
+        """As a ``scipy.spatial.transform.Rotation`` (requires scipy)."""
+        from scipy.spatial.transform import Rotation as ScipyRotation  # type: ignore[import-untyped]
+
+        return ScipyRotation.from_quat(self._quat)
+
+    # ------------------------------------------------------------------ representations
+    def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> F64:
+        q = _canonical(self._quat) if canonical else self._quat.copy()
+        if scalar_first:
+            q = np.roll(q, 1, axis=-1)
+        return q
+
+    def as_matrix(self) -> F64:
+        return _k.as_matrix(self._quat)
+
+    def as_rotvec(self, degrees: bool = False) -> F64:
+        return _k.as_rotvec(self._quat, 1.0 / _DEG if degrees else 1.0)
+
+    def as_mrp(self) -> F64:
+        return _k.as_mrp(self._quat)
+
+    def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> F64:
+        axes, intrinsic = _parse_seq(seq, exact3=True)
+        angles, locked = _k.as_euler(self._quat, axes, intrinsic, 1.0 / _DEG if degrees else 1.0)
+        if locked and not suppress_warnings:
+            warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
+        return angles
+
+    def as_davenport(
+        self, axes: Any, order: str, degrees: bool = False, *, suppress_warnings: bool = False
+    ) -> F64:
+        intrinsic = _order(order)
+        ax = f64(axes)
+        if ax.ndim < 2 or ax.shape[-2] != 3:
+            raise ValueError(f"Expected 3 axes, got {ax.shape}.")
+        if ax.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
+        if ax.shape != (3, 3):
+            raise ValueError("as_davenport takes one set of axes of shape (3, 3)")
+        angles, locked = _k.as_davenport(self._quat, f64c(ax), intrinsic, 1.0 / _DEG if degrees else 1.0)
+        if locked and not suppress_warnings:
+            warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
+        return angles
+
+    # ------------------------------------------------------------------ algebra
+    def apply(self, vectors: Any, inverse: bool = False) -> F64:
+        v = f64(vectors)
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
+        sa, sv = self._quat.shape[:-1], v.shape[:-1]
+        q, v, shape = _broadcast(self._quat, f64c(v), "Cannot broadcast {sa} rotations to {sb} vectors.")
+        del sa, sv
+        return _k.apply(q, v, bool(inverse)).reshape(shape + (3,))
+
+    def __mul__(self, other: Rotation) -> Rotation:
+        if not isinstance(other, Rotation):
+            return NotImplemented
+        return Rotation._raw(_compose(self._quat, other._quat))
+
+    def __pow__(self, n: Any, modulus: None = None) -> Rotation:
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        if isinstance(n, np.ndarray):
+            if n.shape == (1,):
+                n = n[0]
+            elif n.ndim != 0:
+                raise ValueError("Array exponent must be a scalar")
+        n = float(n)
+        if n == 0:
+            return Rotation.identity(shape=self.shape)
+        if n == -1:
+            return self.inv()
+        if n == 1:
+            return Rotation._raw(self._quat.copy())
+        return Rotation._raw(_k.from_rotvec(_k.as_rotvec(self._quat, n), 1.0))
+
+    def inv(self) -> Rotation:
+        return Rotation._raw(_k.inv(self._quat))
+
+    def magnitude(self) -> Any:
+        m = _k.magnitude(self._quat)
+        return m[()] if m.ndim == 0 else m
+
+    def approx_equal(self, other: Rotation, atol: float | None = None, degrees: bool = False) -> Any:
+        if atol is None:
+            if degrees:
+                warnings.warn(
+                    "atol must be set to use the degrees flag, defaulting to 1e-8 radians.", UserWarning, stacklevel=2
+                )
+            atol = 1e-8
+        elif degrees:
+            atol = atol * _DEG
+        d = _compose(other._quat, _k.inv(self._quat))
+        out = _k.magnitude(f64c(d)) < atol
+        return out[()] if out.ndim == 0 else out
+
+    def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> Rotation:
+        """Weighted mean rotation (Markley et al. 2007): the dominant eigenvector of Σ wᵢ qᵢ qᵢᵀ."""
+        q = np.atleast_2d(self._quat)
+        if q.shape[0] == 0 or q.size == 0:
+            raise ValueError("Mean of an empty rotation set is undefined.")
+        nd = q.ndim - 1
+        if weights is not None:
+            w = f64(weights)
+            if np.any(w < 0):
+                raise ValueError("`weights` must be non-negative.")
+            try:
+                w = np.broadcast_to(w, q.shape[:-1])
+            except ValueError:
+                raise ValueError(
+                    "Expected `weights` to be broadcastable to rotation shape, got shape "
+                    f"{w.shape} for {q.shape[:-1]} rotations."
+                ) from None
+        else:
+            w = None
+        if axis is None:
+            if w is not None and not np.any(w > 0):
+                raise ValueError("`weights` must not all be zero.")
+            m = _k.mean(f64c(q.reshape(-1, 4)), None if w is None else f64c(w.reshape(-1)))
+            return Rotation._raw(m)
+        axes = (axis,) if isinstance(axis, (int, np.integer)) else axis
+        if not isinstance(axes, tuple):
+            raise ValueError("`axis` must be None, int, or tuple of ints.")
+        if axes and (min(axes) < -nd or max(axes) > nd - 1):
+            raise ValueError(f"axis {axis} is out of bounds for rotation with shape {q.shape[:-1]}.")
+        axes = tuple(sorted({int(a) % nd for a in axes}))
+        wq = q if w is None else q * w[..., None]
+        k = np.einsum("...i,...j->...ij", wq, q)
+        keep = tuple(i for i in range(nd) if i not in axes)
+        k = np.moveaxis(k, keep + axes, tuple(range(nd)))
+        k = k.reshape(k.shape[: len(keep)] + (-1, 4, 4)).mean(axis=-3)
+        _, v = np.linalg.eigh(k)
+        return Rotation._raw(np.ascontiguousarray(v[..., -1]))
+
+    def reduce(
+        self, left: Rotation | None = None, right: Rotation | None = None, return_indices: bool = False
+    ) -> Rotation | tuple[Rotation, Any, Any]:
+        """Reduce to the smallest-magnitude rotation l ⊗ p ⊗ r over l in ``left``, r in ``right``."""
+        if left is None and right is None:
+            reduced: Rotation = Rotation._raw(self._quat.copy())
+            return (reduced, None, None) if return_indices else reduced
+        p = np.atleast_2d(self._quat).reshape(-1, 4)
+        lq = np.atleast_2d(left._quat).reshape(-1, 4) if left is not None else np.array([[0.0, 0.0, 0.0, 1.0]])
+        rq = np.atleast_2d(right._quat).reshape(-1, 4) if right is not None else np.array([[0.0, 0.0, 0.0, 1.0]])
+        # scalar part of l ⊗ p ⊗ r for every (l, p, r): the larger |w|, the smaller the rotation
+        lp = _k.compose(f64c(np.repeat(lq, len(p), axis=0)), f64c(np.tile(p, (len(lq), 1)))).reshape(len(lq), len(p), 4)
+        w = np.abs(lp[..., 3, None] * rq[None, None, :, 3] - np.einsum("lpi,ri->lpr", lp[..., :3], rq[:, :3]))
+        best = w.transpose(1, 0, 2).reshape(len(p), -1).argmax(axis=1)
+        li, ri = best // len(rq), best % len(rq)
+        out = _k.compose(f64c(lp[li, np.arange(len(p))]), f64c(rq[ri]))
+        shape = self._quat.shape[:-1]
+        reduced = Rotation._raw(np.ascontiguousarray(out.reshape(shape + (4,))))
+        if not return_indices:
+            return reduced
+        return reduced, (li if left is not None else None), (ri if right is not None else None)
+
+    # ------------------------------------------------------------------ container protocol
+    @property
+    def single(self) -> bool:
+        return self._quat.ndim == 1
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(self._quat.shape[:-1])
+
+    def __len__(self) -> int:
+        if self.single:
+            raise TypeError("Single rotation has no len().")
+        return int(self._quat.shape[0])
+
+    def __bool__(self) -> bool:
+        return True
+
+    def __getitem__(self, indexer: Any) -> Rotation:
+        if self.single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if isinstance(indexer, np.ndarray) and indexer.dtype.kind in "iu" and self._quat.shape[0] == 0:
+            raise IndexError("cannot do a non-empty take from an empty axes.")
+        if indexer is Ellipsis or (isinstance(indexer, tuple) and Ellipsis in indexer):
+            q = self._quat[indexer]
+        else:
+            q = self._quat[indexer, ...]
+        return Rotation._raw(np.ascontiguousarray(q))
+
+    def __setitem__(self, indexer: Any, value: Rotation) -> None:
+        if self.single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if not isinstance(value, Rotation):
+            raise TypeError("value must be a Rotation object")
+        q = self._quat.copy()
+        q[indexer, ...] = value._quat
+        self._quat = q
+
+    def __iter__(self) -> Iterator[Rotation]:
+        if self.single:
+            raise TypeError("Single rotation is not iterable.")
+        for i in range(self._quat.shape[0]):
+            yield Rotation._raw(self._quat[i])
+
+    def __getstate__(self) -> tuple[F64, bool]:
+        return (self._quat, self.single)
+
+    def __setstate__(self, state: tuple[Any, bool]) -> None:
+        quat, single = state
+        q = f64c(np.array(quat, dtype=np.float64, copy=True))
+        if single and q.ndim == 2 and q.shape[0] == 1:
+            q = q[0]
+        self._quat = np.ascontiguousarray(q)
+
+    def __repr__(self) -> str:
+        m = f"{self.as_matrix()!r}".splitlines()
+        m[1:] = [" " * 21 + line for line in m[1:]]
+        return "Rotation.from_matrix(" + "\n".join(m) + ")"
+
+
+class Slerp:
+    """Spherical linear interpolation of rotations at given times (scipy's ``Slerp``)."""
+
+    def __init__(self, times: Any, rotations: Rotation) -> None:
+        if not isinstance(rotations, Rotation):
+            raise TypeError("`rotations` must be a `Rotation` instance.")
+        if rotations.single or len(rotations) <= 1:
+            raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
+        if len(rotations.shape) > 1:
+            raise ValueError("Rotations with more than 1 leading dimension are not supported.")
+        t = f64(times)
+        if t.ndim != 1:
+            raise ValueError(f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions.")
+        if t.shape[0] != len(rotations):
+            raise ValueError(
+                "Expected number of rotations to be equal to number of timestamps given, got "
+                f"{len(rotations)} rotations and {t.shape[0]} timestamps."
+            )
+        self.times = t
+        self.timedelta = np.diff(t)
+        if np.any(self.timedelta <= 0):
+            raise ValueError("Times must be in strictly increasing order.")
+        self.rotations = rotations[:-1]
+        self.rotvecs = (self.rotations.inv() * rotations[1:]).as_rotvec()
+
+    def __call__(self, times: Any) -> Rotation:
+        t = f64(times)
+        if t.ndim > 1:
+            raise ValueError("`times` must be at most 1-dimensional.")
+        single = t.ndim == 0
+        t = np.atleast_1d(t)
+        ind = np.searchsorted(self.times, t) - 1
+        ind[t == self.times[0]] = 0
+        if np.any((ind < 0) | (ind > len(self.rotations) - 1)):
+            raise ValueError(
+                f"Interpolation times must be within the range [{self.times[0]}, {self.times[-1]}], both inclusive."
+            )
+        alpha = (t - self.times[ind]) / self.timedelta[ind]
+        result = self.rotations[ind] * Rotation.from_rotvec(self.rotvecs[ind] * alpha[:, None])
+        return result[0] if single else result

@@ -1,0 +1,161 @@
+"""Layouts (strides, order, misalignment, dtype), thread-count independence, and that bad input is a Python
+exception naming the problem (never a Rust panic)."""
+
+import pickle
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import quatdyn as qd
+from quatdyn import Rotation
+
+
+def misaligned(a):
+    """A copy of `a` whose data pointer is offset by one byte (as unpickled buffers can be)."""
+    raw = np.zeros(a.nbytes + 1, dtype=np.uint8)
+    m = raw[1:].view(a.dtype).reshape(a.shape)
+    m[...] = a
+    assert not m.flags.aligned
+    return m
+
+
+@pytest.fixture
+def quats():
+    return np.random.default_rng(1).normal(size=(50, 4))
+
+
+def test_every_layout_gives_the_same_answer(quats):
+    want = Rotation.from_quat(quats).as_matrix()
+    big = np.zeros((100, 8))
+    big[::2, 1:8:2] = quats
+    layouts = {
+        "fortran": np.asfortranarray(quats),
+        "strided view": big[::2, 1:8:2],
+        "misaligned": misaligned(quats),
+        "float32": quats.astype(np.float32),
+        "list": quats.tolist(),
+        "reversed": quats[::-1][::-1],
+    }
+    for name, q in layouts.items():
+        got = Rotation.from_quat(q).as_matrix()
+        tol = 1e-6 if name == "float32" else 0.0
+        np.testing.assert_allclose(got, want, atol=tol, err_msg=name)
+    v = np.random.default_rng(2).normal(size=(50, 3))
+    r = Rotation.from_quat(quats)
+    for vv in [np.asfortranarray(v), misaligned(v), v.astype(np.float32), v[:, [0, 1, 2]]]:
+        np.testing.assert_allclose(r.apply(vv), r.apply(v), atol=1e-6)
+    m = misaligned(Rotation.from_quat(quats).as_matrix())
+    np.testing.assert_allclose(Rotation.from_matrix(m).as_matrix(), want, atol=1e-15)
+    np.testing.assert_allclose(Rotation.from_euler("ZYX", misaligned(np.ones((3, 3)))).as_quat(),
+                               Rotation.from_euler("ZYX", np.ones((3, 3))).as_quat())
+    assert Rotation.from_quat(np.array([[0, 0, 0, 1]], dtype=np.int64)).single is False
+
+
+def test_int_and_bool_inputs_convert():
+    assert Rotation.from_quat([0, 0, 0, 1]).single
+    np.testing.assert_allclose(Rotation.from_rotvec(np.array([0, 0, 1])).as_rotvec(), [0, 0, 1])
+
+
+def test_contiguous_float64_input_is_not_copied(quats):
+    from quatdyn._arrays import f64c
+
+    q = np.ascontiguousarray(quats)
+    assert f64c(q) is q
+
+
+def test_large_batches_use_threads_with_identical_results():
+    n = qd._quatdyn.PARALLEL_MIN_ITEMS + 12345
+    rng = np.random.default_rng(3)
+    q = rng.normal(size=(n, 4))
+    r = Rotation.from_quat(q)
+    m = r.as_matrix()
+    # the same items computed one small batch at a time (sequential path)
+    chunks = np.concatenate([Rotation.from_quat(q[i : i + 5000]).as_matrix() for i in range(0, n, 5000)])
+    np.testing.assert_array_equal(m, chunks)
+    e = r.as_euler("zyx")
+    np.testing.assert_array_equal(e, np.concatenate([r[i : i + 5000].as_euler("zyx") for i in range(0, n, 5000)]))
+    assert qd._quatdyn.num_threads() >= 1
+
+
+def test_gil_is_released_during_batch_work():
+    q = np.random.default_rng(4).normal(size=(2_000_000, 4))
+    r = Rotation.from_quat(q)
+    ticks = []
+    stop = threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            ticks.append(1)
+
+    t = threading.Thread(target=spin)
+    t.start()
+    for _ in range(3):
+        r.as_matrix()
+    stop.set()
+    t.join()
+    assert len(ticks) > 100  # the Python thread ran while Rust worked
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: Rotation.from_quat(np.zeros((3, 4))), "zero norm"),
+        (lambda: Rotation.from_quat([[0, 0, 0, 1], [np.inf, 0, 0, 1]]), "quat"),
+        (lambda: Rotation.from_quat(np.ones((2, 3))), "shape"),
+        (lambda: Rotation.from_matrix(np.diag([1.0, -1.0, 1.0])), "determinant"),
+        (lambda: Rotation.from_matrix(np.ones((4, 3, 2))), "shape"),
+        (lambda: Rotation.from_rotvec([np.nan, 0, 0]), "rotvec"),
+        (lambda: Rotation.from_euler("xyq", [1, 2, 3]), "seq"),
+        (lambda: Rotation.from_euler("xyz", [np.nan, 0, 0]), "angles"),
+        (lambda: Rotation.from_quat(np.array(["a", "b", "c", "d"])), "dtype"),
+        (lambda: Rotation.identity(3).as_davenport(np.eye(3)[[0, 0, 1]], "e"), "orthogonal"),
+    ],
+)
+def test_bad_input_raises_a_clear_exception(call, match):
+    with pytest.raises((ValueError, TypeError), match=match):
+        call()
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+def test_no_panic_reaches_python():
+    """Fuzz the kernels with garbage through the public API: exceptions must be ordinary ones."""
+    rng = np.random.default_rng(5)
+    bad = [np.nan, np.inf, -np.inf, 0.0, 1e308, -1e-308]
+    for _ in range(200):
+        q = rng.normal(size=(4, 4))
+        q[rng.integers(0, 4), rng.integers(0, 4)] = bad[rng.integers(0, len(bad))]
+        for f in [
+            lambda: Rotation.from_quat(q).as_euler("xyz"),
+            lambda: Rotation.from_matrix(q[:3, :3]),
+            lambda: Rotation.from_rotvec(q[:, :3]).as_matrix(),
+            lambda: Rotation.from_mrp(q[:, :3]).mean(),
+            lambda: Rotation.align_vectors(q[:, :3], q[:, 1:]),
+            lambda: qd.Quaternion(q).log(),
+            lambda: qd.Quaternion(q).sqrt(),
+        ]:
+            try:
+                f()
+            except (ValueError, ZeroDivisionError, TypeError, np.linalg.LinAlgError):
+                pass
+
+
+def test_unpickled_arrays_on_another_process_work():
+    """Arrays that crossed a process boundary (as on Dask workers) are accepted whatever their alignment."""
+    r = Rotation.random(1000, rng=7)
+    code = (
+        "import pickle, sys, numpy as np; import quatdyn; "
+        "r, v = pickle.loads(sys.stdin.buffer.read()); "
+        "sys.stdout.buffer.write(pickle.dumps(r.apply(v)))"
+    )
+    v = np.random.default_rng(8).normal(size=(1000, 3))
+    out = subprocess.run([sys.executable, "-c", code], input=pickle.dumps((r, v), protocol=5),
+                         capture_output=True, check=True)
+    np.testing.assert_allclose(pickle.loads(out.stdout), r.apply(v), atol=0)
+
+
+def test_stubs_match_the_native_module():
+    res = subprocess.run([sys.executable, "-m", "mypy.stubtest", "quatdyn"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout + res.stderr
