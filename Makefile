@@ -47,7 +47,8 @@ bench-python: develop
 lint: develop
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-features --all-targets -- -D warnings
-	$(PY) -m mypy.stubtest quatdyn
+	$(PY) -m mypy.stubtest quatdyn._quatdyn
+	$(PY) -m mypy -p quatdyn
 
 fmt:
 	$(CARGO) fmt --all

@@ -8,6 +8,8 @@ lower-case extrinsic. Rotations are stored as a float64 array of shape ``(*shape
 
 from __future__ import annotations
 
+import functools
+import math
 import re
 import warnings
 from collections.abc import Iterable, Iterator
@@ -24,7 +26,20 @@ _LOCK_MSG = (
 )
 
 
+@functools.lru_cache(maxsize=256)
+def _parse_seq_cached(seq: str, exact3: bool) -> tuple[tuple[int, ...], bool]:
+    axes, intrinsic = _parse_seq_uncached(seq, exact3)
+    return tuple(axes), intrinsic
+
+
 def _parse_seq(seq: Any, exact3: bool) -> tuple[list[int], bool]:
+    if not isinstance(seq, str):
+        raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
+    axes, intrinsic = _parse_seq_cached(seq, exact3)
+    return list(axes), intrinsic
+
+
+def _parse_seq_uncached(seq: str, exact3: bool) -> tuple[list[int], bool]:
     if not isinstance(seq, str):
         raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
     if exact3 and len(seq) != 3:
@@ -52,14 +67,17 @@ def _order(order: Any) -> bool:
     )
 
 
-def _broadcast(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...]]:
-    """Operands (…, k) and (…, m) ready for a kernel that pairs n items with n or 1 items."""
+def _broadcast(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...] | None]:
+    """Operands (…, k) and (…, m) ready for a kernel that pairs n items with n or 1 items. The returned shape is
+    None when the kernel's own output shape is already right (equal shapes, or one side a single item)."""
     sa, sb = a.shape[:-1], b.shape[:-1]
+    if sa == sb or not sa or not sb:
+        return a, b, None
     try:
         shape = np.broadcast_shapes(sa, sb)
     except ValueError:
         raise ValueError(what.format(sa=sa, sb=sb)) from None
-    na, nb = int(np.prod(sa)), int(np.prod(sb))
+    na, nb = math.prod(sa), math.prod(sb)
     if not ((sa == shape or na == 1) and (sb == shape or nb == 1)):
         a = np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:]))
         b = np.ascontiguousarray(np.broadcast_to(b, shape + b.shape[-1:]))
@@ -70,7 +88,8 @@ def _compose(p: F64, q: F64) -> F64:
     p, q, shape = _broadcast(
         p, q, "Cannot broadcast {sa} rotations in first to {sb} rotations in second object."
     )
-    return _k.compose(p, q).reshape(shape + (4,))
+    out = _k.compose(p, q)
+    return out if shape is None else out.reshape(shape + (4,))
 
 
 def _shape(num: int | None, shape: int | tuple[int, ...] | None) -> tuple[int, ...]:
@@ -92,6 +111,7 @@ def _canonical(q: F64) -> F64:
 class Rotation:
     """Rotations in 3 dimensions, with scipy's interface (``scipy.spatial.transform.Rotation``, scipy 1.17)."""
 
+    __slots__ = ("_quat",)
     _quat: F64
 
     def __init__(self, quat: Any, normalize: bool = True, copy: bool = True, scalar_first: bool = False) -> None:
@@ -282,11 +302,11 @@ class Rotation:
             w[k] = np.inf
         if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))):
             raise ValueError("`a` and `b` must be finite")
-        q, _ = _k.align_vectors(f64c(a2), f64c(b2), f64c(w[:n] if w.shape[0] >= n else np.repeat(w, n)))
+        q, rssd = _k.align_vectors(f64c(a2), f64c(b2), f64c(w[:n] if w.shape[0] >= n else np.repeat(w, n)))
         rot = Rotation._raw(q)
-        # scipy's rssd: infinite weights count as 0; a lone pair counts with its own (finite) weight
-        w_rssd = np.where(np.isinf(w_user), 0.0, w_user)[:n] if w_user.shape[0] >= n else np.ones(n)
-        rssd = np.sqrt(np.sum(w_rssd * np.sum((a2 - rot.apply(b2)) ** 2, axis=-1)))
+        if n == 1 and np.isfinite(w_user[0]):
+            # scipy's rssd: a lone pair counts with its own finite weight (infinite weights count as 0)
+            rssd = math.sqrt(w_user[0] * float(np.sum((a2[0] - rot.apply(b2[0])) ** 2)))
         if not return_sensitivity:
             return rot, np.float64(rssd)
         # Markley & Crassidis (2014), Fundamentals of Spacecraft Attitude Determination and Control, eq. 5.68:
@@ -362,10 +382,9 @@ class Rotation:
         v = f64(vectors)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
-        sa, sv = self._quat.shape[:-1], v.shape[:-1]
         q, v, shape = _broadcast(self._quat, f64c(v), "Cannot broadcast {sa} rotations to {sb} vectors.")
-        del sa, sv
-        return _k.apply(q, v, bool(inverse)).reshape(shape + (3,))
+        out = _k.apply(q, v, bool(inverse))
+        return out if shape is None else out.reshape(shape + (3,))
 
     def __mul__(self, other: Rotation) -> Rotation:
         if not isinstance(other, Rotation):
@@ -552,6 +571,7 @@ class Slerp:
             raise ValueError("Times must be in strictly increasing order.")
         self.rotations = rotations[:-1]
         self.rotvecs = (self.rotations.inv() * rotations[1:]).as_rotvec()
+        self._keys = rotations._quat
 
     def __call__(self, times: Any) -> Rotation:
         t = f64(times)
@@ -566,5 +586,5 @@ class Slerp:
                 f"Interpolation times must be within the range [{self.times[0]}, {self.times[-1]}], both inclusive."
             )
         alpha = (t - self.times[ind]) / self.timedelta[ind]
-        result = self.rotations[ind] * Rotation.from_rotvec(self.rotvecs[ind] * alpha[:, None])
+        result = Rotation._raw(_k.slerp(self._keys, ind.astype(np.int64), f64c(alpha)))
         return result[0] if single else result

@@ -156,6 +156,8 @@ def test_unpickled_arrays_on_another_process_work():
     np.testing.assert_allclose(pickle.loads(out.stdout), r.apply(v), atol=0)
 
 
-def test_stubs_match_the_native_module():
-    res = subprocess.run([sys.executable, "-m", "mypy.stubtest", "quatdyn"], capture_output=True, text=True)
+def test_stubs_match_the_native_module_and_the_package_type_checks():
+    res = subprocess.run([sys.executable, "-m", "mypy.stubtest", "quatdyn._quatdyn"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout + res.stderr
+    res = subprocess.run([sys.executable, "-m", "mypy", "-p", "quatdyn"], capture_output=True, text=True)
     assert res.returncode == 0, res.stdout + res.stderr

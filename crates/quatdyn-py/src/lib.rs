@@ -7,11 +7,13 @@
 //! Rotation kernels use scipy's scalar-last (x, y, z, w) order; `q_*` kernels for `Quaternion` use (w, x, y, z).
 //! Bad input becomes a `ValueError` naming the argument and the first offending index; nothing panics.
 
+use numpy::ndarray::IxDyn;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quatdyn_rot::{EulerSequence, Quaternion, RotError, UnitQuaternion};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 const PAR_MIN: usize = 100_000;
 
@@ -32,25 +34,57 @@ fn slice<'a>(a: &'a Arr<'_>, name: &str, last: usize) -> PyResult<&'a [f64]> {
     Ok(s)
 }
 
-/// Runs `f(i)` for i in 0..n without the GIL, in parallel for large n, collecting O outputs per item.
-fn run<const O: usize, F>(py: Python<'_>, n: usize, f: F) -> Result<Vec<f64>, ItemError>
+/// Fills a new numpy array of `shape` (n·O elements) with `f(i)` for i in 0..n, without the GIL, in parallel for
+/// large n. The output is numpy's allocation (with its huge-page hint), not a Rust Vec: for outputs above
+/// glibc's 32 MiB mmap threshold, page faults on fresh 4 KiB pages otherwise cost more than the arithmetic.
+#[inline(always)]
+fn run<'py, const O: usize, F>(py: Python<'py>, shape: &[usize], n: usize, what: &str, f: F) -> PyResult<Out<'py>>
 where
     F: Fn(usize) -> Result<[f64; O], ItemError> + Sync + Send,
 {
-    py.detach(|| {
-        let mut out = vec![0.0; n * O];
-        if n >= PAR_MIN {
-            out.par_chunks_mut(O).with_min_len(4096).enumerate().try_for_each(|(i, o)| {
-                o.copy_from_slice(&f(i)?);
-                Ok(())
-            })?;
-        } else {
-            for (i, o) in out.chunks_exact_mut(O).enumerate() {
-                o.copy_from_slice(&f(i)?);
-            }
+    let arr = PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false);
+    {
+        let mut rw = arr.readwrite();
+        let out = rw.as_slice_mut().map_err(|_| PyValueError::new_err("internal: output not contiguous"))?;
+        if out.len() != n * O {
+            return Err(PyValueError::new_err(format!("internal: output shape {shape:?} for {n} items")));
         }
-        Ok(out)
-    })
+        // a bug must surface as a ValueError, not as pyo3's PanicException (a BaseException that kills Dask tasks)
+        py.detach(|| {
+            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                if n >= PAR_MIN {
+                    out.par_chunks_mut(O * CHUNK).enumerate().try_for_each(|(c, ch)| fill(c * CHUNK, ch, &f))
+                } else {
+                    fill(0, out, &f)
+                }
+            }))
+            .unwrap_or(Err(ItemError(usize::MAX, RotError::Degenerate)))
+        })
+        .map_err(|e| err(what, e))?;
+    }
+    Ok(arr)
+}
+
+/// Items per parallel task.
+const CHUNK: usize = 8192;
+
+/// The per-item loop, inlined into each kernel so the item function inlines into it (a call per item costs
+/// more than the quaternion arithmetic).
+#[inline(always)]
+fn fill<const O: usize, F>(start: usize, chunk: &mut [f64], f: &F) -> Result<(), ItemError>
+where
+    F: Fn(usize) -> Result<[f64; O], ItemError>,
+{
+    for (k, o) in chunk.chunks_exact_mut(O).enumerate() {
+        o.copy_from_slice(&f(start + k)?);
+    }
+    Ok(())
+}
+
+/// Runs `f` without the GIL; a panic becomes a ValueError instead of crossing into Python.
+fn guarded<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, what: &str, f: F) -> PyResult<T> {
+    py.detach(|| std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)))
+        .map_err(|_| PyValueError::new_err(format!("internal error in the kernel for `{what}` (please report)")))
 }
 
 fn to_py<'py>(py: Python<'py>, v: Vec<f64>, shape: &[usize]) -> PyResult<Out<'py>> {
@@ -59,6 +93,9 @@ fn to_py<'py>(py: Python<'py>, v: Vec<f64>, shape: &[usize]) -> PyResult<Out<'py
 
 fn err(what: &str, e: ItemError) -> PyErr {
     let ItemError(i, kind) = e;
+    if i == usize::MAX {
+        return PyValueError::new_err(format!("internal error in the kernel for `{what}` (please report)"));
+    }
     let msg = match kind {
         RotError::ZeroNorm => format!("Found zero norm quaternions in `{what}` (first at index {i})."),
         RotError::NonFinite => format!("`{what}` contains NaN or infinity (first at index {i})."),
@@ -100,6 +137,23 @@ fn bi(len: usize, i: usize) -> usize {
     }
 }
 
+/// Leading shape of a kernel result pairing n_a items of shape `a` (last axis included) with n_b of `b`, where
+/// one side is a single item or both have equal shapes: numpy's broadcast for those cases.
+fn broadcast_lead(a: &[usize], b: &[usize], na: usize, nb: usize) -> Vec<usize> {
+    let (la, lb) = (&a[..a.len() - 1], &b[..b.len() - 1]);
+    if na == nb {
+        if lb.len() > la.len() {
+            lb.to_vec()
+        } else {
+            la.to_vec()
+        }
+    } else if na == 1 {
+        lb.to_vec()
+    } else {
+        la.to_vec()
+    }
+}
+
 fn shape_of(a: &Arr<'_>) -> Vec<usize> {
     a.shape().to_vec()
 }
@@ -114,7 +168,8 @@ fn with_last(shape: &[usize], drop: usize, add: &[usize]) -> Vec<usize> {
 #[pyfunction]
 fn normalize_quat<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
     let s = slice(&quat, "quat", 4)?;
-    let out = run::<4, _>(py, s.len() / 4, |i| {
+    let shape = shape_of(&quat);
+    run::<4, _>(py, &shape, s.len() / 4, "quat", |i| {
         let q = Quaternion::from_array(rd::<4>(s, i));
         let n = q.norm();
         if !n.is_finite() {
@@ -125,19 +180,16 @@ fn normalize_quat<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
         }
         Ok((q / n).to_array())
     })
-    .map_err(|e| err("quat", e))?;
-    to_py(py, out, &shape_of(&quat))
 }
 
 #[pyfunction]
 fn as_matrix<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
     let s = slice(&quat, "quat", 4)?;
-    let out = run::<9, _>(py, s.len() / 4, |i| {
+    let shape = with_last(&shape_of(&quat), 1, &[3, 3]);
+    run::<9, _>(py, &shape, s.len() / 4, "quat", |i| {
         let m = uq(s, i).to_matrix();
         Ok([m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]])
     })
-    .map_err(|e| err("quat", e))?;
-    to_py(py, out, &with_last(&shape_of(&quat), 1, &[3, 3]))
 }
 
 /// Matrices (..., 3, 3) → quaternions. det ≤ 0 is an error unless `assume_valid`; a matrix whose Gram matrix is
@@ -145,7 +197,8 @@ fn as_matrix<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
 #[pyfunction]
 fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> PyResult<Out<'py>> {
     let s = slice(&matrix, "matrix", 9)?;
-    let out = run::<4, _>(py, s.len() / 9, |i| {
+    let shape = with_last(&shape_of(&matrix), 2, &[4]);
+    run::<4, _>(py, &shape, s.len() / 9, "matrix", |i| {
         let v = rd::<9>(s, i);
         let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
         if assume_valid {
@@ -159,44 +212,39 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
             Err(e) => Err(ItemError(i, e)),
         }
     })
-    .map_err(|e| err("matrix", e))?;
-    to_py(py, out, &with_last(&shape_of(&matrix), 2, &[4]))
 }
 
 #[pyfunction]
 fn from_rotvec<'py>(py: Python<'py>, rotvec: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
     let s = slice(&rotvec, "rotvec", 3)?;
-    let out = run::<4, _>(py, s.len() / 3, |i| {
+    let shape = with_last(&shape_of(&rotvec), 1, &[4]);
+    run::<4, _>(py, &shape, s.len() / 3, "rotvec", |i| {
         let r = rd::<3>(s, i).map(|x| x * scale);
         UnitQuaternion::from_rotation_vector(r).map(xyzw).map_err(|e| ItemError(i, e))
     })
-    .map_err(|e| err("rotvec", e))?;
-    to_py(py, out, &with_last(&shape_of(&rotvec), 1, &[4]))
 }
 
 #[pyfunction]
 fn as_rotvec<'py>(py: Python<'py>, quat: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
     let s = slice(&quat, "quat", 4)?;
-    let out = run::<3, _>(py, s.len() / 4, |i| Ok(uq(s, i).to_rotation_vector().map(|x| x * scale)))
-        .map_err(|e| err("quat", e))?;
-    to_py(py, out, &with_last(&shape_of(&quat), 1, &[3]))
+    let shape = with_last(&shape_of(&quat), 1, &[3]);
+    run::<3, _>(py, &shape, s.len() / 4, "quat", |i| Ok(uq(s, i).to_rotation_vector().map(|x| x * scale)))
 }
 
 #[pyfunction]
 fn from_mrp<'py>(py: Python<'py>, mrp: Arr<'py>) -> PyResult<Out<'py>> {
     let s = slice(&mrp, "mrp", 3)?;
-    let out = run::<4, _>(py, s.len() / 3, |i| {
+    let shape = with_last(&shape_of(&mrp), 1, &[4]);
+    run::<4, _>(py, &shape, s.len() / 3, "mrp", |i| {
         UnitQuaternion::from_mrp(rd::<3>(s, i)).map(xyzw).map_err(|e| ItemError(i, e))
     })
-    .map_err(|e| err("mrp", e))?;
-    to_py(py, out, &with_last(&shape_of(&mrp), 1, &[4]))
 }
 
 #[pyfunction]
 fn as_mrp<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
     let s = slice(&quat, "quat", 4)?;
-    let out = run::<3, _>(py, s.len() / 4, |i| Ok(uq(s, i).to_mrp())).map_err(|e| err("quat", e))?;
-    to_py(py, out, &with_last(&shape_of(&quat), 1, &[3]))
+    let shape = with_last(&shape_of(&quat), 1, &[3]);
+    run::<3, _>(py, &shape, s.len() / 4, "quat", |i| Ok(uq(s, i).to_mrp()))
 }
 
 fn sequence(axes: [u8; 3], intrinsic: bool) -> PyResult<EulerSequence> {
@@ -213,11 +261,10 @@ fn from_euler<'py>(
 ) -> PyResult<Out<'py>> {
     let seq = sequence(axes, intrinsic)?;
     let s = slice(&angles, "angles", 3)?;
-    let out = run::<4, _>(py, s.len() / 3, |i| {
+    let shape = with_last(&shape_of(&angles), 1, &[4]);
+    run::<4, _>(py, &shape, s.len() / 3, "angles", |i| {
         UnitQuaternion::from_euler(seq, rd::<3>(s, i).map(|x| x * scale)).map(xyzw).map_err(|e| ItemError(i, e))
     })
-    .map_err(|e| err("angles", e))?;
-    to_py(py, out, &with_last(&shape_of(&angles), 1, &[4]))
 }
 
 /// Returns (angles, number of rotations at gimbal lock).
@@ -231,19 +278,16 @@ fn as_euler<'py>(
 ) -> PyResult<(Out<'py>, usize)> {
     let seq = sequence(axes, intrinsic)?;
     let s = slice(&quat, "quat", 4)?;
-    let out = run::<4, _>(py, s.len() / 4, |i| {
+    let shape = with_last(&shape_of(&quat), 1, &[3]);
+    let locks = AtomicUsize::new(0);
+    let out = run::<3, _>(py, &shape, s.len() / 4, "quat", |i| {
         let e = uq(s, i).to_euler(seq);
-        let [a, b, c] = e.angles;
-        Ok([a * scale, b * scale, c * scale, e.gimbal_lock as u8 as f64])
-    })
-    .map_err(|e| err("quat", e))?;
-    split_locks(py, out, &with_last(&shape_of(&quat), 1, &[3]))
-}
-
-fn split_locks<'py>(py: Python<'py>, out: Vec<f64>, shape: &[usize]) -> PyResult<(Out<'py>, usize)> {
-    let locks = out.chunks_exact(4).filter(|c| c[3] != 0.0).count();
-    let angles: Vec<f64> = out.chunks_exact(4).flat_map(|c| [c[0], c[1], c[2]]).collect();
-    Ok((to_py(py, angles, shape)?, locks))
+        if e.gimbal_lock {
+            locks.fetch_add(1, Ordering::Relaxed);
+        }
+        Ok(e.angles.map(|x| x * scale))
+    })?;
+    Ok((out, locks.into_inner()))
 }
 
 /// Davenport angles about `axes` (3, 3) (rows are the axes), with the number of locked rotations.
@@ -264,16 +308,20 @@ fn as_davenport<'py>(
     UnitQuaternion::<f64>::identity()
         .to_davenport(ax, intrinsic)
         .map_err(|_| PyValueError::new_err("Consecutive axes must be orthogonal."))?;
-    let out = run::<4, _>(py, s.len() / 4, |i| {
+    let shape = with_last(&shape_of(&quat), 1, &[3]);
+    let locks = AtomicUsize::new(0);
+    let out = run::<3, _>(py, &shape, s.len() / 4, "axes", |i| {
         let e = uq(s, i).to_davenport(ax, intrinsic).map_err(|e| ItemError(i, e))?;
-        let [a, b, c] = e.angles;
-        Ok([a * scale, b * scale, c * scale, e.gimbal_lock as u8 as f64])
-    })
-    .map_err(|e| err("axes", e))?;
-    split_locks(py, out, &with_last(&shape_of(&quat), 1, &[3]))
+        if e.gimbal_lock {
+            locks.fetch_add(1, Ordering::Relaxed);
+        }
+        Ok(e.angles.map(|x| x * scale))
+    })?;
+    Ok((out, locks.into_inner()))
 }
 
-/// p ⊗ q for flat (n, 4) operands where either may have one item; renormalized as scipy does.
+/// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does. The result has the
+/// leading shape of the operand with more rotations (of `p` on a tie).
 #[pyfunction]
 fn compose<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
     let (a, b) = (slice(&p, "p", 4)?, slice(&q, "q", 4)?);
@@ -282,15 +330,15 @@ fn compose<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>>
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} rotations to {nb} rotations.")));
     }
     let n = if na == 1 { nb } else { na };
-    let out = run::<4, _>(py, n, |i| {
+    let shape = with_last(&broadcast_lead(&shape_of(&p), &shape_of(&q), na, nb), 0, &[4]);
+    run::<4, _>(py, &shape, n, "q", |i| {
         let r = (uq(a, bi(na, i)) * uq(b, bi(nb, i))).quaternion();
         Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
     })
-    .map_err(|e| err("q", e))?;
-    to_py(py, out, &[n, 4])
 }
 
-/// Rotates flat (n, 3) vectors by flat (m, 4) rotations (one of n, m may be 1).
+/// Rotates vectors (..., 3) by rotations (..., 4) where either may hold one item (broadcast). The result has the
+/// leading shape of the operand with more items (of `vectors` on a tie).
 #[pyfunction]
 fn apply<'py>(py: Python<'py>, quat: Arr<'py>, vectors: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
     let (a, v) = (slice(&quat, "quat", 4)?, slice(&vectors, "vectors", 3)?);
@@ -299,68 +347,119 @@ fn apply<'py>(py: Python<'py>, quat: Arr<'py>, vectors: Arr<'py>, inverse: bool)
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} rotations to {nv} vectors.")));
     }
     let n = if na == 1 { nv } else { na };
-    let out = run::<3, _>(py, n, |i| {
-        let q = uq(a, bi(na, i));
-        let x = rd::<3>(v, bi(nv, i));
-        Ok(if inverse { q.transform_frame(x) } else { q.rotate_vector(x) })
+    let shape = with_last(&broadcast_lead(&shape_of(&quat), &shape_of(&vectors), na, nv), 0, &[3]);
+    // the inverse rotation is the conjugate: one code path, no branch per item
+    let s = if inverse { -1.0 } else { 1.0 };
+    run::<3, _>(py, &shape, n, "vectors", |i| {
+        let [x, y, z, w] = rd::<4>(a, bi(na, i));
+        let q = UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z));
+        Ok(q.rotate_vector(rd::<3>(v, bi(nv, i))))
     })
-    .map_err(|e| err("vectors", e))?;
-    to_py(py, out, &[n, 3])
 }
 
 #[pyfunction]
 fn inv<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
     let s = slice(&quat, "quat", 4)?;
-    let out = run::<4, _>(py, s.len() / 4, |i| {
+    let shape = shape_of(&quat);
+    run::<4, _>(py, &shape, s.len() / 4, "quat", |i| {
         let [x, y, z, w] = rd::<4>(s, i);
         Ok([-x, -y, -z, w])
     })
-    .map_err(|e| err("quat", e))?;
-    to_py(py, out, &shape_of(&quat))
 }
 
 #[pyfunction]
 fn magnitude<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
     let s = slice(&quat, "quat", 4)?;
-    let out = run::<1, _>(py, s.len() / 4, |i| Ok([uq(s, i).angle()])).map_err(|e| err("quat", e))?;
-    to_py(py, out, &with_last(&shape_of(&quat), 1, &[]))
+    let shape = with_last(&shape_of(&quat), 1, &[]);
+    run::<1, _>(py, &shape, s.len() / 4, "quat", |i| Ok([uq(s, i).angle()]))
 }
 
-/// Slerp between paired flat (n, 4) rotations at times t (n,) in [0, 1].
+/// Slerp on a key sequence: for each evaluation k, between keys[idx[k]] and keys[idx[k] + 1] at fraction
+/// alpha[k] ∈ [0, 1] (short path, as scipy's Slerp).
 #[pyfunction]
-fn slerp<'py>(py: Python<'py>, q0: Arr<'py>, q1: Arr<'py>, t: Arr<'py>) -> PyResult<Out<'py>> {
-    let (a, b, ts) = (slice(&q0, "q0", 4)?, slice(&q1, "q1", 4)?, slice(&t, "t", 1)?);
-    let n = ts.len();
-    if a.len() != 4 * n || b.len() != 4 * n {
-        return Err(PyValueError::new_err("q0, q1 and t must have the same length"));
+fn slerp<'py>(
+    py: Python<'py>,
+    keys: Arr<'py>,
+    idx: PyReadonlyArrayDyn<'py, i64>,
+    alpha: Arr<'py>,
+) -> PyResult<Out<'py>> {
+    let k = slice(&keys, "keys", 4)?;
+    let t = slice(&alpha, "alpha", 1)?;
+    let ix = idx.as_slice().map_err(|_| PyValueError::new_err("`idx` must be C-contiguous"))?;
+    let n_keys = k.len() / 4;
+    if ix.len() != t.len() {
+        return Err(PyValueError::new_err("`idx` and `alpha` must have the same length"));
     }
-    let out = run::<4, _>(py, n, |i| Ok(xyzw(uq(a, i).slerp(&uq(b, i), ts[i])))).map_err(|e| err("t", e))?;
-    to_py(py, out, &[n, 4])
+    if ix.iter().any(|&i| i < 0 || i as usize + 1 >= n_keys) {
+        return Err(PyValueError::new_err("slerp: interval index out of range"));
+    }
+    let shape = with_last(&shape_of(&alpha), 0, &[4]);
+    run::<4, _>(py, &shape, t.len(), "alpha", |i| {
+        let j = ix[i] as usize;
+        Ok(xyzw(uq(k, j).slerp(&uq(k, j + 1), t[i])))
+    })
 }
 
-/// Markley's weighted mean of flat (n, 4) rotations.
+/// Markley's weighted mean of flat (n, 4) rotations: M = Σ wᵢ qᵢ qᵢᵀ accumulated in parallel chunks, then its
+/// dominant eigenvector.
 #[pyfunction]
 #[pyo3(signature = (quat, weights=None))]
 fn mean<'py>(py: Python<'py>, quat: Arr<'py>, weights: Option<Arr<'py>>) -> PyResult<Out<'py>> {
     let s = slice(&quat, "quat", 4)?;
-    let qs: Vec<UnitQuaternion<f64>> = (0..s.len() / 4).map(|i| uq(s, i)).collect();
+    let n = s.len() / 4;
     let w = match &weights {
         Some(w) => Some(slice(w, "weights", 1)?),
         None => None,
     };
-    let m = py.detach(|| UnitQuaternion::mean(&qs, w)).map_err(|e| PyValueError::new_err(format!("mean: {e}")))?;
-    to_py(py, xyzw(m).to_vec(), &[4])
+    if n == 0 || w.is_some_and(|w| w.len() != n) {
+        return Err(PyValueError::new_err("mean: need at least one rotation and one weight per rotation"));
+    }
+    if w.is_some_and(|w| w.iter().any(|x| !x.is_finite() || *x < 0.0)) {
+        return Err(PyValueError::new_err("`weights` must be finite and non-negative."));
+    }
+    let moment = |lo: usize, hi: usize| {
+        let mut m = [[0.0f64; 4]; 4];
+        for i in lo..hi {
+            let [x, y, z, qw] = rd::<4>(s, i);
+            let a = [qw, x, y, z];
+            let wi = w.map_or(1.0, |w| w[i]);
+            for r in 0..4 {
+                for c in r..4 {
+                    m[r][c] += wi * a[r] * a[c];
+                }
+            }
+        }
+        m
+    };
+    let m = guarded(py, "quat", || {
+        let parts: Vec<[[f64; 4]; 4]> = if n >= PAR_MIN {
+            let chunk = n.div_ceil(rayon::current_num_threads() * 4);
+            (0..n.div_ceil(chunk)).into_par_iter().map(|c| moment(c * chunk, ((c + 1) * chunk).min(n))).collect()
+        } else {
+            vec![moment(0, n)]
+        };
+        // sum the upper triangles, then mirror
+        let mut u = [[0.0f64; 4]; 4];
+        for p in parts {
+            for (ur, pr) in u.iter_mut().zip(p) {
+                for (e, x) in ur.iter_mut().zip(pr) {
+                    *e += x;
+                }
+            }
+        }
+        let m: [[f64; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| u[r.min(c)][r.max(c)]));
+        m
+    })?;
+    let q = UnitQuaternion::mean_from_moment(&m).map_err(|e| PyValueError::new_err(format!("mean: {e}")))?;
+    to_py(py, xyzw(q).to_vec(), &[4])
 }
 
-/// Wahba's problem: (quaternion xyzw, rssd). `weights` may hold one +inf.
+/// Wahba's problem without copies: (quaternion xyzw, rssd over the finite weights). `weights` may hold one +inf.
 #[pyfunction]
 fn align_vectors<'py>(py: Python<'py>, a: Arr<'py>, b: Arr<'py>, weights: Arr<'py>) -> PyResult<(Out<'py>, f64)> {
     let (sa, sb, w) = (slice(&a, "a", 3)?, slice(&b, "b", 3)?, slice(&weights, "weights", 1)?);
-    let n = sa.len() / 3;
-    let va: Vec<[f64; 3]> = (0..n).map(|i| rd::<3>(sa, i)).collect();
-    let vb: Vec<[f64; 3]> = (0..sb.len() / 3).map(|i| rd::<3>(sb, i)).collect();
-    let out = py
-        .detach(|| UnitQuaternion::align_vectors(&va, &vb, Some(w)))
+    let (va, vb) = (sa.as_chunks::<3>().0, sb.as_chunks::<3>().0);
+    let out = guarded(py, "a", || UnitQuaternion::align_vectors(va, vb, Some(w)))?
         .map_err(|e| PyValueError::new_err(format!("align_vectors: {e}")))?;
     Ok((to_py(py, xyzw(out.rotation).to_vec(), &[4])?, out.rssd))
 }
@@ -374,11 +473,10 @@ fn q_mul<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} quaternions to {nb}.")));
     }
     let n = if na == 1 { nb } else { na };
-    let out = run::<4, _>(py, n, |i| {
+    let shape = [n, 4];
+    run::<4, _>(py, &shape, n, "q", |i| {
         Ok((Quaternion::from_array(rd::<4>(a, bi(na, i))) * Quaternion::from_array(rd::<4>(b, bi(nb, i)))).to_array())
     })
-    .map_err(|e| err("q", e))?;
-    to_py(py, out, &[n, 4])
 }
 
 /// Elementwise exp, log, sqrt, or pow (`op` = "exp" | "log" | "sqrt" | "pow") of (w, x, y, z) quaternions.
@@ -392,11 +490,10 @@ fn q_unary<'py>(py: Python<'py>, q: Arr<'py>, op: &str, exponent: f64) -> PyResu
         "pow" => |q, t| q.powf(t),
         _ => return Err(PyValueError::new_err(format!("unknown operation {op:?}"))),
     };
-    let out = run::<4, _>(py, s.len() / 4, |i| {
+    let shape = shape_of(&q);
+    run::<4, _>(py, &shape, s.len() / 4, "q", |i| {
         f(Quaternion::from_array(rd::<4>(s, i)), exponent).map(|r| r.to_array()).map_err(|e| ItemError(i, e))
     })
-    .map_err(|e| err("q", e))?;
-    to_py(py, out, &shape_of(&q))
 }
 
 /// L_Q(v) = q v q⁻¹ (or the frame form q⁻¹ v q) for (w, x, y, z) quaternions of any non-zero norm.
@@ -408,14 +505,13 @@ fn q_rotate<'py>(py: Python<'py>, q: Arr<'py>, vectors: Arr<'py>, frame: bool) -
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} quaternions to {nv} vectors.")));
     }
     let n = if na == 1 { nv } else { na };
-    let out = run::<3, _>(py, n, |i| {
+    let shape = [n, 3];
+    run::<3, _>(py, &shape, n, "q", |i| {
         let u = UnitQuaternion::new_normalize(Quaternion::from_array(rd::<4>(a, bi(na, i))))
             .map_err(|e| ItemError(i, e))?;
         let x = rd::<3>(v, bi(nv, i));
         Ok(if frame { u.transform_frame(x) } else { u.rotate_vector(x) })
     })
-    .map_err(|e| err("q", e))?;
-    to_py(py, out, &[n, 3])
 }
 
 /// Number of worker threads rayon uses for large batches.

@@ -65,7 +65,7 @@ impl<T: Real + RealField> UnitQuaternion<T> {
         if rotations.is_empty() || weights.is_some_and(|w| w.len() != rotations.len()) {
             return Err(RotError::Degenerate);
         }
-        let mut m = Matrix4::<T>::zeros();
+        let mut m = [[T::zero(); 4]; 4];
         let mut total = T::zero();
         for (i, q) in rotations.iter().enumerate() {
             let w = weights.map_or(T::one(), |w| w[i]);
@@ -76,9 +76,9 @@ impl<T: Real + RealField> UnitQuaternion<T> {
                 return Err(RotError::Degenerate);
             }
             let a = q.to_array();
-            for r in 0..4 {
-                for c in 0..4 {
-                    m[(r, c)] += w * a[r] * a[c];
+            for (r, row) in m.iter_mut().enumerate() {
+                for (c, e) in row.iter_mut().enumerate() {
+                    *e += w * a[r] * a[c];
                 }
             }
             total += w;
@@ -86,12 +86,26 @@ impl<T: Real + RealField> UnitQuaternion<T> {
         if total <= T::zero() {
             return Err(RotError::Degenerate);
         }
-        let eig = SymmetricEigen::new(m);
+        Self::mean_from_moment(&m)
+    }
+
+    /// The mean rotation from an accumulated second-moment matrix M = Σ wᵢ·qᵢ·qᵢᵀ on (w, x, y, z): its unit
+    /// eigenvector with the largest eigenvalue (Markley et al. 2007, eq. 13), canonical sign. For callers that
+    /// accumulate M themselves (in parallel, or streaming). Errors: non-finite or zero M.
+    pub fn mean_from_moment(m: &[[T; 4]; 4]) -> Result<Self, RotError> {
+        if !m.iter().all(|r| r.iter().all(|v| Float::is_finite(*v))) {
+            return Err(RotError::NonFinite);
+        }
+        let mm = Matrix4::from_fn(|r, c| m[r][c]);
+        let eig = SymmetricEigen::new(mm);
         let mut best = 0;
         for i in 1..4 {
             if eig.eigenvalues[i] > eig.eigenvalues[best] {
                 best = i;
             }
+        }
+        if eig.eigenvalues[best] <= T::zero() {
+            return Err(RotError::Degenerate);
         }
         let v = eig.eigenvectors.column(best);
         Ok(Self::new_normalize(Quaternion::new(v[0], v[1], v[2], v[3]))?.canonical())
