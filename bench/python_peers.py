@@ -79,13 +79,13 @@ def cases(n: int):
             "compose": (lambda: rq * r2q, lambda: rs * r2s, lambda: nq1 * nq1),
             "inv": (lambda: rq.inv(), lambda: rs.inv(), lambda: np.conjugate(nq1)),
             "slerp": (lambda: tq(t_eval), lambda: tss(t_eval), None),
-            "mean": (lambda: rq.mean() if n > 1 else rq, lambda: rs.mean() if n > 1 else rs, None),
+            "mean": (lambda: rq.mean(), lambda: rs.mean(), None),
             "align_vectors": (lambda: QR.align_vectors(a, b), lambda: SR.align_vectors(a, b), None),
         }
     if n > 1:
         # numpy-quaternion's rotate_vectors forms every (q, v) pair; give it the element-wise equivalent
         out["apply"] = (out["apply"][0], out["apply"][1], lambda: npq.as_vector_part(nq * npq.from_vector_part(v) * np.conjugate(nq)))
-    return out, max(n, 2) if False else n
+    return out, n
 
 
 def main() -> None:

@@ -21,6 +21,7 @@ from . import _quatdyn as _k
 from ._arrays import F64, f64, f64c
 
 _DEG = np.pi / 180.0
+_new = object.__new__
 _LOCK_MSG = (
     "Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles."
 )
@@ -37,6 +38,19 @@ def _parse_seq(seq: Any, exact3: bool) -> tuple[list[int], bool]:
         raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
     axes, intrinsic = _parse_seq_cached(seq, exact3)
     return list(axes), intrinsic
+
+
+_SEQ3: dict[str, tuple[tuple[int, ...], bool]] = {}
+
+
+def _seq3(seq: Any) -> tuple[tuple[int, ...], bool]:
+    """A validated three-axis sequence, from a dict on the hot path."""
+    try:
+        return _SEQ3[seq]
+    except (KeyError, TypeError):
+        axes, intrinsic = _parse_seq(seq, exact3=True)
+        _SEQ3[seq] = (tuple(axes), intrinsic)
+        return _SEQ3[seq]
 
 
 def _parse_seq_uncached(seq: str, exact3: bool) -> tuple[list[int], bool]:
@@ -115,53 +129,55 @@ class Rotation:
     _quat: F64
 
     def __init__(self, quat: Any, normalize: bool = True, copy: bool = True, scalar_first: bool = False) -> None:
+        if scalar_first:
+            quat = np.roll(f64(quat), -1, axis=-1)
+        if normalize:
+            # converts, checks the (..., 4) shape and normalizes in one native call
+            self._quat = _k.normalize_quat(quat)
+            return
         q = f64(quat)
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
-        if scalar_first:
-            q = np.roll(q, -1, axis=-1)
-        if normalize:
-            q = _k.normalize_quat(f64c(q))
-        elif copy or not (q.flags.c_contiguous and q.flags.aligned):
+        if copy or not (q.flags.c_contiguous and q.flags.aligned):
             q = np.array(q, dtype=np.float64, order="C", copy=True)
         self._quat = q
 
     @classmethod
     def _raw(cls, quat: F64) -> Rotation:
-        r = cls.__new__(cls)
+        r = _new(cls)
         r._quat = quat
         return r
 
     # ------------------------------------------------------------------ construction
     @staticmethod
     def from_quat(quat: Any, *, scalar_first: bool = False) -> Rotation:
-        return Rotation(quat, normalize=True, scalar_first=scalar_first)
+        if scalar_first:
+            return Rotation(quat, normalize=True, scalar_first=True)
+        r = _new(Rotation)
+        r._quat = _k.normalize_quat(quat)
+        return r
 
     @staticmethod
     def from_matrix(matrix: Any, *, assume_valid: bool = False) -> Rotation:
-        m = f64c(matrix)
-        if m.ndim < 2 or m.shape[-2:] != (3, 3):
-            raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
-        return Rotation._raw(_k.from_matrix(m, bool(assume_valid)))
+        return Rotation._raw(_k.from_matrix(matrix, bool(assume_valid)))
 
     @staticmethod
     def from_rotvec(rotvec: Any, degrees: bool = False) -> Rotation:
-        r = f64c(rotvec)
-        if r.ndim == 0 or r.shape[-1] != 3:
-            raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {r.shape}")
-        return Rotation._raw(_k.from_rotvec(r, _DEG if degrees else 1.0))
+        return Rotation._raw(_k.from_rotvec(rotvec, _DEG if degrees else 1.0))
 
     @staticmethod
     def from_mrp(mrp: Any) -> Rotation:
-        p = f64c(mrp)
-        if p.ndim == 0 or p.shape[-1] != 3:
-            raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
-        return Rotation._raw(_k.from_mrp(p))
+        return Rotation._raw(_k.from_mrp(mrp))
 
     @staticmethod
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
+        if seq.__class__ is str and len(seq) == 3:
+            axes3, intr3 = _seq3(seq)
+            return Rotation._raw(_k.from_euler(axes3, intr3, angles, _DEG if degrees else 1.0))
         axes, intrinsic = _parse_seq(seq, exact3=False)
-        a = np.atleast_1d(f64(angles))
+        a = f64(angles)
+        if a.ndim == 0:
+            a = a.reshape(1)
         if a.shape[-1] != len(axes):
             raise ValueError(
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
@@ -172,8 +188,7 @@ class Rotation:
             while len(axes) < 3:
                 axes.append(next(c for c in range(3) if c != axes[-1]))
             a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - a.shape[-1],))], axis=-1)
-        q = _k.from_euler(axes, intrinsic, f64c(a), _DEG if degrees else 1.0)
-        return Rotation._raw(q)
+        return Rotation._raw(_k.from_euler(axes, intrinsic, a, _DEG if degrees else 1.0))
 
     @staticmethod
     def from_davenport(axes: Any, order: str, angles: Any, degrees: bool = False) -> Rotation:
@@ -355,7 +370,7 @@ class Rotation:
         return _k.as_mrp(self._quat)
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> F64:
-        axes, intrinsic = _parse_seq(seq, exact3=True)
+        axes, intrinsic = _seq3(seq)
         angles, locked = _k.as_euler(self._quat, axes, intrinsic, 1.0 / _DEG if degrees else 1.0)
         if locked and not suppress_warnings:
             warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
@@ -379,17 +394,26 @@ class Rotation:
 
     # ------------------------------------------------------------------ algebra
     def apply(self, vectors: Any, inverse: bool = False) -> F64:
-        v = f64(vectors)
+        v = vectors if type(vectors) is np.ndarray else f64(vectors)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
-        q, v, shape = _broadcast(self._quat, f64c(v), "Cannot broadcast {sa} rotations to {sb} vectors.")
+        q = self._quat
+        if q.ndim == 1 or v.ndim == 1 or q.shape[:-1] == v.shape[:-1]:
+            return _k.apply(q, v, inverse)
+        q, v, shape = _broadcast(q, v, "Cannot broadcast {sa} rotations to {sb} vectors.")
         out = _k.apply(q, v, bool(inverse))
         return out if shape is None else out.reshape(shape + (3,))
 
     def __mul__(self, other: Rotation) -> Rotation:
         if not isinstance(other, Rotation):
             return NotImplemented
-        return Rotation._raw(_compose(self._quat, other._quat))
+        a, b = self._quat, other._quat
+        r = _new(Rotation)
+        if a.ndim == 1 or b.ndim == 1 or a.shape == b.shape:
+            r._quat = _k.compose(a, b)
+        else:
+            r._quat = _compose(a, b)
+        return r
 
     def __pow__(self, n: Any, modulus: None = None) -> Rotation:
         if modulus is not None:
@@ -577,14 +601,5 @@ class Slerp:
         t = f64(times)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
-        single = t.ndim == 0
-        t = np.atleast_1d(t)
-        ind = np.searchsorted(self.times, t) - 1
-        ind[t == self.times[0]] = 0
-        if np.any((ind < 0) | (ind > len(self.rotations) - 1)):
-            raise ValueError(
-                f"Interpolation times must be within the range [{self.times[0]}, {self.times[-1]}], both inclusive."
-            )
-        alpha = (t - self.times[ind]) / self.timedelta[ind]
-        result = Rotation._raw(_k.slerp(self._keys, ind.astype(np.int64), f64c(alpha)))
-        return result[0] if single else result
+        # one native pass: interval search, range check, fraction and slerp (a 0-d time gives a single rotation)
+        return Rotation._raw(_k.slerp(self._keys, self.times, t))

@@ -110,7 +110,7 @@ def test_gil_is_released_during_batch_work():
         (lambda: Rotation.from_rotvec([np.nan, 0, 0]), "rotvec"),
         (lambda: Rotation.from_euler("xyq", [1, 2, 3]), "seq"),
         (lambda: Rotation.from_euler("xyz", [np.nan, 0, 0]), "angles"),
-        (lambda: Rotation.from_quat(np.array(["a", "b", "c", "d"])), "dtype"),
+        (lambda: Rotation.from_quat(np.array(["a", "b", "c", "d"])), "convert string to float"),
         (lambda: Rotation.identity(3).as_davenport(np.eye(3)[[0, 0, 1]], "e"), "orthogonal"),
     ],
 )

@@ -11,6 +11,8 @@ use numpy::ndarray::IxDyn;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::IntoPyDict;
 use quatdyn_rot::{EulerSequence, Quaternion, RotError, UnitQuaternion};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -23,15 +25,45 @@ type Out<'py> = Bound<'py, PyArrayDyn<f64>>;
 /// A failed item: its index and why.
 struct ItemError(usize, RotError);
 
-fn slice<'a>(a: &'a Arr<'_>, name: &str, last: usize) -> PyResult<&'a [f64]> {
+fn slice<'a>(a: &'a Arr<'_>, name: &str, tail: &[usize]) -> PyResult<&'a [f64]> {
+    let shape = a.shape();
+    if shape.len() < tail.len().max(1) || shape[shape.len() - tail.len()..] != *tail {
+        let want: Vec<String> = tail.iter().map(|d| d.to_string()).collect();
+        let got: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
+        let got = if got.len() == 1 { format!("({},)", got[0]) } else { format!("({})", got.join(", ")) };
+        return Err(PyValueError::new_err(format!(
+            "Expected `{name}` to have shape (..., {}), got {got}.",
+            want.join(", ")
+        )));
+    }
     if !a.is_aligned() {
-        return Err(PyValueError::new_err(format!("`{name}` is not aligned (internal: pass it through f64c)")));
+        return Err(PyValueError::new_err(format!("`{name}` is not aligned")));
     }
-    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("`{name}` must be C-contiguous")))?;
-    if last > 0 && s.len() % last != 0 {
-        return Err(PyValueError::new_err(format!("`{name}` must have a last dimension of {last}")));
-    }
-    Ok(s)
+    a.as_slice().map_err(|_| PyValueError::new_err(format!("`{name}` must be C-contiguous")))
+}
+
+static NP_ARRAY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+static NP_ASCONTIGUOUS: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+
+fn numpy_fn<'py>(py: Python<'py>, cell: &'static PyOnceLock<Py<PyAny>>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+    Ok(cell.get_or_try_init(py, || py.import("numpy")?.getattr(name).map(Bound::unbind))?.bind(py).clone())
+}
+
+/// `obj` as a C-contiguous, aligned float64 array: the object itself when it already is one (no copy), else
+/// numpy's conversion — other dtypes, lists, Fortran order, strided views and misaligned buffers (arrays
+/// unpickled on Dask workers, toolchain note 1) are copied, so kernels read a plain aligned slice.
+fn ro<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Arr<'py>> {
+    let py = obj.py();
+    let arr: Bound<'py, PyArrayDyn<f64>> = match obj.cast::<PyArrayDyn<f64>>() {
+        Ok(a) if a.is_c_contiguous() && a.is_aligned() => a.clone(),
+        Ok(_) => {
+            let kw = [("dtype", "float64"), ("order", "C")].into_py_dict(py)?;
+            kw.set_item("copy", true)?;
+            numpy_fn(py, &NP_ARRAY, "array")?.call((obj,), Some(&kw))?.cast_into()?
+        }
+        Err(_) => numpy_fn(py, &NP_ASCONTIGUOUS, "ascontiguousarray")?.call1((obj, "float64"))?.cast_into()?,
+    };
+    arr.try_readonly().map_err(|e| PyValueError::new_err(format!("array is not readable: {e}")))
 }
 
 /// Fills a new numpy array of `shape` (n·O elements) with `f(i)` for i in 0..n, without the GIL, in parallel for
@@ -50,7 +82,7 @@ where
             return Err(PyValueError::new_err(format!("internal: output shape {shape:?} for {n} items")));
         }
         // a bug must surface as a ValueError, not as pyo3's PanicException (a BaseException that kills Dask tasks)
-        py.detach(|| {
+        let mut work = || {
             std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                 if n >= PAR_MIN {
                     out.par_chunks_mut(O * CHUNK).enumerate().try_for_each(|(c, ch)| fill(c * CHUNK, ch, &f))
@@ -59,11 +91,16 @@ where
                 }
             }))
             .unwrap_or(Err(ItemError(usize::MAX, RotError::Degenerate)))
-        })
-        .map_err(|e| err(what, e))?;
+        };
+        // releasing and re-taking the GIL costs more than a few items of work
+        let res = if n >= DETACH_MIN { py.detach(work) } else { work() };
+        res.map_err(|e| err(what, e))?;
     }
     Ok(arr)
 }
+
+/// Batches smaller than this keep the GIL (a release/re-acquire pair costs ~0.1 µs).
+const DETACH_MIN: usize = 256;
 
 /// Items per parallel task.
 const CHUNK: usize = 8192;
@@ -166,8 +203,9 @@ fn with_last(shape: &[usize], drop: usize, add: &[usize]) -> Vec<usize> {
 
 /// Normalizes (..., 4) quaternions; zero norm or non-finite is an error.
 #[pyfunction]
-fn normalize_quat<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
-    let s = slice(&quat, "quat", 4)?;
+fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let s = slice(&quat, "quat", &[4])?;
     let shape = shape_of(&quat);
     run::<4, _>(py, &shape, s.len() / 4, "quat", |i| {
         let q = Quaternion::from_array(rd::<4>(s, i));
@@ -183,8 +221,9 @@ fn normalize_quat<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
 }
 
 #[pyfunction]
-fn as_matrix<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
-    let s = slice(&quat, "quat", 4)?;
+fn as_matrix<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3, 3]);
     run::<9, _>(py, &shape, s.len() / 4, "quat", |i| {
         let m = uq(s, i).to_matrix();
@@ -195,8 +234,9 @@ fn as_matrix<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
 /// Matrices (..., 3, 3) → quaternions. det ≤ 0 is an error unless `assume_valid`; a matrix whose Gram matrix is
 /// not the identity within 1e-12 is first replaced by its nearest rotation (the polar factor, as scipy does).
 #[pyfunction]
-fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> PyResult<Out<'py>> {
-    let s = slice(&matrix, "matrix", 9)?;
+fn from_matrix<'py>(py: Python<'py>, matrix: &Bound<'py, PyAny>, assume_valid: bool) -> PyResult<Out<'py>> {
+    let matrix = ro(matrix)?;
+    let s = slice(&matrix, "matrix", &[3, 3])?;
     let shape = with_last(&shape_of(&matrix), 2, &[4]);
     run::<4, _>(py, &shape, s.len() / 9, "matrix", |i| {
         let v = rd::<9>(s, i);
@@ -215,8 +255,9 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
 }
 
 #[pyfunction]
-fn from_rotvec<'py>(py: Python<'py>, rotvec: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
-    let s = slice(&rotvec, "rotvec", 3)?;
+fn from_rotvec<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
+    let rotvec = ro(rotvec)?;
+    let s = slice(&rotvec, "rotvec", &[3])?;
     let shape = with_last(&shape_of(&rotvec), 1, &[4]);
     run::<4, _>(py, &shape, s.len() / 3, "rotvec", |i| {
         let r = rd::<3>(s, i).map(|x| x * scale);
@@ -225,15 +266,17 @@ fn from_rotvec<'py>(py: Python<'py>, rotvec: Arr<'py>, scale: f64) -> PyResult<O
 }
 
 #[pyfunction]
-fn as_rotvec<'py>(py: Python<'py>, quat: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
-    let s = slice(&quat, "quat", 4)?;
+fn as_rotvec<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3]);
     run::<3, _>(py, &shape, s.len() / 4, "quat", |i| Ok(uq(s, i).to_rotation_vector().map(|x| x * scale)))
 }
 
 #[pyfunction]
-fn from_mrp<'py>(py: Python<'py>, mrp: Arr<'py>) -> PyResult<Out<'py>> {
-    let s = slice(&mrp, "mrp", 3)?;
+fn from_mrp<'py>(py: Python<'py>, mrp: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let mrp = ro(mrp)?;
+    let s = slice(&mrp, "mrp", &[3])?;
     let shape = with_last(&shape_of(&mrp), 1, &[4]);
     run::<4, _>(py, &shape, s.len() / 3, "mrp", |i| {
         UnitQuaternion::from_mrp(rd::<3>(s, i)).map(xyzw).map_err(|e| ItemError(i, e))
@@ -241,8 +284,9 @@ fn from_mrp<'py>(py: Python<'py>, mrp: Arr<'py>) -> PyResult<Out<'py>> {
 }
 
 #[pyfunction]
-fn as_mrp<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
-    let s = slice(&quat, "quat", 4)?;
+fn as_mrp<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3]);
     run::<3, _>(py, &shape, s.len() / 4, "quat", |i| Ok(uq(s, i).to_mrp()))
 }
@@ -256,11 +300,12 @@ fn from_euler<'py>(
     py: Python<'py>,
     axes: [u8; 3],
     intrinsic: bool,
-    angles: Arr<'py>,
+    angles: &Bound<'py, PyAny>,
     scale: f64,
 ) -> PyResult<Out<'py>> {
+    let angles = ro(angles)?;
     let seq = sequence(axes, intrinsic)?;
-    let s = slice(&angles, "angles", 3)?;
+    let s = slice(&angles, "angles", &[3])?;
     let shape = with_last(&shape_of(&angles), 1, &[4]);
     run::<4, _>(py, &shape, s.len() / 3, "angles", |i| {
         UnitQuaternion::from_euler(seq, rd::<3>(s, i).map(|x| x * scale)).map(xyzw).map_err(|e| ItemError(i, e))
@@ -271,13 +316,14 @@ fn from_euler<'py>(
 #[pyfunction]
 fn as_euler<'py>(
     py: Python<'py>,
-    quat: Arr<'py>,
+    quat: &Bound<'py, PyAny>,
     axes: [u8; 3],
     intrinsic: bool,
     scale: f64,
 ) -> PyResult<(Out<'py>, usize)> {
+    let quat = ro(quat)?;
     let seq = sequence(axes, intrinsic)?;
-    let s = slice(&quat, "quat", 4)?;
+    let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3]);
     let locks = AtomicUsize::new(0);
     let out = run::<3, _>(py, &shape, s.len() / 4, "quat", |i| {
@@ -294,13 +340,15 @@ fn as_euler<'py>(
 #[pyfunction]
 fn as_davenport<'py>(
     py: Python<'py>,
-    quat: Arr<'py>,
-    axes: Arr<'py>,
+    quat: &Bound<'py, PyAny>,
+    axes: &Bound<'py, PyAny>,
     intrinsic: bool,
     scale: f64,
 ) -> PyResult<(Out<'py>, usize)> {
-    let s = slice(&quat, "quat", 4)?;
-    let a = slice(&axes, "axes", 9)?;
+    let quat = ro(quat)?;
+    let axes = ro(axes)?;
+    let s = slice(&quat, "quat", &[4])?;
+    let a = slice(&axes, "axes", &[3, 3])?;
     if a.len() != 9 {
         return Err(PyValueError::new_err("`axes` must be one set of 3 axes, shape (3, 3)"));
     }
@@ -323,8 +371,10 @@ fn as_davenport<'py>(
 /// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does. The result has the
 /// leading shape of the operand with more rotations (of `p` on a tie).
 #[pyfunction]
-fn compose<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let (a, b) = (slice(&p, "p", 4)?, slice(&q, "q", 4)?);
+fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let p = ro(p)?;
+    let q = ro(q)?;
+    let (a, b) = (slice(&p, "p", &[4])?, slice(&q, "q", &[4])?);
     let (na, nb) = (a.len() / 4, b.len() / 4);
     if na != nb && na != 1 && nb != 1 {
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} rotations to {nb} rotations.")));
@@ -340,8 +390,15 @@ fn compose<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>>
 /// Rotates vectors (..., 3) by rotations (..., 4) where either may hold one item (broadcast). The result has the
 /// leading shape of the operand with more items (of `vectors` on a tie).
 #[pyfunction]
-fn apply<'py>(py: Python<'py>, quat: Arr<'py>, vectors: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
-    let (a, v) = (slice(&quat, "quat", 4)?, slice(&vectors, "vectors", 3)?);
+fn apply<'py>(
+    py: Python<'py>,
+    quat: &Bound<'py, PyAny>,
+    vectors: &Bound<'py, PyAny>,
+    inverse: bool,
+) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let vectors = ro(vectors)?;
+    let (a, v) = (slice(&quat, "quat", &[4])?, slice(&vectors, "vectors", &[3])?);
     let (na, nv) = (a.len() / 4, v.len() / 3);
     if na != nv && na != 1 && nv != 1 {
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} rotations to {nv} vectors.")));
@@ -358,8 +415,9 @@ fn apply<'py>(py: Python<'py>, quat: Arr<'py>, vectors: Arr<'py>, inverse: bool)
 }
 
 #[pyfunction]
-fn inv<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
-    let s = slice(&quat, "quat", 4)?;
+fn inv<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let s = slice(&quat, "quat", &[4])?;
     let shape = shape_of(&quat);
     run::<4, _>(py, &shape, s.len() / 4, "quat", |i| {
         let [x, y, z, w] = rd::<4>(s, i);
@@ -368,35 +426,42 @@ fn inv<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
 }
 
 #[pyfunction]
-fn magnitude<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
-    let s = slice(&quat, "quat", 4)?;
+fn magnitude<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[]);
     run::<1, _>(py, &shape, s.len() / 4, "quat", |i| Ok([uq(s, i).angle()]))
 }
 
-/// Slerp on a key sequence: for each evaluation k, between keys[idx[k]] and keys[idx[k] + 1] at fraction
-/// alpha[k] ∈ [0, 1] (short path, as scipy's Slerp).
+/// scipy's `Slerp.__call__` in one pass: for each time t (any shape), the interval i with
+/// times[i] ≤ t ≤ times[i + 1] (t = times[0] takes the first), α = (t − tᵢ)/(tᵢ₊₁ − tᵢ), and the short-path
+/// slerp between keys i and i + 1. `times` must be strictly increasing (checked by the caller).
 #[pyfunction]
 fn slerp<'py>(
     py: Python<'py>,
-    keys: Arr<'py>,
-    idx: PyReadonlyArrayDyn<'py, i64>,
-    alpha: Arr<'py>,
+    keys: &Bound<'py, PyAny>,
+    times: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
 ) -> PyResult<Out<'py>> {
-    let k = slice(&keys, "keys", 4)?;
-    let t = slice(&alpha, "alpha", 1)?;
-    let ix = idx.as_slice().map_err(|_| PyValueError::new_err("`idx` must be C-contiguous"))?;
-    let n_keys = k.len() / 4;
-    if ix.len() != t.len() {
-        return Err(PyValueError::new_err("`idx` and `alpha` must have the same length"));
+    let (keys, times, t) = (ro(keys)?, ro(times)?, ro(t)?);
+    let k = slice(&keys, "keys", &[4])?;
+    let tk = slice(&times, "times", &[])?;
+    let ts = t.as_slice().map_err(|_| PyValueError::new_err("`times` must be C-contiguous"))?;
+    if tk.len() != k.len() / 4 || tk.len() < 2 {
+        return Err(PyValueError::new_err("slerp: need one time per key and at least 2 keys"));
     }
-    if ix.iter().any(|&i| i < 0 || i as usize + 1 >= n_keys) {
-        return Err(PyValueError::new_err("slerp: interval index out of range"));
+    let (first, last) = (tk[0], tk[tk.len() - 1]);
+    if let Some(bad) = ts.iter().find(|&&x| !(first..=last).contains(&x)) {
+        return Err(PyValueError::new_err(format!(
+            "Interpolation times must be within the range [{first}, {last}], both inclusive (got {bad})."
+        )));
     }
-    let shape = with_last(&shape_of(&alpha), 0, &[4]);
-    run::<4, _>(py, &shape, t.len(), "alpha", |i| {
-        let j = ix[i] as usize;
-        Ok(xyzw(uq(k, j).slerp(&uq(k, j + 1), t[i])))
+    let shape = with_last(t.shape(), 0, &[4]);
+    run::<4, _>(py, &shape, ts.len(), "times", |i| {
+        let x = ts[i];
+        let j = tk.partition_point(|&v| v < x).saturating_sub(1).min(tk.len() - 2);
+        let alpha = (x - tk[j]) / (tk[j + 1] - tk[j]);
+        Ok(xyzw(uq(k, j).slerp(&uq(k, j + 1), alpha)))
     })
 }
 
@@ -404,11 +469,13 @@ fn slerp<'py>(
 /// dominant eigenvector.
 #[pyfunction]
 #[pyo3(signature = (quat, weights=None))]
-fn mean<'py>(py: Python<'py>, quat: Arr<'py>, weights: Option<Arr<'py>>) -> PyResult<Out<'py>> {
-    let s = slice(&quat, "quat", 4)?;
+fn mean<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>) -> PyResult<Out<'py>> {
+    let quat = ro(quat)?;
+    let s = slice(&quat, "quat", &[4])?;
     let n = s.len() / 4;
+    let weights = weights.map(ro).transpose()?;
     let w = match &weights {
-        Some(w) => Some(slice(w, "weights", 1)?),
+        Some(w) => Some(slice(w, "weights", &[])?),
         None => None,
     };
     if n == 0 || w.is_some_and(|w| w.len() != n) {
@@ -456,8 +523,16 @@ fn mean<'py>(py: Python<'py>, quat: Arr<'py>, weights: Option<Arr<'py>>) -> PyRe
 
 /// Wahba's problem without copies: (quaternion xyzw, rssd over the finite weights). `weights` may hold one +inf.
 #[pyfunction]
-fn align_vectors<'py>(py: Python<'py>, a: Arr<'py>, b: Arr<'py>, weights: Arr<'py>) -> PyResult<(Out<'py>, f64)> {
-    let (sa, sb, w) = (slice(&a, "a", 3)?, slice(&b, "b", 3)?, slice(&weights, "weights", 1)?);
+fn align_vectors<'py>(
+    py: Python<'py>,
+    a: &Bound<'py, PyAny>,
+    b: &Bound<'py, PyAny>,
+    weights: &Bound<'py, PyAny>,
+) -> PyResult<(Out<'py>, f64)> {
+    let a = ro(a)?;
+    let b = ro(b)?;
+    let weights = ro(weights)?;
+    let (sa, sb, w) = (slice(&a, "a", &[3])?, slice(&b, "b", &[3])?, slice(&weights, "weights", &[])?);
     let (va, vb) = (sa.as_chunks::<3>().0, sb.as_chunks::<3>().0);
     let out = guarded(py, "a", || UnitQuaternion::align_vectors(va, vb, Some(w)))?
         .map_err(|e| PyValueError::new_err(format!("align_vectors: {e}")))?;
@@ -466,8 +541,10 @@ fn align_vectors<'py>(py: Python<'py>, a: Arr<'py>, b: Arr<'py>, weights: Arr<'p
 
 /// Hamilton products of (w, x, y, z) quaternions, flat (n, 4), either operand may have one item.
 #[pyfunction]
-fn q_mul<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let (a, b) = (slice(&p, "p", 4)?, slice(&q, "q", 4)?);
+fn q_mul<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    let p = ro(p)?;
+    let q = ro(q)?;
+    let (a, b) = (slice(&p, "p", &[4])?, slice(&q, "q", &[4])?);
     let (na, nb) = (a.len() / 4, b.len() / 4);
     if na != nb && na != 1 && nb != 1 {
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} quaternions to {nb}.")));
@@ -481,8 +558,9 @@ fn q_mul<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 
 /// Elementwise exp, log, sqrt, or pow (`op` = "exp" | "log" | "sqrt" | "pow") of (w, x, y, z) quaternions.
 #[pyfunction]
-fn q_unary<'py>(py: Python<'py>, q: Arr<'py>, op: &str, exponent: f64) -> PyResult<Out<'py>> {
-    let s = slice(&q, "q", 4)?;
+fn q_unary<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, op: &str, exponent: f64) -> PyResult<Out<'py>> {
+    let q = ro(q)?;
+    let s = slice(&q, "q", &[4])?;
     let f: fn(Quaternion<f64>, f64) -> Result<Quaternion<f64>, RotError> = match op {
         "exp" => |q, _| Ok(q.exp()),
         "log" => |q, _| q.log(),
@@ -498,8 +576,15 @@ fn q_unary<'py>(py: Python<'py>, q: Arr<'py>, op: &str, exponent: f64) -> PyResu
 
 /// L_Q(v) = q v q⁻¹ (or the frame form q⁻¹ v q) for (w, x, y, z) quaternions of any non-zero norm.
 #[pyfunction]
-fn q_rotate<'py>(py: Python<'py>, q: Arr<'py>, vectors: Arr<'py>, frame: bool) -> PyResult<Out<'py>> {
-    let (a, v) = (slice(&q, "q", 4)?, slice(&vectors, "v", 3)?);
+fn q_rotate<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    vectors: &Bound<'py, PyAny>,
+    frame: bool,
+) -> PyResult<Out<'py>> {
+    let q = ro(q)?;
+    let vectors = ro(vectors)?;
+    let (a, v) = (slice(&q, "q", &[4])?, slice(&vectors, "v", &[3])?);
     let (na, nv) = (a.len() / 4, v.len() / 3);
     if na != nv && na != 1 && nv != 1 {
         return Err(PyValueError::new_err(format!("Cannot broadcast {na} quaternions to {nv} vectors.")));
