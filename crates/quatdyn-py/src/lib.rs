@@ -174,6 +174,16 @@ fn bi(len: usize, i: usize) -> usize {
     }
 }
 
+/// The item count of a kernel pairing n_a with n_b items (equal counts, or one side a single item).
+fn paired(na: usize, nb: usize, what_a: &str, what_b: &str) -> PyResult<usize> {
+    match (na, nb) {
+        _ if na == nb => Ok(na),
+        (1, _) => Ok(nb),
+        (_, 1) => Ok(na),
+        _ => Err(PyValueError::new_err(format!("Cannot broadcast {na} {what_a} to {nb} {what_b}."))),
+    }
+}
+
 /// Leading shape of a kernel result pairing n_a items of shape `a` (last axis included) with n_b of `b`, where
 /// one side is a single item or both have equal shapes: numpy's broadcast for those cases.
 fn broadcast_lead(a: &[usize], b: &[usize], na: usize, nb: usize) -> Vec<usize> {
@@ -376,10 +386,7 @@ fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -
     let q = ro(q)?;
     let (a, b) = (slice(&p, "p", &[4])?, slice(&q, "q", &[4])?);
     let (na, nb) = (a.len() / 4, b.len() / 4);
-    if na != nb && na != 1 && nb != 1 {
-        return Err(PyValueError::new_err(format!("Cannot broadcast {na} rotations to {nb} rotations.")));
-    }
-    let n = if na == 1 { nb } else { na };
+    let n = paired(na, nb, "rotations", "rotations")?;
     let shape = with_last(&broadcast_lead(&shape_of(&p), &shape_of(&q), na, nb), 0, &[4]);
     run::<4, _>(py, &shape, n, "q", |i| {
         let r = (uq(a, bi(na, i)) * uq(b, bi(nb, i))).quaternion();
@@ -400,10 +407,7 @@ fn apply<'py>(
     let vectors = ro(vectors)?;
     let (a, v) = (slice(&quat, "quat", &[4])?, slice(&vectors, "vectors", &[3])?);
     let (na, nv) = (a.len() / 4, v.len() / 3);
-    if na != nv && na != 1 && nv != 1 {
-        return Err(PyValueError::new_err(format!("Cannot broadcast {na} rotations to {nv} vectors.")));
-    }
-    let n = if na == 1 { nv } else { na };
+    let n = paired(na, nv, "rotations", "vectors")?;
     let shape = with_last(&broadcast_lead(&shape_of(&quat), &shape_of(&vectors), na, nv), 0, &[3]);
     // the inverse rotation is the conjugate: one code path, no branch per item
     let s = if inverse { -1.0 } else { 1.0 };
@@ -546,10 +550,7 @@ fn q_mul<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> 
     let q = ro(q)?;
     let (a, b) = (slice(&p, "p", &[4])?, slice(&q, "q", &[4])?);
     let (na, nb) = (a.len() / 4, b.len() / 4);
-    if na != nb && na != 1 && nb != 1 {
-        return Err(PyValueError::new_err(format!("Cannot broadcast {na} quaternions to {nb}.")));
-    }
-    let n = if na == 1 { nb } else { na };
+    let n = paired(na, nb, "quaternions", "quaternions")?;
     let shape = [n, 4];
     run::<4, _>(py, &shape, n, "q", |i| {
         Ok((Quaternion::from_array(rd::<4>(a, bi(na, i))) * Quaternion::from_array(rd::<4>(b, bi(nb, i)))).to_array())
@@ -586,10 +587,7 @@ fn q_rotate<'py>(
     let vectors = ro(vectors)?;
     let (a, v) = (slice(&q, "q", &[4])?, slice(&vectors, "v", &[3])?);
     let (na, nv) = (a.len() / 4, v.len() / 3);
-    if na != nv && na != 1 && nv != 1 {
-        return Err(PyValueError::new_err(format!("Cannot broadcast {na} quaternions to {nv} vectors.")));
-    }
-    let n = if na == 1 { nv } else { na };
+    let n = paired(na, nv, "quaternions", "vectors")?;
     let shape = [n, 3];
     run::<3, _>(py, &shape, n, "q", |i| {
         let u = UnitQuaternion::new_normalize(Quaternion::from_array(rd::<4>(a, bi(na, i))))
