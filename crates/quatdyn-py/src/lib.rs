@@ -217,17 +217,24 @@ fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Ou
     let quat = ro(quat)?;
     let s = slice(&quat, "quat", &[4])?;
     let shape = shape_of(&quat);
-    run::<4, _>(py, &shape, s.len() / 4, "quat", |i| {
-        let q = Quaternion::from_array(rd::<4>(s, i));
-        let n = q.norm();
-        if !n.is_finite() {
-            return Err(ItemError(i, RotError::NonFinite));
-        }
-        if n == 0.0 {
-            return Err(ItemError(i, RotError::ZeroNorm));
-        }
-        Ok((q / n).to_array())
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |i| {
+            let q = Quaternion::from_array(rd::<4>(s, i));
+            let n = q.norm();
+            if !n.is_finite() {
+                return Err(ItemError(i, RotError::NonFinite));
+            }
+            if n == 0.0 {
+                return Err(ItemError(i, RotError::ZeroNorm));
+            }
+            Ok((q / n).to_array())
+        },
+    )
 }
 
 #[pyfunction]
@@ -235,10 +242,17 @@ fn as_matrix<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py
     let quat = ro(quat)?;
     let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3, 3]);
-    run::<9, _>(py, &shape, s.len() / 4, "quat", |i| {
-        let m = uq(s, i).to_matrix();
-        Ok([m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]])
-    })
+    run::<9, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |i| {
+            let m = uq(s, i).to_matrix();
+            Ok([m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]])
+        },
+    )
 }
 
 /// Matrices (..., 3, 3) → quaternions. det ≤ 0 is an error unless `assume_valid`; a matrix whose Gram matrix is
@@ -248,20 +262,27 @@ fn from_matrix<'py>(py: Python<'py>, matrix: &Bound<'py, PyAny>, assume_valid: b
     let matrix = ro(matrix)?;
     let s = slice(&matrix, "matrix", &[3, 3])?;
     let shape = with_last(&shape_of(&matrix), 2, &[4]);
-    run::<4, _>(py, &shape, s.len() / 9, "matrix", |i| {
-        let v = rd::<9>(s, i);
-        let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
-        if assume_valid {
-            return Ok(xyzw(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
-        }
-        match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
-            Ok(q) => Ok(xyzw(q)),
-            Err(RotError::NotOrthogonal) => {
-                UnitQuaternion::from_matrix_nearest(&m).map(xyzw).map_err(|e| ItemError(i, e))
+    run::<4, _>(
+        py,
+        &shape,
+        s.len() / 9,
+        "matrix",
+        #[inline(always)]
+        |i| {
+            let v = rd::<9>(s, i);
+            let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+            if assume_valid {
+                return Ok(xyzw(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
             }
-            Err(e) => Err(ItemError(i, e)),
-        }
-    })
+            match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
+                Ok(q) => Ok(xyzw(q)),
+                Err(RotError::NotOrthogonal) => {
+                    UnitQuaternion::from_matrix_nearest(&m).map(xyzw).map_err(|e| ItemError(i, e))
+                }
+                Err(e) => Err(ItemError(i, e)),
+            }
+        },
+    )
 }
 
 #[pyfunction]
@@ -269,10 +290,17 @@ fn from_rotvec<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, scale: f64) -> 
     let rotvec = ro(rotvec)?;
     let s = slice(&rotvec, "rotvec", &[3])?;
     let shape = with_last(&shape_of(&rotvec), 1, &[4]);
-    run::<4, _>(py, &shape, s.len() / 3, "rotvec", |i| {
-        let r = rd::<3>(s, i).map(|x| x * scale);
-        UnitQuaternion::from_rotation_vector(r).map(xyzw).map_err(|e| ItemError(i, e))
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        s.len() / 3,
+        "rotvec",
+        #[inline(always)]
+        |i| {
+            let r = rd::<3>(s, i).map(|x| x * scale);
+            UnitQuaternion::from_rotation_vector(r).map(xyzw).map_err(|e| ItemError(i, e))
+        },
+    )
 }
 
 #[pyfunction]
@@ -280,7 +308,14 @@ fn as_rotvec<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, scale: f64) -> PyRe
     let quat = ro(quat)?;
     let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3]);
-    run::<3, _>(py, &shape, s.len() / 4, "quat", |i| Ok(uq(s, i).to_rotation_vector().map(|x| x * scale)))
+    run::<3, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |i| Ok(uq(s, i).to_rotation_vector().map(|x| x * scale)),
+    )
 }
 
 #[pyfunction]
@@ -288,9 +323,14 @@ fn from_mrp<'py>(py: Python<'py>, mrp: &Bound<'py, PyAny>) -> PyResult<Out<'py>>
     let mrp = ro(mrp)?;
     let s = slice(&mrp, "mrp", &[3])?;
     let shape = with_last(&shape_of(&mrp), 1, &[4]);
-    run::<4, _>(py, &shape, s.len() / 3, "mrp", |i| {
-        UnitQuaternion::from_mrp(rd::<3>(s, i)).map(xyzw).map_err(|e| ItemError(i, e))
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        s.len() / 3,
+        "mrp",
+        #[inline(always)]
+        |i| UnitQuaternion::from_mrp(rd::<3>(s, i)).map(xyzw).map_err(|e| ItemError(i, e)),
+    )
 }
 
 #[pyfunction]
@@ -298,7 +338,14 @@ fn as_mrp<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> 
     let quat = ro(quat)?;
     let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3]);
-    run::<3, _>(py, &shape, s.len() / 4, "quat", |i| Ok(uq(s, i).to_mrp()))
+    run::<3, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |i| Ok(uq(s, i).to_mrp()),
+    )
 }
 
 fn sequence(axes: [u8; 3], intrinsic: bool) -> PyResult<EulerSequence> {
@@ -317,9 +364,14 @@ fn from_euler<'py>(
     let seq = sequence(axes, intrinsic)?;
     let s = slice(&angles, "angles", &[3])?;
     let shape = with_last(&shape_of(&angles), 1, &[4]);
-    run::<4, _>(py, &shape, s.len() / 3, "angles", |i| {
-        UnitQuaternion::from_euler(seq, rd::<3>(s, i).map(|x| x * scale)).map(xyzw).map_err(|e| ItemError(i, e))
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        s.len() / 3,
+        "angles",
+        #[inline(always)]
+        |i| UnitQuaternion::from_euler(seq, rd::<3>(s, i).map(|x| x * scale)).map(xyzw).map_err(|e| ItemError(i, e)),
+    )
 }
 
 /// Returns (angles, number of rotations at gimbal lock).
@@ -336,13 +388,20 @@ fn as_euler<'py>(
     let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[3]);
     let locks = AtomicUsize::new(0);
-    let out = run::<3, _>(py, &shape, s.len() / 4, "quat", |i| {
-        let e = uq(s, i).to_euler(seq);
-        if e.gimbal_lock {
-            locks.fetch_add(1, Ordering::Relaxed);
-        }
-        Ok(e.angles.map(|x| x * scale))
-    })?;
+    let out = run::<3, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |i| {
+            let e = uq(s, i).to_euler(seq);
+            if e.gimbal_lock {
+                locks.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(e.angles.map(|x| x * scale))
+        },
+    )?;
     Ok((out, locks.into_inner()))
 }
 
@@ -368,13 +427,20 @@ fn as_davenport<'py>(
         .map_err(|_| PyValueError::new_err("Consecutive axes must be orthogonal."))?;
     let shape = with_last(&shape_of(&quat), 1, &[3]);
     let locks = AtomicUsize::new(0);
-    let out = run::<3, _>(py, &shape, s.len() / 4, "axes", |i| {
-        let e = uq(s, i).to_davenport(ax, intrinsic).map_err(|e| ItemError(i, e))?;
-        if e.gimbal_lock {
-            locks.fetch_add(1, Ordering::Relaxed);
-        }
-        Ok(e.angles.map(|x| x * scale))
-    })?;
+    let out = run::<3, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "axes",
+        #[inline(always)]
+        |i| {
+            let e = uq(s, i).to_davenport(ax, intrinsic).map_err(|e| ItemError(i, e))?;
+            if e.gimbal_lock {
+                locks.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(e.angles.map(|x| x * scale))
+        },
+    )?;
     Ok((out, locks.into_inner()))
 }
 
@@ -388,10 +454,17 @@ fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -
     let (na, nb) = (a.len() / 4, b.len() / 4);
     let n = paired(na, nb, "rotations", "rotations")?;
     let shape = with_last(&broadcast_lead(&shape_of(&p), &shape_of(&q), na, nb), 0, &[4]);
-    run::<4, _>(py, &shape, n, "q", |i| {
-        let r = (uq(a, bi(na, i)) * uq(b, bi(nb, i))).quaternion();
-        Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        n,
+        "q",
+        #[inline(always)]
+        |i| {
+            let r = (uq(a, bi(na, i)) * uq(b, bi(nb, i))).quaternion();
+            Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
+        },
+    )
 }
 
 /// Rotates vectors (..., 3) by rotations (..., 4) where either may hold one item (broadcast). The result has the
@@ -411,11 +484,18 @@ fn apply<'py>(
     let shape = with_last(&broadcast_lead(&shape_of(&quat), &shape_of(&vectors), na, nv), 0, &[3]);
     // the inverse rotation is the conjugate: one code path, no branch per item
     let s = if inverse { -1.0 } else { 1.0 };
-    run::<3, _>(py, &shape, n, "vectors", |i| {
-        let [x, y, z, w] = rd::<4>(a, bi(na, i));
-        let q = UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z));
-        Ok(q.rotate_vector(rd::<3>(v, bi(nv, i))))
-    })
+    run::<3, _>(
+        py,
+        &shape,
+        n,
+        "vectors",
+        #[inline(always)]
+        |i| {
+            let [x, y, z, w] = rd::<4>(a, bi(na, i));
+            let q = UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z));
+            Ok(q.rotate_vector(rd::<3>(v, bi(nv, i))))
+        },
+    )
 }
 
 #[pyfunction]
@@ -423,10 +503,17 @@ fn inv<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
     let quat = ro(quat)?;
     let s = slice(&quat, "quat", &[4])?;
     let shape = shape_of(&quat);
-    run::<4, _>(py, &shape, s.len() / 4, "quat", |i| {
-        let [x, y, z, w] = rd::<4>(s, i);
-        Ok([-x, -y, -z, w])
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |i| {
+            let [x, y, z, w] = rd::<4>(s, i);
+            Ok([-x, -y, -z, w])
+        },
+    )
 }
 
 #[pyfunction]
@@ -434,7 +521,14 @@ fn magnitude<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py
     let quat = ro(quat)?;
     let s = slice(&quat, "quat", &[4])?;
     let shape = with_last(&shape_of(&quat), 1, &[]);
-    run::<1, _>(py, &shape, s.len() / 4, "quat", |i| Ok([uq(s, i).angle()]))
+    run::<1, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |i| Ok([uq(s, i).angle()]),
+    )
 }
 
 /// scipy's `Slerp.__call__` in one pass: for each time t (any shape), the interval i with
@@ -461,12 +555,19 @@ fn slerp<'py>(
         )));
     }
     let shape = with_last(t.shape(), 0, &[4]);
-    run::<4, _>(py, &shape, ts.len(), "times", |i| {
-        let x = ts[i];
-        let j = tk.partition_point(|&v| v < x).saturating_sub(1).min(tk.len() - 2);
-        let alpha = (x - tk[j]) / (tk[j + 1] - tk[j]);
-        Ok(xyzw(uq(k, j).slerp(&uq(k, j + 1), alpha)))
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        ts.len(),
+        "times",
+        #[inline(always)]
+        |i| {
+            let x = ts[i];
+            let j = tk.partition_point(|&v| v < x).saturating_sub(1).min(tk.len() - 2);
+            let alpha = (x - tk[j]) / (tk[j + 1] - tk[j]);
+            Ok(xyzw(uq(k, j).slerp(&uq(k, j + 1), alpha)))
+        },
+    )
 }
 
 /// Markley's weighted mean of flat (n, 4) rotations: M = Σ wᵢ qᵢ qᵢᵀ accumulated in parallel chunks, then its
@@ -552,9 +653,17 @@ fn q_mul<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> 
     let (na, nb) = (a.len() / 4, b.len() / 4);
     let n = paired(na, nb, "quaternions", "quaternions")?;
     let shape = [n, 4];
-    run::<4, _>(py, &shape, n, "q", |i| {
-        Ok((Quaternion::from_array(rd::<4>(a, bi(na, i))) * Quaternion::from_array(rd::<4>(b, bi(nb, i)))).to_array())
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        n,
+        "q",
+        #[inline(always)]
+        |i| {
+            Ok((Quaternion::from_array(rd::<4>(a, bi(na, i))) * Quaternion::from_array(rd::<4>(b, bi(nb, i))))
+                .to_array())
+        },
+    )
 }
 
 /// Elementwise exp, log, sqrt, or pow (`op` = "exp" | "log" | "sqrt" | "pow") of (w, x, y, z) quaternions.
@@ -570,9 +679,14 @@ fn q_unary<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, op: &str, exponent: f64)
         _ => return Err(PyValueError::new_err(format!("unknown operation {op:?}"))),
     };
     let shape = shape_of(&q);
-    run::<4, _>(py, &shape, s.len() / 4, "q", |i| {
-        f(Quaternion::from_array(rd::<4>(s, i)), exponent).map(|r| r.to_array()).map_err(|e| ItemError(i, e))
-    })
+    run::<4, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "q",
+        #[inline(always)]
+        |i| f(Quaternion::from_array(rd::<4>(s, i)), exponent).map(|r| r.to_array()).map_err(|e| ItemError(i, e)),
+    )
 }
 
 /// L_Q(v) = q v q⁻¹ (or the frame form q⁻¹ v q) for (w, x, y, z) quaternions of any non-zero norm.
@@ -589,12 +703,19 @@ fn q_rotate<'py>(
     let (na, nv) = (a.len() / 4, v.len() / 3);
     let n = paired(na, nv, "quaternions", "vectors")?;
     let shape = [n, 3];
-    run::<3, _>(py, &shape, n, "q", |i| {
-        let u = UnitQuaternion::new_normalize(Quaternion::from_array(rd::<4>(a, bi(na, i))))
-            .map_err(|e| ItemError(i, e))?;
-        let x = rd::<3>(v, bi(nv, i));
-        Ok(if frame { u.transform_frame(x) } else { u.rotate_vector(x) })
-    })
+    run::<3, _>(
+        py,
+        &shape,
+        n,
+        "q",
+        #[inline(always)]
+        |i| {
+            let u = UnitQuaternion::new_normalize(Quaternion::from_array(rd::<4>(a, bi(na, i))))
+                .map_err(|e| ItemError(i, e))?;
+            let x = rd::<3>(v, bi(nv, i));
+            Ok(if frame { u.transform_frame(x) } else { u.rotate_vector(x) })
+        },
+    )
 }
 
 /// Number of worker threads rayon uses for large batches.
