@@ -288,6 +288,10 @@ class Rotation:
                 "respectively."
             )
         n = a2.shape[0]
+        if weights is None and n > 1 and not return_sensitivity:
+            # the common case in one native call (it rejects NaN/inf vectors itself)
+            q, rssd = _k.align_vectors(a2, b2, np.ones(n))
+            return Rotation._raw(q), np.float64(rssd)
         if weights is None:
             w = np.ones(n)
         else:
@@ -454,6 +458,10 @@ class Rotation:
 
     def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> Rotation:
         """Weighted mean rotation (Markley et al. 2007): the dominant eigenvector of Σ wᵢ qᵢ qᵢᵀ."""
+        if weights is None and axis is None:
+            if self._quat.size == 0:
+                raise ValueError("Mean of an empty rotation set is undefined.")
+            return Rotation._raw(_k.mean(self._quat.reshape(-1, 4)))
         q = np.atleast_2d(self._quat)
         if q.shape[0] == 0 or q.size == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
