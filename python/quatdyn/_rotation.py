@@ -8,7 +8,6 @@ lower-case extrinsic. Rotations are stored as a float64 array of shape ``(*shape
 
 from __future__ import annotations
 
-import functools
 import math
 import re
 import warnings
@@ -27,33 +26,15 @@ _LOCK_MSG = (
 )
 
 
-@functools.lru_cache(maxsize=256)
-def _parse_seq_cached(seq: str, exact3: bool) -> tuple[tuple[int, ...], bool]:
-    axes, intrinsic = _parse_seq_uncached(seq, exact3)
-    return tuple(axes), intrinsic
+_SEQ_CACHE: dict[tuple[str, bool], tuple[tuple[int, ...], bool]] = {}
 
 
-def _parse_seq(seq: Any, exact3: bool) -> tuple[list[int], bool]:
-    if not isinstance(seq, str):
-        raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
-    axes, intrinsic = _parse_seq_cached(seq, exact3)
-    return list(axes), intrinsic
-
-
-_SEQ3: dict[str, tuple[tuple[int, ...], bool]] = {}
-
-
-def _seq3(seq: Any) -> tuple[tuple[int, ...], bool]:
-    """A validated three-axis sequence, from a dict on the hot path."""
+def _parse_seq(seq: Any, exact3: bool) -> tuple[tuple[int, ...], bool]:
+    """(axes, intrinsic) of a validated Euler sequence string; valid ones are cached (a dict hit on hot paths)."""
     try:
-        return _SEQ3[seq]
+        return _SEQ_CACHE[seq, exact3]
     except (KeyError, TypeError):
-        axes, intrinsic = _parse_seq(seq, exact3=True)
-        _SEQ3[seq] = (tuple(axes), intrinsic)
-        return _SEQ3[seq]
-
-
-def _parse_seq_uncached(seq: str, exact3: bool) -> tuple[list[int], bool]:
+        pass
     if not isinstance(seq, str):
         raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
     if exact3 and len(seq) != 3:
@@ -66,7 +47,9 @@ def _parse_seq_uncached(seq: str, exact3: bool) -> tuple[list[int], bool]:
         raise ValueError(f"Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}")
     if any(seq[i] == seq[i + 1] for i in range(len(seq) - 1)):
         raise ValueError(f"Expected consecutive axes to be different, got {seq}")
-    return ["xyz".index(c) for c in seq.lower()], intrinsic
+    out = (tuple("xyz".index(c) for c in seq.lower()), intrinsic)
+    _SEQ_CACHE[seq, exact3] = out
+    return out
 
 
 def _order(order: Any) -> bool:
@@ -171,10 +154,10 @@ class Rotation:
 
     @staticmethod
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
-        if seq.__class__ is str and len(seq) == 3:
-            axes3, intr3 = _seq3(seq)
-            return Rotation._raw(_k.from_euler(axes3, intr3, angles, _DEG if degrees else 1.0))
-        axes, intrinsic = _parse_seq(seq, exact3=False)
+        axes_t, intrinsic = _parse_seq(seq, exact3=False)
+        if len(axes_t) == 3:
+            return Rotation._raw(_k.from_euler(axes_t, intrinsic, angles, _DEG if degrees else 1.0))
+        axes = list(axes_t)
         a = f64(angles)
         if a.ndim == 0:
             a = a.reshape(1)
@@ -183,11 +166,10 @@ class Rotation:
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got {a.shape[-1]}."
             )
-        if len(axes) < 3:
-            # pad with zero angles about axes that keep consecutive axes different
-            while len(axes) < 3:
-                axes.append(next(c for c in range(3) if c != axes[-1]))
-            a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - a.shape[-1],))], axis=-1)
+        # one or two axes: pad with zero angles about axes that keep consecutive axes different
+        while len(axes) < 3:
+            axes.append(next(c for c in range(3) if c != axes[-1]))
+        a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - a.shape[-1],))], axis=-1)
         return Rotation._raw(_k.from_euler(axes, intrinsic, a, _DEG if degrees else 1.0))
 
     @staticmethod
@@ -374,7 +356,7 @@ class Rotation:
         return _k.as_mrp(self._quat)
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> F64:
-        axes, intrinsic = _seq3(seq)
+        axes, intrinsic = _parse_seq(seq, exact3=True)
         angles, locked = _k.as_euler(self._quat, axes, intrinsic, 1.0 / _DEG if degrees else 1.0)
         if locked and not suppress_warnings:
             warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
