@@ -123,3 +123,15 @@ def test_zero_quaternions_raise():
         Quaternion(1, 0, 0, 0) / 0.0
     with pytest.raises(ValueError):
         Quaternion(np.nan, 0, 0, 0).normalized()
+
+
+def test_pickle_and_array_protocol():
+    import pickle
+
+    q = Quaternion(np.random.default_rng(1).normal(size=(3, 2, 4)))
+    q2 = pickle.loads(pickle.dumps(q))
+    assert q2.shape == (3, 2) and np.all(q2 == q)
+    a = np.asarray(q)
+    assert a.shape == (3, 2, 4) and a.dtype == np.float64
+    np.testing.assert_array_equal(np.array(q, copy=True), a)
+    assert np.asarray(q, dtype=np.float32).dtype == np.float32

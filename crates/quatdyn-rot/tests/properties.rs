@@ -283,3 +283,23 @@ fn composition_is_associative_and_inverse_undoes() {
         })
         .unwrap();
 }
+
+#[test]
+fn f32_round_trips_hold_to_f32_precision() {
+    let strat = prop::array::uniform4(-1.0f32..1.0)
+        .prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f32>() > 1e-2)
+        .prop_map(|a| UnitQuaternion::new_normalize(Quaternion::from_array(a)).unwrap());
+    runner()
+        .run(&(strat, 0usize..24), |(q, s)| {
+            // 1e-5 rad ≈ 100 ulp of f32 at 1
+            prop_assert!(UnitQuaternion::from_matrix(&q.to_matrix()).unwrap().angle_to(&q) < 1e-5);
+            prop_assert!(UnitQuaternion::from_rotation_vector(q.to_rotation_vector()).unwrap().angle_to(&q) < 1e-5);
+            let seq = EulerSequence::parse(SEQS[s]).unwrap();
+            let e = q.to_euler(seq);
+            let back = UnitQuaternion::from_euler(seq, e.angles).unwrap();
+            let tol = if e.gimbal_lock { 2e-3 } else { 1e-4 };
+            prop_assert!(back.angle_to(&q) < tol);
+            Ok(())
+        })
+        .unwrap();
+}
