@@ -119,7 +119,7 @@ def test_bad_input_raises_a_clear_exception(call, match):
         call()
 
 
-@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+@pytest.mark.filterwarnings("ignore::RuntimeWarning", "ignore::UserWarning")
 def test_no_panic_reaches_python():
     """Fuzz the kernels with garbage through the public API: exceptions must be ordinary ones."""
     rng = np.random.default_rng(5)

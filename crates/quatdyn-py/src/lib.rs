@@ -151,11 +151,10 @@ fn rd<const K: usize>(s: &[f64], i: usize) -> [f64; K] {
     o
 }
 
-/// (x, y, z, w) → rotation, trusting the Python layer that it is unit.
+/// Item i of a flat (x, y, z, w) slice as a rotation.
 #[inline(always)]
 fn uq(s: &[f64], i: usize) -> UnitQuaternion<f64> {
-    let [x, y, z, w] = rd::<4>(s, i);
-    UnitQuaternion::new_unchecked(Quaternion::new(w, x, y, z))
+    uq4(rd::<4>(s, i))
 }
 
 #[inline(always)]
@@ -211,141 +210,90 @@ fn with_last(shape: &[usize], drop: usize, add: &[usize]) -> Vec<usize> {
     s
 }
 
+/// The shape of every single-input kernel: each item of `obj` (trailing dims `tail`, K numbers) maps to O numbers
+/// with trailing dims `out_tail`; an item's error carries its index.
+#[inline(always)]
+fn map1<'py, const K: usize, const O: usize, F>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    tail: &[usize],
+    out_tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    F: Fn([f64; K]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    let arr = ro(obj)?;
+    let s = slice(&arr, name, tail)?;
+    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
+    run::<O, _>(
+        py,
+        &shape,
+        s.len() / K,
+        name,
+        #[inline(always)]
+        |i| f(rd::<K>(s, i)).map_err(|e| ItemError(i, e)),
+    )
+}
+
+/// (x, y, z, w) → rotation, trusting the Python layer that it is unit.
+#[inline(always)]
+fn uq4([x, y, z, w]: [f64; 4]) -> UnitQuaternion<f64> {
+    UnitQuaternion::new_unchecked(Quaternion::new(w, x, y, z))
+}
+
 /// Normalizes (..., 4) quaternions; zero norm or non-finite is an error.
 #[pyfunction]
 fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let quat = ro(quat)?;
-    let s = slice(&quat, "quat", &[4])?;
-    let shape = shape_of(&quat);
-    run::<4, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "quat",
-        #[inline(always)]
-        |i| {
-            let q = Quaternion::from_array(rd::<4>(s, i));
-            let n = q.norm();
-            if !n.is_finite() {
-                return Err(ItemError(i, RotError::NonFinite));
-            }
-            if n == 0.0 {
-                return Err(ItemError(i, RotError::ZeroNorm));
-            }
-            Ok((q / n).to_array())
-        },
-    )
+    map1::<4, 4, _>(py, quat, "quat", &[4], &[4], |q| Ok(Quaternion::from_array(q).normalize()?.to_array()))
 }
 
 #[pyfunction]
 fn as_matrix<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let quat = ro(quat)?;
-    let s = slice(&quat, "quat", &[4])?;
-    let shape = with_last(&shape_of(&quat), 1, &[3, 3]);
-    run::<9, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "quat",
-        #[inline(always)]
-        |i| {
-            let m = uq(s, i).to_matrix();
-            Ok([m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]])
-        },
-    )
+    map1::<4, 9, _>(py, quat, "quat", &[4], &[3, 3], |q| {
+        let [r0, r1, r2] = uq4(q).to_matrix();
+        Ok([r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]])
+    })
 }
 
 /// Matrices (..., 3, 3) → quaternions. det ≤ 0 is an error unless `assume_valid`; a matrix whose Gram matrix is
 /// not the identity within 1e-12 is first replaced by its nearest rotation (the polar factor, as scipy does).
 #[pyfunction]
 fn from_matrix<'py>(py: Python<'py>, matrix: &Bound<'py, PyAny>, assume_valid: bool) -> PyResult<Out<'py>> {
-    let matrix = ro(matrix)?;
-    let s = slice(&matrix, "matrix", &[3, 3])?;
-    let shape = with_last(&shape_of(&matrix), 2, &[4]);
-    run::<4, _>(
-        py,
-        &shape,
-        s.len() / 9,
-        "matrix",
-        #[inline(always)]
-        |i| {
-            let v = rd::<9>(s, i);
-            let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
-            if assume_valid {
-                return Ok(xyzw(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
-            }
-            match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
-                Ok(q) => Ok(xyzw(q)),
-                Err(RotError::NotOrthogonal) => {
-                    UnitQuaternion::from_matrix_nearest(&m).map(xyzw).map_err(|e| ItemError(i, e))
-                }
-                Err(e) => Err(ItemError(i, e)),
-            }
-        },
-    )
+    map1::<9, 4, _>(py, matrix, "matrix", &[3, 3], &[4], |v| {
+        let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+        if assume_valid {
+            return Ok(xyzw(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
+        }
+        match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
+            Err(RotError::NotOrthogonal) => UnitQuaternion::from_matrix_nearest(&m),
+            other => other,
+        }
+        .map(xyzw)
+    })
 }
 
 #[pyfunction]
 fn from_rotvec<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
-    let rotvec = ro(rotvec)?;
-    let s = slice(&rotvec, "rotvec", &[3])?;
-    let shape = with_last(&shape_of(&rotvec), 1, &[4]);
-    run::<4, _>(
-        py,
-        &shape,
-        s.len() / 3,
-        "rotvec",
-        #[inline(always)]
-        |i| {
-            let r = rd::<3>(s, i).map(|x| x * scale);
-            UnitQuaternion::from_rotation_vector(r).map(xyzw).map_err(|e| ItemError(i, e))
-        },
-    )
+    map1::<3, 4, _>(py, rotvec, "rotvec", &[3], &[4], |r| {
+        UnitQuaternion::from_rotation_vector(r.map(|x| x * scale)).map(xyzw)
+    })
 }
 
 #[pyfunction]
 fn as_rotvec<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
-    let quat = ro(quat)?;
-    let s = slice(&quat, "quat", &[4])?;
-    let shape = with_last(&shape_of(&quat), 1, &[3]);
-    run::<3, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "quat",
-        #[inline(always)]
-        |i| Ok(uq(s, i).to_rotation_vector().map(|x| x * scale)),
-    )
+    map1::<4, 3, _>(py, quat, "quat", &[4], &[3], |q| Ok(uq4(q).to_rotation_vector().map(|x| x * scale)))
 }
 
 #[pyfunction]
 fn from_mrp<'py>(py: Python<'py>, mrp: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let mrp = ro(mrp)?;
-    let s = slice(&mrp, "mrp", &[3])?;
-    let shape = with_last(&shape_of(&mrp), 1, &[4]);
-    run::<4, _>(
-        py,
-        &shape,
-        s.len() / 3,
-        "mrp",
-        #[inline(always)]
-        |i| UnitQuaternion::from_mrp(rd::<3>(s, i)).map(xyzw).map_err(|e| ItemError(i, e)),
-    )
+    map1::<3, 4, _>(py, mrp, "mrp", &[3], &[4], |p| UnitQuaternion::from_mrp(p).map(xyzw))
 }
 
 #[pyfunction]
 fn as_mrp<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let quat = ro(quat)?;
-    let s = slice(&quat, "quat", &[4])?;
-    let shape = with_last(&shape_of(&quat), 1, &[3]);
-    run::<3, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "quat",
-        #[inline(always)]
-        |i| Ok(uq(s, i).to_mrp()),
-    )
+    map1::<4, 3, _>(py, quat, "quat", &[4], &[3], |q| Ok(uq4(q).to_mrp()))
 }
 
 fn sequence(axes: [u8; 3], intrinsic: bool) -> PyResult<EulerSequence> {
@@ -360,18 +308,10 @@ fn from_euler<'py>(
     angles: &Bound<'py, PyAny>,
     scale: f64,
 ) -> PyResult<Out<'py>> {
-    let angles = ro(angles)?;
     let seq = sequence(axes, intrinsic)?;
-    let s = slice(&angles, "angles", &[3])?;
-    let shape = with_last(&shape_of(&angles), 1, &[4]);
-    run::<4, _>(
-        py,
-        &shape,
-        s.len() / 3,
-        "angles",
-        #[inline(always)]
-        |i| UnitQuaternion::from_euler(seq, rd::<3>(s, i).map(|x| x * scale)).map(xyzw).map_err(|e| ItemError(i, e)),
-    )
+    map1::<3, 4, _>(py, angles, "angles", &[3], &[4], |a| {
+        UnitQuaternion::from_euler(seq, a.map(|x| x * scale)).map(xyzw)
+    })
 }
 
 /// Returns (angles, number of rotations at gimbal lock).
@@ -500,35 +440,12 @@ fn apply<'py>(
 
 #[pyfunction]
 fn inv<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let quat = ro(quat)?;
-    let s = slice(&quat, "quat", &[4])?;
-    let shape = shape_of(&quat);
-    run::<4, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "quat",
-        #[inline(always)]
-        |i| {
-            let [x, y, z, w] = rd::<4>(s, i);
-            Ok([-x, -y, -z, w])
-        },
-    )
+    map1::<4, 4, _>(py, quat, "quat", &[4], &[4], |[x, y, z, w]| Ok([-x, -y, -z, w]))
 }
 
 #[pyfunction]
 fn magnitude<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let quat = ro(quat)?;
-    let s = slice(&quat, "quat", &[4])?;
-    let shape = with_last(&shape_of(&quat), 1, &[]);
-    run::<1, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "quat",
-        #[inline(always)]
-        |i| Ok([uq(s, i).angle()]),
-    )
+    map1::<4, 1, _>(py, quat, "quat", &[4], &[], |q| Ok([uq4(q).angle()]))
 }
 
 /// scipy's `Slerp.__call__` in one pass: for each time t (any shape), the interval i with
@@ -669,8 +586,6 @@ fn q_mul<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> 
 /// Elementwise exp, log, sqrt, or pow (`op` = "exp" | "log" | "sqrt" | "pow") of (w, x, y, z) quaternions.
 #[pyfunction]
 fn q_unary<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, op: &str, exponent: f64) -> PyResult<Out<'py>> {
-    let q = ro(q)?;
-    let s = slice(&q, "q", &[4])?;
     let f: fn(Quaternion<f64>, f64) -> Result<Quaternion<f64>, RotError> = match op {
         "exp" => |q, _| Ok(q.exp()),
         "log" => |q, _| q.log(),
@@ -678,15 +593,7 @@ fn q_unary<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, op: &str, exponent: f64)
         "pow" => |q, t| q.powf(t),
         _ => return Err(PyValueError::new_err(format!("unknown operation {op:?}"))),
     };
-    let shape = shape_of(&q);
-    run::<4, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "q",
-        #[inline(always)]
-        |i| f(Quaternion::from_array(rd::<4>(s, i)), exponent).map(|r| r.to_array()).map_err(|e| ItemError(i, e)),
-    )
+    map1::<4, 4, _>(py, q, "q", &[4], &[4], |a| f(Quaternion::from_array(a), exponent).map(|r| r.to_array()))
 }
 
 /// L_Q(v) = q v q⁻¹ (or the frame form q⁻¹ v q) for (w, x, y, z) quaternions of any non-zero norm.
