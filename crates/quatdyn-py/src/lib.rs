@@ -237,6 +237,35 @@ where
     )
 }
 
+/// The shape of every paired kernel: item i of `a` (KA numbers) with item i of `b` (KB numbers), where either
+/// operand may hold a single item that pairs with all; the result has numpy's broadcast leading shape.
+#[inline(always)]
+fn map2<'py, const KA: usize, const KB: usize, const O: usize, F>(
+    py: Python<'py>,
+    (a, b): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
+    names: [&str; 2],
+    items: [&str; 2],
+    out_tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    F: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    let (aa, bb) = (ro(a)?, ro(b)?);
+    let (sa, sb) = (slice(&aa, names[0], &[KA])?, slice(&bb, names[1], &[KB])?);
+    let (na, nb) = (sa.len() / KA, sb.len() / KB);
+    let n = paired(na, nb, items[0], items[1])?;
+    let shape = with_last(&broadcast_lead(&shape_of(&aa), &shape_of(&bb), na, nb), 0, out_tail);
+    run::<O, _>(
+        py,
+        &shape,
+        n,
+        names[1],
+        #[inline(always)]
+        |i| f(rd::<KA>(sa, bi(na, i)), rd::<KB>(sb, bi(nb, i))).map_err(|e| ItemError(i, e)),
+    )
+}
+
 /// (x, y, z, w) → rotation, trusting the Python layer that it is unit.
 #[inline(always)]
 fn uq4([x, y, z, w]: [f64; 4]) -> UnitQuaternion<f64> {
@@ -384,31 +413,16 @@ fn as_davenport<'py>(
     Ok((out, locks.into_inner()))
 }
 
-/// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does. The result has the
-/// leading shape of the operand with more rotations (of `p` on a tie).
+/// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does.
 #[pyfunction]
 fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let p = ro(p)?;
-    let q = ro(q)?;
-    let (a, b) = (slice(&p, "p", &[4])?, slice(&q, "q", &[4])?);
-    let (na, nb) = (a.len() / 4, b.len() / 4);
-    let n = paired(na, nb, "rotations", "rotations")?;
-    let shape = with_last(&broadcast_lead(&shape_of(&p), &shape_of(&q), na, nb), 0, &[4]);
-    run::<4, _>(
-        py,
-        &shape,
-        n,
-        "q",
-        #[inline(always)]
-        |i| {
-            let r = (uq(a, bi(na, i)) * uq(b, bi(nb, i))).quaternion();
-            Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
-        },
-    )
+    map2::<4, 4, 4, _>(py, (p, q), ["p", "q"], ["rotations", "rotations"], &[4], |a, b| {
+        let r = (uq4(a) * uq4(b)).quaternion();
+        Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
+    })
 }
 
-/// Rotates vectors (..., 3) by rotations (..., 4) where either may hold one item (broadcast). The result has the
-/// leading shape of the operand with more items (of `vectors` on a tie).
+/// Rotates vectors (..., 3) by rotations (..., 4) where either may hold one item (broadcast).
 #[pyfunction]
 fn apply<'py>(
     py: Python<'py>,
@@ -416,26 +430,11 @@ fn apply<'py>(
     vectors: &Bound<'py, PyAny>,
     inverse: bool,
 ) -> PyResult<Out<'py>> {
-    let quat = ro(quat)?;
-    let vectors = ro(vectors)?;
-    let (a, v) = (slice(&quat, "quat", &[4])?, slice(&vectors, "vectors", &[3])?);
-    let (na, nv) = (a.len() / 4, v.len() / 3);
-    let n = paired(na, nv, "rotations", "vectors")?;
-    let shape = with_last(&broadcast_lead(&shape_of(&quat), &shape_of(&vectors), na, nv), 0, &[3]);
     // the inverse rotation is the conjugate: one code path, no branch per item
     let s = if inverse { -1.0 } else { 1.0 };
-    run::<3, _>(
-        py,
-        &shape,
-        n,
-        "vectors",
-        #[inline(always)]
-        |i| {
-            let [x, y, z, w] = rd::<4>(a, bi(na, i));
-            let q = UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z));
-            Ok(q.rotate_vector(rd::<3>(v, bi(nv, i))))
-        },
-    )
+    map2::<4, 3, 3, _>(py, (quat, vectors), ["quat", "vectors"], ["rotations", "vectors"], &[3], |[x, y, z, w], v| {
+        Ok(UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z)).rotate_vector(v))
+    })
 }
 
 #[pyfunction]
@@ -561,26 +560,12 @@ fn align_vectors<'py>(
     Ok((to_py(py, xyzw(out.rotation).to_vec(), &[4])?, out.rssd))
 }
 
-/// Hamilton products of (w, x, y, z) quaternions, flat (n, 4), either operand may have one item.
+/// Hamilton products of (w, x, y, z) quaternions, either operand may have one item.
 #[pyfunction]
 fn q_mul<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let p = ro(p)?;
-    let q = ro(q)?;
-    let (a, b) = (slice(&p, "p", &[4])?, slice(&q, "q", &[4])?);
-    let (na, nb) = (a.len() / 4, b.len() / 4);
-    let n = paired(na, nb, "quaternions", "quaternions")?;
-    let shape = [n, 4];
-    run::<4, _>(
-        py,
-        &shape,
-        n,
-        "q",
-        #[inline(always)]
-        |i| {
-            Ok((Quaternion::from_array(rd::<4>(a, bi(na, i))) * Quaternion::from_array(rd::<4>(b, bi(nb, i))))
-                .to_array())
-        },
-    )
+    map2::<4, 4, 4, _>(py, (p, q), ["p", "q"], ["quaternions", "quaternions"], &[4], |a, b| {
+        Ok((Quaternion::from_array(a) * Quaternion::from_array(b)).to_array())
+    })
 }
 
 /// Elementwise exp, log, sqrt, or pow (`op` = "exp" | "log" | "sqrt" | "pow") of (w, x, y, z) quaternions.
@@ -604,25 +589,10 @@ fn q_rotate<'py>(
     vectors: &Bound<'py, PyAny>,
     frame: bool,
 ) -> PyResult<Out<'py>> {
-    let q = ro(q)?;
-    let vectors = ro(vectors)?;
-    let (a, v) = (slice(&q, "q", &[4])?, slice(&vectors, "v", &[3])?);
-    let (na, nv) = (a.len() / 4, v.len() / 3);
-    let n = paired(na, nv, "quaternions", "vectors")?;
-    let shape = [n, 3];
-    run::<3, _>(
-        py,
-        &shape,
-        n,
-        "q",
-        #[inline(always)]
-        |i| {
-            let u = UnitQuaternion::new_normalize(Quaternion::from_array(rd::<4>(a, bi(na, i))))
-                .map_err(|e| ItemError(i, e))?;
-            let x = rd::<3>(v, bi(nv, i));
-            Ok(if frame { u.transform_frame(x) } else { u.rotate_vector(x) })
-        },
-    )
+    map2::<4, 3, 3, _>(py, (q, vectors), ["q", "v"], ["quaternions", "vectors"], &[3], |a, v| {
+        let u = UnitQuaternion::new_normalize(Quaternion::from_array(a))?;
+        Ok(if frame { u.transform_frame(v) } else { u.rotate_vector(v) })
+    })
 }
 
 /// Number of worker threads rayon uses for large batches.
