@@ -13,7 +13,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::IntoPyDict;
-use quatdyn_rot::{EulerSequence, Quaternion, RotError, UnitQuaternion};
+use quatdyn_rot::{EulerAngles, EulerSequence, Quaternion, RotError, UnitQuaternion};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -352,25 +352,24 @@ fn as_euler<'py>(
     intrinsic: bool,
     scale: f64,
 ) -> PyResult<(Out<'py>, usize)> {
-    let quat = ro(quat)?;
     let seq = sequence(axes, intrinsic)?;
-    let s = slice(&quat, "quat", &[4])?;
-    let shape = with_last(&shape_of(&quat), 1, &[3]);
+    angles_with_locks(py, quat, scale, |q| Ok(q.to_euler(seq)))
+}
+
+/// Angles of each rotation (scaled) and how many were at gimbal lock.
+#[inline(always)]
+fn angles_with_locks<'py, F>(py: Python<'py>, quat: &Bound<'py, PyAny>, scale: f64, f: F) -> PyResult<(Out<'py>, usize)>
+where
+    F: Fn(UnitQuaternion<f64>) -> Result<EulerAngles<f64>, RotError> + Sync + Send,
+{
     let locks = AtomicUsize::new(0);
-    let out = run::<3, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "quat",
-        #[inline(always)]
-        |i| {
-            let e = uq(s, i).to_euler(seq);
-            if e.gimbal_lock {
-                locks.fetch_add(1, Ordering::Relaxed);
-            }
-            Ok(e.angles.map(|x| x * scale))
-        },
-    )?;
+    let out = map1::<4, 3, _>(py, quat, "quat", &[4], &[3], |q| {
+        let e = f(uq4(q))?;
+        if e.gimbal_lock {
+            locks.fetch_add(1, Ordering::Relaxed);
+        }
+        Ok(e.angles.map(|x| x * scale))
+    })?;
     Ok((out, locks.into_inner()))
 }
 
@@ -383,9 +382,7 @@ fn as_davenport<'py>(
     intrinsic: bool,
     scale: f64,
 ) -> PyResult<(Out<'py>, usize)> {
-    let quat = ro(quat)?;
     let axes = ro(axes)?;
-    let s = slice(&quat, "quat", &[4])?;
     let a = slice(&axes, "axes", &[3, 3])?;
     if a.len() != 9 {
         return Err(PyValueError::new_err("`axes` must be one set of 3 axes, shape (3, 3)"));
@@ -394,23 +391,7 @@ fn as_davenport<'py>(
     UnitQuaternion::<f64>::identity()
         .to_davenport(ax, intrinsic)
         .map_err(|_| PyValueError::new_err("Consecutive axes must be orthogonal."))?;
-    let shape = with_last(&shape_of(&quat), 1, &[3]);
-    let locks = AtomicUsize::new(0);
-    let out = run::<3, _>(
-        py,
-        &shape,
-        s.len() / 4,
-        "axes",
-        #[inline(always)]
-        |i| {
-            let e = uq(s, i).to_davenport(ax, intrinsic).map_err(|e| ItemError(i, e))?;
-            if e.gimbal_lock {
-                locks.fetch_add(1, Ordering::Relaxed);
-            }
-            Ok(e.angles.map(|x| x * scale))
-        },
-    )?;
-    Ok((out, locks.into_inner()))
+    angles_with_locks(py, quat, scale, |q| q.to_davenport(ax, intrinsic))
 }
 
 /// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does.
