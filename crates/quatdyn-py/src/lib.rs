@@ -275,54 +275,115 @@ fn uq4([x, y, z, w]: [f64; 4]) -> UnitQuaternion<f64> {
 /// Normalizes (..., 4) quaternions; zero norm or non-finite is an error.
 #[pyfunction]
 fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<4, 4, _>(py, quat, "quat", &[4], &[4], |q| Ok(Quaternion::from_array(q).normalize()?.to_array()))
+    map1::<4, 4, _>(
+        py,
+        quat,
+        "quat",
+        &[4],
+        &[4],
+        #[inline(always)]
+        |q| Ok(Quaternion::from_array(q).normalize()?.to_array()),
+    )
 }
 
 #[pyfunction]
 fn as_matrix<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<4, 9, _>(py, quat, "quat", &[4], &[3, 3], |q| {
-        let [r0, r1, r2] = uq4(q).to_matrix();
-        Ok([r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]])
-    })
+    map1::<4, 9, _>(
+        py,
+        quat,
+        "quat",
+        &[4],
+        &[3, 3],
+        #[inline(always)]
+        |q| {
+            let [r0, r1, r2] = uq4(q).to_matrix();
+            Ok([r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]])
+        },
+    )
 }
 
 /// Matrices (..., 3, 3) → quaternions. det ≤ 0 is an error unless `assume_valid`; a matrix whose Gram matrix is
 /// not the identity within 1e-12 is first replaced by its nearest rotation (the polar factor, as scipy does).
 #[pyfunction]
 fn from_matrix<'py>(py: Python<'py>, matrix: &Bound<'py, PyAny>, assume_valid: bool) -> PyResult<Out<'py>> {
-    map1::<9, 4, _>(py, matrix, "matrix", &[3, 3], &[4], |v| {
-        let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
-        if assume_valid {
-            return Ok(xyzw(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
-        }
-        match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
-            Err(RotError::NotOrthogonal) => UnitQuaternion::from_matrix_nearest(&m),
-            other => other,
-        }
-        .map(xyzw)
-    })
+    map1::<9, 4, _>(
+        py,
+        matrix,
+        "matrix",
+        &[3, 3],
+        &[4],
+        #[inline(always)]
+        |v| {
+            let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+            if assume_valid {
+                return Ok(xyzw(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
+            }
+            match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
+                Err(RotError::NotOrthogonal) => nearest_rotation(&m),
+                other => other,
+            }
+            .map(xyzw)
+        },
+    )
+}
+
+/// The SVD projection, kept out of line: it is rare, and inlined it would bloat the per-item loop.
+#[cold]
+#[inline(never)]
+fn nearest_rotation(m: &[[f64; 3]; 3]) -> Result<UnitQuaternion<f64>, RotError> {
+    UnitQuaternion::from_matrix_nearest(m)
 }
 
 #[pyfunction]
 fn from_rotvec<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
-    map1::<3, 4, _>(py, rotvec, "rotvec", &[3], &[4], |r| {
-        UnitQuaternion::from_rotation_vector(r.map(|x| x * scale)).map(xyzw)
-    })
+    map1::<3, 4, _>(
+        py,
+        rotvec,
+        "rotvec",
+        &[3],
+        &[4],
+        #[inline(always)]
+        |r| UnitQuaternion::from_rotation_vector(r.map(|x| x * scale)).map(xyzw),
+    )
 }
 
 #[pyfunction]
 fn as_rotvec<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
-    map1::<4, 3, _>(py, quat, "quat", &[4], &[3], |q| Ok(uq4(q).to_rotation_vector().map(|x| x * scale)))
+    map1::<4, 3, _>(
+        py,
+        quat,
+        "quat",
+        &[4],
+        &[3],
+        #[inline(always)]
+        |q| Ok(uq4(q).to_rotation_vector().map(|x| x * scale)),
+    )
 }
 
 #[pyfunction]
 fn from_mrp<'py>(py: Python<'py>, mrp: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<3, 4, _>(py, mrp, "mrp", &[3], &[4], |p| UnitQuaternion::from_mrp(p).map(xyzw))
+    map1::<3, 4, _>(
+        py,
+        mrp,
+        "mrp",
+        &[3],
+        &[4],
+        #[inline(always)]
+        |p| UnitQuaternion::from_mrp(p).map(xyzw),
+    )
 }
 
 #[pyfunction]
 fn as_mrp<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<4, 3, _>(py, quat, "quat", &[4], &[3], |q| Ok(uq4(q).to_mrp()))
+    map1::<4, 3, _>(
+        py,
+        quat,
+        "quat",
+        &[4],
+        &[3],
+        #[inline(always)]
+        |q| Ok(uq4(q).to_mrp()),
+    )
 }
 
 fn sequence(axes: [u8; 3], intrinsic: bool) -> PyResult<EulerSequence> {
@@ -338,9 +399,15 @@ fn from_euler<'py>(
     scale: f64,
 ) -> PyResult<Out<'py>> {
     let seq = sequence(axes, intrinsic)?;
-    map1::<3, 4, _>(py, angles, "angles", &[3], &[4], |a| {
-        UnitQuaternion::from_euler(seq, a.map(|x| x * scale)).map(xyzw)
-    })
+    map1::<3, 4, _>(
+        py,
+        angles,
+        "angles",
+        &[3],
+        &[4],
+        #[inline(always)]
+        |a| UnitQuaternion::from_euler(seq, a.map(|x| x * scale)).map(xyzw),
+    )
 }
 
 /// Returns (angles, number of rotations at gimbal lock).
@@ -353,7 +420,13 @@ fn as_euler<'py>(
     scale: f64,
 ) -> PyResult<(Out<'py>, usize)> {
     let seq = sequence(axes, intrinsic)?;
-    angles_with_locks(py, quat, scale, |q| Ok(q.to_euler(seq)))
+    angles_with_locks(
+        py,
+        quat,
+        scale,
+        #[inline(always)]
+        |q| Ok(q.to_euler(seq)),
+    )
 }
 
 /// Angles of each rotation (scaled) and how many were at gimbal lock.
@@ -363,13 +436,21 @@ where
     F: Fn(UnitQuaternion<f64>) -> Result<EulerAngles<f64>, RotError> + Sync + Send,
 {
     let locks = AtomicUsize::new(0);
-    let out = map1::<4, 3, _>(py, quat, "quat", &[4], &[3], |q| {
-        let e = f(uq4(q))?;
-        if e.gimbal_lock {
-            locks.fetch_add(1, Ordering::Relaxed);
-        }
-        Ok(e.angles.map(|x| x * scale))
-    })?;
+    let out = map1::<4, 3, _>(
+        py,
+        quat,
+        "quat",
+        &[4],
+        &[3],
+        #[inline(always)]
+        |q| {
+            let e = f(uq4(q))?;
+            if e.gimbal_lock {
+                locks.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(e.angles.map(|x| x * scale))
+        },
+    )?;
     Ok((out, locks.into_inner()))
 }
 
@@ -391,7 +472,13 @@ fn as_davenport<'py>(
     UnitQuaternion::<f64>::identity()
         .to_davenport(ax, intrinsic)
         .map_err(|_| PyValueError::new_err("Consecutive axes must be orthogonal."))?;
-    angles_with_locks(py, quat, scale, |q| q.to_davenport(ax, intrinsic))
+    angles_with_locks(
+        py,
+        quat,
+        scale,
+        #[inline(always)]
+        |q| q.to_davenport(ax, intrinsic),
+    )
 }
 
 /// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does.
@@ -420,12 +507,28 @@ fn apply<'py>(
 
 #[pyfunction]
 fn inv<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<4, 4, _>(py, quat, "quat", &[4], &[4], |[x, y, z, w]| Ok([-x, -y, -z, w]))
+    map1::<4, 4, _>(
+        py,
+        quat,
+        "quat",
+        &[4],
+        &[4],
+        #[inline(always)]
+        |[x, y, z, w]| Ok([-x, -y, -z, w]),
+    )
 }
 
 #[pyfunction]
 fn magnitude<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<4, 1, _>(py, quat, "quat", &[4], &[], |q| Ok([uq4(q).angle()]))
+    map1::<4, 1, _>(
+        py,
+        quat,
+        "quat",
+        &[4],
+        &[],
+        #[inline(always)]
+        |q| Ok([uq4(q).angle()]),
+    )
 }
 
 /// scipy's `Slerp.__call__` in one pass: for each time t (any shape), the interval i with
@@ -559,7 +662,15 @@ fn q_unary<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, op: &str, exponent: f64)
         "pow" => |q, t| q.powf(t),
         _ => return Err(PyValueError::new_err(format!("unknown operation {op:?}"))),
     };
-    map1::<4, 4, _>(py, q, "q", &[4], &[4], |a| f(Quaternion::from_array(a), exponent).map(|r| r.to_array()))
+    map1::<4, 4, _>(
+        py,
+        q,
+        "q",
+        &[4],
+        &[4],
+        #[inline(always)]
+        |a| f(Quaternion::from_array(a), exponent).map(|r| r.to_array()),
+    )
 }
 
 /// L_Q(v) = q v q⁻¹ (or the frame form q⁻¹ v q) for (w, x, y, z) quaternions of any non-zero norm.
