@@ -16,7 +16,6 @@ test: test-rust nostd test-python
 # the pyo3 crate has no Rust tests of its own; pytest drives it through the built package
 test-rust:
 	$(CARGO) test --workspace --exclude quatdyn-py --all-features
-	$(CARGO) test --workspace --exclude quatdyn-py --doc
 
 $(VENV)/.installed: requirements-dev.txt
 	python3 -m venv $(VENV)
