@@ -1,8 +1,7 @@
-"""Input normalization for the native kernels.
+"""Input conversion on the Python side.
 
-The kernels need C-contiguous, aligned float64. ``f64c`` returns the input itself when it already is (no copy),
-and copies otherwise: other dtypes, Fortran order, strided views and misaligned buffers (e.g. arrays unpickled on
-Dask workers, toolchain note 1), so the Rust side can read a plain slice.
+The native kernels convert their own inputs (`ro` in crates/quatdyn-py: the array itself when it is C-contiguous,
+aligned float64, else numpy's copy). Python code needs arrays only to look at shapes before calling them.
 """
 
 from __future__ import annotations
@@ -22,13 +21,4 @@ def f64(x: Any) -> F64:
         if a.dtype.kind not in "fiub":
             raise TypeError(f"expected a real numeric array, got dtype {a.dtype}")
         a = a.astype(np.float64)
-    return a
-
-
-def f64c(x: Any) -> F64:
-    """``x`` as a C-contiguous, aligned float64 ndarray."""
-    a = f64(x)
-    flags = a.flags
-    if not (flags.c_contiguous and flags.aligned):
-        a = np.array(a, dtype=np.float64, order="C", copy=True)
     return a

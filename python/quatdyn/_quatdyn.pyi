@@ -1,6 +1,6 @@
 """Native kernels of quatdyn (Rust, pyo3). Private: use quatdyn.Rotation and quatdyn.Quaternion.
 
-Every array argument must be C-contiguous, aligned float64 (see quatdyn._arrays.f64c). Rotation kernels use
+Array arguments are converted by the kernels (C-contiguous aligned float64 passes through). Rotation kernels use
 scalar-last (x, y, z, w) quaternions; q_* kernels use scalar-first (w, x, y, z).
 """
 

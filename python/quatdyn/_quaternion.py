@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from . import _quatdyn as _k
-from ._arrays import F64, f64, f64c
+from ._arrays import F64, f64
 
 
 def _pair(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...]]:
@@ -24,7 +24,7 @@ def _pair(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...]]:
     if not ((a.shape[:-1] == shape or a[..., 0].size == 1) and (b.shape[:-1] == shape or b[..., 0].size == 1)):
         a = np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:]))
         b = np.ascontiguousarray(np.broadcast_to(b, shape + b.shape[-1:]))
-    return f64c(a), f64c(b), shape
+    return a, b, shape
 
 
 class Quaternion:
@@ -162,7 +162,7 @@ class Quaternion:
         return self._q
 
     def __setstate__(self, state: Any) -> None:
-        self._q = f64c(np.array(state, dtype=np.float64, copy=True))
+        self._q = np.array(state, dtype=np.float64, order="C", copy=True)
 
     # ------------------------------------------------------------------ algebra
     def _other(self, o: Any) -> F64 | None:
@@ -277,7 +277,7 @@ class Quaternion:
         return Quaternion._raw(self._q / n[..., None])
 
     def _unary(self, op: str, t: float = 0.0) -> Quaternion:
-        return Quaternion._raw(_k.q_unary(f64c(self._q), op, float(t)))
+        return Quaternion._raw(_k.q_unary(self._q, op, float(t)))
 
     def exp(self) -> Quaternion:
         """e^q = e^w (cos|v| + v̂ sin|v|)."""

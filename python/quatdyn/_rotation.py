@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from . import _quatdyn as _k
-from ._arrays import F64, f64, f64c
+from ._arrays import F64, f64
 
 _DEG = np.pi / 180.0
 _new = object.__new__
@@ -202,7 +202,7 @@ class Rotation:
         q = np.zeros(a.shape[:-1] + (4,))
         q[..., 3] = 1.0
         for i in range(n_axes):
-            qi = _k.from_rotvec(f64c(a[..., i, None] * ax[..., i, :]), 1.0)
+            qi = _k.from_rotvec(a[..., i, None] * ax[..., i, :], 1.0)
             q = _compose(q, qi) if intrinsic else _compose(qi, q)
         return Rotation._raw(np.ascontiguousarray(q))
 
@@ -303,7 +303,7 @@ class Rotation:
             w[k] = np.inf
         if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))):
             raise ValueError("`a` and `b` must be finite")
-        q, rssd = _k.align_vectors(f64c(a2), f64c(b2), f64c(w[:n] if w.shape[0] >= n else np.repeat(w, n)))
+        q, rssd = _k.align_vectors(a2, b2, w[:n] if w.shape[0] >= n else np.repeat(w, n))
         rot = Rotation._raw(q)
         if n == 1 and np.isfinite(w_user[0]):
             # scipy's rssd: a lone pair counts with its own finite weight (infinite weights count as 0)
@@ -373,7 +373,7 @@ class Rotation:
             raise ValueError("Axes must be vectors of length 3.")
         if ax.shape != (3, 3):
             raise ValueError("as_davenport takes one set of axes of shape (3, 3)")
-        angles, locked = _k.as_davenport(self._quat, f64c(ax), intrinsic, 1.0 / _DEG if degrees else 1.0)
+        angles, locked = _k.as_davenport(self._quat, ax, intrinsic, 1.0 / _DEG if degrees else 1.0)
         if locked and not suppress_warnings:
             warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
         return angles
@@ -435,7 +435,7 @@ class Rotation:
         elif degrees:
             atol = atol * _DEG
         d = _compose(other._quat, _k.inv(self._quat))
-        out = _k.magnitude(f64c(d)) < atol
+        out = _k.magnitude(d) < atol
         return out[()] if out.ndim == 0 else out
 
     def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> Rotation:
@@ -464,7 +464,7 @@ class Rotation:
         if axis is None:
             if w is not None and not np.any(w > 0):
                 raise ValueError("`weights` must not all be zero.")
-            m = _k.mean(f64c(q.reshape(-1, 4)), None if w is None else f64c(w.reshape(-1)))
+            m = _k.mean(q.reshape(-1, 4), None if w is None else w.reshape(-1))
             return Rotation._raw(m)
         axes = (axis,) if isinstance(axis, (int, np.integer)) else axis
         if not isinstance(axes, tuple):
@@ -491,11 +491,11 @@ class Rotation:
         lq = np.atleast_2d(left._quat).reshape(-1, 4) if left is not None else np.array([[0.0, 0.0, 0.0, 1.0]])
         rq = np.atleast_2d(right._quat).reshape(-1, 4) if right is not None else np.array([[0.0, 0.0, 0.0, 1.0]])
         # scalar part of l ⊗ p ⊗ r for every (l, p, r): the larger |w|, the smaller the rotation
-        lp = _k.compose(f64c(np.repeat(lq, len(p), axis=0)), f64c(np.tile(p, (len(lq), 1)))).reshape(len(lq), len(p), 4)
+        lp = _k.compose(np.repeat(lq, len(p), axis=0), np.tile(p, (len(lq), 1))).reshape(len(lq), len(p), 4)
         w = np.abs(lp[..., 3, None] * rq[None, None, :, 3] - np.einsum("lpi,ri->lpr", lp[..., :3], rq[:, :3]))
         best = w.transpose(1, 0, 2).reshape(len(p), -1).argmax(axis=1)
         li, ri = best // len(rq), best % len(rq)
-        out = _k.compose(f64c(lp[li, np.arange(len(p))]), f64c(rq[ri]))
+        out = _k.compose(lp[li, np.arange(len(p))], rq[ri])
         shape = self._quat.shape[:-1]
         reduced = Rotation._raw(np.ascontiguousarray(out.reshape(shape + (4,))))
         if not return_indices:
@@ -550,7 +550,7 @@ class Rotation:
 
     def __setstate__(self, state: tuple[Any, bool]) -> None:
         quat, single = state
-        q = f64c(np.array(quat, dtype=np.float64, copy=True))
+        q = np.array(quat, dtype=np.float64, order="C", copy=True)
         if single and q.ndim == 2 and q.shape[0] == 1:
             q = q[0]
         self._quat = np.ascontiguousarray(q)

@@ -60,10 +60,8 @@ def test_int_and_bool_inputs_convert():
 
 
 def test_contiguous_float64_input_is_not_copied(quats):
-    from quatdyn._arrays import f64c
-
-    q = np.ascontiguousarray(quats)
-    assert f64c(q) is q
+    q = np.ascontiguousarray(quats / np.linalg.norm(quats, axis=1, keepdims=True))
+    assert Rotation(q, normalize=False, copy=False)._quat is q
 
 
 def test_large_batches_use_threads_with_identical_results():

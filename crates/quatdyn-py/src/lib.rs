@@ -1,9 +1,9 @@
 //! `quatdyn._quatdyn`: the native kernels behind the Python package. The only crate that knows pyo3.
 //!
-//! Every kernel takes C-contiguous, aligned float64 arrays (the Python layer guarantees it with
-//! `quatdyn._arrays.f64c`, which copies anything else — misaligned buffers from unpickling included), checks it
-//! again, releases the GIL, and maps item by item; batches of ≥ 1e5 items are split over threads with rayon, and
-//! each item is computed by the same code either way, so results do not depend on the thread count.
+//! Every kernel reads its inputs through `ro`, which passes C-contiguous, aligned float64 arrays through and has
+//! numpy copy anything else (misaligned buffers from unpickling included); releases the GIL for more than a few
+//! items; and maps item by item. Batches of ≥ 1e5 items are split over threads with rayon, and each item is
+//! computed by the same code either way, so results do not depend on the thread count.
 //! Rotation kernels use scipy's scalar-last (x, y, z, w) order; `q_*` kernels for `Quaternion` use (w, x, y, z).
 //! Bad input becomes a `ValueError` naming the argument and the first offending index; nothing panics.
 
