@@ -39,6 +39,7 @@ nostd:
 
 bench:
 	$(CARGO) bench -p $(CORE) --bench rotations
+	$(CARGO) bench -p quatdyn-dyn --bench dynamics
 
 bench-python: develop
 	$(PY) bench/python_peers.py
@@ -52,11 +53,13 @@ lint: develop
 fmt:
 	$(CARGO) fmt --all
 
-# Regenerates crates/quatdyn-rot/tests/data/scipy_reference.json (needs PyPI; not part of `make test`).
+# Regenerates the committed reference data and the generated ODE tableau (needs PyPI; not part of `make test`).
 reference:
 	python3 -m venv $(REF_VENV)
 	$(REF_VENV)/bin/pip install --quiet "numpy==2.4.*" "scipy==1.17.*" "sympy==1.14.*"
 	$(REF_VENV)/bin/python tools/gen_reference.py
+	$(REF_VENV)/bin/python tools/gen_dyn_reference.py
+	$(REF_VENV)/bin/python tools/gen_tableau.py
 
 clean:
 	$(CARGO) clean

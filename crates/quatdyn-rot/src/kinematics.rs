@@ -39,6 +39,17 @@ pub fn qdot_stabilized<T: Real>(q_nb: &Quaternion<T>, omega_b: &Vec3<T>, gain: T
     (*q_nb * Quaternion::from_parts(s, *omega_b)) * T::c(0.5)
 }
 
+/// The square-root-free form used by the integrators: q̇ = ½·q ⊗ (½k·(1 − ‖q‖²), ω_b).
+///
+/// Then d‖q‖²/dt = ½k·‖q‖²·(1 − ‖q‖²): ‖q‖² follows the logistic law exactly, with the same linear rate as
+/// [`qdot_stabilized`] near ‖q‖ = 1 (both give d(‖q‖ − 1)/dt ≈ −½k(‖q‖ − 1)) but no square root on the
+/// critical path of every stage. `gain` = 0 disables it.
+#[inline(always)]
+pub fn qdot_stabilized_sq<T: Real>(q_nb: &Quaternion<T>, omega_b: &Vec3<T>, gain: T) -> Quaternion<T> {
+    let s = T::c(0.5) * gain * (T::one() - q_nb.norm_squared());
+    (*q_nb * Quaternion::from_parts(s, *omega_b)) * T::c(0.5)
+}
+
 /// Exact propagation over `dt` at constant body rate: q(t + dt) = q ⊗ exp(½·ω_b·dt).
 #[inline]
 pub fn step_constant_rate<T: Real>(q_nb: &UnitQuaternion<T>, omega_b: &Vec3<T>, dt: T) -> UnitQuaternion<T> {

@@ -138,9 +138,10 @@ impl<T: Real> UnitQuaternion<T> {
         Ok(Self::exp_map(&r))
     }
 
-    /// Exp map so(3) → SO(3) on a finite rotation vector (no check).
+    /// Exp map so(3) → SO(3), q = (cos ½θ, sin(½θ)/θ·r), on a rotation vector the caller knows is finite (no check;
+    /// [`from_rotation_vector`](Self::from_rotation_vector) is the checked form).
     #[inline(always)]
-    pub(crate) fn exp_map(r: &Vec3<T>) -> Self {
+    pub fn exp_map(r: &Vec3<T>) -> Self {
         let half = T::c(0.5);
         let theta = vector::norm(r);
         let k = half * sinc(theta * half);

@@ -248,6 +248,10 @@ fn stabilizing_term_pulls_the_norm_to_one_logistically_and_the_seed_sign_pushes_
         // gain 0 keeps the norm (pure rotation)
         let free = rk4(q0, 1e-3, 3000, |q| qdot_stabilized(q, &w_b, 0.0));
         assert!((free.norm() - n0).abs() < 1e-10);
+        // square-root-free form: d‖q‖²/dt = ½k‖q‖²(1 − ‖q‖²) ⇒ ‖q‖²(t) = 1/(1 + (1/n0² − 1)·e^(−kt/2))
+        let sq = rk4(q0, 1e-3, 3000, |q| qdot_stabilized_sq(q, &w_b, k));
+        let want_sq = 1.0 / (1.0 + (1.0 / (n0 * n0) - 1.0) * (-k * t / 2.0).exp());
+        assert!((sq.norm_squared() - want_sq).abs() < 1e-10, "{} vs {want_sq}", sq.norm_squared());
     }
 }
 
