@@ -4,6 +4,8 @@ Array arguments are converted by the kernels (C-contiguous aligned float64 passe
 scalar-last (x, y, z, w) quaternions; q_* kernels use scalar-first (w, x, y, z).
 """
 
+from typing import Any, Callable, Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -33,6 +35,17 @@ __all__ = [
     "q_rotate",
     "q_unary",
     "slerp",
+    "mp_combine",
+    "mp_from_elements",
+    "mp_inertia_about",
+    "mp_new",
+    "mp_placed",
+    "mp_primitive",
+    "mp_principal",
+    "mp_subtract",
+    "propagate",
+    "torque_free_axisymmetric",
+    "torque_free_jacobi",
 ]
 __version__: str
 PARALLEL_MIN_ITEMS: int
@@ -58,3 +71,44 @@ def q_mul(p: _F64, q: _F64) -> _F64: ...
 def q_unary(q: _F64, op: str, exponent: float) -> _F64: ...
 def q_rotate(q: _F64, vectors: _F64, frame: bool) -> _F64: ...
 def num_threads() -> int: ...
+
+_Mp = tuple[float, list[float], list[list[float]]]
+_MpIn = tuple[float, Sequence[float], Sequence[Sequence[float]]]
+_Event = tuple[Callable[..., float], int, bool]
+
+def mp_primitive(kind: str, params: Sequence[float]) -> _Mp: ...
+def mp_new(mass: float, cg_b: Sequence[float], inertia_cg_b: Sequence[Sequence[float]]) -> _Mp: ...
+def mp_combine(parts: Sequence[_MpIn]) -> _Mp: ...
+def mp_subtract(a: _MpIn, cutout: _MpIn) -> _Mp: ...
+def mp_placed(a: _MpIn, q_ab: Sequence[float], origin_a: Sequence[float]) -> _Mp: ...
+def mp_inertia_about(a: _MpIn, point_b: Sequence[float]) -> list[list[float]]: ...
+def mp_from_elements(masses: _F64, points: _F64) -> _Mp: ...
+def mp_principal(inertia: Sequence[Sequence[float]], rel_tol: float) -> tuple[list[float], list[float]]: ...
+def propagate(
+    system: str,
+    inertia: _F64,
+    y0: _F64,
+    t_span: tuple[float, float],
+    method: str,
+    rtol: float,
+    atol: float,
+    dt: float | None,
+    max_step: float,
+    max_steps: int,
+    stabilization: float,
+    t_eval: _F64 | None = None,
+    torque_b: _F64 | None = None,
+    torque_ref: _F64 | None = None,
+    torque_fn: Callable[..., Any] | None = None,
+    mass: float = 1.0,
+    mu: float | None = None,
+    gravity_i: _F64 | None = None,
+    force_b: _F64 | None = None,
+    force_i: _F64 | None = None,
+    loads_fn: Callable[..., Any] | None = None,
+    events: Sequence[_Event] = ...,
+) -> tuple[_F64, _F64, list[tuple[int, float, _F64]], int | None, tuple[int, int, int]]: ...
+def torque_free_axisymmetric(
+    i_t: float, i_a: float, omega0_b: Sequence[float], q0_nb: Sequence[float], t: _F64
+) -> tuple[_F64, _F64, float, float, float]: ...
+def torque_free_jacobi(moments: Sequence[float], omega0_b: Sequence[float], t: _F64) -> tuple[_F64, float, float]: ...

@@ -17,6 +17,8 @@ use quatdyn_rot::{EulerAngles, EulerSequence, Quaternion, RotError, UnitQuaterni
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+mod dynamics;
+
 const PAR_MIN: usize = 100_000;
 
 type Arr<'py> = PyReadonlyArrayDyn<'py, f64>;
@@ -697,6 +699,7 @@ fn num_threads() -> usize {
 fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("PARALLEL_MIN_ITEMS", PAR_MIN)?;
+    dynamics::register(m)?;
     m.add_function(wrap_pyfunction!(normalize_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(from_matrix, m)?)?;

@@ -1,0 +1,490 @@
+//! Kernels of `quatdyn.dynamics`: mass properties, the propagators and the torque-free closed forms.
+//!
+//! Quaternions are scalar-first (w, x, y, z) here, as in `quatdyn.Quaternion` and the Rust crates. A whole run is
+//! one call; Python callbacks (torque, loads, events) are allowed and hold the GIL while the run lasts, otherwise
+//! the GIL is released. Errors raised inside a callback are re-raised unchanged; nothing panics into Python.
+
+use std::sync::Mutex;
+
+use numpy::{PyArray1, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use quatdyn_dyn::attitude::{initial_quaternion, AttitudeOde, DcmOde, EulerAngleOde, RigidBody, TorqueModel};
+use quatdyn_dyn::mass::{principal_axes, MassProperties};
+use quatdyn_dyn::ode::{solve, Event, Method, OdeSystem, Options, Solution};
+use quatdyn_dyn::oracle::{AxisymmetricTorqueFree, JacobiTorqueFree};
+use quatdyn_dyn::sixdof::{LoadModel, Loads, RigidState, SixDofOde};
+use quatdyn_dyn::DynError;
+use quatdyn_rot::vector::{self, Mat3, Vec3};
+use quatdyn_rot::{Quaternion, UnitQuaternion};
+
+use super::{ro, slice, to_py, Out};
+
+type Mp = (f64, [f64; 3], [[f64; 3]; 3]);
+
+fn dyn_err(e: DynError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn mp_out(m: &MassProperties) -> Mp {
+    (m.mass(), m.cg_b(), m.inertia_cg_b())
+}
+
+fn mp_in(p: Mp) -> PyResult<MassProperties> {
+    MassProperties::new(p.0, p.1, p.2).map_err(dyn_err)
+}
+
+fn need(params: &[f64], n: usize, kind: &str) -> PyResult<()> {
+    if params.len() != n {
+        return Err(PyValueError::new_err(format!("primitive `{kind}` takes {n} parameters, got {}", params.len())));
+    }
+    Ok(())
+}
+
+/// A closed-form primitive in its local frame (symmetry axis +z).
+#[pyfunction]
+pub fn mp_primitive(kind: &str, params: Vec<f64>) -> PyResult<Mp> {
+    let p = &params;
+    let r = match kind {
+        "point_mass" => {
+            need(p, 4, kind)?;
+            MassProperties::point_mass(p[0], [p[1], p[2], p[3]])
+        }
+        "solid_sphere" => need(p, 2, kind).map(|_| MassProperties::solid_sphere(p[0], p[1]))?,
+        "spherical_shell" => need(p, 2, kind).map(|_| MassProperties::spherical_shell(p[0], p[1]))?,
+        "solid_cylinder" => need(p, 3, kind).map(|_| MassProperties::solid_cylinder(p[0], p[1], p[2]))?,
+        "thin_disk" => need(p, 2, kind).map(|_| MassProperties::thin_disk(p[0], p[1]))?,
+        "solid_cone" => need(p, 3, kind).map(|_| MassProperties::solid_cone(p[0], p[1], p[2]))?,
+        "conical_shell" => need(p, 3, kind).map(|_| MassProperties::conical_shell(p[0], p[1], p[2]))?,
+        "conical_frustum_shell" => {
+            need(p, 4, kind).map(|_| MassProperties::conical_frustum_shell(p[0], p[1], p[2], p[3]))?
+        }
+        "conical_shell_patch" => {
+            need(p, 6, kind).map(|_| MassProperties::conical_shell_patch(p[0], p[1], p[2], p[3], p[4], p[5]))?
+        }
+        "spherical_shell_zone" => {
+            need(p, 4, kind).map(|_| MassProperties::spherical_shell_zone(p[0], p[1], p[2], p[3]))?
+        }
+        _ => return Err(PyValueError::new_err(format!("unknown primitive `{kind}`"))),
+    };
+    r.map(|m| mp_out(&m)).map_err(dyn_err)
+}
+
+#[pyfunction]
+pub fn mp_new(mass: f64, cg_b: [f64; 3], inertia_cg_b: [[f64; 3]; 3]) -> PyResult<Mp> {
+    mp_in((mass, cg_b, inertia_cg_b)).map(|m| mp_out(&m))
+}
+
+#[pyfunction]
+pub fn mp_combine(parts: Vec<Mp>) -> PyResult<Mp> {
+    let parts: Vec<MassProperties> = parts.into_iter().map(mp_in).collect::<PyResult<_>>()?;
+    MassProperties::sum(&parts).map(|m| mp_out(&m)).map_err(dyn_err)
+}
+
+#[pyfunction]
+pub fn mp_subtract(a: Mp, cutout: Mp) -> PyResult<Mp> {
+    mp_in(a)?.subtract(&mp_in(cutout)?).map(|m| mp_out(&m)).map_err(dyn_err)
+}
+
+#[pyfunction]
+pub fn mp_placed(a: Mp, q_ab: [f64; 4], origin_a: [f64; 3]) -> PyResult<Mp> {
+    let q = initial_quaternion(q_ab).map_err(dyn_err)?;
+    Ok(mp_out(&mp_in(a)?.placed(&q, origin_a)))
+}
+
+#[pyfunction]
+pub fn mp_inertia_about(a: Mp, point_b: [f64; 3]) -> PyResult<[[f64; 3]; 3]> {
+    Ok(mp_in(a)?.inertia_about_b(&point_b))
+}
+
+#[pyfunction]
+pub fn mp_from_elements(masses: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Mp> {
+    let (ma, pa) = (ro(masses)?, ro(points)?);
+    let m = ma.as_slice().map_err(|_| PyValueError::new_err("`masses` must be contiguous"))?;
+    let p = slice(&pa, "points", &[3])?;
+    if ma.ndim() != 1 || p.len() != 3 * m.len() {
+        return Err(PyValueError::new_err(format!(
+            "`masses` must have shape (N,) and `points` (N, 3); got {} masses and {} points",
+            m.len(),
+            p.len() / 3
+        )));
+    }
+    let el: Vec<(f64, Vec3<f64>)> = (0..m.len()).map(|i| (m[i], [p[3 * i], p[3 * i + 1], p[3 * i + 2]])).collect();
+    MassProperties::from_mass_elements(&el).map(|m| mp_out(&m)).map_err(dyn_err)
+}
+
+/// (moments ascending, q_bp scalar-first) of a symmetric tensor (validated first).
+#[pyfunction]
+pub fn mp_principal(inertia: [[f64; 3]; 3], rel_tol: f64) -> PyResult<([f64; 3], [f64; 4])> {
+    let mp = mp_in((1.0, [0.0; 3], inertia))?;
+    let pa = principal_axes(&mp.inertia_cg_b(), rel_tol);
+    Ok((pa.moments, pa.q_bp.to_array()))
+}
+
+/// A torque model chosen in Python: none, constant in body or reference axes, or a Python callable.
+enum PyTorque {
+    Constant { body: Vec3<f64>, reference: Vec3<f64> },
+    Callable { f: Py<PyAny>, error: Option<PyErr> },
+}
+
+/// A Python return value as a 3-vector.
+fn vec3_from(o: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec3<f64>> {
+    let a = ro(o)?;
+    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("{what} must return a contiguous array")))?;
+    if s.len() != 3 {
+        return Err(PyValueError::new_err(format!("{what} must return 3 numbers, got {}", s.len())));
+    }
+    Ok([s[0], s[1], s[2]])
+}
+
+impl TorqueModel for PyTorque {
+    fn torque_b(&mut self, t: f64, q: &Quaternion<f64>, w: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
+        match self {
+            PyTorque::Constant { body, reference } => {
+                if reference.iter().all(|&x| x == 0.0) {
+                    return Ok(*body);
+                }
+                let u = UnitQuaternion::new_unchecked(q.normalize().unwrap_or(Quaternion::one()));
+                Ok(vector::add(body, &u.transform_frame(*reference)))
+            }
+            PyTorque::Callable { f, error } => {
+                let qa = [q.w, q.x, q.y, q.z];
+                let r = Python::attach(|py| {
+                    let out = f.bind(py).call1((t, PyArray1::from_slice(py, &qa), PyArray1::from_slice(py, w)))?;
+                    vec3_from(&out, "torque(t, q, omega_b)")
+                });
+                r.map_err(|e| {
+                    *error = Some(e);
+                    DynError::Model("python torque raised".into())
+                })
+            }
+        }
+    }
+}
+
+/// Loads chosen in Python for the 6-DOF: constant terms, gravity, and an optional callable.
+struct PyLoads {
+    mu: Option<f64>,
+    gravity_i: Vec3<f64>,
+    force_b: Vec3<f64>,
+    force_i: Vec3<f64>,
+    torque_b: Vec3<f64>,
+    callable: Option<Py<PyAny>>,
+    error: Option<PyErr>,
+}
+
+impl LoadModel for PyLoads {
+    fn loads(&mut self, t: f64, s: &RigidState, mass: f64) -> Result<Loads, DynError> {
+        let att = s.attitude();
+        let mut f = vector::add(&self.force_i, &att.rotate_vector(self.force_b));
+        f = vector::add(&f, &vector::scale(&self.gravity_i, mass));
+        if let Some(mu) = self.mu {
+            let r = vector::norm(&s.r_i);
+            if r == 0.0 {
+                return Err(DynError::Model(format!("point-mass gravity at r = 0 (t = {t})")));
+            }
+            f = vector::add(&f, &vector::scale(&s.r_i, -mu * mass / (r * r * r)));
+        }
+        let mut tau = self.torque_b;
+        if let Some(cb) = &self.callable {
+            let y = s.to_array();
+            let res: PyResult<(Vec3<f64>, Vec3<f64>)> = Python::attach(|py| {
+                let out = cb.bind(py).call1((t, PyArray1::from_slice(py, &y)))?;
+                let (fi, tb): (Bound<'_, PyAny>, Bound<'_, PyAny>) = out.extract().map_err(|_| {
+                    PyValueError::new_err("loads(t, state) must return (force_i, torque_b), two 3-vectors")
+                })?;
+                Ok((vec3_from(&fi, "loads: force_i")?, vec3_from(&tb, "loads: torque_b")?))
+            });
+            match res {
+                Ok((fi, tb)) => {
+                    f = vector::add(&f, &fi);
+                    tau = vector::add(&tau, &tb);
+                }
+                Err(e) => {
+                    self.error = Some(e);
+                    return Err(DynError::Model("python loads raised".into()));
+                }
+            }
+        }
+        Ok(Loads { force_i: f, torque_b: tau })
+    }
+}
+
+type RunOut<'py> = (Out<'py>, Out<'py>, Vec<(usize, f64, Out<'py>)>, Option<usize>, (usize, usize, usize));
+
+fn options(
+    method: &str,
+    rtol: f64,
+    atol: f64,
+    dt: Option<f64>,
+    max_step: f64,
+    max_steps: usize,
+    t_eval: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Options> {
+    let method = Method::parse(method).ok_or_else(|| {
+        PyValueError::new_err(format!("unknown method `{method}`; use 'rk4', 'rkmk4', 'rk45' or 'dop853'"))
+    })?;
+    let t_eval = match t_eval {
+        None => None,
+        Some(o) => {
+            let a = ro(o)?;
+            Some(a.as_slice().map_err(|_| PyValueError::new_err("`t_eval` must be 1-D"))?.to_vec())
+        }
+    };
+    Ok(Options { method, rtol, atol, dt, max_step, max_steps, t_eval })
+}
+
+/// Runs the solver on system `sys`, turning Python callback errors back into the original exception.
+#[allow(clippy::too_many_arguments)]
+fn run<'py, const N: usize, S, G>(
+    py: Python<'py>,
+    mut sys: S,
+    t_span: (f64, f64),
+    y0: [f64; N],
+    opts: &Options,
+    events: Vec<(Py<PyAny>, i8, bool)>,
+    callbacks: bool,
+    take_error: G,
+) -> PyResult<RunOut<'py>>
+where
+    S: OdeSystem<N> + Send,
+    G: FnOnce(&mut S) -> Option<PyErr>,
+{
+    let ev_error: Mutex<Option<PyErr>> = Mutex::new(None);
+    let callbacks = callbacks || !events.is_empty();
+    let result = {
+        let mut evs: Vec<Event<'_, N>> = events
+            .iter()
+            .map(|(g, dir, term)| {
+                let err = &ev_error;
+                Event::new(
+                    move |t, y: &[f64; N]| {
+                        Python::attach(|py| -> PyResult<f64> {
+                            g.bind(py).call1((t, PyArray1::from_slice(py, y)))?.extract::<f64>()
+                        })
+                        .map_err(|e| {
+                            *err.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+                            DynError::Model("python event raised".into())
+                        })
+                    },
+                    *dir,
+                    *term,
+                )
+            })
+            .collect();
+        let mut work =
+            || std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| solve(&mut sys, t_span, y0, opts, &mut evs)));
+        if callbacks {
+            work()
+        } else {
+            drop(evs);
+            py.detach(|| {
+                let mut none: Vec<Event<'_, N>> = Vec::new();
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| solve(&mut sys, t_span, y0, opts, &mut none)))
+            })
+        }
+    };
+    let sol: Solution<N> = match result {
+        Err(_) => return Err(PyRuntimeError::new_err("internal error in the propagator (please report)")),
+        Ok(Err(e)) => {
+            if let Some(pe) = take_error(&mut sys) {
+                return Err(pe);
+            }
+            if let Some(pe) = ev_error.lock().unwrap_or_else(|p| p.into_inner()).take() {
+                return Err(pe);
+            }
+            return Err(dyn_err(e));
+        }
+        Ok(Ok(s)) => s,
+    };
+    let n = sol.t.len();
+    let t = to_py(py, sol.t, &[n])?;
+    let y = to_py(py, sol.y.into_iter().flatten().collect(), &[n, N])?;
+    let mut events_out = Vec::with_capacity(sol.events.len());
+    for e in sol.events {
+        events_out.push((e.index, e.t, to_py(py, e.y.to_vec(), &[N])?));
+    }
+    Ok((t, y, events_out, sol.terminated_by, (sol.n_rhs, sol.n_steps, sol.n_rejected)))
+}
+
+fn arr<const K: usize>(o: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; K]> {
+    let a = ro(o)?;
+    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("`{name}` must be contiguous")))?;
+    if s.len() != K {
+        return Err(PyValueError::new_err(format!("`{name}` must have {K} elements, got shape {:?}", a.shape())));
+    }
+    if s.iter().any(|x| !x.is_finite()) {
+        return Err(PyValueError::new_err(format!("`{name}` contains NaN or infinity")));
+    }
+    Ok(core::array::from_fn(|i| s[i]))
+}
+
+fn mat3(o: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3<f64>> {
+    let a = ro(o)?;
+    if a.shape() != [3, 3] {
+        return Err(PyValueError::new_err(format!("`{name}` must have shape (3, 3), got {:?}", a.shape())));
+    }
+    let s: [f64; 9] = arr(o, name)?;
+    Ok([[s[0], s[1], s[2]], [s[3], s[4], s[5]], [s[6], s[7], s[8]]])
+}
+
+/// Propagates one of the attitude systems: "quaternion" (state q, ω), "dcm" (A row-major, ω), "euler"
+/// (yaw, pitch, roll, ω), or "sixdof" (r, v, q, ω). Returns (t, y, events, terminated_by, (n_rhs, n_steps,
+/// n_rejected)).
+#[pyfunction]
+#[pyo3(signature = (system, inertia, y0, t_span, method, rtol, atol, dt, max_step, max_steps, stabilization,
+    t_eval=None, torque_b=None, torque_ref=None, torque_fn=None, mass=1.0, mu=None, gravity_i=None, force_b=None,
+    force_i=None, loads_fn=None, events=Vec::new()))]
+#[allow(clippy::too_many_arguments)]
+pub fn propagate<'py>(
+    py: Python<'py>,
+    system: &str,
+    inertia: &Bound<'py, PyAny>,
+    y0: &Bound<'py, PyAny>,
+    t_span: (f64, f64),
+    method: &str,
+    rtol: f64,
+    atol: f64,
+    dt: Option<f64>,
+    max_step: f64,
+    max_steps: usize,
+    stabilization: f64,
+    t_eval: Option<&Bound<'py, PyAny>>,
+    torque_b: Option<&Bound<'py, PyAny>>,
+    torque_ref: Option<&Bound<'py, PyAny>>,
+    torque_fn: Option<Py<PyAny>>,
+    mass: f64,
+    mu: Option<f64>,
+    gravity_i: Option<&Bound<'py, PyAny>>,
+    force_b: Option<&Bound<'py, PyAny>>,
+    force_i: Option<&Bound<'py, PyAny>>,
+    loads_fn: Option<Py<PyAny>>,
+    events: Vec<(Py<PyAny>, i8, bool)>,
+) -> PyResult<RunOut<'py>> {
+    let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
+    let opts = options(method, rtol, atol, dt, max_step, max_steps, t_eval)?;
+    if !stabilization.is_finite() || stabilization < 0.0 {
+        return Err(PyValueError::new_err("`stabilization` must be a finite gain >= 0 (1/s)"));
+    }
+    let v3 = |o: Option<&Bound<'py, PyAny>>, name: &str| {
+        o.map(|o| arr::<3>(o, name)).transpose().map(|v| v.unwrap_or([0.0; 3]))
+    };
+    let has_torque_fn = torque_fn.is_some();
+    let torque = match torque_fn {
+        Some(f) => PyTorque::Callable { f, error: None },
+        None => PyTorque::Constant { body: v3(torque_b, "torque_b")?, reference: v3(torque_ref, "torque_ref")? },
+    };
+    let take = |e: &mut Option<PyErr>| e.take();
+    match system {
+        "quaternion" => {
+            let y: [f64; 7] = arr(y0, "y0")?;
+            let sys = AttitudeOde { body, torque, stabilization };
+            run(py, sys, t_span, y, &opts, events, has_torque_fn, |s| match &mut s.torque {
+                PyTorque::Callable { error, .. } => take(error),
+                _ => None,
+            })
+        }
+        "dcm" => {
+            let y: [f64; 12] = arr(y0, "y0")?;
+            run(py, DcmOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| match &mut s.torque {
+                PyTorque::Callable { error, .. } => take(error),
+                _ => None,
+            })
+        }
+        "euler" => {
+            let y: [f64; 6] = arr(y0, "y0")?;
+            run(py, EulerAngleOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| match &mut s.torque {
+                PyTorque::Callable { error, .. } => take(error),
+                _ => None,
+            })
+        }
+        "sixdof" => {
+            let y: [f64; 13] = arr(y0, "y0")?;
+            if has_torque_fn {
+                return Err(PyValueError::new_err("6-DOF takes torques through `loads`, not `torque`"));
+            }
+            let loads = PyLoads {
+                mu,
+                gravity_i: v3(gravity_i, "gravity_i")?,
+                force_b: v3(force_b, "force_b")?,
+                force_i: v3(force_i, "force_i")?,
+                torque_b: v3(torque_b, "torque_b")?,
+                callable: loads_fn,
+                error: None,
+            };
+            let cb = loads.callable.is_some();
+            let sys = SixDofOde::new(mass, body, loads, stabilization).map_err(dyn_err)?;
+            run(py, sys, t_span, y, &opts, events, cb, |s| s.loads.error.take())
+        }
+        _ => Err(PyValueError::new_err(format!(
+            "unknown system `{system}`; use 'quaternion', 'dcm', 'euler' or 'sixdof'"
+        ))),
+    }
+}
+
+fn times(t: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let a = ro(t)?;
+    let s = a.as_slice().map_err(|_| PyValueError::new_err("`t` must be contiguous"))?.to_vec();
+    if s.iter().any(|x| !x.is_finite()) {
+        return Err(PyValueError::new_err("`t` contains NaN or infinity"));
+    }
+    Ok(s)
+}
+
+/// Axisymmetric torque-free closed form: (q_nb (N, 4) scalar-first, ω_b (N, 3), body precession rate λ,
+/// inertial precession rate, nutation angle).
+#[pyfunction]
+pub fn torque_free_axisymmetric<'py>(
+    py: Python<'py>,
+    i_t: f64,
+    i_a: f64,
+    omega0_b: [f64; 3],
+    q0_nb: [f64; 4],
+    t: &Bound<'py, PyAny>,
+) -> PyResult<(Out<'py>, Out<'py>, f64, f64, f64)> {
+    let q0 = initial_quaternion(q0_nb).map_err(dyn_err)?;
+    let o = AxisymmetricTorqueFree::new(i_t, i_a, omega0_b, q0).map_err(dyn_err)?;
+    let ts = times(t)?;
+    let mut q = Vec::with_capacity(4 * ts.len());
+    let mut w = Vec::with_capacity(3 * ts.len());
+    for &ti in &ts {
+        q.extend_from_slice(&o.q_nb(ti).to_array());
+        w.extend_from_slice(&o.omega_b(ti));
+    }
+    Ok((
+        to_py(py, q, &[ts.len(), 4])?,
+        to_py(py, w, &[ts.len(), 3])?,
+        o.body_precession_rate(),
+        o.inertial_precession_rate(),
+        o.nutation_angle(),
+    ))
+}
+
+/// Asymmetric torque-free closed form (Jacobi): (ω_b (N, 3), period 4K/r, parameter m = k²).
+#[pyfunction]
+pub fn torque_free_jacobi<'py>(
+    py: Python<'py>,
+    moments: [f64; 3],
+    omega0_b: [f64; 3],
+    t: &Bound<'py, PyAny>,
+) -> PyResult<(Out<'py>, f64, f64)> {
+    let o = JacobiTorqueFree::new(moments, omega0_b).map_err(dyn_err)?;
+    let ts = times(t)?;
+    let w: Vec<f64> = ts.iter().flat_map(|&ti| o.omega_b(ti)).collect();
+    Ok((to_py(py, w, &[ts.len(), 3])?, o.period(), o.parameter()))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(mp_primitive, m)?)?;
+    m.add_function(wrap_pyfunction!(mp_new, m)?)?;
+    m.add_function(wrap_pyfunction!(mp_combine, m)?)?;
+    m.add_function(wrap_pyfunction!(mp_subtract, m)?)?;
+    m.add_function(wrap_pyfunction!(mp_placed, m)?)?;
+    m.add_function(wrap_pyfunction!(mp_inertia_about, m)?)?;
+    m.add_function(wrap_pyfunction!(mp_from_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(mp_principal, m)?)?;
+    m.add_function(wrap_pyfunction!(propagate, m)?)?;
+    m.add_function(wrap_pyfunction!(torque_free_axisymmetric, m)?)?;
+    m.add_function(wrap_pyfunction!(torque_free_jacobi, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,498 @@
+"""quatdyn.dynamics: mass properties, attitude and 6-DOF propagation, torque-free closed forms.
+
+Conventions (CONVENTIONS.md): quaternions scalar-first (w, x, y, z), Hamilton product; ``q`` (or ``q_nb``) rotates
+body vectors into the reference frame, v_ref = q ⊗ v_b ⊗ q*; ``omega_b`` is the body rate relative to the reference
+frame in body axes (rad/s); inertia about the CG in body axes (kg·m²); SI units throughout.
+
+Each propagation is one call into Rust. Python callables (torques, loads, events) are accepted for prototyping;
+they are called several times per step with the GIL held, so such runs are much slower than the built-in models.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _quatdyn as _k
+from ._quaternion import Quaternion
+
+__all__ = [
+    "AttitudeResult",
+    "MassProperties",
+    "PrincipalAxes",
+    "SixDofResult",
+    "kinematics_accuracy",
+    "simulate",
+    "simulate_attitude",
+    "stop_below_radius",
+    "torque_free_axisymmetric",
+    "torque_free_jacobi",
+]
+
+F64 = NDArray[np.float64]
+_METHODS = ("rk4", "rkmk4", "rk45", "dop853")
+
+
+def _vec(x: ArrayLike, n: int, name: str) -> F64:
+    a = np.asarray(x, dtype=np.float64)
+    if a.shape != (n,):
+        raise ValueError(f"Expected `{name}` to have shape ({n},), got {a.shape}.")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"`{name}` contains NaN or infinity.")
+    return a
+
+
+def _quat_wxyz(q: Any, name: str = "q0") -> F64:
+    if isinstance(q, Quaternion):
+        q = np.concatenate([np.atleast_1d(q.scalar), q.vector])
+    a = _vec(q, 4, name)
+    n = float(np.linalg.norm(a))
+    if n == 0.0:
+        raise ValueError(f"`{name}` has zero norm.")
+    return a / n
+
+
+def _rad(x: float, deg: bool) -> float:
+    return math.radians(x) if deg else float(x)
+
+
+@dataclass(frozen=True)
+class PrincipalAxes:
+    """Principal moments (ascending, kg·m²) and the rotation q_bp from principal to body axes.
+
+    ``axes_b[:, k]`` is principal axis k in body axes; J_b = axes_b @ diag(moments) @ axes_b.T.
+    """
+
+    moments: F64
+    q_bp: Quaternion
+    axes_b: F64
+
+
+class MassProperties:
+    """Mass (kg), centre of gravity ``cg_b`` (m) and inertia about the CG ``inertia_cg_b`` (kg·m²) in one body frame.
+
+    ``a + b`` combines parts (parallel-axis theorem), ``a - b`` removes a cut-out, ``placed`` moves/rotates a part
+    into another frame. Primitives are built in a local frame with the symmetry axis +z. Every constructor validates
+    the result (positive mass; symmetric, positive semi-definite inertia obeying the triangle inequality).
+    """
+
+    __slots__ = ("_m", "_cg", "_j", "frame")
+
+    def __init__(self, mass: float, cg_b: ArrayLike = (0.0, 0.0, 0.0), inertia_cg_b: ArrayLike | None = None, *,
+                 frame: str = "body") -> None:
+        j = np.zeros((3, 3)) if inertia_cg_b is None else np.asarray(inertia_cg_b, dtype=np.float64)
+        if j.shape != (3, 3):
+            raise ValueError(f"Expected `inertia_cg_b` to have shape (3, 3), got {j.shape}.")
+        cg = _vec(cg_b, 3, "cg_b")
+        self._set(_k.mp_new(float(mass), cg.tolist(), j.tolist()))
+        self.frame = frame
+
+    def _set(self, raw: tuple[float, Sequence[float], Sequence[Sequence[float]]]) -> None:
+        self._m = float(raw[0])
+        self._cg = np.array(raw[1], dtype=np.float64)
+        self._j = np.array(raw[2], dtype=np.float64)
+        self._cg.flags.writeable = False
+        self._j.flags.writeable = False
+
+    @classmethod
+    def _raw(cls, raw: tuple[float, Sequence[float], Sequence[Sequence[float]]], frame: str) -> MassProperties:
+        obj = cls.__new__(cls)
+        obj._set(raw)
+        obj.frame = frame
+        return obj
+
+    def _tuple(self) -> tuple[float, list[float], list[list[float]]]:
+        return (self._m, self._cg.tolist(), self._j.tolist())
+
+    @property
+    def mass(self) -> float:
+        return self._m
+
+    @property
+    def cg_b(self) -> F64:
+        return self._cg
+
+    @property
+    def inertia_cg_b(self) -> F64:
+        return self._j
+
+    def __repr__(self) -> str:
+        pa = self.principal_axes()
+        return (f"MassProperties(mass={self._m:.6g} kg, cg_b={np.array2string(self._cg, precision=6)} m, "
+                f"principal moments={np.array2string(pa.moments, precision=6)} kg m^2, frame={self.frame!r})")
+
+    def _same_frame(self, other: MassProperties) -> None:
+        if not isinstance(other, MassProperties):
+            raise TypeError(f"can only combine MassProperties, not {type(other).__name__}")
+        if other.frame != self.frame:
+            raise ValueError(f"parts are in different frames ({self.frame!r} and {other.frame!r}); place them first")
+
+    def __add__(self, other: MassProperties) -> MassProperties:
+        self._same_frame(other)
+        return MassProperties._raw(_k.mp_combine([self._tuple(), other._tuple()]), self.frame)
+
+    def __sub__(self, other: MassProperties) -> MassProperties:
+        self._same_frame(other)
+        return MassProperties._raw(_k.mp_subtract(self._tuple(), other._tuple()), self.frame)
+
+    @staticmethod
+    def sum(parts: Sequence[MassProperties]) -> MassProperties:
+        if not parts:
+            raise ValueError("no parts to combine")
+        for p in parts[1:]:
+            parts[0]._same_frame(p)
+        return MassProperties._raw(_k.mp_combine([p._tuple() for p in parts]), parts[0].frame)
+
+    def placed(self, q_ab: Any = (1.0, 0.0, 0.0, 0.0), origin_a: ArrayLike = (0.0, 0.0, 0.0), *,
+               frame: str = "body") -> MassProperties:
+        """This part expressed in frame ``frame`` (a): q_ab rotates this part's axes into a (scalar-first or a
+        ``Quaternion``), ``origin_a`` is where this part's origin sits in a (m)."""
+        q = _quat_wxyz(q_ab, "q_ab")
+        return MassProperties._raw(_k.mp_placed(self._tuple(), q.tolist(), _vec(origin_a, 3, "origin_a").tolist()),
+                                   frame)
+
+    def translated(self, offset: ArrayLike) -> MassProperties:
+        return self.placed((1.0, 0.0, 0.0, 0.0), offset, frame=self.frame)
+
+    def inertia_about(self, point_b: ArrayLike) -> F64:
+        """Inertia tensor about a point of the body frame (parallel-axis theorem), kg·m²."""
+        return np.array(_k.mp_inertia_about(self._tuple(), _vec(point_b, 3, "point_b").tolist()))
+
+    def principal_axes(self, rel_tol: float = 1e-9) -> PrincipalAxes:
+        """Principal moments ascending and axes as a right-handed rotation; moments within ``rel_tol`` of each
+        other are treated as equal and their axes chosen deterministically (see the Rust docs)."""
+        moments, q = _k.mp_principal(self._j.tolist(), float(rel_tol))
+        quat = Quaternion(np.array(q))
+        return PrincipalAxes(np.array(moments), quat, _axes_from(np.array(q)))
+
+    # primitives ------------------------------------------------------------------------------------------------
+    @classmethod
+    def _prim(cls, kind: str, params: Sequence[float], frame: str) -> MassProperties:
+        return cls._raw(_k.mp_primitive(kind, [float(p) for p in params]), frame)
+
+    @classmethod
+    def point_mass(cls, mass: float, position: ArrayLike = (0.0, 0.0, 0.0), *, frame: str = "body") -> MassProperties:
+        return cls._prim("point_mass", [mass, *_vec(position, 3, "position")], frame)
+
+    @classmethod
+    def solid_sphere(cls, mass: float, radius: float, *, frame: str = "body") -> MassProperties:
+        """I = 2/5 m r² (Meriam & Kraige, Dynamics, Table D/4)."""
+        return cls._prim("solid_sphere", [mass, radius], frame)
+
+    @classmethod
+    def spherical_shell(cls, mass: float, radius: float, *, frame: str = "body") -> MassProperties:
+        """Thin shell, I = 2/3 m r²."""
+        return cls._prim("spherical_shell", [mass, radius], frame)
+
+    @classmethod
+    def solid_cylinder(cls, mass: float, radius: float, length: float, *, frame: str = "body") -> MassProperties:
+        """Centred at the origin, axis z: I_zz = m r²/2, I_xx = m(3r² + L²)/12."""
+        return cls._prim("solid_cylinder", [mass, radius, length], frame)
+
+    @classmethod
+    def thin_disk(cls, mass: float, radius: float, *, frame: str = "body") -> MassProperties:
+        return cls._prim("thin_disk", [mass, radius], frame)
+
+    @classmethod
+    def solid_cone(cls, mass: float, base_radius: float, height: float, *, frame: str = "body") -> MassProperties:
+        """Apex at the origin, base at z = h."""
+        return cls._prim("solid_cone", [mass, base_radius, height], frame)
+
+    @classmethod
+    def conical_shell(cls, mass: float, base_radius: float, height: float, *, frame: str = "body") -> MassProperties:
+        """Thin lateral surface without base, apex at the origin, rim at z = h."""
+        return cls._prim("conical_shell", [mass, base_radius, height], frame)
+
+    @classmethod
+    def conical_frustum_shell(cls, mass: float, half_angle: float, s1: float, s2: float, *, deg: bool = False,
+                              frame: str = "body") -> MassProperties:
+        """Conical surface between slant distances s1 < s2 from the (virtual) apex at the origin."""
+        return cls._prim("conical_frustum_shell", [mass, _rad(half_angle, deg), s1, s2], frame)
+
+    @classmethod
+    def conical_shell_patch(cls, areal_density: float, half_angle: float, s1: float, s2: float, phi1: float,
+                            phi2: float, *, deg: bool = False, frame: str = "body") -> MassProperties:
+        """A window cut from a conical shell: slant s ∈ [s1, s2], azimuth φ ∈ [φ1, φ2] from +x towards +y;
+        ``areal_density`` in kg/m²; ``deg`` applies to the half-angle and the azimuths."""
+        return cls._prim("conical_shell_patch",
+                         [areal_density, _rad(half_angle, deg), s1, s2, _rad(phi1, deg), _rad(phi2, deg)], frame)
+
+    @classmethod
+    def spherical_shell_zone(cls, areal_density: float, radius: float, theta1: float, theta2: float, *,
+                             deg: bool = False, frame: str = "body") -> MassProperties:
+        """Zone of a thin spherical shell between polar angles θ1 < θ2 from +z (a nose cap for θ1 = 0)."""
+        return cls._prim("spherical_shell_zone", [areal_density, radius, _rad(theta1, deg), _rad(theta2, deg)],
+                         frame)
+
+    @classmethod
+    def from_mass_elements(cls, masses: ArrayLike, points: ArrayLike, *, frame: str = "body") -> MassProperties:
+        """Seed 001's inertia integral M = Σ((xᵀx)I − xxᵀ)mᵢ over mass elements (mᵢ, xᵢ), x from the CG: use it
+        with quadrature or Monte Carlo samples of any density to check a closed form."""
+        return cls._raw(_k.mp_from_elements(np.asarray(masses, dtype=np.float64),
+                                            np.asarray(points, dtype=np.float64)), frame)
+
+
+def _axes_from(q: F64) -> F64:
+    w, x, y, z = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def _inertia(inertia: Any) -> F64:
+    if isinstance(inertia, MassProperties):
+        return np.array(inertia.inertia_cg_b)
+    j = np.asarray(inertia, dtype=np.float64)
+    if j.shape == (3,):
+        j = np.diag(j)
+    if j.shape != (3, 3):
+        raise ValueError(f"Expected `inertia` to have shape (3, 3) or (3,) (principal moments), got {j.shape}.")
+    return np.ascontiguousarray(j)
+
+
+def _events(events: Sequence[Callable[..., float]]) -> list[tuple[Callable[..., float], int, bool]]:
+    out = []
+    for e in events:
+        if not callable(e):
+            raise TypeError("events must be callables g(t, y) with optional attributes `terminal`, `direction`")
+        d = getattr(e, "direction", 0)
+        out.append((e, int(np.sign(d)), bool(getattr(e, "terminal", False))))
+    return out
+
+
+def _common(method: str, dt: float | None, t_span: Sequence[float]) -> tuple[str, tuple[float, float]]:
+    m = method.lower()
+    if m not in _METHODS:
+        raise ValueError(f"unknown method {method!r}; use one of {', '.join(_METHODS)}")
+    if m in ("rk4", "rkmk4") and dt is None:
+        raise ValueError(f"method {method!r} is fixed-step: give `dt`")
+    if len(t_span) != 2:
+        raise ValueError("`t_span` must be (t_start, t_end)")
+    return m, (float(t_span[0]), float(t_span[1]))
+
+
+@dataclass
+class EventRecord:
+    """A located event: which event (index into ``events``), when, and the state there."""
+
+    index: int
+    t: float
+    y: F64
+
+
+@dataclass
+class AttitudeResult:
+    """Output of :func:`simulate_attitude`: ``t`` (N,), ``q`` (N, 4) scalar-first as integrated (its norm shows
+    the integrator's drift), ``omega_b`` (N, 3), ``energy`` (N,) J, ``momentum_ref`` (N, 3) kg·m²/s in the
+    reference frame, and the located ``events``."""
+
+    t: F64
+    q: F64
+    omega_b: F64
+    energy: F64
+    momentum_ref: F64
+    events: list[EventRecord] = field(default_factory=list)
+    terminated_by: int | None = None
+    nfev: int = 0
+    n_steps: int = 0
+    n_rejected: int = 0
+
+    @property
+    def quaternion(self) -> Quaternion:
+        return Quaternion(self.q)
+
+    @property
+    def q_norm_error(self) -> F64:
+        return np.linalg.norm(self.q, axis=1) - 1.0
+
+
+def _energy_momentum(j: F64, q: F64, w: F64) -> tuple[F64, F64]:
+    h_b = w @ j.T
+    energy = 0.5 * np.einsum("ij,ij->i", w, h_b)
+    momentum = _k.q_rotate(np.ascontiguousarray(q), np.ascontiguousarray(h_b), False)
+    return energy, np.asarray(momentum)
+
+
+def simulate_attitude(inertia: Any, q0: Any, omega0: ArrayLike, t_span: Sequence[float], *,
+                      torque: ArrayLike | Callable[[float, F64, F64], ArrayLike] | None = None,
+                      torque_frame: str = "body", method: str = "dop853", rtol: float = 1e-9, atol: float = 1e-12,
+                      dt: float | None = None, stabilization: float = 1.0, t_eval: ArrayLike | None = None,
+                      events: Sequence[Callable[[float, F64], float]] = (), max_step: float = math.inf,
+                      max_steps: int = 50_000_000) -> AttitudeResult:
+    """Propagates Euler's equations and q̇ = ½ q ⊗ (s, ω_b) with the stabilizing scalar s (gain ``stabilization``,
+    1/s; 0 disables it).
+
+    ``inertia`` (3, 3) about the CG in body axes, (3,) principal moments, or a :class:`MassProperties`; ``q0``
+    scalar-first body → reference (normalized); ``omega0`` body rates (rad/s). ``torque``: None, a constant
+    3-vector (in body axes, or in the reference frame with ``torque_frame="reference"``), or a callable
+    ``torque(t, q, omega_b) -> (3,)`` in body axes (slow path). ``method``: "rk4" or "rkmk4" (fixed step ``dt``;
+    rkmk4 keeps ‖q‖ = 1 by construction), "rk45" or "dop853" (adaptive, ``rtol``/``atol``; dense output at
+    ``t_eval``). ``events``: callables g(t, y) on the state y = [q, ω] with optional ``terminal`` and
+    ``direction`` attributes, as in scipy.
+    """
+    j = _inertia(inertia)
+    m, span = _common(method, dt, t_span)
+    y0 = np.concatenate([_quat_wxyz(q0), _vec(omega0, 3, "omega0")])
+    kw: dict[str, Any] = {}
+    if callable(torque):
+        kw["torque_fn"] = torque
+    elif torque is not None:
+        if torque_frame not in ("body", "reference"):
+            raise ValueError("`torque_frame` must be 'body' or 'reference'")
+        kw["torque_b" if torque_frame == "body" else "torque_ref"] = _vec(torque, 3, "torque")
+    te = None if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
+    t, y, ev, term, (nfev, nst, nrej) = _k.propagate(
+        "quaternion", j, y0, span, m, float(rtol), float(atol), dt, float(max_step), int(max_steps),
+        float(stabilization), t_eval=te, events=_events(events), **kw)
+    q, w = np.ascontiguousarray(y[:, :4]), np.ascontiguousarray(y[:, 4:])
+    energy, momentum = _energy_momentum(j, q, w)
+    return AttitudeResult(t, q, w, energy, momentum, [EventRecord(i, ti, yi) for i, ti, yi in ev], term, nfev, nst,
+                          nrej)
+
+
+@dataclass
+class SixDofResult:
+    """Output of :func:`simulate`: ``t`` (N,), ``r_i`` and ``v_i`` (N, 3) in the inertial frame (m, m/s),
+    ``q`` (N, 4) scalar-first body → inertial, ``omega_b`` (N, 3), ``y`` the raw (N, 13) state, ``events``."""
+
+    t: F64
+    r_i: F64
+    v_i: F64
+    q: F64
+    omega_b: F64
+    y: F64
+    events: list[EventRecord] = field(default_factory=list)
+    terminated_by: int | None = None
+    nfev: int = 0
+    n_steps: int = 0
+    n_rejected: int = 0
+
+
+def stop_below_radius(radius: float) -> Callable[[float, F64], float]:
+    """A terminal event for :func:`simulate`: |r_i| falls to ``radius`` (m) — e.g. impact on a spherical Earth."""
+
+    def g(t: float, y: F64) -> float:
+        return float(math.sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) - radius)
+
+    g.terminal = True  # type: ignore[attr-defined]
+    g.direction = -1  # type: ignore[attr-defined]
+    return g
+
+
+def simulate(mass: float, inertia: Any, r0: ArrayLike, v0: ArrayLike, q0: Any, omega0: ArrayLike,
+             t_span: Sequence[float], *, mu: float | None = None, gravity: ArrayLike | None = None,
+             force_b: ArrayLike | None = None, force_i: ArrayLike | None = None, torque_b: ArrayLike | None = None,
+             loads: Callable[[float, F64], tuple[ArrayLike, ArrayLike]] | None = None, method: str = "dop853",
+             rtol: float = 1e-9, atol: float = 1e-9, dt: float | None = None, stabilization: float = 1.0,
+             t_eval: ArrayLike | None = None, events: Sequence[Callable[[float, F64], float]] = (),
+             max_step: float = math.inf, max_steps: int = 50_000_000) -> SixDofResult:
+    """Full 6-DOF of a constant-mass rigid body in an inertial frame.
+
+    State y = [r_i (3), v_i (3), q (4, body → inertial), ω_b (3)]. Loads add up: point-mass gravity ``mu``
+    (m³/s², e.g. 3.986004418e14 for the Earth), uniform ``gravity`` (m/s², inertial axes), constant ``force_b``
+    (body axes), ``force_i`` (inertial axes) and ``torque_b`` (about the CG, body axes), and an optional callable
+    ``loads(t, y) -> (force_i, torque_b)`` (slow path). Events as in :func:`simulate_attitude`, on the 13-state;
+    :func:`stop_below_radius` makes an impact event.
+    """
+    j = _inertia(inertia)
+    m, span = _common(method, dt, t_span)
+    y0 = np.concatenate([_vec(r0, 3, "r0"), _vec(v0, 3, "v0"), _quat_wxyz(q0), _vec(omega0, 3, "omega0")])
+    kw: dict[str, Any] = {}
+    for name, val in (("gravity_i", gravity), ("force_b", force_b), ("force_i", force_i), ("torque_b", torque_b)):
+        if val is not None:
+            kw[name] = _vec(val, 3, name)
+    if loads is not None:
+        if not callable(loads):
+            raise TypeError("`loads` must be a callable loads(t, y) -> (force_i, torque_b)")
+        kw["loads_fn"] = loads
+    te = None if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
+    t, y, ev, term, (nfev, nst, nrej) = _k.propagate(
+        "sixdof", j, y0, span, m, float(rtol), float(atol), dt, float(max_step), int(max_steps),
+        float(stabilization), t_eval=te, mass=float(mass), mu=mu, events=_events(events), **kw)
+    return SixDofResult(t, y[:, 0:3], y[:, 3:6], y[:, 6:10], y[:, 10:13], y,
+                        [EventRecord(i, ti, yi) for i, ti, yi in ev], term, nfev, nst, nrej)
+
+
+def torque_free_axisymmetric(i_t: float, i_a: float, omega0_b: ArrayLike, q0: Any, t: ArrayLike) -> dict[str, Any]:
+    """Closed-form torque-free motion of an axisymmetric body (symmetry axis = body z).
+
+    Returns ``q`` (N, 4) and ``omega_b`` (N, 3) at times ``t``, the body-frame precession rate
+    λ = (I_a − I_t)n/I_t, the inertial coning rate |h|/I_t and the nutation (space-cone half-) angle, rad.
+    """
+    q, w, lam, rate, nut = _k.torque_free_axisymmetric(float(i_t), float(i_a), _vec(omega0_b, 3, "omega0_b").tolist(),
+                                                       _quat_wxyz(q0).tolist(), np.asarray(t, dtype=np.float64))
+    return {"q": q, "omega_b": w, "body_precession_rate": lam, "inertial_precession_rate": rate,
+            "nutation_angle": nut}
+
+
+def torque_free_jacobi(moments: ArrayLike, omega0_b: ArrayLike, t: ArrayLike) -> dict[str, Any]:
+    """Jacobi elliptic solution for ω_b(t) of a torque-free asymmetric body (Landau & Lifshitz §37).
+
+    ``moments``: the three distinct principal moments along body x, y, z. Returns ``omega_b`` (N, 3), the period
+    4K(k)/r of ω (the intermediate-axis component changes sign twice per period) and the parameter m = k².
+    """
+    w, period, m = _k.torque_free_jacobi(_vec(moments, 3, "moments").tolist(), _vec(omega0_b, 3, "omega0_b").tolist(),
+                                         np.asarray(t, dtype=np.float64))
+    return {"omega_b": w, "period": period, "parameter": m}
+
+
+def _angle_between(q: F64, q_ref: F64) -> F64:
+    """Rotation angle of q_ref* ⊗ q (rad), by atan2 so that small angles keep full precision."""
+    conj = np.ascontiguousarray(q_ref * np.array([1.0, -1.0, -1.0, -1.0]))
+    d = np.asarray(_k.q_mul(conj, np.ascontiguousarray(q)))
+    return 2.0 * np.arctan2(np.linalg.norm(d[:, 1:], axis=1), np.abs(d[:, 0]))
+
+
+def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 3.0, i_a: float = 1.2,
+                        omega0_b: ArrayLike = (0.02, 0.5, 0.15), stabilization: float = 1.0) -> dict[str, Any]:
+    """Seed 001's "Why are quaternions more accurate": the same torque-free body propagated with fixed-step RK4 by
+    quaternions (with and without the stabilizing term), by a direction-cosine matrix (Ȧ = A·S(ω)) and by
+    yaw-pitch-roll angles, against the closed-form attitude of an axisymmetric body. The default body tumbles
+    end over end (mostly about body y), so the pitch angle passes through ±90° every revolution.
+
+    Returns ``t`` and, per method, ``attitude_error`` (rad) and ``constraint_error`` (‖q‖ − 1 for quaternions,
+    ‖AᵀA − I‖_F for the DCM; the Euler angles have none), plus ``pitch`` (rad) of the exact solution.
+    """
+    if not (math.isfinite(dt) and dt > 0 and math.isfinite(t_end) and t_end > dt):
+        raise ValueError(f"need 0 < dt < t_end, got dt = {dt}, t_end = {t_end}")
+    j = np.diag([i_t, i_t, i_a])
+    w0 = _vec(omega0_b, 3, "omega0_b")
+    q0 = np.array([1.0, 0.0, 0.0, 0.0])
+    t_eval = np.arange(0.0, t_end + 0.5 * dt, dt)
+    exact = torque_free_axisymmetric(i_t, i_a, w0, q0, t_eval)
+    out: dict[str, Any] = {"t": t_eval, "dt": dt}
+    span = (0.0, float(t_eval[-1]))
+    for name, k in (("quaternion", 0.0), ("quaternion_stabilized", stabilization)):
+        t, y, *_ = _k.propagate("quaternion", j, np.concatenate([q0, w0]), span, "rk4", 1e-9, 1e-12, dt, math.inf,
+                                50_000_000, k, t_eval=t_eval)
+        out[name] = {"attitude_error": _angle_between(y[:, :4], exact["q"]),
+                     "constraint_error": np.linalg.norm(y[:, :4], axis=1) - 1.0}
+    t, y, *_ = _k.propagate("dcm", j, np.concatenate([np.eye(3).ravel(), w0]), span, "rk4", 1e-9, 1e-12, dt,
+                            math.inf, 50_000_000, 0.0, t_eval=t_eval)
+    a = y[:, :9].reshape(-1, 3, 3)
+    ata = np.einsum("nki,nkj->nij", a, a) - np.eye(3)
+    q_dcm = _k.from_matrix(np.ascontiguousarray(a), False)
+    q_dcm = np.asarray(q_dcm)[:, [3, 0, 1, 2]]
+    out["dcm"] = {"attitude_error": _angle_between(q_dcm, exact["q"]),
+                  "constraint_error": np.linalg.norm(ata, axis=(1, 2))}
+    try:
+        t, y, *_ = _k.propagate("euler", j, np.concatenate([[0.0, 0.0, 0.0], w0]), span, "rk4", 1e-9, 1e-12, dt,
+                                math.inf, 50_000_000, 0.0, t_eval=t_eval)
+        n = len(t)
+        ypr = y[:, :3]
+        from ._rotation import Rotation
+        q_e = Rotation.from_euler("ZYX", ypr).as_quat(scalar_first=True)
+        err = np.full(len(t_eval), np.nan)
+        err[:n] = _angle_between(q_e, exact["q"][:n])
+        out["euler"] = {"attitude_error": err, "constraint_error": None}
+    except ValueError as e:  # the angles blew up at the ±90° pitch singularity
+        out["euler"] = {"attitude_error": np.full(len(t_eval), np.nan), "constraint_error": None, "failure": str(e)}
+    out["pitch"] = np.arcsin(np.clip(2 * (exact["q"][:, 0] * exact["q"][:, 2] - exact["q"][:, 3] * exact["q"][:, 1]),
+                                     -1, 1))
+    return out
