@@ -43,6 +43,7 @@ bench:
 
 bench-python: develop
 	$(PY) bench/python_peers.py
+	$(PY) bench/python_dynamics.py
 
 lint: develop
 	$(CARGO) fmt --all -- --check
