@@ -10,6 +10,7 @@ PY := $(VENV)/bin/python
 
 demo:
 	$(CARGO) run --quiet --release -p $(CORE) --example demo
+	$(CARGO) run --quiet --release -p quatdyn-dyn --example kinematics_accuracy
 
 test: test-rust nostd test-python
 
