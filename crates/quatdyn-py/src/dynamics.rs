@@ -137,6 +137,16 @@ fn vec3_from(o: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec3<f64>> {
     Ok([s[0], s[1], s[2]])
 }
 
+impl PyTorque {
+    /// The exception a Python torque raised, if any (taken once).
+    fn take_error(&mut self) -> Option<PyErr> {
+        match self {
+            PyTorque::Callable { error, .. } => error.take(),
+            PyTorque::Constant { .. } => None,
+        }
+    }
+}
+
 impl TorqueModel for PyTorque {
     fn torque_b(&mut self, t: f64, q: &Quaternion<f64>, w: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
         match self {
@@ -374,29 +384,19 @@ pub fn propagate<'py>(
         Some(f) => PyTorque::Callable { f, error: None },
         None => PyTorque::Constant { body: v3(torque_b, "torque_b")?, reference: v3(torque_ref, "torque_ref")? },
     };
-    let take = |e: &mut Option<PyErr>| e.take();
     match system {
         "quaternion" => {
             let y: [f64; 7] = arr(y0, "y0")?;
             let sys = AttitudeOde { body, torque, stabilization };
-            run(py, sys, t_span, y, &opts, events, has_torque_fn, |s| match &mut s.torque {
-                PyTorque::Callable { error, .. } => take(error),
-                _ => None,
-            })
+            run(py, sys, t_span, y, &opts, events, has_torque_fn, |s| s.torque.take_error())
         }
         "dcm" => {
             let y: [f64; 12] = arr(y0, "y0")?;
-            run(py, DcmOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| match &mut s.torque {
-                PyTorque::Callable { error, .. } => take(error),
-                _ => None,
-            })
+            run(py, DcmOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| s.torque.take_error())
         }
         "euler" => {
             let y: [f64; 6] = arr(y0, "y0")?;
-            run(py, EulerAngleOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| match &mut s.torque {
-                PyTorque::Callable { error, .. } => take(error),
-                _ => None,
-            })
+            run(py, EulerAngleOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| s.torque.take_error())
         }
         "sixdof" => {
             let y: [f64; 13] = arr(y0, "y0")?;
