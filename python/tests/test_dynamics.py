@@ -10,6 +10,8 @@ import sys
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 import quatdyn.dynamics as dyn
@@ -221,3 +223,31 @@ def test_cli_accuracy_writes_the_plot(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "quatdyn", "accuracy", "--dt", "-1", "--out", str(tmp_path)],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "error" in bad.stderr
+
+
+_coord = st.floats(-2.0, 2.0, allow_nan=False)
+_part = st.tuples(st.floats(0.1, 10.0), st.floats(0.05, 1.0), st.tuples(_coord, _coord, _coord))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(_part, min_size=3, max_size=3),
+       st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)).filter(
+           lambda q: sum(x * x for x in q) > 0.01))
+def test_composition_laws_and_placement_round_trip(parts, q):
+    a, b, c = (dyn.MassProperties.solid_sphere(m, r).translated(p) for m, r, p in parts)
+    left, right = (a + b) + c, a + (b + c)
+    assert left.mass == pytest.approx(right.mass, rel=1e-14)
+    assert np.allclose(left.cg_b, right.cg_b, atol=1e-12)
+    assert np.allclose(left.inertia_cg_b, right.inertia_cg_b, atol=1e-11 * np.abs(left.inertia_cg_b).max())
+    assert np.allclose((a + b).inertia_cg_b, (b + a).inertia_cg_b, rtol=1e-13, atol=1e-13)
+    # removing a part again gives the rest back
+    rest = left - c
+    assert np.allclose(rest.inertia_cg_b, (a + b).inertia_cg_b, atol=1e-9 * np.abs(left.inertia_cg_b).max())
+    qa = np.array(q) / np.linalg.norm(q)
+    there = left.placed(qa, (0.3, -0.2, 0.1), frame="a")
+    back = there.placed(qa * [1, -1, -1, -1], [0, 0, 0], frame="body").translated(
+        -np.asarray(dyn._k.q_rotate(np.ascontiguousarray(qa * [1, -1, -1, -1]), np.array([0.3, -0.2, 0.1]), False)))
+    assert np.allclose(back.cg_b, left.cg_b, atol=1e-12)
+    assert np.allclose(back.inertia_cg_b, left.inertia_cg_b, atol=1e-12 * np.abs(left.inertia_cg_b).max())
+    pa = there.principal_axes()
+    assert np.allclose(pa.moments, left.principal_axes().moments, rtol=1e-10, atol=1e-12)
