@@ -53,24 +53,6 @@ def euler_rhs(t, w, inertia):
     return [(i2 - i3) / i1 * w[1] * w[2], (i3 - i1) / i2 * w[2] * w[0], (i1 - i2) / i3 * w[0] * w[1]]
 
 
-def torque_free():
-    cases = [
-        # (moments along body x, y, z), omega0: near the major axis, near the minor axis, intermediate-axis flip
-        ([2.0, 3.0, 4.0], [0.3, 0.2, 1.5]),
-        ([4.0, 3.0, 2.0], [-0.2, 0.4, 1.1]),
-        ([1.0, 2.0, 3.0], [0.01, 2.0, 0.02]),
-        ([5.0, 2.5, 3.2], [0.7, -0.3, -0.9]),
-    ]
-    t = np.linspace(0.0, 100.0, 201)
-    out = []
-    for inertia, w0 in cases:
-        sol = solve_ivp(euler_rhs, (0, 100), w0, method="DOP853", rtol=1e-13, atol=1e-15, t_eval=t,
-                        args=(inertia,))
-        assert sol.success
-        out.append({"moments": inertia, "omega0": w0, "t": t.tolist(), "omega": sol.y.T.tolist()})
-    return out
-
-
 def hamilton(p, q):
     pw, px, py, pz = p
     qw, qx, qy, qz = q
@@ -97,6 +79,27 @@ def axisymmetric():
     assert sol.success
     return {"moments": inertia, "q0": q0.tolist(), "omega0": w0, "t": t.tolist(), "q": sol.y[:4].T.tolist(),
             "omega": sol.y[4:].T.tolist()}
+
+
+def torque_free():
+    cases = [
+        # (moments along body x, y, z), omega0: near the major axis, near the minor axis, intermediate-axis flip
+        ([2.0, 3.0, 4.0], [0.3, 0.2, 1.5]),
+        ([4.0, 3.0, 2.0], [-0.2, 0.4, 1.1]),
+        ([1.0, 2.0, 3.0], [0.01, 2.0, 0.02]),
+        ([5.0, 2.5, 3.2], [0.7, -0.3, -0.9]),
+    ]
+    t = np.linspace(0.0, 100.0, 201)
+    out = []
+    for inertia, w0 in cases:
+        q0 = np.array([0.3, -0.5, 0.7, 0.1])
+        q0 = q0 / np.linalg.norm(q0)
+        sol = solve_ivp(attitude_rhs, (0, 100), [*q0, *w0], method="DOP853", rtol=1e-13, atol=1e-15, t_eval=t,
+                        args=(inertia,))
+        assert sol.success
+        out.append({"moments": inertia, "omega0": w0, "q0": q0.tolist(), "t": t.tolist(),
+                    "omega": sol.y[4:].T.tolist(), "q": sol.y[:4].T.tolist()})
+    return out
 
 
 def main():

@@ -431,15 +431,19 @@ def torque_free_axisymmetric(i_t: float, i_a: float, omega0_b: ArrayLike, q0: An
             "nutation_angle": nut}
 
 
-def torque_free_jacobi(moments: ArrayLike, omega0_b: ArrayLike, t: ArrayLike) -> dict[str, Any]:
-    """Jacobi elliptic solution for ω_b(t) of a torque-free asymmetric body (Landau & Lifshitz §37).
+def torque_free_jacobi(moments: ArrayLike, omega0_b: ArrayLike, t: ArrayLike,
+                       q0: Any = (1.0, 0.0, 0.0, 0.0)) -> dict[str, Any]:
+    """Closed-form torque-free motion of an asymmetric body: ω_b(t) by Jacobi elliptic functions and the attitude by
+    Landau & Lifshitz's Euler angles about h (Mechanics §37), φ by quadrature of its analytic rate.
 
-    ``moments``: the three distinct principal moments along body x, y, z. Returns ``omega_b`` (N, 3), the period
-    4K(k)/r of ω (the intermediate-axis component changes sign twice per period) and the parameter m = k².
+    ``moments``: the three distinct principal moments along body x, y, z; ``q0`` the initial attitude
+    (scalar-first, body → reference). Returns ``omega_b`` (N, 3), ``q`` (N, 4), the period 4K(k)/r of ω (the
+    intermediate-axis component changes sign twice per period) and the parameter m = k².
     """
-    w, period, m = _k.torque_free_jacobi(_vec(moments, 3, "moments").tolist(), _vec(omega0_b, 3, "omega0_b").tolist(),
-                                         np.asarray(t, dtype=np.float64))
-    return {"omega_b": w, "period": period, "parameter": m}
+    w, q, period, m = _k.torque_free_jacobi(_vec(moments, 3, "moments").tolist(),
+                                            _vec(omega0_b, 3, "omega0_b").tolist(), np.asarray(t, dtype=np.float64),
+                                            _quat_wxyz(q0).tolist())
+    return {"omega_b": w, "q": q, "period": period, "parameter": m}
 
 
 def _angle_between(q: F64, q_ref: F64) -> F64:

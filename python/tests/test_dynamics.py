@@ -56,10 +56,13 @@ def test_jacobi_and_axisymmetric_closed_forms_match_scipy():
     t = np.linspace(0, 50, 101)
     w0 = np.array([0.3, -0.2, 1.5])
     j = np.diag([2.0, 3.0, 4.0])
-    ref = solve_ivp(euler_rhs, (0, 50), np.concatenate([[1, 0, 0, 0], w0]), method="DOP853", rtol=1e-13,
+    q0 = np.array([0.5, 0.5, -0.5, 0.5])
+    ref = solve_ivp(euler_rhs, (0, 50), np.concatenate([q0, w0]), method="DOP853", rtol=1e-13,
                     atol=1e-15, t_eval=t, args=(j,))
-    jac = dyn.torque_free_jacobi([2.0, 3.0, 4.0], w0, t)
+    jac = dyn.torque_free_jacobi([2.0, 3.0, 4.0], w0, t, q0=q0)
     assert np.max(np.abs(jac["omega_b"] - ref.y[4:].T)) < 1e-10
+    sign = np.sign(np.sum(jac["q"] * ref.y[:4].T, axis=1, keepdims=True))
+    assert np.max(np.abs(jac["q"] - sign * ref.y[:4].T)) < 1e-10
     assert 0 < jac["parameter"] < 1 and jac["period"] > 0
     ja = np.diag([3.0, 3.0, 1.2])
     w0 = np.array([0.4, -0.1, 12.0])

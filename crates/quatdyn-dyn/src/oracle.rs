@@ -88,6 +88,12 @@ impl AxisymmetricTorqueFree {
 /// s₂ = s₃·sign(I₃ − I₂) follow from substituting into them (sign slips in the text are the usual trap here).
 /// ω is periodic with period 4K(k)/r; the intermediate-axis component changes sign twice per period
 /// (the Dzhanibekov flip).
+///
+/// The attitude follows Landau & Lifshitz eqs. 37.13–37.16: with the reference z axis along h, the classical
+/// z-x-z Euler angles of the (relabelled) body are θ = acos(I₃ω₃/M), ψ = atan2(I₁ω₁, I₂ω₂) and
+/// φ̇ = M(I₁ω₁² + I₂ω₂²)/(I₁²ω₁² + I₂²ω₂²). φ is integrated by composite Gauss–Legendre quadrature of that
+/// analytic rate (64 panels × 8 nodes per period, the period's increment reused), where van Zon & Schofield
+/// (2007, J. Comput. Phys. 225) evaluate the same integral through the elliptic integral of the third kind.
 #[derive(Clone, Copy, Debug)]
 pub struct JacobiTorqueFree {
     /// rows: canonical axis i = Σⱼ p[i][j]·user axis j
@@ -99,8 +105,43 @@ pub struct JacobiTorqueFree {
     m: f64,
     tau0: f64,
     steady: Option<Vec3<f64>>,
+    /// canonical moments (I₁, I₂, I₃) of the relabelled axes
+    ic: [f64; 3],
+    q0_nb: UnitQuaternion<f64>,
+    /// rotation from the h-aligned frame to n, and from user body axes to canonical axes
+    q_nh: UnitQuaternion<f64>,
+    q_cu: UnitQuaternion<f64>,
+    /// φ increment over one period of ω
+    phi_per_period: f64,
     pub energy: f64,
     pub momentum_sq: f64,
+}
+
+/// Gauss–Legendre nodes and weights on [−1, 1] by Newton's iteration on P_n (Abramowitz & Stegun 25.4.29).
+fn gauss_legendre<const N: usize>() -> ([f64; N], [f64; N]) {
+    let mut x = [0.0; N];
+    let mut w = [0.0; N];
+    for i in 0..N {
+        let mut z = (core::f64::consts::PI * (i as f64 + 0.75) / (N as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, z);
+            for k in 2..=N {
+                let p2 = ((2 * k - 1) as f64 * z * p1 - (k - 1) as f64 * p0) / k as f64;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = N as f64 * (z * p1 - p0) / (z * z - 1.0);
+            let dz = p1 / dp;
+            z -= dz;
+            if dz.abs() < 1e-16 {
+                break;
+            }
+        }
+        x[i] = z;
+        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+    }
+    (x, w)
 }
 
 impl JacobiTorqueFree {
@@ -132,6 +173,11 @@ impl JacobiTorqueFree {
             m: 0.0,
             tau0: 0.0,
             steady: None,
+            ic: [0.0; 3],
+            q0_nb: UnitQuaternion::identity(),
+            q_nh: UnitQuaternion::identity(),
+            q_cu: UnitQuaternion::identity(),
+            phi_per_period: 0.0,
             energy,
             momentum_sq,
         };
@@ -165,7 +211,75 @@ impl JacobiTorqueFree {
         }
         let phi0 = (w[1] / (s2 * a2)).atan2(w[0] / a1);
         let tau0 = ellip_f(phi0, m);
-        Ok(Self { p, amp: [a1, a2, a3], s2, s3, rate, m, tau0, ..base })
+        let q_cu = UnitQuaternion::from_matrix_unchecked(&p);
+        let mut out = Self { p, amp: [a1, a2, a3], s2, s3, rate, m, tau0, ic: [i1, i2, i3], q_cu, ..base };
+        if out.period().is_finite() {
+            out.phi_per_period = out.phi_integral(0.0, out.period());
+        }
+        Ok(out.with_attitude(UnitQuaternion::identity()))
+    }
+
+    /// The same motion starting from attitude `q0_nb` at t = 0 (the default is the identity).
+    pub fn with_attitude(mut self, q0_nb: UnitQuaternion<f64>) -> Self {
+        self.q0_nb = q0_nb;
+        if self.steady.is_none() {
+            let q_hc0 = self.q_hc(0.0, 0.0);
+            self.q_nh = q0_nb * self.q_cu.inverse() * q_hc0.inverse();
+        }
+        self
+    }
+
+    fn omega_c(&self, t: f64) -> Vec3<f64> {
+        let (sn, cn, dn) = jacobi_sn_cn_dn(self.rate * t + self.tau0, self.m);
+        [self.amp[0] * cn, self.s2 * self.amp[1] * sn, self.s3 * self.amp[2] * dn]
+    }
+
+    /// Landau & Lifshitz eq. 37.16: φ̇ = M(I₁ω₁² + I₂ω₂²)/(I₁²ω₁² + I₂²ω₂²).
+    fn phi_dot(&self, t: f64) -> f64 {
+        let w = self.omega_c(t);
+        let [i1, i2, _] = self.ic;
+        self.momentum_sq.sqrt() * (i1 * w[0] * w[0] + i2 * w[1] * w[1]) / ((i1 * w[0]).powi(2) + (i2 * w[1]).powi(2))
+    }
+
+    fn phi_integral(&self, a: f64, b: f64) -> f64 {
+        let (x, wt) = gauss_legendre::<8>();
+        let period = self.period();
+        // on the separatrix (infinite period) panels follow the time scale 1/r of the elliptic argument
+        let scale = if period.is_finite() { period } else { 4.0 / self.rate };
+        let panels = ((b - a).abs() / scale * 64.0).ceil().max(1.0) as usize;
+        let h = (b - a) / panels as f64;
+        let mut sum = 0.0;
+        for k in 0..panels {
+            let mid = a + (k as f64 + 0.5) * h;
+            for (xi, wi) in x.iter().zip(&wt) {
+                sum += wi * self.phi_dot(mid + 0.5 * h * xi);
+            }
+        }
+        0.5 * h * sum
+    }
+
+    /// q_hc: canonical body axes → h-aligned frame, intrinsic z-x-z (φ, θ, ψ) (Landau & Lifshitz eq. 37.13).
+    fn q_hc(&self, t: f64, phi: f64) -> UnitQuaternion<f64> {
+        let w = self.omega_c(t);
+        let h = [self.ic[0] * w[0], self.ic[1] * w[1], self.ic[2] * w[2]];
+        let theta = (h[0] * h[0] + h[1] * h[1]).sqrt().atan2(h[2]);
+        let psi = h[0].atan2(h[1]);
+        UnitQuaternion::from_orbit_angles(phi, theta, psi).unwrap_or(UnitQuaternion::identity())
+    }
+
+    /// Attitude q_nb(t) (body → inertial) for the initial attitude given by [`with_attitude`](Self::with_attitude).
+    pub fn q_nb(&self, t: f64) -> UnitQuaternion<f64> {
+        if let Some(w) = self.steady {
+            return self.q0_nb * UnitQuaternion::exp_map(&vector::scale(&w, t));
+        }
+        let period = self.period();
+        let phi = if period.is_finite() {
+            let n = (t / period).floor();
+            n * self.phi_per_period + self.phi_integral(0.0, t - n * period)
+        } else {
+            self.phi_integral(0.0, t)
+        };
+        self.q_nh * self.q_hc(t, phi) * self.q_cu
     }
 
     /// Body rates at time t (principal axes, the user's axis order).
@@ -173,8 +287,7 @@ impl JacobiTorqueFree {
         if let Some(w) = self.steady {
             return w;
         }
-        let (sn, cn, dn) = jacobi_sn_cn_dn(self.rate * t + self.tau0, self.m);
-        let wc = [self.amp[0] * cn, self.s2 * self.amp[1] * sn, self.s3 * self.amp[2] * dn];
+        let wc = self.omega_c(t);
         // user = Pᵀ·canonical
         core::array::from_fn(|j| (0..3).map(|i| self.p[i][j] * wc[i]).sum())
     }

@@ -149,6 +149,17 @@ fn jacobi_solution_matches_scipy_dop853_and_ours_matches_it_to_1e_10() {
             worst_ours = worst_ours.max(norm3([y[4], y[5], y[6]], w_cf));
         }
         assert!(worst_ref < 1e-10, "{m:?}: Jacobi vs scipy {worst_ref:e} rad/s");
+        // the attitude: Landau–Lifshitz Euler angles with φ by quadrature, against scipy's integrated quaternion
+        let q0 = &case["q0"];
+        let q0 = UnitQuaternion::from_wxyz(f(&q0[0]), f(&q0[1]), f(&q0[2]), f(&q0[3])).unwrap();
+        let jac = jac.with_attitude(q0);
+        let mut worst_q = 0.0f64;
+        for (k, q) in case["q"].as_array().unwrap().iter().enumerate() {
+            let q_ref = UnitQuaternion::from_wxyz(f(&q[0]), f(&q[1]), f(&q[2]), f(&q[3])).unwrap();
+            worst_q = worst_q.max(jac.q_nb(ts[k]).angle_to(&q_ref));
+        }
+        assert!(worst_q < 1e-10, "{m:?}: attitude vs scipy {worst_q:e} rad");
+        println!("{m:?}: omega {worst_ref:.1e} rad/s, attitude {worst_q:.1e} rad");
         assert!(worst_ours < 1e-10, "{m:?}: DOP853 vs Jacobi {worst_ours:e} rad/s");
     }
 }

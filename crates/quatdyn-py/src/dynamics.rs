@@ -460,18 +460,23 @@ pub fn torque_free_axisymmetric<'py>(
     ))
 }
 
-/// Asymmetric torque-free closed form (Jacobi): (ω_b (N, 3), period 4K/r, parameter m = k²).
+/// Asymmetric torque-free closed form (Jacobi ω, Landau–Lifshitz attitude): (ω_b (N, 3), q_nb (N, 4)
+/// scalar-first from `q0_nb`, period 4K/r, parameter m = k²).
 #[pyfunction]
+#[pyo3(signature = (moments, omega0_b, t, q0_nb=[1.0, 0.0, 0.0, 0.0]))]
 pub fn torque_free_jacobi<'py>(
     py: Python<'py>,
     moments: [f64; 3],
     omega0_b: [f64; 3],
     t: &Bound<'py, PyAny>,
-) -> PyResult<(Out<'py>, f64, f64)> {
-    let o = JacobiTorqueFree::new(moments, omega0_b).map_err(dyn_err)?;
+    q0_nb: [f64; 4],
+) -> PyResult<(Out<'py>, Out<'py>, f64, f64)> {
+    let q0 = initial_quaternion(q0_nb).map_err(dyn_err)?;
+    let o = JacobiTorqueFree::new(moments, omega0_b).map_err(dyn_err)?.with_attitude(q0);
     let ts = times(t)?;
     let w: Vec<f64> = ts.iter().flat_map(|&ti| o.omega_b(ti)).collect();
-    Ok((to_py(py, w, &[ts.len(), 3])?, o.period(), o.parameter()))
+    let q: Vec<f64> = ts.iter().flat_map(|&ti| o.q_nb(ti).to_array()).collect();
+    Ok((to_py(py, w, &[ts.len(), 3])?, to_py(py, q, &[ts.len(), 4])?, o.period(), o.parameter()))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
