@@ -45,6 +45,7 @@ bench:
 bench-python: develop
 	$(PY) bench/python_peers.py
 	$(PY) bench/python_dynamics.py
+	$(PY) bench/python_frames.py
 
 lint: develop
 	$(CARGO) fmt --all -- --check

@@ -18,6 +18,7 @@ use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod dynamics;
+mod frames;
 
 const PAR_MIN: usize = 100_000;
 
@@ -700,6 +701,7 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("PARALLEL_MIN_ITEMS", PAR_MIN)?;
     dynamics::register(m)?;
+    frames::register(m)?;
     m.add_function(wrap_pyfunction!(normalize_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(from_matrix, m)?)?;

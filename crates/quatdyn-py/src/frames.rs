@@ -1,0 +1,293 @@
+//! Kernels of `quatdyn.frames`. Angles arrive in radians times `scale` (so degrees cost no extra pass); an item
+//! that fails names its index and the reason.
+
+use std::sync::Mutex;
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use quatdyn_frames::earth::{self, RadarFace, RadarMeasurement, Site};
+use quatdyn_frames::eci;
+use quatdyn_frames::gravity::ZonalGravity;
+use quatdyn_frames::orbit::{self, Elements};
+use quatdyn_frames::time::{self, Epoch, TimeOffsets};
+use quatdyn_frames::FrameError;
+use quatdyn_rot::RotError;
+
+use super::{rd, ro, run, shape_of, slice, with_last, ItemError, Out};
+
+/// Maps each item of `obj` (K numbers, trailing dims `tail`) to O numbers; the first failing item's error is
+/// reported with its index.
+fn map_frames<'py, const K: usize, const O: usize, F>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    tail: &[usize],
+    out_tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    F: Fn([f64; K]) -> Result<[f64; O], FrameError> + Sync + Send,
+{
+    let arr = ro(obj)?;
+    let s = slice(&arr, name, tail)?;
+    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
+    let first: Mutex<Option<(usize, FrameError)>> = Mutex::new(None);
+    let res = run::<O, _>(py, &shape, s.len() / K, name, |i| {
+        f(rd::<K>(s, i)).map_err(|e| {
+            let mut g = first.lock().unwrap_or_else(|p| p.into_inner());
+            if g.as_ref().is_none_or(|(j, _)| i < *j) {
+                *g = Some((i, e));
+            }
+            ItemError(i, RotError::Degenerate)
+        })
+    });
+    match (res, first.into_inner().unwrap_or_else(|p| p.into_inner())) {
+        (Err(_), Some((i, e))) => Err(PyValueError::new_err(format!("`{name}` item {i}: {e}"))),
+        (r, _) => r,
+    }
+}
+
+fn frame_err(e: FrameError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+#[pyfunction]
+pub fn geodetic_to_ecef<'py>(py: Python<'py>, lla: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
+    map_frames::<3, 3, _>(py, lla, "lat, lon, h", &[3], &[3], |[la, lo, h]| {
+        earth::geodetic_to_ecef(la * scale, lo * scale, h)
+    })
+}
+
+#[pyfunction]
+pub fn ecef_to_geodetic<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
+    map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], |r| {
+        let [la, lo, h] = earth::ecef_to_geodetic(&r)?;
+        Ok([la / scale, lo / scale, h])
+    })
+}
+
+/// ECEF → local (ENU, or NED with `ned`) at a site given in radians.
+#[pyfunction]
+pub fn ecef_to_local<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, site: [f64; 3], ned: bool) -> PyResult<Out<'py>> {
+    let s = Site::new(site[0], site[1], site[2]).map_err(frame_err)?;
+    map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| {
+        let [e, n, u] = s.ecef_to_enu(&r);
+        Ok(if ned { [n, e, -u] } else { [e, n, u] })
+    })
+}
+
+#[pyfunction]
+pub fn local_to_ecef<'py>(py: Python<'py>, local: &Bound<'py, PyAny>, site: [f64; 3], ned: bool) -> PyResult<Out<'py>> {
+    let s = Site::new(site[0], site[1], site[2]).map_err(frame_err)?;
+    map_frames::<3, 3, _>(py, local, "local", &[3], &[3], move |v| {
+        let enu = if ned { [v[1], v[0], -v[2]] } else { v };
+        Ok(s.enu_to_ecef(&enu))
+    })
+}
+
+#[pyfunction]
+pub fn enu_to_aer<'py>(py: Python<'py>, enu: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
+    map_frames::<3, 3, _>(py, enu, "enu", &[3], &[3], |v| {
+        let [a, e, r] = earth::enu_to_aer(&v);
+        Ok([a / scale, e / scale, r])
+    })
+}
+
+#[pyfunction]
+pub fn aer_to_enu<'py>(py: Python<'py>, aer: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
+    map_frames::<3, 3, _>(py, aer, "aer", &[3], &[3], |[a, e, r]| {
+        if !(a.is_finite() && e.is_finite() && r.is_finite()) {
+            return Err(FrameError::NonFinite("aer"));
+        }
+        Ok(earth::aer_to_enu(&[a * scale, e * scale, r]))
+    })
+}
+
+/// ENU state (..., 6) → radar (R, u_left, u_up, Ṙ, u̇_left, u̇_up) for a face at (azimuth, tilt) in radians.
+#[pyfunction]
+pub fn radar_measure<'py>(py: Python<'py>, state: &Bound<'py, PyAny>, azimuth: f64, tilt: f64) -> PyResult<Out<'py>> {
+    let face = RadarFace::new(azimuth, tilt).map_err(frame_err)?;
+    map_frames::<6, 6, _>(py, state, "state", &[6], &[6], move |s| {
+        let m = face.measure(&[s[0], s[1], s[2]], &[s[3], s[4], s[5]])?;
+        Ok([m.range, m.u_left, m.u_up, m.range_rate, m.u_left_rate, m.u_up_rate])
+    })
+}
+
+#[pyfunction]
+pub fn radar_unmeasure<'py>(py: Python<'py>, meas: &Bound<'py, PyAny>, azimuth: f64, tilt: f64) -> PyResult<Out<'py>> {
+    let face = RadarFace::new(azimuth, tilt).map_err(frame_err)?;
+    map_frames::<6, 6, _>(py, meas, "measurement", &[6], &[6], move |m| {
+        let m = RadarMeasurement {
+            range: m[0],
+            u_left: m[1],
+            u_up: m[2],
+            range_rate: m[3],
+            u_left_rate: m[4],
+            u_up_rate: m[5],
+        };
+        let (r, v) = face.unmeasure(&m)?;
+        Ok([r[0], r[1], r[2], v[0], v[1], v[2]])
+    })
+}
+
+/// q_enu_radar (scalar-first) of a face at (azimuth, tilt) in radians.
+#[pyfunction]
+pub fn radar_attitude(azimuth: f64, tilt: f64) -> PyResult<[f64; 4]> {
+    Ok(RadarFace::new(azimuth, tilt).map_err(frame_err)?.q_enu_radar.to_array())
+}
+
+/// (tt1, tt2, ut1_1, ut1_2, ut1_assumed) of a UTC date; `None` offsets take the defaults.
+#[pyfunction]
+#[pyo3(signature = (year, month, day, hour, minute, second, ut1_minus_utc=None, tai_minus_utc=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn epoch_from_utc(
+    year: i32,
+    month: u32,
+    day: u32,
+    hour: u32,
+    minute: u32,
+    second: f64,
+    ut1_minus_utc: Option<f64>,
+    tai_minus_utc: Option<f64>,
+) -> PyResult<(f64, f64, f64, f64, bool)> {
+    let e = Epoch::from_utc(year, month, day, hour, minute, second, TimeOffsets { ut1_minus_utc, tai_minus_utc })
+        .map_err(frame_err)?;
+    Ok((e.tt.0, e.tt.1, e.ut1.0, e.ut1.1, e.ut1_assumed))
+}
+
+/// The built-in leap-second table as (MJD of the step, TAI − UTC).
+#[pyfunction]
+pub fn leap_seconds() -> PyResult<Vec<(i64, f64)>> {
+    let mut out = Vec::new();
+    for y in 1972..=2030 {
+        for m in [1u32, 7] {
+            let mjd = time::calendar_to_mjd(y, m, 1).map_err(frame_err)?;
+            let dat = time::tai_minus_utc(y, m).map_err(frame_err)?;
+            if out.last().is_none_or(|(_, d): &(i64, f64)| *d != dat) {
+                out.push((mjd, dat));
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn epoch_of(e: [f64; 4]) -> Result<Epoch, FrameError> {
+    if e.iter().any(|x| !x.is_finite()) {
+        return Err(FrameError::NonFinite("epoch"));
+    }
+    Ok(Epoch { tt: (e[0], e[1]), ut1: (e[2], e[3]), ut1_assumed: false })
+}
+
+/// Earth rotation angle (what = 0), GMST (1) or GAST (2), rad, of epochs (..., 4) = (tt1, tt2, ut1_1, ut1_2).
+#[pyfunction]
+pub fn sidereal<'py>(py: Python<'py>, epochs: &Bound<'py, PyAny>, what: u8) -> PyResult<Out<'py>> {
+    map_frames::<4, 1, _>(py, epochs, "epochs", &[4], &[], move |e| {
+        let e = epoch_of(e)?;
+        Ok([match what {
+            0 => time::earth_rotation_angle(&e),
+            1 => time::gmst(&e),
+            _ => eci::gast(&e),
+        }])
+    })
+}
+
+/// GCRS → ITRS matrices (..., 3, 3) of epochs (..., 4); polar motion (x_p, y_p) in rad or None.
+#[pyfunction]
+#[pyo3(signature = (epochs, polar=None))]
+pub fn gcrs_to_itrs_matrix<'py>(
+    py: Python<'py>,
+    epochs: &Bound<'py, PyAny>,
+    polar: Option<(f64, f64)>,
+) -> PyResult<Out<'py>> {
+    map_frames::<4, 9, _>(py, epochs, "epochs", &[4], &[3, 3], move |e| {
+        let c = eci::gcrs_to_itrs_matrix(&epoch_of(e)?, polar);
+        Ok([c[0][0], c[0][1], c[0][2], c[1][0], c[1][1], c[1][2], c[2][0], c[2][1], c[2][2]])
+    })
+}
+
+/// Launch-frame ↔ ECEF states (..., 7) = (t, r, v) → (..., 6).
+#[pyfunction]
+pub fn launch_ecef<'py>(py: Python<'py>, trv: &Bound<'py, PyAny>, to_ecef: bool) -> PyResult<Out<'py>> {
+    map_frames::<7, 6, _>(py, trv, "t, r, v", &[7], &[6], move |s| {
+        if s.iter().any(|x| !x.is_finite()) {
+            return Err(FrameError::NonFinite("state"));
+        }
+        let (r, v) = ([s[1], s[2], s[3]], [s[4], s[5], s[6]]);
+        let (a, b) =
+            if to_ecef { eci::launch_to_ecef_state(s[0], &r, &v) } else { eci::ecef_to_launch_state(s[0], &r, &v) };
+        Ok([a[0], a[1], a[2], b[0], b[1], b[2]])
+    })
+}
+
+/// Elements (..., 6) = (a, e, i, Ω, ω, ν) → state (..., 6).
+#[pyfunction]
+pub fn elements_to_state<'py>(py: Python<'py>, el: &Bound<'py, PyAny>, mu: f64) -> PyResult<Out<'py>> {
+    map_frames::<6, 6, _>(py, el, "elements", &[6], &[6], move |e| {
+        let el = Elements { a: e[0], e: e[1], i: e[2], raan: e[3], argp: e[4], nu: e[5] };
+        let (r, v) = orbit::elements_to_state(&el, mu)?;
+        Ok([r[0], r[1], r[2], v[0], v[1], v[2]])
+    })
+}
+
+/// State (..., 6) → (a, e, i, Ω, ω, ν, p, circular, equatorial) (..., 9).
+#[pyfunction]
+pub fn state_to_elements<'py>(py: Python<'py>, rv: &Bound<'py, PyAny>, mu: f64) -> PyResult<Out<'py>> {
+    map_frames::<6, 9, _>(py, rv, "state", &[6], &[9], move |s| {
+        let o = orbit::state_to_elements(&[s[0], s[1], s[2]], &[s[3], s[4], s[5]], mu)?;
+        let e = o.elements;
+        Ok([
+            e.a,
+            e.e,
+            e.i,
+            e.raan,
+            e.argp,
+            e.nu,
+            o.p,
+            f64::from(u8::from(o.circular)),
+            f64::from(u8::from(o.equatorial)),
+        ])
+    })
+}
+
+/// (M, e) (..., 2) → eccentric or hyperbolic anomaly (kind 0) or true anomaly (kind 1).
+#[pyfunction]
+pub fn kepler<'py>(py: Python<'py>, me: &Bound<'py, PyAny>, kind: u8) -> PyResult<Out<'py>> {
+    map_frames::<2, 1, _>(py, me, "mean anomaly, e", &[2], &[], move |[m, e]| {
+        Ok([if kind == 0 { orbit::solve_kepler(m, e)? } else { orbit::mean_to_true_anomaly(m, e)? }])
+    })
+}
+
+/// Zonal gravity (point mass, J2, or J2–J4 for degree 1, 2, 4) at ECEF positions (..., 3), m/s².
+#[pyfunction]
+pub fn gravity_ecef<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, degree: usize, mu: f64) -> PyResult<Out<'py>> {
+    if !(1..=4).contains(&degree) {
+        return Err(PyValueError::new_err("gravity degree must be 1 (point mass), 2 (J2), 3 (J3) or 4 (J4)"));
+    }
+    let g = ZonalGravity { degree, mu, ..ZonalGravity::j4() };
+    map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| g.acceleration(&r))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(geodetic_to_ecef, m)?)?;
+    m.add_function(wrap_pyfunction!(ecef_to_geodetic, m)?)?;
+    m.add_function(wrap_pyfunction!(ecef_to_local, m)?)?;
+    m.add_function(wrap_pyfunction!(local_to_ecef, m)?)?;
+    m.add_function(wrap_pyfunction!(enu_to_aer, m)?)?;
+    m.add_function(wrap_pyfunction!(aer_to_enu, m)?)?;
+    m.add_function(wrap_pyfunction!(radar_measure, m)?)?;
+    m.add_function(wrap_pyfunction!(radar_unmeasure, m)?)?;
+    m.add_function(wrap_pyfunction!(radar_attitude, m)?)?;
+    m.add_function(wrap_pyfunction!(epoch_from_utc, m)?)?;
+    m.add_function(wrap_pyfunction!(leap_seconds, m)?)?;
+    m.add_function(wrap_pyfunction!(sidereal, m)?)?;
+    m.add_function(wrap_pyfunction!(gcrs_to_itrs_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(launch_ecef, m)?)?;
+    m.add_function(wrap_pyfunction!(elements_to_state, m)?)?;
+    m.add_function(wrap_pyfunction!(state_to_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(kepler, m)?)?;
+    m.add_function(wrap_pyfunction!(gravity_ecef, m)?)?;
+    m.add("OMEGA_EARTH_WGS84", eci::OMEGA_EARTH_WGS84)?;
+    m.add("OMEGA_EARTH_ERA", eci::OMEGA_EARTH_ERA)?;
+    m.add("MU_EARTH", orbit::MU_EARTH)?;
+    Ok(())
+}

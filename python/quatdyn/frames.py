@@ -1,0 +1,386 @@
+"""quatdyn.frames: time scales, ECI/ECEF, WGS-84 geodesy, local and radar frames, orbital elements, gravity.
+
+Conventions (CONVENTIONS.md): SI units; angles in degrees where a function takes ``deg=True`` (the default for
+geodetic and local-frame functions, as in pymap3d), radians otherwise; positions (..., 3) in metres, vectorized
+over leading dimensions. ECEF = ITRS (WGS-84 axes); ECI = GCRS, or the launch-epoch inertial frame for simulations.
+Rotations come back as :class:`quatdyn.Quaternion` (scalar first) mapping the second-named frame's vectors into the
+first (``q_itrs_gcrs`` maps GCRS vectors to ITRS).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import math
+import warnings
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _quatdyn as _k
+from ._quaternion import Quaternion
+
+__all__ = [
+    "MU_EARTH",
+    "OMEGA_EARTH",
+    "Epoch",
+    "OrbitalElements",
+    "RadarFace",
+    "aer_to_ecef",
+    "aer_to_enu",
+    "ecef_to_aer",
+    "ecef_to_enu",
+    "ecef_to_geodetic",
+    "ecef_to_launch",
+    "ecef_to_ned",
+    "earth_rotation_angle",
+    "elements_to_state",
+    "enu_to_aer",
+    "enu_to_ecef",
+    "gast",
+    "gcrs_to_itrs",
+    "geodetic_to_ecef",
+    "gmst",
+    "gravity_ecef",
+    "itrs_to_gcrs",
+    "launch_to_ecef",
+    "mean_to_true_anomaly",
+    "ned_to_ecef",
+    "q_itrs_gcrs",
+    "solve_kepler",
+    "state_to_elements",
+]
+
+F64 = NDArray[np.float64]
+MU_EARTH: float = _k.MU_EARTH
+OMEGA_EARTH: float = _k.OMEGA_EARTH_WGS84
+_OMEGA_ERA: float = _k.OMEGA_EARTH_ERA
+_D2R = math.pi / 180.0
+
+
+def _scale(deg: bool) -> float:
+    return _D2R if deg else 1.0
+
+
+def _stack(*parts: ArrayLike) -> F64:
+    arrs = np.broadcast_arrays(*[np.asarray(p, dtype=np.float64) for p in parts])
+    return np.ascontiguousarray(np.stack(arrs, axis=-1))
+
+
+def _vec3(x: ArrayLike, name: str) -> F64:
+    a = np.asarray(x, dtype=np.float64)
+    if a.ndim == 0 or a.shape[-1] != 3:
+        raise ValueError(f"Expected `{name}` to have shape (..., 3), got {a.shape}.")
+    return a
+
+
+# geodesy and local frames -----------------------------------------------------------------------------------------
+def geodetic_to_ecef(lat: ArrayLike, lon: ArrayLike, h: ArrayLike, deg: bool = True) -> F64:
+    """WGS-84 geodetic latitude, longitude and ellipsoidal height (m) → ECEF (..., 3) m."""
+    return _k.geodetic_to_ecef(_stack(lat, lon, h), _scale(deg))
+
+
+def ecef_to_geodetic(xyz: ArrayLike, deg: bool = True) -> F64:
+    """ECEF (..., 3) m → (..., 3) as (lat, lon, h), exact closed form (Vermeille 2004); points within ≈ 43 km of
+    the geocentre raise ValueError."""
+    return _k.ecef_to_geodetic(_vec3(xyz, "xyz"), _scale(deg))
+
+
+def _site(lat0: float, lon0: float, h0: float, deg: bool) -> list[float]:
+    s = _scale(deg)
+    return [float(lat0) * s, float(lon0) * s, float(h0)]
+
+
+def ecef_to_enu(xyz: ArrayLike, lat0: float, lon0: float, h0: float, deg: bool = True) -> F64:
+    """ECEF points → east, north, up (m) at the site (lat0, lon0, h0)."""
+    return _k.ecef_to_local(_vec3(xyz, "xyz"), _site(lat0, lon0, h0, deg), False)
+
+
+def enu_to_ecef(enu: ArrayLike, lat0: float, lon0: float, h0: float, deg: bool = True) -> F64:
+    return _k.local_to_ecef(_vec3(enu, "enu"), _site(lat0, lon0, h0, deg), False)
+
+
+def ecef_to_ned(xyz: ArrayLike, lat0: float, lon0: float, h0: float, deg: bool = True) -> F64:
+    """ECEF points → north, east, down (m) at the site."""
+    return _k.ecef_to_local(_vec3(xyz, "xyz"), _site(lat0, lon0, h0, deg), True)
+
+
+def ned_to_ecef(ned: ArrayLike, lat0: float, lon0: float, h0: float, deg: bool = True) -> F64:
+    return _k.local_to_ecef(_vec3(ned, "ned"), _site(lat0, lon0, h0, deg), True)
+
+
+def enu_to_aer(enu: ArrayLike, deg: bool = True) -> F64:
+    """ENU → (azimuth clockwise from north in [0, 360°), elevation, slant range m)."""
+    return _k.enu_to_aer(_vec3(enu, "enu"), _scale(deg))
+
+
+def aer_to_enu(aer: ArrayLike, deg: bool = True) -> F64:
+    return _k.aer_to_enu(_vec3(aer, "aer"), _scale(deg))
+
+
+def ecef_to_aer(xyz: ArrayLike, lat0: float, lon0: float, h0: float, deg: bool = True) -> F64:
+    return enu_to_aer(ecef_to_enu(xyz, lat0, lon0, h0, deg), deg)
+
+
+def aer_to_ecef(aer: ArrayLike, lat0: float, lon0: float, h0: float, deg: bool = True) -> F64:
+    return enu_to_ecef(aer_to_enu(aer, deg), lat0, lon0, h0, deg)
+
+
+# radar ------------------------------------------------------------------------------------------------------------
+class RadarFace:
+    """Seed 001's radar frame at a site: origin at the antenna, X horizontal to the left looking out, Y up along
+    the face, Z out of the face along the radar axis. The boresight points at ``azimuth`` (clockwise from north)
+    and ``tilt`` (its elevation; the face leans back by it).
+
+    ``measure`` gives (R, u_left, u_up, Ṙ, u̇_left, u̇_up) from ENU or ECEF states; ``unmeasure`` inverts it for
+    targets in front of the face (u² + v² ≤ 1).
+    """
+
+    __slots__ = ("azimuth", "tilt", "site")
+
+    def __init__(self, azimuth: float, tilt: float, *, site: tuple[float, float, float] | None = None,
+                 deg: bool = True) -> None:
+        s = _scale(deg)
+        self.azimuth = float(azimuth) * s
+        self.tilt = float(tilt) * s
+        self.site = None if site is None else _site(*site, deg=deg)
+        _k.radar_attitude(self.azimuth, self.tilt)  # validates
+
+    @property
+    def q_enu_radar(self) -> Quaternion:
+        """Rotation from radar-face vectors to ENU vectors (scalar first)."""
+        return Quaternion(np.array(_k.radar_attitude(self.azimuth, self.tilt)))
+
+    def measure(self, r_enu: ArrayLike, v_enu: ArrayLike | None = None) -> F64:
+        """(..., 6) = (R, u_left, u_up, Ṙ, u̇_left, u̇_up) of targets at ENU positions/velocities (m, m/s)."""
+        r = _vec3(r_enu, "r_enu")
+        v = np.zeros_like(r) if v_enu is None else _vec3(v_enu, "v_enu")
+        r, v = np.broadcast_arrays(r, v)
+        return _k.radar_measure(np.ascontiguousarray(np.concatenate([r, v], axis=-1)), self.azimuth, self.tilt)
+
+    def unmeasure(self, measurement: ArrayLike) -> tuple[F64, F64]:
+        """ENU position and velocity from (..., 6) radar measurements."""
+        out = _k.radar_unmeasure(np.asarray(measurement, dtype=np.float64), self.azimuth, self.tilt)
+        return out[..., :3], out[..., 3:]
+
+    def measure_ecef(self, xyz: ArrayLike, v_ecef: ArrayLike | None = None) -> F64:
+        """The same from ECEF positions (and velocities, relative to the Earth); needs ``site``."""
+        if self.site is None:
+            raise ValueError("RadarFace.measure_ecef needs the antenna `site` (lat, lon, h)")
+        enu = _k.ecef_to_local(_vec3(xyz, "xyz"), self.site, False)
+        v = None
+        if v_ecef is not None:
+            origin = _k.geodetic_to_ecef(np.array(self.site), 1.0)
+            # a velocity only rotates: shift it by the site origin so the kernel's translation cancels
+            v = _k.ecef_to_local(_vec3(v_ecef, "v_ecef") + origin, self.site, False)
+        return self.measure(enu, v)
+
+
+# time -------------------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Epoch:
+    """Instants as two-part Julian dates in TT and UT1, arrays of shape (...). Build with :meth:`from_utc`.
+
+    ``ut1_assumed`` is True where ΔUT1 was not given (then UT1 = UTC, up to 0.9 s off: 13.5″ of Earth rotation).
+    """
+
+    tt1: F64
+    tt2: F64
+    ut1_1: F64
+    ut1_2: F64
+    ut1_assumed: bool
+
+    @classmethod
+    def from_utc(cls, utc: Any, *, ut1_minus_utc: ArrayLike | None = None,
+                 tai_minus_utc: ArrayLike | None = None) -> Epoch:
+        """From UTC: a ``datetime`` (naive = UTC), an ISO string, numpy ``datetime64`` (arrays too).
+
+        ΔUT1 = UT1 − UTC (s) comes from IERS Bulletin A; without it 0 is used and a warning is issued.
+        TAI − UTC defaults to the built-in leap-second table (1972 to the 2017 step).
+        """
+        t = np.asarray(np.datetime64(utc) if isinstance(utc, (str, _dt.datetime)) else utc).astype("datetime64[ns]")
+        if np.any(np.isnat(t)):
+            raise ValueError("`utc` contains NaT")
+        ns = (t - np.datetime64("1858-11-17T00:00:00", "ns")).astype(np.int64)
+        mjd = np.floor_divide(ns, 86_400_000_000_000)
+        frac_s = (ns - mjd * 86_400_000_000_000) / 1e9
+        if tai_minus_utc is None:
+            table = np.array(_k.leap_seconds())
+            idx = np.searchsorted(table[:, 0], mjd, side="right") - 1
+            if np.any(idx < 0):
+                raise ValueError("dates before 1972 need an explicit `tai_minus_utc`")
+            dat = table[idx, 1]
+        else:
+            dat = np.asarray(tai_minus_utc, dtype=np.float64)
+        assumed = ut1_minus_utc is None
+        if assumed:
+            warnings.warn("UT1 - UTC not given: using 0 s (Earth rotation angle off by up to 13.5 arcsec); pass "
+                          "ut1_minus_utc from IERS Bulletin A", stacklevel=2)
+            dut1 = np.zeros(np.shape(mjd))
+        else:
+            dut1 = np.asarray(ut1_minus_utc, dtype=np.float64)
+            if np.any(~np.isfinite(dut1)) or np.any(np.abs(dut1) >= 1.0):
+                raise ValueError("`ut1_minus_utc` must be finite and below 1 s in magnitude")
+        jd1 = 2_400_000.5 + mjd.astype(np.float64)
+        tt2 = (frac_s + dat + 32.184) / 86_400.0
+        u2 = (frac_s + dut1) / 86_400.0
+        jd1, tt2, u2 = np.broadcast_arrays(jd1, tt2, u2)
+        return cls(jd1.copy(), tt2.copy(), jd1.copy(), u2.copy(), assumed)
+
+    @classmethod
+    def from_tt_jd(cls, jd_tt: ArrayLike, ut1_minus_tt: ArrayLike) -> Epoch:
+        """From a TT Julian date (one part) and UT1 − TT in seconds (≈ −69.2 s in 2025)."""
+        jd = np.asarray(jd_tt, dtype=np.float64)
+        j1 = np.floor(jd - 0.5) + 0.5
+        j2 = jd - j1
+        u = j2 + np.asarray(ut1_minus_tt, dtype=np.float64) / 86_400.0
+        j1, j2, u = np.broadcast_arrays(j1, j2, u)
+        return cls(j1.copy(), j2.copy(), j1.copy(), u.copy(), False)
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(np.shape(self.tt1))
+
+    def _packed(self) -> F64:
+        return _stack(self.tt1, self.tt2, self.ut1_1, self.ut1_2)
+
+    def plus_seconds(self, seconds: ArrayLike) -> Epoch:
+        d = np.asarray(seconds, dtype=np.float64) / 86_400.0
+        a, b, c, e = np.broadcast_arrays(self.tt1, self.tt2 + d, self.ut1_1, self.ut1_2 + d)
+        return Epoch(a.copy(), b.copy(), c.copy(), e.copy(), self.ut1_assumed)
+
+
+def earth_rotation_angle(epoch: Epoch, deg: bool = False) -> F64:
+    """Earth rotation angle (IERS 2010 eq. 5.15)."""
+    return _k.sidereal(epoch._packed(), 0) / _scale(deg)
+
+
+def gmst(epoch: Epoch, deg: bool = False) -> F64:
+    """Greenwich mean sidereal time, IAU 2006."""
+    return _k.sidereal(epoch._packed(), 1) / _scale(deg)
+
+
+def gast(epoch: Epoch, deg: bool = False) -> F64:
+    """Greenwich apparent sidereal time, IAU 2006/2000B."""
+    return _k.sidereal(epoch._packed(), 2) / _scale(deg)
+
+
+def _polar(polar_motion: tuple[float, float] | None) -> tuple[float, float] | None:
+    if polar_motion is None:
+        return None
+    xp, yp = polar_motion
+    asec = math.pi / 648_000.0
+    return (float(xp) * asec, float(yp) * asec)
+
+
+def gcrs_to_itrs_matrix(epoch: Epoch, polar_motion: tuple[float, float] | None = None) -> F64:
+    """C (..., 3, 3) with v_itrs = C v_gcrs: IAU 2006 precession, IAU 2000B nutation, GAST, and polar motion
+    (x_p, y_p) in arcsec (IERS Bulletin A) if given."""
+    return _k.gcrs_to_itrs_matrix(epoch._packed(), _polar(polar_motion))
+
+
+def q_itrs_gcrs(epoch: Epoch, polar_motion: tuple[float, float] | None = None) -> Quaternion:
+    """The GCRS → ITRS rotation as a quaternion (maps GCRS vectors to ITRS vectors)."""
+    from ._rotation import Rotation
+
+    c = gcrs_to_itrs_matrix(epoch, polar_motion)
+    return Quaternion(Rotation.from_matrix(c).as_quat(scalar_first=True))
+
+
+def _omega_cross(r: F64, w: float) -> F64:
+    return np.stack([-w * r[..., 1], w * r[..., 0], np.zeros(r.shape[:-1])], axis=-1)
+
+
+def gcrs_to_itrs(r: ArrayLike, epoch: Epoch, v: ArrayLike | None = None,
+                 polar_motion: tuple[float, float] | None = None) -> F64 | tuple[F64, F64]:
+    """GCRS positions (and velocities) → ITRS; velocities include −ω_E × r."""
+    c = gcrs_to_itrs_matrix(epoch, polar_motion)
+    rt = np.einsum("...ij,...j->...i", c, _vec3(r, "r"))
+    if v is None:
+        return rt
+    vt = np.einsum("...ij,...j->...i", c, _vec3(v, "v")) - _omega_cross(rt, _OMEGA_ERA)
+    return rt, vt
+
+
+def itrs_to_gcrs(r: ArrayLike, epoch: Epoch, v: ArrayLike | None = None,
+                 polar_motion: tuple[float, float] | None = None) -> F64 | tuple[F64, F64]:
+    """ITRS positions (and velocities relative to the Earth) → GCRS; velocities include +ω_E × r."""
+    c = gcrs_to_itrs_matrix(epoch, polar_motion)
+    rt = _vec3(r, "r")
+    ri = np.einsum("...ji,...j->...i", c, rt)
+    if v is None:
+        return ri
+    vi = np.einsum("...ji,...j->...i", c, _vec3(v, "v") + _omega_cross(rt, _OMEGA_ERA))
+    return ri, vi
+
+
+def launch_to_ecef(t: ArrayLike, r: ArrayLike, v: ArrayLike) -> tuple[F64, F64]:
+    """Launch-epoch inertial frame (ECEF frozen at t = 0, the Earth turning at ω_E = 7.292115e-5 rad/s) → ECEF at
+    time t (s); the velocity includes −ω_E × r."""
+    out = _k.launch_ecef(_stack_state(t, r, v), True)
+    return out[..., :3], out[..., 3:]
+
+
+def ecef_to_launch(t: ArrayLike, r: ArrayLike, v: ArrayLike) -> tuple[F64, F64]:
+    out = _k.launch_ecef(_stack_state(t, r, v), False)
+    return out[..., :3], out[..., 3:]
+
+
+def _stack_state(t: ArrayLike, r: ArrayLike, v: ArrayLike) -> F64:
+    r3, v3 = np.broadcast_arrays(_vec3(r, "r"), _vec3(v, "v"))
+    tt = np.broadcast_to(np.asarray(t, dtype=np.float64)[..., None], r3.shape[:-1] + (1,))
+    return np.ascontiguousarray(np.concatenate([tt, r3, v3], axis=-1))
+
+
+# orbits and gravity -----------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class OrbitalElements:
+    """Classical elements: a (m; < 0 for hyperbolae), e, i, raan, argp, nu (rad unless built with deg=True),
+    semi-latus rectum p (m), and the flags of the documented fallbacks: ``circular`` (argp = 0, nu is the argument
+    of latitude) and ``equatorial`` (raan = 0, argp is the longitude of periapsis)."""
+
+    a: F64
+    e: F64
+    i: F64
+    raan: F64
+    argp: F64
+    nu: F64
+    p: F64
+    circular: NDArray[np.bool_]
+    equatorial: NDArray[np.bool_]
+
+
+def elements_to_state(a: ArrayLike, e: ArrayLike, i: ArrayLike, raan: ArrayLike, argp: ArrayLike, nu: ArrayLike,
+                      *, mu: float = MU_EARTH, deg: bool = False) -> tuple[F64, F64]:
+    """Classical elements → position and velocity (m, m/s), by seed 001's z-x-z (Ω, i, ω + ν) sequence."""
+    s = _scale(deg)
+    el = _stack(a, e, np.asarray(i) * s, np.asarray(raan) * s, np.asarray(argp) * s, np.asarray(nu) * s)
+    out = _k.elements_to_state(el, float(mu))
+    return out[..., :3], out[..., 3:]
+
+
+def state_to_elements(r: ArrayLike, v: ArrayLike, *, mu: float = MU_EARTH, deg: bool = False) -> OrbitalElements:
+    """Position and velocity → classical elements (Vallado Algorithm 9, with the fallbacks of OrbitalElements)."""
+    r3, v3 = np.broadcast_arrays(_vec3(r, "r"), _vec3(v, "v"))
+    o = _k.state_to_elements(np.ascontiguousarray(np.concatenate([r3, v3], axis=-1)), float(mu))
+    s = _scale(deg)
+    return OrbitalElements(o[..., 0], o[..., 1], o[..., 2] / s, o[..., 3] / s, o[..., 4] / s, o[..., 5] / s,
+                           o[..., 6], o[..., 7] > 0.5, o[..., 8] > 0.5)
+
+
+def solve_kepler(mean_anomaly: ArrayLike, e: ArrayLike) -> F64:
+    """Eccentric anomaly E (e < 1) or hyperbolic anomaly H (e > 1), rad."""
+    return _k.kepler(_stack(mean_anomaly, e), 0)
+
+
+def mean_to_true_anomaly(mean_anomaly: ArrayLike, e: ArrayLike) -> F64:
+    return _k.kepler(_stack(mean_anomaly, e), 1)
+
+
+def gravity_ecef(xyz: ArrayLike, model: str = "j2", *, mu: float = MU_EARTH) -> F64:
+    """Gravitational acceleration (m/s²) at ECEF positions: ``model`` "point", "j2", "j3" or "j4" (EGM96 zonals)."""
+    degree = {"point": 1, "j2": 2, "j3": 3, "j4": 4}.get(model)
+    if degree is None:
+        raise ValueError(f"unknown gravity model {model!r}; use 'point', 'j2', 'j3' or 'j4'")
+    return _k.gravity_ecef(_vec3(xyz, "xyz"), degree, float(mu))
