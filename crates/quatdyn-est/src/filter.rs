@@ -306,6 +306,7 @@ impl KalmanFilter {
         symmetric_pd("R", r)?;
         let info = match &mut self.repr {
             Repr::Cov { x, p } => {
+                lower_cholesky("R", r)?;
                 let nu = z - h * &*x;
                 let ph = &*p * h.transpose();
                 let s = h * &ph + r;

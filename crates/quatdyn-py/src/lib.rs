@@ -19,6 +19,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod dynamics;
 mod frames;
+mod tracking;
 
 const PAR_MIN: usize = 100_000;
 
@@ -702,6 +703,7 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("PARALLEL_MIN_ITEMS", PAR_MIN)?;
     dynamics::register(m)?;
     frames::register(m)?;
+    tracking::register(m)?;
     m.add_function(wrap_pyfunction!(normalize_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(from_matrix, m)?)?;

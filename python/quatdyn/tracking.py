@@ -1,0 +1,299 @@
+"""quatdyn.tracking: Kalman filters in four numerical forms, the EKF on the same forms, a whole-track batch call with
+RTS smoothing, motion models, consistency statistics and seed 001's radar tracker.
+
+Forms (``method``): "conventional" (P⁺ = (I − KH)P⁻), "joseph" (Joseph's stabilized form), "ud" (U-D-Uᵀ: Bierman
+measurement update after whitening a correlated R, Thornton time update) and "srif" (square-root information
+filter by Householder triangularization; unknown initial components allowed through
+:meth:`KalmanFilter.from_information`). All give the same answer on well-conditioned problems (to 1e-10 against
+FilterPy in the tests) and differ when the arithmetic is hard: see docs/tracking.md.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _quatdyn as _k
+
+__all__ = [
+    "ExtendedKalmanFilter",
+    "KalmanFilter",
+    "RadarTracker",
+    "TrackResult",
+    "chi2_bounds",
+    "constant_acceleration",
+    "constant_velocity",
+    "nees",
+    "run",
+    "singer",
+    "van_loan",
+]
+
+F64 = NDArray[np.float64]
+METHODS = ("conventional", "joseph", "ud", "srif")
+
+
+def _m(a: ArrayLike) -> F64:
+    return np.ascontiguousarray(np.atleast_2d(np.asarray(a, dtype=np.float64)))
+
+
+def _v(a: ArrayLike) -> F64:
+    return np.ascontiguousarray(np.atleast_1d(np.asarray(a, dtype=np.float64)))
+
+
+class KalmanFilter:
+    """Linear Kalman filter x_{k+1} = F x_k + w (w ~ N(0, Q)), z = H x + v (v ~ N(0, R)).
+
+    ``predict(F, Q)`` and ``update(z, H, R)``; ``x`` and ``P`` on request (U-D: U D Uᵀ; SRIF: R̃⁻¹R̃⁻ᵀ), and of the
+    last update ``nis``, ``innovation`` (ν = z − Hx⁻) and ``S`` (HP⁻Hᵀ + R).
+    """
+
+    __slots__ = ("_core",)
+
+    def __init__(self, x0: ArrayLike, P0: ArrayLike, *, method: str = "joseph") -> None:
+        if method not in METHODS:
+            raise ValueError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
+        self._core = _k.KalmanCore(_v(x0), _m(P0), method)
+
+    @classmethod
+    def from_information(cls, R0: ArrayLike, z0: ArrayLike) -> KalmanFilter:
+        """A square-root information filter from R̃₀ (R̃₀ᵀR̃₀ = P₀⁻¹; zero rows = no information, infinite variance)
+        and z̃₀ = R̃₀ x₀. ``x``/``P`` raise ValueError until every component is determined."""
+        obj = cls.__new__(cls)
+        obj._core = _k.KalmanCore.from_information(_m(R0), _v(z0))
+        return obj
+
+    @property
+    def method(self) -> str:
+        return str(self._core.method)
+
+    def predict(self, F: ArrayLike, Q: ArrayLike) -> None:
+        self._core.predict(_m(F), _m(Q))
+
+    def update(self, z: ArrayLike, H: ArrayLike, R: ArrayLike) -> float:
+        """Measurement update; returns the NIS νᵀS⁻¹ν."""
+        return float(self._core.update(_v(z), _m(H), _m(R)))
+
+    @property
+    def x(self) -> F64:
+        return self._core.x()
+
+    @x.setter
+    def x(self, value: ArrayLike) -> None:
+        self._core.set_x(_v(value))
+
+    @property
+    def P(self) -> F64:
+        return self._core.P()
+
+    def _last(self) -> tuple[F64, F64, float]:
+        last = self._core.last_update()
+        if last is None:
+            raise ValueError("no measurement update yet")
+        return last
+
+    @property
+    def nis(self) -> float:
+        return float(self._last()[2])
+
+    @property
+    def innovation(self) -> F64:
+        return self._last()[0]
+
+    @property
+    def S(self) -> F64:
+        return self._last()[1]
+
+    @property
+    def ud(self) -> tuple[F64, F64]:
+        """(U, d) of the U-D form."""
+        out = self._core.ud()
+        if out is None:
+            raise AttributeError("only the 'ud' form has U-D factors")
+        return out
+
+    @property
+    def information(self) -> tuple[F64, F64]:
+        """(R̃, z̃) of the SRIF."""
+        out = self._core.information()
+        if out is None:
+            raise AttributeError("only the 'srif' form has an information square root")
+        return out
+
+
+@dataclass
+class TrackResult:
+    """Output of :func:`run`: filtered ``x`` (N, n) and ``P`` (N, n, n), ``innovation`` (N, m), ``nis`` (N,), and
+    the RTS-smoothed ``x_smooth``/``P_smooth`` when asked for."""
+
+    x: F64
+    P: F64
+    innovation: F64
+    nis: F64
+    x_smooth: F64 | None = None
+    P_smooth: F64 | None = None
+
+
+def run(x0: ArrayLike, P0: ArrayLike, F: ArrayLike, Q: ArrayLike, H: ArrayLike, R: ArrayLike, zs: ArrayLike, *,
+        method: str = "joseph", smooth: bool = False) -> TrackResult:
+    """A whole track in one call: for each row of ``zs`` predict with (F, Q), then update with (z, H, R); a row of
+    NaNs is a missed measurement (predict only). ``smooth=True`` adds the Rauch–Tung–Striebel smoother."""
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
+    z = np.ascontiguousarray(np.asarray(zs, dtype=np.float64))
+    if z.ndim == 1:
+        z = z[:, None]
+    x, p, inn, nis, sm = _k.kf_run(_v(x0), _m(P0), method, _m(F), _m(Q), _m(H), _m(R), z, smooth)
+    out = TrackResult(x, p, inn, nis)
+    if sm is not None:
+        out.x_smooth, out.P_smooth = sm
+    return out
+
+
+class ExtendedKalmanFilter:
+    """EKF on any of the four forms: ``f(x) -> x⁻`` and its Jacobian ``F(x)``, ``h(x) -> z`` and ``H(x)``
+    (Python callables). The covariance goes through the chosen form; the mean through f and h."""
+
+    def __init__(self, x0: ArrayLike, P0: ArrayLike, *, f: Callable[[F64], ArrayLike], F: Callable[[F64], ArrayLike],
+                 h: Callable[[F64], ArrayLike], H: Callable[[F64], ArrayLike], method: str = "joseph") -> None:
+        self.kf = KalmanFilter(x0, P0, method=method)
+        self.f, self.F, self.h, self.H = f, F, h, H
+
+    @property
+    def x(self) -> F64:
+        return self.kf.x
+
+    @property
+    def P(self) -> F64:
+        return self.kf.P
+
+    def predict(self, Q: ArrayLike) -> None:
+        x = self.kf.x
+        phi = _m(self.F(x))
+        x_new = _v(self.f(x))
+        self.kf.predict(phi, Q)
+        self.kf.x = x_new
+
+    def update(self, z: ArrayLike, R: ArrayLike) -> float:
+        x = self.kf.x
+        hm = _m(self.H(x))
+        # the linear update of z̃ = z − h(x⁻) + H x⁻ has innovation z − h(x⁻)
+        zt = _v(z) - _v(self.h(x)) + hm @ x
+        return self.kf.update(zt, hm, R)
+
+
+class RadarTracker:
+    """Seed 001's tracker in radar-face coordinates: state [ln(R/R0), u_left, u_up, Ṙ/R, u̇_left, u̇_up],
+    measurement [R/R0, u_left, u_up, Ṙ/R], exact range-free constant-velocity dynamics, white-acceleration process
+    noise ``q_accel`` (m²/s³), raw measurement errors ``sigma_range`` (m), ``sigma_range_rate`` (m/s), ``sigma_u``;
+    the correlation of Ṙ/R (formed from measured R and Ṙ) with R/R0 is included; the guard u² + v² ≤ 1 holds."""
+
+    def __init__(self, R0: float, *, sigma_range: float, sigma_range_rate: float, sigma_u: float,
+                 q_accel: float = 1.0, method: str = "joseph") -> None:
+        if not all(math.isfinite(v) and v > 0 for v in (R0, sigma_range, sigma_range_rate, sigma_u)):
+            raise ValueError("R0 and the measurement sigmas must be positive")
+        self.R0 = float(R0)
+        self.sigmas = (float(sigma_range), float(sigma_range_rate), float(sigma_u))
+        self.q_accel = float(q_accel)
+        self.method = method
+        self.kf: KalmanFilter | None = None
+
+    @staticmethod
+    def state_from_cartesian(r: ArrayLike, v: ArrayLike, R0: float) -> F64:
+        """The tracker state of a target at r, v (m, m/s) in radar-face axes."""
+        rr, vv = _v(r), _v(v)
+        return _k.radar_state_from_cartesian(rr.tolist(), vv.tolist(), float(R0))
+
+    def initialize(self, range_m: float, u_left: float, u_up: float, range_rate: float,
+                   P0: ArrayLike | None = None) -> None:
+        """Starts from one measurement; unmeasured direction-cosine rates start at 0 with σ = 1e-2 rad/s unless P0."""
+        sr, srd, su = self.sigmas
+        x0 = np.array([math.log(range_m / self.R0), u_left, u_up, range_rate / range_m, 0.0, 0.0])
+        if P0 is None:
+            ycov = _k.radar_measurement_cov(range_m, range_rate, sr, srd, su, self.R0)
+            P0 = np.diag([ycov[0, 0] / (range_m / self.R0) ** 2, su**2, su**2, ycov[3, 3], 1e-4, 1e-4])
+        self.kf = KalmanFilter(x0, P0, method=self.method)
+
+    def step(self, dt: float, range_m: float, u_left: float, u_up: float, range_rate: float) -> float:
+        """Predicts over dt and updates with one measurement; returns the NIS."""
+        if self.kf is None:
+            raise ValueError("call initialize() first")
+        sr, srd, su = self.sigmas
+        x = self.kf.x
+        xm, phi = _k.radar_transition(x, float(dt))
+        q = _k.radar_process_noise(self.R0 * math.exp(xm[0]), float(dt), self.q_accel)
+        self.kf.predict(phi, q)
+        self.kf.x = xm
+        y = np.array([range_m / self.R0, u_left, u_up, range_rate / range_m])
+        hx, hm = _k.radar_measurement(xm)
+        r = _k.radar_measurement_cov(range_m, range_rate, sr, srd, su, self.R0)
+        nis = self.kf.update(y - hx + hm @ xm, hm, r)
+        xs = self.kf.x
+        if xs[1] ** 2 + xs[2] ** 2 > 1.0 - 1e-12:  # the guard u² + v² ≤ 1
+            k = math.sqrt((1.0 - 1e-12) / (xs[1] ** 2 + xs[2] ** 2))
+            xs[1:3] *= k
+            self.kf.x = xs
+        return nis
+
+    @property
+    def x(self) -> F64:
+        if self.kf is None:
+            raise ValueError("call initialize() first")
+        return self.kf.x
+
+    @property
+    def P(self) -> F64:
+        if self.kf is None:
+            raise ValueError("call initialize() first")
+        return self.kf.P
+
+    @property
+    def range(self) -> float:
+        """Estimated range (m)."""
+        return float(self.R0 * math.exp(self.x[0]))
+
+
+def constant_velocity(dt: float, q: float, dims: int = 1) -> tuple[F64, F64]:
+    """(F, Q) of the constant-velocity model with white acceleration of PSD q (m²/s³); states ordered
+    [positions (dims), velocities (dims)]."""
+    return _stack(_k.motion_model("cv", float(dt), [float(q)]), dims)
+
+
+def constant_acceleration(dt: float, q: float, dims: int = 1) -> tuple[F64, F64]:
+    """(F, Q) of the constant-acceleration model with white jerk of PSD q (m²/s⁵)."""
+    return _stack(_k.motion_model("ca", float(dt), [float(q)]), dims)
+
+
+def singer(dt: float, alpha: float, sigma_m: float, dims: int = 1) -> tuple[F64, F64]:
+    """(F, Q) of Singer's model: acceleration a Gauss–Markov process with rate α (1/s) and σ_m (m/s²)."""
+    return _stack(_k.motion_model("singer", float(dt), [float(alpha), float(sigma_m)]), dims)
+
+
+def _stack(fq: tuple[F64, F64], dims: int) -> tuple[F64, F64]:
+    if dims < 1:
+        raise ValueError("dims must be >= 1")
+    eye = np.eye(dims)
+    return np.asarray(np.kron(fq[0], eye), dtype=np.float64), np.asarray(np.kron(fq[1], eye), dtype=np.float64)
+
+
+def van_loan(A: ArrayLike, G: ArrayLike, Qc: ArrayLike, dt: float) -> tuple[F64, F64]:
+    """Exact discretization (F, Q) of ẋ = Ax + Gw, E[wwᵀ] = Qc δ(t) (Van Loan 1978)."""
+    return _k.van_loan(_m(A), _m(G), _m(Qc), float(dt))
+
+
+def nees(err: ArrayLike, P: ArrayLike) -> F64:
+    """eᵀP⁻¹e over leading dimensions (normalized estimation error squared; also the NIS with ν and S)."""
+    e = np.asarray(err, dtype=np.float64)
+    p = np.asarray(P, dtype=np.float64)
+    return np.einsum("...i,...i->...", e, np.linalg.solve(p, e[..., None])[..., 0])
+
+
+def chi2_bounds(dim: int, runs: int = 1, confidence: float = 0.95) -> tuple[float, float]:
+    """Two-sided bounds for the average over ``runs`` Monte Carlo runs of a ``dim``-dimensional NEES or NIS."""
+    lo, hi = _k.chi2_bounds(int(dim), int(runs), float(confidence))
+    return float(lo), float(hi)
+
