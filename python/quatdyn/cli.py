@@ -28,6 +28,17 @@ def _accuracy(args: argparse.Namespace) -> int:
     return 0
 
 
+def _track(args: argparse.Namespace) -> int:
+    from . import _track_demo as demo
+
+    res = demo.simulate_tracks(runs=args.runs)
+    for line in demo.summary(res):
+        print(line)
+    for p in demo.plot(res, args.out):
+        print(f"wrote {p}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="quatdyn", description="quaternion rigid-body toolkit")
     sub = p.add_subparsers(dest="command", required=True)
@@ -37,6 +48,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     a.add_argument("--gain", type=float, default=1.0, help="stabilizing gain k (1/s)")
     a.add_argument("--out", default="out", help="output directory")
     a.set_defaults(run=_accuracy)
+    t = sub.add_parser("track", help="seed 001's radar tracker on a ballistic target, each filter form, PNG plots")
+    t.add_argument("--runs", type=int, default=30, help="Monte Carlo runs per form")
+    t.add_argument("--out", default="out", help="output directory")
+    t.set_defaults(run=_track)
     args = p.parse_args(argv)
     try:
         return int(args.run(args))

@@ -186,3 +186,29 @@ def test_nees_is_vectorized():
     p = np.broadcast_to(np.eye(2), (2, 2, 2))
     assert np.allclose(tr.nees(e, p), [1.0, 4.0])
     assert math.isclose(float(tr.nees(e[0], np.eye(2))), 1.0)
+
+
+def test_cli_track_writes_plots(tmp_path):
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "quatdyn", "track", "--runs", "3", "--out", str(tmp_path)],
+                         capture_output=True, text=True, check=True)
+    assert "srif" in out.stdout and "mean NEES" in out.stdout
+    import matplotlib.image as mpimg
+
+    for name in ("tracking_errors.png", "tracking_consistency.png"):
+        img = mpimg.imread(tmp_path / name)
+        assert img.shape[0] > 300 and float(np.std(img[..., :3])) > 0.05
+
+
+def test_seed_gain_identity_holds_with_the_posterior_covariance():
+    # seed 001 prints K = P Hᵀ R⁻¹ beside the prior P̃ (errata E-20): it holds for the posterior P⁺ only
+    rng = np.random.default_rng(9)
+    P0 = _spd(rng, 4)
+    H, R = rng.normal(size=(2, 4)), _spd(rng, 2, 0.5)
+    kf = tr.KalmanFilter(np.zeros(4), P0, method="joseph")
+    kf.update([0.3, -0.2], H, R)
+    k_true = P0 @ H.T @ np.linalg.inv(H @ P0 @ H.T + R)
+    assert np.allclose(kf.P @ H.T @ np.linalg.inv(R), k_true, atol=1e-12)
+    assert not np.allclose(P0 @ H.T @ np.linalg.inv(R), k_true, atol=1e-3)

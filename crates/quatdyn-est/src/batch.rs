@@ -32,8 +32,13 @@ pub fn run(
 ) -> Result<Track, EstError> {
     let mut t = Track::default();
     let m = h.nrows();
+    let n = kf.dim();
+    // the constant matrices are checked once by a throw-away filter; the loop then skips the checks
+    let mut probe = KalmanFilter::new(DVector::zeros(n), DMatrix::identity(n, n), crate::filter::Method::Joseph)?;
+    probe.predict(phi, q)?;
+    probe.update(&DVector::zeros(m), h, r)?;
     for z in zs {
-        kf.predict(phi, q)?;
+        kf.predict_unchecked(phi, q)?;
         if keep_priors {
             t.x_prior.push(kf.x()?);
             t.p_prior.push(kf.p()?);
@@ -45,7 +50,10 @@ pub fn run(
             t.innovation.push(DVector::from_element(m, f64::NAN));
             t.nis.push(f64::NAN);
         } else {
-            let info = kf.update(z, h, r)?;
+            if z.iter().any(|v| !v.is_finite()) {
+                return Err(EstError::NonFinite("z (a partly-NaN measurement row)"));
+            }
+            let info = kf.update_unchecked(z, h, r)?;
             t.innovation.push(info.innovation.clone());
             t.nis.push(info.nis);
         }

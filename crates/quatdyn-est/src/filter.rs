@@ -254,6 +254,13 @@ impl KalmanFilter {
         check("F", phi.as_slice())?;
         check("Q", q.as_slice())?;
         symmetric_pd("Q", q)?;
+        self.predict_unchecked(phi, q)
+    }
+
+    /// [`predict`](Self::predict) without the input checks (shapes, finiteness, symmetry), for loops that checked
+    /// their constant matrices once.
+    pub fn predict_unchecked(&mut self, phi: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<(), EstError> {
+        let n = self.dim();
         match &mut self.repr {
             Repr::Cov { x, p } => {
                 *x = phi * &*x;
@@ -304,6 +311,14 @@ impl KalmanFilter {
         check("H", h.as_slice())?;
         check("R", r.as_slice())?;
         symmetric_pd("R", r)?;
+        self.update_unchecked(z, h, r)
+    }
+
+    /// [`update`](Self::update) without the input checks on H and R (z is still checked for finiteness by the
+    /// caller), for loops that checked their constant matrices once.
+    pub fn update_unchecked(&mut self, z: &DVector<f64>, h: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<&UpdateInfo, EstError> {
+        let n = self.dim();
+        let m = z.len();
         let info = match &mut self.repr {
             Repr::Cov { x, p } => {
                 lower_cholesky("R", r)?;
