@@ -46,7 +46,7 @@ bench-python: develop
 	$(PY) bench/python_peers.py
 	$(PY) bench/python_dynamics.py
 	$(PY) bench/python_frames.py
-	$(PY) bench/python_tracking.py
+	OPENBLAS_NUM_THREADS=1 $(PY) bench/python_tracking.py
 
 lint: develop
 	$(CARGO) fmt --all -- --check

@@ -3,7 +3,9 @@
 
 A 6-state / 4-measurement constant-velocity track of 1e5 updates: quatdyn's whole-track `run` (each form, one call)
 and its per-step object API, against FilterPy's KalmanFilter predict/update loop (and its batch_filter).
-Goal (issue 6): ≥ 30× FilterPy for Joseph; U-D and SRIF within 2× of Joseph. Run: make bench-python.
+Goal (issue 6): ≥ 30× FilterPy for Joseph; U-D and SRIF within 2× of Joseph. Run: make bench-python (it sets
+OPENBLAS_NUM_THREADS=1: on two cores numpy's idle OpenBLAS threads spin and take the core from the Rust loop, and
+FilterPy's 6×6 products gain nothing from threads).
 """
 
 from __future__ import annotations

@@ -316,7 +316,12 @@ impl KalmanFilter {
 
     /// [`update`](Self::update) without the input checks on H and R (z is still checked for finiteness by the
     /// caller), for loops that checked their constant matrices once.
-    pub fn update_unchecked(&mut self, z: &DVector<f64>, h: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<&UpdateInfo, EstError> {
+    pub fn update_unchecked(
+        &mut self,
+        z: &DVector<f64>,
+        h: &DMatrix<f64>,
+        r: &DMatrix<f64>,
+    ) -> Result<&UpdateInfo, EstError> {
         let n = self.dim();
         let m = z.len();
         let info = match &mut self.repr {

@@ -14,6 +14,7 @@
 pub mod batch;
 pub mod consistency;
 pub mod error;
+pub mod fast;
 pub mod filter;
 pub mod models;
 pub mod radar;

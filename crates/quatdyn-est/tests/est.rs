@@ -308,3 +308,52 @@ fn radar_tracker_is_consistent_over_monte_carlo_runs() {
         assert!(avg > lo && avg < hi, "{method:?}: NEES {avg} outside [{lo}, {hi}]");
     }
 }
+
+#[test]
+fn allocation_free_batch_path_matches_the_general_filter() {
+    let r = reference();
+    for case in r["filterpy_cases"].as_array().unwrap() {
+        let (f, q, h, rr) = (matv(&case["F"]), matv(&case["Q"]), matv(&case["H"]), matv(&case["R"]));
+        let mut zs: Vec<DVector<f64>> = case["z"].as_array().unwrap().iter().map(vecv).collect();
+        zs[5] = DVector::from_element(h.nrows(), f64::NAN); // a missed detection
+        let flat: Vec<f64> = zs.iter().flat_map(|z| z.iter().copied()).collect();
+        let (x0, p0) = (vecv(&case["x0"]), matv(&case["P0"]));
+        let n = x0.len();
+        for m in METHODS {
+            let mut kf = KalmanFilter::new(x0.clone(), p0.clone(), m).unwrap();
+            let t = run(&mut kf, &zs, &f, &q, &h, &rr, false).unwrap();
+            let fast = quatdyn_est::fast::run(&x0, &p0, m, &f, &q, &h, &rr, &flat).unwrap().unwrap();
+            for k in 0..zs.len() {
+                for i in 0..n {
+                    assert!(
+                        (fast.x[k * n + i] - t.x[k][i]).abs() < 1e-12 * (1.0 + t.x[k][i].abs()),
+                        "{m:?} x step {k}"
+                    );
+                    for j in 0..n {
+                        let a = fast.p[(k * n + i) * n + j];
+                        assert!((a - t.p[k][(i, j)]).abs() < 1e-12 * t.p[k].abs().max(), "{m:?} P step {k}");
+                    }
+                }
+                if k == 5 {
+                    assert!(fast.nis[k].is_nan());
+                } else {
+                    assert!((fast.nis[k] - t.nis[k]).abs() < 1e-10 * (1.0 + t.nis[k]), "{m:?} nis step {k}");
+                }
+            }
+        }
+    }
+    // larger than the fixed capacity: the caller falls back to the general path
+    let big = DMatrix::<f64>::identity(13, 13);
+    assert!(quatdyn_est::fast::run(
+        &DVector::zeros(13),
+        &big,
+        Method::Joseph,
+        &big,
+        &big,
+        &DMatrix::identity(1, 13),
+        &dmatrix![1.0],
+        &[0.0]
+    )
+    .unwrap()
+    .is_none());
+}

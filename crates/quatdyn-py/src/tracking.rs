@@ -168,6 +168,20 @@ pub fn kf_run<'py>(
         _ => return Err(PyValueError::new_err(format!("Expected `zs` with shape (N, m), got {shape:?}."))),
     };
     let zsl = za.as_slice().map_err(|_| PyValueError::new_err("`zs` must be contiguous"))?.to_vec();
+    if !smooth {
+        // small problems run allocation-free; larger ones fall through to the general path
+        let fast = py.detach(|| guarded("run", || quatdyn_est::fast::run(&x0, &p0, m, &f, &q, &h, &r, &zsl)))?;
+        if let Some(t) = fast {
+            let n = x0.len();
+            return Ok((
+                to_py(py, t.x, &[nz, n])?,
+                to_py(py, t.p, &[nz, n, n])?,
+                to_py(py, t.innovation, &[nz, mz])?,
+                to_py(py, t.nis, &[nz])?,
+                None,
+            ));
+        }
+    }
     let zv: Vec<DVector<f64>> = (0..nz).map(|k| DVector::from_column_slice(&zsl[k * mz..(k + 1) * mz])).collect();
     let (track, smoothed) = py.detach(|| {
         guarded("run", || {
