@@ -48,11 +48,11 @@ def simulate_tracks(runs: int = 30, seed: int = 7, q_accel: float = 40.0) -> dic
                              np.einsum("ij,ij->i", r, v) / rn + srd * rng.normal(size=len(t))], axis=1)
             trk = tr.RadarTracker(R0, sigma_range=sr, sigma_range_rate=srd, sigma_u=su, q_accel=q_accel,
                                   method=method)
-            trk.initialize(*meas[0], P0=np.diag([(sr / rn[0]) ** 2, su**2, su**2, (2 * srd / rn[0]) ** 2,
+            trk.initialize(meas[0, 0], meas[0, 1], meas[0, 2], meas[0, 3], P0=np.diag([(sr / rn[0]) ** 2, su**2, su**2, (2 * srd / rn[0]) ** 2,
                                                  (2e-3) ** 2, (2e-3) ** 2]))
             e_run, s_run, ne_run, ni_run = [], [], [], []
             for k in range(1, len(t)):
-                ni_run.append(trk.step(t[k] - t[k - 1], *meas[k]))
+                ni_run.append(trk.step(t[k] - t[k - 1], meas[k, 0], meas[k, 1], meas[k, 2], meas[k, 3]))
                 e = trk.x - truth[k]
                 p = trk.P
                 e_run.append(e)

@@ -167,6 +167,13 @@ pub fn kf_run<'py>(
         [n, m] => (*n, *m),
         _ => return Err(PyValueError::new_err(format!("Expected `zs` with shape (N, m), got {shape:?}."))),
     };
+    if mz != h.nrows() {
+        return Err(PyValueError::new_err(format!(
+            "each measurement must have {} elements (H has {} rows), `zs` has {mz} columns",
+            h.nrows(),
+            h.nrows()
+        )));
+    }
     let zsl = za.as_slice().map_err(|_| PyValueError::new_err("`zs` must be contiguous"))?.to_vec();
     if !smooth {
         // small problems run allocation-free; larger ones fall through to the general path
