@@ -13,6 +13,7 @@
 
 pub mod batch;
 pub mod consistency;
+pub mod ekf;
 pub mod error;
 pub mod fast;
 pub mod filter;

@@ -357,3 +357,53 @@ fn allocation_free_batch_path_matches_the_general_filter() {
     .unwrap()
     .is_none());
 }
+
+struct LinearModel(DMatrix<f64>, DMatrix<f64>);
+
+impl quatdyn_est::ekf::NonlinearModel for LinearModel {
+    fn transition(&mut self, x: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), quatdyn_est::EstError> {
+        Ok((&self.0 * x, self.0.clone()))
+    }
+    fn measurement(&mut self, x: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), quatdyn_est::EstError> {
+        Ok((&self.1 * x, self.1.clone()))
+    }
+}
+
+#[test]
+fn ekf_on_a_linear_model_is_the_kalman_filter_and_drives_the_radar_model() {
+    let (f, q) = constant_velocity(0.5, 0.2);
+    let h = dmatrix![1.0, 0.0];
+    let rr = dmatrix![0.3];
+    for m in METHODS {
+        let mut kf = KalmanFilter::new(dvector![1.0, -0.5], DMatrix::identity(2, 2) * 2.0, m).unwrap();
+        let mut ekf = KalmanFilter::new(dvector![1.0, -0.5], DMatrix::identity(2, 2) * 2.0, m).unwrap();
+        let mut model = LinearModel(f.clone(), h.clone());
+        for k in 0..20 {
+            let z = dvector![0.1 * k as f64];
+            kf.predict(&f, &q).unwrap();
+            kf.update(&z, &h, &rr).unwrap();
+            quatdyn_est::ekf::predict(&mut ekf, &mut model, &q).unwrap();
+            quatdyn_est::ekf::update(&mut ekf, &mut model, &z, &rr).unwrap();
+        }
+        assert!((kf.x().unwrap() - ekf.x().unwrap()).abs().max() < 1e-12, "{m:?}");
+        assert!(rel(&kf.p().unwrap(), &ekf.p().unwrap()) < 1e-12, "{m:?}");
+    }
+    // the radar model: one noiseless step from the truth stays on the truth
+    let r0 = 50_000.0;
+    let (r, v) = ([8_000.0, 5_000.0, 60_000.0], [-150.0, 40.0, -900.0]);
+    let x0 = state_from_cartesian(&r, &v, r0);
+    let mut kf = KalmanFilter::new(x0.clone(), DMatrix::identity(6, 6) * 1e-8, Method::Srif).unwrap();
+    let mut model = quatdyn_est::ekf::RadarModel { dt: 2.0 };
+    quatdyn_est::ekf::predict(&mut kf, &mut model, &process_noise(60_000.0, 2.0, 1e-6)).unwrap();
+    let rt = [r[0] + 2.0 * v[0], r[1] + 2.0 * v[1], r[2] + 2.0 * v[2]];
+    let truth = state_from_cartesian(&rt, &v, r0);
+    let (y, _) = measurement(&truth);
+    let nis = quatdyn_est::ekf::update(
+        &mut kf,
+        &mut model,
+        &y,
+        &measurement_covariance(60_000.0, -800.0, 15.0, 0.5, 5e-4, r0),
+    )
+    .unwrap();
+    assert!(nis < 1e-12 && (kf.x().unwrap() - &truth).abs().max() < 1e-12);
+}
