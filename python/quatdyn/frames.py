@@ -43,6 +43,7 @@ __all__ = [
     "geodetic_to_ecef",
     "gmst",
     "gravity_ecef",
+    "gravity_gcrs",
     "itrs_to_gcrs",
     "launch_to_ecef",
     "mean_to_true_anomaly",
@@ -242,6 +243,16 @@ class Epoch:
     def shape(self) -> tuple[int, ...]:
         return tuple(np.shape(self.tt1))
 
+    @property
+    def jd_tt(self) -> F64:
+        """TT Julian date (one part; use tt1 + tt2 for full precision)."""
+        return np.asarray(self.tt1 + self.tt2, dtype=np.float64)
+
+    @property
+    def jd_ut1(self) -> F64:
+        """UT1 Julian date (one part)."""
+        return np.asarray(self.ut1_1 + self.ut1_2, dtype=np.float64)
+
     def _packed(self) -> F64:
         return _stack(self.tt1, self.tt2, self.ut1_1, self.ut1_2)
 
@@ -384,3 +395,11 @@ def gravity_ecef(xyz: ArrayLike, model: str = "j2", *, mu: float = MU_EARTH) -> 
     if degree is None:
         raise ValueError(f"unknown gravity model {model!r}; use 'point', 'j2', 'j3' or 'j4'")
     return _k.gravity_ecef(_vec3(xyz, "xyz"), degree, float(mu))
+
+
+def gravity_gcrs(r_gcrs: ArrayLike, epoch: Epoch, model: str = "j2", *, mu: float = MU_EARTH,
+                 polar_motion: tuple[float, float] | None = None) -> F64:
+    """Gravitational acceleration in GCRS (m/s²): the zonal field evaluated in ITRS, rotated back, a = Cᵀ g(C r)."""
+    c = gcrs_to_itrs_matrix(epoch, polar_motion)
+    r_itrs = np.einsum("...ij,...j->...i", c, _vec3(r_gcrs, "r_gcrs"))
+    return np.einsum("...ji,...j->...i", c, gravity_ecef(r_itrs, model, mu=mu))

@@ -166,6 +166,14 @@ def test_gravity_models():
     # equator: μ/a²(1 + 1.5 J2) ≈ 9.814 m/s²; pole: μ/b²(1 − 3 J2 (a/b)²) ≈ 9.832 m/s² (gravitation, no rotation)
     assert -g[0, 0] == pytest.approx(3.986004418e14 / 6378137.0**2 * (1 + 1.5 * 1.0826266835531513e-3), rel=1e-12)
     assert 9.82 < -g[1, 2] < 9.84
+    # in GCRS the field is the ITRS field rotated: same magnitude, and the point mass is exactly radial
+    e = fr.Epoch.from_utc("2022-06-01T00:00:00", ut1_minus_utc=-0.1)
+    r = np.array([4.0e6, -3.0e6, 5.0e6])
+    g_i = fr.gravity_gcrs(r, e, "j4")
+    r_t = fr.gcrs_to_itrs(r, e)
+    assert np.linalg.norm(g_i) == pytest.approx(np.linalg.norm(fr.gravity_ecef(r_t, "j4")), rel=1e-14)
+    assert np.allclose(fr.gravity_gcrs(r, e, "point"), -3.986004418e14 * r / np.linalg.norm(r) ** 3, rtol=1e-13)
+    assert e.jd_tt == pytest.approx(2459731.5 + (37 + 32.184) / 86400, abs=1e-9)
     with pytest.raises(ValueError, match="unknown gravity model"):
         fr.gravity_ecef([7e6, 0, 0], "j9")
 
