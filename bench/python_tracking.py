@@ -40,9 +40,12 @@ def main() -> None:
     print(f"{'quatdyn form':<14} {'run() s':>8} {'µs/step':>8} {'vs FilterPy':>12} {'vs joseph':>10}")
     times = {}
     for method in tr.METHODS:
-        t0 = time.perf_counter()
-        out = tr.run(x0, P0, F, Q, H, R, zs, method=method)
-        times[method] = time.perf_counter() - t0
+        best = float("inf")
+        for _ in range(3):  # best of 3: this 2-core machine has ±10–40 % run-to-run noise
+            t0 = time.perf_counter()
+            out = tr.run(x0, P0, F, Q, H, R, zs, method=method)
+            best = min(best, time.perf_counter() - t0)
+        times[method] = best
         assert np.allclose(out.x[-1], fp.x, rtol=1e-6, atol=1e-6)
     for method in tr.METHODS:
         t = times[method]

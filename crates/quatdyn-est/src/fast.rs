@@ -90,6 +90,23 @@ fn mul_t_sym<const N: usize>(a: &Sq<N>, b: &Sq<N>, r: usize, k: usize) -> Sq<N> 
     o
 }
 
+/// P = R⁻¹R⁻ᵀ for upper-triangular R⁻¹: Σ over l ≥ max(i, j) only.
+#[inline(always)]
+fn upper_gram<const N: usize>(u: &Sq<N>, n: usize) -> Sq<N> {
+    let mut o = [[0.0; N]; N];
+    for i in 0..n {
+        for j in i..n {
+            let mut s = 0.0;
+            for l in j..n {
+                s += u[i][l] * u[j][l];
+            }
+            o[i][j] = s;
+            o[j][i] = s;
+        }
+    }
+    o
+}
+
 /// In-place lower Cholesky of the leading m×m block; false if not positive definite.
 #[inline(always)]
 fn cholesky<const N: usize>(a: &mut Sq<N>, m: usize) -> bool {
@@ -141,40 +158,69 @@ fn backward_t<const N: usize>(l: &Sq<N>, b: &mut [f64], m: usize) {
     }
 }
 
+/// One Householder reflection zeroing column j below its diagonal: the active rows are j and `lower` (all other
+/// rows are zero in column j), applied to columns j + 1..cols. Row-wise sweeps keep the memory access contiguous.
+#[inline(always)]
+fn reflect(a: &mut [[f64; COLS]; ROWS], j: usize, lower: core::ops::Range<usize>, cols: usize) {
+    let mut norm2 = a[j][j] * a[j][j];
+    for row in &a[lower.clone()] {
+        norm2 += row[j] * row[j];
+    }
+    if norm2 == 0.0 {
+        return;
+    }
+    let norm = norm2.sqrt();
+    let ajj = a[j][j];
+    let alpha = if ajj > 0.0 { -norm } else { norm };
+    let v0 = ajj - alpha;
+    // v = (v0, a[lower][j]); vᵀv = v0² + Σ_lower a_ij²
+    let vtv = v0 * v0 + (norm2 - ajj * ajj);
+    a[j][j] = alpha;
+    if vtv == 0.0 {
+        return;
+    }
+    // w = vᵀA over the columns j+1..cols, then A −= (2/vᵀv)·v·w
+    let mut w = [0.0; COLS];
+    for (wc, x) in w[j + 1..cols].iter_mut().zip(&a[j][j + 1..cols]) {
+        *wc = v0 * x;
+    }
+    for row in &a[lower.clone()] {
+        let vi = row[j];
+        for (wc, x) in w[j + 1..cols].iter_mut().zip(&row[j + 1..cols]) {
+            *wc += vi * x;
+        }
+    }
+    let k = 2.0 / vtv;
+    for (x, wc) in a[j][j + 1..cols].iter_mut().zip(&w[j + 1..cols]) {
+        *x -= k * wc * v0;
+    }
+    for row in &mut a[lower] {
+        let vi = k * row[j];
+        for (x, wc) in row[j + 1..cols].iter_mut().zip(&w[j + 1..cols]) {
+            *x -= vi * wc;
+        }
+        row[j] = 0.0;
+    }
+}
+
 /// Householder triangularization in place of the leading rows×cols block (cols ≤ rows + 1); afterwards the
-/// upper triangle holds R of A = QR (signs as produced), the rest is garbage.
+/// upper triangle holds R of A = QR (signs as produced), the rest is zero.
 fn householder(a: &mut [[f64; COLS]; ROWS], rows: usize, cols: usize) {
     for j in 0..cols.min(rows) {
-        let mut norm2 = 0.0;
-        for i in j..rows {
-            norm2 += a[i][j] * a[i][j];
-        }
-        if norm2 == 0.0 {
-            continue;
-        }
-        let norm = norm2.sqrt();
-        let alpha = if a[j][j] > 0.0 { -norm } else { norm };
-        let v0 = a[j][j] - alpha;
-        // v = (v0, a[j+1..][j]); vᵀv = norm² − 2α a_jj + α² = 2(norm² − α a_jj)
-        let vtv = v0 * v0 + (norm2 - a[j][j] * a[j][j]);
-        a[j][j] = alpha;
-        if vtv == 0.0 {
-            continue;
-        }
-        for c in j + 1..cols {
-            let mut s = v0 * a[j][c];
-            for i in j + 1..rows {
-                s += a[i][j] * a[i][c];
-            }
-            let f = 2.0 * s / vtv;
-            a[j][c] -= f * v0;
-            for i in j + 1..rows {
-                a[i][c] -= f * a[i][j];
-            }
-        }
-        for i in j + 1..rows {
-            a[i][j] = 0.0;
-        }
+        reflect(a, j, j + 1..rows, cols);
+    }
+}
+
+/// The SRIF time-update triangularization of [[I_p, 0, 0], [−R̃Φ⁻¹G, R̃Φ⁻¹, z̃]] ((p + n) × (p + n + 1)): the same
+/// reflections as [`householder`], but for the first p columns only row j of the identity block and the n lower
+/// rows are non-zero (earlier reflections never touch the other identity rows), so each works on n + 1 rows.
+fn householder_time_update(a: &mut [[f64; COLS]; ROWS], p: usize, n: usize) {
+    let cols = p + n + 1;
+    for j in 0..p {
+        reflect(a, j, p..p + n, cols);
+    }
+    for j in p..p + n {
+        reflect(a, j, j + 1..p + n, cols);
     }
 }
 
@@ -193,77 +239,6 @@ fn upper_solve<const N: usize>(r: &Sq<N>, b: &[f64; N], n: usize) -> Result<[f64
         x[i] = s / r[i][i];
     }
     Ok(x)
-}
-
-/// The SRIF time-update triangularization of [[I_p, 0, 0], [−R̃Φ⁻¹G, R̃Φ⁻¹, z̃]] ((p + n) × (p + n + 1)): the same
-/// Householder reflections as [`householder`], but for the first p columns only row j of the identity block and
-/// the n lower rows are non-zero (earlier reflections never touch the other identity rows), so each of those
-/// reflections works on n + 1 rows instead of p + n − j.
-fn householder_time_update(a: &mut [[f64; COLS]; ROWS], p: usize, n: usize) {
-    let cols = p + n + 1;
-    for j in 0..p {
-        let mut norm2 = a[j][j] * a[j][j];
-        for i in p..p + n {
-            norm2 += a[i][j] * a[i][j];
-        }
-        if norm2 == 0.0 {
-            continue;
-        }
-        let norm = norm2.sqrt();
-        let alpha = if a[j][j] > 0.0 { -norm } else { norm };
-        let v0 = a[j][j] - alpha;
-        let vtv = v0 * v0 + (norm2 - a[j][j] * a[j][j]);
-        a[j][j] = alpha;
-        if vtv == 0.0 {
-            continue;
-        }
-        for c in j + 1..cols {
-            let mut sum = v0 * a[j][c];
-            for i in p..p + n {
-                sum += a[i][j] * a[i][c];
-            }
-            let f = 2.0 * sum / vtv;
-            a[j][c] -= f * v0;
-            for i in p..p + n {
-                a[i][c] -= f * a[i][j];
-            }
-        }
-        for i in p..p + n {
-            a[i][j] = 0.0;
-        }
-    }
-    // the remaining n columns: an ordinary triangularization of the lower-right block
-    for j in p..p + n {
-        let mut norm2 = 0.0;
-        for i in j..p + n {
-            norm2 += a[i][j] * a[i][j];
-        }
-        if norm2 == 0.0 {
-            continue;
-        }
-        let norm = norm2.sqrt();
-        let alpha = if a[j][j] > 0.0 { -norm } else { norm };
-        let v0 = a[j][j] - alpha;
-        let vtv = v0 * v0 + (norm2 - a[j][j] * a[j][j]);
-        a[j][j] = alpha;
-        if vtv == 0.0 {
-            continue;
-        }
-        for c in j + 1..cols {
-            let mut sum = v0 * a[j][c];
-            for i in j + 1..p + n {
-                sum += a[i][j] * a[i][c];
-            }
-            let f = 2.0 * sum / vtv;
-            a[j][c] -= f * v0;
-            for i in j + 1..p + n {
-                a[i][c] -= f * a[i][j];
-            }
-        }
-        for i in j + 1..p + n {
-            a[i][j] = 0.0;
-        }
-    }
 }
 
 /// R⁻¹ of an upper-triangular leading n×n block (back substitution on the identity).
@@ -512,6 +487,8 @@ fn run_n<const N: usize>(
                     g[i][kk] = uq[(i, j)] * dq[j].sqrt();
                 }
             }
+            // Φ⁻¹G is constant: then R̃Φ⁻¹G = R̃·(Φ⁻¹G) costs a triangular product per step
+            let fig = mul(&fi, &g, n, n, pcols);
             // initial R̃ = triangularized L⁻¹ (P0 = LLᵀ), z̃ = R̃x0
             let mut l0 = sq::<N>(p0);
             if !cholesky(&mut l0, n) {
@@ -539,7 +516,7 @@ fn run_n<const N: usize>(
                 let z = &zs[k * m..(k + 1) * m];
                 // time update: triangularize [[I_p, 0, 0], [−R̃Φ⁻¹G, R̃Φ⁻¹, z̃]]
                 let rfi = mul(&rt, &fi, n, n, n);
-                let rfg = mul(&rfi, &g, n, n, pcols);
+                let rfg = mul(&rt, &fig, n, n, pcols);
                 for row in buf.iter_mut().take(pcols + n) {
                     row[..pcols + n + 1].fill(0.0);
                 }
@@ -597,7 +574,7 @@ fn run_n<const N: usize>(
                 let rinv = upper_inverse(&rt, n)?;
                 let xs = mat_vec(&rinv, &zt, n, n);
                 out.x.extend_from_slice(&xs[..n]);
-                let p = mul_t_sym(&rinv, &rinv, n, n);
+                let p = upper_gram(&rinv, n);
                 push_p(&mut out, &p);
             }
         }
