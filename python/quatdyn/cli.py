@@ -55,7 +55,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = p.parse_args(argv)
     try:
         return int(args.run(args))
-    except ValueError as e:
+    except (ValueError, ImportError) as e:
         print(f"quatdyn: error: {e}", file=sys.stderr)
         return 2
 
