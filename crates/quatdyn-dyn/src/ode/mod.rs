@@ -210,8 +210,8 @@ pub fn single_step<const N: usize, S: OdeSystem<N>>(
         (Method::Rk4, _) => rk4_step(sys, t, y, &f0, h),
         (Method::Rkmk4, Some(s)) => rkmk4_step(sys, s, t, y, &f0, h),
         (Method::Rkmk4, None) => Err(DynError::BadOptions("rkmk4 needs a system with a quaternion state")),
-        (Method::Dopri5, _) => Ok(dopri5_step(sys, t, y, &f0, h, &o, &mut n)?.y1),
-        (Method::Dop853, _) => Ok(dop853_step(sys, t, y, &f0, h, &o, &mut n)?.y1),
+        (Method::Dopri5, _) => Ok(dopri5_step(sys, t, y, &f0, h, &o, &mut n, false)?.y1),
+        (Method::Dop853, _) => Ok(dop853_step(sys, t, y, &f0, h, &o, &mut n, false)?.y1),
     }
 }
 
@@ -301,6 +301,8 @@ struct Step<const N: usize> {
     dense: Option<Dense<N>>,
 }
 
+/// One DOPRI5 attempt; the dense-output coefficients are formed only when `dense` (events or `t_eval`) asks.
+#[allow(clippy::too_many_arguments)]
 fn dopri5_step<const N: usize, S: OdeSystem<N>>(
     sys: &mut S,
     t: f64,
@@ -309,6 +311,7 @@ fn dopri5_step<const N: usize, S: OdeSystem<N>>(
     h: f64,
     o: &Options,
     n_rhs: &mut usize,
+    dense: bool,
 ) -> Result<Step<N>, DynError> {
     let mut k = [[0.0; N]; 7];
     k[0] = *f0;
@@ -321,11 +324,16 @@ fn dopri5_step<const N: usize, S: OdeSystem<N>>(
     *n_rhs += 6;
     let e: [f64; N] = core::array::from_fn(|i| h * (0..7).map(|j| DP5_E[j] * k[j][i]).sum::<f64>());
     let err = err_norm(&e, y, &y1, o.rtol, o.atol);
-    let c: [[f64; N]; 4] =
-        core::array::from_fn(|p| core::array::from_fn(|i| h * (0..7).map(|j| DP5_P[j][p] * k[j][i]).sum::<f64>()));
-    Ok(Step { y1, f1: k[6], err, dense: Some(Dense::Poly4 { y0: *y, c }) })
+    let dense = dense.then(|| {
+        let c: [[f64; N]; 4] =
+            core::array::from_fn(|p| core::array::from_fn(|i| h * (0..7).map(|j| DP5_P[j][p] * k[j][i]).sum::<f64>()));
+        Dense::Poly4 { y0: *y, c }
+    });
+    Ok(Step { y1, f1: k[6], err, dense })
 }
 
+/// One DOP853 attempt; the three extra stages of the dense output are spent only when `dense` asks.
+#[allow(clippy::too_many_arguments)]
 fn dop853_step<const N: usize, S: OdeSystem<N>>(
     sys: &mut S,
     t: f64,
@@ -334,6 +342,7 @@ fn dop853_step<const N: usize, S: OdeSystem<N>>(
     h: f64,
     o: &Options,
     n_rhs: &mut usize,
+    dense: bool,
 ) -> Result<Step<N>, DynError> {
     let mut k = [[0.0; N]; 16];
     k[0] = *f0;
@@ -357,9 +366,10 @@ fn dop853_step<const N: usize, S: OdeSystem<N>>(
         s3 += (e3 / sc).powi(2);
     }
     let err = if s5 == 0.0 && s3 == 0.0 { 0.0 } else { h.abs() * s5 / ((s5 + 0.01 * s3) * N as f64).sqrt() };
-    // the three extra stages of the 7th-order dense output are spent on accepted steps only
+    // the three extra stages of the 7th-order dense output are spent on accepted steps that need it
+    let want_dense = dense;
     let mut dense = None;
-    if err <= 1.0 {
+    if want_dense && err <= 1.0 {
         for s in 13..16 {
             let ys = stage(&k, s);
             k[s] = sys.rhs(t + DOP853_C[s] * h, &ys)?;
@@ -512,6 +522,7 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
         sol.n_rhs += 1;
     }
     let mut rejected_last = false;
+    let need_dense = !events.is_empty() || o.t_eval.is_some();
     let n_fixed = if fixed { ((t_end - t0) / h - 1e-9).ceil().max(1.0) as usize } else { 0 };
 
     loop {
@@ -541,8 +552,8 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
                 sol.n_rhs += 4;
                 Step { y1, f1, err: 0.0, dense: None }
             }
-            Method::Dopri5 => dopri5_step(sys, t, &y, &f, h_try, o, &mut sol.n_rhs)?,
-            Method::Dop853 => dop853_step(sys, t, &y, &f, h_try, o, &mut sol.n_rhs)?,
+            Method::Dopri5 => dopri5_step(sys, t, &y, &f, h_try, o, &mut sol.n_rhs, need_dense)?,
+            Method::Dop853 => dop853_step(sys, t, &y, &f, h_try, o, &mut sol.n_rhs, need_dense)?,
         };
         if !step.err.is_finite() || step.y1.iter().any(|v| !v.is_finite()) {
             if fixed || !step.err.is_finite() && h_try < 1e-12 * (t_end - t0) {
@@ -567,7 +578,12 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
         }
         sol.n_steps += 1;
         let t_new = t_new_exact;
-        let dense = step.dense.unwrap_or(Dense::Hermite { y0: y, f0: f, y1: step.y1, f1: step.f1 });
+        // without events and t_eval every output is a step end, and no interpolant is built
+        let dense = need_dense.then(|| step.dense.unwrap_or(Dense::Hermite { y0: y, f0: f, y1: step.y1, f1: step.f1 }));
+        let at = |tq: f64| match &dense {
+            Some(d) if tq != t_new => d.eval((tq - t) / h_try, h_try),
+            _ => step.y1,
+        };
 
         // events in this step, earliest first
         let mut stop: Option<(f64, usize)> = None;
@@ -575,8 +591,10 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
         for (idx, ev) in events.iter_mut().enumerate() {
             let g1 = (ev.g)(t_new, &step.y1)?;
             if crosses(g_prev[idx], g1, ev.direction) {
-                let te =
-                    if g1 == 0.0 { t_new } else { locate(ev.g.as_mut(), &dense, t, h_try, t, g_prev[idx], t_new, g1)? };
+                let te = match &dense {
+                    Some(d) if g1 != 0.0 => locate(ev.g.as_mut(), d, t, h_try, t, g_prev[idx], t_new, g1)?,
+                    _ => t_new,
+                };
                 hits.push((te, idx));
                 if ev.terminal && stop.is_none_or(|(ts, _)| te < ts) {
                     stop = Some((te, idx));
@@ -587,15 +605,14 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
         hits.sort_by(|a, b| a.0.total_cmp(&b.0));
         let t_stop = stop.map(|(ts, _)| ts).unwrap_or(t_new);
         for (te, idx) in hits.into_iter().filter(|(te, _)| *te <= t_stop) {
-            let ye = if te == t_new { step.y1 } else { dense.eval((te - t) / h_try, h_try) };
-            sol.events.push(EventHit { index: idx, t: te, y: ye });
+            sol.events.push(EventHit { index: idx, t: te, y: at(te) });
         }
 
         match &o.t_eval {
             None => {
                 if let Some((ts, _)) = stop {
                     sol.t.push(ts);
-                    sol.y.push(if ts == t_new { step.y1 } else { dense.eval((ts - t) / h_try, h_try) });
+                    sol.y.push(at(ts));
                 } else {
                     sol.t.push(t_new);
                     sol.y.push(step.y1);
@@ -605,7 +622,7 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
                 while next_eval < te.len() && te[next_eval] <= t_stop {
                     let tq = te[next_eval];
                     sol.t.push(tq);
-                    sol.y.push(if tq == t_new { step.y1 } else { dense.eval((tq - t) / h_try, h_try) });
+                    sol.y.push(at(tq));
                     next_eval += 1;
                 }
             }
