@@ -33,10 +33,9 @@ pub fn run(
     let mut t = Track::default();
     let m = h.nrows();
     let n = kf.dim();
-    // the constant matrices are checked once by a throw-away filter; the loop then skips the checks
-    let mut probe = KalmanFilter::new(DVector::zeros(n), DMatrix::identity(n, n), crate::filter::Method::Joseph)?;
-    probe.predict(phi, q)?;
-    probe.update(&DVector::zeros(m), h, r)?;
+    // the constant matrices are checked once; the loop then skips the checks
+    crate::filter::check_transition(n, phi, q)?;
+    crate::filter::check_measurement(n, h, r)?;
     for z in zs {
         kf.predict_unchecked(phi, q)?;
         if keep_priors {

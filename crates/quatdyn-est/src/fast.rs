@@ -304,10 +304,10 @@ fn run_n<const N: usize>(
 ) -> Result<Option<FlatTrack>, EstError> {
     let n = N;
     let m = h.nrows();
-    // validate once with the general filter (shapes, finiteness, symmetry, definiteness)
-    let mut probe = crate::filter::KalmanFilter::new(x0.clone(), p0.clone(), method)?;
-    probe.predict(phi, q)?;
-    probe.update(&DVector::zeros(m), h, r)?;
+    // the initial state is checked as the general filter checks it, the constant matrices once
+    crate::filter::KalmanFilter::new(x0.clone(), p0.clone(), method)?;
+    crate::filter::check_transition(n, phi, q)?;
+    crate::filter::check_measurement(n, h, r)?;
     if !zs.len().is_multiple_of(m) {
         return Err(EstError::Shape(format!("each measurement must have {m} elements")));
     }

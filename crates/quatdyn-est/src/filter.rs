@@ -77,7 +77,7 @@ fn square(name: &str, m: &DMatrix<f64>, n: usize) -> Result<(), EstError> {
     Ok(())
 }
 
-fn symmetric_pd(name: &'static str, m: &DMatrix<f64>) -> Result<(), EstError> {
+fn symmetric(name: &'static str, m: &DMatrix<f64>) -> Result<(), EstError> {
     let asym = (m - m.transpose()).abs().max();
     if asym > 1e-9 * m.abs().max().max(f64::MIN_POSITIVE) {
         return Err(EstError::BadParameter(match name {
@@ -87,6 +87,30 @@ fn symmetric_pd(name: &'static str, m: &DMatrix<f64>) -> Result<(), EstError> {
         }));
     }
     Ok(())
+}
+
+/// The checks [`KalmanFilter::predict`] makes on (Φ, Q) of an n-state model: shapes, finiteness, symmetry of Q.
+/// Loops over constant matrices call it once and then [`KalmanFilter::predict_unchecked`].
+pub fn check_transition(n: usize, phi: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<(), EstError> {
+    square("F", phi, n)?;
+    square("Q", q, n)?;
+    check("F", phi.as_slice())?;
+    check("Q", q.as_slice())?;
+    symmetric("Q", q)
+}
+
+/// The checks [`KalmanFilter::update`] makes on (H, R) of an n-state model: shapes, finiteness, R symmetric and
+/// positive definite. Loops over constant matrices call it once and then [`KalmanFilter::update_unchecked`].
+pub fn check_measurement(n: usize, h: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<(), EstError> {
+    let m = h.nrows();
+    if h.ncols() != n {
+        return Err(EstError::Shape(format!("H must be {m}×{n}, got {}×{}", h.nrows(), h.ncols())));
+    }
+    square("R", r, m)?;
+    check("H", h.as_slice())?;
+    check("R", r.as_slice())?;
+    symmetric("R", r)?;
+    lower_cholesky("R", r).map(|_| ())
 }
 
 /// U D Uᵀ factorization of a symmetric positive semi-definite matrix (Bierman 1977, Appendix V.A); zero pivots
@@ -132,7 +156,7 @@ impl KalmanFilter {
         check("x0", x0.as_slice())?;
         check("P0", p0.as_slice())?;
         square("P0", &p0, n)?;
-        symmetric_pd("P0", &p0)?;
+        symmetric("P0", &p0)?;
         let repr = match method {
             Method::Conventional | Method::Joseph => {
                 lower_cholesky("P0", &p0)?;
@@ -248,12 +272,7 @@ impl KalmanFilter {
 
     /// Time update with transition Φ and process-noise covariance Q.
     pub fn predict(&mut self, phi: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<(), EstError> {
-        let n = self.dim();
-        square("F", phi, n)?;
-        square("Q", q, n)?;
-        check("F", phi.as_slice())?;
-        check("Q", q.as_slice())?;
-        symmetric_pd("Q", q)?;
+        check_transition(self.dim(), phi, q)?;
         self.predict_unchecked(phi, q)
     }
 
@@ -301,16 +320,12 @@ impl KalmanFilter {
 
     /// Measurement update with z = H x + v, v ~ N(0, R).
     pub fn update(&mut self, z: &DVector<f64>, h: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<&UpdateInfo, EstError> {
-        let n = self.dim();
-        let m = z.len();
+        let (n, m) = (self.dim(), z.len());
         if h.nrows() != m || h.ncols() != n {
             return Err(EstError::Shape(format!("H must be {m}×{n}, got {}×{}", h.nrows(), h.ncols())));
         }
-        square("R", r, m)?;
+        check_measurement(n, h, r)?;
         check("z", z.as_slice())?;
-        check("H", h.as_slice())?;
-        check("R", r.as_slice())?;
-        symmetric_pd("R", r)?;
         self.update_unchecked(z, h, r)
     }
 
@@ -326,7 +341,6 @@ impl KalmanFilter {
         let m = z.len();
         let info = match &mut self.repr {
             Repr::Cov { x, p } => {
-                lower_cholesky("R", r)?;
                 let nu = z - h * &*x;
                 let ph = &*p * h.transpose();
                 let s = h * &ph + r;
