@@ -1,8 +1,6 @@
 //! Kernels of `quatdyn.frames`. Angles arrive in radians times `scale` (so degrees cost no extra pass); an item
 //! that fails names its index and the reason.
 
-use std::sync::Mutex;
-
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quatdyn_frames::earth::{self, RadarFace, RadarMeasurement, Site};
@@ -11,12 +9,16 @@ use quatdyn_frames::gravity::ZonalGravity;
 use quatdyn_frames::orbit::{self, Elements};
 use quatdyn_frames::time::{self, Epoch, TimeOffsets};
 use quatdyn_frames::FrameError;
-use quatdyn_rot::RotError;
 
-use super::{rd, ro, run, shape_of, slice, with_last, ItemError, Out};
+use super::{map_items, ItemReason, Out};
 
-/// Maps each item of `obj` (K numbers, trailing dims `tail`) to O numbers; the first failing item's error is
-/// reported with its index.
+impl ItemReason for FrameError {
+    fn message(self, what: &str, i: usize) -> String {
+        format!("`{what}` item {i}: {self}")
+    }
+}
+
+/// Each item of `obj` (K numbers, trailing dims `tail`) to O numbers; the lowest failing index is reported.
 fn map_frames<'py, const K: usize, const O: usize, F>(
     py: Python<'py>,
     obj: &Bound<'py, PyAny>,
@@ -28,23 +30,7 @@ fn map_frames<'py, const K: usize, const O: usize, F>(
 where
     F: Fn([f64; K]) -> Result<[f64; O], FrameError> + Sync + Send,
 {
-    let arr = ro(obj)?;
-    let s = slice(&arr, name, tail)?;
-    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
-    let first: Mutex<Option<(usize, FrameError)>> = Mutex::new(None);
-    let res = run::<O, _>(py, &shape, s.len() / K, name, |i| {
-        f(rd::<K>(s, i)).map_err(|e| {
-            let mut g = first.lock().unwrap_or_else(|p| p.into_inner());
-            if g.as_ref().is_none_or(|(j, _)| i < *j) {
-                *g = Some((i, e));
-            }
-            ItemError(i, RotError::Degenerate)
-        })
-    });
-    match (res, first.into_inner().unwrap_or_else(|p| p.into_inner())) {
-        (Err(_), Some((i, e))) => Err(PyValueError::new_err(format!("`{name}` item {i}: {e}"))),
-        (r, _) => r,
-    }
+    map_items(py, obj, name, tail, out_tail, f)
 }
 
 fn frame_err(e: FrameError) -> PyErr {

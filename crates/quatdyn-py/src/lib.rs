@@ -27,7 +27,25 @@ type Arr<'py> = PyReadonlyArrayDyn<'py, f64>;
 type Out<'py> = Bound<'py, PyArrayDyn<f64>>;
 
 /// A failed item: its index and why.
-struct ItemError(usize, RotError);
+struct ItemError<E = RotError>(usize, E);
+
+/// How a kernel's per-item error reads as a Python exception message.
+trait ItemReason: Send {
+    fn message(self, what: &str, i: usize) -> String;
+}
+
+impl ItemReason for RotError {
+    fn message(self, what: &str, i: usize) -> String {
+        match self {
+            RotError::ZeroNorm => format!("Found zero norm quaternions in `{what}` (first at index {i})."),
+            RotError::NonFinite => format!("`{what}` contains NaN or infinity (first at index {i})."),
+            RotError::Reflection => {
+                format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}.")
+            }
+            other => format!("`{what}` item {i}: {other}"),
+        }
+    }
+}
 
 fn slice<'a>(a: &'a Arr<'_>, name: &str, tail: &[usize]) -> PyResult<&'a [f64]> {
     let shape = a.shape();
@@ -73,10 +91,12 @@ fn ro<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Arr<'py>> {
 /// Fills a new numpy array of `shape` (n·O elements) with `f(i)` for i in 0..n, without the GIL, in parallel for
 /// large n. The output is numpy's allocation (with its huge-page hint), not a Rust Vec: for outputs above
 /// glibc's 32 MiB mmap threshold, page faults on fresh 4 KiB pages otherwise cost more than the arithmetic.
+/// A failing item is reported by the lowest index that failed, also when the batch ran in parallel.
 #[inline(always)]
-fn run<'py, const O: usize, F>(py: Python<'py>, shape: &[usize], n: usize, what: &str, f: F) -> PyResult<Out<'py>>
+fn run<'py, const O: usize, E, F>(py: Python<'py>, shape: &[usize], n: usize, what: &str, f: F) -> PyResult<Out<'py>>
 where
-    F: Fn(usize) -> Result<[f64; O], ItemError> + Sync + Send,
+    E: ItemReason,
+    F: Fn(usize) -> Result<[f64; O], ItemError<E>> + Sync + Send,
 {
     let arr = PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false);
     {
@@ -89,16 +109,24 @@ where
         let mut work = || {
             std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                 if n >= PAR_MIN {
-                    out.par_chunks_mut(O * CHUNK).enumerate().try_for_each(|(c, ch)| fill(c * CHUNK, ch, &f))
+                    // every chunk reports its first failure; chunks are in index order
+                    let per_chunk: Vec<Result<(), ItemError<E>>> =
+                        out.par_chunks_mut(O * CHUNK).enumerate().map(|(c, ch)| fill(c * CHUNK, ch, &f)).collect();
+                    per_chunk.into_iter().find(Result::is_err).unwrap_or(Ok(()))
                 } else {
                     fill(0, out, &f)
                 }
             }))
-            .unwrap_or(Err(ItemError(usize::MAX, RotError::Degenerate)))
         };
         // releasing and re-taking the GIL costs more than a few items of work
         let res = if n >= DETACH_MIN { py.detach(work) } else { work() };
-        res.map_err(|e| err(what, e))?;
+        match res {
+            Err(_) => {
+                return Err(PyValueError::new_err(format!("internal error in the kernel for `{what}` (please report)")))
+            }
+            Ok(Err(ItemError(i, e))) => return Err(PyValueError::new_err(e.message(what, i))),
+            Ok(Ok(())) => {}
+        }
     }
     Ok(arr)
 }
@@ -112,9 +140,9 @@ const CHUNK: usize = 8192;
 /// The per-item loop, inlined into each kernel so the item function inlines into it (a call per item costs
 /// more than the quaternion arithmetic).
 #[inline(always)]
-fn fill<const O: usize, F>(start: usize, chunk: &mut [f64], f: &F) -> Result<(), ItemError>
+fn fill<const O: usize, E, F>(start: usize, chunk: &mut [f64], f: &F) -> Result<(), ItemError<E>>
 where
-    F: Fn(usize) -> Result<[f64; O], ItemError>,
+    F: Fn(usize) -> Result<[f64; O], ItemError<E>>,
 {
     for (k, o) in chunk.chunks_exact_mut(O).enumerate() {
         o.copy_from_slice(&f(start + k)?);
@@ -130,22 +158,6 @@ fn guarded<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, what: &str, f: F) -
 
 fn to_py<'py>(py: Python<'py>, v: Vec<f64>, shape: &[usize]) -> PyResult<Out<'py>> {
     PyArray1::from_vec(py, v).reshape(shape)
-}
-
-fn err(what: &str, e: ItemError) -> PyErr {
-    let ItemError(i, kind) = e;
-    if i == usize::MAX {
-        return PyValueError::new_err(format!("internal error in the kernel for `{what}` (please report)"));
-    }
-    let msg = match kind {
-        RotError::ZeroNorm => format!("Found zero norm quaternions in `{what}` (first at index {i})."),
-        RotError::NonFinite => format!("`{what}` contains NaN or infinity (first at index {i})."),
-        RotError::Reflection => {
-            format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}.")
-        }
-        other => format!("`{what}` item {i}: {other}"),
-    };
-    PyValueError::new_err(msg)
 }
 
 #[inline(always)]
@@ -228,10 +240,27 @@ fn map1<'py, const K: usize, const O: usize, F>(
 where
     F: Fn([f64; K]) -> Result<[f64; O], RotError> + Sync + Send,
 {
+    map_items(py, obj, name, tail, out_tail, f)
+}
+
+/// [`map1`] for any per-item error type (the frames kernels use theirs).
+#[inline(always)]
+fn map_items<'py, const K: usize, const O: usize, E, F>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    tail: &[usize],
+    out_tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    E: ItemReason,
+    F: Fn([f64; K]) -> Result<[f64; O], E> + Sync + Send,
+{
     let arr = ro(obj)?;
     let s = slice(&arr, name, tail)?;
     let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
-    run::<O, _>(
+    run::<O, E, _>(
         py,
         &shape,
         s.len() / K,
@@ -260,7 +289,7 @@ where
     let (na, nb) = (sa.len() / KA, sb.len() / KB);
     let n = paired(na, nb, items[0], items[1])?;
     let shape = with_last(&broadcast_lead(&shape_of(&aa), &shape_of(&bb), na, nb), 0, out_tail);
-    run::<O, _>(
+    run::<O, RotError, _>(
         py,
         &shape,
         n,
@@ -559,7 +588,7 @@ fn slerp<'py>(
         )));
     }
     let shape = with_last(t.shape(), 0, &[4]);
-    run::<4, _>(
+    run::<4, RotError, _>(
         py,
         &shape,
         ts.len(),
