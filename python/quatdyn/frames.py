@@ -206,28 +206,14 @@ class Epoch:
         ns = (t - np.datetime64("1858-11-17T00:00:00", "ns")).astype(np.int64)
         mjd = np.floor_divide(ns, 86_400_000_000_000)
         frac_s = (ns - mjd * 86_400_000_000_000) / 1e9
-        if tai_minus_utc is None:
-            table = np.array(_k.leap_seconds())
-            idx = np.searchsorted(table[:, 0], mjd, side="right") - 1
-            if np.any(idx < 0):
-                raise ValueError("dates before 1972 need an explicit `tai_minus_utc`")
-            dat = table[idx, 1]
-        else:
-            dat = np.asarray(tai_minus_utc, dtype=np.float64)
         assumed = ut1_minus_utc is None
-        if assumed:
+        if ut1_minus_utc is None:
             warnings.warn("UT1 - UTC not given: using 0 s (Earth rotation angle off by up to 13.5 arcsec); pass "
                           "ut1_minus_utc from IERS Bulletin A", stacklevel=2)
-            dut1 = np.zeros(np.shape(mjd))
-        else:
-            dut1 = np.asarray(ut1_minus_utc, dtype=np.float64)
-            if np.any(~np.isfinite(dut1)) or np.any(np.abs(dut1) >= 1.0):
-                raise ValueError("`ut1_minus_utc` must be finite and below 1 s in magnitude")
-        jd1 = 2_400_000.5 + mjd.astype(np.float64)
-        tt2 = (frac_s + dat + 32.184) / 86_400.0
-        u2 = (frac_s + dut1) / 86_400.0
-        jd1, tt2, u2 = np.broadcast_arrays(jd1, tt2, u2)
-        return cls(jd1.copy(), tt2.copy(), jd1.copy(), u2.copy(), assumed)
+            ut1_minus_utc = 0.0
+        dat = np.nan if tai_minus_utc is None else tai_minus_utc
+        e = _k.epochs_from_utc(_stack(mjd.astype(np.float64), frac_s, ut1_minus_utc, dat))
+        return cls(e[..., 0].copy(), e[..., 1].copy(), e[..., 2].copy(), e[..., 3].copy(), assumed)
 
     @classmethod
     def from_tt_jd(cls, jd_tt: ArrayLike, ut1_minus_tt: ArrayLike) -> Epoch:

@@ -63,13 +63,18 @@ pub fn calendar_to_mjd(year: i32, month: u32, day: u32) -> Result<i64, FrameErro
 
 /// TAI − UTC (s) on a UTC date from the built-in table; an error before 1972 (give it explicitly there).
 pub fn tai_minus_utc(year: i32, month: u32) -> Result<f64, FrameError> {
-    let key = (year, month);
+    tai_minus_utc_mjd(calendar_to_mjd(year, month, 1)?)
+        .map_err(|_| FrameError::BadDate(format!("{year:04}-{month:02}: before 1972 give TAI - UTC explicitly")))
+}
+
+/// TAI − UTC (s) on the UTC day with this Modified Julian Date, from the built-in table.
+pub fn tai_minus_utc_mjd(mjd: i64) -> Result<f64, FrameError> {
     LEAP_SECONDS
         .iter()
         .rev()
-        .find(|(y, m, _)| (*y, *m) <= key)
+        .find(|(y, m, _)| calendar_to_mjd(*y, *m, 1).is_ok_and(|start| start <= mjd))
         .map(|e| e.2)
-        .ok_or_else(|| FrameError::BadDate(format!("{year:04}-{month:02}: before 1972 give TAI - UTC explicitly")))
+        .ok_or_else(|| FrameError::BadDate(format!("MJD {mjd}: before 1972 give TAI - UTC explicitly")))
 }
 
 /// Offsets a user may give; `None` means "use the default" (leap-second table; ΔUT1 = 0, flagged).
@@ -106,16 +111,24 @@ impl Epoch {
             return Err(FrameError::BadDate(format!("time of day {hour:02}:{minute:02}:{second}")));
         }
         let mjd = calendar_to_mjd(year, month, day)?;
+        Self::from_utc_mjd(mjd, f64::from(hour * 3600 + minute * 60) + second, offsets)
+    }
+
+    /// From a UTC day (Modified Julian Date) and the UTC seconds into it (up to 86 400.999 on a leap-second day).
+    pub fn from_utc_mjd(mjd: i64, utc_sec: f64, offsets: TimeOffsets) -> Result<Self, FrameError> {
+        finite("seconds", &[utc_sec])?;
+        if !(0.0..86_401.0).contains(&utc_sec) {
+            return Err(FrameError::BadDate(format!("{utc_sec} s is not a time of day")));
+        }
         let dat = match offsets.tai_minus_utc {
             Some(v) => v,
-            None => tai_minus_utc(year, month)?,
+            None => tai_minus_utc_mjd(mjd)?,
         };
         let (dut1, assumed) = match offsets.ut1_minus_utc {
             Some(v) if v.is_finite() && v.abs() < 1.0 => (v, false),
-            Some(_) => return Err(FrameError::OutOfRange("UT1 - UTC must be a finite number of seconds below 1")),
+            Some(_) => return Err(FrameError::OutOfRange("UT1 - UTC must be finite and below 1 s in magnitude")),
             None => (0.0, true),
         };
-        let utc_sec = f64::from(hour * 3600 + minute * 60) + second;
         let jd1 = MJD_ZERO + mjd as f64;
         Ok(Self {
             tt: (jd1, (utc_sec + dat + TT_MINUS_TAI) / 86_400.0),

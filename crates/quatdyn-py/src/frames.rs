@@ -122,39 +122,18 @@ pub fn radar_attitude(azimuth: f64, tilt: f64) -> PyResult<[f64; 4]> {
     Ok(RadarFace::new(azimuth, tilt).map_err(frame_err)?.q_enu_radar.to_array())
 }
 
-/// (tt1, tt2, ut1_1, ut1_2, ut1_assumed) of a UTC date; `None` offsets take the defaults.
+/// Epochs (..., 4) = (tt1, tt2, ut1_1, ut1_2) from (..., 4) = (UTC MJD, UTC seconds of the day, UT1 − UTC,
+/// TAI − UTC); a NaN in the last column takes the built-in leap-second table.
 #[pyfunction]
-#[pyo3(signature = (year, month, day, hour, minute, second, ut1_minus_utc=None, tai_minus_utc=None))]
-#[allow(clippy::too_many_arguments)]
-pub fn epoch_from_utc(
-    year: i32,
-    month: u32,
-    day: u32,
-    hour: u32,
-    minute: u32,
-    second: f64,
-    ut1_minus_utc: Option<f64>,
-    tai_minus_utc: Option<f64>,
-) -> PyResult<(f64, f64, f64, f64, bool)> {
-    let e = Epoch::from_utc(year, month, day, hour, minute, second, TimeOffsets { ut1_minus_utc, tai_minus_utc })
-        .map_err(frame_err)?;
-    Ok((e.tt.0, e.tt.1, e.ut1.0, e.ut1.1, e.ut1_assumed))
-}
-
-/// The built-in leap-second table as (MJD of the step, TAI − UTC).
-#[pyfunction]
-pub fn leap_seconds() -> PyResult<Vec<(i64, f64)>> {
-    let mut out = Vec::new();
-    for y in 1972..=2030 {
-        for m in [1u32, 7] {
-            let mjd = time::calendar_to_mjd(y, m, 1).map_err(frame_err)?;
-            let dat = time::tai_minus_utc(y, m).map_err(frame_err)?;
-            if out.last().is_none_or(|(_, d): &(i64, f64)| *d != dat) {
-                out.push((mjd, dat));
-            }
+pub fn epochs_from_utc<'py>(py: Python<'py>, items: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
+    map_frames::<4, 4, _>(py, items, "utc", &[4], &[4], |[mjd, sec, dut1, dat]| {
+        if !mjd.is_finite() || mjd.fract() != 0.0 {
+            return Err(FrameError::NonFinite("MJD"));
         }
-    }
-    Ok(out)
+        let offsets = TimeOffsets { ut1_minus_utc: Some(dut1), tai_minus_utc: (!dat.is_nan()).then_some(dat) };
+        let e = Epoch::from_utc_mjd(mjd as i64, sec, offsets)?;
+        Ok([e.tt.0, e.tt.1, e.ut1.0, e.ut1.1])
+    })
 }
 
 fn epoch_of(e: [f64; 4]) -> Result<Epoch, FrameError> {
@@ -263,8 +242,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(radar_measure, m)?)?;
     m.add_function(wrap_pyfunction!(radar_unmeasure, m)?)?;
     m.add_function(wrap_pyfunction!(radar_attitude, m)?)?;
-    m.add_function(wrap_pyfunction!(epoch_from_utc, m)?)?;
-    m.add_function(wrap_pyfunction!(leap_seconds, m)?)?;
+    m.add_function(wrap_pyfunction!(epochs_from_utc, m)?)?;
     m.add_function(wrap_pyfunction!(sidereal, m)?)?;
     m.add_function(wrap_pyfunction!(gcrs_to_itrs_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(launch_ecef, m)?)?;
