@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
 from ._quaternion import Quaternion
+from ._rotation import Rotation
 
 __all__ = [
     "AttitudeResult",
@@ -167,7 +168,7 @@ class MassProperties:
         other are treated as equal and their axes chosen deterministically (see the Rust docs)."""
         moments, q = _k.mp_principal(self._j.tolist(), float(rel_tol))
         quat = Quaternion(np.array(q))
-        return PrincipalAxes(np.array(moments), quat, _axes_from(np.array(q)))
+        return PrincipalAxes(np.array(moments), quat, Rotation.from_quat(q, scalar_first=True).as_matrix())
 
     # primitives ------------------------------------------------------------------------------------------------
     @classmethod
@@ -234,15 +235,6 @@ class MassProperties:
         with quadrature or Monte Carlo samples of any density to check a closed form."""
         return cls._raw(_k.mp_from_elements(np.asarray(masses, dtype=np.float64),
                                             np.asarray(points, dtype=np.float64)), frame)
-
-
-def _axes_from(q: F64) -> F64:
-    w, x, y, z = q
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
 
 
 def _inertia(inertia: Any) -> F64:
@@ -447,10 +439,9 @@ def torque_free_jacobi(moments: ArrayLike, omega0_b: ArrayLike, t: ArrayLike,
 
 
 def _angle_between(q: F64, q_ref: F64) -> F64:
-    """Rotation angle of q_ref* ⊗ q (rad), by atan2 so that small angles keep full precision."""
-    conj = np.ascontiguousarray(q_ref * np.array([1.0, -1.0, -1.0, -1.0]))
-    d = np.asarray(_k.q_mul(conj, np.ascontiguousarray(q)))
-    return 2.0 * np.arctan2(np.linalg.norm(d[:, 1:], axis=1), np.abs(d[:, 0]))
+    """Rotation angle of q_ref* ⊗ q (rad), both scalar-first; Rotation.magnitude keeps small angles exact."""
+    r = Rotation.from_quat(q, scalar_first=True)
+    return (Rotation.from_quat(q_ref, scalar_first=True).inv() * r).magnitude()
 
 
 def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 3.0, i_a: float = 1.2,
@@ -490,7 +481,6 @@ def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 
                                 math.inf, 50_000_000, 0.0, t_eval=t_eval)
         n = len(t)
         ypr = y[:, :3]
-        from ._rotation import Rotation
         q_e = Rotation.from_euler("ZYX", ypr).as_quat(scalar_first=True)
         err = np.full(len(t_eval), np.nan)
         err[:n] = _angle_between(q_e, exact["q"][:n])

@@ -121,7 +121,7 @@ pub struct ReferenceTorque(pub Vec3<f64>);
 impl TorqueModel for ReferenceTorque {
     #[inline(always)]
     fn torque_b(&mut self, _: f64, q: &Quaternion<f64>, _: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
-        Ok(UnitQuaternion::new_unchecked(q.normalize().unwrap_or(Quaternion::one())).transform_frame(self.0))
+        Ok(attitude_of(q).transform_frame(self.0))
     }
 }
 
@@ -214,6 +214,12 @@ impl<M: TorqueModel> OdeSystem<6> for EulerAngleOde<M> {
         let qs_rc = w[1] * sp + w[2] * cp;
         Ok([qs_rc / ct, w[1] * cp - w[2] * sp, w[0] + st / ct * qs_rc, wd[0], wd[1], wd[2]])
     }
+}
+
+/// The rotation an integrated (slightly non-unit) quaternion stands for: q/‖q‖, the identity for q = 0.
+#[inline]
+pub fn attitude_of(q: &Quaternion<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::new_unchecked(q.normalize().unwrap_or(Quaternion::one()))
 }
 
 /// Checks and normalizes an initial quaternion: finite, non-zero; returns it divided by its norm.

@@ -42,7 +42,7 @@ impl RigidState {
 
     /// The attitude as a unit quaternion (normalized: the integrated q may be off by the integrator's error).
     pub fn attitude(&self) -> UnitQuaternion<f64> {
-        UnitQuaternion::new_unchecked(self.q_ib.normalize().unwrap_or(Quaternion::one()))
+        crate::attitude::attitude_of(&self.q_ib)
     }
 }
 

@@ -9,14 +9,16 @@ use std::sync::Mutex;
 use numpy::{PyArray1, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use quatdyn_dyn::attitude::{initial_quaternion, AttitudeOde, DcmOde, EulerAngleOde, RigidBody, TorqueModel};
+use quatdyn_dyn::attitude::{
+    attitude_of, initial_quaternion, AttitudeOde, DcmOde, EulerAngleOde, RigidBody, TorqueModel,
+};
 use quatdyn_dyn::mass::{principal_axes, MassProperties};
 use quatdyn_dyn::ode::{solve, Event, Method, OdeSystem, Options, Solution};
 use quatdyn_dyn::oracle::{AxisymmetricTorqueFree, JacobiTorqueFree};
 use quatdyn_dyn::sixdof::{LoadModel, Loads, RigidState, SixDofOde};
 use quatdyn_dyn::DynError;
 use quatdyn_rot::vector::{self, Mat3, Vec3};
-use quatdyn_rot::{Quaternion, UnitQuaternion};
+use quatdyn_rot::Quaternion;
 
 use super::{ro, slice, to_py, Out};
 
@@ -154,8 +156,7 @@ impl TorqueModel for PyTorque {
                 if reference.iter().all(|&x| x == 0.0) {
                     return Ok(*body);
                 }
-                let u = UnitQuaternion::new_unchecked(q.normalize().unwrap_or(Quaternion::one()));
-                Ok(vector::add(body, &u.transform_frame(*reference)))
+                Ok(vector::add(body, &attitude_of(q).transform_frame(*reference)))
             }
             PyTorque::Callable { f, error } => {
                 let qa = [q.w, q.x, q.y, q.z];
