@@ -170,11 +170,7 @@ class RadarFace:
         if self.site is None:
             raise ValueError("RadarFace.measure_ecef needs the antenna `site` (lat, lon, h)")
         enu = _k.ecef_to_local(_vec3(xyz, "xyz"), self.site, False)
-        v = None
-        if v_ecef is not None:
-            origin = _k.geodetic_to_ecef(np.array(self.site), 1.0)
-            # a velocity only rotates: shift it by the site origin so the kernel's translation cancels
-            v = _k.ecef_to_local(_vec3(v_ecef, "v_ecef") + origin, self.site, False)
+        v = None if v_ecef is None else _k.ecef_to_local(_vec3(v_ecef, "v_ecef"), self.site, False, True)
         return self.measure(enu, v)
 
 

@@ -154,6 +154,18 @@ def run(x0: ArrayLike, P0: ArrayLike, F: ArrayLike, Q: ArrayLike, H: ArrayLike, 
     return out
 
 
+def _ekf_predict(kf: KalmanFilter, x_new: ArrayLike, F: ArrayLike, Q: ArrayLike) -> None:
+    """EKF time update: covariance through the form with F = ∂f/∂x, mean x⁻ = f(x)."""
+    kf.predict(F, Q)
+    kf.x = x_new
+
+
+def _ekf_update(kf: KalmanFilter, z: ArrayLike, hx: ArrayLike, H: ArrayLike, R: ArrayLike) -> float:
+    """EKF measurement update: the linear update of z̃ = z − h(x⁻) + H x⁻, whose innovation is z − h(x⁻)."""
+    hm = _m(H)
+    return kf.update(_v(z) - _v(hx) + hm @ kf.x, hm, R)
+
+
 class ExtendedKalmanFilter:
     """EKF on any of the four forms: ``f(x) -> x⁻`` and its Jacobian ``F(x)``, ``h(x) -> z`` and ``H(x)``
     (Python callables). The covariance goes through the chosen form; the mean through f and h."""
@@ -173,17 +185,11 @@ class ExtendedKalmanFilter:
 
     def predict(self, Q: ArrayLike) -> None:
         x = self.kf.x
-        phi = _m(self.F(x))
-        x_new = _v(self.f(x))
-        self.kf.predict(phi, Q)
-        self.kf.x = x_new
+        _ekf_predict(self.kf, _v(self.f(x)), _m(self.F(x)), Q)
 
     def update(self, z: ArrayLike, R: ArrayLike) -> float:
         x = self.kf.x
-        hm = _m(self.H(x))
-        # the linear update of z̃ = z − h(x⁻) + H x⁻ has innovation z − h(x⁻)
-        zt = _v(z) - _v(self.h(x)) + hm @ x
-        return self.kf.update(zt, hm, R)
+        return _ekf_update(self.kf, z, self.h(x), self.H(x), R)
 
 
 class RadarTracker:
@@ -223,20 +229,16 @@ class RadarTracker:
         if self.kf is None:
             raise ValueError("call initialize() first")
         sr, srd, su = self.sigmas
-        x = self.kf.x
-        xm, phi = _k.radar_transition(x, float(dt))
+        xm, phi = _k.radar_transition(self.kf.x, float(dt))
         q = _k.radar_process_noise(self.R0 * math.exp(xm[0]), float(dt), self.q_accel)
-        self.kf.predict(phi, q)
-        self.kf.x = xm
+        _ekf_predict(self.kf, xm, phi, q)
         y = np.array([range_m / self.R0, u_left, u_up, range_rate / range_m])
         hx, hm = _k.radar_measurement(xm)
         r = _k.radar_measurement_cov(range_m, range_rate, sr, srd, su, self.R0)
-        nis = self.kf.update(y - hx + hm @ xm, hm, r)
-        xs = self.kf.x
-        if xs[1] ** 2 + xs[2] ** 2 > 1.0 - 1e-12:  # the guard u² + v² ≤ 1
-            k = math.sqrt((1.0 - 1e-12) / (xs[1] ** 2 + xs[2] ** 2))
-            xs[1:3] *= k
-            self.kf.x = xs
+        nis = _ekf_update(self.kf, y, hx, hm, r)
+        guarded, moved = _k.radar_guard(self.kf.x)  # u² + v² ≤ 1
+        if moved:
+            self.kf.x = guarded
         return nis
 
     @property

@@ -133,6 +133,8 @@ def test_launch_frame_and_radar_face():
     assert np.max(np.abs(r2 - r)) < 1e-8 and np.max(np.abs(v2 - v)) < 1e-9
     xyz = fr.enu_to_ecef(r, 34.0, -117.5, 400.0)
     assert np.allclose(face.measure_ecef(xyz)[:, :3], m[:, :3], atol=1e-9)
+    v_ecef = fr.enu_to_ecef(r + v, 34.0, -117.5, 400.0) - xyz  # a velocity only rotates between the frames
+    assert np.allclose(face.measure_ecef(xyz, v_ecef), m, rtol=1e-9, atol=1e-9)
     with pytest.raises(ValueError, match="u"):
         face.unmeasure([1e4, 0.9, 0.9, 0, 0, 0])
 

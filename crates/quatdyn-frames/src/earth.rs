@@ -93,7 +93,12 @@ impl Site {
 
     pub fn ecef_to_enu(&self, r: &Vec3<f64>) -> Vec3<f64> {
         let d = [r[0] - self.origin_ecef[0], r[1] - self.origin_ecef[1], r[2] - self.origin_ecef[2]];
-        self.q_ecef_enu.transform_frame(d)
+        self.ecef_to_enu_vector(&d)
+    }
+
+    /// A free vector (a velocity, a direction) from ECEF to ENU axes: rotation only.
+    pub fn ecef_to_enu_vector(&self, v: &Vec3<f64>) -> Vec3<f64> {
+        self.q_ecef_enu.transform_frame(*v)
     }
 
     pub fn enu_to_ecef(&self, enu: &Vec3<f64>) -> Vec3<f64> {

@@ -54,10 +54,18 @@ pub fn ecef_to_geodetic<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, scale: f6
 
 /// ECEF → local (ENU, or NED with `ned`) at a site given in radians.
 #[pyfunction]
-pub fn ecef_to_local<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, site: [f64; 3], ned: bool) -> PyResult<Out<'py>> {
+#[pyo3(signature = (xyz, site, ned, vector=false))]
+pub fn ecef_to_local<'py>(
+    py: Python<'py>,
+    xyz: &Bound<'py, PyAny>,
+    site: [f64; 3],
+    ned: bool,
+    vector: bool,
+) -> PyResult<Out<'py>> {
     let s = Site::new(site[0], site[1], site[2]).map_err(frame_err)?;
     map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| {
-        let [e, n, u] = s.ecef_to_enu(&r);
+        // points are relative to the site; free vectors (velocities) only rotate
+        let [e, n, u] = if vector { s.ecef_to_enu_vector(&r) } else { s.ecef_to_enu(&r) };
         Ok(if ned { [n, e, -u] } else { [e, n, u] })
     })
 }

@@ -289,6 +289,17 @@ pub fn radar_state_from_cartesian<'py>(py: Python<'py>, r: [f64; 3], v: [f64; 3]
     vec_out(py, &radar::state_from_cartesian(&r, &v, r0))
 }
 
+/// The tracker state with u_left² + u_up² ≤ 1 − 1e-12 enforced, and whether it had to move.
+#[pyfunction]
+pub fn radar_guard<'py>(py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<(Out<'py>, bool)> {
+    let mut x = vector(x, "x")?;
+    if x.len() != 6 {
+        return Err(PyValueError::new_err("the radar-tracker state has 6 elements"));
+    }
+    let moved = radar::guard(&mut x);
+    Ok((vec_out(py, &x)?, moved))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<KalmanCore>()?;
     m.add_function(wrap_pyfunction!(kf_run, m)?)?;
@@ -300,5 +311,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(radar_measurement_cov, m)?)?;
     m.add_function(wrap_pyfunction!(radar_process_noise, m)?)?;
     m.add_function(wrap_pyfunction!(radar_state_from_cartesian, m)?)?;
+    m.add_function(wrap_pyfunction!(radar_guard, m)?)?;
     Ok(())
 }
