@@ -262,8 +262,11 @@ where
     G: FnOnce(&mut S) -> Option<PyErr>,
 {
     let ev_error: Mutex<Option<PyErr>> = Mutex::new(None);
-    let callbacks = callbacks || !events.is_empty();
-    let result = {
+    let guard = |sys: &mut S, evs: &mut [Event<'_, N>]| {
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| solve(sys, t_span, y0, opts, evs)))
+    };
+    // Python callbacks keep the GIL for the whole run; without them the run releases it
+    let result = if callbacks || !events.is_empty() {
         let mut evs: Vec<Event<'_, N>> = events
             .iter()
             .map(|(g, dir, term)| {
@@ -283,17 +286,9 @@ where
                 )
             })
             .collect();
-        let mut work =
-            || std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| solve(&mut sys, t_span, y0, opts, &mut evs)));
-        if callbacks {
-            work()
-        } else {
-            drop(evs);
-            py.detach(|| {
-                let mut none: Vec<Event<'_, N>> = Vec::new();
-                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| solve(&mut sys, t_span, y0, opts, &mut none)))
-            })
-        }
+        guard(&mut sys, &mut evs)
+    } else {
+        py.detach(|| guard(&mut sys, &mut []))
     };
     let sol: Solution<N> = match result {
         Err(_) => return Err(PyRuntimeError::new_err("internal error in the propagator (please report)")),
