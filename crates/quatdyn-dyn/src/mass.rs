@@ -347,8 +347,24 @@ impl MassProperties {
         phi1: f64,
         phi2: f64,
     ) -> Result<Self, DynError> {
-        check_finite("conical patch parameters", &[areal_density, half_angle, s1, s2, phi1, phi2])?;
-        positive("areal density must be positive", areal_density)?;
+        Self::conical_shell_patch_tapered(areal_density, areal_density, half_angle, s1, s2, phi1, phi2)
+    }
+
+    /// [`conical_shell_patch`](Self::conical_shell_patch) with an areal density that varies linearly along the
+    /// slant, σ(s) = σ1 + (σ2 − σ1)(s − s1)/(s2 − s1) — a heat shield thicker at the nose than at the base.
+    /// The slant moments become μ_k = ∫ σ(s) s^k ds (k = 1, 2, 3) in place of σ(s2^(k+1) − s1^(k+1))/(k+1).
+    pub fn conical_shell_patch_tapered(
+        sigma1: f64,
+        sigma2: f64,
+        half_angle: f64,
+        s1: f64,
+        s2: f64,
+        phi1: f64,
+        phi2: f64,
+    ) -> Result<Self, DynError> {
+        check_finite("conical patch parameters", &[sigma1, sigma2, half_angle, s1, s2, phi1, phi2])?;
+        positive("areal density must be positive", sigma1)?;
+        positive("areal density must be positive", sigma2)?;
         if !(half_angle > 0.0 && half_angle < core::f64::consts::FRAC_PI_2) {
             return Err(DynError::BadParameter("cone half-angle must be in (0, 90°)"));
         }
@@ -360,10 +376,16 @@ impl MassProperties {
             return Err(DynError::BadParameter("azimuth span must satisfy 0 < phi2 - phi1 <= 2π"));
         }
         let (sa, ca) = half_angle.sin_cos();
-        let base = areal_density * sa;
-        let mass = base * dphi * (s2 * s2 - s1 * s1) / 2.0;
-        let m3 = base * (s2.powi(3) - s1.powi(3)) / 3.0;
-        let m4 = base * (s2.powi(4) - s1.powi(4)) / 4.0;
+        // σ(s) = a + b·s
+        let b = (sigma2 - sigma1) / (s2 - s1);
+        let a = sigma1 - b * s1;
+        let mu = |k: i32| {
+            a * (s2.powi(k + 1) - s1.powi(k + 1)) / (k + 1) as f64
+                + b * (s2.powi(k + 2) - s1.powi(k + 2)) / (k + 2) as f64
+        };
+        let mass = sa * dphi * mu(1);
+        let m3 = sa * mu(2);
+        let m4 = sa * mu(3);
         let ds = phi2.sin() - phi1.sin();
         let dc = phi1.cos() - phi2.cos();
         let d2 = ((2.0 * phi2).sin() - (2.0 * phi1).sin()) / 4.0;

@@ -118,7 +118,7 @@ pub struct JacobiTorqueFree {
 }
 
 /// Gauss–Legendre nodes and weights on [−1, 1] by Newton's iteration on P_n (Abramowitz & Stegun 25.4.29).
-fn gauss_legendre<const N: usize>() -> ([f64; N], [f64; N]) {
+pub fn gauss_legendre<const N: usize>() -> ([f64; N], [f64; N]) {
     let mut x = [0.0; N];
     let mut w = [0.0; N];
     for i in 0..N {

@@ -61,6 +61,27 @@ fn conical_shell_patch_matches_quadrature_of_the_inertia_integral() {
 }
 
 #[test]
+fn tapered_conical_patch_matches_quadrature_with_linear_density() {
+    // seed 001's inertia integral by midpoint quadrature with σ(s) linear from σ1 at s1 to σ2 at s2
+    let (alpha, s1, s2, p1, p2) = (8f64.to_radians(), 0.18, 1.8, -0.5, 0.7);
+    let (sig1, sig2) = (43.5, 8.7);
+    let closed = MassProperties::conical_shell_patch_tapered(sig1, sig2, alpha, s1, s2, p1, p2).unwrap();
+    let mut elements = conical_patch_elements(1.0, alpha, s1, s2, p1, p2, 600);
+    for (m, x) in elements.iter_mut() {
+        let s = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+        *m *= sig1 + (sig2 - sig1) * (s - s1) / (s2 - s1);
+    }
+    let quad = MassProperties::from_mass_elements(&elements).unwrap();
+    let e = max_rel(&closed, &quad);
+    assert!(e < 5e-6, "tapered patch: relative difference {e:e}");
+    // equal end densities reduce to the uniform patch exactly
+    let a = MassProperties::conical_shell_patch_tapered(9.0, 9.0, alpha, s1, s2, p1, p2).unwrap();
+    let b = MassProperties::conical_shell_patch(9.0, alpha, s1, s2, p1, p2).unwrap();
+    assert!(max_rel(&a, &b) < 1e-14);
+    assert!(MassProperties::conical_shell_patch_tapered(9.0, -1.0, alpha, s1, s2, p1, p2).is_err());
+}
+
+#[test]
 fn full_conical_patch_equals_the_published_conical_shell() {
     // Meriam & Kraige Table D/4: conical shell, I_zz = m r²/2, I_xx(CG) = m r²/4 + m h²/18, CG at 2h/3
     let (r, h) = (0.25f64, 1.6f64);

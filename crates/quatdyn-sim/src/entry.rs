@@ -1,0 +1,588 @@
+//! One 6-DOF atmospheric entry: vehicle, aerodynamics, atmosphere and Earth plugged into quatdyn-dyn's 6-DOF
+//! equations and integrators, with terminal events at impact, a time limit or a Mach floor.
+//!
+//! Frames. Round Earth: the inertial frame i is ECEF frozen at t = 0 (the launch-epoch frame of quatdyn-frames);
+//! at time t, ECEF = R_z(−ω_E t)·i. Flat Earth: i is east-north-up with its origin on the ground below the entry
+//! point, altitude = z_i. The air moves with the Earth: v_air = v_i − ω_E ẑ × r_i. The state is quatdyn-dyn's
+//! [r_i, v_i, q_ib, ω_b] for the CG; body axes as in [`crate::aero`] (x_b forward, origin at the nose tip).
+//! Local frames: NED at the sub-vehicle point (geodetic), the velocity frame w (x_w along v_air, z_w toward the
+//! local down in the vertical plane, y_w = z_w × x_w).
+
+use core::f64::consts::PI;
+
+use quatdyn_dyn::attitude::RigidBody;
+use quatdyn_dyn::error::DynError;
+use quatdyn_dyn::ode::{solve, Event, Method, Options};
+use quatdyn_dyn::sixdof::{LoadModel, Loads, RigidState, SixDofOde};
+use quatdyn_frames::earth::{ecef_to_geodetic, geodetic_to_ecef, q_ecef_ned};
+use quatdyn_frames::eci::OMEGA_EARTH_WGS84;
+use quatdyn_frames::gravity::ZonalGravity;
+use quatdyn_rot::vector::{add, cross, dot, norm, normalize, scale, sub, Vec3};
+use quatdyn_rot::UnitQuaternion;
+
+use crate::aero::{total_angle_of_attack, AeroLoads, Aerodynamics};
+use crate::atmosphere::{AirState, Atmosphere};
+use crate::error::{bad, SimError};
+use crate::vehicle::Vehicle;
+
+/// Standard gravity for load factors (m/s², CGPM 1901).
+pub const G0: f64 = 9.806_65;
+
+/// The Earth model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Earth {
+    /// WGS-84 ellipsoid; `gravity` None = no gravity; `rotation_rate` 0 = non-rotating (rad/s).
+    Ellipsoid { gravity: Option<ZonalGravity>, rotation_rate: f64 },
+    /// Flat, non-rotating, uniform gravity g (m/s², 0 allowed).
+    Flat { g: f64 },
+}
+
+impl Default for Earth {
+    fn default() -> Self {
+        Earth::Ellipsoid { gravity: Some(ZonalGravity::j2()), rotation_rate: OMEGA_EARTH_WGS84 }
+    }
+}
+
+impl Earth {
+    fn omega(&self) -> f64 {
+        match self {
+            Earth::Ellipsoid { rotation_rate, .. } => *rotation_rate,
+            Earth::Flat { .. } => 0.0,
+        }
+    }
+
+    /// ECEF position at time t of the inertial position r_i (flat: r_i itself).
+    fn fixed_from_inertial(&self, t: f64, r_i: &Vec3<f64>) -> Vec3<f64> {
+        let th = self.omega() * t;
+        if th == 0.0 {
+            return *r_i;
+        }
+        let (s, c) = th.sin_cos();
+        [c * r_i[0] + s * r_i[1], -s * r_i[0] + c * r_i[1], r_i[2]]
+    }
+
+    fn inertial_from_fixed(&self, t: f64, v_e: &Vec3<f64>) -> Vec3<f64> {
+        let th = self.omega() * t;
+        if th == 0.0 {
+            return *v_e;
+        }
+        let (s, c) = th.sin_cos();
+        [c * v_e[0] - s * v_e[1], s * v_e[0] + c * v_e[1], v_e[2]]
+    }
+
+    /// Geodetic (lat, lon, h) of the inertial position at t. Flat: (0, 0, z) — see [`Geo`] for the ground point.
+    fn geodetic(&self, t: f64, r_i: &Vec3<f64>) -> Result<Vec3<f64>, SimError> {
+        match self {
+            Earth::Ellipsoid { .. } => Ok(ecef_to_geodetic(&self.fixed_from_inertial(t, r_i))?),
+            Earth::Flat { .. } => Ok([0.0, 0.0, r_i[2]]),
+        }
+    }
+
+    fn gravity_i(&self, t: f64, r_i: &Vec3<f64>) -> Result<Vec3<f64>, SimError> {
+        match self {
+            Earth::Ellipsoid { gravity: None, .. } => Ok([0.0; 3]),
+            Earth::Ellipsoid { gravity: Some(g), .. } => {
+                let a_e = g.acceleration(&self.fixed_from_inertial(t, r_i))?;
+                Ok(self.inertial_from_fixed(t, &a_e))
+            }
+            Earth::Flat { g } => Ok([0.0, 0.0, -g]),
+        }
+    }
+
+    /// Air-relative velocity in i.
+    fn v_air(&self, r_i: &Vec3<f64>, v_i: &Vec3<f64>) -> Vec3<f64> {
+        let w = self.omega();
+        [v_i[0] + w * r_i[1], v_i[1] - w * r_i[0], v_i[2]]
+    }
+
+    /// Local NED → i at the sub-vehicle point (flat: ENU axes of i give NED = (y, x, −z)).
+    fn q_i_ned(&self, t: f64, lat: f64, lon: f64) -> UnitQuaternion<f64> {
+        match self {
+            Earth::Ellipsoid { .. } => UnitQuaternion::about_axis(2, self.omega() * t) * q_ecef_ned(lat, lon),
+            Earth::Flat { .. } => {
+                UnitQuaternion::from_matrix_unchecked(&[[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+            }
+        }
+    }
+}
+
+/// Entry conditions relative to the rotating Earth (angles in rad, SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EntryState {
+    pub altitude: f64,
+    /// Speed relative to the atmosphere (m/s).
+    pub speed: f64,
+    /// Flight-path angle of the air-relative velocity above the local horizontal (negative descending).
+    pub flight_path_angle: f64,
+    /// Heading of the air-relative velocity, from north toward east.
+    pub heading: f64,
+    pub latitude: f64,
+    pub longitude: f64,
+}
+
+/// Initial attitude and rates: the body axis is α_t from the velocity in the plane turned φ_α about the
+/// velocity from "nose up" (φ_α = 0) toward the right (90°), then rolled by `roll` about x_b.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InitialAttitude {
+    pub alpha_total: f64,
+    pub alpha_plane: f64,
+    pub roll: f64,
+    /// Body rates relative to inertial space (rad/s): p (spin, about x_b), q, r.
+    pub omega_b: Vec3<f64>,
+}
+
+/// Stop conditions (a run also stops at `time`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stop {
+    pub altitude: f64,
+    pub time: f64,
+    pub mach: Option<f64>,
+}
+
+impl Default for Stop {
+    fn default() -> Self {
+        Self { altitude: 0.0, time: 1800.0, mach: None }
+    }
+}
+
+/// Integrator settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Integrator {
+    pub method: Method,
+    pub rtol: f64,
+    pub atol: f64,
+    pub max_step: f64,
+    /// Fixed step of RK4/RKMK4 and first step of the adaptive methods (s).
+    pub dt: Option<f64>,
+    pub stabilization: f64,
+}
+
+impl Default for Integrator {
+    fn default() -> Self {
+        Self { method: Method::Dop853, rtol: 1e-8, atol: 1e-8, max_step: 0.5, dt: None, stabilization: 1.0 }
+    }
+}
+
+/// Everything one run needs.
+#[derive(Clone, Debug)]
+pub struct EntryCase {
+    pub vehicle: Vehicle,
+    pub aero: Aerodynamics,
+    pub atmosphere: Atmosphere,
+    pub earth: Earth,
+    pub entry: EntryState,
+    pub attitude: InitialAttitude,
+    pub stop: Stop,
+    pub integrator: Integrator,
+    /// Output interval (s); None = every integrator step.
+    pub output_dt: Option<f64>,
+}
+
+/// Physical quantities at one instant, shared by the equations of motion and the outputs.
+#[derive(Clone, Copy, Debug)]
+pub struct Flight {
+    pub geodetic: Vec3<f64>,
+    pub r_fixed: Vec3<f64>,
+    pub v_air_i: Vec3<f64>,
+    pub v_air_b: Vec3<f64>,
+    pub air: AirState,
+    pub aero: AeroLoads,
+    pub gravity_i: Vec3<f64>,
+    pub q_ib: UnitQuaternion<f64>,
+}
+
+impl EntryCase {
+    /// The quantities at (t, state).
+    pub fn flight(&self, t: f64, s: &RigidState) -> Result<Flight, SimError> {
+        let geodetic = self.earth.geodetic(t, &s.r_i)?;
+        let air = self.atmosphere.at(geodetic[2])?;
+        let q_ib = s.attitude();
+        let v_air_i = self.earth.v_air(&s.r_i, &s.v_i);
+        let v_air_b = q_ib.transform_frame(v_air_i);
+        let cg = self.vehicle.mass.cg_b();
+        let aero = self.aero.loads(&v_air_b, &s.omega_b, &cg, air.density, air.speed_of_sound);
+        let gravity_i = self.earth.gravity_i(t, &s.r_i)?;
+        Ok(Flight {
+            geodetic,
+            r_fixed: self.earth.fixed_from_inertial(t, &s.r_i),
+            v_air_i,
+            v_air_b,
+            air,
+            aero,
+            gravity_i,
+            q_ib,
+        })
+    }
+
+    /// Initial 6-DOF state [r_i, v_i, q_ib, ω_b].
+    pub fn initial_state(&self) -> Result<[f64; 13], SimError> {
+        let e = &self.entry;
+        for (n, v) in [
+            ("entry altitude", e.altitude),
+            ("entry speed", e.speed),
+            ("flight-path angle", e.flight_path_angle),
+            ("heading", e.heading),
+            ("latitude", e.latitude),
+            ("longitude", e.longitude),
+        ] {
+            if !v.is_finite() {
+                return Err(bad(format!("{n} must be finite")));
+            }
+        }
+        if e.speed <= 0.0 {
+            return Err(bad("entry speed must be positive"));
+        }
+        if e.latitude.abs() > PI / 2.0 {
+            return Err(bad("latitude must be within ±90°"));
+        }
+        let (sg, cg) = e.flight_path_angle.sin_cos();
+        let (sh, ch) = e.heading.sin_cos();
+        let v_ned = [e.speed * cg * ch, e.speed * cg * sh, -e.speed * sg];
+        let (r_i, q_i_ned) = match self.earth {
+            Earth::Ellipsoid { .. } => (
+                geodetic_to_ecef(e.latitude, e.longitude, e.altitude)?,
+                self.earth.q_i_ned(0.0, e.latitude, e.longitude),
+            ),
+            Earth::Flat { .. } => ([0.0, 0.0, e.altitude], self.earth.q_i_ned(0.0, 0.0, 0.0)),
+        };
+        let v_air_i = q_i_ned.rotate_vector(v_ned);
+        let w = self.earth.omega();
+        let v_i = [v_air_i[0] - w * r_i[1], v_air_i[1] + w * r_i[0], v_air_i[2]];
+        let q_iw = velocity_frame(&v_air_i, &q_i_ned.rotate_vector([0.0, 0.0, 1.0]))?;
+        let a = &self.attitude;
+        // q_wb = R_x(φ_α)·R_y(α_t)·R_x(roll): R_y(α) turns the nose up (toward −z_w) by α
+        let q_wb = UnitQuaternion::about_axis(0, a.alpha_plane)
+            * UnitQuaternion::about_axis(1, a.alpha_total)
+            * UnitQuaternion::about_axis(0, a.roll);
+        let q_ib = (q_iw * q_wb).quaternion();
+        let w_b = a.omega_b;
+        Ok([r_i[0], r_i[1], r_i[2], v_i[0], v_i[1], v_i[2], q_ib.w, q_ib.x, q_ib.y, q_ib.z, w_b[0], w_b[1], w_b[2]])
+    }
+
+    fn altitude(&self, t: f64, y: &[f64; 13]) -> Result<f64, DynError> {
+        Ok(self.earth.geodetic(t, &[y[0], y[1], y[2]])?[2])
+    }
+
+    /// Integrates the entry to a stop condition.
+    pub fn run(&self) -> Result<Trajectory, SimError> {
+        self.run_with_progress(&mut |_, _| true)
+    }
+
+    /// As [`run`](Self::run), calling `progress(t, altitude)` about every 0.5 % of the descent; returning false
+    /// cancels the run (an error).
+    pub fn run_with_progress(&self, progress: &mut dyn FnMut(f64, f64) -> bool) -> Result<Trajectory, SimError> {
+        self.atmosphere.validate()?;
+        let y0 = self.initial_state()?;
+        let i = &self.integrator;
+        if !(self.stop.time.is_finite() && self.stop.time > 0.0) {
+            return Err(bad("stop time must be positive"));
+        }
+        if self.stop.altitude >= self.entry.altitude {
+            return Err(bad(format!(
+                "stop altitude {} m must be below the entry altitude {} m",
+                self.stop.altitude, self.entry.altitude
+            )));
+        }
+        let body = RigidBody::new(self.vehicle.mass.inertia_cg_b())?;
+        let loads = EntryLoads { case: self };
+        let mut ode = SixDofOde::new(self.vehicle.mass.mass(), body, loads, i.stabilization)?;
+        let t_eval = match self.output_dt {
+            Some(dt) if dt.is_finite() && dt > 0.0 => {
+                let n = (self.stop.time / dt).floor() as usize;
+                if n > 20_000_000 {
+                    return Err(bad("output interval too small for the time limit (more than 2e7 samples)"));
+                }
+                Some((0..=n).map(|k| k as f64 * dt).filter(|t| *t <= self.stop.time).collect())
+            }
+            Some(dt) => return Err(bad(format!("output interval must be positive, got {dt}"))),
+            None => None,
+        };
+        let opts = Options {
+            method: i.method,
+            rtol: i.rtol,
+            atol: i.atol,
+            dt: i.dt,
+            max_step: i.max_step,
+            max_steps: 50_000_000,
+            t_eval,
+        };
+        let stop_alt = self.stop.altitude;
+        let h0 = self.entry.altitude;
+        let span = (h0 - stop_alt).max(1.0);
+        let mut next_report = 0.0;
+        let mut cancelled = false;
+        let mut events = vec![Event::new(
+            |t, y| {
+                let h = self.altitude(t, y)?;
+                let done = (h0 - h) / span;
+                if done >= next_report {
+                    next_report = done + 0.005;
+                    if !progress(t, h) {
+                        cancelled = true;
+                        return Err(DynError::Model("cancelled".into()));
+                    }
+                }
+                Ok(h - stop_alt)
+            },
+            -1,
+            true,
+        )];
+        if let Some(m) = self.stop.mach {
+            events.push(Event::new(
+                move |t, y| {
+                    let s = RigidState::from_array(y);
+                    let f = self.flight(t, &s)?;
+                    Ok(norm(&f.v_air_i) / f.air.speed_of_sound - m)
+                },
+                -1,
+                true,
+            ));
+        }
+        let sol = solve(&mut ode, (0.0, self.stop.time), y0, &opts, &mut events);
+        drop(events);
+        let sol = match sol {
+            Err(_) if cancelled => return Err(bad("run cancelled")),
+            r => r?,
+        };
+        let mut t = sol.t;
+        let mut y = sol.y;
+        let stopped_by = match sol.terminated_by {
+            Some(0) => StopReason::Altitude,
+            Some(_) => StopReason::Mach,
+            None => StopReason::Time,
+        };
+        if let Some(hit) = sol.events.iter().find(|e| Some(e.index) == sol.terminated_by) {
+            if t.last().is_none_or(|&tl| tl < hit.t) {
+                t.push(hit.t);
+                y.push(hit.y);
+            }
+        }
+        Ok(Trajectory { t, y, stopped_by, n_steps: sol.n_steps, n_rejected: sol.n_rejected, n_rhs: sol.n_rhs })
+    }
+}
+
+/// q_iw of the velocity frame (x_w along v, z_w toward `down_i` in the vertical plane).
+fn velocity_frame(v_i: &Vec3<f64>, down_i: &Vec3<f64>) -> Result<UnitQuaternion<f64>, SimError> {
+    let x = normalize(v_i).map_err(|_| bad("zero velocity"))?;
+    let z0 = sub(down_i, &scale(&x, dot(down_i, &x)));
+    // vertical flight: any horizontal direction will do for z_w
+    let z = match normalize(&z0) {
+        Ok(z) => z,
+        Err(_) => normalize(&quatdyn_rot::vector::any_perpendicular(&x)).map_err(|_| bad("zero velocity"))?,
+    };
+    let y = cross(&z, &x);
+    let m = [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]];
+    Ok(UnitQuaternion::from_matrix_unchecked(&m))
+}
+
+struct EntryLoads<'a> {
+    case: &'a EntryCase,
+}
+
+impl LoadModel for EntryLoads<'_> {
+    #[inline]
+    fn loads(&mut self, t: f64, s: &RigidState, mass: f64) -> Result<Loads, DynError> {
+        let f = self.case.flight(t, s)?;
+        let force_i = add(&f.q_ib.rotate_vector(f.aero.force_b), &scale(&f.gravity_i, mass));
+        Ok(Loads { force_i, torque_b: f.aero.moment_b })
+    }
+}
+
+/// Why a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopReason {
+    Altitude,
+    Mach,
+    Time,
+}
+
+impl StopReason {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            StopReason::Altitude => "altitude",
+            StopReason::Mach => "mach",
+            StopReason::Time => "time",
+        }
+    }
+}
+
+/// The integrated states and work counters of a run.
+#[derive(Clone, Debug)]
+pub struct Trajectory {
+    pub t: Vec<f64>,
+    pub y: Vec<[f64; 13]>,
+    pub stopped_by: StopReason,
+    pub n_steps: usize,
+    pub n_rejected: usize,
+    pub n_rhs: usize,
+}
+
+/// Output columns: name, unit, meaning. The quaternion is scalar-first Hamilton q_ib (body → inertial); the
+/// Euler angles are the aerospace yaw-pitch-roll (intrinsic z-y'-x'') of body relative to local NED.
+pub const COLUMNS: [(&str, &str, &str); 40] = [
+    ("t", "s", "time since entry"),
+    ("altitude", "m", "geodetic height of the CG above WGS-84 (flat Earth: height above the plane)"),
+    ("latitude", "deg", "geodetic latitude of the CG (flat Earth: of the entry point)"),
+    ("longitude", "deg", "longitude of the CG (flat Earth: of the entry point)"),
+    ("speed", "m/s", "CG speed relative to the atmosphere"),
+    ("speed_inertial", "m/s", "CG speed in the inertial frame i"),
+    ("flight_path_angle", "deg", "air-relative flight-path angle above the local horizontal"),
+    ("heading", "deg", "air-relative heading from north toward east"),
+    ("mach", "1", "Mach number"),
+    ("dynamic_pressure", "Pa", "q = rho V^2 / 2"),
+    ("density", "kg/m^3", "air density"),
+    ("alpha_total", "deg", "total angle of attack between x_b and the air-relative velocity"),
+    ("alpha_plane", "deg", "wind-plane angle about x_b from +z_b toward +y_b"),
+    ("p", "rad/s", "body rate about x_b (spin) relative to i"),
+    ("q", "rad/s", "body rate about y_b relative to i"),
+    ("r", "rad/s", "body rate about z_b relative to i"),
+    ("axial_load", "g", "aerodynamic force along -x_b over m g0 (deceleration positive)"),
+    ("normal_load", "g", "aerodynamic force normal to x_b over m g0"),
+    ("c_a", "1", "axial force coefficient, -F_x/(q S)"),
+    ("c_n", "1", "normal force coefficient, |F_yz|/(q S)"),
+    ("cp_max", "1", "Newtonian C_p,max used"),
+    ("x_i", "m", "CG position in i"),
+    ("y_i", "m", "CG position in i"),
+    ("z_i", "m", "CG position in i"),
+    ("vx_i", "m/s", "CG velocity in i"),
+    ("vy_i", "m/s", "CG velocity in i"),
+    ("vz_i", "m/s", "CG velocity in i"),
+    ("qw_ib", "1", "attitude q_ib, scalar part (body -> i, Hamilton)"),
+    ("qx_ib", "1", "attitude q_ib, x"),
+    ("qy_ib", "1", "attitude q_ib, y"),
+    ("qz_ib", "1", "attitude q_ib, z"),
+    ("yaw", "deg", "yaw of body relative to local NED (aerospace z-y'-x'')"),
+    ("pitch", "deg", "pitch of body relative to local NED"),
+    ("roll", "deg", "roll of body relative to local NED"),
+    ("x_ecef", "m", "CG position, Earth-fixed (flat Earth: = i)"),
+    ("y_ecef", "m", "CG position, Earth-fixed"),
+    ("z_ecef", "m", "CG position, Earth-fixed"),
+    ("qnorm_error", "1", "|q| - 1 of the integrated quaternion"),
+    ("energy_specific", "J/kg", "V_i^2/2 + g0 h (approximate specific energy)"),
+    ("pitch_frequency", "Hz", "non-spinning pitch natural frequency sqrt(-C_m_alpha q S d / I_t) / 2 pi"),
+];
+
+impl EntryCase {
+    /// Output table, one row per sample, columns [`COLUMNS`].
+    pub fn table(&self, traj: &Trajectory) -> Result<Vec<[f64; 40]>, SimError> {
+        let m = self.vehicle.mass.mass();
+        let (s_ref, d_ref) = self.reference();
+        // C_mα about the CG per unit C_p,max: every Newtonian coefficient scales with C_p,max
+        let cg = self.vehicle.mass.cg_b();
+        let cma_unit = match &self.aero {
+            Aerodynamics::Newtonian(n) => n.slopes(&cg, 20.0).1 / n.cp_max_at(20.0),
+            Aerodynamics::ConstantDrag { .. } => f64::NAN,
+        };
+        let pa = self.vehicle.mass.principal_axes().moments;
+        let i_t = 0.5 * (pa[1] + pa[2]);
+        let mut rows = Vec::with_capacity(traj.t.len());
+        for (t, y) in traj.t.iter().zip(&traj.y) {
+            let s = RigidState::from_array(y);
+            let f = self.flight(*t, &s)?;
+            let v = norm(&f.v_air_i);
+            let q_dyn = 0.5 * f.air.density * v * v;
+            let (alpha, plane) = total_angle_of_attack(&f.v_air_b);
+            let (lat, lon, h) = (f.geodetic[0], f.geodetic[1], f.geodetic[2]);
+            let (lat_o, lon_o) = match self.earth {
+                Earth::Flat { .. } => (self.entry.latitude, self.entry.longitude),
+                _ => (lat, lon),
+            };
+            let q_i_ned = self.earth.q_i_ned(*t, lat, lon);
+            let v_ned = q_i_ned.transform_frame(f.v_air_i);
+            let gamma = (-v_ned[2]).atan2(v_ned[0].hypot(v_ned[1]));
+            let heading = v_ned[1].atan2(v_ned[0]);
+            let q_ned_b = q_i_ned.inverse() * f.q_ib;
+            let ypr = q_ned_b.to_yaw_pitch_roll().angles;
+            let fb = f.aero.force_b;
+            let qs = if q_dyn > 0.0 { q_dyn * s_ref } else { f64::NAN };
+            let qi = s.q_ib;
+            let qn = (qi.w * qi.w + qi.x * qi.x + qi.y * qi.y + qi.z * qi.z).sqrt();
+            rows.push([
+                *t,
+                h,
+                lat_o.to_degrees(),
+                lon_o.to_degrees(),
+                v,
+                norm(&s.v_i),
+                gamma.to_degrees(),
+                heading.to_degrees(),
+                v / f.air.speed_of_sound,
+                q_dyn,
+                f.air.density,
+                alpha.to_degrees(),
+                plane.to_degrees(),
+                s.omega_b[0],
+                s.omega_b[1],
+                s.omega_b[2],
+                -fb[0] / (m * G0),
+                fb[1].hypot(fb[2]) / (m * G0),
+                -fb[0] / qs,
+                fb[1].hypot(fb[2]) / qs,
+                f.aero.cp_max,
+                s.r_i[0],
+                s.r_i[1],
+                s.r_i[2],
+                s.v_i[0],
+                s.v_i[1],
+                s.v_i[2],
+                qi.w,
+                qi.x,
+                qi.y,
+                qi.z,
+                ypr[0].to_degrees(),
+                ypr[1].to_degrees(),
+                ypr[2].to_degrees(),
+                f.r_fixed[0],
+                f.r_fixed[1],
+                f.r_fixed[2],
+                qn - 1.0,
+                0.5 * dot(&s.v_i, &s.v_i) + G0 * h,
+                (-cma_unit * f.aero.cp_max * q_dyn * s_ref * d_ref / i_t).max(0.0).sqrt() / core::f64::consts::TAU,
+            ]);
+        }
+        Ok(rows)
+    }
+
+    /// Reference area and length of the aerodynamic model (m², m).
+    pub fn reference(&self) -> (f64, f64) {
+        match &self.aero {
+            Aerodynamics::Newtonian(n) => (n.geometry.reference_area(), n.geometry.reference_length()),
+            Aerodynamics::ConstantDrag { reference_area, .. } => (*reference_area, (4.0 * reference_area / PI).sqrt()),
+        }
+    }
+}
+
+/// A fixed flight condition for [`captive_attitude`]: the CG moves at `speed` along +x_i through still air.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlightCondition {
+    pub air: AirState,
+    pub speed: f64,
+}
+
+/// Attitude motion at a fixed flight condition (a "wind-tunnel" run: the trajectory is frozen, so q∞ and Mach
+/// stay constant). State [q_iw, ω_b] of quatdyn-dyn's attitude ODE, where i has x_i along the flight velocity;
+/// the body starts at α_t = `alpha0` in the x_i–z_i plane (nose toward −z_i) with rates `omega_b0`.
+pub fn captive_attitude(
+    vehicle: &Vehicle,
+    aero: &Aerodynamics,
+    condition: FlightCondition,
+    alpha0: f64,
+    omega_b0: Vec3<f64>,
+    t_end: f64,
+    options: &Options,
+) -> Result<quatdyn_dyn::ode::Solution<7>, SimError> {
+    use quatdyn_dyn::attitude::{AttitudeOde, TorqueFn};
+    let cg = vehicle.mass.cg_b();
+    let v_i = [condition.speed, 0.0, 0.0];
+    let air = condition.air;
+    let torque = TorqueFn(move |_t: f64, q: &quatdyn_rot::Quaternion<f64>, w: &Vec3<f64>| {
+        let q = quatdyn_dyn::attitude::attitude_of(q);
+        let v_b = q.transform_frame(v_i);
+        Ok(aero.loads(&v_b, w, &cg, air.density, air.speed_of_sound).moment_b)
+    });
+    let body = RigidBody::new(vehicle.mass.inertia_cg_b())?;
+    let mut ode = AttitudeOde { body, torque, stabilization: 1.0 };
+    let q0 = UnitQuaternion::about_axis(1, alpha0).quaternion();
+    let y0 = [q0.w, q0.x, q0.y, q0.z, omega_b0[0], omega_b0[1], omega_b0[2]];
+    Ok(solve(&mut ode, (0.0, t_end), y0, options, &mut [])?)
+}

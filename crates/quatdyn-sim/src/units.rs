@@ -1,0 +1,203 @@
+//! Quantities with explicit units for scenarios: "120 km", "7 km/s", "-25 deg", "2 rev/s". A value is parsed
+//! to SI and its unit must have the expected dimension; a bare number is refused for a dimensional quantity.
+//! Written back in SI ("120000 m").
+
+use core::fmt;
+
+use serde::de::{self, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+/// Physical dimensions a scenario uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dim {
+    Length,
+    Speed,
+    Angle,
+    AngularRate,
+    Time,
+    Mass,
+    Density,
+    Acceleration,
+    Temperature,
+    Inertia,
+    Rate,
+}
+
+impl Dim {
+    pub fn name(self) -> &'static str {
+        match self {
+            Dim::Length => "a length",
+            Dim::Speed => "a speed",
+            Dim::Angle => "an angle",
+            Dim::AngularRate => "an angular rate",
+            Dim::Time => "a time",
+            Dim::Mass => "a mass",
+            Dim::Density => "a density",
+            Dim::Acceleration => "an acceleration",
+            Dim::Temperature => "a temperature",
+            Dim::Inertia => "a moment of inertia",
+            Dim::Rate => "a rate",
+        }
+    }
+
+    pub fn si(self) -> &'static str {
+        match self {
+            Dim::Length => "m",
+            Dim::Speed => "m/s",
+            Dim::Angle => "rad",
+            Dim::AngularRate => "rad/s",
+            Dim::Time => "s",
+            Dim::Mass => "kg",
+            Dim::Density => "kg/m^3",
+            Dim::Acceleration => "m/s^2",
+            Dim::Temperature => "K",
+            Dim::Inertia => "kg*m^2",
+            Dim::Rate => "1/s",
+        }
+    }
+}
+
+const DEG: f64 = core::f64::consts::PI / 180.0;
+const TAU: f64 = core::f64::consts::TAU;
+/// International foot, nautical mile, statute mile, pound (NIST SP 811, Appendix B).
+const FT: f64 = 0.3048;
+
+/// (symbol, dimension, factor to SI).
+const UNITS: &[(&str, Dim, f64)] = &[
+    ("m", Dim::Length, 1.0),
+    ("km", Dim::Length, 1e3),
+    ("cm", Dim::Length, 1e-2),
+    ("mm", Dim::Length, 1e-3),
+    ("ft", Dim::Length, FT),
+    ("in", Dim::Length, 0.0254),
+    ("nmi", Dim::Length, 1852.0),
+    ("mi", Dim::Length, 1609.344),
+    ("m/s", Dim::Speed, 1.0),
+    ("km/s", Dim::Speed, 1e3),
+    ("km/h", Dim::Speed, 1.0 / 3.6),
+    ("ft/s", Dim::Speed, FT),
+    ("kn", Dim::Speed, 1852.0 / 3600.0),
+    ("rad", Dim::Angle, 1.0),
+    ("deg", Dim::Angle, DEG),
+    ("°", Dim::Angle, DEG),
+    ("rad/s", Dim::AngularRate, 1.0),
+    ("deg/s", Dim::AngularRate, DEG),
+    ("rev/s", Dim::AngularRate, TAU),
+    ("rpm", Dim::AngularRate, TAU / 60.0),
+    ("s", Dim::Time, 1.0),
+    ("ms", Dim::Time, 1e-3),
+    ("min", Dim::Time, 60.0),
+    ("h", Dim::Time, 3600.0),
+    ("kg", Dim::Mass, 1.0),
+    ("g", Dim::Mass, 1e-3),
+    ("lb", Dim::Mass, 0.453_592_37),
+    ("kg/m^3", Dim::Density, 1.0),
+    ("kg/m3", Dim::Density, 1.0),
+    ("g/cm^3", Dim::Density, 1e3),
+    ("g/cm3", Dim::Density, 1e3),
+    ("lb/ft^3", Dim::Density, 0.453_592_37 / (FT * FT * FT)),
+    ("m/s^2", Dim::Acceleration, 1.0),
+    ("ft/s^2", Dim::Acceleration, FT),
+    ("g0", Dim::Acceleration, 9.806_65),
+    ("K", Dim::Temperature, 1.0),
+    ("kg*m^2", Dim::Inertia, 1.0),
+    ("kg m^2", Dim::Inertia, 1.0),
+    ("1/s", Dim::Rate, 1.0),
+    ("Hz", Dim::Rate, 1.0),
+];
+
+fn units_of(dim: Dim) -> String {
+    UNITS.iter().filter(|u| u.1 == dim).map(|u| u.0).collect::<Vec<_>>().join(", ")
+}
+
+/// Parses "<number> <unit>" (the space is optional) into SI for `dim`.
+pub fn parse_quantity(text: &str, dim: Dim) -> Result<f64, String> {
+    let s = text.trim();
+    // the number ends at the first character that cannot belong to it (no unit here starts with e or E)
+    let split = s.find(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c))).unwrap_or(s.len());
+    let (num, unit) = (s[..split].trim(), s[split..].trim());
+    let value: f64 = num.parse().map_err(|_| {
+        format!("'{text}' is not a number with a unit (expected {} such as \"{}\")", dim.name(), example(dim))
+    })?;
+    if !value.is_finite() {
+        return Err(format!("'{text}' is not finite"));
+    }
+    if unit.is_empty() {
+        return Err(format!("'{text}' needs a unit: expected {} in {}", dim.name(), units_of(dim)));
+    }
+    match UNITS.iter().find(|u| u.0 == unit) {
+        Some(&(_, d, f)) if d == dim => Ok(value * f),
+        Some(&(_, d, _)) => Err(format!("'{text}' is {}, expected {} ({})", d.name(), dim.name(), units_of(dim))),
+        None => Err(format!("unknown unit '{unit}' in '{text}': expected {} in {}", dim.name(), units_of(dim))),
+    }
+}
+
+fn example(dim: Dim) -> &'static str {
+    match dim {
+        Dim::Length => "120 km",
+        Dim::Speed => "7 km/s",
+        Dim::Angle => "-25 deg",
+        Dim::AngularRate => "2 rev/s",
+        Dim::Time => "0.5 s",
+        Dim::Mass => "120 kg",
+        Dim::Density => "1450 kg/m^3",
+        Dim::Acceleration => "9.80665 m/s^2",
+        Dim::Temperature => "288.15 K",
+        Dim::Inertia => "2.5 kg*m^2",
+        Dim::Rate => "1 1/s",
+    }
+}
+
+struct QVisitor(Dim);
+
+impl Visitor<'_> for QVisitor {
+    type Value = f64;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(f, "{} with a unit, e.g. \"{}\"", self.0.name(), example(self.0))
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<f64, E> {
+        parse_quantity(v, self.0).map_err(E::custom)
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<f64, E> {
+        Err(E::custom(format!("{v} needs a unit: write it as a string, e.g. \"{v} {}\"", self.0.si())))
+    }
+
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<f64, E> {
+        Err(E::custom(format!("{v} needs a unit: write it as a string, e.g. \"{v} {}\"", self.0.si())))
+    }
+}
+
+macro_rules! quantity {
+    ($name:ident, $dim:expr) => {
+        #[doc = concat!("A scenario quantity of dimension ", stringify!($dim), ", stored in SI.")]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $name(pub f64);
+
+        impl<'de> Deserialize<'de> for $name {
+            fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                d.deserialize_any(QVisitor($dim)).map($name)
+            }
+        }
+
+        impl Serialize for $name {
+            fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                s.serialize_str(&format!("{} {}", self.0, $dim.si()))
+            }
+        }
+    };
+}
+
+quantity!(Length, Dim::Length);
+quantity!(Speed, Dim::Speed);
+quantity!(Angle, Dim::Angle);
+quantity!(AngularRate, Dim::AngularRate);
+quantity!(Time, Dim::Time);
+quantity!(Mass, Dim::Mass);
+quantity!(Density, Dim::Density);
+quantity!(Acceleration, Dim::Acceleration);
+quantity!(Temperature, Dim::Temperature);
+quantity!(Inertia, Dim::Inertia);
+quantity!(Rate, Dim::Rate);

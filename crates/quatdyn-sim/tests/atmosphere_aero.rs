@@ -1,0 +1,166 @@
+//! Atmosphere and aerodynamics against independent data: NASA-TM-X-74335 Table I and the ussa1976 package,
+//! a brute-force midpoint quadrature of the Newtonian surface integral (tools/gen_sim_reference.py), the sharp
+//! cone's closed-form Newtonian coefficients and NACA Report 1135's normal-shock table.
+
+use quatdyn_sim::aero::{cp_max_stagnation, CpMax, NewtonianAero, PitchDamping, SphereCone};
+use quatdyn_sim::atmosphere::{ussa76, Atmosphere};
+use serde_json::Value;
+
+fn reference() -> Value {
+    serde_json::from_str(include_str!("data/reference.json")).unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn ussa76_below_86_km_matches_ussa1976() {
+    let r = reference();
+    let mut worst = [0.0f64; 4];
+    for row in r["lower"].as_array().unwrap() {
+        let z = row["z"].as_f64().unwrap();
+        let s = ussa76(z).unwrap();
+        worst[0] = worst[0].max(rel(s.pressure, row["p"].as_f64().unwrap()));
+        worst[1] = worst[1].max(rel(s.density, row["rho"].as_f64().unwrap()));
+        worst[2] = worst[2].max(rel(s.speed_of_sound, row["cs"].as_f64().unwrap()));
+        // ussa1976 reports the molecular-scale temperature below 86 km; ours is kinetic (T_M·M/M0, Table 8),
+        // which differs by at most 4.2e-4 at 86 km
+        worst[3] = worst[3].max(rel(s.temperature, row["t"].as_f64().unwrap()));
+    }
+    // ussa1976 differs from the standard's own numbers by up to 1.1e-5 (its constants); Table I is checked below
+    assert!(worst[0] < 2e-5 && worst[1] < 2e-5 && worst[2] < 2e-6, "{worst:?}");
+    // NASA-TM-X-74335 Table I (geometric altitude; 5 significant digits, so 1e-4)
+    for (z, p, rho) in [
+        (11e3, 2.2700e4, 3.6480e-1),
+        (20e3, 5.5293e3, 8.8910e-2),
+        (30e3, 1.1970e3, 1.8410e-2),
+        (50e3, 7.9779e1, 1.0269e-3),
+        (80e3, 1.0524, 1.8458e-5),
+    ] {
+        let s = ussa76(z).unwrap();
+        assert!(rel(s.pressure, p) < 1e-4 && rel(s.density, rho) < 1e-4, "Table I at {z} m: {s:?}");
+    }
+    assert!(worst[3] < 4.3e-4, "{worst:?}");
+    // the standard's sea level (Table I): 101325 Pa, 1.2250 kg/m³, 288.15 K, 340.294 m/s
+    let s0 = ussa76(0.0).unwrap();
+    assert!(rel(s0.density, 1.2250) < 1e-4 && (s0.speed_of_sound - 340.294).abs() < 1e-3);
+    // 86 km kinetic temperature 186.8673 K (Table I) where the upper profile takes over
+    assert!((ussa76(85_999.999).unwrap().temperature - 186.8673).abs() < 2e-3);
+    assert!(ussa76(-5_001.0).is_err());
+}
+
+#[test]
+fn ussa76_above_86_km_is_table_i() {
+    let r = reference();
+    for row in r["table_i"].as_array().unwrap() {
+        let z = row["z"].as_f64().unwrap();
+        let s = ussa76(z).unwrap();
+        assert!(rel(s.pressure, row["p"].as_f64().unwrap()) < 1e-9, "p at {z}");
+        assert!(rel(s.density, row["rho"].as_f64().unwrap()) < 1e-9, "rho at {z}");
+    }
+    // between the printed altitudes the table follows ussa1976's diffusion solution, which drifts from Table I
+    // by up to 6.5 % (at 600 km); the temperature is the defining profile, exactly as in ussa1976
+    for row in r["upper_ussa1976"].as_array().unwrap() {
+        let z = row["z"].as_f64().unwrap();
+        let s = ussa76(z).unwrap();
+        assert!(rel(s.temperature, row["t"].as_f64().unwrap()) < 1e-6, "T at {z}");
+        assert!(rel(s.density, row["rho"].as_f64().unwrap()) < 0.07, "rho at {z}");
+    }
+    assert_eq!(ussa76(1.2e6).unwrap().density, 0.0);
+    // continuity at the 86 km seam (below: layer equations; above: table)
+    let (a, b) = (ussa76(85_999.9).unwrap(), ussa76(86_000.1).unwrap());
+    assert!(rel(a.density, b.density) < 1e-4 && rel(a.pressure, b.pressure) < 1e-4);
+}
+
+#[test]
+fn exponential_atmosphere_and_scale() {
+    let atm = Atmosphere::Exponential { rho0: 1.225, scale_height: 7200.0, temperature: 288.15, density_scale: 2.0 };
+    let s = atm.at(7200.0).unwrap();
+    assert!(rel(s.density, 2.0 * 1.225 / core::f64::consts::E) < 1e-15);
+    let u = Atmosphere::Ussa76 { density_scale: 0.5 }.at(50e3).unwrap();
+    assert!(rel(u.density, 0.5 * ussa76(50e3).unwrap().density) < 1e-15);
+    assert!(Atmosphere::Ussa76 { density_scale: -1.0 }.validate().is_err());
+}
+
+#[test]
+fn newtonian_matches_brute_force_surface_quadrature() {
+    let r = reference();
+    let mut worst_f = 0.0f64;
+    let mut worst_m = 0.0f64;
+    for c in r["newtonian"].as_array().unwrap() {
+        let f = |k: &str| c[k].as_f64().unwrap();
+        let v3 = |k: &str| -> [f64; 3] {
+            let a = c[k].as_array().unwrap();
+            [a[0].as_f64().unwrap(), a[1].as_f64().unwrap(), a[2].as_f64().unwrap()]
+        };
+        let g = SphereCone::new(f("half_angle"), f("base_radius"), f("nose_radius")).unwrap();
+        let aero = NewtonianAero::new(g, CpMax::Fixed(2.0), PitchDamping::Newtonian, 0.0).unwrap();
+        let (fc, mc) = aero.coefficients(&v3("v_hat"), &v3("omega_hat"), &v3("ref"), 2.0);
+        let (fr, mr) = (v3("force_coeff"), v3("moment_coeff"));
+        for k in 0..3 {
+            worst_f = worst_f.max((fc[k] - fr[k]).abs());
+            worst_m = worst_m.max((mc[k] - mr[k]).abs());
+        }
+    }
+    // the midpoint reference is good to ~1e-5 (O(h²) at the shadow edge); our rings are closed form in azimuth
+    assert!(worst_f < 3e-5 && worst_m < 3e-5, "force {worst_f:.2e}, moment {worst_m:.2e}");
+}
+
+#[test]
+fn sharp_cone_newtonian_closed_form() {
+    // Newtonian sharp cone, C_p,max = 2, α ≤ θ_c (Anderson, Hypersonic and High-Temperature Gas Dynamics,
+    // §3.4; Bertin, Hypersonic Aerothermodynamics, eq. 6.20): C_N = cos²θ_c sin 2α,
+    // C_A = 2 sin²θ_c + sin²α (1 − 3 sin²θ_c); so C_Nα = 2 cos²θ_c per rad and C_A0 = 2 sin²θ_c.
+    for deg in [5.0f64, 8.0, 10.0, 15.0] {
+        let th = deg.to_radians();
+        let g = SphereCone::new(th, 0.25, 0.0).unwrap();
+        let aero = NewtonianAero::new(g, CpMax::Fixed(2.0), PitchDamping::Newtonian, 0.0).unwrap();
+        let c = [g.x_base() * 0.6, 0.0, 0.0];
+        let (cna, _) = aero.slopes(&c, 20.0);
+        assert!((cna - 2.0 * th.cos().powi(2)).abs() < 1e-7, "C_Nα at {deg}°: {cna}");
+        let c0 = aero.static_coefficients(0.0, &c, 20.0);
+        assert!((c0.c_a - 2.0 * th.sin().powi(2)).abs() < 1e-12);
+        for frac in [0.3, 0.7, 1.0] {
+            let a = frac * th;
+            let s = aero.static_coefficients(a, &c, 20.0);
+            assert!((s.c_n - th.cos().powi(2) * (2.0 * a).sin()).abs() < 1e-12, "C_N at α = {a}");
+            let ca = 2.0 * th.sin().powi(2) + a.sin().powi(2) * (1.0 - 3.0 * th.sin().powi(2));
+            assert!((s.c_a - ca).abs() < 1e-12, "C_A at α = {a}");
+        }
+        // Newtonian centre of pressure of a sharp cone: 2/3 of the length from the apex (area centroid)
+        let apex = [0.0, 0.0, 0.0];
+        let s = aero.static_coefficients(0.5 * th, &apex, 20.0);
+        let x_cp = -s.c_m * g.reference_length() / s.c_n;
+        // each pressure force acts along the surface normal, which meets the axis s/cos θ_c behind the apex; with
+        // the normal force ∝ s ds along the slant that puts the centre of pressure at (2/3)·L/cos²θ_c
+        let ell = g.length();
+        let expect = 2.0 / 3.0 * ell * (1.0 + th.tan().powi(2));
+        assert!(rel(x_cp, expect) < 1e-3, "x_cp {x_cp} vs {expect}");
+    }
+}
+
+#[test]
+fn stagnation_pressure_coefficient() {
+    // NACA Report 1135, normal-shock table (γ = 1.4): p0₂/p₁ = 5.640 (M 2), 32.65 (M 5), 129.2 (M 10)
+    for (m, ratio) in [(2.0f64, 5.640), (5.0, 32.65), (10.0, 129.2)] {
+        let expect = 2.0 * (ratio - 1.0) / (1.4 * m * m);
+        assert!(rel(cp_max_stagnation(m, 1.4), expect) < 1e-3, "M {m}");
+    }
+    // M → ∞: 1.839 (Anderson eq. 3.17 ff.); M = 1 from both branches; incompressible limit 1
+    assert!((cp_max_stagnation(1e6, 1.4) - 1.8394).abs() < 2e-4);
+    assert!(rel(cp_max_stagnation(1.0 - 1e-12, 1.4), cp_max_stagnation(1.0, 1.4)) < 1e-9);
+    assert!((cp_max_stagnation(1e-3, 1.4) - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn base_faces_the_flow_backwards_and_shadow_is_exact() {
+    // flying base-first (α = 180°) only the flat base is wetted: C_A = −C_p,max (per base area)
+    let g = SphereCone::new(10f64.to_radians(), 0.3, 0.05).unwrap();
+    let aero = NewtonianAero::new(g, CpMax::Fixed(2.0), PitchDamping::Newtonian, 0.0).unwrap();
+    let s = aero.static_coefficients(core::f64::consts::PI, &[0.0; 3], 20.0);
+    assert!((s.c_a + 2.0).abs() < 1e-12 && s.c_n.abs() < 1e-12);
+    // broadside (α = 90°) the windward half of every ring is wetted, symmetric fore-aft forces cancel in C_A
+    let b = aero.static_coefficients(core::f64::consts::FRAC_PI_2, &[0.0; 3], 20.0);
+    assert!(b.c_n > 0.0);
+}
