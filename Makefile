@@ -8,9 +8,11 @@ PY := $(VENV)/bin/python
 
 .PHONY: demo test test-rust test-python develop nostd bench bench-python lint fmt reference clean
 
-demo:
+# the worked rotation table, the kinematics-accuracy table, then seed 001's re-entry cone study (three cases)
+demo: develop
 	$(CARGO) run --quiet --release -p $(CORE) --example demo
 	$(CARGO) run --quiet --release -p quatdyn-dyn --example kinematics_accuracy
+	$(PY) -m quatdyn reentry --case all --out out/reentry
 
 test: test-rust nostd test-python
 
@@ -41,12 +43,14 @@ nostd:
 bench:
 	$(CARGO) bench -p $(CORE) --bench rotations
 	$(CARGO) bench -p quatdyn-dyn --bench dynamics
+	$(CARGO) bench -p quatdyn-sim --bench reentry
 
 bench-python: develop
 	$(PY) bench/python_peers.py
 	$(PY) bench/python_dynamics.py
 	$(PY) bench/python_frames.py
 	OPENBLAS_NUM_THREADS=1 $(PY) bench/python_tracking.py
+	$(PY) bench/python_reentry.py
 
 lint: develop
 	$(CARGO) fmt --all -- --check
@@ -60,10 +64,11 @@ fmt:
 # Regenerates the committed reference data and the generated ODE tableau (needs PyPI; not part of `make test`).
 reference:
 	python3 -m venv $(REF_VENV)
-	$(REF_VENV)/bin/pip install --quiet "numpy==2.4.*" "scipy==1.17.*" "sympy==1.14.*"
+	$(REF_VENV)/bin/pip install --quiet "numpy==2.4.*" "scipy==1.17.*" "sympy==1.14.*" "ussa1976==0.3.*"
 	$(REF_VENV)/bin/python tools/gen_reference.py
 	$(REF_VENV)/bin/python tools/gen_dyn_reference.py
 	$(REF_VENV)/bin/python tools/gen_tableau.py
+	$(REF_VENV)/bin/python tools/gen_sim_reference.py
 
 clean:
 	$(CARGO) clean

@@ -36,6 +36,14 @@ __all__ = [
     "q_unary",
     "slerp",
     "KalmanCore",
+    "reentry_presets",
+    "reentry_columns",
+    "reentry_check",
+    "reentry_resolved",
+    "reentry_vehicle",
+    "reentry_run",
+    "ussa76_state",
+    "newtonian_static",
     "kf_run",
     "motion_model",
     "van_loan",
@@ -198,3 +206,22 @@ def radar_measurement_cov(
 def radar_process_noise(range: float, dt: float, q: float) -> _F64: ...
 def radar_state_from_cartesian(r: Sequence[float], v: Sequence[float], r0: float) -> _F64: ...
 def radar_guard(x: _F64) -> tuple[_F64, bool]: ...
+
+def reentry_presets() -> list[str]: ...
+def reentry_columns() -> list[tuple[str, str, str]]: ...
+def reentry_check(scenario: str) -> None: ...
+def reentry_resolved(scenario: str, case: str | None = None) -> str: ...
+def reentry_vehicle(scenario: str, case: str | None = None, mach: float = 20.0) -> dict[str, Any]: ...
+def reentry_run(
+    scenario: str, case: str | None = None, progress: Callable[[float, float], Any] | None = None
+) -> tuple[_F64, list[tuple[str, float, str]], str, str]: ...
+def ussa76_state(altitude: Any, density_scale: float = 1.0) -> _F64: ...
+def newtonian_static(
+    half_angle: float,
+    base_radius: float,
+    nose_radius: float,
+    alpha: Any,
+    cg: Sequence[float],
+    mach: float = 20.0,
+    cp_max: float | None = None,
+) -> _F64: ...

@@ -1,4 +1,5 @@
-"""The ``quatdyn`` command line. ``quatdyn accuracy`` runs seed 001's kinematics comparison."""
+"""The ``quatdyn`` command line: ``quatdyn accuracy`` (seed 001's kinematics comparison), ``quatdyn track`` (the
+radar tracker) and ``quatdyn reentry`` (the re-entry cone study)."""
 
 from __future__ import annotations
 
@@ -39,6 +40,103 @@ def _track(args: argparse.Namespace) -> int:
     return 0
 
 
+_SUMMARY_ROWS = [
+    # (label, summary key, unit shown, scale)
+    ("mass", "mass", "kg", 1.0),
+    ("CG aft of nose", "cg_station", "m", 1.0),
+    ("CG off axis", "cg_offset", "mm", 1e3),
+    ("I1/I2/I3 (principal)", None, "kg m^2", 1.0),
+    ("principal-axis tilt", "principal_axis_tilt", "deg", 1.0),
+    ("static margin", "static_margin", "cal", 1.0),
+    ("m/(C_A S)", "ballistic_coefficient", "kg/m^2", 1.0),
+    ("trim angle", "trim_angle", "deg", 1.0),
+    ("peak deceleration", "peak_axial_load", "g", 1.0),
+    ("  at altitude", "peak_axial_load_altitude", "km", 1e-3),
+    ("peak q", "peak_dynamic_pressure", "kPa", 1e-3),
+    ("  at altitude", "peak_dynamic_pressure_altitude", "km", 1e-3),
+    ("  spin rate", "spin_at_peak_q", "Hz", 1.0),
+    ("  pitch frequency", "pitch_frequency_at_peak_q", "Hz", 1.0),
+    ("roll resonance", "roll_resonance_altitude", "km", 1e-3),
+    ("α envelope 60 km", "alpha_envelope_60km", "deg", 1.0),
+    ("α envelope 30 km", "alpha_envelope_30km", "deg", 1.0),
+    ("α envelope 10 km", "alpha_envelope_10km", "deg", 1.0),
+    ("speed at end", "final_speed", "m/s", 1.0),
+    ("flight time", "flight_time", "s", 1.0),
+    ("end latitude", "final_latitude", "deg", 1.0),
+    ("end longitude", "final_longitude", "deg", 1.0),
+    ("integrator steps", "n_steps", "", 1.0),
+]
+
+
+def _fmt(v: float) -> str:
+    if v != v:
+        return "-"
+    a = abs(v)
+    if a >= 1e4 or (0 < a < 1e-3):
+        return f"{v:.4g}"
+    return f"{v:.4f}" if a < 10 else f"{v:.1f}" if a < 1000 else f"{v:.0f}"
+
+
+def _reentry(args: argparse.Namespace) -> int:
+    import time
+
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn
+    from rich.table import Table
+
+    from . import reentry as rt
+
+    scenario = rt.Scenario.from_file(args.scenario) if args.scenario else rt.Scenario()
+    if args.case == "all" or (args.case is None and not args.scenario):
+        cases: list[str | None] = list(rt.PRESETS)
+    elif args.case is None:
+        cases = [None]
+    else:
+        cases = [args.case]
+    out = pathlib.Path(args.out)
+    console = Console()
+    results = []
+    with Progress(TextColumn("[bold]{task.description:<8}"), BarColumn(), TextColumn("{task.fields[alt]:>9}"),
+                  TimeElapsedColumn(), console=console, transient=False) as bar:
+        for case in cases:
+            import tomllib
+
+            resolved = tomllib.loads(scenario.resolved(case))
+            h0 = float(resolved["entry"]["altitude"].split()[0])
+            h1 = float(resolved["stop"]["altitude"].split()[0])
+            label = case or str(resolved["vehicle"].get("name", "vehicle"))
+            task = bar.add_task(label, total=h0 - h1, alt="")
+
+            def progress(t: float, h: float, task: TaskID = task) -> None:
+                bar.update(task, completed=max(0.0, h0 - h), alt=f"{h / 1e3:6.1f} km")
+
+            t0 = time.perf_counter()
+            res = rt.run(scenario, case, progress=progress)
+            wall = time.perf_counter() - t0
+            bar.update(task, completed=h0 - h1, alt=f"{wall * 1e3:5.0f} ms")
+            results.append(res)
+    table = Table(title="re-entry cone study (seed 001)", show_lines=False)
+    table.add_column("quantity")
+    table.add_column("unit")
+    for r in results:
+        table.add_column(r.case, justify="right")
+    for label, key, unit, scale in _SUMMARY_ROWS:
+        if key is None:
+            cells = ["/".join(f"{r.summary[f'principal_moment_{i}']:.3g}" for i in (1, 2, 3)) for r in results]
+        else:
+            cells = [_fmt(r.summary.get(key, float("nan")) * scale) for r in results]
+        table.add_row(label, unit, *cells)
+    console.print(table)
+    for r in results:
+        stop = {"altitude": "impact" if r.summary.get("final_altitude", 1.0) == 0.0 else "stop altitude",
+                "mach": "Mach floor", "time": "time limit"}[r.stopped_by]
+        console.print(f"{r.case}: stopped by {stop}")
+        formats = ("parquet", "csv") if args.format == "all" else (args.format,)
+        for p in r.write(out, formats):
+            console.print(f"  wrote {p}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="quatdyn", description="quaternion rigid-body toolkit")
     sub = p.add_subparsers(dest="command", required=True)
@@ -52,6 +150,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     t.add_argument("--runs", type=int, default=30, help="Monte Carlo runs per form")
     t.add_argument("--out", default="out", help="output directory")
     t.set_defaults(run=_track)
+    r = sub.add_parser("reentry", help="seed 001's re-entry cone study: 6-DOF entries, summary, Parquet/CSV outputs")
+    r.add_argument("--case", choices=["empty", "window", "warhead", "all"], default=None,
+                   help="preset vehicle(s) to fly (default: all three, or the scenario's vehicle with --scenario)")
+    r.add_argument("--scenario", default=None, help="TOML scenario file (units explicit; see docs/reentry.md)")
+    r.add_argument("--out", default="out/reentry", help="output directory")
+    r.add_argument("--format", choices=["all", "parquet", "csv"], default="all", help="time-series file format")
+    r.set_defaults(run=_reentry)
     args = p.parse_args(argv)
     try:
         return int(args.run(args))

@@ -19,6 +19,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod dynamics;
 mod frames;
+mod reentry;
 mod tracking;
 
 const PAR_MIN: usize = 100_000;
@@ -733,6 +734,7 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     dynamics::register(m)?;
     frames::register(m)?;
     tracking::register(m)?;
+    reentry::register(m)?;
     m.add_function(wrap_pyfunction!(normalize_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(from_matrix, m)?)?;

@@ -1,6 +1,6 @@
 //! Quantities with explicit units for scenarios: "120 km", "7 km/s", "-25 deg", "2 rev/s". A value is parsed
 //! to SI and its unit must have the expected dimension; a bare number is refused for a dimensional quantity.
-//! Written back in SI ("120000 m").
+//! Written back in SI ("120000 m"), angles in degrees.
 
 use core::fmt;
 
@@ -148,6 +148,14 @@ fn example(dim: Dim) -> &'static str {
     }
 }
 
+/// How a value is written back: SI, except angles in degrees (readable; round trip to 1 ulp).
+fn written(dim: Dim, v: f64) -> String {
+    match dim {
+        Dim::Angle => format!("{} deg", v.to_degrees()),
+        _ => format!("{} {}", v, dim.si()),
+    }
+}
+
 struct QVisitor(Dim);
 
 impl Visitor<'_> for QVisitor {
@@ -184,7 +192,7 @@ macro_rules! quantity {
 
         impl Serialize for $name {
             fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-                s.serialize_str(&format!("{} {}", self.0, $dim.si()))
+                s.serialize_str(&written($dim, self.0))
             }
         }
     };

@@ -1,0 +1,235 @@
+//! Kernels of `quatdyn.reentry`: scenarios in, the run's table, summary and resolved scenario out. Runs release
+//! the GIL; a progress callback re-takes it briefly (and lets Ctrl-C through). Errors are ValueErrors whose
+//! message names the scenario key; a panic becomes a ValueError too.
+
+use std::sync::Mutex;
+
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyList};
+use quatdyn_sim::aero::{CpMax, NewtonianAero, PitchDamping, SphereCone};
+use quatdyn_sim::atmosphere::Atmosphere;
+use quatdyn_sim::entry::COLUMNS;
+use quatdyn_sim::scenario::Scenario;
+use quatdyn_sim::summary::{derivatives, Summary};
+use quatdyn_sim::vehicle::{principal_axis_tilt, PRESETS};
+use quatdyn_sim::SimError;
+
+use super::{map_items, ItemReason, Out};
+
+impl ItemReason for SimError {
+    fn message(self, what: &str, i: usize) -> String {
+        format!("`{what}` item {i}: {self}")
+    }
+}
+
+fn err(e: SimError) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn internal(what: &str) -> PyErr {
+    PyValueError::new_err(format!("internal error in {what} (please report)"))
+}
+
+fn caught<T>(what: &str, f: impl FnOnce() -> Result<T, SimError>) -> PyResult<T> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
+        Ok(r) => r.map_err(err),
+        Err(_) => Err(internal(what)),
+    }
+}
+
+fn parse(text: &str) -> PyResult<Scenario> {
+    caught("the scenario parser", || Scenario::from_toml(text))
+}
+
+#[pyfunction]
+fn reentry_presets() -> Vec<&'static str> {
+    PRESETS.to_vec()
+}
+
+/// (name, unit, description) of the run table's columns.
+#[pyfunction]
+fn reentry_columns() -> Vec<(&'static str, &'static str, &'static str)> {
+    COLUMNS.to_vec()
+}
+
+/// Validates a scenario; raises ValueError naming the key.
+#[pyfunction]
+fn reentry_check(scenario: &str) -> PyResult<()> {
+    parse(scenario).map(|_| ())
+}
+
+/// The scenario with every default written out and the vehicle (or preset `case`) expanded, in SI.
+#[pyfunction]
+#[pyo3(signature = (scenario, case=None))]
+fn reentry_resolved(scenario: &str, case: Option<&str>) -> PyResult<String> {
+    let s = parse(scenario)?;
+    caught("the scenario writer", || s.to_toml(case))
+}
+
+/// Mass properties, geometry and hypersonic derivatives of the scenario's vehicle (or of preset `case`).
+#[pyfunction]
+#[pyo3(signature = (scenario, case=None, mach=20.0))]
+fn reentry_vehicle<'py>(
+    py: Python<'py>,
+    scenario: &str,
+    case: Option<&str>,
+    mach: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = parse(scenario)?;
+    let c = caught("the vehicle builder", || s.to_case(case))?;
+    let v = &c.vehicle;
+    let m = &v.mass;
+    let pa = m.principal_axes();
+    let g = v.spec.shape;
+    let d = PyDict::new(py);
+    d.set_item("name", &v.spec.name)?;
+    d.set_item("mass", m.mass())?;
+    d.set_item("cg_b", m.cg_b().to_vec())?;
+    d.set_item("inertia_cg_b", m.inertia_cg_b().iter().map(|r| r.to_vec()).collect::<Vec<_>>())?;
+    d.set_item("principal_moments", pa.moments.to_vec())?;
+    d.set_item("q_bp", pa.q_bp.to_array().to_vec())?;
+    d.set_item("principal_axis_tilt", principal_axis_tilt(m))?;
+    d.set_item("half_angle", g.half_angle)?;
+    d.set_item("base_radius", g.base_radius)?;
+    d.set_item("nose_radius", g.nose_radius)?;
+    d.set_item("length", g.length())?;
+    d.set_item("reference_area", g.reference_area())?;
+    d.set_item("reference_length", g.reference_length())?;
+    let parts = PyList::empty(py);
+    for (name, p) in &v.parts {
+        parts.append((name, p.mass(), p.cg_b().to_vec()))?;
+    }
+    d.set_item("parts", parts)?;
+    if !(mach.is_finite() && mach > 0.0) {
+        return Err(PyValueError::new_err("mach must be positive"));
+    }
+    if let quatdyn_sim::aero::Aerodynamics::Newtonian(n) = &c.aero {
+        let dv = derivatives(n, &m.cg_b(), m.mass(), mach);
+        let dd = PyDict::new(py);
+        dd.set_item("mach", dv.mach)?;
+        dd.set_item("c_a0", dv.c_a0)?;
+        dd.set_item("c_n_alpha", dv.c_n_alpha)?;
+        dd.set_item("c_m_alpha", dv.c_m_alpha)?;
+        dd.set_item("c_mq", dv.c_mq)?;
+        dd.set_item("static_margin", dv.static_margin)?;
+        dd.set_item("ballistic_coefficient", dv.ballistic_coefficient)?;
+        dd.set_item("trim_angle", dv.trim_angle)?;
+        d.set_item("derivatives", dd)?;
+    }
+    Ok(d)
+}
+
+type RunOut<'py> = (Bound<'py, PyArray2<f64>>, Vec<(String, f64, &'static str)>, String, &'static str);
+
+/// Runs one entry: (table (n, len(columns)), summary rows (key, value, unit), resolved scenario, stop reason).
+/// `progress(t, altitude)` is called about every 0.5 % of the descent; returning False cancels the run.
+#[pyfunction]
+#[pyo3(signature = (scenario, case=None, progress=None))]
+fn reentry_run<'py>(
+    py: Python<'py>,
+    scenario: &str,
+    case: Option<&str>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<RunOut<'py>> {
+    let s = parse(scenario)?;
+    let c = caught("the scenario", || s.to_case(case))?;
+    let resolved = caught("the scenario writer", || s.to_toml(case))?;
+    let py_error: Mutex<Option<PyErr>> = Mutex::new(None);
+    let result = py.detach(|| {
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let mut report = |t: f64, h: f64| -> bool {
+                Python::attach(|py| {
+                    let r = py.check_signals().and_then(|_| match &progress {
+                        // None or any non-bool continues; an explicit False cancels
+                        Some(f) => {
+                            f.bind(py).call1((t, h)).map(|v| v.cast::<PyBool>().map(|b| b.is_true()).unwrap_or(true))
+                        }
+                        None => Ok(true),
+                    });
+                    match r {
+                        Ok(go) => go,
+                        Err(e) => {
+                            *py_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+                            false
+                        }
+                    }
+                })
+            };
+            let traj = c.run_with_progress(&mut report)?;
+            let rows = c.table(&traj)?;
+            let summary = Summary::new(&c, &traj, &rows);
+            Ok::<_, SimError>((rows, summary, traj.stopped_by.as_str()))
+        }))
+    });
+    if let Some(e) = py_error.lock().unwrap_or_else(|p| p.into_inner()).take() {
+        return Err(e);
+    }
+    let (rows, summary, stopped) = match result {
+        Err(_) => return Err(internal("the re-entry run")),
+        Ok(r) => r.map_err(err)?,
+    };
+    let n = rows.len();
+    let flat: Vec<f64> = rows.into_iter().flatten().collect();
+    let arr = Array2::from_shape_vec((n, COLUMNS.len()), flat).map_err(|_| internal("the run table"))?;
+    Ok((arr.into_pyarray(py), summary.items(), resolved, stopped))
+}
+
+/// USSA76 at geometric altitudes (m), scaled: (..., 4) = [density, pressure, temperature, speed of sound].
+#[pyfunction]
+#[pyo3(signature = (altitude, density_scale=1.0))]
+fn ussa76_state<'py>(py: Python<'py>, altitude: &Bound<'py, PyAny>, density_scale: f64) -> PyResult<Out<'py>> {
+    let atm = Atmosphere::Ussa76 { density_scale };
+    atm.validate().map_err(err)?;
+    map_items(py, altitude, "altitude", &[], &[4], move |[h]: [f64; 1]| {
+        let s = atm.at(h)?;
+        Ok::<_, SimError>([s.density, s.pressure, s.temperature, s.speed_of_sound])
+    })
+}
+
+/// Newtonian static coefficients (..., 3) = [C_A, C_N, C_m about `cg`] of a sphere-cone at total angles of
+/// attack (rad); `cp_max` None = the stagnation value at `mach`.
+#[pyfunction]
+#[pyo3(signature = (half_angle, base_radius, nose_radius, alpha, cg, mach=20.0, cp_max=None))]
+#[allow(clippy::too_many_arguments)]
+fn newtonian_static<'py>(
+    py: Python<'py>,
+    half_angle: f64,
+    base_radius: f64,
+    nose_radius: f64,
+    alpha: &Bound<'py, PyAny>,
+    cg: [f64; 3],
+    mach: f64,
+    cp_max: Option<f64>,
+) -> PyResult<Out<'py>> {
+    let g = SphereCone::new(half_angle, base_radius, nose_radius).map_err(err)?;
+    let cp = match cp_max {
+        Some(c) => CpMax::Fixed(c),
+        None => CpMax::Stagnation,
+    };
+    let aero = NewtonianAero::new(g, cp, PitchDamping::Newtonian, 0.0).map_err(err)?;
+    if cg.iter().any(|x| !x.is_finite()) || !(mach.is_finite() && mach > 0.0) {
+        return Err(PyValueError::new_err("cg must be finite and mach positive"));
+    }
+    map_items(py, alpha, "alpha", &[], &[3], move |[a]: [f64; 1]| {
+        if !a.is_finite() {
+            return Err(SimError::BadParameter("angle of attack is NaN or infinite".into()));
+        }
+        let s = aero.static_coefficients(a, &cg, mach);
+        Ok([s.c_a, s.c_n, s.c_m])
+    })
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(reentry_presets, m)?)?;
+    m.add_function(wrap_pyfunction!(reentry_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(reentry_check, m)?)?;
+    m.add_function(wrap_pyfunction!(reentry_resolved, m)?)?;
+    m.add_function(wrap_pyfunction!(reentry_vehicle, m)?)?;
+    m.add_function(wrap_pyfunction!(reentry_run, m)?)?;
+    m.add_function(wrap_pyfunction!(ussa76_state, m)?)?;
+    m.add_function(wrap_pyfunction!(newtonian_static, m)?)?;
+    Ok(())
+}

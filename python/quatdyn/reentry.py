@@ -1,0 +1,327 @@
+"""quatdyn.reentry: seed 001's re-entry cone study — vehicles from geometry, 6-DOF entries, written results.
+
+A scenario is TOML with explicit units (``altitude = "120 km"``); see docs/reentry.md for every key and its
+default. The three built-in cases are ``empty``, ``window`` (radar-fuze window) and ``warhead`` (warhead and
+window). Each run is one call into Rust (quatdyn-sim) that releases the GIL.
+
+Conventions (CONVENTIONS.md): body axes x_b forward along the symmetry axis, origin at the nose tip; the
+inertial frame i is ECEF frozen at entry (flat Earth: east-north-up at the entry point); attitude ``q_ib``
+scalar-first Hamilton, body → i; Euler angles are yaw-pitch-roll (intrinsic z-y'-x'') of body relative to the
+local NED frame; SI units except columns suffixed or labelled in degrees.
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+import math
+import pathlib
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _quatdyn as _k
+
+__all__ = [
+    "PRESETS",
+    "COLUMNS",
+    "EntryResult",
+    "Scenario",
+    "VehicleProperties",
+    "atmosphere",
+    "newtonian_coefficients",
+    "read_result",
+    "run",
+    "vehicle",
+]
+
+F64 = NDArray[np.float64]
+PRESETS: tuple[str, ...] = tuple(_k.reentry_presets())
+#: (name, unit, description) of every column of a run's time series.
+COLUMNS: tuple[tuple[str, str, str], ...] = tuple(_k.reentry_columns())
+
+#: Written into every result file: seed 001's "interface control document" point.
+CONVENTIONS: dict[str, str] = {
+    "quaternion": "Hamilton product, scalar-first (w, x, y, z); q_ib rotates body vectors into the inertial frame i: "
+    "v_i = q_ib * v_b * conj(q_ib)",
+    "euler_sequence": "aerospace yaw-pitch-roll, intrinsic z-y'-x'' (3-2-1), body relative to local NED",
+    "body_frame": "x_b forward along the symmetry axis (out of the nose), origin at the nose tip; stations are "
+    "distances aft of the nose",
+    "inertial_frame": "round Earth: ECEF (WGS-84) frozen at t = 0 (launch-epoch frame); flat Earth: east-north-up "
+    "at the entry point",
+    "earth_fixed_frame": "ECEF (WGS-84) = R_z(-omega_E t) applied to i",
+    "local_frame": "NED at the sub-vehicle point (geodetic)",
+    "angle_of_attack": "alpha_total between x_b and the air-relative velocity; alpha_plane about x_b from +z_b "
+    "toward +y_b",
+    "units": "SI; angles in deg where the column unit says deg",
+}
+
+
+class Scenario:
+    """A validated TOML scenario. ``Scenario()`` is the study's default entry; ``Scenario.from_file(path)``."""
+
+    def __init__(self, text: str = "") -> None:
+        if not isinstance(text, str):
+            raise TypeError("scenario text must be a str")
+        _k.reentry_check(text)
+        self.text = text
+
+    @classmethod
+    def from_file(cls, path: str | pathlib.Path) -> "Scenario":
+        p = pathlib.Path(path)
+        try:
+            text = p.read_text(encoding="utf-8")
+        except OSError as e:
+            raise ValueError(f"cannot read scenario {p}: {e.strerror}") from None
+        try:
+            return cls(text)
+        except ValueError as e:
+            raise ValueError(f"{p}: {e}") from None
+
+    def resolved(self, case: str | None = None) -> str:
+        """The scenario with every default filled in and the vehicle (or preset ``case``) expanded, in SI."""
+        return str(_k.reentry_resolved(self.text, _case(case)))
+
+    def __repr__(self) -> str:
+        return f"Scenario({len(self.text)} characters)"
+
+
+def _case(case: str | None) -> str | None:
+    if case is not None and case not in PRESETS:
+        raise ValueError(f"unknown case {case!r}: expected one of {', '.join(PRESETS)}")
+    return case
+
+
+def _scenario(s: Scenario | str | pathlib.Path | None) -> Scenario:
+    if s is None:
+        return Scenario()
+    if isinstance(s, Scenario):
+        return s
+    if isinstance(s, pathlib.Path):
+        return Scenario.from_file(s)
+    return Scenario(s)
+
+
+@dataclass(frozen=True)
+class VehicleProperties:
+    """Mass properties (body axes, about the CG) and geometry of a vehicle, with hypersonic derivatives."""
+
+    name: str
+    mass: float
+    cg_b: F64
+    inertia_cg_b: F64
+    principal_moments: F64
+    q_bp: F64
+    principal_axis_tilt_deg: float
+    half_angle_deg: float
+    base_radius: float
+    nose_radius: float
+    length: float
+    reference_area: float
+    reference_length: float
+    parts: list[tuple[str, float, F64]]
+    derivatives: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def cg_station(self) -> float:
+        """CG distance aft of the nose tip (m)."""
+        return float(-self.cg_b[0])
+
+    @property
+    def cg_offset(self) -> float:
+        """CG distance from the symmetry axis (m)."""
+        return float(math.hypot(self.cg_b[1], self.cg_b[2]))
+
+
+def vehicle(case: str | None = None, scenario: Scenario | str | None = None, mach: float = 20.0) -> VehicleProperties:
+    """Mass properties of preset ``case`` (or of the scenario's vehicle), derivatives at ``mach``."""
+    d = _k.reentry_vehicle(_scenario(scenario).text, _case(case), float(mach))
+    return VehicleProperties(
+        name=d["name"],
+        mass=d["mass"],
+        cg_b=np.array(d["cg_b"]),
+        inertia_cg_b=np.array(d["inertia_cg_b"]),
+        principal_moments=np.array(d["principal_moments"]),
+        q_bp=np.array(d["q_bp"]),
+        principal_axis_tilt_deg=math.degrees(d["principal_axis_tilt"]),
+        half_angle_deg=math.degrees(d["half_angle"]),
+        base_radius=d["base_radius"],
+        nose_radius=d["nose_radius"],
+        length=d["length"],
+        reference_area=d["reference_area"],
+        reference_length=d["reference_length"],
+        parts=[(n, m, np.array(c)) for n, m, c in d["parts"]],
+        derivatives=dict(d.get("derivatives", {})),
+    )
+
+
+@dataclass
+class EntryResult:
+    """One entry: the time series (``columns[name]`` arrays, ``units[name]``), the summary (SI values and units),
+    the resolved scenario and why the run stopped."""
+
+    case: str
+    columns: dict[str, F64]
+    units: dict[str, str]
+    descriptions: dict[str, str]
+    summary: dict[str, float]
+    summary_units: dict[str, str]
+    scenario: str
+    stopped_by: str
+    metadata: dict[str, str] = field(default_factory=dict)
+
+    def __getitem__(self, name: str) -> F64:
+        try:
+            return self.columns[name]
+        except KeyError:
+            raise KeyError(f"no column {name!r}; columns are {', '.join(self.columns)}") from None
+
+    def __len__(self) -> int:
+        return len(self.columns["t"])
+
+    def file_metadata(self) -> dict[str, str]:
+        """Metadata written into Parquet and CSV files (units per column, frames, conventions, scenario)."""
+        meta = {
+            "quatdyn.case": self.case,
+            "quatdyn.stopped_by": self.stopped_by,
+            "quatdyn.conventions": json.dumps(CONVENTIONS),
+            "quatdyn.units": json.dumps(self.units),
+            "quatdyn.descriptions": json.dumps(self.descriptions),
+            "quatdyn.summary": json.dumps({k: [_json_num(v), self.summary_units[k]] for k, v in self.summary.items()}),
+            "quatdyn.scenario": self.scenario,
+        }
+        meta.update(self.metadata)
+        return meta
+
+    def to_parquet(self, path: str | pathlib.Path) -> pathlib.Path:
+        """Writes the time series as Parquet; units and descriptions are also on each field's metadata."""
+        import pyarrow as pa  # type: ignore[import-untyped]
+        import pyarrow.parquet as pq  # type: ignore[import-untyped]
+
+        fields = [pa.field(n, pa.float64(), metadata={"unit": self.units[n], "description": self.descriptions[n]})
+                  for n in self.columns]
+        table = pa.Table.from_arrays([pa.array(self.columns[n]) for n in self.columns],
+                                     schema=pa.schema(fields, metadata=self.file_metadata()))
+        p = pathlib.Path(path)
+        pq.write_table(table, p)
+        return p
+
+    def to_csv(self, path: str | pathlib.Path) -> pathlib.Path:
+        """Writes the time series as CSV: '#'-comment header lines with the metadata, then a header row of
+        ``name [unit]`` and one row per sample (``numpy.loadtxt(path, delimiter=',', skiprows=...)``, or pandas
+        with ``comment='#'``)."""
+        p = pathlib.Path(path)
+        names = list(self.columns)
+        data = np.column_stack([self.columns[n] for n in names])
+        with p.open("w", encoding="utf-8", newline="\n") as f:
+            for k, v in self.file_metadata().items():
+                if k == "quatdyn.scenario":
+                    f.write("# quatdyn.scenario:\n")
+                    for line in v.splitlines():
+                        f.write(f"#   {line}\n")
+                else:
+                    f.write(f"# {k}: {v}\n")
+            f.write(",".join(f"{n} [{self.units[n]}]" for n in names) + "\n")
+            np.savetxt(f, data, delimiter=",", fmt="%.17g")
+        return p
+
+    def write(self, out_dir: str | pathlib.Path, formats: Iterable[str] = ("parquet", "csv")) -> list[pathlib.Path]:
+        """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json``."""
+        d = pathlib.Path(out_dir)
+        d.mkdir(parents=True, exist_ok=True)
+        out = []
+        formats = list(formats)
+        for fmt in formats:
+            if fmt not in ("parquet", "csv"):
+                raise ValueError(f"unknown output format {fmt!r}: expected parquet or csv")
+        if "parquet" in formats:
+            out.append(self.to_parquet(d / f"{self.case}.parquet"))
+        if "csv" in formats:
+            out.append(self.to_csv(d / f"{self.case}.csv"))
+        sc = d / f"{self.case}.scenario.toml"
+        sc.write_text(self.scenario, encoding="utf-8")
+        sj = d / f"{self.case}.summary.json"
+        sj.write_text(json.dumps({k: {"value": _json_num(v), "unit": self.summary_units[k]}
+                                  for k, v in self.summary.items()}, indent=1), encoding="utf-8")
+        return out + [sc, sj]
+
+
+def _json_num(v: float) -> float | None:
+    return None if not math.isfinite(v) else float(v)
+
+
+def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None = None,
+        progress: Callable[[float, float], Any] | None = None) -> EntryResult:
+    """Runs one entry of ``scenario`` (default: the study's standard entry) with preset ``case`` as the vehicle
+    (default: the scenario's vehicle). ``progress(t, altitude)`` is called about every 0.5 % of the descent;
+    returning False cancels the run (ValueError), an exception it raises propagates."""
+    sc = _scenario(scenario)
+    table, summary, resolved, stopped = _k.reentry_run(sc.text, _case(case), progress)
+    names = [c[0] for c in COLUMNS]
+    cols = {n: np.ascontiguousarray(table[:, i]) for i, n in enumerate(names)}
+    name = case or _vehicle_name(resolved)
+    return EntryResult(
+        case=name,
+        columns=cols,
+        units={c[0]: c[1] for c in COLUMNS},
+        descriptions={c[0]: c[2] for c in COLUMNS},
+        summary={k: v for k, v, _ in summary},
+        summary_units={k: u for k, _, u in summary},
+        scenario=resolved,
+        stopped_by=stopped,
+        metadata={"quatdyn.created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")},
+    )
+
+
+def _vehicle_name(resolved: str) -> str:
+    import tomllib
+
+    return str(tomllib.loads(resolved).get("vehicle", {}).get("name", "vehicle"))
+
+
+def read_result(path: str | pathlib.Path) -> EntryResult:
+    """Reads a result written by :meth:`EntryResult.to_parquet` back (columns, units, summary, scenario)."""
+    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+
+    p = pathlib.Path(path)
+    try:
+        table = pq.read_table(p)
+    except (OSError, ValueError) as e:
+        raise ValueError(f"cannot read {p} as Parquet: {e}") from None
+    meta = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+    if "quatdyn.units" not in meta:
+        raise ValueError(f"{p} is not a quatdyn result (no quatdyn metadata)")
+    units = json.loads(meta["quatdyn.units"])
+    summ = json.loads(meta.get("quatdyn.summary", "{}"))
+    return EntryResult(
+        case=meta.get("quatdyn.case", p.stem),
+        columns={n: table.column(n).to_numpy() for n in table.column_names},
+        units=units,
+        descriptions=json.loads(meta.get("quatdyn.descriptions", "{}")),
+        summary={k: (math.nan if v[0] is None else v[0]) for k, v in summ.items()},
+        summary_units={k: v[1] for k, v in summ.items()},
+        scenario=meta.get("quatdyn.scenario", ""),
+        stopped_by=meta.get("quatdyn.stopped_by", ""),
+        metadata={k: v for k, v in meta.items() if k == "quatdyn.created"},
+    )
+
+
+def atmosphere(altitude: ArrayLike, density_scale: float = 1.0) -> dict[str, F64]:
+    """U.S. Standard Atmosphere 1976 at geometric altitudes (m): density, pressure, temperature, speed_of_sound."""
+    s = _k.ussa76_state(altitude, float(density_scale))
+    return {"density": s[..., 0], "pressure": s[..., 1], "temperature": s[..., 2], "speed_of_sound": s[..., 3]}
+
+
+def newtonian_coefficients(alpha: ArrayLike, case: str | None = None, scenario: Scenario | str | None = None,
+                           mach: float = 20.0, cp_max: float | None = None, deg: bool = True) -> dict[str, F64]:
+    """Modified-Newtonian C_A, C_N and C_m (about the CG, per base diameter) of a vehicle at total angles of
+    attack ``alpha`` (degrees unless ``deg=False``); ``cp_max`` None uses the stagnation value at ``mach``."""
+    v = vehicle(case, scenario)
+    a = np.asarray(alpha, dtype=np.float64)
+    if deg:
+        a = np.radians(a)
+    c = _k.newtonian_static(math.radians(v.half_angle_deg), v.base_radius, v.nose_radius, a,
+                            [float(x) for x in v.cg_b], float(mach), cp_max)
+    return {"c_a": c[..., 0], "c_n": c[..., 1], "c_m": c[..., 2]}

@@ -1,0 +1,226 @@
+"""quatdyn.reentry from Python: analytic and peer oracles, written files and their metadata, errors, the CLI."""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+from scipy.integrate import solve_ivp
+
+from quatdyn import reentry as rt
+from quatdyn.cli import main
+
+FLAT_DRAG = """
+[vehicle]
+preset = "warhead"
+[entry]
+altitude = "120 km"
+speed = "7 km/s"
+flight_path_angle = "-30 deg"
+[attitude]
+total_angle_of_attack = "0 deg"
+spin_rate = "0 rev/s"
+[atmosphere]
+model = "exponential"
+rho0 = "1.225 kg/m^3"
+scale_height = "7 km"
+[earth]
+model = "flat"
+rotating = false
+g = "0 m/s^2"
+[aerodynamics]
+model = "constant-drag"
+drag_coefficient = 0.08
+[integrator]
+rtol = 1e-11
+atol = 1e-9
+[stop]
+altitude = "5 km"
+"""
+
+
+@pytest.fixture(scope="module")
+def warhead() -> rt.EntryResult:
+    return rt.run(case="warhead")
+
+
+def test_allen_eggers_speed_altitude_law() -> None:
+    # NACA TR 1381: V = V_E exp[-rho0 H exp(-h/H) / (2 beta sin gamma)] for constant C_D, no gravity, no lift
+    res = rt.run(FLAT_DRAG)
+    v = rt.vehicle("warhead")
+    beta = v.mass / (0.08 * v.reference_area)
+    k = 1.225 * 7000.0 / (2 * beta * math.sin(math.radians(30)))
+    v_e = 7000.0 * math.exp(k * math.exp(-120e3 / 7000.0))
+    expect = v_e * np.exp(-k * np.exp(-res["altitude"] / 7000.0))
+    assert np.max(np.abs(res["speed"] / expect - 1)) < 1e-6
+    assert res.stopped_by == "altitude" and abs(res["altitude"][-1] - 5e3) < 1e-6
+
+
+def test_vacuum_arc_matches_scipy_two_body() -> None:
+    # no air (density scaled to 1e-300), non-rotating WGS-84 with point-mass gravity: the CG must follow
+    # r'' = -mu r/|r|^3 (scipy DOP853 as the peer; mu from IERS 2010 Table 1.1)
+    text = """
+    [atmosphere]
+    density_scale = 1e-300
+    [earth]
+    rotating = false
+    gravity = "point"
+    [entry]
+    flight_path_angle = "5 deg"
+    speed = "6 km/s"
+    [stop]
+    time = "600 s"
+    [output]
+    interval = "1 s"
+    """
+    res = rt.run(text, case="empty")
+    mu = 3.986004418e14
+    y0 = np.array([res["x_i"][0], res["y_i"][0], res["z_i"][0], res["vx_i"][0], res["vy_i"][0], res["vz_i"][0]])
+
+    def f(t: float, y: np.ndarray) -> np.ndarray:
+        r = y[:3]
+        return np.concatenate([y[3:], -mu * r / np.linalg.norm(r) ** 3])
+
+    t = res["t"]
+    sol = solve_ivp(f, (0, t[-1]), y0, method="DOP853", rtol=1e-12, atol=1e-6, t_eval=t)
+    err = np.max(np.linalg.norm(sol.y[:3].T - np.column_stack([res["x_i"], res["y_i"], res["z_i"]]), axis=1))
+    assert err < 0.05, f"{err} m"
+    assert res.stopped_by == "altitude" and abs(res["altitude"][-1]) < 1e-3
+
+
+def test_atmosphere_is_the_standard() -> None:
+    # NASA-TM-X-74335 Table I (geometric altitude): density and pressure
+    a = rt.atmosphere(np.array([0.0, 50e3, 86e3, 100e3, 120e3 - 5e3, 300e3]))
+    assert np.allclose(a["density"], [1.2250, 1.0269e-3, 6.958e-6, 5.604e-7, 4.289e-8, 1.916e-11], rtol=1e-4)
+    assert np.allclose(a["pressure"][:2], [101325.0, 79.779], rtol=1e-4)
+    with pytest.raises(ValueError, match="below the atmosphere"):
+        rt.atmosphere([-6e3])
+
+
+def test_newtonian_sharp_cone_closed_form() -> None:
+    # Newtonian sharp cone (C_p,max = 2, alpha <= theta_c): C_N = cos^2(th) sin(2a), C_A = 2 sin^2(th) + sin^2(a)(1 - 3 sin^2(th))
+    text = """
+    [vehicle.geometry]
+    half_angle = "12 deg"
+    base_radius = "0.3 m"
+    nose_radius = "0 m"
+    [vehicle.shell]
+    density = "2000 kg/m^3"
+    thickness = "8 mm"
+    """
+    a = np.radians([0.0, 3.0, 7.0, 12.0])
+    c = rt.newtonian_coefficients(a, scenario=text, cp_max=2.0, deg=False)
+    th = math.radians(12)
+    assert np.allclose(c["c_n"], np.cos(th) ** 2 * np.sin(2 * a), atol=1e-12)
+    assert np.allclose(c["c_a"], 2 * np.sin(th) ** 2 + np.sin(a) ** 2 * (1 - 3 * np.sin(th) ** 2), atol=1e-12)
+
+
+def test_presets_and_mass_properties() -> None:
+    e, w, h = (rt.vehicle(c) for c in rt.PRESETS)
+    for v in (e, w, h):
+        assert 1.5 <= v.length <= 2.0 and abs(2 * v.base_radius - 0.5) < 0.05 and 8 <= v.half_angle_deg <= 12
+        total = sum(m for _, m, _ in v.parts)
+        assert abs(total - v.mass) < 1e-9 * v.mass
+        cg = sum(m * c for _, m, c in v.parts) / total
+        assert np.allclose(cg, v.cg_b, atol=1e-12)
+    assert e.cg_offset < 1e-12 and w.cg_offset > 1e-3 and w.principal_axis_tilt_deg > 0.05
+    assert h.cg_station < w.cg_station and h.derivatives["static_margin"] > w.derivatives["static_margin"]
+    assert 5e3 < h.derivatives["ballistic_coefficient"] < 30e3
+
+
+def test_run_summary_and_columns(warhead: rt.EntryResult) -> None:
+    r = warhead
+    assert r.stopped_by == "altitude" and abs(r["altitude"][-1]) < 1e-3
+    assert [c[0] for c in rt.COLUMNS] == list(r.columns)
+    q = np.column_stack([r["qw_ib"], r["qx_ib"], r["qy_ib"], r["qz_ib"]])
+    # the integrated quaternion stays unit to the integrator's tolerance (rtol 1e-8), stabilizing term on
+    assert np.max(np.abs(np.linalg.norm(q, axis=1) - 1)) < 1e-6
+    assert np.allclose(np.linalg.norm(q, axis=1) - 1, r["qnorm_error"], atol=1e-15)
+    i = int(np.argmax(r["axial_load"]))
+    assert math.isclose(r.summary["peak_axial_load"], r["axial_load"][i])
+    assert math.isclose(r.summary["flight_time"], r["t"][-1])
+    assert r.summary_units["peak_axial_load"] == "g" and r.units["altitude"] == "m"
+    assert np.all(np.diff(r["t"]) > 0)
+    # dynamic pressure column is rho V^2 / 2 of the density and speed columns
+    assert np.allclose(r["dynamic_pressure"], 0.5 * r["density"] * r["speed"] ** 2, rtol=1e-12)
+
+
+def test_written_files_carry_the_interface_control_data(warhead: rt.EntryResult, tmp_path: pathlib.Path) -> None:
+    paths = warhead.write(tmp_path)
+    pq_path = tmp_path / "warhead.parquet"
+    assert pq_path in paths
+    t = pq.read_table(pq_path)
+    meta = {k.decode(): v.decode() for k, v in t.schema.metadata.items()}
+    conv = json.loads(meta["quatdyn.conventions"])
+    assert "scalar-first" in conv["quaternion"] and "z-y'-x''" in conv["euler_sequence"]
+    assert "frozen" in conv["inertial_frame"] and "NED" in conv["local_frame"]
+    units = json.loads(meta["quatdyn.units"])
+    assert units["altitude"] == "m" and units["alpha_total"] == "deg"
+    assert t.schema.field("speed").metadata[b"unit"] == b"m/s"
+    assert "[vehicle.geometry]" in meta["quatdyn.scenario"]
+    back = rt.read_result(pq_path)
+    assert np.array_equal(back["alpha_total"], warhead["alpha_total"])
+    assert back.summary["peak_axial_load"] == warhead.summary["peak_axial_load"]
+    csv = tmp_path / "warhead.csv"
+    lines = csv.read_text().splitlines()
+    n_comment = sum(1 for ln in lines if ln.startswith("#"))
+    header = lines[n_comment].split(",")
+    assert header[0] == "t [s]" and "alpha_total [deg]" in header
+    data = np.loadtxt(csv, delimiter=",", skiprows=n_comment + 1)
+    assert np.array_equal(data[:, header.index("speed [m/s]")], warhead["speed"])
+    sc = rt.Scenario((tmp_path / "warhead.scenario.toml").read_text())
+    assert rt.vehicle(scenario=sc).mass == pytest.approx(rt.vehicle("warhead").mass, rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ('[entry]\naltitude = "7 km/s"', ["altitude", "a speed", "expected a length"]),
+        ('[entry]\naltitud = "120 km"', ["unknown field", "altitud"]),
+        ("[entry]\nspeed = 7000", ["needs a unit"]),
+        ('[atmosphere]\nmodel = "msis"', ["atmosphere.model", "ussa76"]),
+        ('[[vehicle.component]]\nname = "w"\nshape = "cylinder"\nmass = "1 kg"', ["missing field", "station"]),
+        ('[vehicle]\npreset = "full"', ["empty, window, warhead"]),
+        ("[entry\n", ["TOML parse error"]),
+    ],
+)
+def test_bad_scenarios_name_the_problem(text: str, words: list[str]) -> None:
+    with pytest.raises(ValueError) as e:
+        rt.Scenario(text)
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_progress_callback_is_called_and_can_cancel() -> None:
+    seen: list[tuple[float, float]] = []
+    rt.run(FLAT_DRAG, progress=lambda t, h: seen.append((t, h)))
+    assert len(seen) > 50 and seen[0][1] == pytest.approx(120e3) and all(np.diff([h for _, h in seen]) < 0)
+    with pytest.raises(ValueError, match="cancelled"):
+        rt.run(FLAT_DRAG, progress=lambda t, h: h > 60e3)
+
+    def boom(t: float, h: float) -> None:
+        if h < 80e3:
+            raise RuntimeError("user stop")
+
+    with pytest.raises(RuntimeError, match="user stop"):
+        rt.run(FLAT_DRAG, progress=boom)
+    with pytest.raises(ValueError, match="unknown case"):
+        rt.run(case="heavy")
+
+
+def test_cli_reentry(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["reentry", "--case", "window", "--out", str(tmp_path), "--format", "csv"]) == 0
+    out = capsys.readouterr().out
+    assert "peak deceleration" in out and "α envelope 30 km" in out and "window" in out
+    assert (tmp_path / "window.csv").exists() and not (tmp_path / "window.parquet").exists()
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[entry]\nheading = "90 km"\n')
+    assert main(["reentry", "--scenario", str(bad), "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "heading" in err and "expected an angle" in err
+    assert main(["reentry", "--scenario", str(tmp_path / "missing.toml")]) == 2
+    assert "cannot read scenario" in capsys.readouterr().err
