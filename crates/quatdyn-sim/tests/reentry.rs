@@ -79,10 +79,17 @@ fn allen_eggers_ballistic_entry() {
         let v = v_e * (-k * (-r[ih] / h_s).exp()).exp();
         worst = worst.max((r[iv] - v).abs() / v);
     }
+    println!("Allen-Eggers: V(h) worst relative error {worst:.2e}");
     assert!(worst < 1e-4, "V(h) relative error {worst:.2e}");
     let (h_peak, n_peak) = refined_peak(&rows, col("axial_load"), ih);
     let a_peak = v_e * v_e * sg / (2.0 * E * h_s);
     let h_star = h_s * (rho0 * h_s / (beta * sg)).ln();
+    println!(
+        "Allen-Eggers: peak {:.6} vs {a_peak:.6} m/s² ({:.2e}), at {h_peak:.1} vs {h_star:.1} m ({:.2e})",
+        n_peak * G0,
+        (n_peak * G0 - a_peak).abs() / a_peak,
+        (h_peak - h_star).abs() / h_star
+    );
     assert!(((n_peak * G0) - a_peak).abs() / a_peak < 5e-3, "peak {} vs {a_peak}", n_peak * G0);
     assert!((h_peak - h_star).abs() / h_star < 5e-3, "altitude {h_peak} vs {h_star}");
 }
@@ -148,6 +155,7 @@ fn pitch_frequency_at_a_fixed_flight_condition() {
     }
     assert!(ups.len() >= 8, "{} crossings", ups.len());
     let measured = TAU * (ups.len() - 1) as f64 / (ups.last().unwrap() - ups[0]);
+    println!("pitch frequency: simulated {measured:.6} rad/s vs linear theory {omega:.6} rad/s");
     assert!((measured - omega).abs() / omega < 0.02, "measured {measured} rad/s vs {omega} rad/s");
 }
 
