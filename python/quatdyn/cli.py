@@ -87,6 +87,10 @@ def _reentry(args: argparse.Namespace) -> int:
     from . import reentry as rt
 
     scenario = rt.Scenario.from_file(args.scenario) if args.scenario else rt.Scenario()
+    if args.show_scenario:
+        case = None if args.case in (None, "all") else args.case
+        print(scenario.resolved(case), end="")
+        return 0
     if args.case == "all" or (args.case is None and not args.scenario):
         cases: list[str | None] = list(rt.PRESETS)
     elif args.case is None:
@@ -99,12 +103,9 @@ def _reentry(args: argparse.Namespace) -> int:
     with Progress(TextColumn("[bold]{task.description:<8}"), BarColumn(), TextColumn("{task.fields[alt]:>9}"),
                   TimeElapsedColumn(), console=console, transient=False) as bar:
         for case in cases:
-            import tomllib
-
-            resolved = tomllib.loads(scenario.resolved(case))
-            h0 = float(resolved["entry"]["altitude"].split()[0])
-            h1 = float(resolved["stop"]["altitude"].split()[0])
-            label = case or str(resolved["vehicle"].get("name", "vehicle"))
+            info = scenario.info(case)
+            h0, h1 = float(info["entry_altitude"]), float(info["stop_altitude"])
+            label = case or str(info["name"])
             task = bar.add_task(label, total=h0 - h1, alt="")
 
             def progress(t: float, h: float, task: TaskID = task) -> None:
@@ -131,7 +132,10 @@ def _reentry(args: argparse.Namespace) -> int:
         stop = {"altitude": "impact" if r.summary.get("final_altitude", 1.0) == 0.0 else "stop altitude",
                 "mach": "Mach floor", "time": "time limit"}[r.stopped_by]
         console.print(f"{r.case}: stopped by {stop}")
-        formats = ("parquet", "csv") if args.format == "all" else (args.format,)
+        if args.format is None:
+            formats = tuple(scenario.info()["formats"])
+        else:
+            formats = ("parquet", "csv") if args.format == "all" else (args.format,)
         for p in r.write(out, formats):
             console.print(f"  wrote {p}")
     return 0
@@ -155,7 +159,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="preset vehicle(s) to fly (default: all three, or the scenario's vehicle with --scenario)")
     r.add_argument("--scenario", default=None, help="TOML scenario file (units explicit; see docs/reentry.md)")
     r.add_argument("--out", default="out/reentry", help="output directory")
-    r.add_argument("--format", choices=["all", "parquet", "csv"], default="all", help="time-series file format")
+    r.add_argument("--format", choices=["all", "parquet", "csv"], default=None,
+                   help="time-series file format (default: the scenario's output.formats, parquet and csv)")
+    r.add_argument("--show-scenario", action="store_true",
+                   help="print the scenario with every default filled in (a starting point for your own) and exit")
     r.set_defaults(run=_reentry)
     args = p.parse_args(argv)
     try:

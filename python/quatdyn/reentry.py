@@ -80,6 +80,10 @@ class Scenario:
         except ValueError as e:
             raise ValueError(f"{p}: {e}") from None
 
+    def info(self, case: str | None = None) -> dict[str, Any]:
+        """Vehicle name, entry and stop altitudes (m) and output formats of this scenario (or of preset ``case``)."""
+        return dict(_k.reentry_info(self.text, _case(case)))
+
     def resolved(self, case: str | None = None) -> str:
         """The scenario with every default filled in and the vehicle (or preset ``case``) expanded, in SI."""
         return str(_k.reentry_resolved(self.text, _case(case)))
@@ -261,7 +265,7 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
     table, summary, resolved, stopped = _k.reentry_run(sc.text, _case(case), progress)
     names = [c[0] for c in COLUMNS]
     cols = {n: np.ascontiguousarray(table[:, i]) for i, n in enumerate(names)}
-    name = case or _vehicle_name(resolved)
+    name = case or str(_k.reentry_info(sc.text, None)["name"])
     return EntryResult(
         case=name,
         columns=cols,
@@ -273,12 +277,6 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
         stopped_by=stopped,
         metadata={"quatdyn.created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")},
     )
-
-
-def _vehicle_name(resolved: str) -> str:
-    import tomllib
-
-    return str(tomllib.loads(resolved).get("vehicle", {}).get("name", "vehicle"))
 
 
 def read_result(path: str | pathlib.Path) -> EntryResult:

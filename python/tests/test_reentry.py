@@ -224,3 +224,9 @@ def test_cli_reentry(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[str])
     assert "heading" in err and "expected an angle" in err
     assert main(["reentry", "--scenario", str(tmp_path / "missing.toml")]) == 2
     assert "cannot read scenario" in capsys.readouterr().err
+    assert main(["reentry", "--show-scenario", "--case", "empty"]) == 0
+    shown = capsys.readouterr().out
+    assert 'name = "empty"' in shown and "[entry]" in shown
+    own = tmp_path / "own.toml"
+    own.write_text(shown.replace('speed = "7000 m/s"', 'speed = "6.5 km/s"'))
+    assert rt.Scenario.from_file(own).resolved().count('speed = "6500 m/s"') == 1

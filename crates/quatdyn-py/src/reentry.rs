@@ -69,6 +69,20 @@ fn reentry_resolved(scenario: &str, case: Option<&str>) -> PyResult<String> {
     caught("the scenario writer", || s.to_toml(case))
 }
 
+/// Facts of a scenario the front end needs: vehicle name, entry and stop altitudes (m), output formats.
+#[pyfunction]
+#[pyo3(signature = (scenario, case=None))]
+fn reentry_info<'py>(py: Python<'py>, scenario: &str, case: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
+    let s = parse(scenario)?;
+    let spec = caught("the scenario", || s.vehicle_spec(case))?;
+    let d = PyDict::new(py);
+    d.set_item("name", spec.name)?;
+    d.set_item("entry_altitude", s.entry.altitude.0)?;
+    d.set_item("stop_altitude", s.stop.altitude.0)?;
+    d.set_item("formats", s.output.formats.clone())?;
+    Ok(d)
+}
+
 /// Mass properties, geometry and hypersonic derivatives of the scenario's vehicle (or of preset `case`).
 #[pyfunction]
 #[pyo3(signature = (scenario, case=None, mach=20.0))]
@@ -227,6 +241,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(reentry_columns, m)?)?;
     m.add_function(wrap_pyfunction!(reentry_check, m)?)?;
     m.add_function(wrap_pyfunction!(reentry_resolved, m)?)?;
+    m.add_function(wrap_pyfunction!(reentry_info, m)?)?;
     m.add_function(wrap_pyfunction!(reentry_vehicle, m)?)?;
     m.add_function(wrap_pyfunction!(reentry_run, m)?)?;
     m.add_function(wrap_pyfunction!(ussa76_state, m)?)?;

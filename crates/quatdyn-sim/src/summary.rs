@@ -9,9 +9,14 @@ use crate::aero::{Aerodynamics, NewtonianAero};
 use crate::entry::{EntryCase, Trajectory, COLUMNS};
 use crate::vehicle::principal_axis_tilt;
 
-/// Column index by name (panics only on a typo in this crate; the names are constants).
-pub fn col(name: &str) -> usize {
-    COLUMNS.iter().position(|c| c.0 == name).expect("known column")
+/// Index of a column of the run table ([`COLUMNS`]) by name.
+pub fn column_index(name: &str) -> Option<usize> {
+    COLUMNS.iter().position(|c| c.0 == name)
+}
+
+/// Index of one of this crate's own column names (all constants of [`COLUMNS`], checked by the tests).
+fn col(name: &str) -> usize {
+    column_index(name).unwrap_or(usize::MAX)
 }
 
 /// Static aerodynamic derivatives about the CG at one Mach number.

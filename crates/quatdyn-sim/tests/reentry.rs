@@ -9,7 +9,11 @@ use quatdyn_sim::aero::{Aerodynamics, CpMax, NewtonianAero, PitchDamping, Sphere
 use quatdyn_sim::atmosphere::ussa76;
 use quatdyn_sim::entry::{captive_attitude, FlightCondition, G0};
 use quatdyn_sim::scenario::Scenario;
-use quatdyn_sim::summary::{col, Summary};
+use quatdyn_sim::summary::{column_index, Summary};
+
+fn col(name: &str) -> usize {
+    column_index(name).unwrap()
+}
 use quatdyn_sim::vehicle::{Layer, VehicleSpec};
 use quatdyn_sim::SimError;
 
