@@ -25,6 +25,9 @@ use crate::atmosphere::{AirState, Atmosphere};
 use crate::error::{bad, SimError};
 use crate::vehicle::Vehicle;
 
+/// Most integrator steps a run may take (a normal entry takes 2–5 thousand).
+pub const MAX_STEPS: usize = 5_000_000;
+
 /// Standard gravity for load factors (m/s², CGPM 1901).
 pub const G0: f64 = 9.806_65;
 
@@ -297,26 +300,39 @@ impl EntryCase {
             Some(dt) => return Err(bad(format!("output interval must be positive, got {dt}"))),
             None => None,
         };
+        // a step size that cannot reach the time limit within MAX_STEPS is refused up front, not after minutes
+        let smallest = if i.method.is_adaptive() { i.max_step } else { i.dt.unwrap_or(i.max_step) };
+        if smallest.is_nan() || smallest <= 0.0 || self.stop.time / smallest > MAX_STEPS as f64 {
+            return Err(bad(format!(
+                "a step of {smallest} s needs more than {MAX_STEPS} steps to reach the {} s time limit; raise the \
+                 step or lower stop.time",
+                self.stop.time
+            )));
+        }
         let opts = Options {
             method: i.method,
             rtol: i.rtol,
             atol: i.atol,
             dt: i.dt,
             max_step: i.max_step,
-            max_steps: 50_000_000,
+            max_steps: MAX_STEPS,
             t_eval,
         };
         let stop_alt = self.stop.altitude;
         let h0 = self.entry.altitude;
         let span = (h0 - stop_alt).max(1.0);
         let mut next_report = 0.0;
+        let mut calls = 0usize;
         let mut cancelled = false;
         let mut events = vec![Event::new(
             |t, y| {
                 let h = self.altitude(t, y)?;
                 let done = (h0 - h) / span;
-                if done >= next_report {
-                    next_report = done + 0.005;
+                calls += 1;
+                // every 0.5 % of the descent, and every 2000 steps so a slow descent still reports (and can be
+                // interrupted)
+                if done >= next_report || calls.is_multiple_of(2000) {
+                    next_report = next_report.max(done + 0.005);
                     if !progress(t, h) {
                         cancelled = true;
                         return Err(DynError::Model("cancelled".into()));

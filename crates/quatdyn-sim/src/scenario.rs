@@ -529,6 +529,14 @@ impl Scenario {
         if ig.max_step.0.is_nan() || ig.max_step.0 <= 0.0 {
             return Err(sc("integrator.max_step must be positive"));
         }
+        let smallest = if method.is_adaptive() { ig.max_step.0 } else { ig.step.map_or(ig.max_step.0, |s| s.0) };
+        if smallest.is_nan() || smallest <= 0.0 || st.time.0 / smallest > crate::entry::MAX_STEPS as f64 {
+            return Err(sc(format!(
+                "integrator: a step of {smallest} s needs more than {} steps to reach stop.time = {} s",
+                crate::entry::MAX_STEPS,
+                st.time.0
+            )));
+        }
         let integrator = Integrator {
             method,
             rtol: ig.rtol,

@@ -305,6 +305,8 @@ fn scenario_errors_name_the_key() {
     assert!(m.contains("window slant range"), "{m}");
     let m = err("[integrator]\nmethod = \"rk4\"");
     assert!(m.contains("needs `step`"), "{m}");
+    let m = err("[integrator]\nmax_step = \"1e-9 s\"");
+    assert!(m.contains("needs more than") && m.contains("stop.time"), "{m}");
 }
 
 #[test]
