@@ -2,7 +2,9 @@
 //! a brute-force midpoint quadrature of the Newtonian surface integral (tools/gen_sim_reference.py), the sharp
 //! cone's closed-form Newtonian coefficients and NACA Report 1135's normal-shock table.
 
+use core::f64::consts::PI;
 use quatdyn_sim::aero::{cp_max_stagnation, CpMax, NewtonianAero, PitchDamping, SphereCone};
+
 use quatdyn_sim::atmosphere::{ussa76, Atmosphere};
 use serde_json::Value;
 
@@ -163,4 +165,80 @@ fn base_faces_the_flow_backwards_and_shadow_is_exact() {
     // broadside (α = 90°) the windward half of every ring is wetted, symmetric fore-aft forces cancel in C_A
     let b = aero.static_coefficients(core::f64::consts::FRAC_PI_2, &[0.0; 3], 20.0);
     assert!(b.c_n > 0.0);
+}
+
+fn runner(seed: u8) -> proptest::test_runner::TestRunner {
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    TestRunner::new_with_rng(
+        Config { cases: 200, failure_persistence: None, ..Config::default() },
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]),
+    )
+}
+
+fn rx(phi: f64, v: &[f64; 3]) -> [f64; 3] {
+    let (s, c) = phi.sin_cos();
+    [v[0], c * v[1] - s * v[2], s * v[1] + c * v[2]]
+}
+
+#[test]
+fn newtonian_loads_obey_axisymmetry_and_moment_transfer() {
+    use proptest::prelude::*;
+    let g = SphereCone::new(9f64.to_radians(), 0.3, 0.04).unwrap();
+    let aero = NewtonianAero::new(g, CpMax::Fixed(2.0), PitchDamping::Newtonian, 0.0).unwrap();
+    let strat = (
+        0.0f64..PI,
+        -PI..PI,
+        -PI..PI,
+        prop::array::uniform3(-0.5f64..0.5),
+        -1.5f64..-0.2,
+        prop::array::uniform3(-0.05f64..0.05),
+    );
+    runner(11)
+        .run(&strat, |(alpha, plane, phi, w, x_c, dc)| {
+            let v = [alpha.cos(), alpha.sin() * plane.sin(), alpha.sin() * plane.cos()];
+            let c = [x_c, 0.0, 0.0];
+            // a body of revolution: turning the flow and the rates about x_b turns the loads (CG on the axis)
+            let (f, m) = aero.coefficients(&v, &w, &c, 2.0);
+            let (fr, mr) = aero.coefficients(&rx(phi, &v), &rx(phi, &w), &c, 2.0);
+            let (f_rot, m_rot) = (rx(phi, &f), rx(phi, &m));
+            for k in 0..3 {
+                prop_assert!((fr[k] - f_rot[k]).abs() < 1e-10 && (mr[k] - m_rot[k]).abs() < 1e-10);
+            }
+            // with no rotation the moment about c2 is the moment about c1 minus (c2 − c1) × F
+            let c2 = [x_c + dc[0], dc[1], dc[2]];
+            let (f1, m1) = aero.coefficients(&v, &[0.0; 3], &c, 2.0);
+            let (_, m2) = aero.coefficients(&v, &[0.0; 3], &c2, 2.0);
+            let d = g.reference_length();
+            let r = [dc[0] / d, dc[1] / d, dc[2] / d];
+            let t = [r[1] * f1[2] - r[2] * f1[1], r[2] * f1[0] - r[0] * f1[2], r[0] * f1[1] - r[1] * f1[0]];
+            for k in 0..3 {
+                prop_assert!((m2[k] - (m1[k] - t[k])).abs() < 1e-10);
+            }
+            // no roll moment about the axis from the pressure of a body of revolution
+            prop_assert!(m[0].abs() < 1e-12);
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn quantities_parse_scale_and_round_trip() {
+    use proptest::prelude::*;
+    use quatdyn_sim::units::{parse_quantity, Dim};
+    let strat = (-1e6f64..1e6, 0usize..5);
+    runner(12)
+        .run(&strat, |(x, k)| {
+            let (unit, dim, f) = [
+                ("km", Dim::Length, 1e3),
+                ("ft", Dim::Length, 0.3048),
+                ("deg", Dim::Angle, PI / 180.0),
+                ("rev/s", Dim::AngularRate, 2.0 * PI),
+                ("g/cm^3", Dim::Density, 1e3),
+            ][k];
+            let v = parse_quantity(&format!("{x} {unit}"), dim).unwrap();
+            prop_assert!((v - x * f).abs() <= 1e-15 * (x * f).abs());
+            prop_assert_eq!(parse_quantity(&format!("{x}{unit}"), dim).unwrap(), v);
+            Ok(())
+        })
+        .unwrap();
 }
