@@ -14,6 +14,7 @@
 //! partly shadowed) do the rest. The flat base is part of the surface, so any attitude 0–180° is valid.
 
 use core::f64::consts::PI;
+use std::sync::OnceLock;
 
 use quatdyn_dyn::oracle::gauss_legendre;
 use quatdyn_rot::vector::{cross, norm, scale, sub, Vec3};
@@ -203,6 +204,33 @@ struct Acc {
     m: Vec3<f64>,
 }
 
+/// Gauss–Legendre nodes and weights on [−1, 1] for the 3- and 8-point rules, computed once.
+fn rule(n: usize) -> &'static ([f64; NG], [f64; NG]) {
+    static R8: OnceLock<([f64; NG], [f64; NG])> = OnceLock::new();
+    static R3: OnceLock<([f64; NG], [f64; NG])> = OnceLock::new();
+    let pad = |(x, w): ([f64; 3], [f64; 3])| {
+        let mut a = ([0.0; NG], [0.0; NG]);
+        a.0[..3].copy_from_slice(&x);
+        a.1[..3].copy_from_slice(&w);
+        a
+    };
+    if n == 3 {
+        R3.get_or_init(|| pad(gauss_legendre::<3>()))
+    } else {
+        R8.get_or_init(gauss_legendre::<NG>)
+    }
+}
+
+/// N-point Gauss–Legendre (N = 3 or 8) over [lo, hi], calling f(node, weight).
+#[inline(always)]
+fn gauss<const N: usize>(lo: f64, hi: f64, f: &mut dyn FnMut(f64, f64)) {
+    let (x, w) = rule(N);
+    let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+    for i in 0..N {
+        f(mid + half * x[i], half * w[i]);
+    }
+}
+
 /// ∫ max(0, a + b cos ψ)² dψ and ∫ max(0, a + b cos ψ)² cos ψ dψ over one turn, b ≥ 0.
 #[inline(always)]
 fn ring_integrals(a: f64, b: f64) -> (f64, f64) {
@@ -276,18 +304,25 @@ impl NewtonianAero {
 
     /// Force (m²) and moment about `c` (m³) per unit q∞·C_p,max for the unit velocity `v` and the rate `w`
     /// (rad/m, i.e. ω/V): the surface integrals −∫ (ŵ·n)₊² n dA and −∫ (p − c) × (ŵ·n)₊² n dA.
+    ///
+    /// Each part (nose, cone, base) is split where its rings change between fully wetted, partly shadowed and
+    /// fully shadowed; those boundaries are exact (see below). Shadowed segments are skipped, fully wetted
+    /// cone and base segments have polynomial integrands of degree ≤ 3 in the meridian parameter and take a
+    /// 3-point rule (exact), the rest the 8-point rule.
     pub fn surface(&self, v: &Vec3<f64>, w: &Vec3<f64>, c: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
         let g = &self.geometry;
-        let (gx, gw) = gauss_legendre::<NG>();
         let mut acc = Acc { f: [0.0; 3], m: [0.0; 3] };
-        let v_perp = v[1].hypot(v[2]);
-        // ω·(c × x̂) enters A; ω·(c × e(φ)) enters C and D (see ring())
+        // ring coefficients: w·n = a + C cos φ + D sin φ, with k = x n_ρ − ρ n_x the lever of p × n
         let wc_x = w[1] * c[2] - w[2] * c[1];
-        let mut ring = |x: f64, rho: f64, nx: f64, nr: f64, weight: f64| {
+        let coeffs = |x: f64, rho: f64, nx: f64, nr: f64| {
             let k = x * nr - rho * nx;
             let a = nx * (v[0] - wc_x);
             let cc = nr * v[1] + k * w[2] - nr * (-w[0] * c[2] + w[2] * c[0]);
             let dd = nr * v[2] - k * w[1] - nr * (w[0] * c[1] - w[1] * c[0]);
+            (k, a, cc, dd)
+        };
+        let mut ring = |x: f64, rho: f64, nx: f64, nr: f64, weight: f64| {
+            let (k, a, cc, dd) = coeffs(x, rho, nx, nr);
             let b = cc.hypot(dd);
             let (i0, i1) = ring_integrals(a, b);
             if i0 == 0.0 {
@@ -300,51 +335,60 @@ impl NewtonianAero {
             acc.m[1] += weight * k * s0 * i1;
             acc.m[2] -= weight * k * c0 * i1;
         };
-        let gauss = |lo: f64, hi: f64, f: &mut dyn FnMut(f64, f64)| {
-            if hi <= lo {
-                return;
-            }
-            let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
-            for i in 0..NG {
-                f(mid + half * gx[i], half * gw[i]);
+        // the regime of a ring: 1 fully wetted, 0 partly shadowed, −1 fully shadowed
+        let regime = |x: f64, rho: f64, nx: f64, nr: f64| {
+            let (_, a, cc, dd) = coeffs(x, rho, nx, nr);
+            let b = cc.hypot(dd);
+            if a >= b {
+                1
+            } else if a <= -b {
+                -1
+            } else {
+                0
             }
         };
         let (sa, ca) = g.half_angle.sin_cos();
-        // nose cap: polar angle η ∈ [0, 90° − θ_c]; rings turn partly shadowed at tan η = |v_x|/|v_⊥|
+        // nose cap, polar angle η ∈ [0, 90° − θ_c]: x = r_n(cos η − 1), ρ = r_n sin η, n = (cos η, sin η), so
+        // a = cos η·a′ and (C, D) = sin η·(C′, D′): the regime changes at tan η = |a′|/|(C′, D′)|, exactly
         let rn = g.nose_radius;
         if rn > 0.0 {
             let eta_t = PI / 2.0 - g.half_angle;
-            let split = v[0].abs().atan2(v_perp).clamp(0.0, eta_t);
-            let mut nose = |eta: f64, wq: f64| {
-                let (se, ce) = eta.sin_cos();
-                ring(-rn + rn * ce, rn * se, ce, se, rn * rn * se * wq);
-            };
-            gauss(0.0, split, &mut nose);
-            gauss(split, eta_t, &mut nose);
+            let a1 = v[0] - wc_x;
+            let c1 = v[1] - rn * w[2] + w[0] * c[2] - w[2] * c[0];
+            let d1 = v[2] + rn * w[1] - w[0] * c[1] + w[1] * c[0];
+            let split = a1.abs().atan2(c1.hypot(d1)).clamp(0.0, eta_t);
+            for (lo, hi) in [(0.0, split), (split, eta_t)] {
+                let eta_mid = 0.5 * (lo + hi);
+                let (se, ce) = eta_mid.sin_cos();
+                if hi <= lo || regime(rn * (ce - 1.0), rn * se, ce, se) < 0 {
+                    continue;
+                }
+                gauss::<NG>(lo, hi, &mut |eta, wq| {
+                    let (se, ce) = eta.sin_cos();
+                    ring(rn * (ce - 1.0), rn * se, ce, se, rn * rn * se * wq);
+                });
+            }
         }
-        // cone: slant u from the tangent circle; split where |A| = B (a quadratic in u)
+        // cone, slant u from the tangent circle: a is constant and (C, D) linear in u, so the regime changes
+        // where (C0 + C1 u)² + (D0 + D1 u)² = a², a quadratic
         let (x_t, r_t) = g.tangent_point();
         let ell = g.cone_slant_length();
+        let cone_at = |u: f64| (x_t - u * ca, r_t + u * sa);
         let mut splits = [0.0, ell, ell, ell];
+        let mut n = 1;
         {
-            let a = sa * (v[0] - wc_x);
-            // C(u), D(u) are linear in u: evaluate at u = 0 and u = 1 to get the coefficients
-            let cd = |u: f64| {
-                let (x, rho) = (x_t - u * ca, r_t + u * sa);
-                let k = x * ca - rho * sa;
-                (
-                    ca * v[1] + k * w[2] - ca * (-w[0] * c[2] + w[2] * c[0]),
-                    ca * v[2] - k * w[1] - ca * (w[0] * c[1] - w[1] * c[0]),
-                )
+            let (_, a, c0, d0) = {
+                let (x, rho) = cone_at(0.0);
+                coeffs(x, rho, sa, ca)
             };
-            let (c0, d0) = cd(0.0);
-            let (c1, d1) = cd(1.0);
-            let (c1, d1) = (c1 - c0, d1 - d0);
-            // (c0 + c1 u)² + (d0 + d1 u)² = a²
+            let (_, _, cu, du) = {
+                let (x, rho) = cone_at(1.0);
+                coeffs(x, rho, sa, ca)
+            };
+            let (c1, d1) = (cu - c0, du - d0);
             let qa = c1 * c1 + d1 * d1;
             let qb = 2.0 * (c0 * c1 + d0 * d1);
             let qc = c0 * c0 + d0 * d0 - a * a;
-            let mut n = 1;
             if qa > 0.0 {
                 let disc = qb * qb - 4.0 * qa * qc;
                 if disc > 0.0 {
@@ -357,23 +401,38 @@ impl NewtonianAero {
                     }
                 }
             }
-            splits[..n + 1].sort_by(|p, q| p.total_cmp(q));
+            splits[..=n].sort_by(|p, q| p.total_cmp(q));
         }
         let mut cone = |u: f64, wq: f64| {
-            let rho = r_t + u * sa;
-            ring(x_t - u * ca, rho, sa, ca, rho * wq);
+            let (x, rho) = cone_at(u);
+            ring(x, rho, sa, ca, rho * wq);
         };
-        for i in 0..3 {
-            gauss(splits[i], splits[i + 1], &mut cone);
+        for i in 0..n {
+            let (lo, hi) = (splits[i], splits[i + 1]);
+            let (x, rho) = cone_at(0.5 * (lo + hi));
+            match regime(x, rho, sa, ca) {
+                1 => gauss::<3>(lo, hi, &mut cone),
+                0 => gauss::<NG>(lo, hi, &mut cone),
+                _ => {}
+            }
         }
-        // flat base: n = −x̂, A = −(v_x − ω·(c × x̂)), B = ρ·|ω_⊥|; turns partly shadowed at ρ = |A|/|ω_⊥|
+        // flat base, n = −x̂: a = −(v_x − ω·(c × x̂)) is constant and B = ρ·|ω_⊥|, so the regime changes at
+        // ρ = |a|/|ω_⊥|
         let (xb, rb) = (g.x_base(), g.base_radius);
         let w_perp = w[1].hypot(w[2]);
         let a_base = -(v[0] - wc_x);
         let split = if w_perp > 0.0 { (a_base.abs() / w_perp).clamp(0.0, rb) } else { rb };
         let mut base = |r: f64, wq: f64| ring(xb, r, -1.0, 0.0, r * wq);
-        gauss(0.0, split, &mut base);
-        gauss(split, rb, &mut base);
+        for (lo, hi) in [(0.0, split), (split, rb)] {
+            if hi <= lo {
+                continue;
+            }
+            match regime(xb, 0.5 * (lo + hi), -1.0, 0.0) {
+                1 => gauss::<3>(lo, hi, &mut base),
+                0 => gauss::<NG>(lo, hi, &mut base),
+                _ => {}
+            }
+        }
         // moment about c = Σ p × dF − c × F
         let m = sub(&acc.m, &cross(c, &acc.f));
         (acc.f, m)

@@ -105,8 +105,10 @@ fn newtonian_matches_brute_force_surface_quadrature() {
             worst_m = worst_m.max((mc[k] - mr[k]).abs());
         }
     }
-    // the midpoint reference is good to ~1e-5 (O(h²) at the shadow edge); our rings are closed form in azimuth
-    assert!(worst_f < 3e-5 && worst_m < 3e-5, "force {worst_f:.2e}, moment {worst_m:.2e}");
+    // the midpoint reference is good to ~1e-6 (O(h²), also at the shadow edge); our rings are closed form in
+    // azimuth with exact regime splits along the meridian
+    println!("Newtonian vs brute-force quadrature: force {worst_f:.2e}, moment {worst_m:.2e}");
+    assert!(worst_f < 2e-6 && worst_m < 2e-6, "force {worst_f:.2e}, moment {worst_m:.2e}");
 }
 
 #[test]
