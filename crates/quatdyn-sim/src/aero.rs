@@ -4,7 +4,7 @@
 //! complete a right-handed set; the surface lies at x_b ≤ 0. Stations are distances aft of the nose (−x_b).
 //!
 //! Modified Newtonian theory (Lees 1955; Anderson, *Hypersonic and High-Temperature Gas Dynamics*, 2nd ed.,
-//! §3.2, eq. 3.15): on a surface element with outward normal n moving at w relative to the air,
+//! §3.2–3.3): on a surface element with outward normal n moving at w relative to the air,
 //! C_p = C_p,max·sin²δ with sin δ = (w·n)/V when w·n > 0, else 0 (the Newtonian shadow). w = v + ω × (p − c)
 //! includes the body's rotation, which gives the Newtonian pitch damping. Force dF = −q∞ C_p n dA.
 //!
@@ -107,7 +107,7 @@ pub enum CpMax {
 }
 
 /// Pressure coefficient at the stagnation point, (p₀′ − p∞)/q∞. Supersonic: behind a normal shock, the
-/// Rayleigh pitot formula (NACA Report 1135, eq. 100; Anderson eq. 3.16); subsonic: the isentropic stagnation
+/// Rayleigh pitot formula (NACA Report 1135, eq. 100; Anderson §3.3); subsonic: the isentropic stagnation
 /// pressure (NACA 1135 eq. 44), which meets the supersonic branch at M = 1. Tends to 1.839 for γ = 1.4, M → ∞.
 pub fn cp_max_stagnation(mach: f64, gamma: f64) -> f64 {
     let m2 = mach * mach;

@@ -113,9 +113,9 @@ fn newtonian_matches_brute_force_surface_quadrature() {
 
 #[test]
 fn sharp_cone_newtonian_closed_form() {
-    // Newtonian sharp cone, C_p,max = 2, α ≤ θ_c (Anderson, Hypersonic and High-Temperature Gas Dynamics,
-    // §3.4; Bertin, Hypersonic Aerothermodynamics, eq. 6.20): C_N = cos²θ_c sin 2α,
-    // C_A = 2 sin²θ_c + sin²α (1 − 3 sin²θ_c); so C_Nα = 2 cos²θ_c per rad and C_A0 = 2 sin²θ_c.
+    // Newtonian sharp cone, C_p,max = 2, α ≤ θ_c (no shadow): integrating C_p = 2(sin θ_c cos α + cos θ_c sin α cos φ)²
+    // over the cone by hand gives the classical C_N = cos²θ_c sin 2α, C_A = 2 sin²θ_c + sin²α (1 − 3 sin²θ_c)
+    // (cf. Anderson, Hypersonic and High-Temperature Gas Dynamics, ch. 3); so C_Nα = 2 cos²θ_c, C_A0 = 2 sin²θ_c.
     for deg in [5.0f64, 8.0, 10.0, 15.0] {
         let th = deg.to_radians();
         let g = SphereCone::new(th, 0.25, 0.0).unwrap();
@@ -151,7 +151,7 @@ fn stagnation_pressure_coefficient() {
         let expect = 2.0 * (ratio - 1.0) / (1.4 * m * m);
         assert!(rel(cp_max_stagnation(m, 1.4), expect) < 1e-3, "M {m}");
     }
-    // M → ∞: 1.839 (Anderson eq. 3.17 ff.); M = 1 from both branches; incompressible limit 1
+    // M → ∞: 1.839 for γ = 1.4 (Anderson §3.3); M = 1 from both branches; incompressible limit 1
     assert!((cp_max_stagnation(1e6, 1.4) - 1.8394).abs() < 2e-4);
     assert!(rel(cp_max_stagnation(1.0 - 1e-12, 1.4), cp_max_stagnation(1.0, 1.4)) < 1e-9);
     assert!((cp_max_stagnation(1e-3, 1.4) - 1.0).abs() < 1e-6);
