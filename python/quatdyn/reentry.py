@@ -16,6 +16,7 @@ import datetime
 import json
 import math
 import pathlib
+import re
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable
 
@@ -232,21 +233,23 @@ class EntryResult:
         return p
 
     def write(self, out_dir: str | pathlib.Path, formats: Iterable[str] = ("parquet", "csv")) -> list[pathlib.Path]:
-        """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json``."""
+        """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json`` (the case
+        name with anything but letters, digits, ``_ . -`` replaced by ``_``)."""
         d = pathlib.Path(out_dir)
         d.mkdir(parents=True, exist_ok=True)
+        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", self.case).strip("._") or "vehicle"
         out = []
         formats = list(formats)
         for fmt in formats:
             if fmt not in ("parquet", "csv"):
                 raise ValueError(f"unknown output format {fmt!r}: expected parquet or csv")
         if "parquet" in formats:
-            out.append(self.to_parquet(d / f"{self.case}.parquet"))
+            out.append(self.to_parquet(d / f"{stem}.parquet"))
         if "csv" in formats:
-            out.append(self.to_csv(d / f"{self.case}.csv"))
-        sc = d / f"{self.case}.scenario.toml"
+            out.append(self.to_csv(d / f"{stem}.csv"))
+        sc = d / f"{stem}.scenario.toml"
         sc.write_text(self.scenario, encoding="utf-8")
-        sj = d / f"{self.case}.summary.json"
+        sj = d / f"{stem}.summary.json"
         sj.write_text(json.dumps({k: {"value": _json_num(v), "unit": self.summary_units[k]}
                                   for k, v in self.summary.items()}, indent=1), encoding="utf-8")
         return out + [sc, sj]

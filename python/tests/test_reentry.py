@@ -101,6 +101,35 @@ def test_atmosphere_is_the_standard() -> None:
         rt.atmosphere([-6e3])
 
 
+def test_custom_vehicle_runs_and_files_are_named_safely(tmp_path: pathlib.Path) -> None:
+    text = """
+    [vehicle]
+    name = "my cone / v2"
+    [vehicle.geometry]
+    half_angle = "10 deg"
+    base_radius = "0.3 m"
+    nose_radius = "5 cm"
+    [vehicle.shell]
+    density = "1800 kg/m^3"
+    thickness = "12 mm"
+    [[vehicle.component]]
+    name = "ballast"
+    shape = "lumped"
+    mass = "60 kg"
+    station = "0.5 m"
+    axial_inertia = "0.3 kg*m^2"
+    transverse_inertia = "0.5 kg*m^2"
+    [stop]
+    altitude = "20 km"
+    """
+    res = rt.run(text)
+    assert res.case == "my cone / v2" and res.stopped_by == "altitude"
+    names = sorted(p.name for p in res.write(tmp_path))
+    assert names == ["my_cone_v2.csv", "my_cone_v2.parquet", "my_cone_v2.scenario.toml", "my_cone_v2.summary.json"]
+    v = rt.vehicle(scenario=text)
+    assert [n for n, _, _ in v.parts] == ["nose cap", "conical shell", "ballast"]
+
+
 def test_newtonian_sharp_cone_closed_form() -> None:
     # Newtonian sharp cone (C_p,max = 2, alpha <= theta_c): C_N = cos^2(th) sin(2a), C_A = 2 sin^2(th) + sin^2(a)(1 - 3 sin^2(th))
     text = """
