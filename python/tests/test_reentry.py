@@ -14,33 +14,8 @@ from scipy.integrate import solve_ivp
 from quatdyn import reentry as rt
 from quatdyn.cli import main
 
-FLAT_DRAG = """
-[vehicle]
-preset = "warhead"
-[entry]
-altitude = "120 km"
-speed = "7 km/s"
-flight_path_angle = "-30 deg"
-[attitude]
-total_angle_of_attack = "0 deg"
-spin_rate = "0 rev/s"
-[atmosphere]
-model = "exponential"
-rho0 = "1.225 kg/m^3"
-scale_height = "7 km"
-[earth]
-model = "flat"
-rotating = false
-g = "0 m/s^2"
-[aerodynamics]
-model = "constant-drag"
-drag_coefficient = 0.08
-[integrator]
-rtol = 1e-11
-atol = 1e-9
-[stop]
-altitude = "5 km"
-"""
+# Allen & Eggers' assumptions, shared with the Rust tests
+FLAT_DRAG = (pathlib.Path(__file__).parents[2] / "crates/quatdyn-sim/tests/data/allen_eggers.toml").read_text()
 
 
 @pytest.fixture(scope="module")
@@ -52,12 +27,12 @@ def test_allen_eggers_speed_altitude_law() -> None:
     # NACA TR 1381: V = V_E exp[-rho0 H exp(-h/H) / (2 beta sin gamma)] for constant C_D, no gravity, no lift
     res = rt.run(FLAT_DRAG)
     v = rt.vehicle("warhead")
-    beta = v.mass / (0.08 * v.reference_area)
-    k = 1.225 * 7000.0 / (2 * beta * math.sin(math.radians(30)))
-    v_e = 7000.0 * math.exp(k * math.exp(-120e3 / 7000.0))
-    expect = v_e * np.exp(-k * np.exp(-res["altitude"] / 7000.0))
+    beta = v.mass / (0.05 * v.reference_area)
+    k = 1.225 * 7200.0 / (2 * beta * math.sin(math.radians(25)))
+    v_e = 7000.0 * math.exp(k * math.exp(-120e3 / 7200.0))
+    expect = v_e * np.exp(-k * np.exp(-res["altitude"] / 7200.0))
     assert np.max(np.abs(res["speed"] / expect - 1)) < 1e-6
-    assert res.stopped_by == "altitude" and abs(res["altitude"][-1] - 5e3) < 1e-6
+    assert res.stopped_by == "altitude" and abs(res["altitude"][-1] - 2e3) < 1e-6
 
 
 def test_vacuum_arc_matches_scipy_two_body() -> None:

@@ -43,35 +43,7 @@ fn refined_peak(rows: &[[f64; 40]], k: usize, x: usize) -> (f64, f64) {
 fn allen_eggers_ballistic_entry() {
     // NACA TR 1381 (Allen & Eggers 1958): constant C_D, no lift, no gravity, ρ = ρ0 e^(−h/H), straight path at γ:
     // V = V_E exp[−ρ0 H e^(−h/H) / (2 β sin γ)], peak deceleration V_E² sin γ/(2 e H) at h* = H ln(ρ0 H/(β sin γ)).
-    let text = r#"
-        [vehicle]
-        preset = "warhead"
-        [entry]
-        altitude = "120 km"
-        speed = "7 km/s"
-        flight_path_angle = "-25 deg"
-        [attitude]
-        total_angle_of_attack = "0 deg"
-        spin_rate = "0 rev/s"
-        [atmosphere]
-        model = "exponential"
-        rho0 = "1.225 kg/m^3"
-        scale_height = "7.2 km"
-        [earth]
-        model = "flat"
-        rotating = false
-        g = "0 m/s^2"
-        [aerodynamics]
-        model = "constant-drag"
-        drag_coefficient = 0.05
-        [integrator]
-        rtol = 1e-11
-        atol = 1e-9
-        [stop]
-        altitude = "2 km"
-        [output]
-        interval = "0.005 s"
-    "#;
+    let text = include_str!("data/allen_eggers.toml");
     let (case, rows, _) = run(text, None);
     let (rho0, h_s, sg) = (1.225, 7200.0, 25f64.to_radians().sin());
     let beta = case.vehicle.mass.mass() / (0.05 * case.vehicle.spec.shape.reference_area());
