@@ -17,7 +17,7 @@ use quatdyn_sim::summary::{derivatives, Summary};
 use quatdyn_sim::vehicle::{principal_axis_tilt, PRESETS};
 use quatdyn_sim::SimError;
 
-use super::{map_items, ItemReason, Out};
+use super::{guarded, map_items, ItemReason, Out};
 
 impl ItemReason for SimError {
     fn message(self, what: &str, i: usize) -> String {
@@ -152,39 +152,35 @@ fn reentry_run<'py>(
     let c = caught("the scenario", || s.to_case(case))?;
     let resolved = caught("the scenario writer", || s.to_toml(case))?;
     let py_error: Mutex<Option<PyErr>> = Mutex::new(None);
-    let result = py.detach(|| {
-        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let mut report = |t: f64, h: f64| -> bool {
-                Python::attach(|py| {
-                    let r = py.check_signals().and_then(|_| match &progress {
-                        // None or any non-bool continues; an explicit False cancels
-                        Some(f) => {
-                            f.bind(py).call1((t, h)).map(|v| v.cast::<PyBool>().map(|b| b.is_true()).unwrap_or(true))
-                        }
-                        None => Ok(true),
-                    });
-                    match r {
-                        Ok(go) => go,
-                        Err(e) => {
-                            *py_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
-                            false
-                        }
+    let result = guarded(py, "the re-entry run", || {
+        let mut report = |t: f64, h: f64| -> bool {
+            Python::attach(|py| {
+                let r = py.check_signals().and_then(|_| match &progress {
+                    // None or any non-bool continues; an explicit False cancels
+                    Some(f) => {
+                        f.bind(py).call1((t, h)).map(|v| v.cast::<PyBool>().map(|b| b.is_true()).unwrap_or(true))
                     }
-                })
-            };
-            let traj = c.run_with_progress(&mut report)?;
-            let rows = c.table(&traj)?;
-            let summary = Summary::new(&c, &traj, &rows);
-            Ok::<_, SimError>((rows, summary, traj.stopped_by.as_str()))
-        }))
+                    None => Ok(true),
+                });
+                match r {
+                    Ok(go) => go,
+                    Err(e) => {
+                        *py_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+                        false
+                    }
+                }
+            })
+        };
+        let traj = c.run_with_progress(&mut report)?;
+        let rows = c.table(&traj)?;
+        let summary = Summary::new(&c, &traj, &rows);
+        Ok::<_, SimError>((rows, summary, traj.stopped_by.as_str()))
     });
+    // an exception raised by the progress callback is the real cause of a cancelled run
     if let Some(e) = py_error.lock().unwrap_or_else(|p| p.into_inner()).take() {
         return Err(e);
     }
-    let (rows, summary, stopped) = match result {
-        Err(_) => return Err(internal("the re-entry run")),
-        Ok(r) => r.map_err(err)?,
-    };
+    let (rows, summary, stopped) = result?.map_err(err)?;
     let n = rows.len();
     let flat: Vec<f64> = rows.into_iter().flatten().collect();
     let arr = Array2::from_shape_vec((n, COLUMNS.len()), flat).map_err(|_| internal("the run table"))?;

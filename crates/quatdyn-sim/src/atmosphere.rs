@@ -7,6 +7,8 @@
 //! profile (eqs. 25–31: isothermal, elliptical, linear, exponential segments) and p, ρ come from the generated
 //! table `ussa76_upper` (Table I, see tools/gen_sim_reference.py), interpolated linearly in ln p and ln ρ.
 
+use std::sync::OnceLock;
+
 use crate::error::SimError;
 use crate::ussa76_upper::USSA76_UPPER;
 
@@ -120,21 +122,26 @@ pub fn ussa76(z: f64) -> Result<AirState, SimError> {
     Ok(AirState { density, pressure, temperature: t, speed_of_sound: (GAMMA_AIR * pressure / density).sqrt() })
 }
 
+const GMR: f64 = G0 * M0 / R_STAR;
+
+/// Pressure at each layer base, chained upward from 101 325 Pa by continuity (computed once).
+fn base_pressures() -> &'static [f64; 7] {
+    static P: OnceLock<[f64; 7]> = OnceLock::new();
+    P.get_or_init(|| {
+        let mut p = [101_325.0; 7];
+        for i in 1..7 {
+            p[i] = layer_pressure(LAYERS[i - 1], p[i - 1], LAYERS[i].0, GMR);
+        }
+        p
+    })
+}
+
 fn lower(z: f64) -> AirState {
     let h = R0 * z / (R0 + z);
-    let gmr = G0 * M0 / R_STAR;
-    let mut p_b = 101_325.0;
-    let mut base = LAYERS[0];
-    for (i, layer) in LAYERS.iter().enumerate() {
-        if i > 0 {
-            if h < layer.0 {
-                break;
-            }
-            p_b = layer_pressure(base, p_b, layer.0, gmr);
-        }
-        base = *layer;
-    }
-    let p = layer_pressure(base, p_b, h, gmr);
+    // the layer containing h (below the first base: the first layer, extended down to −5 km)
+    let i = LAYERS.iter().rposition(|l| h >= l.0).unwrap_or(0);
+    let base = LAYERS[i];
+    let p = layer_pressure(base, base_pressures()[i], h, GMR);
     let t_m = base.2 + base.1 * (h - base.0);
     AirState {
         density: p * M0 / (R_STAR * t_m),

@@ -28,6 +28,9 @@ use crate::vehicle::Vehicle;
 /// Most integrator steps a run may take (a normal entry takes 2–5 thousand).
 pub const MAX_STEPS: usize = 5_000_000;
 
+/// Most output samples a run may write.
+pub const MAX_SAMPLES: usize = 20_000_000;
+
 /// Standard gravity for load factors (m/s², CGPM 1901).
 pub const G0: f64 = 9.806_65;
 
@@ -195,12 +198,17 @@ pub struct Flight {
 }
 
 impl EntryCase {
-    /// The quantities at (t, state).
-    pub fn flight(&self, t: f64, s: &RigidState) -> Result<Flight, SimError> {
+    /// Geodetic position, the air there and the air-relative velocity in i at (t, state).
+    fn air_relative(&self, t: f64, s: &RigidState) -> Result<(Vec3<f64>, AirState, Vec3<f64>), SimError> {
         let geodetic = self.earth.geodetic(t, &s.r_i)?;
         let air = self.atmosphere.at(geodetic[2])?;
+        Ok((geodetic, air, self.earth.v_air(&s.r_i, &s.v_i)))
+    }
+
+    /// The quantities at (t, state).
+    pub fn flight(&self, t: f64, s: &RigidState) -> Result<Flight, SimError> {
+        let (geodetic, air, v_air_i) = self.air_relative(t, s)?;
         let q_ib = s.attitude();
-        let v_air_i = self.earth.v_air(&s.r_i, &s.v_i);
         let v_air_b = q_ib.transform_frame(v_air_i);
         let cg = self.vehicle.mass.cg_b();
         let aero = self.aero.loads(&v_air_b, &s.omega_b, &cg, air.density, air.speed_of_sound);
@@ -217,27 +225,76 @@ impl EntryCase {
         })
     }
 
-    /// Initial 6-DOF state [r_i, v_i, q_ib, ω_b].
-    pub fn initial_state(&self) -> Result<[f64; 13], SimError> {
+    /// Checks everything a run needs that the types do not: the entry state, the stop conditions, the
+    /// integrator settings and the output grid. Messages name the scenario keys (docs/reentry.md).
+    pub fn validate(&self) -> Result<(), SimError> {
+        self.atmosphere.validate()?;
         let e = &self.entry;
         for (n, v) in [
-            ("entry altitude", e.altitude),
-            ("entry speed", e.speed),
-            ("flight-path angle", e.flight_path_angle),
-            ("heading", e.heading),
-            ("latitude", e.latitude),
-            ("longitude", e.longitude),
+            ("entry.altitude", e.altitude),
+            ("entry.speed", e.speed),
+            ("entry.flight_path_angle", e.flight_path_angle),
+            ("entry.heading", e.heading),
+            ("entry.latitude", e.latitude),
+            ("entry.longitude", e.longitude),
         ] {
             if !v.is_finite() {
                 return Err(bad(format!("{n} must be finite")));
             }
         }
         if e.speed <= 0.0 {
-            return Err(bad("entry speed must be positive"));
+            return Err(bad("entry.speed must be positive"));
         }
         if e.latitude.abs() > PI / 2.0 {
-            return Err(bad("latitude must be within ±90°"));
+            return Err(bad("entry.latitude must be within ±90 deg"));
         }
+        let st = &self.stop;
+        if let Some(m) = st.mach {
+            if !(m.is_finite() && m > 0.0) {
+                return Err(bad("stop.mach must be positive"));
+            }
+        }
+        if !(st.time.is_finite() && st.time > 0.0) {
+            return Err(bad("stop.time must be positive"));
+        }
+        if st.altitude >= e.altitude {
+            return Err(bad("stop.altitude must be below entry.altitude"));
+        }
+        let i = &self.integrator;
+        if !i.method.is_adaptive() && i.dt.is_none() {
+            return Err(bad(format!("integrator: the fixed-step method {:?} needs `step`", i.method)));
+        }
+        if !(i.rtol > 0.0 && i.atol >= 0.0 && i.rtol.is_finite() && i.atol.is_finite()) {
+            return Err(bad("integrator: rtol must be > 0 and atol >= 0"));
+        }
+        if i.max_step.is_nan() || i.max_step <= 0.0 {
+            return Err(bad("integrator.max_step must be positive"));
+        }
+        // a step size that cannot reach the time limit within MAX_STEPS is refused up front, not after minutes
+        let smallest = if i.method.is_adaptive() { i.max_step } else { i.dt.unwrap_or(i.max_step) };
+        if smallest.is_nan() || smallest <= 0.0 || st.time / smallest > MAX_STEPS as f64 {
+            return Err(bad(format!(
+                "integrator: a step of {smallest} s needs more than {MAX_STEPS} steps to reach stop.time = {} s",
+                st.time
+            )));
+        }
+        if let Some(dt) = self.output_dt {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(bad("output.interval must be positive"));
+            }
+            if st.time / dt > MAX_SAMPLES as f64 {
+                return Err(bad(format!(
+                    "output.interval {dt} s gives more than {MAX_SAMPLES} samples up to stop.time"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Initial 6-DOF state [r_i, v_i, q_ib, ω_b] (after [`validate`](Self::validate)).
+    pub fn initial_state(&self) -> Result<[f64; 13], SimError> {
+        self.validate()?;
+        let e = &self.entry;
         let (sg, cg) = e.flight_path_angle.sin_cos();
         let (sh, ch) = e.heading.sin_cos();
         let v_ned = [e.speed * cg * ch, e.speed * cg * sh, -e.speed * sg];
@@ -274,41 +331,15 @@ impl EntryCase {
     /// As [`run`](Self::run), calling `progress(t, altitude)` about every 0.5 % of the descent; returning false
     /// cancels the run (an error).
     pub fn run_with_progress(&self, progress: &mut dyn FnMut(f64, f64) -> bool) -> Result<Trajectory, SimError> {
-        self.atmosphere.validate()?;
         let y0 = self.initial_state()?;
         let i = &self.integrator;
-        if !(self.stop.time.is_finite() && self.stop.time > 0.0) {
-            return Err(bad("stop time must be positive"));
-        }
-        if self.stop.altitude >= self.entry.altitude {
-            return Err(bad(format!(
-                "stop altitude {} m must be below the entry altitude {} m",
-                self.stop.altitude, self.entry.altitude
-            )));
-        }
         let body = RigidBody::new(self.vehicle.mass.inertia_cg_b())?;
         let loads = EntryLoads { case: self };
         let mut ode = SixDofOde::new(self.vehicle.mass.mass(), body, loads, i.stabilization)?;
-        let t_eval = match self.output_dt {
-            Some(dt) if dt.is_finite() && dt > 0.0 => {
-                let n = (self.stop.time / dt).floor() as usize;
-                if n > 20_000_000 {
-                    return Err(bad("output interval too small for the time limit (more than 2e7 samples)"));
-                }
-                Some((0..=n).map(|k| k as f64 * dt).filter(|t| *t <= self.stop.time).collect())
-            }
-            Some(dt) => return Err(bad(format!("output interval must be positive, got {dt}"))),
-            None => None,
-        };
-        // a step size that cannot reach the time limit within MAX_STEPS is refused up front, not after minutes
-        let smallest = if i.method.is_adaptive() { i.max_step } else { i.dt.unwrap_or(i.max_step) };
-        if smallest.is_nan() || smallest <= 0.0 || self.stop.time / smallest > MAX_STEPS as f64 {
-            return Err(bad(format!(
-                "a step of {smallest} s needs more than {MAX_STEPS} steps to reach the {} s time limit; raise the \
-                 step or lower stop.time",
-                self.stop.time
-            )));
-        }
+        let t_eval = self.output_dt.map(|dt| {
+            let n = (self.stop.time / dt).floor() as usize;
+            (0..=n).map(|k| k as f64 * dt).filter(|t| *t <= self.stop.time).collect()
+        });
         let opts = Options {
             method: i.method,
             rtol: i.rtol,
@@ -346,9 +377,8 @@ impl EntryCase {
         if let Some(m) = self.stop.mach {
             events.push(Event::new(
                 move |t, y| {
-                    let s = RigidState::from_array(y);
-                    let f = self.flight(t, &s)?;
-                    Ok(norm(&f.v_air_i) / f.air.speed_of_sound - m)
+                    let (_, air, v_air_i) = self.air_relative(t, &RigidState::from_array(y))?;
+                    Ok(norm(&v_air_i) / air.speed_of_sound - m)
                 },
                 -1,
                 true,

@@ -460,7 +460,6 @@ impl Scenario {
                 density_scale: at.density_scale,
             }
         };
-        atmosphere.validate().map_err(|e| sc(format!("atmosphere: {e}")))?;
         let e = &self.earth;
         one_of("earth.model", &e.model, &["wgs84", "flat"])?;
         let earth = if e.model == "wgs84" {
@@ -490,12 +489,6 @@ impl Scenario {
             latitude: en.latitude.0,
             longitude: en.longitude.0,
         };
-        if entry.speed <= 0.0 {
-            return Err(sc("entry.speed must be positive"));
-        }
-        if entry.latitude.abs() > core::f64::consts::FRAC_PI_2 {
-            return Err(sc("entry.latitude must be within ±90 deg"));
-        }
         let t = &self.attitude;
         let attitude = InitialAttitude {
             alpha_total: t.total_angle_of_attack.0,
@@ -504,39 +497,11 @@ impl Scenario {
             omega_b: [t.spin_rate.0, t.pitch_rate.0, t.yaw_rate.0],
         };
         let st = &self.stop;
-        if let Some(m) = st.mach {
-            if !(m.is_finite() && m > 0.0) {
-                return Err(sc("stop.mach must be positive"));
-            }
-        }
-        if st.time.0.is_nan() || st.time.0 <= 0.0 {
-            return Err(sc("stop.time must be positive"));
-        }
-        if st.altitude.0 >= entry.altitude {
-            return Err(sc("stop.altitude must be below entry.altitude"));
-        }
         let stop = Stop { altitude: st.altitude.0, time: st.time.0, mach: st.mach };
         let ig = &self.integrator;
         let method = Method::parse(&ig.method).ok_or_else(|| {
             sc(format!("integrator.method = \"{}\" is not one of dop853, rk45, rk4, rkmk4", ig.method))
         })?;
-        if !method.is_adaptive() && ig.step.is_none() {
-            return Err(sc(format!("integrator: method \"{}\" is fixed-step and needs `step`", ig.method)));
-        }
-        if !(ig.rtol > 0.0 && ig.atol >= 0.0 && ig.rtol.is_finite() && ig.atol.is_finite()) {
-            return Err(sc("integrator: rtol must be > 0 and atol >= 0"));
-        }
-        if ig.max_step.0.is_nan() || ig.max_step.0 <= 0.0 {
-            return Err(sc("integrator.max_step must be positive"));
-        }
-        let smallest = if method.is_adaptive() { ig.max_step.0 } else { ig.step.map_or(ig.max_step.0, |s| s.0) };
-        if smallest.is_nan() || smallest <= 0.0 || st.time.0 / smallest > crate::entry::MAX_STEPS as f64 {
-            return Err(sc(format!(
-                "integrator: a step of {smallest} s needs more than {} steps to reach stop.time = {} s",
-                crate::entry::MAX_STEPS,
-                st.time.0
-            )));
-        }
         let integrator = Integrator {
             method,
             rtol: ig.rtol,
@@ -549,11 +514,13 @@ impl Scenario {
         for f in &o.formats {
             one_of("output.formats", f, &["parquet", "csv"])?;
         }
-        if !o.every_step && (o.interval.0.is_nan() || o.interval.0 <= 0.0) {
-            return Err(sc("output.interval must be positive"));
-        }
         let output_dt = if o.every_step { None } else { Some(o.interval.0) };
-        Ok(EntryCase { vehicle, aero, atmosphere, earth, entry, attitude, stop, integrator, output_dt })
+        let case = EntryCase { vehicle, aero, atmosphere, earth, entry, attitude, stop, integrator, output_dt };
+        case.validate().map_err(|e| match e {
+            SimError::BadParameter(m) => sc(m),
+            other => sc(other.to_string()),
+        })?;
+        Ok(case)
     }
 
     /// This scenario with the vehicle expanded to its geometry (for `case`, when given) and every default

@@ -5,7 +5,6 @@
 use core::f64::consts::PI;
 
 use quatdyn_dyn::mass::MassProperties;
-use quatdyn_rot::vector::Vec3;
 use quatdyn_rot::UnitQuaternion;
 
 use crate::aero::SphereCone;
@@ -234,9 +233,4 @@ pub fn principal_axis_tilt(m: &MassProperties) -> f64 {
     let pa = m.principal_axes();
     let r = pa.q_bp.to_matrix();
     r[0].iter().fold(0.0f64, |b, x| b.max(x.abs())).min(1.0).acos()
-}
-
-/// CG in body axes (convenience).
-pub fn cg(v: &Vehicle) -> Vec3<f64> {
-    v.mass.cg_b()
 }
