@@ -6,13 +6,14 @@ REF_VENV := .venv-ref
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: demo test test-rust test-python develop nostd bench bench-python lint fmt reference clean
+.PHONY: demo test test-rust test-python develop browser nostd bench bench-python lint fmt reference clean
 
 # the worked rotation table, the kinematics-accuracy table, then seed 001's re-entry cone study (three cases)
+# with its plots, animations and out/reentry/report.html
 demo: develop
 	$(CARGO) run --quiet --release -p $(CORE) --example demo
 	$(CARGO) run --quiet --release -p quatdyn-dyn --example kinematics_accuracy
-	$(PY) -m quatdyn reentry --case all --out out/reentry
+	$(PY) -m quatdyn reentry --case all --out out/reentry --report
 
 test: test-rust nostd test-python
 
@@ -29,8 +30,12 @@ $(VENV)/.installed: requirements-dev.txt
 develop: $(VENV)/.installed
 	VIRTUAL_ENV=$(CURDIR)/$(VENV) $(VENV)/bin/maturin develop --release --quiet
 
-test-python: develop
+test-python: develop browser
 	$(PY) -m pytest python/tests
+
+# Debian's Chromium for the report's browser test; installs it when it can, else the test skips and says why
+browser:
+	@tools/ensure_chromium.sh
 
 # The core must build without std (toolchain note 4: build it alone with -p). The bare-metal target is checked
 # only where it is installed (toolchain note 8).

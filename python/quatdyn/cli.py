@@ -1,12 +1,13 @@
 """The ``quatdyn`` command line: ``quatdyn accuracy`` (seed 001's kinematics comparison), ``quatdyn track`` (the
-radar tracker) and ``quatdyn reentry`` (the re-entry cone study)."""
+radar tracker), ``quatdyn reentry`` (the re-entry cone study, ``--report`` for plots, animations and HTML) and
+``quatdyn view`` (the same views of saved results)."""
 
 from __future__ import annotations
 
 import argparse
 import pathlib
 import sys
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -38,43 +39,6 @@ def _track(args: argparse.Namespace) -> int:
     for p in demo.plot(res, args.out):
         print(f"wrote {p}")
     return 0
-
-
-_SUMMARY_ROWS = [
-    # (label, summary key, unit shown, scale)
-    ("mass", "mass", "kg", 1.0),
-    ("CG aft of nose", "cg_station", "m", 1.0),
-    ("CG off axis", "cg_offset", "mm", 1e3),
-    ("I1/I2/I3 (principal)", None, "kg m^2", 1.0),
-    ("principal-axis tilt", "principal_axis_tilt", "deg", 1.0),
-    ("static margin", "static_margin", "cal", 1.0),
-    ("m/(C_A S)", "ballistic_coefficient", "kg/m^2", 1.0),
-    ("trim angle", "trim_angle", "deg", 1.0),
-    ("peak deceleration", "peak_axial_load", "g", 1.0),
-    ("  at altitude", "peak_axial_load_altitude", "km", 1e-3),
-    ("peak q", "peak_dynamic_pressure", "kPa", 1e-3),
-    ("  at altitude", "peak_dynamic_pressure_altitude", "km", 1e-3),
-    ("  spin rate", "spin_at_peak_q", "Hz", 1.0),
-    ("  pitch frequency", "pitch_frequency_at_peak_q", "Hz", 1.0),
-    ("roll resonance", "roll_resonance_altitude", "km", 1e-3),
-    ("α envelope 60 km", "alpha_envelope_60km", "deg", 1.0),
-    ("α envelope 30 km", "alpha_envelope_30km", "deg", 1.0),
-    ("α envelope 10 km", "alpha_envelope_10km", "deg", 1.0),
-    ("speed at end", "final_speed", "m/s", 1.0),
-    ("flight time", "flight_time", "s", 1.0),
-    ("end latitude", "final_latitude", "deg", 1.0),
-    ("end longitude", "final_longitude", "deg", 1.0),
-    ("integrator steps", "n_steps", "", 1.0),
-]
-
-
-def _fmt(v: float) -> str:
-    if v != v:
-        return "-"
-    a = abs(v)
-    if a >= 1e4 or (0 < a < 1e-3):
-        return f"{v:.4g}"
-    return f"{v:.4f}" if a < 10 else f"{v:.1f}" if a < 1000 else f"{v:.0f}"
 
 
 def _reentry(args: argparse.Namespace) -> int:
@@ -121,11 +85,7 @@ def _reentry(args: argparse.Namespace) -> int:
     table.add_column("unit")
     for r in results:
         table.add_column(r.case, justify="right")
-    for label, key, unit, scale in _SUMMARY_ROWS:
-        if key is None:
-            cells = ["/".join(f"{r.summary[f'principal_moment_{i}']:.3g}" for i in (1, 2, 3)) for r in results]
-        else:
-            cells = [_fmt(r.summary.get(key, float("nan")) * scale) for r in results]
+    for label, unit, cells in rt.summary_rows(results):
         table.add_row(label, unit, *cells)
     console.print(table)
     for r in results:
@@ -138,7 +98,51 @@ def _reentry(args: argparse.Namespace) -> int:
             formats = ("parquet", "csv") if args.format == "all" else (args.format,)
         for p in r.write(out, formats):
             console.print(f"  wrote {p}")
+    if args.report:
+        _views(results, out, args, console)
     return 0
+
+
+def _views(results: list[Any], out: pathlib.Path, args: argparse.Namespace, console: Any) -> pathlib.Path:
+    """Plots, animations and report.html for ``results`` into ``out`` (a rich Console prints the progress)."""
+    from .report import write_reentry_views
+
+    written = write_reentry_views(results, out, video=args.video, n_frames=args.frames,
+                                  log=lambda m: console.print(f"[dim]writing {m}[/dim]"))
+    for p in written:
+        console.print(f"  wrote {p}")
+    report = written[-1]
+    console.print(f"report: {report.resolve().as_uri()}")
+    return report
+
+
+def _view(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from . import reentry as rt
+
+    paths = [pathlib.Path(p) for p in args.results]
+    for p in paths:
+        if not p.is_file():
+            raise ValueError(f"no such result file: {p}")
+    results = [rt.read_result(p) for p in paths]
+    out = pathlib.Path(args.out) if args.out else paths[0].parent / f"{paths[0].stem}_view"
+    report = _views(results, out, args, Console())
+    if args.open:
+        import webbrowser
+
+        if not webbrowser.open(report.resolve().as_uri()):
+            print(f"quatdyn: no browser to open; the report is {report}", file=sys.stderr)
+    return 0
+
+
+def _add_view_options(p: argparse.ArgumentParser) -> None:
+    from .report import VIDEO_CHOICES
+
+    p.add_argument("--video", choices=VIDEO_CHOICES, default="auto",
+                   help="animations per case: GIF, and MP4 when an ffmpeg is found (auto); gif, mp4, all or none")
+    p.add_argument("--frames", type=int, default=150,
+                   help="animation frames over the whole flight (GIF/MP4 at 15 frames/s; default 150, 10 s)")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -163,7 +167,16 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="time-series file format (default: the scenario's output.formats, parquet and csv)")
     r.add_argument("--show-scenario", action="store_true",
                    help="print the scenario with every default filled in (a starting point for your own) and exit")
+    r.add_argument("--report", action="store_true",
+                   help="also write PNG plots, animations and one self-contained report.html into --out")
+    _add_view_options(r)
     r.set_defaults(run=_reentry)
+    v = sub.add_parser("view", help="plots, animations and report.html for saved re-entry results (Parquet)")
+    v.add_argument("results", nargs="+", help="result files written by `quatdyn reentry` (*.parquet); overlaid")
+    v.add_argument("--out", default=None, help="output directory (default: <first result>_view beside it)")
+    v.add_argument("--open", action="store_true", help="open report.html in the default web browser")
+    _add_view_options(v)
+    v.set_defaults(run=_view)
     args = p.parse_args(argv)
     try:
         return int(args.run(args))

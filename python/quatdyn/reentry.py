@@ -29,11 +29,13 @@ __all__ = [
     "PRESETS",
     "COLUMNS",
     "EntryResult",
+    "SUMMARY_ROWS",
     "Scenario",
     "VehicleProperties",
     "atmosphere",
     "newtonian_coefficients",
     "read_result",
+    "summary_rows",
     "run",
     "vehicle",
 ]
@@ -307,6 +309,57 @@ def read_result(path: str | pathlib.Path) -> EntryResult:
         stopped_by=meta.get("quatdyn.stopped_by", ""),
         metadata={k: v for k, v in meta.items() if k == "quatdyn.created"},
     )
+
+
+#: The study's summary table: (label, summary key, unit shown, scale from SI); key None is the principal moments.
+SUMMARY_ROWS: tuple[tuple[str, str | None, str, float], ...] = (
+    ("mass", "mass", "kg", 1.0),
+    ("CG aft of nose", "cg_station", "m", 1.0),
+    ("CG off axis", "cg_offset", "mm", 1e3),
+    ("I1/I2/I3 (principal)", None, "kg m^2", 1.0),
+    ("principal-axis tilt", "principal_axis_tilt", "deg", 1.0),
+    ("static margin", "static_margin", "cal", 1.0),
+    ("m/(C_A S)", "ballistic_coefficient", "kg/m^2", 1.0),
+    ("trim angle", "trim_angle", "deg", 1.0),
+    ("peak deceleration", "peak_axial_load", "g", 1.0),
+    ("  at altitude", "peak_axial_load_altitude", "km", 1e-3),
+    ("peak q", "peak_dynamic_pressure", "kPa", 1e-3),
+    ("  at altitude", "peak_dynamic_pressure_altitude", "km", 1e-3),
+    ("  spin rate", "spin_at_peak_q", "Hz", 1.0),
+    ("  pitch frequency", "pitch_frequency_at_peak_q", "Hz", 1.0),
+    ("roll resonance", "roll_resonance_altitude", "km", 1e-3),
+    ("α envelope 60 km", "alpha_envelope_60km", "deg", 1.0),
+    ("α envelope 30 km", "alpha_envelope_30km", "deg", 1.0),
+    ("α envelope 10 km", "alpha_envelope_10km", "deg", 1.0),
+    ("speed at end", "final_speed", "m/s", 1.0),
+    ("flight time", "flight_time", "s", 1.0),
+    ("end latitude", "final_latitude", "deg", 1.0),
+    ("end longitude", "final_longitude", "deg", 1.0),
+    ("integrator steps", "n_steps", "", 1.0),
+)
+
+
+def format_value(v: float) -> str:
+    """A summary number with 4–5 significant digits ('-' for NaN)."""
+    if v != v:
+        return "-"
+    a = abs(v)
+    if a >= 1e4 or (0 < a < 1e-3):
+        return f"{v:.4g}"
+    return f"{v:.4f}" if a < 10 else f"{v:.1f}" if a < 1000 else f"{v:.0f}"
+
+
+def summary_rows(results: "Iterable[EntryResult]") -> list[tuple[str, str, list[str]]]:
+    """(label, unit, one formatted cell per result) for each row of :data:`SUMMARY_ROWS`."""
+    rs = list(results)
+    rows = []
+    for label, key, unit, scale in SUMMARY_ROWS:
+        if key is None:
+            cells = ["/".join(f"{r.summary[f'principal_moment_{i}']:.3g}" for i in (1, 2, 3)) for r in rs]
+        else:
+            cells = [format_value(r.summary.get(key, float("nan")) * scale) for r in rs]
+        rows.append((label, unit, cells))
+    return rows
 
 
 def atmosphere(altitude: ArrayLike, density_scale: float = 1.0) -> dict[str, F64]:

@@ -1,0 +1,218 @@
+"""quatdyn.report: one self-contained HTML page per study — scenario, mass properties, summary table, PNG plots
+and the interactive 3D animation (plotly.js inlined, images as data URIs), so it opens with no network.
+
+``write_reentry_views`` is what ``quatdyn reentry --report`` and ``quatdyn view`` run: the PNG plots, the GIF
+(and MP4 when an ffmpeg is found) per case, and ``report.html``.
+"""
+
+from __future__ import annotations
+
+import base64
+import datetime
+import html
+import pathlib
+import re
+from typing import TYPE_CHECKING, Any, Callable, Sequence
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from .dynamics import AttitudeResult
+    from .reentry import EntryResult, VehicleProperties
+
+__all__ = ["VIDEO_CHOICES", "attitude_report", "reentry_report", "write_reentry_views"]
+
+#: ``video`` choices: GIF always and MP4 when ffmpeg is found ("auto"), only one, or none.
+VIDEO_CHOICES = ("auto", "gif", "mp4", "all", "none")
+
+_CSS = """
+body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;margin:0 auto;max-width:1400px;padding:0 24px 48px;
+color:#1d2330;line-height:1.4}
+h1{font-size:1.6em;margin:24px 0 4px}h2{margin-top:36px;border-bottom:1px solid #d5d9e0;padding-bottom:4px}
+table{border-collapse:collapse;font-size:0.92em;margin:8px 0}td,th{padding:3px 10px;border-bottom:1px solid #e6e9ee}
+th{background:#f3f5f8;text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}
+img{max-width:100%;border:1px solid #e6e9ee;margin:6px 0}pre{background:#f6f8fa;padding:10px;overflow:auto;
+font-size:0.85em}details{margin:6px 0}summary{cursor:pointer;font-weight:600}.meta{color:#5a6272;font-size:0.9em}
+nav a{margin-right:14px}.fig3d{border:1px solid #e6e9ee;margin:10px 0}
+"""
+
+
+# Pausing interrupts Plotly.animate, which then rejects its promise with no reason; nothing failed, so keep it out
+# of the console (any other rejection still reaches it).
+_QUIET_PAUSE = ("<script>window.addEventListener('unhandledrejection', function (e) {"
+                " if (e.reason === undefined) { e.preventDefault(); } });</script>")
+
+
+def _png(path: pathlib.Path, alt: str) -> str:
+    data = base64.b64encode(path.read_bytes()).decode("ascii")
+    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[str]], numeric_from: int = 1) -> str:
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f'<td class="n">{html.escape(c)}</td>' if j >= numeric_from else
+                                    f"<td>{html.escape(c)}</td>" for j, c in enumerate(row)) + "</tr>"
+                   for row in rows)
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def _page(title: str, sections: list[tuple[str, str, str]], intro: str) -> str:
+    from . import __version__
+    from .viz import _plotly_go
+
+    _plotly_go()
+    import plotly.offline  # type: ignore[import-untyped]
+
+    nav = "".join(f'<a href="#{sid}">{html.escape(name)}</a>' for sid, name, _ in sections)
+    body = "".join(f'<h2 id="{sid}">{html.escape(name)}</h2>{content}' for sid, name, content in sections)
+    created = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+    return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
+            f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{_CSS}</style>'
+            f'<script type="text/javascript">{plotly.offline.get_plotlyjs()}</script>{_QUIET_PAUSE}</head><body>'
+            f'<h1>{html.escape(title)}</h1><p class="meta">quatdyn {html.escape(__version__)} · written {created} · '
+            f'self-contained: opens offline</p>{intro}<nav>{nav}</nav>{body}</body></html>')
+
+
+def _figure_div(fig: Any, div_id: str) -> str:
+    div = fig.to_html(full_html=False, include_plotlyjs=False, div_id=div_id, auto_play=False,
+                      config={"displaylogo": False, "responsive": True})
+    return f'<div class="fig3d">{div}</div>'
+
+
+def _mass_properties(v: "VehicleProperties") -> str:
+    rows = [
+        ("mass", "kg", f"{v.mass:.4f}"),
+        ("CG x_b / y_b / z_b (nose-tip origin)", "m", " / ".join(f"{c:.5f}" for c in v.cg_b)),
+        ("CG aft of nose", "m", f"{v.cg_station:.4f}"),
+        ("CG off axis", "mm", f"{v.cg_offset * 1e3:.3f}"),
+        ("principal moments I1 / I2 / I3", "kg m²", " / ".join(f"{c:.5g}" for c in v.principal_moments)),
+        ("principal-axis tilt from x_b", "deg", f"{v.principal_axis_tilt_deg:.4f}"),
+        ("half angle / base radius / nose radius / length", "deg, m",
+         f"{v.half_angle_deg:.3g} / {v.base_radius:.4g} / {v.nose_radius:.4g} / {v.length:.4f}"),
+        ("reference area S / length d", "m², m", f"{v.reference_area:.5g} / {v.reference_length:.4g}"),
+    ]
+    rows += [(f"derivative {k}", "", f"{val:.5g}") for k, val in v.derivatives.items()]
+    inertia = _table(["", "x_b", "y_b", "z_b"],
+                     [[axis] + [f"{c:.6g}" for c in row] for axis, row in zip(("x_b", "y_b", "z_b"), v.inertia_cg_b)])
+    parts = _table(["part", "mass (kg)", "CG x_b (m)", "CG y_b (m)", "CG z_b (m)"],
+                   [[n, f"{m:.4f}"] + [f"{c:.5f}" for c in cg] for n, m, cg in v.parts])
+    return (_table(["quantity", "unit", "value"], rows, numeric_from=2)
+            + f"<p>Inertia tensor about the CG, body axes (kg m²):</p>{inertia}<p>Parts:</p>{parts}")
+
+
+def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, pngs: Sequence[pathlib.Path] = (),
+                   n_frames: int = 150, files: Sequence[pathlib.Path] = (),
+                   title: str = "quatdyn re-entry study") -> pathlib.Path:
+    """Writes the self-contained ``report.html`` for re-entry results: summary table, mass properties, the PNGs
+    given (embedded), one interactive 3D animation per case (``n_frames`` frames), the scenarios, and a list of
+    the other ``files`` written beside it."""
+    from . import reentry as rt
+    from .viz import plotly_animation, reentry_scene
+
+    rs = list(results)
+    if not rs:
+        raise ValueError("no results to report")
+    path = pathlib.Path(path)
+    vehicles = [rt.vehicle(None, rt.Scenario(r.scenario)) for r in rs]
+    stops = {"altitude": "stop altitude (impact at 0 m)", "mach": "Mach floor", "time": "time limit"}
+    summary = _table(["quantity", "unit"] + [r.case for r in rs],
+                     [[label, unit, *cells] for label, unit, cells in rt.summary_rows(rs)]
+                     + [["stopped by", "", *(stops.get(r.stopped_by, r.stopped_by) for r in rs)],
+                        ["samples", "", *(str(len(r)) for r in rs)]], numeric_from=2)
+    mass = "".join(f"<h3>{html.escape(r.case)}</h3>{_mass_properties(v)}" for r, v in zip(rs, vehicles))
+    overlay = [p for p in pngs if p.name.startswith("reentry_")]
+    dash = [p for p in pngs if not p.name.startswith("reentry_")]
+    plots = "".join(_png(p, p.stem) for p in overlay)
+    plots += "".join(f"<details><summary>{html.escape(p.stem)}</summary>{_png(p, p.stem)}</details>" for p in dash)
+    anim = ("<p>The cone in the velocity frame w (x_w along the air-relative velocity, z_w toward local down): "
+            "▶ play, ❚❚ pause, drag the slider to scrub, drag the scene to rotate, scroll to zoom. The orange "
+            "line is the nose's path since the previous frame.</p>")
+    for k, (r, v) in enumerate(zip(rs, vehicles)):
+        anim += f"<h3>{html.escape(r.case)}</h3>" + _figure_div(plotly_animation(reentry_scene(r, v, n_frames)),
+                                                                f"anim-{k}")
+    conventions = _table(["item", "convention"], [[k, v] for k, v in rt.CONVENTIONS.items()], numeric_from=9)
+    scen = "".join(f"<details><summary>{html.escape(r.case)} (resolved, every default filled in)</summary>"
+                   f"<pre>{html.escape(r.scenario)}</pre></details>" for r in rs)
+    listing = ""
+    if files:
+        listing = "<ul>" + "".join(f'<li><a href="{html.escape(f.name)}">{html.escape(f.name)}</a></li>'
+                                   for f in files) + "</ul>"
+    sections = [("summary", "Summary", summary), ("animation", "3D animation", anim), ("plots", "Plots", plots),
+                ("mass", "Mass properties", mass), ("scenario", "Scenario", scen),
+                ("conventions", "Conventions", conventions)]
+    if listing:
+        sections.append(("files", "Files beside this report", listing))
+    intro = f"<p>Cases: {html.escape(', '.join(r.case for r in rs))}.</p>"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(_page(title, sections, intro), encoding="utf-8")
+    return path
+
+
+def _stem(case: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", case).strip("._") or "vehicle"
+
+
+def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib.Path, video: str = "auto",
+                        n_frames: int = 150, report: bool = True,
+                        log: Callable[[str], Any] | None = None) -> list[pathlib.Path]:
+    """PNG plots, per-case GIF/MP4 (``video`` in :data:`VIDEO_CHOICES`) and ``report.html`` into ``out_dir``.
+    ``log(message)`` is told what is being written. Returns every path written."""
+    from .plotting import plot_reentry
+    from .viz import ffmpeg_executable, reentry_scene, write_animation
+
+    if video not in VIDEO_CHOICES:
+        raise ValueError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
+    if n_frames < 2:
+        raise ValueError(f"n_frames must be at least 2, got {n_frames}")
+    say = log or (lambda _m: None)
+    out = pathlib.Path(out_dir)
+    rs = list(results)
+    say("plots")
+    pngs = plot_reentry(rs, out)
+    written: list[pathlib.Path] = list(pngs)
+    want_mp4 = video in ("mp4", "all") or (video == "auto" and ffmpeg_executable() is not None)
+    want_gif = video in ("gif", "all", "auto")
+    if video == "auto" and not want_mp4:
+        say("no ffmpeg found: MP4 skipped (apt install ffmpeg, or pip install 'quatdyn[video]')")
+    for r in rs:
+        if want_gif or want_mp4:
+            say(f"animation {r.case}")
+            written += write_animation(reentry_scene(r, n_frames=n_frames),
+                                       gif=out / f"{_stem(r.case)}.gif" if want_gif else None,
+                                       mp4=out / f"{_stem(r.case)}.mp4" if want_mp4 else None)
+    if report:
+        say("report.html")
+        written.append(reentry_report(rs, out / "report.html", pngs, n_frames=n_frames,
+                                      files=[p for p in written if p.suffix in (".gif", ".mp4")]))
+    return written
+
+
+def attitude_report(result: "AttitudeResult", path: str | pathlib.Path, inertia: Any = None,
+                    title: str = "quatdyn attitude simulation", n_frames: int = 150) -> pathlib.Path:
+    """A self-contained HTML page for an attitude-only simulation: the quaternion, ‖q‖ − 1, energy and
+    momentum-error plot and the body (a box with the inertia's proportions) animated in the reference frame."""
+    import tempfile
+
+    from .plotting import plot_attitude
+    from .viz import attitude_scene, plotly_animation
+
+    path = pathlib.Path(path)
+    with tempfile.TemporaryDirectory() as tmp:
+        png = plot_attitude(result, pathlib.Path(tmp) / "attitude.png", title=title)
+        img = _png(png, "attitude")
+    q = np.asarray(result.q)
+    e = np.asarray(result.energy)
+    h = np.asarray(result.momentum_ref)
+    rows = [["samples", "", str(len(result.t))], ["time span", "s", f"{result.t[0]:.6g} – {result.t[-1]:.6g}"],
+            ["max |‖q‖ − 1|", "", f"{np.max(np.abs(np.linalg.norm(q, axis=1) - 1)):.3e}"],
+            ["max |E − E₀|/E₀", "", f"{np.max(np.abs(e - e[0])) / (abs(e[0]) or 1.0):.3e}"],
+            ["max ‖H − H₀‖/‖H₀‖", "", f"{np.max(np.linalg.norm(h - h[0], axis=1)) / (np.linalg.norm(h[0]) or 1.0):.3e}"],
+            ["integrator steps / rejected / RHS", "", f"{result.n_steps} / {result.n_rejected} / {result.nfev}"]]
+    anim = _figure_div(plotly_animation(attitude_scene(result, inertia, n_frames, title=title)), "anim-0")
+    sections = [("summary", "Summary", _table(["quantity", "unit", "value"], rows, numeric_from=2)),
+                ("animation", "3D animation", "<p>Body (box with the inertia's proportions) in the reference "
+                 "frame; the dashed arrow is the angular momentum H.</p>" + anim), ("plots", "Plots", img)]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(_page(title, sections, ""), encoding="utf-8")
+    return path
+

@@ -1,0 +1,381 @@
+"""quatdyn.viz: the motion seen in 3D — the body drawn in the velocity frame (re-entry) or the reference frame
+(attitude), as GIF/MP4 (matplotlib + Pillow, ffmpeg for MP4) and as an interactive plotly animation.
+
+Conventions (CONVENTIONS.md): velocity frame w with x_w along the air-relative velocity and z_w toward local
+down in the vertical plane, so R_nw = R_z(heading)·R_y(flight-path angle) from NED; body axes x_b out of the
+nose; ``q_wb`` rotates body vectors into w. Scene coordinates are metres about the CG.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ._rotation import Rotation
+
+if TYPE_CHECKING:
+    from .dynamics import AttitudeResult
+    from .reentry import EntryResult, VehicleProperties
+
+__all__ = [
+    "Scene",
+    "attitude_scene",
+    "box_mesh",
+    "ffmpeg_executable",
+    "plotly_animation",
+    "reentry_scene",
+    "sphere_cone_mesh",
+    "velocity_frame_attitude",
+    "write_animation",
+]
+
+F64 = NDArray[np.float64]
+
+
+def velocity_frame_attitude(result: "EntryResult") -> Rotation:
+    """R_wb per sample of a re-entry result: body → velocity frame w, from the table's yaw/pitch/roll (q_ned_b)
+    and air-relative heading/flight-path angle (R_ned_w = R_z(ψ)·R_y(γ), CONVENTIONS.md "Re-entry study").
+
+    The angle between x_b and x_w is the total angle of attack: 90° nose-right of the velocity puts x_w on −y_b.
+    """
+    deg = np.radians
+    r_nb = Rotation.from_euler("ZYX", np.column_stack([deg(result["yaw"]), deg(result["pitch"]),
+                                                        deg(result["roll"])]))
+    r_nw = Rotation.from_euler("ZYX", np.column_stack([deg(result["heading"]), deg(result["flight_path_angle"]),
+                                                        np.zeros(len(result))]))
+    return r_nw.inv() * r_nb
+
+
+def sphere_cone_mesh(half_angle: float, base_radius: float, nose_radius: float, length: float,
+                     n_azimuth: int = 24, n_cap: int = 6) -> tuple[F64, NDArray[np.int64]]:
+    """Surface of a sphere-cone in body axes (x_b out of the nose, nose tip at the origin, surface at x ≤ 0):
+    vertices (N, 3) and triangles (M, 3), closed by the base disk. ``half_angle`` in radians.
+
+    The cap is the sphere of radius r_n centred at x = −r_n, tangent to the cone at x = −r_n(1 − sin θ_c),
+    r = r_n cos θ_c (the geometry of quatdyn-sim's ``SphereCone``).
+    """
+    s, c = math.sin(half_angle), math.cos(half_angle)
+    prof = [(-nose_radius * (1.0 - math.cos(b)), nose_radius * math.sin(b))
+            for b in np.linspace(0.0, math.pi / 2 - half_angle, n_cap + 1)] if nose_radius > 0 else [(0.0, 0.0)]
+    x_t, r_t = -nose_radius * (1.0 - s), nose_radius * c
+    if prof[-1] != (x_t, r_t) and nose_radius > 0:
+        prof[-1] = (x_t, r_t)
+    prof.append((-length, base_radius))
+    phi = np.linspace(0.0, 2.0 * math.pi, n_azimuth, endpoint=False)
+    verts = [(0.0, 0.0, 0.0)]
+    rings = []
+    for x, r in prof[1:]:
+        rings.append(len(verts))
+        verts.extend((x, r * math.cos(p), r * math.sin(p)) for p in phi)
+    verts.append((-length, 0.0, 0.0))
+    base_centre = len(verts) - 1
+    tris = []
+    n = n_azimuth
+    for k in range(n):
+        tris.append((0, rings[0] + k, rings[0] + (k + 1) % n))
+    for a, b in zip(rings[:-1], rings[1:]):
+        for k in range(n):
+            k1 = (k + 1) % n
+            tris.append((a + k, b + k, b + k1))
+            tris.append((a + k, b + k1, a + k1))
+    last = rings[-1]
+    for k in range(n):
+        tris.append((base_centre, last + (k + 1) % n, last + k))
+    return np.array(verts, dtype=np.float64), np.array(tris, dtype=np.int64)
+
+
+def box_mesh(half_extents: "Sequence[float] | F64") -> tuple[F64, NDArray[np.int64]]:
+    """A box about the origin with the given half extents along x_b, y_b, z_b: 8 vertices, 12 triangles."""
+    a, b, c = (float(v) for v in half_extents)
+    v = np.array([[sx * a, sy * b, sz * c] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    tris = [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))]
+    return v, np.array(tris, dtype=np.int64)
+
+
+@dataclass
+class Scene:
+    """What an animation shows, sampled at the frames: the body mesh (about the CG, body axes) turned by
+    ``r_db`` (body → display frame) at each ``frame`` index of ``t``; ``arrow_d`` a unit vector per frame in the
+    display frame (velocity, or angular momentum) named ``arrow_label``; ``trail_d`` the nose/axis tip at every
+    sample (display frame) so a frame can show the path since the previous one; ``captions`` per frame."""
+
+    title: str
+    frame_name: str
+    t: F64
+    frames: NDArray[np.int64]
+    r_db: Rotation
+    vertices_b: F64
+    triangles: NDArray[np.int64]
+    axis_lengths: tuple[float, float, float]
+    arrow_d: F64
+    arrow_label: str
+    trail_d: F64
+    captions: list[str]
+    extent: float
+
+    def vertices(self, k: int) -> F64:
+        """Mesh vertices at frame k in the display frame (m about the CG)."""
+        return np.asarray(self.r_db[int(self.frames[k])].apply(self.vertices_b))
+
+    def body_axes(self, k: int) -> F64:
+        """(3, 3): rows are x_b, y_b, z_b at frame k in the display frame, ``axis_lengths`` long (out of the
+        body, so they stay visible)."""
+        return np.asarray(self.r_db[int(self.frames[k])].as_matrix()).T * np.asarray(self.axis_lengths)[:, None]
+
+    def trail(self, k: int, max_points: int = 200) -> F64:
+        """Tip path from the previous frame to frame k (every sample, thinned to ``max_points``)."""
+        i0 = int(self.frames[k - 1]) if k > 0 else int(self.frames[0])
+        i1 = int(self.frames[k])
+        idx = np.unique(np.linspace(i0, i1, min(max_points, i1 - i0 + 1)).round().astype(np.int64))
+        return self.trail_d[idx]
+
+
+def _frame_indices(t: F64, n_frames: int) -> NDArray[np.int64]:
+    """Indices of the samples nearest n_frames equally spaced times from t[0] to t[-1]."""
+    if n_frames < 2:
+        raise ValueError(f"n_frames must be at least 2, got {n_frames}")
+    times = np.linspace(t[0], t[-1], min(n_frames, len(t)))
+    idx = np.clip(np.searchsorted(t, times), 0, len(t) - 1)
+    return np.unique(idx)
+
+
+def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = None, n_frames: int = 150) -> Scene:
+    """The cone in the velocity frame w for a re-entry result (vehicle geometry from its scenario)."""
+    from . import reentry as rt
+
+    if len(result) < 2:
+        raise ValueError("the result has fewer than two samples; nothing to animate")
+    v = vehicle if vehicle is not None else rt.vehicle(None, rt.Scenario(result.scenario))
+    verts, tris = sphere_cone_mesh(math.radians(v.half_angle_deg), v.base_radius, v.nose_radius, v.length)
+    verts = verts - v.cg_b
+    r_wb = velocity_frame_attitude(result)
+    t = result["t"]
+    frames = _frame_indices(t, n_frames)
+    nose_w = np.asarray(r_wb.apply(-v.cg_b))
+    h, speed, alpha = result["altitude"], result["speed"], result["alpha_total"]
+    captions = [f"t = {t[i]:6.2f} s   h = {h[i] / 1e3:6.1f} km   V = {speed[i]:5.0f} m/s   "
+                f"α_t = {alpha[i]:5.2f}°" for i in frames]
+    return Scene(title=f"{result.case}: cone in the velocity frame w", frame_name="w", t=t, frames=frames,
+                 r_db=r_wb, vertices_b=verts, triangles=tris,
+                 axis_lengths=(-float(v.cg_b[0]) + 0.2 * v.length, 2.2 * v.base_radius, 2.2 * v.base_radius),
+                 arrow_d=np.tile([1.0, 0.0, 0.0], (len(frames), 1)), arrow_label="v_air", trail_d=nose_w,
+                 captions=captions, extent=0.8 * v.length)
+
+
+def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int = 150,
+                   title: str = "attitude") -> Scene:
+    """A box with the inertia's proportions (the uniform box with the same principal moments) turned by the
+    integrated q (body → reference); the arrow is the angular momentum direction in the reference frame."""
+    from .dynamics import _inertia
+
+    q = np.asarray(result.q)
+    r = Rotation.from_quat(q / np.linalg.norm(q, axis=1, keepdims=True), scalar_first=True)
+    if inertia is None:
+        half = np.array([0.5, 0.35, 0.2])
+    else:
+        j = np.diag(_inertia(inertia))
+        sq = np.maximum(np.array([j[1] + j[2] - j[0], j[0] + j[2] - j[1], j[0] + j[1] - j[2]]), 1e-12 * j.max())
+        half = np.sqrt(sq) / np.sqrt(sq).max() * 0.5
+    verts, tris = box_mesh(half)
+    t = np.asarray(result.t)
+    frames = _frame_indices(t, n_frames)
+    h = np.asarray(result.momentum_ref)
+    hn = np.linalg.norm(h, axis=1, keepdims=True)
+    arrow = np.where(hn > 0, h / np.where(hn > 0, hn, 1.0), np.array([0.0, 0.0, 1.0]))[frames]
+    tip = np.asarray(r.apply(np.array([half[0], 0.0, 0.0])))
+    w = np.asarray(result.omega_b)
+    captions = [f"t = {t[i]:7.2f} s   |ω| = {np.linalg.norm(w[i]):.3f} rad/s" for i in frames]
+    return Scene(title=title, frame_name="reference", t=t, frames=frames, r_db=r, vertices_b=verts,
+                 triangles=tris, axis_lengths=(half[0] + 0.3, half[1] + 0.3, half[2] + 0.3), arrow_d=arrow, arrow_label="H", trail_d=tip, captions=captions,
+                 extent=0.85)
+
+
+def ffmpeg_executable() -> str | None:
+    """An ffmpeg to write MP4 with: ``$QUATDYN_FFMPEG``, then ``ffmpeg`` on PATH, then imageio-ffmpeg's binary
+    (``pip install quatdyn[video]``); None if there is none."""
+    env = os.environ.get("QUATDYN_FFMPEG")
+    if env:
+        return env if shutil.which(env) else None
+    found = shutil.which("ffmpeg")
+    if found:
+        return found
+    try:
+        import imageio_ffmpeg  # type: ignore[import-untyped]
+
+        exe = str(imageio_ffmpeg.get_ffmpeg_exe())
+        return exe if os.path.exists(exe) else None
+    except (ImportError, RuntimeError):
+        return None
+
+
+_BODY_COLORS = ("#d62728", "#2ca02c", "#1f77b4")
+
+
+def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: str | pathlib.Path | None = None,
+                    fps: int = 15, size_px: tuple[int, int] = (640, 480)) -> list[pathlib.Path]:
+    """Renders the scene once per frame (matplotlib 3D, Agg) into a GIF (Pillow) and/or an MP4 (H.264,
+    yuv420p, through ffmpeg; ValueError if none is found — see :func:`ffmpeg_executable`). Returns the paths."""
+    from PIL import Image
+
+    from .plotting import _pyplot
+
+    if gif is None and mp4 is None:
+        raise ValueError("give a gif and/or an mp4 path")
+    w_px, h_px = (int(v) for v in size_px)
+    if w_px % 2 or h_px % 2 or w_px < 64 or h_px < 64:
+        raise ValueError(f"size_px must be even and at least 64 pixels, got {size_px}")
+    ffmpeg = None
+    if mp4 is not None:
+        ffmpeg = ffmpeg_executable()
+        if ffmpeg is None:
+            raise ValueError("MP4 needs ffmpeg: install it (Debian: apt install ffmpeg) or pip install "
+                             "'quatdyn[video]', or write a GIF")
+    plt = _pyplot()
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
+
+    dpi = 80
+    fig = plt.figure(figsize=(w_px / dpi, h_px / dpi), dpi=dpi)
+    ax = fig.add_axes((0.0, 0.04, 1.0, 0.88), projection="3d")
+    e = scene.extent
+    ax.set_xlim(-e, e)
+    ax.set_ylim(-e, e)
+    ax.set_zlim(e, -e)  # z toward local down drawn downward
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=18, azim=-58, vertical_axis="z")
+    f = scene.frame_name
+    ax.set_xlabel(f"x_{f} (m)" if len(f) == 1 else "x (m)")
+    ax.set_ylabel(f"y_{f} (m)" if len(f) == 1 else "y (m)")
+    ax.set_zlabel(f"z_{f} (m)" if len(f) == 1 else "z (m)")
+    fig.suptitle(scene.title, fontsize=11)
+    caption = fig.text(0.5, 0.015, "", ha="center", family="monospace", fontsize=9)
+    body = Poly3DCollection([], facecolor="#b0b7c3", edgecolor="#4a5160", linewidth=0.2, alpha=0.9)
+    ax.add_collection3d(body)
+    axes_lines = [ax.plot([], [], [], color=c, lw=2.2, label=n)[0]
+                  for c, n in zip(_BODY_COLORS, ("x_b", "y_b", "z_b"))]
+    arrow_line = ax.plot([], [], [], color="k", lw=1.6, ls="--", label=scene.arrow_label)[0]
+    trail_line = ax.plot([], [], [], color="#ff7f0e", lw=1.0, label="nose path since last frame")[0]
+    ax.legend(loc="upper left", fontsize=8)
+    proc = None
+    if mp4 is not None:
+        assert ffmpeg is not None
+        mp4 = pathlib.Path(mp4)
+        mp4.parent.mkdir(parents=True, exist_ok=True)
+        proc = subprocess.Popen(
+            [ffmpeg, "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{w_px}x{h_px}",
+             "-r", str(fps), "-i", "-", "-an", "-vcodec", "libx264", "-pix_fmt", "yuv420p", "-movflags",
+             "+faststart", str(mp4)], stdin=subprocess.PIPE, stderr=subprocess.PIPE)
+    images = []
+    try:
+        for k in range(len(scene.frames)):
+            v = scene.vertices(k)
+            body.set_verts(v[scene.triangles])
+            for line, axis in zip(axes_lines, scene.body_axes(k)):
+                line.set_data_3d([0.0, axis[0]], [0.0, axis[1]], [0.0, axis[2]])
+            a = scene.arrow_d[k] * 0.98 * e
+            arrow_line.set_data_3d([0.0, a[0]], [0.0, a[1]], [0.0, a[2]])
+            tr = scene.trail(k)
+            trail_line.set_data_3d(tr[:, 0], tr[:, 1], tr[:, 2])
+            caption.set_text(scene.captions[k])
+            fig.canvas.draw()
+            rgb = np.asarray(fig.canvas.buffer_rgba())[..., :3]  # type: ignore[attr-defined]
+            if proc is not None:
+                assert proc.stdin is not None
+                proc.stdin.write(np.ascontiguousarray(rgb).tobytes())
+            if gif is not None:
+                images.append(Image.fromarray(rgb).quantize(colors=96, method=Image.Quantize.FASTOCTREE))
+    finally:
+        plt.close(fig)
+        if proc is not None:
+            assert proc.stdin is not None
+            proc.stdin.close()
+            err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
+            if proc.wait() != 0:
+                raise ValueError(f"ffmpeg failed writing {mp4}: {err.strip()[-500:]}")
+    out = []
+    if gif is not None:
+        gif = pathlib.Path(gif)
+        gif.parent.mkdir(parents=True, exist_ok=True)
+        images[0].save(gif, save_all=True, append_images=images[1:], duration=round(1000 / fps), loop=0)
+        out.append(gif)
+    if mp4 is not None:
+        out.append(pathlib.Path(mp4))
+    return out
+
+
+def _plotly_go() -> Any:
+    try:
+        import plotly.graph_objects as go  # type: ignore[import-untyped]
+    except ImportError as e:  # pragma: no cover - exercised only without plotly
+        raise ImportError("the interactive animation and report need plotly: pip install 'quatdyn[plot]'") from e
+    return go
+
+
+def plotly_animation(scene: Scene) -> Any:
+    """An interactive plotly figure of the scene: the mesh, body axes, arrow and the tip's path since the
+    previous frame, with play/pause buttons and a time slider; drag to rotate, scroll to zoom."""
+    go = _plotly_go()
+    e = scene.extent
+    tri = scene.triangles
+
+    def xyz(p: F64) -> dict[str, Any]:
+        p32 = np.asarray(p, dtype=np.float32)  # 0.1 µm resolution on a metre scene; halves the page
+        return {"x": p32[:, 0], "y": p32[:, 1], "z": p32[:, 2]}
+
+    def traces(k: int, first: bool) -> list[Any]:
+        # frames carry only what moves; the first frame also the styling and the triangles
+        v = scene.vertices(k)
+        if first:
+            out = [go.Mesh3d(**xyz(v), i=tri[:, 0], j=tri[:, 1], k=tri[:, 2], color="#b0b7c3", flatshading=True,
+                             lighting={"ambient": 0.45, "diffuse": 0.8}, name="body", hoverinfo="skip")]
+        else:
+            out = [go.Mesh3d(**xyz(v))]
+        lines = [np.array([[0.0, 0.0, 0.0], axis]) for axis in scene.body_axes(k)]
+        lines.append(np.array([[0.0, 0.0, 0.0], scene.arrow_d[k] * 0.98 * e]))
+        lines.append(scene.trail(k))
+        styles = [({"color": c, "width": 7}, n) for c, n in zip(_BODY_COLORS, ("x_b", "y_b", "z_b"))]
+        styles += [({"color": "black", "width": 4, "dash": "dash"}, scene.arrow_label),
+                   ({"color": "#ff7f0e", "width": 3}, "nose path since last frame")]
+        for p, (line, name) in zip(lines, styles):
+            out.append(go.Scatter3d(**xyz(p), mode="lines", line=line, name=name) if first
+                       else go.Scatter3d(**xyz(p)))
+        return out
+
+    names = [f"{scene.t[i]:.3f}" for i in scene.frames]
+    frames = [go.Frame(data=traces(k, False), name=names[k], traces=list(range(6)),
+                       layout={"title": {"text": f"{scene.title}<br><sub>{scene.captions[k]}</sub>"}})
+              for k in range(len(scene.frames))]
+    f = scene.frame_name
+    lab = (lambda c: f"{c}_{f} (m)") if len(f) == 1 else (lambda c: f"{c} (m)")
+    play = {"frame": {"duration": 66, "redraw": True}, "fromcurrent": True, "transition": {"duration": 0}}
+    fig = go.Figure(
+        data=traces(0, True), frames=frames,
+        layout=go.Layout(
+            title={"text": f"{scene.title}<br><sub>{scene.captions[0]}</sub>"},
+            scene={"xaxis": {"range": [-e, e], "title": {"text": lab("x")}},
+                   "yaxis": {"range": [-e, e], "title": {"text": lab("y")}},
+                   "zaxis": {"range": [e, -e], "title": {"text": lab("z")}},
+                   "aspectmode": "cube", "camera": {"eye": {"x": 1.3, "y": -1.5, "z": -0.7},
+                                                    "up": {"x": 0, "y": 0, "z": -1}}},
+            height=680, margin={"l": 0, "r": 0, "t": 70, "b": 110}, uirevision="keep",
+            updatemenus=[{"type": "buttons", "direction": "left", "x": 0.02, "y": -0.02, "xanchor": "left",
+                          "yanchor": "top", "showactive": False,
+                          "buttons": [{"label": "▶ play", "method": "animate", "args": [None, play]},
+                                      {"label": "❚❚ pause", "method": "animate",
+                                       "args": [[None], {"frame": {"duration": 0, "redraw": False},
+                                                         "mode": "immediate"}]}]}],
+            sliders=[{"active": 0, "x": 0.2, "len": 0.78, "y": 0.0, "yanchor": "top",
+                      "currentvalue": {"prefix": "t = ", "suffix": " s"},
+                      "steps": [{"label": f"{scene.t[i]:.1f}", "method": "animate",
+                                 "args": [[names[k]], {"frame": {"duration": 0, "redraw": True},
+                                                       "mode": "immediate"}]}
+                                for k, i in enumerate(scene.frames)]}]))
+    return fig

@@ -1,0 +1,246 @@
+"""Plots, animations and the HTML report: geometry and frames against closed forms, images that are not blank,
+a self-contained page, and the page as a person sees it in headless Chromium."""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import re
+import shutil
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from quatdyn import dynamics, reentry as rt, report, viz
+from quatdyn.cli import main
+from quatdyn.plotting import REENTRY_FIGURES, _allen_eggers, plot_attitude
+
+ROOT = pathlib.Path(__file__).parents[2]
+FLAT_DRAG = (ROOT / "crates/quatdyn-sim/tests/data/allen_eggers.toml").read_text()
+CHROMIUM = os.environ.get("QUATDYN_CHROMIUM", "/usr/bin/chromium")
+# Where the browser test leaves its screenshot for a person to look at (out/ is git-ignored).
+SCREENSHOT_DIR = ROOT / "out" / "browser-test"
+
+
+@pytest.fixture(scope="module")
+def results() -> list[rt.EntryResult]:
+    return [rt.run(case=c) for c in rt.PRESETS]
+
+
+@pytest.fixture(scope="module")
+def views(results: list[rt.EntryResult], tmp_path_factory: pytest.TempPathFactory) -> list[pathlib.Path]:
+    return report.write_reentry_views(results, tmp_path_factory.mktemp("views"), video="gif", n_frames=24)
+
+
+def _image_stats(path: pathlib.Path) -> tuple[tuple[int, int], float, int]:
+    """(size, fraction of pixels differing from the most common (background) colour, distinct colours)."""
+    im = np.asarray(Image.open(path).convert("RGB")).reshape(-1, 3).astype(np.int32)
+    packed = (im[:, 0] << 16) | (im[:, 1] << 8) | im[:, 2]
+    colors, counts = np.unique(packed, return_counts=True)
+    bg = colors[np.argmax(counts)]
+    background = np.array([bg >> 16, (bg >> 8) & 255, bg & 255])
+    ink = np.mean(np.any(np.abs(im - background) > 24, axis=1))
+    return Image.open(path).size, float(ink), len(colors)
+
+
+def test_velocity_frame_reproduces_the_runs_angle_of_attack(results: list[rt.EntryResult]) -> None:
+    # R_wb is built from yaw/pitch/roll and heading/flight-path angle; Rust computed α_t and φ_α from the
+    # air-relative velocity in body axes: v̂_b = (cos α_t, sin α_t sin φ_α, sin α_t cos φ_α) (CONVENTIONS.md)
+    for r in results:
+        v_b = viz.velocity_frame_attitude(r).apply(np.array([1.0, 0.0, 0.0]), inverse=True)
+        a, p = np.radians(r["alpha_total"]), np.radians(r["alpha_plane"])
+        expect = np.column_stack([np.cos(a), np.sin(a) * np.sin(p), np.sin(a) * np.cos(p)])
+        assert np.max(np.abs(v_b - expect)) < 1e-9, r.case
+
+
+def test_sphere_cone_mesh_is_closed_and_has_the_solid_volume() -> None:
+    v = rt.vehicle("warhead")
+    th = math.radians(v.half_angle_deg)
+    n = 64
+    verts, tris = viz.sphere_cone_mesh(th, v.base_radius, v.nose_radius, v.length, n_azimuth=n, n_cap=32)
+    # closed and consistently oriented: every directed edge appears once and its reverse once
+    edges = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
+    assert len({tuple(e) for e in edges}) == len(edges)
+    assert {tuple(e) for e in edges} == {(b, a) for a, b in edges}
+    # divergence theorem vs spherical cap π d²(3 r_n − d)/3 plus frustum π h (r_t² + r_t R + R²)/3, each
+    # cross-section being the regular n-gon inscribed in its circle (area ratio n sin(2π/n)/(2π))
+    a, b, c = verts[tris[:, 0]], verts[tris[:, 1]], verts[tris[:, 2]]
+    volume = np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0
+    d = v.nose_radius * (1 - math.sin(th))
+    r_t = v.nose_radius * math.cos(th)
+    h = v.length - d
+    expect = math.pi * d * d * (3 * v.nose_radius - d) / 3 + math.pi * h * (r_t**2 + r_t * v.base_radius
+                                                                          + v.base_radius**2) / 3
+    # (the cap meridian is 32 chords: 1.4e-8 m³ of its 3e-5 m³)
+    assert volume == pytest.approx(expect * n * math.sin(2 * math.pi / n) / (2 * math.pi), rel=1e-6)
+    # the vehicle's length is consistent with a cone of its half angle tangent to the cap
+    assert (v.base_radius - r_t) / h == pytest.approx(math.tan(th), rel=1e-12)
+    assert verts[:, 0].min() == pytest.approx(-v.length) and verts[:, 0].max() == 0.0
+
+
+def test_allen_eggers_curve_matches_the_closed_form() -> None:
+    # exponential atmosphere: ∫_h^{h_E} ρ dh = ρ0 H (e^{−h/H} − e^{−h_E/H}), NACA TR 1381 eq. 17
+    res = rt.run(FLAT_DRAG)
+    h, v, label = _allen_eggers(res)
+    v_w = rt.vehicle("warhead")
+    beta = v_w.mass / (0.05 * v_w.reference_area)  # the scenario's constant C_D = 0.05
+    k = 1.225 * 7200.0 / (2 * beta * math.sin(math.radians(25)))
+    expect = 7000.0 * np.exp(-k * (np.exp(-h / 7200.0) - math.exp(-120e3 / 7200.0)))
+    assert np.max(np.abs(v / expect - 1)) < 1e-5
+    assert "β" in label and "-25°" in label
+
+
+def test_png_plots_are_real_images(views: list[pathlib.Path], results: list[rt.EntryResult]) -> None:
+    pngs = [p for p in views if p.suffix == ".png"]
+    assert {p.stem for p in pngs} == {f"reentry_{k}" for k in REENTRY_FIGURES} | {f"{c}_dashboard" for c in rt.PRESETS}
+    for p in pngs:
+        (w, h), ink, ncolors = _image_stats(p)
+        assert w >= 600 and h >= 400, p.name
+        assert 0.01 < ink < 0.6, (p.name, ink)  # drawn on, not a blank or a flood-filled canvas
+        assert ncolors > 50, (p.name, ncolors)  # lines, text and antialiasing, not a flat image
+
+
+def test_attitude_plot_and_report(tmp_path: pathlib.Path) -> None:
+    j = np.array([2.0, 3.0, 4.0])
+    res = dynamics.simulate_attitude(j, [1, 0, 0, 0], [0.1, 1.5, 0.05], (0.0, 30.0), t_eval=np.linspace(0, 30, 601))
+    (w, h), ink, ncolors = _image_stats(plot_attitude(res, tmp_path / "att.png"))
+    assert w >= 600 and 0.01 < ink < 0.6 and ncolors > 50
+    page = report.attitude_report(res, tmp_path / "att.html", inertia=j, n_frames=10).read_text()
+    assert "data:image/png;base64," in page and 'id="anim-0"' in page
+    scene = viz.attitude_scene(res, j, n_frames=10)
+    # the drawn box has the proportions of the uniform box with these principal moments: I_x ∝ b² + c²
+    half = np.ptp(scene.vertices_b, axis=0) / 2
+    moments = np.array([half[1] ** 2 + half[2] ** 2, half[0] ** 2 + half[2] ** 2, half[0] ** 2 + half[1] ** 2])
+    assert moments / moments[0] == pytest.approx(j / j[0], rel=1e-12)
+
+
+def test_gif_animates(views: list[pathlib.Path]) -> None:
+    for p in (v for v in views if v.suffix == ".gif"):
+        im = Image.open(p)
+        assert im.n_frames == 24 and im.size == (640, 480)
+        first = np.asarray(im.convert("RGB"), dtype=int)
+        im.seek(im.n_frames - 1)
+        last = np.asarray(im.convert("RGB"), dtype=int)
+        assert np.mean(np.any(first != last, axis=2)) > 0.002  # the caption and the cone moved
+
+
+def test_mp4_is_h264_yuv420p(results: list[rt.EntryResult], tmp_path: pathlib.Path) -> None:
+    if viz.ffmpeg_executable() is None:
+        pytest.skip("no ffmpeg (PATH or imageio-ffmpeg): MP4 not testable here")
+    import imageio_ffmpeg  # type: ignore[import-untyped]
+
+    out = viz.write_animation(viz.reentry_scene(results[2], n_frames=30), mp4=tmp_path / "w.mp4")[0]
+    reader = imageio_ffmpeg.read_frames(str(out))
+    meta = next(reader)
+    assert meta["codec"].startswith("h264") and meta["pix_fmt"].startswith("yuv420p") and meta["size"] == (640, 480)
+    frames = [np.frombuffer(f, dtype=np.uint8) for f in reader]
+    assert len(frames) == 30 and np.std(frames[0]) > 5
+
+
+def test_no_ffmpeg_gives_a_clear_error(results: list[rt.EntryResult], tmp_path: pathlib.Path,
+                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("QUATDYN_FFMPEG", "/nonexistent/ffmpeg")
+    with pytest.raises(ValueError, match="MP4 needs ffmpeg"):
+        viz.write_animation(viz.reentry_scene(results[0], n_frames=5), mp4=tmp_path / "x.mp4")
+    assert not (tmp_path / "x.mp4").exists()
+    with pytest.raises(ValueError, match="n_frames must be at least 2"):
+        report.write_reentry_views(results[:1], tmp_path, n_frames=1)
+    with pytest.raises(ValueError, match="unknown video choice"):
+        report.write_reentry_views(results[:1], tmp_path, video="avi")
+
+
+def test_report_is_self_contained(views: list[pathlib.Path]) -> None:
+    page = views[-1].read_text(encoding="utf-8")
+    assert views[-1].name == "report.html"
+    # nothing loaded from elsewhere: no external scripts, styles or images
+    assert not re.search(r"""<(script|img|link|iframe)[^>]+(src|href)=["']?(https?:)?//""", page)
+    assert len(re.findall(r'<img alt="[^"]+" src="data:image/png;base64,', page)) == len(REENTRY_FIGURES) + len(rt.PRESETS)
+    for k, case in enumerate(rt.PRESETS):
+        assert f'id="anim-{k}"' in page and f"<h3>{case}</h3>" in page
+    assert "peak deceleration" in page and "principal moments" in page and "[vehicle.geometry]" in page
+
+
+def test_view_cli_rebuilds_the_report_from_parquet(results: list[rt.EntryResult], tmp_path: pathlib.Path) -> None:
+    paths = [p for r in results[:2] for p in r.write(tmp_path, ("parquet",)) if p.suffix == ".parquet"]
+    assert main(["view", *map(str, paths), "--out", str(tmp_path / "v"), "--video", "none", "--frames", "8"]) == 0
+    page = (tmp_path / "v" / "report.html").read_text(encoding="utf-8")
+    assert 'id="anim-1"' in page and 'id="anim-2"' not in page
+    assert main(["view", str(tmp_path / "missing.parquet")]) == 2
+    (tmp_path / "bad.parquet").write_text("not parquet")
+    assert main(["view", str(tmp_path / "bad.parquet")]) == 2
+
+
+def _browser_or_skip() -> object:
+    if not os.path.exists(CHROMIUM):
+        pytest.skip(f"browser test skipped: no Chromium at {CHROMIUM} (Debian: apt install chromium; "
+                    "`make test` tries to install it; or set QUATDYN_CHROMIUM)")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        pytest.skip("browser test skipped: the playwright package is missing (pip install playwright)")
+    return sync_playwright
+
+
+# Chromium as the machine notes start it: headless, no background networking; WebGL through SwiftShader.
+CHROMIUM_ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
+                 "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--disable-default-apps", "--disable-extensions"]
+
+
+def test_report_in_headless_chromium(views: list[pathlib.Path], tmp_path: pathlib.Path) -> None:
+    sync_playwright = _browser_or_skip()
+    page_path = views[-1]
+    requests: list[str] = []
+    SCREENSHOT_DIR.mkdir(parents=True, exist_ok=True)
+    with sync_playwright() as pw:  # type: ignore[operator]
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        try:
+            page = browser.new_page(viewport={"width": 1400, "height": 1000})
+            page.on("request", lambda req: requests.append(req.url))
+            errors: list[str] = []
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.goto(page_path.resolve().as_uri())
+            page.wait_for_function(
+                "() => { const g = document.getElementById('anim-0');"
+                " return g && g._fullLayout && g._fullData && g._fullData.length === 6; }", timeout=60_000)
+            gl = page.evaluate(
+                "() => [...document.querySelectorAll('#anim-0 canvas')].map(c => {"
+                " const ctx = c.getContext('webgl') || c.getContext('webgl2');"
+                " return [c.width, c.height, !!ctx && !ctx.isContextLost()]; })")
+            assert any(w > 300 and h > 300 and ok for w, h, ok in gl), gl
+            assert page.locator("text=WebGL is not supported").count() == 0
+            scene = page.locator("#anim-0")
+            scene.scroll_into_view_if_needed()
+            before = tmp_path / "before.png"
+            scene.screenshot(path=str(before))
+            _, ink, ncolors = _image_stats(before)
+            assert ink > 0.02 and ncolors > 50, (ink, ncolors)  # the cone, axes and grid drew
+            # play: plotly reports each animated frame; the slider and the mesh follow
+            page.evaluate("() => { window.__frames = []; document.getElementById('anim-0')"
+                          ".on('plotly_animatingframe', e => window.__frames.push(e.name)); }")
+            x0 = page.evaluate("() => document.getElementById('anim-0')._fullData[0].x[0]")
+            page.locator("#anim-0 .updatemenu-button").filter(has_text="play").click()
+            page.wait_for_function("() => window.__frames.length >= 3", timeout=60_000)
+            assert not errors, errors
+            page.locator("#anim-0 .updatemenu-button").filter(has_text="pause").click()
+            page.wait_for_timeout(200)
+            state = page.evaluate("() => { const g = document.getElementById('anim-0');"
+                                  " return [g._fullLayout.sliders[0].active, g._fullData[0].x[0]]; }")
+            assert state[0] >= 2 and state[1] != x0, state
+            after = tmp_path / "after.png"
+            scene.screenshot(path=str(after))
+            diff = np.asarray(Image.open(before).convert("RGB"), dtype=int) - np.asarray(
+                Image.open(after).convert("RGB"), dtype=int)
+            assert np.mean(np.any(diff != 0, axis=2)) > 0.001  # the picture moved
+            page.evaluate("() => window.scrollTo(0, 0)")
+            page.screenshot(path=str(SCREENSHOT_DIR / "report.png"))
+            shutil.copy(after, SCREENSHOT_DIR / "animation.png")
+            assert not errors, errors
+        finally:
+            browser.close()
+    outside = [u for u in requests if not u.startswith(("file://", "data:", "blob:", "about:"))]
+    assert not outside, f"the report asked the network for {outside[:5]}"
+    assert requests and requests[0].startswith("file://")

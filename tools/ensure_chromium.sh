@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Debian's Chromium for the report's browser test (python/tests/test_views.py). Never fails `make test`: when
+# Chromium cannot be installed here the test skips and says why.
+set -u
+chromium=${QUATDYN_CHROMIUM:-/usr/bin/chromium}
+[ -x "$chromium" ] && exit 0
+if [ "$(id -u)" != 0 ] || ! command -v apt-get >/dev/null 2>&1; then
+	echo "browser test will be skipped: no $chromium, and installing Debian's chromium needs root and apt-get"
+	exit 0
+fi
+log=${TMPDIR:-/tmp}/quatdyn-chromium-install.log
+echo "installing Debian's chromium for the browser test (log: $log)"
+export DEBIAN_FRONTEND=noninteractive
+# the package lists on a fresh machine may be stale: refresh them only when the first try fails
+if ! apt-get install -y -q --no-install-recommends chromium >"$log" 2>&1; then
+	{ apt-get update -q && apt-get install -y -q --no-install-recommends chromium; } >>"$log" 2>&1 ||
+		echo "could not install chromium (see $log): the browser test will be skipped"
+fi
+exit 0
