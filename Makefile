@@ -56,6 +56,7 @@ bench-python: develop
 	$(PY) bench/python_frames.py
 	OPENBLAS_NUM_THREADS=1 $(PY) bench/python_tracking.py
 	$(PY) bench/python_reentry.py
+	$(PY) bench/python_views.py
 
 lint: develop
 	$(CARGO) fmt --all -- --check

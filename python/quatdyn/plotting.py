@@ -209,9 +209,9 @@ def _p_frequencies(ax: Any, rs: Sequence[Any], colors: Sequence[str]) -> None:
         ax.plot(r["pitch_frequency"], h, color=c, lw=1.2, ls="--", label=f"pitch natural frequency ({r.case})")
         hr = r.summary.get("roll_resonance_altitude", float("nan"))
         if np.isfinite(hr):
-            ax.axhline(hr / 1e3, color=c, lw=0.8, ls=":")
-            ax.annotate(f"roll resonance {hr / 1e3:.1f} km", (0.98, hr / 1e3), xycoords=("axes fraction", "data"),
-                        ha="right", va="bottom", fontsize=8, color=c)
+            i = int(np.argmin(np.abs(r["altitude"] - hr)))
+            ax.plot(abs(r["p"][i]) / (2 * math.pi), hr / 1e3, "o", color=c, ms=7, mfc="none", mew=1.5,
+                    label=f"roll resonance {hr / 1e3:.1f} km ({r.case})")
     ax.set_xscale("log")
     ax.set(xlabel="frequency (Hz)", ylabel="altitude (km)", title="spin vs pitch frequency")
 
@@ -280,7 +280,8 @@ REENTRY_FIGURES: dict[str, tuple[str, ...]] = {
 
 
 def _finish(ax: Any) -> None:
-    ax.grid(True, which="both", lw=0.3)
+    ax.grid(True, which="major", lw=0.4)
+    ax.grid(True, which="minor", lw=0.2, alpha=0.35)
     handles, _ = ax.get_legend_handles_labels()
     if handles:
         ax.legend(fontsize=7, loc="best")

@@ -107,13 +107,13 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
     given (embedded), one interactive 3D animation per case (``n_frames`` frames), the scenarios, and a list of
     the other ``files`` written beside it."""
     from . import reentry as rt
-    from .viz import plotly_animation, reentry_scene
+    from .viz import _vehicle_of, plotly_animation, reentry_scene
 
     rs = list(results)
     if not rs:
         raise ValueError("no results to report")
     path = pathlib.Path(path)
-    vehicles = [rt.vehicle(None, rt.Scenario(r.scenario)) for r in rs]
+    vehicles = [_vehicle_of(r) for r in rs]
     stops = {"altitude": "stop altitude (impact at 0 m)", "mach": "Mach floor", "time": "time limit"}
     summary = _table(["quantity", "unit"] + [r.case for r in rs],
                      [[label, unit, *cells] for label, unit, cells in rt.summary_rows(rs)]

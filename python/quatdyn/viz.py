@@ -148,13 +148,20 @@ def _frame_indices(t: F64, n_frames: int) -> NDArray[np.int64]:
     return np.unique(idx)
 
 
-def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = None, n_frames: int = 150) -> Scene:
-    """The cone in the velocity frame w for a re-entry result (vehicle geometry from its scenario)."""
+def _vehicle_of(result: "EntryResult") -> "VehicleProperties":
+    """The vehicle a result flew, rebuilt from the scenario it carries."""
     from . import reentry as rt
 
+    if not result.scenario.strip():
+        raise ValueError(f"result {result.case!r} carries no scenario, so its vehicle is unknown: pass vehicle=")
+    return rt.vehicle(None, rt.Scenario(result.scenario))
+
+
+def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = None, n_frames: int = 150) -> Scene:
+    """The cone in the velocity frame w for a re-entry result (vehicle geometry from its scenario)."""
     if len(result) < 2:
         raise ValueError("the result has fewer than two samples; nothing to animate")
-    v = vehicle if vehicle is not None else rt.vehicle(None, rt.Scenario(result.scenario))
+    v = vehicle if vehicle is not None else _vehicle_of(result)
     verts, tris = sphere_cone_mesh(math.radians(v.half_angle_deg), v.base_radius, v.nose_radius, v.length)
     verts = verts - v.cg_b
     r_wb = velocity_frame_attitude(result)
@@ -230,6 +237,8 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
 
     if gif is None and mp4 is None:
         raise ValueError("give a gif and/or an mp4 path")
+    if not 1 <= fps <= 120:
+        raise ValueError(f"fps must be between 1 and 120, got {fps}")
     w_px, h_px = (int(v) for v in size_px)
     if w_px % 2 or h_px % 2 or w_px < 64 or h_px < 64:
         raise ValueError(f"size_px must be even and at least 64 pixels, got {size_px}")

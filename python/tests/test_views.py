@@ -244,3 +244,25 @@ def test_report_in_headless_chromium(views: list[pathlib.Path], tmp_path: pathli
     outside = [u for u in requests if not u.startswith(("file://", "data:", "blob:", "about:"))]
     assert not outside, f"the report asked the network for {outside[:5]}"
     assert requests and requests[0].startswith("file://")
+
+
+def test_bad_inputs_name_the_problem(results: list[rt.EntryResult], tmp_path: pathlib.Path) -> None:
+    import dataclasses
+
+    bare = dataclasses.replace(results[0], scenario="")
+    with pytest.raises(ValueError, match="carries no scenario"):
+        viz.reentry_scene(bare)
+    with pytest.raises(ValueError, match="fps must be"):
+        viz.write_animation(viz.reentry_scene(results[0], n_frames=3), gif=tmp_path / "a.gif", fps=0)
+    with pytest.raises(ValueError, match="even"):
+        viz.write_animation(viz.reentry_scene(results[0], n_frames=3), gif=tmp_path / "a.gif", size_px=(641, 480))
+    with pytest.raises(ValueError, match="give a gif"):
+        viz.write_animation(viz.reentry_scene(results[0], n_frames=3))
+    with pytest.raises(ValueError, match="no results"):
+        report.reentry_report([], tmp_path / "r.html")
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    pq.write_table(pa.table({"t": [0.0, 1.0]}), tmp_path / "foreign.parquet")
+    assert main(["view", str(tmp_path / "foreign.parquet")]) == 2
+    assert not list(tmp_path.glob("*.gif"))
