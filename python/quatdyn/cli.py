@@ -89,9 +89,7 @@ def _reentry(args: argparse.Namespace) -> int:
         table.add_row(label, unit, *cells)
     console.print(table)
     for r in results:
-        stop = {"altitude": "impact" if r.summary.get("final_altitude", 1.0) == 0.0 else "stop altitude",
-                "mach": "Mach floor", "time": "time limit"}[r.stopped_by]
-        console.print(f"{r.case}: stopped by {stop}")
+        console.print(f"{r.case}: stopped by {r.stop_description}")
         if args.format is None:
             formats = tuple(scenario.info()["formats"])
         else:
@@ -107,7 +105,7 @@ def _views(results: list[Any], out: pathlib.Path, args: argparse.Namespace, cons
     """Plots, animations and report.html for ``results`` into ``out`` (a rich Console prints the progress)."""
     from .report import write_reentry_views
 
-    written = write_reentry_views(results, out, video=args.video, n_frames=args.frames,
+    written = write_reentry_views(results, out, video=args.video, n_frames=args.frames, exaggerate=args.exaggerate,
                                   log=lambda m: console.print(f"[dim]writing {m}[/dim]"))
     for p in written:
         console.print(f"  wrote {p}")
@@ -121,13 +119,29 @@ def _view(args: argparse.Namespace) -> int:
 
     from . import reentry as rt
 
+    from .report import result_kind, write_attitude_views
+
     paths = [pathlib.Path(p) for p in args.results]
     for p in paths:
         if not p.is_file():
             raise ValueError(f"no such result file: {p}")
-    results = [rt.read_result(p) for p in paths]
+    kinds = [result_kind(p) for p in paths]
     out = pathlib.Path(args.out) if args.out else paths[0].parent / f"{paths[0].stem}_view"
-    report = _views(results, out, args, Console())
+    console = Console()
+    if "attitude" in kinds:
+        if len(paths) > 1:
+            raise ValueError("attitude results are viewed one at a time (re-entry results can be overlaid)")
+        from .dynamics import read_attitude_result
+
+        res, inertia = read_attitude_result(paths[0])
+        written = write_attitude_views(res, out, inertia, video=args.video, n_frames=args.frames,
+                                       title=paths[0].stem, log=lambda m: console.print(f"[dim]writing {m}[/dim]"))
+        for p in written:
+            console.print(f"  wrote {p}")
+        report = written[-1]
+        console.print(f"report: {report.resolve().as_uri()}")
+    else:
+        report = _views([rt.read_result(p) for p in paths], out, args, console)
     if args.open:
         import webbrowser
 
@@ -143,6 +157,8 @@ def _add_view_options(p: argparse.ArgumentParser) -> None:
                    help="animations per case: GIF, and MP4 when an ffmpeg is found (auto); gif, mp4, all or none")
     p.add_argument("--frames", type=int, default=150,
                    help="animation frames over the whole flight (GIF/MP4 at 15 frames/s; default 150, 10 s)")
+    p.add_argument("--exaggerate", type=float, default=1.0,
+                   help="draw the cone's tilt from the velocity K times larger in the animations (1-100; default 1)")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -171,8 +187,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="also write PNG plots, animations and one self-contained report.html into --out")
     _add_view_options(r)
     r.set_defaults(run=_reentry)
-    v = sub.add_parser("view", help="plots, animations and report.html for saved re-entry results (Parquet)")
-    v.add_argument("results", nargs="+", help="result files written by `quatdyn reentry` (*.parquet); overlaid")
+    v = sub.add_parser("view", help="plots, animations and report.html for saved results (Parquet)")
+    v.add_argument("results", nargs="+",
+                   help="result files: written by `quatdyn reentry` (several are overlaid) or one "
+                   "AttitudeResult.to_parquet file")
     v.add_argument("--out", default=None, help="output directory (default: <first result>_view beside it)")
     v.add_argument("--open", action="store_true", help="open report.html in the default web browser")
     _add_view_options(v)

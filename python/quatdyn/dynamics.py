@@ -22,11 +22,13 @@ from ._quaternion import Quaternion
 from ._rotation import Rotation
 
 __all__ = [
+    "ATTITUDE_COLUMNS",
     "AttitudeResult",
     "MassProperties",
     "PrincipalAxes",
     "SixDofResult",
     "kinematics_accuracy",
+    "read_attitude_result",
     "simulate",
     "simulate_attitude",
     "stop_below_radius",
@@ -302,6 +304,78 @@ class AttitudeResult:
     @property
     def q_norm_error(self) -> F64:
         return np.linalg.norm(self.q, axis=1) - 1.0
+
+    def to_parquet(self, path: Any, inertia: Any = None, name: str = "attitude") -> Any:
+        """Writes the run as Parquet (columns in :data:`ATTITUDE_COLUMNS`, units and conventions in the
+        metadata, the inertia tensor when given) for ``quatdyn view``; returns the path."""
+        import json
+        import pathlib
+
+        import pyarrow as pa  # type: ignore[import-untyped]
+        import pyarrow.parquet as pq  # type: ignore[import-untyped]
+
+        data = np.column_stack([self.t, self.q, self.omega_b, self.energy, self.momentum_ref])
+        fields = [pa.field(n, pa.float64(), metadata={"unit": u, "description": d}) for n, u, d in ATTITUDE_COLUMNS]
+        meta = {"quatdyn.kind": "attitude", "quatdyn.case": name,
+                "quatdyn.units": json.dumps({n: u for n, u, _ in ATTITUDE_COLUMNS}),
+                "quatdyn.conventions": json.dumps({
+                    "quaternion": "Hamilton product, scalar-first (w, x, y, z); q_rb rotates body vectors into the "
+                    "reference frame: v_ref = q_rb * v_b * conj(q_rb)", "units": "SI"}),
+                "quatdyn.integrator": json.dumps({"n_steps": self.n_steps, "n_rejected": self.n_rejected,
+                                                  "nfev": self.nfev})}
+        if inertia is not None:
+            meta["quatdyn.inertia_b"] = json.dumps(_inertia(inertia).tolist())
+        table = pa.Table.from_arrays([pa.array(np.ascontiguousarray(data[:, i])) for i in range(data.shape[1])],
+                                     schema=pa.schema(fields, metadata=meta))
+        p = pathlib.Path(path)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        pq.write_table(table, p)
+        return p
+
+
+#: (name, unit, description) of the columns :meth:`AttitudeResult.to_parquet` writes.
+ATTITUDE_COLUMNS: tuple[tuple[str, str, str], ...] = (
+    ("t", "s", "time"),
+    ("qw_rb", "1", "attitude q_rb (body -> reference), scalar part, as integrated"),
+    ("qx_rb", "1", "attitude q_rb, x"), ("qy_rb", "1", "attitude q_rb, y"), ("qz_rb", "1", "attitude q_rb, z"),
+    ("wx_b", "rad/s", "body rate about x_b relative to the reference frame, in b"),
+    ("wy_b", "rad/s", "body rate about y_b"), ("wz_b", "rad/s", "body rate about z_b"),
+    ("energy", "J", "rotational kinetic energy"),
+    ("hx_ref", "kg m^2/s", "angular momentum about the CG in the reference frame, x"),
+    ("hy_ref", "kg m^2/s", "angular momentum, y"), ("hz_ref", "kg m^2/s", "angular momentum, z"),
+)
+
+
+def read_attitude_result(path: Any) -> tuple[AttitudeResult, F64 | None]:
+    """Reads :meth:`AttitudeResult.to_parquet` back: the result and the inertia tensor (None if not saved)."""
+    import json
+    import pathlib
+
+    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+
+    p = pathlib.Path(path)
+    try:
+        table = pq.read_table(p)
+    except (OSError, ValueError) as e:
+        raise ValueError(f"cannot read {p} as Parquet: {e}") from None
+    meta = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+    if meta.get("quatdyn.kind") != "attitude":
+        raise ValueError(f"{p} is not a quatdyn attitude result (no quatdyn.kind = attitude metadata)")
+    missing = [n for n, _, _ in ATTITUDE_COLUMNS if n not in table.column_names]
+    if missing:
+        raise ValueError(f"{p} lacks the columns {', '.join(missing)}")
+    col = {n: table.column(n).to_numpy() for n, _, _ in ATTITUDE_COLUMNS}
+
+    def stack(*names: str) -> F64:
+        return np.ascontiguousarray(np.column_stack([col[n] for n in names]))
+
+    work = json.loads(meta.get("quatdyn.integrator", "{}"))
+    res = AttitudeResult(col["t"], stack("qw_rb", "qx_rb", "qy_rb", "qz_rb"), stack("wx_b", "wy_b", "wz_b"),
+                         np.ascontiguousarray(col["energy"]), stack("hx_ref", "hy_ref", "hz_ref"),
+                         nfev=int(work.get("nfev", 0)), n_steps=int(work.get("n_steps", 0)),
+                         n_rejected=int(work.get("n_rejected", 0)))
+    inertia = np.array(json.loads(meta["quatdyn.inertia_b"])) if "quatdyn.inertia_b" in meta else None
+    return res, inertia
 
 
 def _energy_momentum(j: F64, q: F64, w: F64) -> tuple[F64, F64]:

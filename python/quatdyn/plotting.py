@@ -325,7 +325,7 @@ def plot_reentry(results: Sequence[Any], out_dir: str | pathlib.Path, dashboards
             flat[len(names)].grid(True, lw=0.3)
             for ax in flat[len(names) + 1:]:
                 ax.axis("off")
-            fig.suptitle(f"re-entry: {r.case} (stopped by {r.stopped_by})", fontsize=14)
+            fig.suptitle(f"re-entry: {r.case} (ended by {r.stop_description})", fontsize=14)
             stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", r.case).strip("._") or "vehicle"
             paths.append(_save(fig, out / f"{stem}_dashboard.png", dpi=80))
     return paths

@@ -188,6 +188,13 @@ class EntryResult:
     def __len__(self) -> int:
         return len(self.columns["t"])
 
+    @property
+    def stop_description(self) -> str:
+        """Why the run ended, in words: impact, stop altitude, Mach floor or time limit."""
+        if self.stopped_by == "altitude":
+            return "impact" if self.summary.get("final_altitude", 1.0) == 0.0 else "stop altitude"
+        return {"mach": "Mach floor", "time": "time limit"}.get(self.stopped_by, self.stopped_by)
+
     def file_metadata(self) -> dict[str, str]:
         """Metadata written into Parquet and CSV files (units per column, frames, conventions, scenario)."""
         meta = {
@@ -296,6 +303,8 @@ def read_result(path: str | pathlib.Path) -> EntryResult:
     meta = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
     if "quatdyn.units" not in meta:
         raise ValueError(f"{p} is not a quatdyn result (no quatdyn metadata)")
+    if meta.get("quatdyn.kind", "reentry") != "reentry":
+        raise ValueError(f"{p} is a quatdyn {meta['quatdyn.kind']} result, not a re-entry result")
     units = json.loads(meta["quatdyn.units"])
     summ = json.loads(meta.get("quatdyn.summary", "{}"))
     return EntryResult(

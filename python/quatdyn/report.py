@@ -10,6 +10,7 @@ from __future__ import annotations
 import base64
 import datetime
 import html
+import math
 import pathlib
 import re
 from typing import TYPE_CHECKING, Any, Callable, Sequence
@@ -20,7 +21,8 @@ if TYPE_CHECKING:
     from .dynamics import AttitudeResult
     from .reentry import EntryResult, VehicleProperties
 
-__all__ = ["VIDEO_CHOICES", "attitude_report", "reentry_report", "write_reentry_views"]
+__all__ = ["VIDEO_CHOICES", "attitude_report", "reentry_report", "result_kind", "write_attitude_views",
+           "write_reentry_views"]
 
 #: ``video`` choices: GIF always and MP4 when ffmpeg is found ("auto"), only one, or none.
 VIDEO_CHOICES = ("auto", "gif", "mp4", "all", "none")
@@ -102,7 +104,7 @@ def _mass_properties(v: "VehicleProperties") -> str:
 
 def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, pngs: Sequence[pathlib.Path] = (),
                    n_frames: int = 150, files: Sequence[pathlib.Path] = (),
-                   title: str = "quatdyn re-entry study") -> pathlib.Path:
+                   title: str = "quatdyn re-entry study", exaggerate: float = 1.0) -> pathlib.Path:
     """Writes the self-contained ``report.html`` for re-entry results: summary table, mass properties, the PNGs
     given (embedded), one interactive 3D animation per case (``n_frames`` frames), the scenarios, and a list of
     the other ``files`` written beside it."""
@@ -114,10 +116,9 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
         raise ValueError("no results to report")
     path = pathlib.Path(path)
     vehicles = [_vehicle_of(r) for r in rs]
-    stops = {"altitude": "stop altitude (impact at 0 m)", "mach": "Mach floor", "time": "time limit"}
     summary = _table(["quantity", "unit"] + [r.case for r in rs],
                      [[label, unit, *cells] for label, unit, cells in rt.summary_rows(rs)]
-                     + [["stopped by", "", *(stops.get(r.stopped_by, r.stopped_by) for r in rs)],
+                     + [["stopped by", "", *(r.stop_description for r in rs)],
                         ["samples", "", *(str(len(r)) for r in rs)]], numeric_from=2)
     mass = "".join(f"<h3>{html.escape(r.case)}</h3>{_mass_properties(v)}" for r, v in zip(rs, vehicles))
     overlay = [p for p in pngs if p.name.startswith("reentry_")]
@@ -128,7 +129,7 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
             "▶ play, ❚❚ pause, drag the slider to scrub, drag the scene to rotate, scroll to zoom. The orange "
             "line is the nose's path since the previous frame.</p>")
     for k, (r, v) in enumerate(zip(rs, vehicles)):
-        anim += f"<h3>{html.escape(r.case)}</h3>" + _figure_div(plotly_animation(reentry_scene(r, v, n_frames)),
+        anim += f"<h3>{html.escape(r.case)}</h3>" + _figure_div(plotly_animation(reentry_scene(r, v, n_frames, exaggerate)),
                                                                 f"anim-{k}")
     conventions = _table(["item", "convention"], [[k, v] for k, v in rt.CONVENTIONS.items()], numeric_from=9)
     scen = "".join(f"<details><summary>{html.escape(r.case)} (resolved, every default filled in)</summary>"
@@ -153,10 +154,11 @@ def _stem(case: str) -> str:
 
 
 def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib.Path, video: str = "auto",
-                        n_frames: int = 150, report: bool = True,
+                        n_frames: int = 150, report: bool = True, exaggerate: float = 1.0,
                         log: Callable[[str], Any] | None = None) -> list[pathlib.Path]:
-    """PNG plots, per-case GIF/MP4 (``video`` in :data:`VIDEO_CHOICES`) and ``report.html`` into ``out_dir``.
-    ``log(message)`` is told what is being written. Returns every path written."""
+    """PNG plots, per-case GIF/MP4 (``video`` in :data:`VIDEO_CHOICES`) and ``report.html`` into ``out_dir``;
+    ``exaggerate`` multiplies the drawn tilt from the velocity in the animations. ``log(message)`` is told what
+    is being written. Returns every path written."""
     from .plotting import plot_reentry
     from .viz import ffmpeg_executable, reentry_scene, write_animation
 
@@ -164,6 +166,8 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
         raise ValueError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
     if n_frames < 2:
         raise ValueError(f"n_frames must be at least 2, got {n_frames}")
+    if not (math.isfinite(exaggerate) and 1.0 <= exaggerate <= 100.0):
+        raise ValueError(f"exaggerate must be between 1 and 100, got {exaggerate}")
     say = log or (lambda _m: None)
     out = pathlib.Path(out_dir)
     rs = list(results)
@@ -177,29 +181,76 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     for r in rs:
         if want_gif or want_mp4:
             say(f"animation {r.case}")
-            written += write_animation(reentry_scene(r, n_frames=n_frames),
+            written += write_animation(reentry_scene(r, n_frames=n_frames, exaggerate=exaggerate),
                                        gif=out / f"{_stem(r.case)}.gif" if want_gif else None,
                                        mp4=out / f"{_stem(r.case)}.mp4" if want_mp4 else None)
     if report:
         say("report.html")
-        written.append(reentry_report(rs, out / "report.html", pngs, n_frames=n_frames,
+        written.append(reentry_report(rs, out / "report.html", pngs, n_frames=n_frames, exaggerate=exaggerate,
                                       files=[p for p in written if p.suffix in (".gif", ".mp4")]))
     return written
 
 
+def result_kind(path: str | pathlib.Path) -> str:
+    """"attitude" or "reentry" for a Parquet file written by quatdyn (ValueError otherwise)."""
+    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+
+    p = pathlib.Path(path)
+    try:
+        meta = pq.read_schema(p).metadata or {}
+    except (OSError, ValueError) as e:
+        raise ValueError(f"cannot read {p} as Parquet: {e}") from None
+    kind = meta.get(b"quatdyn.kind", b"").decode()
+    if kind == "attitude":
+        return kind
+    if b"quatdyn.units" in meta:
+        return "reentry"
+    raise ValueError(f"{p} is not a quatdyn result (no quatdyn metadata)")
+
+
+def write_attitude_views(result: "AttitudeResult", out_dir: str | pathlib.Path, inertia: Any = None,
+                         video: str = "auto", n_frames: int = 150, title: str = "quatdyn attitude simulation",
+                         log: Callable[[str], Any] | None = None) -> list[pathlib.Path]:
+    """``attitude.png``, the GIF/MP4 of the body in the reference frame and ``report.html`` into ``out_dir``."""
+    from .plotting import plot_attitude
+    from .viz import attitude_scene, ffmpeg_executable, write_animation
+
+    if video not in VIDEO_CHOICES:
+        raise ValueError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
+    if n_frames < 2:
+        raise ValueError(f"n_frames must be at least 2, got {n_frames}")
+    say = log or (lambda _m: None)
+    out = pathlib.Path(out_dir)
+    say("plots")
+    written = [plot_attitude(result, out / "attitude.png", title=title)]
+    want_mp4 = video in ("mp4", "all") or (video == "auto" and ffmpeg_executable() is not None)
+    if video != "none":
+        say("animation")
+        written += write_animation(attitude_scene(result, inertia, n_frames, title=title),
+                                   gif=out / "attitude.gif" if video in ("gif", "all", "auto") else None,
+                                   mp4=out / "attitude.mp4" if want_mp4 else None)
+    say("report.html")
+    written.append(attitude_report(result, out / "report.html", inertia, title, n_frames, png=written[0]))
+    return written
+
+
 def attitude_report(result: "AttitudeResult", path: str | pathlib.Path, inertia: Any = None,
-                    title: str = "quatdyn attitude simulation", n_frames: int = 150) -> pathlib.Path:
+                    title: str = "quatdyn attitude simulation", n_frames: int = 150,
+                    png: pathlib.Path | None = None) -> pathlib.Path:
     """A self-contained HTML page for an attitude-only simulation: the quaternion, ‖q‖ − 1, energy and
-    momentum-error plot and the body (a box with the inertia's proportions) animated in the reference frame."""
+    momentum-error plot (``png`` if already drawn) and the body (a box with the inertia's proportions) animated
+    in the reference frame."""
     import tempfile
 
     from .plotting import plot_attitude
     from .viz import attitude_scene, plotly_animation
 
     path = pathlib.Path(path)
-    with tempfile.TemporaryDirectory() as tmp:
-        png = plot_attitude(result, pathlib.Path(tmp) / "attitude.png", title=title)
+    if png is not None:
         img = _png(png, "attitude")
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            img = _png(plot_attitude(result, pathlib.Path(tmp) / "attitude.png", title=title), "attitude")
     q = np.asarray(result.q)
     e = np.asarray(result.energy)
     h = np.asarray(result.momentum_ref)

@@ -29,6 +29,7 @@ __all__ = [
     "Scene",
     "attitude_scene",
     "box_mesh",
+    "exaggerate_swing",
     "ffmpeg_executable",
     "plotly_animation",
     "reentry_scene",
@@ -157,21 +158,44 @@ def _vehicle_of(result: "EntryResult") -> "VehicleProperties":
     return rt.vehicle(None, rt.Scenario(result.scenario))
 
 
-def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = None, n_frames: int = 150) -> Scene:
-    """The cone in the velocity frame w for a re-entry result (vehicle geometry from its scenario)."""
+def exaggerate_swing(r_wb: Rotation, factor: float) -> Rotation:
+    """R_wb with the tilt of x_b away from x_w (the swing, angle α_t) multiplied by ``factor`` and the rotation
+    about x_b (the twist) kept: R = R_swing·R_twist, R_swing the shortest rotation taking x_w to x_b."""
+    if factor == 1.0:
+        return r_wb
+    x_b = np.asarray(r_wb.as_matrix())[:, :, 0]
+    axis = np.cross([1.0, 0.0, 0.0], x_b)
+    s = np.linalg.norm(axis, axis=1)
+    alpha = np.arctan2(s, x_b[:, 0])
+    unit = np.where(s[:, None] > 0, axis / np.where(s > 0, s, 1.0)[:, None], 0.0)  # 0° branch: no swing
+    swing = Rotation.from_rotvec(unit * alpha[:, None])
+    twist = swing.inv() * r_wb
+    return Rotation.from_rotvec(unit * np.minimum(factor * alpha, math.pi)[:, None]) * twist
+
+
+def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = None, n_frames: int = 150,
+                  exaggerate: float = 1.0) -> Scene:
+    """The cone in the velocity frame w for a re-entry result (vehicle geometry from its scenario).
+    ``exaggerate`` > 1 multiplies the drawn angle between x_b and the velocity (the title says so; the captions
+    keep the true α_t) so a coning of tenths of a degree can be seen."""
+    if not (math.isfinite(exaggerate) and 1.0 <= exaggerate <= 100.0):
+        raise ValueError(f"exaggerate must be between 1 and 100, got {exaggerate}")
     if len(result) < 2:
         raise ValueError("the result has fewer than two samples; nothing to animate")
     v = vehicle if vehicle is not None else _vehicle_of(result)
     verts, tris = sphere_cone_mesh(math.radians(v.half_angle_deg), v.base_radius, v.nose_radius, v.length)
     verts = verts - v.cg_b
-    r_wb = velocity_frame_attitude(result)
+    r_wb = exaggerate_swing(velocity_frame_attitude(result), float(exaggerate))
     t = result["t"]
     frames = _frame_indices(t, n_frames)
     nose_w = np.asarray(r_wb.apply(-v.cg_b))
     h, speed, alpha = result["altitude"], result["speed"], result["alpha_total"]
     captions = [f"t = {t[i]:6.2f} s   h = {h[i] / 1e3:6.1f} km   V = {speed[i]:5.0f} m/s   "
                 f"α_t = {alpha[i]:5.2f}°" for i in frames]
-    return Scene(title=f"{result.case}: cone in the velocity frame w", frame_name="w", t=t, frames=frames,
+    title = f"{result.case}: cone in the velocity frame w"
+    if exaggerate != 1.0:
+        title += f" (tilt from v_air drawn ×{exaggerate:g})"
+    return Scene(title=title, frame_name="w", t=t, frames=frames,
                  r_db=r_wb, vertices_b=verts, triangles=tris,
                  axis_lengths=(-float(v.cg_b[0]) + 0.2 * v.length, 2.2 * v.base_radius, 2.2 * v.base_radius),
                  arrow_d=np.tile([1.0, 0.0, 0.0], (len(frames), 1)), arrow_label="v_air", trail_d=nose_w,
@@ -225,6 +249,16 @@ def ffmpeg_executable() -> str | None:
 
 
 _BODY_COLORS = ("#d62728", "#2ca02c", "#1f77b4")
+_BODY_RGB = np.array([0.69, 0.72, 0.76])
+_LIGHT = np.array([0.3, -0.5, -0.8]) / np.linalg.norm([0.3, -0.5, -0.8])  # from above (−z), front-left
+
+
+def _shade(tri: F64) -> F64:
+    """Lambert shading per triangle, light fixed in the display frame: RGBA (M, 4)."""
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+    k = 0.45 + 0.55 * np.abs(n @ _LIGHT)  # two-sided: the base disk faces away from the cone
+    return np.column_stack([np.clip(k[:, None] * _BODY_RGB, 0, 1), np.full(len(k), 0.75)])
 
 
 def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: str | pathlib.Path | None = None,
@@ -266,13 +300,21 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
     ax.set_zlabel(f"z_{f} (m)" if len(f) == 1 else "z (m)")
     fig.suptitle(scene.title, fontsize=11)
     caption = fig.text(0.5, 0.015, "", ha="center", family="monospace", fontsize=9)
-    body = Poly3DCollection([], facecolor="#b0b7c3", edgecolor="#4a5160", linewidth=0.2, alpha=0.9)
+    body = Poly3DCollection([], edgecolor="none")
     ax.add_collection3d(body)
     axes_lines = [ax.plot([], [], [], color=c, lw=2.2, label=n)[0]
                   for c, n in zip(_BODY_COLORS, ("x_b", "y_b", "z_b"))]
     arrow_line = ax.plot([], [], [], color="k", lw=1.6, ls="--", label=scene.arrow_label)[0]
     trail_line = ax.plot([], [], [], color="#ff7f0e", lw=1.0, label="nose path since last frame")[0]
     ax.legend(loc="upper left", fontsize=8)
+    # Blitting: the axes, ticks, legend and title are drawn once; each frame restores them and draws only what
+    # moves (text layout was 80 % of a full redraw). Lines first, then the translucent body over them, as
+    # Axes3D.draw orders lines and collections: the axes inside the body show through it.
+    moving = [*axes_lines, arrow_line, trail_line, body]
+    for art in (*moving, caption):
+        art.set_animated(True)
+    fig.canvas.draw()
+    background = fig.canvas.copy_from_bbox(fig.bbox)  # type: ignore[attr-defined]
     proc = None
     if mp4 is not None:
         assert ffmpeg is not None
@@ -286,7 +328,9 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
     try:
         for k in range(len(scene.frames)):
             v = scene.vertices(k)
-            body.set_verts(v[scene.triangles])
+            tri = v[scene.triangles]
+            body.set_verts(tri)
+            body.set_facecolor(_shade(tri))
             for line, axis in zip(axes_lines, scene.body_axes(k)):
                 line.set_data_3d([0.0, axis[0]], [0.0, axis[1]], [0.0, axis[2]])
             a = scene.arrow_d[k] * 0.98 * e
@@ -294,7 +338,11 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
             tr = scene.trail(k)
             trail_line.set_data_3d(tr[:, 0], tr[:, 1], tr[:, 2])
             caption.set_text(scene.captions[k])
-            fig.canvas.draw()
+            fig.canvas.restore_region(background)  # type: ignore[attr-defined]
+            body.do_3d_projection()
+            for art in moving:
+                ax.draw_artist(art)
+            fig.draw_artist(caption)
             rgb = np.asarray(fig.canvas.buffer_rgba())[..., :3]  # type: ignore[attr-defined]
             if proc is not None:
                 assert proc.stdin is not None

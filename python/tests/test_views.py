@@ -55,6 +55,17 @@ def test_velocity_frame_reproduces_the_runs_angle_of_attack(results: list[rt.Ent
         assert np.max(np.abs(v_b - expect)) < 1e-9, r.case
 
 
+@pytest.mark.parametrize("k", [1.0, 3.0, 10.0])
+def test_exaggerated_tilt_keeps_the_wind_plane(results: list[rt.EntryResult], k: float) -> None:
+    # drawn ×k: the angle between x_b and v_air is k·α_t (capped at 180°) and the wind-plane angle φ_α in body
+    # axes (the run's column) is unchanged
+    r = results[1]
+    v_b = viz.exaggerate_swing(viz.velocity_frame_attitude(r), k).apply(np.array([1.0, 0.0, 0.0]), inverse=True)
+    a, p = np.radians(np.minimum(k * r["alpha_total"], 180.0)), np.radians(r["alpha_plane"])
+    expect = np.column_stack([np.cos(a), np.sin(a) * np.sin(p), np.sin(a) * np.cos(p)])
+    assert np.max(np.abs(v_b - expect)) < 1e-9
+
+
 def test_sphere_cone_mesh_is_closed_and_has_the_solid_volume() -> None:
     v = rt.vehicle("warhead")
     th = math.radians(v.half_angle_deg)
@@ -114,6 +125,23 @@ def test_attitude_plot_and_report(tmp_path: pathlib.Path) -> None:
     half = np.ptp(scene.vertices_b, axis=0) / 2
     moments = np.array([half[1] ** 2 + half[2] ** 2, half[0] ** 2 + half[2] ** 2, half[0] ** 2 + half[1] ** 2])
     assert moments / moments[0] == pytest.approx(j / j[0], rel=1e-12)
+
+
+def test_attitude_result_round_trip_and_view(tmp_path: pathlib.Path) -> None:
+    j = np.diag([2.0, 3.0, 4.0]) + 0.1 * (np.ones((3, 3)) - np.eye(3))
+    res = dynamics.simulate_attitude(j, [0.9, 0.1, 0.3, 0.2], [0.3, 1.0, -0.2], (0.0, 20.0),
+                                     t_eval=np.linspace(0, 20, 401))
+    path = res.to_parquet(tmp_path / "spin.parquet", inertia=j)
+    back, inertia = dynamics.read_attitude_result(path)
+    assert np.array_equal(back.q, res.q) and np.array_equal(back.momentum_ref, res.momentum_ref)
+    assert np.array_equal(inertia, j) and back.n_steps == res.n_steps
+    with pytest.raises(ValueError, match="not a re-entry result"):
+        rt.read_result(path)
+    assert main(["view", str(path), "--frames", "6", "--video", "gif"]) == 0
+    view = tmp_path / "spin_view"
+    assert {p.name for p in view.iterdir()} == {"attitude.png", "attitude.gif", "report.html"}
+    assert Image.open(view / "attitude.gif").n_frames == 6
+    assert main(["view", str(path), str(path)]) == 2  # one attitude result at a time
 
 
 def test_gif_animates(views: list[pathlib.Path]) -> None:
@@ -258,6 +286,8 @@ def test_bad_inputs_name_the_problem(results: list[rt.EntryResult], tmp_path: pa
         viz.write_animation(viz.reentry_scene(results[0], n_frames=3), gif=tmp_path / "a.gif", size_px=(641, 480))
     with pytest.raises(ValueError, match="give a gif"):
         viz.write_animation(viz.reentry_scene(results[0], n_frames=3))
+    with pytest.raises(ValueError, match="exaggerate must be"):
+        viz.reentry_scene(results[0], exaggerate=0.5)
     with pytest.raises(ValueError, match="no results"):
         report.reentry_report([], tmp_path / "r.html")
     import pyarrow as pa
