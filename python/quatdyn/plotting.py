@@ -152,9 +152,12 @@ def _p_speed_time(ax: Any, rs: Sequence[Any], colors: Sequence[str]) -> None:
 
 def _p_speed_altitude(ax: Any, rs: Sequence[Any], colors: Sequence[str]) -> None:
     for r, c in zip(rs, colors):
-        ax.plot(_km(r["speed"]), _km(r["altitude"]), color=c, lw=1.6, label=r.case)
+        # the run as a broad translucent band, the law as a thin dashed line on top: both stay visible where
+        # they agree
+        ax.plot(_km(r["speed"]), _km(r["altitude"]), color=c, lw=3.0, alpha=0.45, label=r.case)
         h, v, label = _allen_eggers(r)
-        ax.plot(_km(v), _km(h), color=c, lw=1.0, ls="--", label=f"{label} ({r.case})" if len(rs) > 1 else label)
+        ax.plot(_km(v), _km(h), color=c, lw=1.0, ls="--", zorder=3,
+                label=f"{label} ({r.case})" if len(rs) > 1 else label)
     ax.set(xlabel="air-relative speed (km/s)", ylabel="altitude (km)", title="speed vs altitude")
 
 
@@ -203,16 +206,24 @@ def _p_transverse(ax: Any, rs: Sequence[Any], colors: Sequence[str]) -> None:
 def _p_frequencies(ax: Any, rs: Sequence[Any], colors: Sequence[str]) -> None:
     import numpy as np
 
+    positive = False
     for r, c in zip(rs, colors):
         h = _km(r["altitude"])
-        ax.plot(np.abs(r["p"]) / (2 * math.pi), h, color=c, lw=1.2, label=f"spin |p|/2π ({r.case})")
-        ax.plot(r["pitch_frequency"], h, color=c, lw=1.2, ls="--", label=f"pitch natural frequency ({r.case})")
+        spin, pitch = np.abs(r["p"]) / (2 * math.pi), r["pitch_frequency"]
+        positive = positive or bool(np.any(spin > 0) or np.any(pitch > 0))
+        # log axis: zeros (no spin, no static stability) are left out rather than drawn at −∞
+        ax.plot(np.where(spin > 0, spin, np.nan), h, color=c, lw=1.2, label=f"spin |p|/2π ({r.case})")
+        ax.plot(np.where(pitch > 0, pitch, np.nan), h, color=c, lw=1.2, ls="--",
+                label=f"pitch natural frequency ({r.case})")
         hr = r.summary.get("roll_resonance_altitude", float("nan"))
         if np.isfinite(hr):
             i = int(np.argmin(np.abs(r["altitude"] - hr)))
             ax.plot(abs(r["p"][i]) / (2 * math.pi), hr / 1e3, "o", color=c, ms=7, mfc="none", mew=1.5,
                     label=f"roll resonance {hr / 1e3:.1f} km ({r.case})")
-    ax.set_xscale("log")
+    if positive:
+        ax.set_xscale("log")
+    else:
+        ax.text(0.5, 0.5, "no spin and no pitch stiffness in this run", transform=ax.transAxes, ha="center")
     ax.set(xlabel="frequency (Hz)", ylabel="altitude (km)", title="spin vs pitch frequency")
 
 
@@ -232,7 +243,7 @@ def _p_rosette(ax: Any, r: Any, color: str) -> None:
     seg = np.stack([np.column_stack([u[:-1], v[:-1]]), np.column_stack([u[1:], v[1:]])], axis=1)
     lc = LineCollection(seg, array=_km(r["altitude"][:-1]), cmap="viridis", lw=0.6)  # type: ignore[arg-type]
     ax.add_collection(lc)
-    lim = max(float(np.max(alpha)) * 1.05, 1e-3)
+    lim = max(float(np.max(alpha)) * 1.05, 0.01)
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)
     ax.set_aspect("equal")

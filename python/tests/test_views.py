@@ -113,6 +113,30 @@ def test_png_plots_are_real_images(views: list[pathlib.Path], results: list[rt.E
         assert ncolors > 50, (p.name, ncolors)  # lines, text and antialiasing, not a flat image
 
 
+def test_every_panel_has_units_title_and_legend(results: list[rt.EntryResult], tmp_path: pathlib.Path,
+                                               monkeypatch: pytest.MonkeyPatch) -> None:
+    from quatdyn import plotting
+
+    seen = []
+    real_save = plotting._save
+
+    def capture(fig: object, path: pathlib.Path, dpi: int = 100) -> pathlib.Path:
+        for ax in fig.axes:  # type: ignore[attr-defined]
+            if ax.axison and ax.get_label() != "<colorbar>":
+                seen.append((path.name, ax.get_title(), ax.get_xlabel(), ax.get_ylabel(), ax.get_legend()))
+        return real_save(fig, path, dpi)
+
+    monkeypatch.setattr(plotting, "_save", capture)
+    plotting.plot_reentry(results, tmp_path)
+    # 10 overlaid panels and one rosette per case, then 11 panels per dashboard
+    assert len(seen) == 10 + len(results) + 11 * len(results)
+    unit = re.compile(r"\((deg|km|km/s|g|kPa|rad/s|Hz|s)\)")
+    for name, title, xlabel, ylabel, legend in seen:
+        assert title, name
+        assert unit.search(xlabel) and unit.search(ylabel), (name, title, xlabel, ylabel)
+        assert legend is not None or title.startswith("nose rosette"), (name, title)
+
+
 def test_attitude_plot_and_report(tmp_path: pathlib.Path) -> None:
     j = np.array([2.0, 3.0, 4.0])
     res = dynamics.simulate_attitude(j, [1, 0, 0, 0], [0.1, 1.5, 0.05], (0.0, 30.0), t_eval=np.linspace(0, 30, 601))
