@@ -233,13 +233,11 @@ def _p_rosette(ax: Any, r: Any, color: str) -> None:
     import numpy as np
     from matplotlib.collections import LineCollection
 
-    from .viz import velocity_frame_attitude
+    from .viz import nose_rosette_deg, velocity_frame_attitude
 
-    x_b_w = np.asarray(velocity_frame_attitude(r).as_matrix())[:, :, 0]
-    alpha = np.degrees(np.arccos(np.clip(x_b_w[:, 0], -1.0, 1.0)))
-    lateral = np.hypot(x_b_w[:, 1], x_b_w[:, 2])
-    scale = np.where(lateral > 0, alpha / np.where(lateral > 0, lateral, 1.0), 0.0)
-    u, v = x_b_w[:, 1] * scale, -x_b_w[:, 2] * scale
+    uv = nose_rosette_deg(velocity_frame_attitude(r))
+    u, v = uv[:, 0], uv[:, 1]
+    alpha = np.hypot(u, v)
     seg = np.stack([np.column_stack([u[:-1], v[:-1]]), np.column_stack([u[1:], v[1:]])], axis=1)
     lc = LineCollection(seg, array=_km(r["altitude"][:-1]), cmap="viridis", lw=0.6)  # type: ignore[arg-type]
     ax.add_collection(lc)

@@ -168,9 +168,17 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
         raise ValueError(f"n_frames must be at least 2, got {n_frames}")
     if not (math.isfinite(exaggerate) and 1.0 <= exaggerate <= 100.0):
         raise ValueError(f"exaggerate must be between 1 and 100, got {exaggerate}")
+    from .plotting import _pyplot
+    from .viz import _plotly_go
+
+    _pyplot()  # missing plotting libraries fail here, before anything is written
+    if report:
+        _plotly_go()
     say = log or (lambda _m: None)
     out = pathlib.Path(out_dir)
     rs = list(results)
+    if not rs:
+        raise ValueError("no results to plot")
     say("plots")
     pngs = plot_reentry(rs, out)
     written: list[pathlib.Path] = list(pngs)

@@ -30,6 +30,7 @@ __all__ = [
     "attitude_scene",
     "box_mesh",
     "exaggerate_swing",
+    "nose_rosette_deg",
     "ffmpeg_executable",
     "plotly_animation",
     "reentry_scene",
@@ -53,6 +54,16 @@ def velocity_frame_attitude(result: "EntryResult") -> Rotation:
     r_nw = Rotation.from_euler("ZYX", np.column_stack([deg(result["heading"]), deg(result["flight_path_angle"]),
                                                         np.zeros(len(result))]))
     return r_nw.inv() * r_nb
+
+
+def nose_rosette_deg(r_wb: Rotation) -> F64:
+    """x_b on the unit sphere about the velocity in azimuthal equidistant projection (N, 2) in degrees: the
+    distance from the centre is α_t, first column toward +y_w, second toward −z_w (up)."""
+    x_b_w = np.asarray(r_wb.as_matrix())[:, :, 0]
+    lateral = np.hypot(x_b_w[:, 1], x_b_w[:, 2])
+    alpha = np.degrees(np.arctan2(lateral, x_b_w[:, 0]))
+    scale = np.where(lateral > 0, alpha / np.where(lateral > 0, lateral, 1.0), 0.0)  # 0° branch: the centre
+    return np.column_stack([x_b_w[:, 1] * scale, -x_b_w[:, 2] * scale])
 
 
 def sphere_cone_mesh(half_angle: float, base_radius: float, nose_radius: float, length: float,
@@ -107,7 +118,9 @@ class Scene:
     """What an animation shows, sampled at the frames: the body mesh (about the CG, body axes) turned by
     ``r_db`` (body → display frame) at each ``frame`` index of ``t``; ``arrow_d`` a unit vector per frame in the
     display frame (velocity, or angular momentum) named ``arrow_label``; ``trail_d`` the nose/axis tip at every
-    sample (display frame) so a frame can show the path since the previous one; ``captions`` per frame."""
+    sample (display frame) so a frame can show the path since the previous one; ``captions`` per frame;
+    ``rosette_deg`` (re-entry) the nose direction about the velocity per sample (:func:`nose_rosette_deg`), drawn
+    as an inset that scales itself so a coning of hundredths of a degree is seen."""
 
     title: str
     frame_name: str
@@ -122,6 +135,7 @@ class Scene:
     trail_d: F64
     captions: list[str]
     extent: float
+    rosette_deg: F64 | None = None
 
     def vertices(self, k: int) -> F64:
         """Mesh vertices at frame k in the display frame (m about the CG)."""
@@ -132,12 +146,24 @@ class Scene:
         body, so they stay visible)."""
         return np.asarray(self.r_db[int(self.frames[k])].as_matrix()).T * np.asarray(self.axis_lengths)[:, None]
 
-    def trail(self, k: int, max_points: int = 200) -> F64:
-        """Tip path from the previous frame to frame k (every sample, thinned to ``max_points``)."""
+    def _since_last(self, k: int, max_points: int) -> NDArray[np.int64]:
         i0 = int(self.frames[k - 1]) if k > 0 else int(self.frames[0])
         i1 = int(self.frames[k])
-        idx = np.unique(np.linspace(i0, i1, min(max_points, i1 - i0 + 1)).round().astype(np.int64))
-        return self.trail_d[idx]
+        return np.unique(np.linspace(i0, i1, min(max_points, i1 - i0 + 1)).round().astype(np.int64))
+
+    def trail(self, k: int, max_points: int = 200) -> F64:
+        """Tip path from the previous frame to frame k (every sample, thinned to ``max_points``)."""
+        return self.trail_d[self._since_last(k, max_points)]
+
+    def rosette(self, k: int, max_points: int = 400) -> tuple[F64, float]:
+        """The nose direction (deg, right +y_w, up −z_w) from the previous frame to frame k, and a half-width
+        for the inset's axes that holds it (at least 0.01°, rounded up to 1, 2 or 5 × 10ⁿ)."""
+        if self.rosette_deg is None:
+            raise ValueError("this scene has no rosette")
+        pts = self.rosette_deg[self._since_last(k, max_points)]
+        m = max(float(np.max(np.abs(pts))) * 1.15, 0.01)
+        decade = 10.0 ** math.floor(math.log10(m))
+        return pts, next(c * decade for c in (1.0, 2.0, 5.0, 10.0) if c * decade >= m)
 
 
 def _frame_indices(t: F64, n_frames: int) -> NDArray[np.int64]:
@@ -185,7 +211,8 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
     v = vehicle if vehicle is not None else _vehicle_of(result)
     verts, tris = sphere_cone_mesh(math.radians(v.half_angle_deg), v.base_radius, v.nose_radius, v.length)
     verts = verts - v.cg_b
-    r_wb = exaggerate_swing(velocity_frame_attitude(result), float(exaggerate))
+    r_true = velocity_frame_attitude(result)
+    r_wb = exaggerate_swing(r_true, float(exaggerate))
     t = result["t"]
     frames = _frame_indices(t, n_frames)
     nose_w = np.asarray(r_wb.apply(-v.cg_b))
@@ -199,7 +226,7 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
                  r_db=r_wb, vertices_b=verts, triangles=tris,
                  axis_lengths=(-float(v.cg_b[0]) + 0.2 * v.length, 2.2 * v.base_radius, 2.2 * v.base_radius),
                  arrow_d=np.tile([1.0, 0.0, 0.0], (len(frames), 1)), arrow_label="v_air", trail_d=nose_w,
-                 captions=captions, extent=0.8 * v.length)
+                 captions=captions, extent=0.8 * v.length, rosette_deg=nose_rosette_deg(r_true))
 
 
 def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int = 150,
@@ -287,7 +314,8 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
 
     dpi = 80
     fig = plt.figure(figsize=(w_px / dpi, h_px / dpi), dpi=dpi)
-    ax = fig.add_axes((0.0, 0.04, 1.0, 0.88), projection="3d")
+    wide = scene.rosette_deg is None
+    ax = fig.add_axes((0.0, 0.04, 1.0 if wide else 0.72, 0.88), projection="3d")
     e = scene.extent
     ax.set_xlim(-e, e)
     ax.set_ylim(-e, e)
@@ -311,6 +339,21 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
     # moves (text layout was 80 % of a full redraw). Lines first, then the translucent body over them, as
     # Axes3D.draw orders lines and collections: the axes inside the body show through it.
     moving = [*axes_lines, arrow_line, trail_line, body]
+    inset = None
+    if scene.rosette_deg is not None:
+        from matplotlib.ticker import MaxNLocator
+
+        inset = fig.add_axes((0.77, 0.3, 0.21, 0.3))
+        inset.set_aspect("equal")
+        inset.tick_params(labelsize=7)
+        inset.xaxis.set_major_locator(MaxNLocator(4, symmetric=True))
+        inset.yaxis.set_major_locator(MaxNLocator(4, symmetric=True))
+        inset.set_title("nose about v_air, deg\n(true; right +y_w, up −z_w)", fontsize=7.5)
+        inset.axhline(0, color="0.8", lw=0.5)
+        inset.axvline(0, color="0.8", lw=0.5)
+        rosette_line = inset.plot([], [], color="#ff7f0e", lw=0.8)[0]
+        rosette_dot = inset.plot([], [], "o", color="#d62728", ms=3)[0]
+        inset.set_animated(True)
     for art in (*moving, caption):
         art.set_animated(True)
     fig.canvas.draw()
@@ -343,6 +386,13 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
             for art in moving:
                 ax.draw_artist(art)
             fig.draw_artist(caption)
+            if inset is not None:
+                pts, lim = scene.rosette(k)
+                rosette_line.set_data(pts[:, 0], pts[:, 1])
+                rosette_dot.set_data(pts[-1:, 0], pts[-1:, 1])
+                inset.set_xlim(-lim, lim)
+                inset.set_ylim(-lim, lim)
+                fig.draw_artist(inset)
             rgb = np.asarray(fig.canvas.buffer_rgba())[..., :3]  # type: ignore[attr-defined]
             if proc is not None:
                 assert proc.stdin is not None
@@ -378,7 +428,8 @@ def _plotly_go() -> Any:
 
 def plotly_animation(scene: Scene) -> Any:
     """An interactive plotly figure of the scene: the mesh, body axes, arrow and the tip's path since the
-    previous frame, with play/pause buttons and a time slider; drag to rotate, scroll to zoom."""
+    previous frame (re-entry: and the nose-direction inset), with play/pause buttons and a time slider; drag to
+    rotate, scroll to zoom."""
     go = _plotly_go()
     e = scene.extent
     tri = scene.triangles
@@ -404,12 +455,39 @@ def plotly_animation(scene: Scene) -> Any:
         for p, (line, name) in zip(lines, styles):
             out.append(go.Scatter3d(**xyz(p), mode="lines", line=line, name=name) if first
                        else go.Scatter3d(**xyz(p)))
+        if rosette:
+            pts = np.asarray(scene.rosette(k)[0], dtype=np.float32)
+            if first:
+                out.append(go.Scatter(x=pts[:, 0], y=pts[:, 1], mode="lines", line={"color": "#ff7f0e", "width": 1.5},
+                                      name="nose about v_air (deg)", xaxis="x", yaxis="y", showlegend=False))
+                out.append(go.Scatter(x=pts[-1:, 0], y=pts[-1:, 1], mode="markers", marker={"color": "#d62728"},
+                                      xaxis="x", yaxis="y", showlegend=False, name="nose now"))
+            else:
+                out += [go.Scatter(x=pts[:, 0], y=pts[:, 1]), go.Scatter(x=pts[-1:, 0], y=pts[-1:, 1])]
         return out
 
+    def frame_layout(k: int) -> dict[str, Any]:
+        lay: dict[str, Any] = {"title": {"text": f"{scene.title}<br><sub>{scene.captions[k]}</sub>"}}
+        if rosette:
+            lim = scene.rosette(k)[1]
+            lay["xaxis"] = {"range": [-lim, lim]}
+            lay["yaxis"] = {"range": [-lim, lim]}
+        return lay
+
+    rosette = scene.rosette_deg is not None
+    n_traces = 8 if rosette else 6
     names = [f"{scene.t[i]:.3f}" for i in scene.frames]
-    frames = [go.Frame(data=traces(k, False), name=names[k], traces=list(range(6)),
-                       layout={"title": {"text": f"{scene.title}<br><sub>{scene.captions[k]}</sub>"}})
+    frames = [go.Frame(data=traces(k, False), name=names[k], traces=list(range(n_traces)), layout=frame_layout(k))
               for k in range(len(scene.frames))]
+    inset: dict[str, Any] = {}
+    if rosette:
+        # the inset scales itself per frame so coning of hundredths of a degree is seen
+        lim0 = scene.rosette(0)[1]
+        inset = {"xaxis": {"domain": [0.8, 0.98], "range": [-lim0, lim0], "zeroline": True, "title":
+                           {"text": "nose about v_air (deg)<br>right +y_w, up −z_w", "font": {"size": 11}}},
+                 "yaxis": {"domain": [0.25, 0.75], "range": [-lim0, lim0], "scaleanchor": "x", "zeroline": True},
+                 "legend": {"x": 0.8, "y": 1.0, "xanchor": "left"}}
+    scene_domain = {"x": [0.0, 0.76] if rosette else [0.0, 1.0], "y": [0.0, 1.0]}
     f = scene.frame_name
     lab = (lambda c: f"{c}_{f} (m)") if len(f) == 1 else (lambda c: f"{c} (m)")
     play = {"frame": {"duration": 66, "redraw": True}, "fromcurrent": True, "transition": {"duration": 0}}
@@ -420,8 +498,9 @@ def plotly_animation(scene: Scene) -> Any:
             scene={"xaxis": {"range": [-e, e], "title": {"text": lab("x")}},
                    "yaxis": {"range": [-e, e], "title": {"text": lab("y")}},
                    "zaxis": {"range": [e, -e], "title": {"text": lab("z")}},
-                   "aspectmode": "cube", "camera": {"eye": {"x": 1.3, "y": -1.5, "z": -0.7},
-                                                    "up": {"x": 0, "y": 0, "z": -1}}},
+                   "aspectmode": "cube", "domain": scene_domain,
+                   "camera": {"eye": {"x": 1.3, "y": -1.5, "z": -0.7}, "up": {"x": 0, "y": 0, "z": -1}}},
+            **inset,
             height=680, margin={"l": 0, "r": 0, "t": 70, "b": 110}, uirevision="keep",
             updatemenus=[{"type": "buttons", "direction": "left", "x": 0.02, "y": -0.02, "xanchor": "left",
                           "yanchor": "top", "showactive": False,

@@ -53,6 +53,9 @@ def test_velocity_frame_reproduces_the_runs_angle_of_attack(results: list[rt.Ent
         a, p = np.radians(r["alpha_total"]), np.radians(r["alpha_plane"])
         expect = np.column_stack([np.cos(a), np.sin(a) * np.sin(p), np.sin(a) * np.cos(p)])
         assert np.max(np.abs(v_b - expect)) < 1e-9, r.case
+        # the rosette's distance from the centre is α_t (azimuthal equidistant)
+        uv = viz.nose_rosette_deg(viz.velocity_frame_attitude(r))
+        assert np.max(np.abs(np.hypot(uv[:, 0], uv[:, 1]) - r["alpha_total"])) < 1e-9
 
 
 @pytest.mark.parametrize("k", [1.0, 3.0, 10.0])
@@ -257,7 +260,7 @@ def test_report_in_headless_chromium(views: list[pathlib.Path], tmp_path: pathli
             page.goto(page_path.resolve().as_uri())
             page.wait_for_function(
                 "() => { const g = document.getElementById('anim-0');"
-                " return g && g._fullLayout && g._fullData && g._fullData.length === 6; }", timeout=60_000)
+                " return g && g._fullLayout && g._fullData && g._fullData.length === 8; }", timeout=60_000)
             gl = page.evaluate(
                 "() => [...document.querySelectorAll('#anim-0 canvas')].map(c => {"
                 " const ctx = c.getContext('webgl') || c.getContext('webgl2');"
