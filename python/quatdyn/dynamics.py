@@ -351,14 +351,10 @@ def read_attitude_result(path: Any) -> tuple[AttitudeResult, F64 | None]:
     import json
     import pathlib
 
-    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+    from ._files import read_parquet
 
     p = pathlib.Path(path)
-    try:
-        table = pq.read_table(p)
-    except (OSError, ValueError) as e:
-        raise ValueError(f"cannot read {p} as Parquet: {e}") from None
-    meta = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+    table, meta = read_parquet(p)
     if meta.get("quatdyn.kind") != "attitude":
         raise ValueError(f"{p} is not a quatdyn attitude result (no quatdyn.kind = attitude metadata)")
     missing = [n for n, _, _ in ATTITUDE_COLUMNS if n not in table.column_names]

@@ -293,14 +293,10 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
 
 def read_result(path: str | pathlib.Path) -> EntryResult:
     """Reads a result written by :meth:`EntryResult.to_parquet` back (columns, units, summary, scenario)."""
-    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+    from ._files import read_parquet
 
     p = pathlib.Path(path)
-    try:
-        table = pq.read_table(p)
-    except (OSError, ValueError) as e:
-        raise ValueError(f"cannot read {p} as Parquet: {e}") from None
-    meta = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+    table, meta = read_parquet(p)
     if "quatdyn.units" not in meta:
         raise ValueError(f"{p} is not a quatdyn result (no quatdyn metadata)")
     if meta.get("quatdyn.kind", "reentry") != "reentry":
