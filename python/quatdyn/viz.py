@@ -231,30 +231,37 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
 
 def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int = 150,
                    title: str = "attitude") -> Scene:
-    """A box with the inertia's proportions (the uniform box with the same principal moments) turned by the
-    integrated q (body → reference); the arrow is the angular momentum direction in the reference frame."""
+    """A box with the inertia's proportions (the uniform box with the same principal moments, along the
+    principal axes) turned by the integrated q (body → reference); the arrow is the angular momentum direction
+    in the reference frame. Without ``inertia`` a 1 × 0.7 × 0.4 box along the body axes."""
     from .dynamics import _inertia
 
     q = np.asarray(result.q)
     r = Rotation.from_quat(q / np.linalg.norm(q, axis=1, keepdims=True), scalar_first=True)
+    r_bp = np.eye(3)
     if inertia is None:
         half = np.array([0.5, 0.35, 0.2])
     else:
-        j = np.diag(_inertia(inertia))
+        # uniform box 2a × 2b × 2c: I1 = m(b² + c²)/3 and cyclic, so a² ∝ I2 + I3 − I1
+        j, r_bp = np.linalg.eigh(_inertia(inertia))
+        if np.linalg.det(r_bp) < 0:
+            r_bp[:, 2] = -r_bp[:, 2]
         sq = np.maximum(np.array([j[1] + j[2] - j[0], j[0] + j[2] - j[1], j[0] + j[1] - j[2]]), 1e-12 * j.max())
         half = np.sqrt(sq) / np.sqrt(sq).max() * 0.5
-    verts, tris = box_mesh(half)
+    box, tris = box_mesh(half)
+    verts = box @ r_bp.T
     t = np.asarray(result.t)
     frames = _frame_indices(t, n_frames)
     h = np.asarray(result.momentum_ref)
     hn = np.linalg.norm(h, axis=1, keepdims=True)
     arrow = np.where(hn > 0, h / np.where(hn > 0, hn, 1.0), np.array([0.0, 0.0, 1.0]))[frames]
-    tip = np.asarray(r.apply(np.array([half[0], 0.0, 0.0])))
+    tip = np.asarray(r.apply(r_bp[:, 0] * half[0]))  # end of the minor-moment axis
     w = np.asarray(result.omega_b)
     captions = [f"t = {t[i]:7.2f} s   |ω| = {np.linalg.norm(w[i]):.3f} rad/s" for i in frames]
+    reach = float(np.max(np.linalg.norm(verts, axis=1)))
     return Scene(title=title, frame_name="reference", t=t, frames=frames, r_db=r, vertices_b=verts,
-                 triangles=tris, axis_lengths=(half[0] + 0.3, half[1] + 0.3, half[2] + 0.3), arrow_d=arrow, arrow_label="H", trail_d=tip, captions=captions,
-                 extent=0.85)
+                 triangles=tris, axis_lengths=(reach + 0.2, reach + 0.2, reach + 0.2), arrow_d=arrow,
+                 arrow_label="H", trail_d=tip, captions=captions, extent=reach + 0.3)
 
 
 def ffmpeg_executable() -> str | None:

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from quatdyn import dynamics, reentry as rt, report, viz
+from quatdyn import Rotation, dynamics, reentry as rt, report, viz
 from quatdyn.cli import main
 from quatdyn.plotting import REENTRY_FIGURES, _allen_eggers, plot_attitude
 
@@ -147,11 +147,13 @@ def test_attitude_plot_and_report(tmp_path: pathlib.Path) -> None:
     assert w >= 600 and 0.01 < ink < 0.6 and ncolors > 50
     page = report.attitude_report(res, tmp_path / "att.html", inertia=j, n_frames=10).read_text()
     assert "data:image/png;base64," in page and 'id="anim-0"' in page
-    scene = viz.attitude_scene(res, j, n_frames=10)
-    # the drawn box has the proportions of the uniform box with these principal moments: I_x ∝ b² + c²
-    half = np.ptp(scene.vertices_b, axis=0) / 2
-    moments = np.array([half[1] ** 2 + half[2] ** 2, half[0] ** 2 + half[2] ** 2, half[0] ** 2 + half[1] ** 2])
-    assert moments / moments[0] == pytest.approx(j / j[0], rel=1e-12)
+    # the drawn box has the inertia of a uniform box with these moments: its vertices' second moments
+    # (8 point masses at the corners of a box give the same ratios as the solid box) ∝ the inertia tensor
+    rot = Rotation.from_rotvec([0.3, -0.5, 0.8]).as_matrix()
+    for inertia in (np.diag(j), rot @ np.diag(j) @ rot.T):
+        v = viz.attitude_scene(res, inertia, n_frames=10).vertices_b
+        tensor = np.trace(v.T @ v) * np.eye(3) - v.T @ v
+        assert tensor / tensor[0, 0] == pytest.approx(inertia / inertia[0, 0], abs=1e-12)
 
 
 def test_attitude_result_round_trip_and_view(tmp_path: pathlib.Path) -> None:
