@@ -105,10 +105,12 @@ def _reentry(args: argparse.Namespace) -> int:
 
 def _views(results: list[Any], out: pathlib.Path, args: argparse.Namespace, console: Any) -> pathlib.Path:
     """Plots, animations and report.html for ``results`` into ``out`` (a rich Console prints the progress)."""
+    from rich.markup import escape
+
     from .report import write_reentry_views
 
     written = write_reentry_views(results, out, video=args.video, n_frames=args.frames, exaggerate=args.exaggerate,
-                                  log=lambda m: console.print(f"[dim]writing {m}[/dim]"))
+                                  log=lambda m: console.print(f"[dim]{escape(m)}[/dim]"))
     for p in written:
         console.print(f"  wrote {p}")
     report = written[-1]
@@ -134,6 +136,8 @@ def _view(args: argparse.Namespace) -> int:
 
     from . import reentry as rt
 
+    from rich.markup import escape
+
     from .report import result_kind, write_attitude_views
 
     _check_view_options(args)
@@ -151,7 +155,7 @@ def _view(args: argparse.Namespace) -> int:
 
         res, inertia = read_attitude_result(paths[0])
         written = write_attitude_views(res, out, inertia, video=args.video, n_frames=args.frames,
-                                       title=paths[0].stem, log=lambda m: console.print(f"[dim]writing {m}[/dim]"))
+                                       title=paths[0].stem, log=lambda m: console.print(f"[dim]{escape(m)}[/dim]"))
         for p in written:
             console.print(f"  wrote {p}")
         report = written[-1]

@@ -179,7 +179,7 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     rs = list(results)
     if not rs:
         raise ValueError("no results to plot")
-    say("plots")
+    say("writing plots")
     pngs = plot_reentry(rs, out)
     written: list[pathlib.Path] = list(pngs)
     want_mp4 = video in ("mp4", "all") or (video == "auto" and ffmpeg_executable() is not None)
@@ -188,12 +188,12 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
         say("no ffmpeg found: MP4 skipped (apt install ffmpeg, or pip install 'quatdyn[video]')")
     for r in rs:
         if want_gif or want_mp4:
-            say(f"animation {r.case}")
+            say(f"writing animation {r.case}")
             written += write_animation(reentry_scene(r, n_frames=n_frames, exaggerate=exaggerate),
                                        gif=out / f"{_stem(r.case)}.gif" if want_gif else None,
                                        mp4=out / f"{_stem(r.case)}.mp4" if want_mp4 else None)
     if report:
-        say("report.html")
+        say("writing report.html")
         written.append(reentry_report(rs, out / "report.html", pngs, n_frames=n_frames, exaggerate=exaggerate,
                                       files=[p for p in written if p.suffix in (".gif", ".mp4")]))
     return written
@@ -229,15 +229,15 @@ def write_attitude_views(result: "AttitudeResult", out_dir: str | pathlib.Path, 
         raise ValueError(f"n_frames must be at least 2, got {n_frames}")
     say = log or (lambda _m: None)
     out = pathlib.Path(out_dir)
-    say("plots")
+    say("writing plots")
     written = [plot_attitude(result, out / "attitude.png", title=title)]
     want_mp4 = video in ("mp4", "all") or (video == "auto" and ffmpeg_executable() is not None)
     if video != "none":
-        say("animation")
+        say("writing animation")
         written += write_animation(attitude_scene(result, inertia, n_frames, title=title),
                                    gif=out / "attitude.gif" if video in ("gif", "all", "auto") else None,
                                    mp4=out / "attitude.mp4" if want_mp4 else None)
-    say("report.html")
+    say("writing report.html")
     written.append(attitude_report(result, out / "report.html", inertia, title, n_frames, png=written[0]))
     return written
 

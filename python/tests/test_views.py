@@ -325,3 +325,27 @@ def test_bad_inputs_name_the_problem(results: list[rt.EntryResult], tmp_path: pa
     pq.write_table(pa.table({"t": [0.0, 1.0]}), tmp_path / "foreign.parquet")
     assert main(["view", str(tmp_path / "foreign.parquet")]) == 2
     assert not list(tmp_path.glob("*.gif"))
+
+
+def test_reentry_report_cli(tmp_path: pathlib.Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    scenario = tmp_path / "short.toml"
+    scenario.write_text('[stop]\ntime = "3 s"\n')
+    args = ["reentry", "--case", "window", "--scenario", str(scenario), "--out", str(tmp_path / "o"), "--report",
+            "--frames", "4", "--video", "gif", "--exaggerate", "5"]
+    assert main(args) == 0
+    out = tmp_path / "o"
+    assert (out / "report.html").stat().st_size > 1e6 and Image.open(out / "window.gif").n_frames == 4
+    assert re.search(r"drawn (×|\\u00d7)5", (out / "report.html").read_text(encoding="utf-8"))  # JSON-escaped
+
+    # a missing plotting library is reported before anything runs or is written
+    def no_plotly() -> None:
+        raise ImportError("the interactive animation and report need plotly: pip install 'quatdyn[plot]'")
+
+    monkeypatch.setattr(viz, "_plotly_go", no_plotly)
+    base = ["reentry", "--case", "window", "--scenario", str(scenario), "--report"]
+    assert main([*base, "--out", str(tmp_path / "p")]) == 2
+    assert not (tmp_path / "p").exists()
+    monkeypatch.undo()
+    assert main([*base, "--out", str(tmp_path / "q"), "--frames", "1"]) == 2
+    assert main([*base, "--out", str(tmp_path / "q"), "--exaggerate", "0"]) == 2
+    assert not (tmp_path / "q").exists()
