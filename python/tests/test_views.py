@@ -260,14 +260,16 @@ def test_report_in_headless_chromium(views: list[pathlib.Path], tmp_path: pathli
             errors: list[str] = []
             page.on("pageerror", lambda e: errors.append(str(e)))
             page.goto(page_path.resolve().as_uri())
+            n_cases = len(rt.PRESETS)
             page.wait_for_function(
-                "() => { const g = document.getElementById('anim-0');"
-                " return g && g._fullLayout && g._fullData && g._fullData.length === 8; }", timeout=60_000)
-            gl = page.evaluate(
-                "() => [...document.querySelectorAll('#anim-0 canvas')].map(c => {"
-                " const ctx = c.getContext('webgl') || c.getContext('webgl2');"
-                " return [c.width, c.height, !!ctx && !ctx.isContextLost()]; })")
-            assert any(w > 300 and h > 300 and ok for w, h, ok in gl), gl
+                f"() => [...Array({n_cases}).keys()].every(k => {{ const g = document.getElementById('anim-' + k);"
+                " return g && g._fullLayout && g._fullData && g._fullData.length === 8; })", timeout=60_000)
+            for k in range(n_cases):
+                gl = page.evaluate(
+                    f"() => [...document.querySelectorAll('#anim-{k} canvas')].map(c => {{"
+                    " const ctx = c.getContext('webgl') || c.getContext('webgl2');"
+                    " return [c.width, c.height, !!ctx && !ctx.isContextLost()]; })")
+                assert any(w > 300 and h > 300 and ok for w, h, ok in gl), (k, gl)
             assert page.locator("text=WebGL is not supported").count() == 0
             scene = page.locator("#anim-0")
             scene.scroll_into_view_if_needed()
@@ -292,6 +294,27 @@ def test_report_in_headless_chromium(views: list[pathlib.Path], tmp_path: pathli
             diff = np.asarray(Image.open(before).convert("RGB"), dtype=int) - np.asarray(
                 Image.open(after).convert("RGB"), dtype=int)
             assert np.mean(np.any(diff != 0, axis=2)) > 0.001  # the picture moved
+            # scrub: a click three quarters along the slider's rail jumps to that frame
+            rail = page.locator("#anim-0 .slider-rail-rect").bounding_box()
+            assert rail is not None
+            page.mouse.click(rail["x"] + 0.75 * rail["width"], rail["y"] + rail["height"] / 2)
+            page.wait_for_timeout(300)
+            n_frames = page.evaluate("() => document.getElementById('anim-0')._fullLayout.sliders[0].steps.length")
+            active = page.evaluate("() => document.getElementById('anim-0')._fullLayout.sliders[0].active")
+            assert abs(active - 0.75 * (n_frames - 1)) <= 1.5, (active, n_frames)
+            # rotate: dragging across the scene turns the camera
+            # the live camera (layout.scene.camera is written back only on relayout)
+            camera = "() => ({...document.getElementById('anim-0')._fullLayout.scene._scene.getCamera().eye})"
+            eye0 = page.evaluate(camera)
+            box = scene.bounding_box()
+            assert box is not None
+            page.mouse.move(box["x"] + 0.35 * box["width"], box["y"] + 0.45 * box["height"])
+            page.mouse.down()
+            page.mouse.move(box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"], steps=8)
+            page.mouse.up()
+            page.wait_for_timeout(300)
+            eye1 = page.evaluate(camera)
+            assert max(abs(eye1[c] - eye0[c]) for c in "xyz") > 0.05, (eye0, eye1)
             page.evaluate("() => window.scrollTo(0, 0)")
             page.screenshot(path=str(SCREENSHOT_DIR / "report.png"))
             shutil.copy(after, SCREENSHOT_DIR / "animation.png")
