@@ -308,13 +308,19 @@ def test_report_in_headless_chromium(views: list[pathlib.Path], tmp_path: pathli
             eye0 = page.evaluate(camera)
             box = scene.bounding_box()
             assert box is not None
-            page.mouse.move(box["x"] + 0.35 * box["width"], box["y"] + 0.45 * box["height"])
-            page.mouse.down()
-            page.mouse.move(box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"], steps=8)
-            page.mouse.up()
-            page.wait_for_timeout(300)
-            eye1 = page.evaluate(camera)
-            assert max(abs(eye1[c] - eye0[c]) for c in "xyz") > 0.05, (eye0, eye1)
+            moved = 0.0
+            for _ in range(3):  # a drag that starts while plotly is still busy with the scrub can be dropped
+                page.mouse.move(box["x"] + 0.3 * box["width"], box["y"] + 0.45 * box["height"])
+                page.wait_for_timeout(150)
+                page.mouse.down()
+                page.mouse.move(box["x"] + 0.5 * box["width"], box["y"] + 0.55 * box["height"], steps=20)
+                page.mouse.up()
+                page.wait_for_timeout(300)
+                eye1 = page.evaluate(camera)
+                moved = max(abs(eye1[c] - eye0[c]) for c in "xyz")
+                if moved > 0.05:
+                    break
+            assert moved > 0.05, (eye0, eye1)
             page.evaluate("() => window.scrollTo(0, 0)")
             page.screenshot(path=str(SCREENSHOT_DIR / "report.png"))
             shutil.copy(after, SCREENSHOT_DIR / "animation.png")
