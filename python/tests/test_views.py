@@ -11,11 +11,14 @@ import shutil
 
 import numpy as np
 import pytest
+from hypothesis import given, strategies as st
 from PIL import Image
 
 from quatdyn import Rotation, dynamics, reentry as rt, report, viz
 from quatdyn.cli import main
 from quatdyn.plotting import REENTRY_FIGURES, _allen_eggers, plot_attitude
+
+from strategies import quat_arrays
 
 ROOT = pathlib.Path(__file__).parents[2]
 FLAT_DRAG = (ROOT / "crates/quatdyn-sim/tests/data/allen_eggers.toml").read_text()
@@ -67,6 +70,27 @@ def test_exaggerated_tilt_keeps_the_wind_plane(results: list[rt.EntryResult], k:
     a, p = np.radians(np.minimum(k * r["alpha_total"], 180.0)), np.radians(r["alpha_plane"])
     expect = np.column_stack([np.cos(a), np.sin(a) * np.sin(p), np.sin(a) * np.cos(p)])
     assert np.max(np.abs(v_b - expect)) < 1e-9
+
+
+@given(q=quat_arrays(shapes=[(8,)]), k=st.floats(1.0, 100.0))
+def test_exaggerated_tilt_on_any_rotation(q: np.ndarray, k: float) -> None:
+    # adversarial rotations (0° and 180° tilts, tiny angles): tilt ×k capped at 180°, its azimuth about x_w and
+    # the wind-plane angle in body axes kept
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    r = Rotation.from_quat(q)
+    out = viz.exaggerate_swing(r, k)
+    x_b, x_b2 = r.as_matrix()[:, :, 0], out.as_matrix()[:, :, 0]
+    tilt = np.arctan2(np.hypot(x_b[:, 1], x_b[:, 2]), x_b[:, 0])
+    tilt2 = np.arctan2(np.hypot(x_b2[:, 1], x_b2[:, 2]), x_b2[:, 0])
+    assert np.allclose(tilt2, np.minimum(k * tilt, np.pi), atol=1e-9)
+    ok = (tilt > 1e-6) & (k * tilt < np.pi - 1e-6)  # the azimuth exists and the cap did not fold it
+    az = np.arctan2(x_b[ok, 2], x_b[ok, 1])
+    az2 = np.arctan2(x_b2[ok, 2], x_b2[ok, 1])
+    assert np.allclose(np.angle(np.exp(1j * (az2 - az))), 0.0, atol=1e-6)
+    v_b, v_b2 = r.apply([1.0, 0.0, 0.0], inverse=True), out.apply([1.0, 0.0, 0.0], inverse=True)
+    plane = np.arctan2(v_b[ok, 1], v_b[ok, 2])
+    plane2 = np.arctan2(v_b2[ok, 1], v_b2[ok, 2])
+    assert np.allclose(np.angle(np.exp(1j * (plane2 - plane))), 0.0, atol=1e-6)
 
 
 def test_sphere_cone_mesh_is_closed_and_has_the_solid_volume() -> None:
