@@ -300,8 +300,6 @@ def plot_reentry(results: Sequence[Any], out_dir: str | pathlib.Path, dashboards
     """PNG plots of re-entry results (:class:`quatdyn.reentry.EntryResult`): ``reentry_<figure>.png`` with every
     case overlaid (figures in :data:`REENTRY_FIGURES`), and with ``dashboards`` one ``<case>_dashboard.png`` of
     all panels per case. Returns the paths."""
-    import re
-
     plt = _pyplot()
     rs = list(results)
     if not rs:
@@ -335,6 +333,5 @@ def plot_reentry(results: Sequence[Any], out_dir: str | pathlib.Path, dashboards
             for ax in flat[len(names) + 1:]:
                 ax.axis("off")
             fig.suptitle(f"re-entry: {r.case} (ended by {r.stop_description})", fontsize=14)
-            stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", r.case).strip("._") or "vehicle"
-            paths.append(_save(fig, out / f"{stem}_dashboard.png", dpi=80))
+            paths.append(_save(fig, out / f"{r.file_stem}_dashboard.png", dpi=80))
     return paths

@@ -241,12 +241,17 @@ class EntryResult:
             np.savetxt(f, data, delimiter=",", fmt="%.17g")
         return p
 
+    @property
+    def file_stem(self) -> str:
+        """The case name as a file-name stem: anything but letters, digits, ``_ . -`` replaced by ``_``."""
+        return re.sub(r"[^A-Za-z0-9_.-]+", "_", self.case).strip("._") or "vehicle"
+
     def write(self, out_dir: str | pathlib.Path, formats: Iterable[str] = ("parquet", "csv")) -> list[pathlib.Path]:
         """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json`` (the case
         name with anything but letters, digits, ``_ . -`` replaced by ``_``)."""
         d = pathlib.Path(out_dir)
         d.mkdir(parents=True, exist_ok=True)
-        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", self.case).strip("._") or "vehicle"
+        stem = self.file_stem
         out = []
         formats = list(formats)
         for fmt in formats:

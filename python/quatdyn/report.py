@@ -12,7 +12,6 @@ import datetime
 import html
 import math
 import pathlib
-import re
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 import numpy as np
@@ -149,10 +148,6 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
     return path
 
 
-def _stem(case: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", case).strip("._") or "vehicle"
-
-
 def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib.Path, video: str = "auto",
                         n_frames: int = 150, report: bool = True, exaggerate: float = 1.0,
                         log: Callable[[str], Any] | None = None) -> list[pathlib.Path]:
@@ -190,8 +185,8 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
         if want_gif or want_mp4:
             say(f"writing animation {r.case}")
             written += write_animation(reentry_scene(r, n_frames=n_frames, exaggerate=exaggerate),
-                                       gif=out / f"{_stem(r.case)}.gif" if want_gif else None,
-                                       mp4=out / f"{_stem(r.case)}.mp4" if want_mp4 else None)
+                                       gif=out / f"{r.file_stem}.gif" if want_gif else None,
+                                       mp4=out / f"{r.file_stem}.mp4" if want_mp4 else None)
     if report:
         say("writing report.html")
         written.append(reentry_report(rs, out / "report.html", pngs, n_frames=n_frames, exaggerate=exaggerate,
