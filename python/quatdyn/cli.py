@@ -50,8 +50,10 @@ def _reentry(args: argparse.Namespace) -> int:
 
     from . import reentry as rt
 
-    if args.report:
-        _check_view_options(args)
+    if args.report:  # refuse before anything runs or is written
+        from .report import check_view_options
+
+        check_view_options(args.video, args.frames, args.exaggerate)
     scenario = rt.Scenario.from_file(args.scenario) if args.scenario else rt.Scenario()
     if args.show_scenario:
         case = None if args.case in (None, "all") else args.case
@@ -118,19 +120,6 @@ def _views(results: list[Any], out: pathlib.Path, args: argparse.Namespace, cons
     return report
 
 
-def _check_view_options(args: argparse.Namespace) -> None:
-    """Fails before any work when the pictures cannot be made: libraries missing, bad frame count or factor."""
-    from .plotting import _pyplot
-    from .viz import _plotly_go
-
-    _pyplot()
-    _plotly_go()
-    if args.frames < 2:
-        raise ValueError(f"--frames must be at least 2, got {args.frames}")
-    if not 1.0 <= args.exaggerate <= 100.0:
-        raise ValueError(f"--exaggerate must be between 1 and 100, got {args.exaggerate}")
-
-
 def _view(args: argparse.Namespace) -> int:
     from rich.console import Console
 
@@ -138,9 +127,9 @@ def _view(args: argparse.Namespace) -> int:
 
     from rich.markup import escape
 
-    from .report import result_kind, write_attitude_views
+    from .report import check_view_options, result_kind, write_attitude_views
 
-    _check_view_options(args)
+    check_view_options(args.video, args.frames, args.exaggerate)
     paths = [pathlib.Path(p) for p in args.results]
     for p in paths:
         if not p.is_file():

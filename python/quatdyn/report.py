@@ -10,7 +10,6 @@ from __future__ import annotations
 import base64
 import datetime
 import html
-import math
 import pathlib
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
@@ -20,8 +19,8 @@ if TYPE_CHECKING:
     from .dynamics import AttitudeResult
     from .reentry import EntryResult, VehicleProperties
 
-__all__ = ["VIDEO_CHOICES", "attitude_report", "reentry_report", "result_kind", "write_attitude_views",
-           "write_reentry_views"]
+__all__ = ["VIDEO_CHOICES", "attitude_report", "check_view_options", "reentry_report", "result_kind",
+           "write_attitude_views", "write_reentry_views"]
 
 #: ``video`` choices: GIF always and MP4 when ffmpeg is found ("auto"), only one, or none.
 VIDEO_CHOICES = ("auto", "gif", "mp4", "all", "none")
@@ -155,20 +154,9 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     ``exaggerate`` multiplies the drawn tilt from the velocity in the animations. ``log(message)`` is told what
     is being written. Returns every path written."""
     from .plotting import plot_reentry
-    from .viz import ffmpeg_executable, reentry_scene, write_animation
+    from .viz import reentry_scene, write_animation
 
-    if video not in VIDEO_CHOICES:
-        raise ValueError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
-    if n_frames < 2:
-        raise ValueError(f"n_frames must be at least 2, got {n_frames}")
-    if not (math.isfinite(exaggerate) and 1.0 <= exaggerate <= 100.0):
-        raise ValueError(f"exaggerate must be between 1 and 100, got {exaggerate}")
-    from .plotting import _pyplot
-    from .viz import _plotly_go
-
-    _pyplot()  # missing plotting libraries fail here, before anything is written
-    if report:
-        _plotly_go()
+    check_view_options(video, n_frames, exaggerate, report)
     say = log or (lambda _m: None)
     out = pathlib.Path(out_dir)
     rs = list(results)
@@ -177,10 +165,7 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     say("writing plots")
     pngs = plot_reentry(rs, out)
     written: list[pathlib.Path] = list(pngs)
-    want_mp4 = video in ("mp4", "all") or (video == "auto" and ffmpeg_executable() is not None)
-    want_gif = video in ("gif", "all", "auto")
-    if video == "auto" and not want_mp4:
-        say("no ffmpeg found: MP4 skipped (apt install ffmpeg, or pip install 'quatdyn[video]')")
+    want_gif, want_mp4 = _video_targets(video, say)
     for r in rs:
         if want_gif or want_mp4:
             say(f"writing animation {r.case}")
@@ -192,6 +177,32 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
         written.append(reentry_report(rs, out / "report.html", pngs, n_frames=n_frames, exaggerate=exaggerate,
                                       files=[p for p in written if p.suffix in (".gif", ".mp4")]))
     return written
+
+
+def check_view_options(video: str, n_frames: int, exaggerate: float = 1.0, report: bool = True) -> None:
+    """Fails before any work when the pictures cannot be made: an unknown ``video`` choice, fewer than two
+    frames, an exaggeration outside 1–100, matplotlib missing (or plotly, for the report)."""
+    from .plotting import _pyplot
+    from .viz import _check_exaggerate, _check_frames, _plotly_go
+
+    if video not in VIDEO_CHOICES:
+        raise ValueError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
+    _check_frames(n_frames)
+    _check_exaggerate(exaggerate)
+    _pyplot()
+    if report:
+        _plotly_go()
+
+
+def _video_targets(video: str, say: Callable[[str], Any]) -> tuple[bool, bool]:
+    """(write a GIF, write an MP4) for a ``video`` choice; "auto" writes the MP4 only when ffmpeg is found."""
+    from .viz import ffmpeg_executable
+
+    gif = video in ("gif", "all", "auto")
+    mp4 = video in ("mp4", "all") or (video == "auto" and ffmpeg_executable() is not None)
+    if video == "auto" and not mp4:
+        say("no ffmpeg found: MP4 skipped (apt install ffmpeg, or pip install 'quatdyn[video]')")
+    return gif, mp4
 
 
 def result_kind(path: str | pathlib.Path) -> str:
@@ -216,21 +227,18 @@ def write_attitude_views(result: "AttitudeResult", out_dir: str | pathlib.Path, 
                          log: Callable[[str], Any] | None = None) -> list[pathlib.Path]:
     """``attitude.png``, the GIF/MP4 of the body in the reference frame and ``report.html`` into ``out_dir``."""
     from .plotting import plot_attitude
-    from .viz import attitude_scene, ffmpeg_executable, write_animation
+    from .viz import attitude_scene, write_animation
 
-    if video not in VIDEO_CHOICES:
-        raise ValueError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
-    if n_frames < 2:
-        raise ValueError(f"n_frames must be at least 2, got {n_frames}")
+    check_view_options(video, n_frames)
     say = log or (lambda _m: None)
     out = pathlib.Path(out_dir)
     say("writing plots")
     written = [plot_attitude(result, out / "attitude.png", title=title)]
-    want_mp4 = video in ("mp4", "all") or (video == "auto" and ffmpeg_executable() is not None)
-    if video != "none":
+    want_gif, want_mp4 = _video_targets(video, say)
+    if want_gif or want_mp4:
         say("writing animation")
         written += write_animation(attitude_scene(result, inertia, n_frames, title=title),
-                                   gif=out / "attitude.gif" if video in ("gif", "all", "auto") else None,
+                                   gif=out / "attitude.gif" if want_gif else None,
                                    mp4=out / "attitude.mp4" if want_mp4 else None)
     say("writing report.html")
     written.append(attitude_report(result, out / "report.html", inertia, title, n_frames, png=written[0]))

@@ -166,10 +166,19 @@ class Scene:
         return pts, next(c * decade for c in (1.0, 2.0, 5.0, 10.0) if c * decade >= m)
 
 
-def _frame_indices(t: F64, n_frames: int) -> NDArray[np.int64]:
-    """Indices of the samples nearest n_frames equally spaced times from t[0] to t[-1]."""
+def _check_frames(n_frames: int) -> None:
     if n_frames < 2:
         raise ValueError(f"n_frames must be at least 2, got {n_frames}")
+
+
+def _check_exaggerate(factor: float) -> None:
+    if not (math.isfinite(factor) and 1.0 <= factor <= 100.0):
+        raise ValueError(f"exaggerate must be between 1 and 100, got {factor}")
+
+
+def _frame_indices(t: F64, n_frames: int) -> NDArray[np.int64]:
+    """Indices of the samples nearest n_frames equally spaced times from t[0] to t[-1]."""
+    _check_frames(n_frames)
     times = np.linspace(t[0], t[-1], min(n_frames, len(t)))
     idx = np.clip(np.searchsorted(t, times), 0, len(t) - 1)
     return np.unique(idx)
@@ -204,8 +213,7 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
     """The cone in the velocity frame w for a re-entry result (vehicle geometry from its scenario).
     ``exaggerate`` > 1 multiplies the drawn angle between x_b and the velocity (the title says so; the captions
     keep the true α_t) so a coning of tenths of a degree can be seen."""
-    if not (math.isfinite(exaggerate) and 1.0 <= exaggerate <= 100.0):
-        raise ValueError(f"exaggerate must be between 1 and 100, got {exaggerate}")
+    _check_exaggerate(exaggerate)
     if len(result) < 2:
         raise ValueError("the result has fewer than two samples; nothing to animate")
     v = vehicle if vehicle is not None else _vehicle_of(result)
