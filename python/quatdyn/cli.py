@@ -106,13 +106,22 @@ def _reentry(args: argparse.Namespace) -> int:
 
 
 def _views(results: list[Any], out: pathlib.Path, args: argparse.Namespace, console: Any) -> pathlib.Path:
-    """Plots, animations and report.html for ``results`` into ``out`` (a rich Console prints the progress)."""
-    from rich.markup import escape
-
+    """Plots, animations and report.html for re-entry ``results`` into ``out``."""
     from .report import write_reentry_views
 
-    written = write_reentry_views(results, out, video=args.video, n_frames=args.frames, exaggerate=args.exaggerate,
-                                  log=lambda m: console.print(f"[dim]{escape(m)}[/dim]"))
+    return _listed(console, write_reentry_views(results, out, video=args.video, n_frames=args.frames,
+                                                exaggerate=args.exaggerate, log=_dim(console)))
+
+
+def _dim(console: Any) -> Any:
+    """A progress logger printing through a rich Console, its text taken literally."""
+    from rich.markup import escape
+
+    return lambda m: console.print(f"[dim]{escape(m)}[/dim]")
+
+
+def _listed(console: Any, written: list[pathlib.Path]) -> pathlib.Path:
+    """Prints the files written and the report's address (the last of them); returns the report."""
     for p in written:
         console.print(f"  wrote {p}")
     report = written[-1]
@@ -124,9 +133,6 @@ def _view(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from . import reentry as rt
-
-    from rich.markup import escape
-
     from .report import check_view_options, result_kind, write_attitude_views
 
     check_view_options(args.video, args.frames, args.exaggerate)
@@ -143,12 +149,8 @@ def _view(args: argparse.Namespace) -> int:
         from .dynamics import read_attitude_result
 
         res, inertia = read_attitude_result(paths[0])
-        written = write_attitude_views(res, out, inertia, video=args.video, n_frames=args.frames,
-                                       title=paths[0].stem, log=lambda m: console.print(f"[dim]{escape(m)}[/dim]"))
-        for p in written:
-            console.print(f"  wrote {p}")
-        report = written[-1]
-        console.print(f"report: {report.resolve().as_uri()}")
+        report = _listed(console, write_attitude_views(res, out, inertia, video=args.video, n_frames=args.frames,
+                                                       title=paths[0].stem, log=_dim(console)))
     else:
         report = _views([rt.read_result(p) for p in paths], out, args, console)
     if args.open:
