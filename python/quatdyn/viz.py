@@ -74,12 +74,9 @@ def sphere_cone_mesh(half_angle: float, base_radius: float, nose_radius: float, 
     The cap is the sphere of radius r_n centred at x = −r_n, tangent to the cone at x = −r_n(1 − sin θ_c),
     r = r_n cos θ_c (the geometry of quatdyn-sim's ``SphereCone``).
     """
-    s, c = math.sin(half_angle), math.cos(half_angle)
+    # the cap's meridian from the tip to the tangency, polar angle 0 … 90° − θ_c
     prof = [(-nose_radius * (1.0 - math.cos(b)), nose_radius * math.sin(b))
             for b in np.linspace(0.0, math.pi / 2 - half_angle, n_cap + 1)] if nose_radius > 0 else [(0.0, 0.0)]
-    x_t, r_t = -nose_radius * (1.0 - s), nose_radius * c
-    if prof[-1] != (x_t, r_t) and nose_radius > 0:
-        prof[-1] = (x_t, r_t)
     prof.append((-length, base_radius))
     phi = np.linspace(0.0, 2.0 * math.pi, n_azimuth, endpoint=False)
     verts = [(0.0, 0.0, 0.0)]
@@ -136,6 +133,10 @@ class Scene:
     captions: list[str]
     extent: float
     rosette_deg: F64 | None = None
+
+    def axis_label(self, axis: str) -> str:
+        """``x_w (m)`` for a one-letter frame name, else ``x (m)``."""
+        return f"{axis}_{self.frame_name} (m)" if len(self.frame_name) == 1 else f"{axis} (m)"
 
     def vertices(self, k: int) -> F64:
         """Mesh vertices at frame k in the display frame (m about the CG)."""
@@ -337,10 +338,9 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
     ax.set_zlim(e, -e)  # z toward local down drawn downward
     ax.set_box_aspect((1, 1, 1))
     ax.view_init(elev=18, azim=-58, vertical_axis="z")
-    f = scene.frame_name
-    ax.set_xlabel(f"x_{f} (m)" if len(f) == 1 else "x (m)")
-    ax.set_ylabel(f"y_{f} (m)" if len(f) == 1 else "y (m)")
-    ax.set_zlabel(f"z_{f} (m)" if len(f) == 1 else "z (m)")
+    ax.set_xlabel(scene.axis_label("x"))
+    ax.set_ylabel(scene.axis_label("y"))
+    ax.set_zlabel(scene.axis_label("z"))
     fig.suptitle(scene.title, fontsize=11)
     caption = fig.text(0.5, 0.015, "", ha="center", family="monospace", fontsize=9)
     body = Poly3DCollection([], edgecolor="none")
@@ -503,16 +503,14 @@ def plotly_animation(scene: Scene) -> Any:
                  "yaxis": {"domain": [0.25, 0.75], "range": [-lim0, lim0], "scaleanchor": "x", "zeroline": True},
                  "legend": {"x": 0.8, "y": 1.0, "xanchor": "left"}}
     scene_domain = {"x": [0.0, 0.76] if rosette else [0.0, 1.0], "y": [0.0, 1.0]}
-    f = scene.frame_name
-    lab = (lambda c: f"{c}_{f} (m)") if len(f) == 1 else (lambda c: f"{c} (m)")
     play = {"frame": {"duration": 66, "redraw": True}, "fromcurrent": True, "transition": {"duration": 0}}
     fig = go.Figure(
         data=traces(0, True), frames=frames,
         layout=go.Layout(
             title={"text": f"{scene.title}<br><sub>{scene.captions[0]}</sub>"},
-            scene={"xaxis": {"range": [-e, e], "title": {"text": lab("x")}},
-                   "yaxis": {"range": [-e, e], "title": {"text": lab("y")}},
-                   "zaxis": {"range": [e, -e], "title": {"text": lab("z")}},
+            scene={"xaxis": {"range": [-e, e], "title": {"text": scene.axis_label("x")}},
+                   "yaxis": {"range": [-e, e], "title": {"text": scene.axis_label("y")}},
+                   "zaxis": {"range": [e, -e], "title": {"text": scene.axis_label("z")}},
                    "aspectmode": "cube", "domain": scene_domain,
                    "camera": {"eye": {"x": 1.3, "y": -1.5, "z": -0.7}, "up": {"x": 0, "y": 0, "z": -1}}},
             **inset,
