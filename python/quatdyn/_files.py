@@ -1,9 +1,10 @@
-"""Reading the Parquet files quatdyn writes (re-entry and attitude results)."""
+"""The Parquet files quatdyn writes and reads (re-entry and attitude results): float64 columns carrying their
+unit and description, file metadata as str → str."""
 
 from __future__ import annotations
 
 import pathlib
-from typing import Any
+from typing import Any, Iterable
 
 
 def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
@@ -16,3 +17,17 @@ def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
     except (OSError, ValueError) as e:
         raise ValueError(f"cannot read {p} as Parquet: {e}") from None
     return table, {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+
+
+def write_parquet(path: str | pathlib.Path, columns: Iterable[tuple[str, str, str, Any]],
+                  metadata: dict[str, str]) -> pathlib.Path:
+    """Writes (name, unit, description, values) columns as float64 with the file ``metadata``."""
+    import pyarrow as pa  # type: ignore[import-untyped]
+    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+
+    cols = list(columns)
+    fields = [pa.field(n, pa.float64(), metadata={"unit": u, "description": d}) for n, u, d, _ in cols]
+    table = pa.Table.from_arrays([pa.array(v) for *_, v in cols], schema=pa.schema(fields, metadata=metadata))
+    p = pathlib.Path(path)
+    pq.write_table(table, p)
+    return p

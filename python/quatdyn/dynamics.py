@@ -11,6 +11,7 @@ they are called several times per step with the GIL held, so such runs are much 
 from __future__ import annotations
 
 import math
+import pathlib
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
@@ -305,17 +306,14 @@ class AttitudeResult:
     def q_norm_error(self) -> F64:
         return np.linalg.norm(self.q, axis=1) - 1.0
 
-    def to_parquet(self, path: Any, inertia: Any = None, name: str = "attitude") -> Any:
+    def to_parquet(self, path: Any, inertia: Any = None, name: str = "attitude") -> pathlib.Path:
         """Writes the run as Parquet (columns in :data:`ATTITUDE_COLUMNS`, units and conventions in the
         metadata, the inertia tensor when given) for ``quatdyn view``; returns the path."""
         import json
-        import pathlib
 
-        import pyarrow as pa  # type: ignore[import-untyped]
-        import pyarrow.parquet as pq  # type: ignore[import-untyped]
+        from ._files import write_parquet
 
         data = np.column_stack([self.t, self.q, self.omega_b, self.energy, self.momentum_ref])
-        fields = [pa.field(n, pa.float64(), metadata={"unit": u, "description": d}) for n, u, d in ATTITUDE_COLUMNS]
         meta = {"quatdyn.kind": "attitude", "quatdyn.case": name,
                 "quatdyn.units": json.dumps({n: u for n, u, _ in ATTITUDE_COLUMNS}),
                 "quatdyn.conventions": json.dumps({
@@ -325,12 +323,10 @@ class AttitudeResult:
                                                   "nfev": self.nfev})}
         if inertia is not None:
             meta["quatdyn.inertia_b"] = json.dumps(_inertia(inertia).tolist())
-        table = pa.Table.from_arrays([pa.array(np.ascontiguousarray(data[:, i])) for i in range(data.shape[1])],
-                                     schema=pa.schema(fields, metadata=meta))
         p = pathlib.Path(path)
         p.parent.mkdir(parents=True, exist_ok=True)
-        pq.write_table(table, p)
-        return p
+        return write_parquet(p, ((n, u, d, np.ascontiguousarray(data[:, i]))
+                                 for i, (n, u, d) in enumerate(ATTITUDE_COLUMNS)), meta)
 
 
 #: (name, unit, description) of the columns :meth:`AttitudeResult.to_parquet` writes.
@@ -349,7 +345,6 @@ ATTITUDE_COLUMNS: tuple[tuple[str, str, str], ...] = (
 def read_attitude_result(path: Any) -> tuple[AttitudeResult, F64 | None]:
     """Reads :meth:`AttitudeResult.to_parquet` back: the result and the inertia tensor (None if not saved)."""
     import json
-    import pathlib
 
     from ._files import read_parquet
 

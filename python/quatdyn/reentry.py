@@ -211,16 +211,10 @@ class EntryResult:
 
     def to_parquet(self, path: str | pathlib.Path) -> pathlib.Path:
         """Writes the time series as Parquet; units and descriptions are also on each field's metadata."""
-        import pyarrow as pa  # type: ignore[import-untyped]
-        import pyarrow.parquet as pq  # type: ignore[import-untyped]
+        from ._files import write_parquet
 
-        fields = [pa.field(n, pa.float64(), metadata={"unit": self.units[n], "description": self.descriptions[n]})
-                  for n in self.columns]
-        table = pa.Table.from_arrays([pa.array(self.columns[n]) for n in self.columns],
-                                     schema=pa.schema(fields, metadata=self.file_metadata()))
-        p = pathlib.Path(path)
-        pq.write_table(table, p)
-        return p
+        return write_parquet(path, ((n, self.units[n], self.descriptions[n], v) for n, v in self.columns.items()),
+                             self.file_metadata())
 
     def to_csv(self, path: str | pathlib.Path) -> pathlib.Path:
         """Writes the time series as CSV: '#'-comment header lines with the metadata, then a header row of
