@@ -75,6 +75,7 @@ reference:
 	$(REF_VENV)/bin/python tools/gen_dyn_reference.py
 	$(REF_VENV)/bin/python tools/gen_tableau.py
 	$(REF_VENV)/bin/python tools/gen_sim_reference.py
+	$(REF_VENV)/bin/python tools/gen_ussa76_reference.py
 
 clean:
 	$(CARGO) clean

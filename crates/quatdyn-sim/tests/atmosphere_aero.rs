@@ -61,18 +61,56 @@ fn ussa76_above_86_km_is_table_i() {
         assert!(rel(s.pressure, row["p"].as_f64().unwrap()) < 1e-9, "p at {z}");
         assert!(rel(s.density, row["rho"].as_f64().unwrap()) < 1e-9, "rho at {z}");
     }
-    // between the printed altitudes the table follows ussa1976's diffusion solution, which drifts from Table I
-    // by up to 6.5 % (at 600 km); the temperature is the defining profile, exactly as in ussa1976
+    // the temperature is the defining profile, exactly as in ussa1976
     for row in r["upper_ussa1976"].as_array().unwrap() {
         let z = row["z"].as_f64().unwrap();
-        let s = ussa76(z).unwrap();
-        assert!(rel(s.temperature, row["t"].as_f64().unwrap()) < 1e-6, "T at {z}");
-        assert!(rel(s.density, row["rho"].as_f64().unwrap()) < 0.07, "rho at {z}");
+        assert!(rel(ussa76(z).unwrap().temperature, row["t"].as_f64().unwrap()) < 1e-6, "T at {z}");
     }
     assert_eq!(ussa76(1.2e6).unwrap().density, 0.0);
     // continuity at the 86 km seam (below: layer equations; above: table)
     let (a, b) = (ussa76(85_999.9).unwrap(), ussa76(86_000.1).unwrap());
     assert!(rel(a.density, b.density) < 1e-4 && rel(a.pressure, b.pressure) < 1e-4);
+}
+
+/// Between the printed altitudes, against the standard's own equations integrated independently of the shipped
+/// table (tools/gen_ussa76_reference.py: the diffusion equations for N2, O, O2, Ar, He and the hydrogen flux
+/// solution, scipy DOP853).
+#[test]
+fn ussa76_between_table_i_altitudes_follows_the_standards_equations() {
+    let r: Value = serde_json::from_str(include_str!("data/ussa76_equations.json")).unwrap();
+    // the independent evaluation reproduces Table I: 5.0e-5 in p (printed to 5 digits), 2.9e-4 in ρ (4 digits,
+    // half a unit in the last is 4.4e-4), the order of the standard's own numerical integration
+    let mut oracle = [0.0f64; 2];
+    for row in r["table_i"].as_array().unwrap() {
+        let f = |k: &str| row[k].as_f64().unwrap();
+        oracle[0] = oracle[0].max(rel(f("p"), f("table_i_p")));
+        oracle[1] = oracle[1].max(rel(f("rho"), f("table_i_rho")));
+    }
+    assert!(oracle[0] < 1e-4 && oracle[1] < 5e-4, "equations vs Table I: {oracle:?}");
+    let mut worst = [0.0f64; 3];
+    let mut at = 0.0;
+    for row in r["between"].as_array().unwrap() {
+        let f = |k: &str| row[k].as_f64().unwrap();
+        let s = ussa76(f("z")).unwrap();
+        worst[0] = worst[0].max(rel(s.pressure, f("p")));
+        if rel(s.density, f("rho")) > worst[1] {
+            worst[1] = rel(s.density, f("rho"));
+            at = f("z");
+        }
+        worst[2] = worst[2].max(rel(s.temperature, f("t")));
+    }
+    println!(
+        "USSA76 86-1000 km between Table I altitudes vs the standard's equations ({} points): p {:.2e}, \
+         rho {:.2e} (worst at {:.0} km), T {:.1e}",
+        r["between"].as_array().unwrap().len(),
+        worst[0],
+        worst[1],
+        at / 1e3,
+        worst[2]
+    );
+    // measured 1.44e-3 (p) and 1.65e-3 (ρ, at 357 km, where the printed altitudes are 100 km apart)
+    assert!(worst[0] < 2e-3 && worst[1] < 2e-3, "{worst:?}");
+    assert!(worst[2] < 1e-12, "{worst:?}");
 }
 
 #[test]
