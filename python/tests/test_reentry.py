@@ -64,7 +64,7 @@ def test_vacuum_arc_matches_scipy_two_body() -> None:
     sol = solve_ivp(f, (0, t[-1]), y0, method="DOP853", rtol=1e-12, atol=1e-6, t_eval=t)
     err = np.max(np.linalg.norm(sol.y[:3].T - np.column_stack([res["x_i"], res["y_i"], res["z_i"]]), axis=1))
     print(f"vacuum arc vs scipy two-body: {err:.3e} m")
-    assert err < 1e-3, f"{err} m"
+    assert err < 2e-4, f"{err:.3e} m (measured 1.8e-5 m)"
     assert res.stopped_by == "altitude" and abs(res["altitude"][-1]) < 1e-3
 
 

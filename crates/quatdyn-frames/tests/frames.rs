@@ -164,6 +164,9 @@ fn time_scales_era_gmst_and_nutation_match_erfa() {
         assert!(dist(&q.rotate_vector(v), &mat_vec(&c, &v)) < 1e-15);
     }
     println!("GCRS→ITRS vs erfa: {worst_b:.4} mas (same 2000B model), {worst_a:.3} mas (IAU 2006/2000A c2t06a)");
+    // at the measured level (0.0217 and 0.696 mas): the differences are model truncations on fixed dates, not
+    // noise, so a small margin is the one that catches a changed term
+    assert!(worst_b < 0.03 && worst_a < 0.75, "{worst_b} mas, {worst_a} mas (measured 0.0217, 0.696)");
 }
 
 #[test]

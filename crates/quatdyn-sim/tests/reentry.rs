@@ -56,7 +56,8 @@ fn allen_eggers_ballistic_entry() {
         worst = worst.max((r[iv] - v).abs() / v);
     }
     println!("Allen-Eggers: V(h) worst relative error {worst:.2e}");
-    assert!(worst < 1e-4, "V(h) relative error {worst:.2e}");
+    // measured 9.5e-14 (DOP853 at the scenario's rtol 1e-12 on the exact exponential atmosphere)
+    assert!(worst < 1e-11, "V(h) relative error {worst:.2e} (measured 9.5e-14)");
     let (h_peak, n_peak) = refined_peak(&rows, col("axial_load"), ih);
     let a_peak = v_e * v_e * sg / (2.0 * E * h_s);
     let h_star = h_s * (rho0 * h_s / (beta * sg)).ln();
@@ -66,8 +67,10 @@ fn allen_eggers_ballistic_entry() {
         (n_peak * G0 - a_peak).abs() / a_peak,
         (h_peak - h_star).abs() / h_star
     );
-    assert!(((n_peak * G0) - a_peak).abs() / a_peak < 5e-3, "peak {} vs {a_peak}", n_peak * G0);
-    assert!((h_peak - h_star).abs() / h_star < 5e-3, "altitude {h_peak} vs {h_star}");
+    // measured 2.1e-11 and 8.7e-7 (the altitude from a parabola through 2 ms samples: 2 mm at 2.1 km)
+    let (e_peak, e_alt) = (((n_peak * G0) - a_peak).abs() / a_peak, (h_peak - h_star).abs() / h_star);
+    assert!(e_peak < 1e-9, "peak {} vs {a_peak} m/s²: {e_peak:.2e} (measured 2.1e-11)", n_peak * G0);
+    assert!(e_alt < 1e-5, "altitude {h_peak} vs {h_star} m: {e_alt:.2e} (measured 8.7e-7)");
 }
 
 /// A sharp 10° cone, uniform shell, no base, for closed-form Newtonian derivatives.
@@ -132,7 +135,9 @@ fn pitch_frequency_at_a_fixed_flight_condition() {
     assert!(ups.len() >= 8, "{} crossings", ups.len());
     let measured = TAU * (ups.len() - 1) as f64 / (ups.last().unwrap() - ups[0]);
     println!("pitch frequency: simulated {measured:.6} rad/s vs linear theory {omega:.6} rad/s");
-    assert!((measured - omega).abs() / omega < 0.02, "measured {measured} rad/s vs {omega} rad/s");
+    // measured 7.3e-5: the 1° oscillation is not quite linear (the frequency falls with amplitude as ~α²)
+    let e = (measured - omega).abs() / omega;
+    assert!(e < 1e-3, "measured {measured} rad/s vs {omega} rad/s: {e:.2e} (measured 7.3e-5)");
 }
 
 #[test]
@@ -183,7 +188,8 @@ fn tobak_allen_amplitude_law() {
         .filter(|&i| rows[i][ia] > rows[i - 1][ia] && rows[i][ia] >= rows[i + 1][ia])
         .filter(|&i| rows[i][ih] < 70e3 && rows[i][ih] > 25e3)
         .collect();
-    assert!(peaks.len() > 50, "{} peaks", peaks.len());
+    // 126 peaks measured: one per pitch period, so a change of frequency or of the trajectory shows here
+    assert!((120..=132).contains(&peaks.len()), "{} peaks (measured 126)", peaks.len());
     let i0 = peaks[0];
     let mut worst = 0.0f64;
     for &i in &peaks {
@@ -191,7 +197,9 @@ fn tobak_allen_amplitude_law() {
         worst = worst.max((rows[i][ia] - pred).abs() / pred);
     }
     println!("Tobak-Allen: {} peaks, worst relative envelope error {worst:.4}", peaks.len());
-    assert!(worst < 0.10, "worst relative envelope error {worst:.3}");
+    // measured 1.62 %: the WKB law's own error (coefficients vary within a period), not integration noise,
+    // so the margin is 1.5×
+    assert!(worst < 0.025, "worst relative envelope error {worst:.4} (measured 0.0162)");
     // the envelope does shrink by more than the damping-free law alone between 70 and 25 km
     let last = *peaks.last().unwrap();
     assert!(rows[last][ia] < 0.5 * rows[i0][ia]);
