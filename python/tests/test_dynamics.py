@@ -203,12 +203,22 @@ def _ground():
 
 
 def test_kinematics_accuracy_ranks_the_representations_and_plots(tmp_path):
-    res = dyn.kinematics_accuracy(t_end=120.0, dt=0.02)
+    # docs/dynamics.md's table (600 s of RK4 at 0.02 s against the closed form): 1.9e-9 / 1.9e-9 / 3.1e-8 /
+    # 2.2e-2 rad, constraint errors 4.3e-12 / 2.0e-11 / 7.8e-10, "17× more accurate than the DCM and 10⁷× more
+    # than Euler angles" — fixed-step and deterministic, so asserted to the printed digits
+    res = dyn.kinematics_accuracy(t_end=600.0, dt=0.02)
     q = np.max(res["quaternion"]["attitude_error"])
+    qs = np.max(res["quaternion_stabilized"]["attitude_error"])
     d = np.max(res["dcm"]["attitude_error"])
     e = np.nanmax(res["euler"]["attitude_error"])
-    assert q < d < e and q < 1e-9
-    assert np.max(np.abs(np.degrees(res["pitch"]))) > 89
+    print(f"max attitude errors: quaternion {q:.3e}, stabilized {qs:.3e}, DCM {d:.3e} ({d / q:.1f}×), "
+          f"Euler {e:.3e} ({e / q:.2e}×)")
+    two = lambda x: float(f"{x:.2g}")
+    assert (two(q), two(qs), two(d), two(e)) == (1.9e-9, 1.9e-9, 3.1e-8, 2.2e-2)
+    constraint = [abs(res[k]["constraint_error"][-1]) for k in ("quaternion", "quaternion_stabilized", "dcm")]
+    assert [two(c) for c in constraint] == [4.3e-12, 2.0e-11, 7.8e-10]
+    assert 16.5 <= d / q < 17.5 and 0.5e7 <= e / q < 5e7
+    assert np.max(np.abs(np.degrees(res["pitch"]))) > 89.7
     from quatdyn.plotting import plot_kinematics_accuracy
 
     png = plot_kinematics_accuracy(res, tmp_path / "acc.png")

@@ -41,6 +41,20 @@ def test_quat_matrix_rotvec_mrp(q):
     assert same_rotation(QR.from_quat(np.roll(q, 1, axis=-1), scalar_first=True).as_quat(), b.as_quat(), 1e-15)
 
 
+def euler_tolerance(r: SR, axes: np.ndarray, extrinsic: bool) -> np.ndarray:
+    """Allowed angle difference (rad) per rotation: 1e-13, plus 1e-15/δ near gimbal lock, where δ is the sine of
+    the middle angle's distance from lock. Lock is when the first axis lines up with the rotated last one
+    (R = R₁R₂R₃ intrinsic: n₁·R n₃ = ±1; extrinsic, R = R₃R₂R₁: n₃·R n₁ = ±1); there the split between the
+    first and third angle loses 1/δ of the quaternion's last-bit agreement. Measured over 10⁵ rotations of all
+    24 sequences: ≤ 1.8e-15 rad away from lock and err·δ ≤ 1.3e-16 near it, so both terms have a ≥ 8× margin.
+    Once both libraries snap to lock (δ below scipy's 1e-7 rad) the angles agree to the first term again."""
+    m = r.as_matrix().reshape(-1, 3, 3)
+    first, last = (axes[2], axes[0]) if extrinsic else (axes[0], axes[2])
+    c = np.einsum("i,nij,j->n", first, m, last)
+    delta = np.sqrt(np.maximum(0.0, 1.0 - c * c))
+    return 1e-13 + np.where(delta < 1e-7, 0.0, 1e-15 / np.maximum(delta, 1e-300))
+
+
 @given(quat_arrays(), st.sampled_from(SEQS), st.booleans())
 def test_euler_all_sequences(q, seq, degrees):
     a, b = pair(q)
@@ -53,8 +67,10 @@ def test_euler_all_sequences(q, seq, degrees):
     assert ea.shape == eb.shape
     assert (len(wa) > 0) == (len(wb) > 0), "gimbal-lock warning must match scipy's"
     scale = 180 / np.pi if degrees else 1.0
-    # near lock (offset 1e-7…1e-5 rad) the split of the free angle is ill-conditioned: 1e-12/offset amplification
-    np.testing.assert_allclose(wrap(ea / scale), wrap(eb / scale), atol=2e-6)
+    axes = np.eye(3)[["xyz".index(c) for c in seq.lower()]]
+    err = np.abs(wrap(ea / scale - eb / scale)).reshape(-1, 3)
+    tol = euler_tolerance(b, axes, extrinsic=seq.islower())
+    assert np.all(err <= tol[:, None]), f"{err.max(axis=1)} > {tol}"
     # the angles reproduce the rotation; at lock to the snapped ≤ 1e-7 rad offset of the middle angle
     back = QR.from_euler(seq, ea, degrees=degrees)
     assert np.all(back.approx_equal(a, atol=2e-7 if wa else 1e-10))
@@ -86,7 +102,9 @@ def test_davenport(q, order, seed):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         da, db = a.as_davenport(axes, order), b.as_davenport(axes, order)
-    np.testing.assert_allclose(wrap(da), wrap(db), atol=2e-6)
+    err = np.abs(wrap(da - db)).reshape(-1, 3)
+    tol = euler_tolerance(b, axes / np.linalg.norm(axes, axis=1, keepdims=True), extrinsic=order[0] == "e")
+    assert np.all(err <= tol[:, None]), f"{err.max(axis=1)} > {tol}"
     ang = rng.uniform(-3, 3, size=q.shape[:-1] + (3,))
     assert same_rotation(QR.from_davenport(axes, order, ang).as_quat(), SR.from_davenport(axes, order, ang).as_quat(), 1e-13)
 
