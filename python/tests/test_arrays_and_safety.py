@@ -5,6 +5,7 @@ import pickle
 import subprocess
 import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -78,23 +79,57 @@ def test_large_batches_use_threads_with_identical_results():
     assert qd._quatdyn.num_threads() >= 1
 
 
+def _python_progress_during(call) -> tuple[float, float]:
+    """Run `call` on this thread while another Python thread counts loop iterations; return (share of the call's
+    duration during which the other thread advanced, the call's duration in s). The share is measured in 20
+    slices of the call: a slice counts when the counter moved inside it."""
+    count = [0]
+    stop = threading.Event()
+    marks: list[tuple[float, int]] = []
+
+    def spin() -> None:
+        while not stop.is_set():
+            count[0] += 1
+
+    def sample() -> None:
+        # a third thread records (time, counter) every 1 ms; it needs the GIL too, so under a held GIL it stalls
+        while not stop.is_set():
+            marks.append((time.perf_counter(), count[0]))
+            time.sleep(0.001)
+
+    threads = [threading.Thread(target=spin), threading.Thread(target=sample)]
+    for t in threads:
+        t.start()
+    time.sleep(0.05)
+    t0 = time.perf_counter()
+    call()
+    t1 = time.perf_counter()
+    stop.set()
+    for t in threads:
+        t.join()
+    edges = np.linspace(t0, t1, 21)
+    ts = np.array([m[0] for m in marks])
+    cs = np.array([m[1] for m in marks])
+    moved = 0
+    for a, b in zip(edges[:-1], edges[1:]):
+        inside = cs[(ts >= a) & (ts < b)]
+        moved += int(inside.size >= 2 and inside[-1] > inside[0])
+    return moved / 20, t1 - t0
+
+
 def test_gil_is_released_during_batch_work():
+    # control: a call that holds the GIL throughout (CPython's list sort runs in C without releasing it) stops
+    # the other thread for its whole length, so the probe can tell held from released
+    data = np.random.default_rng(4).random(1_500_000).tolist()
+    held, t_held = _python_progress_during(lambda: sorted(data))
     q = np.random.default_rng(4).normal(size=(2_000_000, 4))
     r = Rotation.from_quat(q)
-    ticks = []
-    stop = threading.Event()
-
-    def spin():
-        while not stop.is_set():
-            ticks.append(1)
-
-    t = threading.Thread(target=spin)
-    t.start()
-    for _ in range(3):
-        r.as_matrix()
-    stop.set()
-    t.join()
-    assert len(ticks) > 100  # the Python thread ran while Rust worked
+    released, t_rust = _python_progress_during(lambda: [r.as_matrix() for _ in range(3)])
+    print(f"other thread advanced in {released:.0%} of a {t_rust * 1e3:.0f} ms batch call, "
+          f"{held:.0%} of a {t_held * 1e3:.0f} ms GIL-holding call")
+    assert t_held > 0.2 and t_rust > 0.1, (t_held, t_rust)
+    assert held <= 0.15, f"control: the GIL-holding call let the thread advance in {held:.0%} of its slices"
+    assert released >= 0.75, f"the thread advanced in only {released:.0%} of the call's slices: GIL held?"
 
 
 @pytest.mark.parametrize(
