@@ -9,6 +9,7 @@ import subprocess
 import sys
 
 import numpy as np
+from scipy.spatial.transform import Rotation as SR
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -137,9 +138,6 @@ def test_python_callbacks_torque_events_and_their_exceptions():
     b = dyn.simulate_attitude(j, [1, 0, 0, 0], [0, 0, 0], (0, 10), torque=lambda t, q, w: np.array([0, 0, 0.8]),
                               rtol=1e-12, atol=1e-14)
     assert a.omega_b[-1, 2] == pytest.approx(2.0, abs=1e-12) and b.omega_b[-1, 2] == pytest.approx(2.0, abs=1e-12)
-    # a torque fixed in the reference frame about z acts the same on a body spinning about z
-    c = dyn.simulate_attitude(j, [1, 0, 0, 0], [0, 0, 0], (0, 10), torque=[0, 0, 0.8], torque_frame="reference")
-    assert c.omega_b[-1, 2] == pytest.approx(2.0, abs=1e-9)
 
     def boom(t, q, w):
         raise RuntimeError("torque model failed")
@@ -264,3 +262,39 @@ def test_composition_laws_and_placement_round_trip(parts, q):
     assert np.allclose(back.inertia_cg_b, left.inertia_cg_b, atol=1e-12 * np.abs(left.inertia_cg_b).max())
     pa = there.principal_axes()
     assert np.allclose(pa.moments, left.principal_axes().moments, rtol=1e-10, atol=1e-12)
+
+
+def test_reference_frame_torque_where_body_and_reference_differ():
+    # A tumbling asymmetric body (full inertia tensor, tilted start) under a torque fixed in the reference frame.
+    # Oracles: the law dh_n/dt = τ_n, so h_n(t) = h_n(0) + τ_n t exactly whatever the body does; and scipy's
+    # solve_ivp (DOP853) on q̇ = ½ q ⊗ ω_b, I ω̇ = τ_b − ω × Iω with τ_b = R_nbᵀ τ_n from scipy's Rotation.
+    j = np.array([[2.0, 0.1, -0.2], [0.1, 3.0, 0.05], [-0.2, 0.05, 4.0]])
+    q0 = np.array([0.8, 0.3, -0.4, 0.33])
+    q0 /= np.linalg.norm(q0)
+    w0 = np.array([0.4, -1.1, 0.7])
+    tau_n = np.array([0.3, -0.2, 0.5])
+    t = np.linspace(0.0, 20.0, 81)
+    res = dyn.simulate_attitude(j, q0, w0, (0.0, 20.0), torque=tau_n, torque_frame="reference", rtol=1e-12,
+                                atol=1e-14, t_eval=t)
+    rot = SR.from_quat(res.q[:, [1, 2, 3, 0]])  # body → reference, scalar last for scipy
+    h_n = rot.apply(res.omega_b @ j.T)
+    h0 = SR.from_quat(q0[[1, 2, 3, 0]]).apply(j @ w0)
+    law = np.max(np.linalg.norm(h_n - (h0 + np.outer(t, tau_n)), axis=1))
+
+    def f(_t, y):
+        q, w = y[:4], y[4:]
+        tau_b = SR.from_quat(q[[1, 2, 3, 0]]).inv().apply(tau_n)
+        qw = np.array([-q[1:] @ w, *(q[0] * w + np.cross(q[1:], w))]) / 2
+        return np.concatenate([qw, np.linalg.solve(j, tau_b - np.cross(w, j @ w))])
+
+    sol = solve_ivp(f, (0.0, 20.0), np.concatenate([q0, w0]), method="DOP853", rtol=1e-12, atol=1e-14, t_eval=t)
+    dq = np.min([np.linalg.norm(res.q - sol.y[:4].T, axis=1), np.linalg.norm(res.q + sol.y[:4].T, axis=1)], axis=0)
+    dw = np.linalg.norm(res.omega_b - sol.y[4:].T, axis=1)
+    # the same components in body axes give another motion: the frames do differ here
+    body = dyn.simulate_attitude(j, q0, w0, (0.0, 20.0), torque=tau_n, rtol=1e-12, atol=1e-14, t_eval=t)
+    apart = np.max(np.linalg.norm(body.omega_b - res.omega_b, axis=1))
+    print(f"reference torque: h_n law {law:.1e} kg m²/s, vs scipy q {dq.max():.1e}, ω {dw.max():.1e} rad/s; "
+          f"body-frame torque ends {apart:.2f} rad/s away")
+    # measured 5.9e-11, 2.8e-12 and 3.0e-12
+    assert law < 1e-9 and dq.max() < 5e-11 and dw.max() < 5e-11
+    assert apart > 0.5

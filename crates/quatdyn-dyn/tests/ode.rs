@@ -3,7 +3,9 @@
 
 use std::f64::consts::PI;
 
-use quatdyn_dyn::attitude::{AttitudeOde, BodyTorque, DcmOde, EulerAngleOde, NoTorque, RigidBody, TorqueFn};
+use quatdyn_dyn::attitude::{
+    AttitudeOde, BodyTorque, DcmOde, EulerAngleOde, NoTorque, ReferenceTorque, RigidBody, TorqueFn,
+};
 use quatdyn_dyn::elliptic::{ellip_f, ellip_k, jacobi_sn_cn_dn};
 use quatdyn_dyn::ode::tableau::*;
 use quatdyn_dyn::ode::{single_step, solve, Event, Method, OdeSystem, Options};
@@ -275,6 +277,54 @@ fn constant_body_torque_spin_up_is_exact() {
     let q = UnitQuaternion::new_normalize(Quaternion::new(y[0], y[1], y[2], y[3])).unwrap();
     let expect = UnitQuaternion::about_axis(2, 0.5 * 0.8 * 100.0 / 4.0);
     assert!(q.angle_to(&expect) < 1e-10, "{}", q.angle_to(&expect));
+}
+
+#[test]
+fn reference_frame_torque_follows_the_inertial_momentum_law() {
+    // τ fixed in the reference frame n: dh_n/dt = τ_n whatever the body does, so h_n(t) = h_n(0) + τ_n t on an
+    // asymmetric tumbling body (full tensor, tilted start) where body and reference axes differ throughout
+    let j = [[2.0, 0.1, -0.2], [0.1, 3.0, 0.05], [-0.2, 0.05, 4.0]];
+    let tau_n = [0.3, -0.2, 0.5];
+    let q0 = UnitQuaternion::from_wxyz(0.8, 0.3, -0.4, 0.33).unwrap();
+    let w0 = [0.4, -1.1, 0.7];
+    let ts: Vec<f64> = (0..=40).map(|k| 0.5 * k as f64).collect();
+    let opts = Options { method: Method::Dop853, rtol: 1e-12, atol: 1e-14, t_eval: Some(ts), ..Options::default() };
+    let body = RigidBody::new(j).unwrap();
+    let mut ode = AttitudeOde { body, torque: ReferenceTorque(tau_n), stabilization: 1.0 };
+    let sol = solve(&mut ode, (0.0, 20.0), state(&q0, w0), &opts, &mut []).unwrap();
+    let (_, h0) = energy_and_momentum(&j, &q0, &w0);
+    let mut worst = 0.0f64;
+    for (t, y) in sol.t.iter().zip(&sol.y) {
+        let q = UnitQuaternion::new_normalize(Quaternion::new(y[0], y[1], y[2], y[3])).unwrap();
+        let (_, h) = energy_and_momentum(&j, &q, &[y[4], y[5], y[6]]);
+        worst = worst.max(norm3(h, core::array::from_fn(|i| h0[i] + tau_n[i] * t)));
+    }
+    // the same components as a body torque: another motion (so the frames are really apart here)
+    let mut in_body = AttitudeOde { body, torque: BodyTorque(tau_n), stabilization: 1.0 };
+    let other = solve(&mut in_body, (0.0, 20.0), state(&q0, w0), &opts, &mut []).unwrap();
+    let (a, b) = (sol.y.last().unwrap(), other.y.last().unwrap());
+    let apart = norm3([a[4], a[5], a[6]], [b[4], b[5], b[6]]);
+    println!(
+        "reference torque: h_n(t) − (h_n(0) + τ_n t) ≤ {worst:.1e} kg·m²/s; body torque ends {apart:.2} rad/s away"
+    );
+    assert!(worst < 1e-9, "{worst:e} kg·m²/s (measured 5.3e-11)");
+    assert!(apart > 0.5);
+    // a sphere spun about an inertial axis n with τ_n along n turns about n by θ = |ω0| t + ½ |τ| t²/J:
+    // q(t) = exp(θ n/2) ⊗ q0 — closed form, with body axes tilted away from n
+    let n = [0.48, -0.6, 0.64];
+    let (w, tq, jj) = (0.9, 0.25, 2.0);
+    let w0_b = q0.transform_frame(core::array::from_fn(|i| w * n[i]));
+    let mut sphere = AttitudeOde {
+        body: RigidBody::new(diag([jj; 3])).unwrap(),
+        torque: ReferenceTorque(core::array::from_fn(|i| tq * n[i])),
+        stabilization: 1.0,
+    };
+    let o = Options { method: Method::Dop853, rtol: 1e-12, atol: 1e-14, ..Options::default() };
+    let y = *solve(&mut sphere, (0.0, 10.0), state(&q0, w0_b), &o, &mut []).unwrap().y.last().unwrap();
+    let q = UnitQuaternion::new_normalize(Quaternion::new(y[0], y[1], y[2], y[3])).unwrap();
+    let theta = w * 10.0 + 0.5 * tq * 100.0 / jj;
+    let expect = UnitQuaternion::from_axis_angle(n, theta).unwrap() * q0;
+    assert!(q.angle_to(&expect) < 1e-10, "sphere: {:e} rad", q.angle_to(&expect));
 }
 
 #[test]
