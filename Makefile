@@ -6,7 +6,7 @@ REF_VENV := .venv-ref
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: demo test test-rust test-python develop browser nostd bench bench-python lint fmt reference clean
+.PHONY: demo test test-rust test-python develop browser nostd soak bench bench-python lint fmt reference clean
 
 # the worked rotation table, the kinematics-accuracy table, then seed 001's re-entry cone study (three cases)
 # with its plots, animations and out/reentry/report.html
@@ -44,6 +44,10 @@ nostd:
 	@if rustup target list --installed 2>/dev/null | grep -qx $(NOSTD_TARGET); then \
 		$(CARGO) build -p $(CORE) --no-default-features --target $(NOSTD_TARGET); \
 	else echo "nostd: $(NOSTD_TARGET) not installed; bare-metal build skipped (host no_std build passed)"; fi
+
+# long runs kept out of `make test`: seed 001's 10⁷-step norm-stabilization claim (docs/dynamics.md)
+soak:
+	$(CARGO) test --release -p quatdyn-dyn --test ode -- --ignored --nocapture
 
 bench:
 	$(CARGO) bench -p $(CORE) --bench rotations

@@ -406,31 +406,46 @@ fn geometric_step_keeps_the_quaternion_unit_and_stabilization_bounds_rk4() {
     assert!(rk4_stab < 1e-7 && rk4_stab * 10.0 < rk4_free, "stabilized {rk4_stab:e} vs free {rk4_free:e}");
 }
 
-/// Seed 001's unlimited-run-time claim, 10⁷ RK4 steps at dt = 0.01 s (a 28-hour run):
-/// `cargo test --release -p quatdyn-dyn -- --ignored --nocapture`. Without the term the norm error grows
-/// linearly; with it, it settles at a floor set by RK4's stage norms, ≈ 1e-3·(|ω|·dt)⁴ here, nearly independent
-/// of the gain for k ≤ 1 1/s and worse for large k (measured: k = 10 gives 50× the floor at |ω| = 1.2 rad/s).
+/// Largest | ‖q‖ − 1 | over `steps` RK4 steps at dt = 0.01 s of the torque-free body [5, 2.5, 3.2] spinning at
+/// |ω| = 1.179·`scale` rad/s, with stabilization gain `gain` (1/s); and the value after the first tenth.
+fn rk4_norm_drift(gain: f64, scale: f64, steps: u64) -> (f64, f64) {
+    let mut ode = AttitudeOde { stabilization: gain, ..attitude([5.0, 2.5, 3.2]) };
+    let mut y = [1.0, 0.0, 0.0, 0.0, 0.7 * scale, -0.3 * scale, -0.9 * scale];
+    let h = 0.01;
+    let (mut worst, mut tenth) = (0.0f64, 0.0);
+    for i in 0..steps {
+        y = single_step(&mut ode, Method::Rk4, i as f64 * h, &y, h).unwrap();
+        let n = (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] + y[3] * y[3]).sqrt();
+        worst = worst.max((n - 1.0).abs());
+        if i + 1 == steps / 10 {
+            tenth = worst;
+        }
+    }
+    println!("|ω| = {:.2} rad/s, gain {gain} 1/s: max | |q| - 1 | over {steps} RK4 steps: {worst:.3e}", 1.179 * scale);
+    (worst, tenth)
+}
+
+/// Seed 001's norm-stabilizing term (E-10) over 10⁶ RK4 steps (a 2.8-hour run): without it the norm error
+/// grows linearly in time; with it, it stays at a floor set by RK4's stage norms, ≈ 1e-3·(|ω|·dt)⁴.
+#[test]
+fn stabilized_rk4_keeps_the_norm_where_the_free_one_drifts() {
+    let (free, free_tenth) = rk4_norm_drift(0.0, 1.0, 1_000_000);
+    let (stab, _) = rk4_norm_drift(1.0, 1.0, 1_000_000);
+    // measured: free 3.7e-10 (a tenth of it after a tenth of the run: linear), stabilized 1.3e-11
+    assert!((8.0..12.0).contains(&(free / free_tenth)), "free drift not linear: {free:e} vs {free_tenth:e}");
+    assert!(free > 2e-10 && stab < 3e-11 && free > 10.0 * stab, "free {free:e}, stabilized {stab:e}");
+}
+
+/// The full claim, 10⁷ RK4 steps at dt = 0.01 s (a 28-hour run): `make soak`. docs/dynamics.md quotes it:
+/// free 3.7e-9, stabilized 2.0e-11 at |ω| = 1.18 rad/s and 8.6e-13 at 0.5 rad/s (∝ (|ω|·dt)⁴; nearly independent
+/// of the gain for k ≤ 1 1/s and worse for large k: k = 10 gives 50× the floor at |ω| = 1.2 rad/s).
 #[test]
 #[ignore]
 fn stabilized_rk4_keeps_the_norm_for_ten_million_steps() {
-    let run = |gain: f64, scale: f64| {
-        let mut ode = AttitudeOde { stabilization: gain, ..attitude([5.0, 2.5, 3.2]) };
-        let mut y = [1.0, 0.0, 0.0, 0.0, 0.7 * scale, -0.3 * scale, -0.9 * scale];
-        let h = 0.01;
-        let mut worst = 0.0f64;
-        for i in 0..10_000_000u64 {
-            y = single_step(&mut ode, Method::Rk4, i as f64 * h, &y, h).unwrap();
-            let n = (y[0] * y[0] + y[1] * y[1] + y[2] * y[2] + y[3] * y[3]).sqrt();
-            worst = worst.max((n - 1.0).abs());
-        }
-        let w = 1.1790 * scale;
-        println!("|ω| = {w:.2} rad/s, gain {gain} 1/s: max | |q| - 1 | over 1e7 RK4 steps at dt = 0.01 s: {worst:.3e}");
-        worst
-    };
-    let free = run(0.0, 1.0);
-    let fast = run(1.0, 1.0);
-    let slow = run(1.0, 0.5 / 1.179);
-    assert!(free > 1e-9 && fast < 5e-11 && slow < 1e-12, "{free:e} {fast:e} {slow:e}");
+    let (free, _) = rk4_norm_drift(0.0, 1.0, 10_000_000);
+    let (fast, _) = rk4_norm_drift(1.0, 1.0, 10_000_000);
+    let (slow, _) = rk4_norm_drift(1.0, 0.5 / 1.179, 10_000_000);
+    assert!((3.0e-9..4.5e-9).contains(&free) && fast < 3e-11 && slow < 1.3e-12, "{free:e} {fast:e} {slow:e}");
 }
 
 #[test]

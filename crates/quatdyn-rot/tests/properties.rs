@@ -277,8 +277,9 @@ fn composition_is_associative_and_inverse_undoes() {
             prop_assert!(max_abs(&(a * b).rotate_vector(v), &a.rotate_vector(b.rotate_vector(v))) < 1e-12);
             prop_assert!(ang(&(a * a.rotation_to(&b)), &b) < 1e-14);
             prop_assert!((a.angle_to(&b) - b.angle_to(&a)).abs() < 1e-14);
-            let d = dot(&v, &v);
-            prop_assert!(d >= 0.0);
+            // rotations keep lengths: |R v|² = |v|² (to rounding of the product)
+            let (rv, d) = (a.rotate_vector(v), dot(&v, &v));
+            prop_assert!((dot(&rv, &rv) - d).abs() <= 1e-14 * d.max(1e-300), "{} vs {d}", dot(&rv, &rv));
             Ok(())
         })
         .unwrap();

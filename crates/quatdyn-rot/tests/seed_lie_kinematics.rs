@@ -255,24 +255,59 @@ fn stabilizing_term_pulls_the_norm_to_one_logistically_and_the_seed_sign_pushes_
     }
 }
 
+/// Kolmogorov–Smirnov statistic of `x` against the continuous CDF `cdf`.
+#[cfg(feature = "rand")]
+fn ks_statistic(mut x: Vec<f64>, cdf: impl Fn(f64) -> f64) -> f64 {
+    x.sort_by(f64::total_cmp);
+    let n = x.len() as f64;
+    x.iter().enumerate().fold(0.0f64, |d, (i, &v)| {
+        let f = cdf(v);
+        d.max((f - i as f64 / n).abs()).max(((i + 1) as f64 / n - f).abs())
+    })
+}
+
 #[cfg(feature = "rand")]
 #[test]
 fn shoemake_rotations_are_uniform() {
+    // Haar measure on SO(3) (Miles 1965): the rotation angle has density (1 − cos θ)/π, so
+    // F(θ) = (θ − sin θ)/π; the axis and the image R·e of any fixed unit vector are uniform on the sphere, so
+    // their z-components are uniform on [−1, 1] (Archimedes) and their azimuths on [−π, π). Each is a KS test at
+    // α = 1e-3 (critical D = 1.949/√n).
+    use core::f64::consts::{PI, TAU};
+    use rand::RngExt;
     use rand_chacha::rand_core::SeedableRng;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(42);
     let n = 20000;
-    let (mut cos_sum, mut comp2) = (0.0, [0.0; 4]);
-    for _ in 0..n {
-        let q = UnitQuaternion::<f64>::random(&mut rng);
-        assert!((q.quaternion().norm() - 1.0).abs() < 1e-15);
-        cos_sum += q.angle().cos();
-        for (c, v) in comp2.iter_mut().zip(q.to_array()) {
-            *c += v * v;
-        }
+    let d_crit = 1.949 / (n as f64).sqrt();
+    let angle_cdf = |t: f64| (t - t.sin()) / PI;
+    let qs: Vec<UnitQuaternion<f64>> = (0..n).map(|_| UnitQuaternion::<f64>::random(&mut rng)).collect();
+    assert!(qs.iter().all(|q| (q.quaternion().norm() - 1.0).abs() < 1e-15));
+    let d_angle = ks_statistic(qs.iter().map(|q| q.angle()).collect(), angle_cdf);
+    let axes: Vec<[f64; 3]> = qs.iter().map(|q| q.to_axis_angle().0).collect();
+    let mut ds = vec![("angle", d_angle)];
+    ds.push(("axis z", ks_statistic(axes.iter().map(|a| a[2]).collect(), |z| (z + 1.0) / 2.0)));
+    ds.push(("axis azimuth", ks_statistic(axes.iter().map(|a| a[1].atan2(a[0])).collect(), |p| (p + PI) / TAU)));
+    for (k, name) in ["R·x z", "R·y z", "R·z z"].into_iter().enumerate() {
+        let e: [f64; 3] = core::array::from_fn(|i| f64::from(i == k));
+        ds.push((name, ks_statistic(qs.iter().map(|q| q.rotate_vector(e)[2]).collect(), |z| (z + 1.0) / 2.0)));
     }
-    // Haar measure: angle density (1 − cos θ)/π ⇒ E[cos θ] = −1/2; E[q_i²] = 1/4 (Miles 1965)
-    assert!((cos_sum / n as f64 + 0.5).abs() < 0.02);
-    for c in comp2 {
-        assert!((c / n as f64 - 0.25).abs() < 0.01);
+    println!("Haar KS statistics (critical {d_crit:.4}): {ds:?}");
+    for (name, d) in &ds {
+        assert!(*d < d_crit, "{name}: KS D = {d:.4} ≥ {d_crit:.4}");
     }
+    // the test has power: normalizing a point drawn uniformly in the cube [−1, 1]⁴ (not uniform on S³) fails it
+    let cube: Vec<f64> = (0..n)
+        .map(|_| {
+            let q = Quaternion::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            );
+            UnitQuaternion::new_normalize(q).unwrap().angle()
+        })
+        .collect();
+    let d_cube = ks_statistic(cube, angle_cdf);
+    println!("normalized-cube sampler: KS D = {d_cube:.4}");
+    assert!(d_cube > 2.0 * d_crit, "cube sampler D = {d_cube:.4}");
 }
