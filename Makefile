@@ -74,9 +74,12 @@ fmt:
 # Regenerates the committed reference data and the generated ODE tableau (needs PyPI; not part of `make test`).
 reference:
 	python3 -m venv $(REF_VENV)
-	$(REF_VENV)/bin/pip install --quiet "numpy==2.4.*" "scipy==1.17.*" "sympy==1.14.*" "ussa1976==0.3.*"
+	$(REF_VENV)/bin/pip install --quiet "numpy==2.4.*" "scipy==1.17.*" "sympy==1.14.*" "ussa1976==0.3.*" \
+		"pymap3d==3.2.*" "pyerfa==2.0.*" "filterpy==1.4.5" "mpmath==1.3.*"
 	$(REF_VENV)/bin/python tools/gen_reference.py
 	$(REF_VENV)/bin/python tools/gen_dyn_reference.py
+	$(REF_VENV)/bin/python tools/gen_frames_reference.py
+	$(REF_VENV)/bin/python tools/gen_est_reference.py
 	$(REF_VENV)/bin/python tools/gen_tableau.py
 	$(REF_VENV)/bin/python tools/gen_sim_reference.py
 	$(REF_VENV)/bin/python tools/gen_ussa76_reference.py

@@ -36,12 +36,22 @@ def geodesy(rng):
     for lat, lon, h in pts:
         x, y, z = pymap3d.geodetic2ecef(lat, lon, h)
         rows.append({"lat": lat, "lon": lon, "h": h, "ecef": [x, y, z]})
-    inv = []
+    # pymap3d's inverse against the truth the point was made from: 30 points from 5 km below the ellipsoid to
+    # 100 km (where it is good to 1e-11 deg), 10 up to 2000 km (it degrades to 6e-7 deg); its own error is kept
+    # so the comparison can allow for it
+    # (drawn from their own generator; the shared one advances as it did for the rows these replaced, so the later
+    # sections keep the dates and sites the docs quote figures for)
     for _ in range(40):
-        r = rng.normal(size=3)
-        r = r / np.linalg.norm(r) * rng.uniform(6.0e6, 2.0e7)
-        lat, lon, h = pymap3d.ecef2geodetic(*r)
-        inv.append({"ecef": r.tolist(), "lat": float(lat), "lon": float(lon), "h": float(h)})
+        rng.normal(size=3), rng.uniform(6.0e6, 2.0e7)
+    own = np.random.default_rng(20261215)
+    inv = []
+    for k in range(40):
+        lat, lon = own.uniform(-90, 90), own.uniform(-180, 180)
+        h = own.uniform(-5e3, 1e5) if k < 30 else own.uniform(1e5, 2e6)
+        r = np.array(pymap3d.geodetic2ecef(lat, lon, h))
+        plat, plon, ph = (float(v) for v in pymap3d.ecef2geodetic(*r))
+        inv.append({"ecef": r.tolist(), "lat": plat, "lon": plon, "h": ph, "truth": [lat, lon, h],
+                    "pymap3d_error": [abs(plat - lat), abs((plon - lon + 180) % 360 - 180), abs(ph - h)]})
     return rows, inv
 
 

@@ -59,17 +59,28 @@ fn geodesy_matches_pymap3d() {
             assert!(dl.abs() < 1e-15, "{row}");
         }
     }
-    // pymap3d's own inverse is approximate at high altitude (1.3 m at 4900 km, measured), so it is compared only
-    // below 100 km
+    // pymap3d's own inverse (an iteration) against ours (closed form), on points made from known geodetic
+    // coordinates: ours must match the truth, and pymap3d to within its own recorded error (≤ 1e-11° below 100 km,
+    // up to 6e-7° at 2000 km; heights to 3e-9 m)
+    let (mut n, mut worst_lat, mut worst_h) = (0, 0.0f64, 0.0f64);
     for row in r["ecef_to_geodetic"].as_array().unwrap() {
-        if f(&row["h"]) > 1e5 {
-            continue;
-        }
         let g = ecef_to_geodetic(&v3(&row["ecef"])).unwrap();
-        assert!((g[0].to_degrees() - f(&row["lat"])).abs() < 1e-9, "{row}");
-        assert!((g[1].to_degrees() - f(&row["lon"])).abs() < 1e-9);
-        assert!((g[2] - f(&row["h"])).abs() < 1e-4, "{row}: {}", g[2]);
+        let (truth, own) = (v3(&row["truth"]), v3(&row["pymap3d_error"]));
+        assert!((g[0].to_degrees() - truth[0]).abs() < 1e-12 && (g[2] - truth[2]).abs() < 1e-8, "{row}");
+        let dlat = (g[0].to_degrees() - f(&row["lat"])).abs();
+        let dlon = ((g[1].to_degrees() - f(&row["lon"]) + 180.0).rem_euclid(360.0) - 180.0).abs();
+        let dh = (g[2] - f(&row["h"])).abs();
+        assert!(dlat < 1e-12 + 1.01 * own[0], "{row}: latitude {dlat:e}°");
+        assert!(dlon < 1e-12 + 1.01 * own[1] && dh < 1e-8 + 1.01 * own[2], "{row}: {dlon:e}°, {dh:e} m");
+        if truth[2] <= 1e5 {
+            worst_lat = worst_lat.max(dlat);
+            worst_h = worst_h.max(dh);
+        }
+        n += 1;
     }
+    println!("ecef_to_geodetic vs pymap3d on {n} rows: below 100 km {worst_lat:.1e}° and {worst_h:.1e} m");
+    assert_eq!(n, 40);
+    assert!(worst_lat < 1e-10 && worst_h < 1e-7, "{worst_lat:e}°, {worst_h:e} m");
     // poles, equator and the geocentre region
     let north = ecef_to_geodetic(&[0.0, 0.0, 6_356_752.314_245_179]).unwrap();
     assert!((north[0] - PI / 2.0).abs() < 1e-15 && north[2].abs() < 1e-8);
