@@ -437,15 +437,20 @@ fn stabilized_rk4_keeps_the_norm_where_the_free_one_drifts() {
 }
 
 /// The full claim, 10⁷ RK4 steps at dt = 0.01 s (a 28-hour run): `make soak`. docs/dynamics.md quotes it:
-/// free 3.7e-9, stabilized 2.0e-11 at |ω| = 1.18 rad/s and 8.6e-13 at 0.5 rad/s (∝ (|ω|·dt)⁴; nearly independent
-/// of the gain for k ≤ 1 1/s and worse for large k: k = 10 gives 50× the floor at |ω| = 1.2 rad/s).
+/// free 3.7e-9, stabilized 1.3e-11 at |ω| = 1.18 rad/s and 1.1e-12 at 0.5 rad/s; a large gain is worse: k = 10
+/// gives 74× the floor. Fixed steps, so deterministic: asserted in narrow bands around the measured values.
 #[test]
 #[ignore]
 fn stabilized_rk4_keeps_the_norm_for_ten_million_steps() {
     let (free, _) = rk4_norm_drift(0.0, 1.0, 10_000_000);
     let (fast, _) = rk4_norm_drift(1.0, 1.0, 10_000_000);
     let (slow, _) = rk4_norm_drift(1.0, 0.5 / 1.179, 10_000_000);
-    assert!((3.0e-9..4.5e-9).contains(&free) && fast < 3e-11 && slow < 1.3e-12, "{free:e} {fast:e} {slow:e}");
+    let (stiff, _) = rk4_norm_drift(10.0, 1.0, 10_000_000);
+    println!("k = 10 1/s: {:.0}× the k = 1 floor", stiff / fast);
+    // measured 3.707e-9, 1.290e-11, 1.067e-12 and 74×
+    assert!((3.0e-9..4.5e-9).contains(&free), "free {free:e}");
+    assert!((1.0e-11..1.6e-11).contains(&fast) && (0.8e-12..1.3e-12).contains(&slow), "{fast:e} {slow:e}");
+    assert!((50.0..100.0).contains(&(stiff / fast)), "k = 10: {:.0}×", stiff / fast);
 }
 
 #[test]
