@@ -31,7 +31,7 @@ develop: $(VENV)/.installed
 	VIRTUAL_ENV=$(CURDIR)/$(VENV) $(VENV)/bin/maturin develop --release --quiet
 
 test-python: develop browser
-	$(PY) -m pytest python/tests
+	$(PY) -m pytest -rs python/tests
 
 # Debian's Chromium for the report's browser test; installs it when it can, else the test skips and says why
 browser:

@@ -1,5 +1,6 @@
 import os
 
+import pytest
 from hypothesis import HealthCheck, settings
 
 # Seeded and bounded so the suite is fast and repeatable (override with HYPOTHESIS_PROFILE=thorough).
@@ -8,3 +9,25 @@ settings.register_profile(
 )
 settings.register_profile("thorough", max_examples=2000, deadline=None)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+# Checks that need something outside Python (ffmpeg, Chromium). Where the environment promises it (CI sets
+# QUATDYN_REQUIRE_BROWSER=1 and QUATDYN_REQUIRE_MP4=1) a missing piece fails the check instead of skipping it.
+REQUIRED_CHECKS = {"browser": "QUATDYN_REQUIRE_BROWSER", "mp4": "QUATDYN_REQUIRE_MP4"}
+
+
+def skip_unless_required(check: str, reason: str) -> None:
+    """Skip the running test with `reason`, or fail it if the environment requires `check` to run."""
+    if os.environ.get(REQUIRED_CHECKS[check]) == "1":
+        pytest.fail(f"{reason}, but {REQUIRED_CHECKS[check]}=1 requires the {check} check", pytrace=False)
+    pytest.skip(reason)
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):  # noqa: ARG001 (pytest's hook signature)
+    """One line that says which checks did not run, so a skip is never silent."""
+    skipped = terminalreporter.stats.get("skipped", [])
+    if not skipped:
+        terminalreporter.write_line("quatdyn: no check was skipped")
+        return
+    names = ", ".join(sorted({r.nodeid.split("::")[-1] for r in skipped}))
+    terminalreporter.write_line(f"quatdyn: {len(skipped)} check(s) SKIPPED: {names}", yellow=True, bold=True)

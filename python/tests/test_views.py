@@ -18,6 +18,7 @@ from quatdyn import Rotation, dynamics, reentry as rt, report, viz
 from quatdyn.cli import main
 from quatdyn.plotting import REENTRY_FIGURES, _allen_eggers, plot_attitude
 
+from conftest import skip_unless_required
 from strategies import quat_arrays
 
 ROOT = pathlib.Path(__file__).parents[2]
@@ -209,7 +210,7 @@ def test_gif_animates(views: list[pathlib.Path]) -> None:
 
 def test_mp4_is_h264_yuv420p(results: list[rt.EntryResult], tmp_path: pathlib.Path) -> None:
     if viz.ffmpeg_executable() is None:
-        pytest.skip("no ffmpeg (PATH or imageio-ffmpeg): MP4 not testable here")
+        skip_unless_required("mp4", "no ffmpeg (PATH or imageio-ffmpeg): MP4 not testable here")
     import imageio_ffmpeg  # type: ignore[import-untyped]
 
     out = viz.write_animation(viz.reentry_scene(results[2], n_frames=30), mp4=tmp_path / "w.mp4")[0]
@@ -255,12 +256,12 @@ def test_view_cli_rebuilds_the_report_from_parquet(results: list[rt.EntryResult]
 
 def _browser_or_skip() -> object:
     if not os.path.exists(CHROMIUM):
-        pytest.skip(f"browser test skipped: no Chromium at {CHROMIUM} (Debian: apt install chromium; "
-                    "`make test` tries to install it; or set QUATDYN_CHROMIUM)")
+        skip_unless_required("browser", f"browser test skipped: no Chromium at {CHROMIUM} (Debian: apt install "
+                             "chromium; `make test` tries to install it; or set QUATDYN_CHROMIUM)")
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
-        pytest.skip("browser test skipped: the playwright package is missing (pip install playwright)")
+        skip_unless_required("browser", "browser test skipped: the playwright package is missing (pip install playwright)")
     return sync_playwright
 
 
