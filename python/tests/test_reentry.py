@@ -31,7 +31,9 @@ def test_allen_eggers_speed_altitude_law() -> None:
     k = 1.225 * 7200.0 / (2 * beta * math.sin(math.radians(25)))
     v_e = 7000.0 * math.exp(k * math.exp(-120e3 / 7200.0))
     expect = v_e * np.exp(-k * np.exp(-res["altitude"] / 7200.0))
-    assert np.max(np.abs(res["speed"] / expect - 1)) < 1e-6
+    err = np.max(np.abs(res["speed"] / expect - 1))
+    print(f"Allen-Eggers V(h): {err:.2e}")
+    assert err < 1e-11, f"{err:.2e} (measured 9.5e-14, as in the Rust test)"
     assert res.stopped_by == "altitude" and abs(res["altitude"][-1] - 2e3) < 1e-6
 
 
