@@ -34,6 +34,7 @@ import pathlib
 
 import numpy as np
 from scipy.integrate import quad, solve_ivp
+from ussa76_table_i import TABLE_I
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "crates/quatdyn-sim/tests/data/ussa76_equations.json"
 
@@ -60,15 +61,6 @@ PARTNERS = {"O": ("N2",), "O2": ("N2",), "Ar": ("N2", "O", "O2"), "He": ("N2", "
             "H": ("N2", "O", "O2", "Ar", "He")}
 BREAKS_KM = [86.0, 91.0, 95.0, 97.0, 100.0, 110.0, 115.0, 120.0, 150.0, 500.0, 1000.0]
 
-# NASA-TM-X-74335 / NOAA-S/T 76-1562 Table I: geometric altitude (km), pressure (Pa), density (kg/m^3)
-TABLE_I = [
-    (86, 3.7338e-1, 6.958e-06), (100, 3.2011e-2, 5.604e-07), (115, 4.0096e-3, 4.289e-08),
-    (130, 1.2505e-3, 8.152e-09), (150, 4.5422e-4, 2.076e-09), (175, 1.7936e-4, 6.339e-10),
-    (200, 8.4736e-5, 2.541e-10), (250, 2.4767e-5, 6.073e-11), (300, 8.7704e-6, 1.916e-11),
-    (400, 1.4518e-6, 2.803e-12), (500, 3.0236e-7, 5.215e-13), (600, 8.2130e-8, 1.137e-13),
-    (700, 3.1908e-8, 3.070e-14), (800, 1.7036e-8, 1.136e-14), (900, 1.0873e-8, 5.759e-15),
-    (1000, 7.5138e-9, 3.561e-15),
-]
 
 
 def temperature(z):
