@@ -127,7 +127,7 @@ def test_gil_is_released_during_batch_work():
     released, t_rust = _python_progress_during(lambda: [r.as_matrix() for _ in range(3)])
     print(f"other thread advanced in {released:.0%} of a {t_rust * 1e3:.0f} ms batch call, "
           f"{held:.0%} of a {t_held * 1e3:.0f} ms GIL-holding call")
-    assert t_held > 0.2 and t_rust > 0.1, (t_held, t_rust)
+    assert t_held > 0.1 and t_rust > 0.1, (t_held, t_rust)  # slices long against the 1 ms sampling
     assert held <= 0.15, f"control: the GIL-holding call let the thread advance in {held:.0%} of its slices"
     assert released >= 0.75, f"the thread advanced in only {released:.0%} of the call's slices: GIL held?"
 

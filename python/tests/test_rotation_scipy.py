@@ -46,7 +46,8 @@ def euler_tolerance(r: SR, axes: np.ndarray, extrinsic: bool) -> np.ndarray:
     the middle angle's distance from lock. Lock is when the first axis lines up with the rotated last one
     (R = R₁R₂R₃ intrinsic: n₁·R n₃ = ±1; extrinsic, R = R₃R₂R₁: n₃·R n₁ = ±1); there the split between the
     first and third angle loses 1/δ of the quaternion's last-bit agreement. Measured over 10⁵ rotations of all
-    24 sequences: ≤ 1.8e-15 rad away from lock and err·δ ≤ 1.3e-16 near it, so both terms have a ≥ 8× margin.
+    24 sequences: ≤ 5.3e-15 rad for δ > 0.01 and err·δ ≤ 1.3e-16 below, so the terms have 19× and 7× margins
+    (and the suite passes the `thorough` hypothesis profile, 2000 examples).
     Once both libraries snap to lock (δ below scipy's 1e-7 rad) the angles agree to the first term again."""
     m = r.as_matrix().reshape(-1, 3, 3)
     first, last = (axes[2], axes[0]) if extrinsic else (axes[0], axes[2])
