@@ -81,15 +81,17 @@ def test_preset_mass_properties_match_a_hand_computation(case: str) -> None:
     m, station, offset = hand_mass_properties(case)
     print(f"{case}: mass {v.mass:.9f} vs {m:.9f} kg, CG {v.cg_station:.9f} vs {station:.9f} m, "
           f"off axis {v.cg_offset * 1e3:.6f} vs {offset * 1e3:.6f} mm")
-    # both are exact up to rounding (closed forms vs quadrature at 1e-14): 1e-12 kg, 1 nm
-    assert v.mass == pytest.approx(m, rel=1e-12)
-    assert v.cg_station == pytest.approx(station, abs=1e-9)
-    assert v.cg_offset == pytest.approx(offset, abs=1e-9)
+    # both are exact up to rounding (closed forms vs quadrature at 1e-14); measured 4.4e-16 relative in mass and
+    # 1.1e-16 m in the CG
+    assert v.mass == pytest.approx(m, rel=1e-14)
+    assert v.cg_station == pytest.approx(station, abs=1e-12)
+    assert v.cg_offset == pytest.approx(offset, abs=1e-12)
     # the window sits at +y_b (azimuth 0 is +y_b), so the CG moves toward it
     assert case == "empty" or v.cg_b[1] > 0
     c_a = hand_axial_force_coefficient(14.0)
-    assert v.derivatives["c_a0"] == pytest.approx(c_a, rel=1e-9)
-    assert v.derivatives["ballistic_coefficient"] == pytest.approx(m / (c_a * v.reference_area), rel=1e-9)
+    # measured 8.2e-13 (the Rust side integrates the surface by Gauss–Legendre rules)
+    assert v.derivatives["c_a0"] == pytest.approx(c_a, rel=1e-11)
+    assert v.derivatives["ballistic_coefficient"] == pytest.approx(m / (c_a * v.reference_area), rel=1e-11)
     # and the figures the docs print, to their printed digits
     d_m, d_st, d_off, *_ = DOCS[case]
     assert round(v.mass, 2) == d_m and round(v.cg_station, 3) == d_st and round(v.cg_offset * 1e3, 2) == d_off
