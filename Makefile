@@ -37,8 +37,8 @@ test-python: develop browser
 browser:
 	@tools/ensure_chromium.sh
 
-# The core must build without std (toolchain note 4: build it alone with -p). The bare-metal target is checked
-# only where it is installed (toolchain note 8).
+# The core must build without std: built alone with -p, since at the workspace root the py crate turns std back
+# on. The bare-metal target is checked only where rustup has it installed.
 nostd:
 	$(CARGO) build -p $(CORE) --no-default-features
 	@if rustup target list --installed 2>/dev/null | grep -qx $(NOSTD_TARGET); then \

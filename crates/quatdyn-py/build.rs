@@ -1,4 +1,4 @@
 fn main() {
-    // the cargo-test binary must load the venv's libpython (toolchain note 3)
+    // a cargo-test binary must load the same libpython as the venv, else it fails to link `_Py_Dealloc`
     pyo3_build_config::add_libpython_rpath_link_args();
 }
