@@ -74,7 +74,8 @@ fn numpy_fn<'py>(py: Python<'py>, cell: &'static PyOnceLock<Py<PyAny>>, name: &s
 
 /// `obj` as a C-contiguous, aligned float64 array: the object itself when it already is one (no copy), else
 /// numpy's conversion — other dtypes, lists, Fortran order, strided views and misaligned buffers (arrays
-/// unpickled on Dask workers, toolchain note 1) are copied, so kernels read a plain aligned slice.
+/// unpickled on Dask workers, where rust-numpy's as_array would panic) are copied, so kernels read a plain
+/// aligned slice.
 fn ro<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Arr<'py>> {
     let py = obj.py();
     let arr: Bound<'py, PyArrayDyn<f64>> = match obj.cast::<PyArrayDyn<f64>>() {
