@@ -261,7 +261,8 @@ def _browser_or_skip() -> object:
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
-        skip_unless_required("browser", "browser test skipped: the playwright package is missing (pip install playwright)")
+        skip_unless_required("browser",
+                             "browser test skipped: the playwright package is missing (pip install playwright)")
     return sync_playwright
 
 

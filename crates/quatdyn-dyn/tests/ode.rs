@@ -167,8 +167,8 @@ fn jacobi_solution_matches_scipy_dop853_and_ours_matches_it_to_1e_10() {
         );
         assert!(worst_ours < 1e-10, "{m:?}: DOP853 vs Jacobi {worst_ours:e} rad/s");
         // at the measured level, 10× over the worst measured: 2.0e-12 rad/s and 1.2e-12 rad away from the
-        // separatrix (ours 2.1e-12 rad/s); the intermediate-axis flip (m = 0.99973) amplifies scipy's own error to 8.8e-11
-        // and 4.4e-11, which the goal assertions above already hold to within 1.2×
+        // separatrix (ours 2.1e-12 rad/s); the intermediate-axis flip (m = 0.99973) amplifies scipy's own error
+        // to 8.8e-11 and 4.4e-11, which the goal assertions above already hold to within 1.2×
         if jac.parameter() < 0.99 {
             assert!(worst_ref < 2e-11, "{m:?}: Jacobi vs scipy {worst_ref:.1e} rad/s (measured ≤ 2.0e-12)");
             assert!(worst_q < 1.2e-11, "{m:?}: attitude vs scipy {worst_q:.1e} rad (measured ≤ 1.2e-12)");
