@@ -3,8 +3,30 @@ unit and description, file metadata as str → str."""
 
 from __future__ import annotations
 
+import contextlib
+import os
 import pathlib
-from typing import Any, Iterable
+import uuid
+from typing import Any, Iterable, Iterator
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | pathlib.Path) -> Iterator[pathlib.Path]:
+    """A temporary name beside ``path`` (hidden: dot-prefixed, so dataset readers skip it) renamed onto ``path``
+    when the block succeeds and removed when it fails: readers see the old file or the whole new one."""
+    p = pathlib.Path(path)
+    tmp = p.with_name(f".{p.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp")
+    try:
+        yield tmp
+        os.replace(tmp, p)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_text_atomic(path: str | pathlib.Path, text: str) -> pathlib.Path:
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+    return pathlib.Path(path)
 
 
 def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
@@ -29,5 +51,6 @@ def write_parquet(path: str | pathlib.Path, columns: Iterable[tuple[str, str, st
     fields = [pa.field(n, pa.float64(), metadata={"unit": u, "description": d}) for n, u, d, _ in cols]
     table = pa.Table.from_arrays([pa.array(v) for *_, v in cols], schema=pa.schema(fields, metadata=metadata))
     p = pathlib.Path(path)
-    pq.write_table(table, p)
+    with atomic_path(p) as tmp:
+        pq.write_table(table, tmp)
     return p

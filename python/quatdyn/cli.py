@@ -1,6 +1,6 @@
 """The ``quatdyn`` command line: ``quatdyn accuracy`` (seed 001's kinematics comparison), ``quatdyn track`` (the
-radar tracker), ``quatdyn reentry`` (the re-entry cone study, ``--report`` for plots, animations and HTML) and
-``quatdyn view`` (the same views of saved results)."""
+radar tracker), ``quatdyn reentry`` (the re-entry cone study, ``--report`` for plots, animations and HTML),
+``quatdyn montecarlo`` (dispersion studies on Dask) and ``quatdyn view`` (the same views of saved results)."""
 
 from __future__ import annotations
 
@@ -129,6 +129,76 @@ def _listed(console: Any, written: list[pathlib.Path]) -> pathlib.Path:
     return report
 
 
+def _montecarlo(args: argparse.Namespace) -> int:
+    import time
+
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from . import montecarlo as mc
+
+    console = Console()
+    if args.rerun is not None:
+        if args.out is None:
+            raise ValueError("--rerun needs --out: the study directory holding the run")
+        out = pathlib.Path(args.out)
+        entry, figures, same = mc.rerun(out, args.rerun)
+        (out / "rerun").mkdir(exist_ok=True)
+        path = entry.to_parquet(out / "rerun" / f"run-{args.rerun:06d}.parquet")
+        console.print(f"run {args.rerun}: {entry.stop_description}, {len(entry)} samples; "
+                      f"downrange {figures['downrange']:.1f} m, crossrange {figures['crossrange']:.1f} m, "
+                      f"peak axial load {figures['peak_axial_load']:.2f} g")
+        verdict = {True: "yes, bit for bit", False: "NO", None: "not compared (its chunk is not written yet)"}
+        console.print(f"  identical to the study's row: {verdict[same]}")
+        console.print(f"  wrote {path}  (view it with: quatdyn view {path})")
+        return 0
+    t0 = time.perf_counter()
+    with Progress(TextColumn("[bold]runs"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[failed]}"),
+                  TextColumn("{task.fields[rate]}"), TimeRemainingColumn(), console=console) as bar:
+        task = bar.add_task("runs", total=None, failed="", rate="")
+        start: list[int] = []
+
+        def progress(done: int, failed: int, total: int) -> None:
+            if not start:
+                start.append(done)
+            el = time.perf_counter() - t0
+            rate = (done - start[0]) / el if el > 0 else 0.0
+            bar.update(task, completed=done, total=total, failed=f"{failed} failed",
+                       rate=f"{rate:6.1f} runs/s" if done > start[0] else "")
+
+        try:
+            res = mc.run(args.scenario, runs=args.runs, seed=args.seed, out=args.out, workers=args.workers,
+                         scheduler=args.scheduler, scheduler_file=args.scheduler_file, chunk=args.chunk,
+                         resume=args.resume, progress=progress)
+        except mc.StudyInterrupted as e:
+            print(f"quatdyn: {e}", file=sys.stderr)
+            return 130
+    wall = time.perf_counter() - t0
+    from ._mcplots import summary_rows
+
+    from rich.table import Table
+
+    s = res.summary()
+    table = Table(title=f"Monte Carlo: {s['runs']} runs, {s['failed']} failed ({wall:.1f} s)")
+    for h in ("figure", "unit", "mean", "σ", "p1", "p50", "p99 [95 % interval]", "min", "max"):
+        table.add_column(h, justify="left" if h in ("figure", "unit") else "right")
+    for row in summary_rows(s):
+        table.add_row(*row)
+    console.print(table)
+    fp = s["footprint"]
+    if "cep50" in fp:
+        console.print(f"footprint: CEP50 {fp['cep50'][0]:.1f} m [{fp['cep50'][1]:.1f}, {fp['cep50'][2]:.1f}], "
+                      f"CEP90 {fp['cep90'][0]:.1f} m; mean impact {fp['bias']:.1f} m from the nominal; "
+                      f"99 % ellipse {fp['ellipses'][2]['semi_axes'][0]:.1f} × {fp['ellipses'][2]['semi_axes'][1]:.1f} m")
+    console.print(f"wrote {res.path}/ (runs/: {res.manifest['n_chunks']} Parquet parts; summary.json)")
+    if args.report:
+        from ._mcplots import write_report
+
+        for p in write_report(res, res.path, log=_dim(console)):
+            console.print(f"  wrote {p}")
+    return 0
+
+
 def _view(args: argparse.Namespace) -> int:
     from rich.console import Console
 
@@ -198,6 +268,20 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="also write PNG plots, animations and one self-contained report.html into --out")
     _add_view_options(r)
     r.set_defaults(run=_reentry)
+    m = sub.add_parser("montecarlo", help="dispersion study of a scenario on Dask: runs table, footprint, statistics")
+    m.add_argument("scenario", help="study TOML: a scenario with [montecarlo] and [dispersion.NAME] tables")
+    m.add_argument("--runs", type=int, default=None, help="number of runs (default: montecarlo.runs)")
+    m.add_argument("--seed", type=int, default=None, help="seed (default: montecarlo.seed)")
+    m.add_argument("--chunk", type=int, default=None, help="runs per Dask task (default: montecarlo.chunk, 32)")
+    m.add_argument("--out", default=None, help="study directory (default: out/montecarlo/<scenario name>)")
+    m.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")
+    m.add_argument("--scheduler", default=None, help="address of a running Dask scheduler, e.g. tcp://host:8786")
+    m.add_argument("--scheduler-file", default=None, help="a Dask scheduler file (dask scheduler --scheduler-file)")
+    m.add_argument("--resume", action="store_true", help="continue the study in --out: keep complete parts")
+    m.add_argument("--rerun", type=int, default=None, metavar="ID",
+                   help="replay run ID of the study in --out alone, with its full time history")
+    m.add_argument("--report", action="store_true", help="also write PNG plots and report.html into the study")
+    m.set_defaults(run=_montecarlo)
     v = sub.add_parser("view", help="plots, animations and report.html for saved results (Parquet)")
     v.add_argument("results", nargs="+",
                    help="result files: written by `quatdyn reentry` (several are overlaid) or one "
@@ -212,6 +296,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, ImportError) as e:
         print(f"quatdyn: error: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("quatdyn: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

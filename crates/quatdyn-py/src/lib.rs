@@ -19,6 +19,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod dynamics;
 mod frames;
+mod montecarlo;
 mod reentry;
 mod tracking;
 
@@ -736,6 +737,7 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     frames::register(m)?;
     tracking::register(m)?;
     reentry::register(m)?;
+    montecarlo::register(m)?;
     m.add_function(wrap_pyfunction!(normalize_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(from_matrix, m)?)?;

@@ -133,6 +133,9 @@ pub struct InitialAttitude {
     pub alpha_total: f64,
     pub alpha_plane: f64,
     pub roll: f64,
+    /// A small extra rotation of the body about its own axes (rotation vector, rad), applied after the three
+    /// angles: q_ib = q_iw ⊗ q_wb ⊗ Exp(δθ_b). Zero for the nominal; Monte Carlo attitude dispersions set it.
+    pub rotation_error_b: Vec3<f64>,
     /// Body rates relative to inertial space (rad/s): p (spin, about x_b), q, r.
     pub omega_b: Vec3<f64>,
 }
@@ -314,7 +317,9 @@ impl EntryCase {
         let q_wb = UnitQuaternion::about_axis(0, a.alpha_plane)
             * UnitQuaternion::about_axis(1, a.alpha_total)
             * UnitQuaternion::about_axis(0, a.roll);
-        let q_ib = (q_iw * q_wb).quaternion();
+        let q_err = UnitQuaternion::from_rotation_vector(a.rotation_error_b)
+            .map_err(|_| bad("attitude.rotation_error must be finite"))?;
+        let q_ib = (q_iw * q_wb * q_err).quaternion();
         let w_b = a.omega_b;
         Ok([r_i[0], r_i[1], r_i[2], v_i[0], v_i[1], v_i[2], q_ib.w, q_ib.x, q_ib.y, q_ib.z, w_b[0], w_b[1], w_b[2]])
     }

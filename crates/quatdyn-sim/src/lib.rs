@@ -5,7 +5,8 @@
 //! - [`vehicle`]: vehicles from geometry (tapered heat shield, base, radar-fuze window, components), presets;
 //! - [`entry`]: the 6-DOF entry run on quatdyn-dyn's integrators, with impact/time/Mach stops and output table;
 //! - [`summary`]: the study's figures of merit (peak deceleration, α envelope, pitch frequency, trim);
-//! - [`scenario`]: TOML scenarios with explicit units.
+//! - [`scenario`]: TOML scenarios with explicit units;
+//! - [`montecarlo`]: parameters by key, runs with replaced values and their figures of merit (Monte Carlo).
 //!
 //! Conventions (CONVENTIONS.md): body axes x_b forward (out of the nose), origin at the nose tip; q_ib
 //! scalar-first Hamilton, body → inertial; SI units.
@@ -22,6 +23,7 @@ pub mod aero;
 pub mod atmosphere;
 pub mod entry;
 pub mod error;
+pub mod montecarlo;
 pub mod scenario;
 pub mod summary;
 pub mod units;

@@ -43,6 +43,12 @@ pub struct Scenario {
     pub stop: StopSection,
     #[serde(default)]
     pub output: OutputSection,
+    /// A Monte Carlo study's `[montecarlo]` and `[dispersion.NAME]` tables: read by `quatdyn.montecarlo`,
+    /// carried here so a study file is also a runnable scenario (its nominal); never written back.
+    #[serde(default, skip_serializing)]
+    pub montecarlo: Option<toml::Table>,
+    #[serde(default, skip_serializing)]
+    pub dispersion: Option<toml::Table>,
 }
 
 /// A preset (`empty`, `window`, `warhead`) and/or explicit geometry; explicit sections replace the preset's.
@@ -63,6 +69,38 @@ pub struct VehicleSection {
     pub window: Option<WindowSection>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub component: Vec<ComponentSection>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cg_offset: Option<CgOffsetSection>,
+}
+
+/// A lateral shift of the built vehicle's CG in the body y–z plane, inertia about the CG unchanged: the
+/// manufacturing asymmetry a Monte Carlo study disperses (the resolved scenario always writes it).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CgOffsetSection {
+    pub y: Length,
+    pub z: Length,
+}
+
+impl Default for CgOffsetSection {
+    fn default() -> Self {
+        Self { y: Length(0.0), z: Length(0.0) }
+    }
+}
+
+/// A rotation vector in body axes applied after the three attitude angles (see [`InitialAttitude`]).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RotationErrorSection {
+    pub x: Angle,
+    pub y: Angle,
+    pub z: Angle,
+}
+
+impl Default for RotationErrorSection {
+    fn default() -> Self {
+        Self { x: Angle(0.0), y: Angle(0.0), z: Angle(0.0) }
+    }
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -159,6 +197,7 @@ pub struct AttitudeSection {
     pub spin_rate: AngularRate,
     pub pitch_rate: AngularRate,
     pub yaw_rate: AngularRate,
+    pub rotation_error: RotationErrorSection,
 }
 
 impl Default for AttitudeSection {
@@ -170,6 +209,7 @@ impl Default for AttitudeSection {
             spin_rate: AngularRate(2.0 * core::f64::consts::TAU),
             pitch_rate: AngularRate(0.0),
             yaw_rate: AngularRate(0.0),
+            rotation_error: RotationErrorSection::default(),
         }
     }
 }
@@ -416,7 +456,13 @@ impl Scenario {
     /// The runnable case (vehicle built, models chosen); `case` overrides the vehicle with a preset.
     pub fn to_case(&self, case: Option<&str>) -> Result<EntryCase, SimError> {
         let spec = self.vehicle_spec(case)?;
-        let vehicle = spec.build().map_err(|e| sc(format!("vehicle '{}': {e}", spec.name)))?;
+        let mut vehicle = spec.build().map_err(|e| sc(format!("vehicle '{}': {e}", spec.name)))?;
+        if let Some(o) = self.vehicle.cg_offset {
+            if !(o.y.0.is_finite() && o.z.0.is_finite()) {
+                return Err(sc("vehicle.cg_offset must be finite"));
+            }
+            vehicle.mass = vehicle.mass.translated([0.0, o.y.0, o.z.0]);
+        }
         let a = &self.aerodynamics;
         one_of("aerodynamics.model", &a.model, &["newtonian", "constant-drag"])?;
         let aero = if a.model == "newtonian" {
@@ -494,6 +540,7 @@ impl Scenario {
             alpha_total: t.total_angle_of_attack.0,
             alpha_plane: t.plane.0,
             roll: t.roll.0,
+            rotation_error_b: [t.rotation_error.x.0, t.rotation_error.y.0, t.rotation_error.z.0],
             omega_b: [t.spin_rate.0, t.pitch_rate.0, t.yaw_rate.0],
         };
         let st = &self.stop;
@@ -586,6 +633,7 @@ impl Scenario {
                     cs
                 })
                 .collect(),
+            cg_offset: Some(self.vehicle.cg_offset.unwrap_or_default()),
         };
         toml::to_string(&s).map_err(|e| sc(format!("cannot write the scenario: {e}")))
     }

@@ -85,6 +85,20 @@ pub fn trim_angle(aero: &NewtonianAero, cg: &Vec3<f64>, mach: f64) -> f64 {
     a.hypot(b).atan()
 }
 
+/// The first altitude where the spin |p|/2π crosses the pitch frequency (linear between samples; NaN if never).
+pub fn roll_resonance_altitude(rows: &[[f64; 40]]) -> f64 {
+    let (ih, ip, ifp) = (col("altitude"), col("p"), col("pitch_frequency"));
+    for w in rows.windows(2) {
+        let d0 = w[0][ip].abs() / TAU - w[0][ifp];
+        let d1 = w[1][ip].abs() / TAU - w[1][ifp];
+        if d0.is_finite() && d1.is_finite() && d0.signum() != d1.signum() {
+            let f = d0 / (d0 - d1);
+            return w[0][ih] + f * (w[1][ih] - w[0][ih]);
+        }
+    }
+    f64::NAN
+}
+
 /// One entry's summary (SI units; angles in rad, frequencies in Hz).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Summary {
@@ -132,21 +146,8 @@ impl Summary {
         let (i_al, al) = peak(ia);
         let (i_q, qmax) = peak(iq);
         let last = rows.last().copied().unwrap_or([f64::NAN; 40]);
-        let envelope = [60e3, 30e3, 10e3].map(|h| {
-            let m =
-                rows.iter().filter(|r| (r[ih] - h).abs() <= 1e3).map(|r| r[c("alpha_total")]).fold(f64::NAN, f64::max);
-            (h, m.to_radians())
-        });
-        let mut resonance = f64::NAN;
-        for w in rows.windows(2) {
-            let d0 = w[0][ip].abs() / TAU - w[0][ifp];
-            let d1 = w[1][ip].abs() / TAU - w[1][ifp];
-            if d0.is_finite() && d1.is_finite() && d0.signum() != d1.signum() {
-                let f = d0 / (d0 - d1);
-                resonance = w[0][ih] + f * (w[1][ih] - w[0][ih]);
-                break;
-            }
-        }
+        let envelope = [60e3, 30e3, 10e3].map(|h| (h, crate::montecarlo::alpha_envelope(rows, h)));
+        let resonance = roll_resonance_altitude(rows);
         let m = &case.vehicle.mass;
         let cg = m.cg_b();
         let mach_q = if rows.is_empty() { 20.0 } else { rows[i_q][c("mach")] };

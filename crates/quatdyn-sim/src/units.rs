@@ -132,6 +132,34 @@ pub fn parse_quantity(text: &str, dim: Dim) -> Result<f64, String> {
     }
 }
 
+/// The SI value and dimension of "<number> <unit>" for any known unit (None when it is not a quantity).
+pub fn parse_any(text: &str) -> Option<(f64, Dim)> {
+    let s = text.trim();
+    let split = s.find(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))?;
+    let unit = s[split..].trim();
+    let &(_, dim, _) = UNITS.iter().find(|u| u.0 == unit)?;
+    parse_quantity(s, dim).ok().map(|v| (v, dim))
+}
+
+/// The dimension whose SI unit is `si` ("m", "rad", "kg*m^2", …).
+pub fn dim_of_si(si: &str) -> Option<Dim> {
+    ALL_DIMS.iter().copied().find(|d| d.si() == si)
+}
+
+const ALL_DIMS: [Dim; 11] = [
+    Dim::Length,
+    Dim::Speed,
+    Dim::Angle,
+    Dim::AngularRate,
+    Dim::Time,
+    Dim::Mass,
+    Dim::Density,
+    Dim::Acceleration,
+    Dim::Temperature,
+    Dim::Inertia,
+    Dim::Rate,
+];
+
 fn example(dim: Dim) -> &'static str {
     match dim {
         Dim::Length => "120 km",

@@ -1,0 +1,486 @@
+"""The Monte Carlo spec: ``[montecarlo]`` and ``[dispersion.NAME]`` tables of a scenario, validated in full before
+anything runs, and the map from run ids to dispersed inputs.
+
+Run i's inputs are a function of (seed, i, spec) only. Each dispersion consumes a fixed number of unit uniforms;
+the uniforms of run i come from ``SeedSequence(seed, spawn_key=(0, i))`` ("random"), from one scrambled Sobol'
+sequence fast-forwarded to i ("sobol"), or from one random permutation per dimension over the whole study plus
+run i's own jitter ("lhs", McKay, Beckman & Conover 1979). Uniforms become values by each distribution's inverse
+CDF; correlated scalars go through a Gaussian copula (z = Φ⁻¹(u), z' = L z with L Lᵀ = R, u' = Φ(z')).
+Everything here is SI (angles in rad); the TOML gives units as the scenario does.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import json
+import math
+import tomllib
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import _quatdyn as _k
+
+F64 = NDArray[np.float64]
+
+DISTRIBUTIONS = ("normal", "uniform", "triangular", "lognormal", "choice")
+SAMPLING = ("random", "lhs", "sobol")
+#: vector dispersions: key → component keys (body y–z CG shift; body-axis rotation vector after the angles)
+VECTOR_KEYS = {"vehicle.cg_offset": ("y", "z"), "attitude.rotation_error": ("x", "y", "z")}
+DEFAULT_CHUNK = 32
+DEFAULT_ALPHA_ALTITUDES = ("60 km", "30 km", "10 km")
+_MC_KEYS = {"runs", "seed", "sampling", "chunk", "keep_histories", "history_interval", "alpha_altitudes",
+            "correlation", "confidence"}
+
+
+class SpecError(ValueError):
+    """An invalid Monte Carlo spec (raised before any run)."""
+
+
+def _qty(text: Any, unit: str, where: str) -> float:
+    """A scenario quantity in SI for a key whose SI unit is ``unit`` ("" = a plain number)."""
+    if unit == "":
+        if isinstance(text, bool) or not isinstance(text, (int, float)):
+            raise SpecError(f"{where} = {text!r}: expected a number")
+        v = float(text)
+    else:
+        if not isinstance(text, str):
+            raise SpecError(f"{where} = {text!r}: expected a quantity with a unit in {unit}, e.g. \"1 {unit}\"")
+        try:
+            v = float(_k.parse_quantity_si(text, unit))
+        except ValueError as e:
+            raise SpecError(f"{where}: {e}") from None
+    if not math.isfinite(v):
+        raise SpecError(f"{where} = {text!r} is not finite")
+    return v
+
+
+@dataclass(frozen=True)
+class Dispersion:
+    """One dispersed input: its scenario keys (one, or the components of a vector), distribution and parameters
+    in SI. ``columns`` names its columns in the runs table."""
+
+    name: str
+    key: str
+    unit: str
+    distribution: str
+    nominal: tuple[float, ...]
+    params: dict[str, Any]
+    keys: tuple[str, ...]
+    columns: tuple[str, ...]
+
+    @property
+    def n_uniforms(self) -> int:
+        return len(self.keys) if self.distribution != "cone" else 2
+
+    def values(self, u: F64) -> F64:
+        """(n, n_uniforms) uniforms in (0, 1) → (n, len(keys)) SI values."""
+        from scipy import stats
+
+        p = self.params
+        d = self.distribution
+        if d == "normal":
+            mean, sigma = np.asarray(p["mean"]), np.asarray(p["sigma"])
+            if "low" in p or "high" in p:
+                lo, hi = (np.asarray(p["low"]) - mean) / sigma, (np.asarray(p["high"]) - mean) / sigma
+                return np.asarray(stats.truncnorm.ppf(u, lo, hi, loc=mean, scale=sigma), dtype=np.float64)
+            return np.asarray(mean + sigma * stats.norm.ppf(u), dtype=np.float64)
+        if d == "uniform":
+            return np.asarray(p["low"] + u * (p["high"] - p["low"]), dtype=np.float64)
+        if d == "triangular":
+            lo, hi, mode = p["low"], p["high"], p["mode"]
+            return np.asarray(stats.triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo), dtype=np.float64)
+        if d == "lognormal":
+            return np.asarray(np.exp(p["mu_log"] + p["sigma_log"] * stats.norm.ppf(u)), dtype=np.float64)
+        if d == "choice":
+            idx = np.searchsorted(np.cumsum(p["probabilities"])[:-1], u, side="right")
+            return np.asarray(np.asarray(p["values"])[idx], dtype=np.float64)
+        if d == "cone":
+            # nose direction uniform on the spherical cap of half-angle θ: cos θ' ~ U[cos θ, 1], azimuth ~ U[0, 2π);
+            # the tilt is a rotation by θ' about the body axis (0, −sin φ, cos φ) ⊥ x_b
+            c = 1.0 - u[:, 0] * (1.0 - math.cos(p["half_angle"]))
+            th, ph = np.arccos(np.clip(c, -1.0, 1.0)), 2.0 * math.pi * u[:, 1]
+            return np.column_stack([np.zeros_like(th), -th * np.sin(ph), th * np.cos(ph)])
+        raise AssertionError(d)
+
+    def describe(self) -> dict[str, Any]:
+        """JSON-ready description (written into the runs table's metadata)."""
+        return {"key": self.key, "unit": self.unit, "distribution": self.distribution,
+                "nominal": list(self.nominal), "params": _jsonable(self.params), "columns": list(self.columns)}
+
+
+def _jsonable(v: Any) -> Any:
+    if isinstance(v, dict):
+        return {k: _jsonable(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return [_jsonable(x) for x in v]
+    if isinstance(v, (np.floating, float)):
+        return float(v)
+    return v
+
+
+@dataclass(frozen=True)
+class Study:
+    """A validated Monte Carlo study: the scenario (TOML text), its dispersions and the run settings."""
+
+    scenario: str
+    resolved: str
+    runs: int
+    seed: int
+    sampling: str
+    chunk: int
+    dispersions: tuple[Dispersion, ...]
+    correlation_names: tuple[str, ...] = ()
+    correlation: tuple[tuple[float, ...], ...] = ()
+    keep_ids: tuple[int, ...] = ()
+    history_interval: float = 0.05
+    alpha_altitudes: tuple[float, ...] = (60e3, 30e3, 10e3)
+    confidence: float = 0.95
+    _chol: Any = field(default=None, compare=False, repr=False)
+
+    @property
+    def keys(self) -> list[str]:
+        return [k for d in self.dispersions for k in d.keys]
+
+    @property
+    def columns(self) -> list[str]:
+        return [c for d in self.dispersions for c in d.columns]
+
+    @property
+    def n_chunks(self) -> int:
+        return -(-self.runs // self.chunk)
+
+    def chunk_range(self, c: int) -> tuple[int, int]:
+        return c * self.chunk, min(self.runs, (c + 1) * self.chunk)
+
+    def describe(self) -> dict[str, Any]:
+        """Everything that decides the results, JSON-ready (its hash identifies the study)."""
+        return {"runs": self.runs, "seed": self.seed, "sampling": self.sampling, "chunk": self.chunk,
+                "dispersions": {d.name: d.describe() for d in self.dispersions},
+                "correlation": {"names": list(self.correlation_names), "matrix": [list(r) for r in self.correlation]},
+                "keep_ids": list(self.keep_ids), "history_interval": self.history_interval,
+                "alpha_altitudes": list(self.alpha_altitudes), "scenario": self.resolved}
+
+    @property
+    def spec_hash(self) -> str:
+        text = json.dumps(self.describe(), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()
+
+    # ---- sampling ----
+    def uniforms(self, start: int, stop: int) -> F64:
+        """(stop − start, D) unit uniforms of runs start … stop − 1; D = Σ n_uniforms."""
+        dim = sum(d.n_uniforms for d in self.dispersions)
+        n = stop - start
+        if self.sampling == "sobol":
+            import warnings
+
+            from scipy.stats import qmc
+
+            sob = qmc.Sobol(d=max(dim, 1), scramble=True, rng=np.random.default_rng(
+                np.random.SeedSequence(self.seed, spawn_key=(2,))))
+            if start:
+                sob.fast_forward(start)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)  # the balance warning for n not a power of two
+                u = sob.random(n)[:, :dim]
+        else:
+            u = np.empty((n, dim))
+            for j, i in enumerate(range(start, stop)):
+                u[j] = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(0, i))).random(dim)
+            if self.sampling == "lhs":
+                for col in range(dim):
+                    perm = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(1, col))).permutation(
+                        self.runs)
+                    u[:, col] = (perm[start:stop] + u[:, col]) / self.runs
+        # keep strictly inside (0, 1): the inverse CDFs are infinite at the ends
+        return np.clip(u, 1e-300, 1.0 - 2.0 ** -53)
+
+    def inputs(self, start: int, stop: int) -> F64:
+        """(n, len(columns)) SI inputs of runs start … stop − 1."""
+        from scipy import stats
+
+        u = self.uniforms(start, stop)
+        if self.correlation_names:
+            first = {}
+            j = 0
+            for d in self.dispersions:
+                first[d.name] = j
+                j += d.n_uniforms
+            cols = [first[n] for n in self.correlation_names]
+            z = stats.norm.ppf(u[:, cols]) @ np.asarray(self._chol).T
+            u[:, cols] = np.clip(stats.norm.cdf(z), 1e-300, 1.0 - 2.0 ** -53)
+        out, j = [], 0
+        for d in self.dispersions:
+            out.append(d.values(u[:, j:j + d.n_uniforms]).reshape(stop - start, len(d.keys)))
+            j += d.n_uniforms
+        return np.hstack(out) if out else np.empty((stop - start, 0))
+
+
+def _parameters(scenario: str) -> dict[str, tuple[str, float]]:
+    return {k: (u, v) for k, u, v in _k.montecarlo_parameters(scenario)}
+
+
+def _suggest(key: str, known: list[str]) -> str:
+    near = difflib.get_close_matches(key, known, n=1, cutoff=0.5)
+    return f"; did you mean `{near[0]}`?" if near else ""
+
+
+def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nominal: float) -> Dispersion:
+    where = f"dispersion.{name}"
+    dist = t.get("distribution")
+    if dist not in DISTRIBUTIONS:
+        raise SpecError(f"{where}.distribution = {dist!r}: expected one of {', '.join(DISTRIBUTIONS)}")
+    allowed = {"normal": {"mean", "sigma", "low", "high"}, "uniform": {"low", "high", "half_width", "mean"},
+               "triangular": {"low", "high", "mode"}, "lognormal": {"median", "sigma_log", "mean", "sigma"},
+               "choice": {"values", "probabilities"}}[dist]
+    extra = set(t) - allowed - {"key", "distribution"}
+    if extra:
+        raise SpecError(f"{where}: {', '.join(sorted(extra))} not used by a {dist} distribution "
+                        f"(it takes {', '.join(sorted(allowed))})")
+
+    def q(k: str, default: float | None = None, diff: bool = False) -> float:
+        if k not in t:
+            if default is None:
+                raise SpecError(f"{where}: a {dist} distribution needs `{k}`")
+            return default
+        v = _qty(t[k], unit, f"{where}.{k}")
+        return v
+
+    p: dict[str, Any]
+    if dist == "normal":
+        mean, sigma = q("mean", nominal), q("sigma")
+        if not sigma > 0:
+            raise SpecError(f"{where}.sigma must be > 0, got {t['sigma']!r}")
+        p = {"mean": mean, "sigma": sigma}
+        if "low" in t or "high" in t:
+            lo, hi = q("low", -math.inf), q("high", math.inf)
+            if "low" in t and "high" in t and not lo < hi:
+                raise SpecError(f"{where}: low ({t['low']}) must be below high ({t['high']})")
+            from scipy import stats
+
+            mass = stats.norm.cdf((hi - mean) / sigma) - stats.norm.cdf((lo - mean) / sigma)
+            if not mass > 1e-12:
+                raise SpecError(f"{where}: the truncation [{t.get('low', '-inf')}, {t.get('high', 'inf')}] holds no "
+                                f"probability of N({mean:g}, {sigma:g}) (mass {mass:.3g})")
+            p.update(low=lo, high=hi)
+    elif dist == "uniform":
+        if "half_width" in t:
+            if "low" in t or "high" in t:
+                raise SpecError(f"{where}: give `low`/`high` or `half_width`, not both")
+            hw, c = q("half_width"), q("mean", nominal)
+            if not hw > 0:
+                raise SpecError(f"{where}.half_width must be > 0")
+            lo, hi = c - hw, c + hw
+        else:
+            lo, hi = q("low"), q("high")
+        if not lo < hi:
+            raise SpecError(f"{where}: low ({t.get('low', lo)}) must be below high ({t.get('high', hi)})")
+        p = {"low": lo, "high": hi}
+    elif dist == "triangular":
+        lo, hi, mode = q("low"), q("high"), q("mode", nominal)
+        if not lo < hi:
+            raise SpecError(f"{where}: low ({t['low']}) must be below high ({t['high']})")
+        if not lo <= mode <= hi:
+            raise SpecError(f"{where}: the mode ({mode:g} SI) must lie within [low, high]")
+        p = {"low": lo, "high": hi, "mode": mode}
+    elif dist == "lognormal":
+        # ln X ~ N(μ, s²): from (median, sigma_log) or from the mean and σ of X (s² = ln(1 + σ²/m²))
+        if "sigma_log" in t:
+            med = q("median", nominal)
+            s = t["sigma_log"]
+            if isinstance(s, bool) or not isinstance(s, (int, float)) or not s > 0:
+                raise SpecError(f"{where}.sigma_log must be a number > 0 (the σ of ln X)")
+            if not med > 0:
+                raise SpecError(f"{where}: a lognormal needs a positive median, got {med:g} SI")
+            p = {"mu_log": math.log(med), "sigma_log": float(s)}
+        else:
+            m, sd = q("mean", nominal), q("sigma")
+            if not (m > 0 and sd > 0):
+                raise SpecError(f"{where}: a lognormal needs mean > 0 and sigma > 0")
+            s2 = math.log1p((sd / m) ** 2)
+            p = {"mu_log": math.log(m) - s2 / 2, "sigma_log": math.sqrt(s2)}
+    else:
+        vals, probs = t.get("values"), t.get("probabilities")
+        if not isinstance(vals, list) or not vals:
+            raise SpecError(f"{where}: a choice needs a non-empty `values` list")
+        v = [_qty(x, unit, f"{where}.values[{i}]") for i, x in enumerate(vals)]
+        if probs is None:
+            pr = [1.0 / len(v)] * len(v)
+        else:
+            if not isinstance(probs, list) or len(probs) != len(v):
+                raise SpecError(f"{where}: `probabilities` needs one number per value ({len(v)})")
+            pr = [float(x) for x in probs]
+            if any(not (x >= 0) for x in pr) or abs(sum(pr) - 1.0) > 1e-9:
+                raise SpecError(f"{where}: probabilities must be >= 0 and sum to 1 (sum {sum(pr):.12g})")
+        p = {"values": v, "probabilities": pr}
+    return Dispersion(name, key, unit, dist, (nominal,), p, (key,), (name,))
+
+
+def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str, tuple[str, float]]) -> Dispersion:
+    where = f"dispersion.{name}"
+    comps = VECTOR_KEYS[key]
+    keys = tuple(f"{key}.{c}" for c in comps)
+    unit = params[keys[0]][0]
+    nominal = tuple(params[k][1] for k in keys)
+    dist = t.get("distribution")
+    cols = tuple(f"{name}_{c}" for c in comps)
+    allowed = ("normal", "cone") if key == "attitude.rotation_error" else ("normal",)
+    if dist not in allowed:
+        raise SpecError(f"{where}.distribution = {dist!r}: `{key}` takes {' or '.join(allowed)}")
+    extra = set(t) - {"key", "distribution"} - ({"sigma", "mean"} if dist == "normal" else {"half_angle"})
+    if extra:
+        raise SpecError(f"{where}: {', '.join(sorted(extra))} not used by a {dist} {key} dispersion")
+    if dist == "cone":
+        if any(nominal):
+            raise SpecError(f"{where}: a cone dispersion needs a zero nominal {key}")
+        th = _qty(t.get("half_angle"), unit, f"{where}.half_angle") if "half_angle" in t else None
+        if th is None or not 0 < th <= math.pi:
+            raise SpecError(f"{where}: a cone needs `half_angle` in (0, 180] deg")
+        return Dispersion(name, key, unit, "cone", nominal, {"half_angle": th}, keys, cols)
+    if "sigma" not in t:
+        raise SpecError(f"{where}: a normal {key} dispersion needs `sigma` (one value or one per axis)")
+    raw = t["sigma"] if isinstance(t["sigma"], list) else [t["sigma"]] * len(comps)
+    if len(raw) != len(comps):
+        raise SpecError(f"{where}.sigma: one value or {len(comps)} ({', '.join(comps)})")
+    sig = [_qty(x, unit, f"{where}.sigma") for x in raw]
+    if any(not s > 0 for s in sig):
+        raise SpecError(f"{where}.sigma must be > 0")
+    mean = list(nominal)
+    if "mean" in t:
+        if not isinstance(t["mean"], list) or len(t["mean"]) != len(comps):
+            raise SpecError(f"{where}.mean: {len(comps)} values ({', '.join(comps)})")
+        mean = [_qty(x, unit, f"{where}.mean") for x in t["mean"]]
+    return Dispersion(name, key, unit, "normal", nominal, {"mean": mean, "sigma": sig}, keys, cols)
+
+
+def _int(v: Any, where: str, low: int) -> int:
+    if isinstance(v, bool) or not isinstance(v, int):
+        raise SpecError(f"{where} = {v!r}: expected an integer")
+    if v < low:
+        raise SpecError(f"{where} must be >= {low}, got {v}")
+    return v
+
+
+def load(scenario_text: str, runs: int | None = None, seed: int | None = None, chunk: int | None = None,
+         sampling: str | None = None) -> Study:
+    """Parses and validates a study; every error is a :class:`SpecError` naming the table and key."""
+    from .reentry import Scenario
+
+    Scenario(scenario_text)  # the scenario itself, errors naming key and line
+    doc = tomllib.loads(scenario_text)
+    mc = doc.get("montecarlo", {})
+    disp = doc.get("dispersion", {})
+    if not isinstance(mc, dict) or not isinstance(disp, dict):
+        raise SpecError("[montecarlo] and [dispersion.NAME] must be tables")
+    unknown = set(mc) - _MC_KEYS
+    if unknown:
+        u = sorted(unknown)[0]
+        raise SpecError(f"montecarlo.{u} is not a Monte Carlo setting{_suggest(u, sorted(_MC_KEYS))}")
+    runs = _int(runs if runs is not None else mc.get("runs", 100), "montecarlo.runs", 1)
+    seed = _int(seed if seed is not None else mc.get("seed", 0), "montecarlo.seed", 0)
+    sampling = sampling or mc.get("sampling", "random")
+    if sampling not in SAMPLING:
+        raise SpecError(f"montecarlo.sampling = {sampling!r}: expected one of {', '.join(SAMPLING)}")
+    chunk = _int(chunk if chunk is not None else mc.get("chunk", DEFAULT_CHUNK), "montecarlo.chunk", 1)
+    conf = mc.get("confidence", 0.95)
+    if isinstance(conf, bool) or not isinstance(conf, (int, float)) or not 0 < conf < 1:
+        raise SpecError(f"montecarlo.confidence = {conf!r}: expected a number in (0, 1)")
+    alts = mc.get("alpha_altitudes", list(DEFAULT_ALPHA_ALTITUDES))
+    if not isinstance(alts, list):
+        raise SpecError("montecarlo.alpha_altitudes: expected a list of altitudes such as [\"30 km\"]")
+    alpha_alt = tuple(_qty(a, "m", "montecarlo.alpha_altitudes") for a in alts)
+    interval = _qty(mc.get("history_interval", "0.05 s"), "s", "montecarlo.history_interval")
+    if not interval > 0:
+        raise SpecError("montecarlo.history_interval must be > 0")
+    keep = mc.get("keep_histories", 0)
+    bad_keep = ("montecarlo.keep_histories: a count of runs (the first N), a list of run ids, or "
+                "{ count = N, runs = [ids] }")
+    if isinstance(keep, dict):
+        if set(keep) - {"count", "runs"}:
+            raise SpecError(bad_keep)
+        count, listed = keep.get("count", 0), keep.get("runs", [])
+    elif isinstance(keep, list):
+        count, listed = 0, keep
+    else:
+        count, listed = keep, []
+    if not isinstance(listed, list):
+        raise SpecError(bad_keep)
+    ids = set(range(min(_int(count, "montecarlo.keep_histories count", 0), runs)))
+    for i in listed:
+        if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < runs:
+            raise SpecError(f"montecarlo.keep_histories: run id {i!r} is not an integer in 0 … {runs - 1}")
+        ids.add(i)
+
+    resolved = Scenario(scenario_text).resolved()
+    params = _parameters(scenario_text)
+    known = sorted(set(params) | set(VECTOR_KEYS))
+    ds: list[Dispersion] = []
+    used: dict[str, str] = {}
+    for name, t in disp.items():
+        where = f"dispersion.{name}"
+        if not isinstance(t, dict):
+            raise SpecError(f"{where} must be a table with `key` and `distribution`")
+        if not name.isidentifier():
+            raise SpecError(f"{where}: the name must be a plain identifier (letters, digits, _)")
+        key = t.get("key")
+        if not isinstance(key, str):
+            raise SpecError(f"{where} needs `key` = a scenario key such as \"entry.flight_path_angle\"")
+        if key not in known:
+            raise SpecError(f"{where}.key = \"{key}\" is not a numeric scenario key{_suggest(key, known)}")
+        if key in VECTOR_KEYS:
+            d = _vector_dispersion(name, t, key, params)
+        else:
+            unit, nominal = params[key]
+            d = _scalar_dispersion(name, t, key, unit, nominal)
+        for k in d.keys:
+            if k in used:
+                raise SpecError(f"{where}: `{k}` is already dispersed by dispersion.{used[k]}")
+            used[k] = name
+        ds.append(d)
+
+    corr_names: tuple[str, ...] = ()
+    corr: tuple[tuple[float, ...], ...] = ()
+    chol = None
+    if "correlation" in mc:
+        c = mc["correlation"]
+        if not isinstance(c, dict) or set(c) != {"names", "matrix"}:
+            raise SpecError("montecarlo.correlation needs exactly `names` (dispersions) and `matrix` (rows)")
+        names, mat = c["names"], c["matrix"]
+        by = {d.name: d for d in ds}
+        if not isinstance(names, list) or len(set(names)) != len(names) or len(names) < 2:
+            raise SpecError("montecarlo.correlation.names: two or more distinct dispersion names")
+        for n in names:
+            if n not in by:
+                raise SpecError(f"montecarlo.correlation.names: no dispersion named {n!r}"
+                                f"{_suggest(str(n), list(by))}")
+            if len(by[n].keys) != 1:
+                raise SpecError(f"montecarlo.correlation.names: {n!r} is a vector dispersion; correlate scalars")
+        try:
+            r = np.array(mat, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise SpecError("montecarlo.correlation.matrix must be a square table of numbers") from None
+        k = len(names)
+        if r.shape != (k, k):
+            raise SpecError(f"montecarlo.correlation.matrix must be {k}×{k} (one row per name), got shape {r.shape}")
+        if not np.all(np.isfinite(r)) or not np.allclose(r, r.T, atol=1e-12, rtol=0):
+            raise SpecError("montecarlo.correlation.matrix must be finite and symmetric")
+        if not np.allclose(np.diag(r), 1.0, atol=1e-12, rtol=0) or np.any(np.abs(r) > 1):
+            raise SpecError("montecarlo.correlation.matrix needs ones on the diagonal and |ρ| <= 1")
+        try:
+            chol = np.linalg.cholesky(r)
+        except np.linalg.LinAlgError:
+            w = np.linalg.eigvalsh(r).min()
+            raise SpecError(f"montecarlo.correlation.matrix is not positive definite (smallest eigenvalue "
+                            f"{w:.3g}): not a valid correlation matrix") from None
+        order = {d.name: i for i, d in enumerate(ds)}
+        perm = sorted(range(k), key=lambda i: order[names[i]])  # canonical order: that of the dispersions
+        corr_names = tuple(names[i] for i in perm)
+        corr = tuple(tuple(float(r[i, j]) for j in perm) for i in perm)
+        chol = np.linalg.cholesky(np.array(corr))
+    return Study(scenario=scenario_text, resolved=resolved, runs=runs, seed=seed, sampling=sampling, chunk=chunk,
+                 dispersions=tuple(ds), correlation_names=corr_names, correlation=corr,
+                 keep_ids=tuple(sorted(ids)), history_interval=interval, alpha_altitudes=alpha_alt,
+                 confidence=float(conf), _chol=chol)

@@ -1,0 +1,503 @@
+"""quatdyn.montecarlo: dispersion studies of a re-entry scenario on Dask (dask.distributed).
+
+A study is a scenario TOML with a ``[montecarlo]`` table and one ``[dispersion.NAME]`` table per dispersed input
+(docs/montecarlo.md). ``run`` validates it all, flies the nominal, then sends chunks of runs to a Dask cluster —
+a LocalCluster of single-threaded worker processes by default, or the one a ``distributed.Client`` or a scheduler
+address points at. Each chunk is one call into Rust without the GIL; each finished chunk becomes one Parquet part
+file, written atomically, so an interrupted study resumes from what is on disk.
+
+Run i's inputs depend only on (seed, i, spec): results are bit-identical whatever the number of workers, the
+completion order, a retry after a lost worker or a resume.
+
+Output directory::
+
+    manifest.json        spec hash, package version, seed, runs, chunking, nominal impact frame
+    study.toml           the study as given;  scenario.toml  the resolved scenario (SI, every default)
+    spec.json            the resolved dispersions (SI) — what the hash covers
+    nominal.parquet      the nominal run's time history
+    runs/part-NNNNNN.parquet   one row per run: run_id, inputs (SI), status, message, figures of merit
+    histories/run-NNNNNN.parquet   kept time histories (decimated)
+    summary.json         statistics;  with report: report.html and PNGs
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+import logging
+import math
+import os
+import pathlib
+import uuid
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from . import _quatdyn as _k
+from ._mcspec import SpecError, Study, load
+
+__all__ = ["MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
+
+FORMAT = "quatdyn-montecarlo/1"
+#: figures of merit given a summary row (and a footprint) by default
+MAIN_FIGURES = ("downrange", "crossrange", "impact_speed", "impact_time", "peak_axial_load",
+                "peak_axial_load_altitude", "peak_dynamic_pressure", "spin_at_impact", "roll_resonance_altitude",
+                "flight_time")
+
+
+class StudyError(ValueError):
+    """A study that cannot start or continue: an output directory holding another study, a damaged manifest,
+    a task that failed on a worker."""
+
+
+class StudyInterrupted(Exception):
+    """Ctrl-C (or a progress callback's KeyboardInterrupt) stopped the study; complete part files are kept."""
+
+    def __init__(self, done_chunks: int, total_chunks: int, out: pathlib.Path) -> None:
+        super().__init__(f"interrupted with {done_chunks} of {total_chunks} chunks written to {out}; "
+                         "run again with --resume (resume=True) to finish")
+        self.done_chunks, self.total_chunks, self.out = done_chunks, total_chunks, out
+
+
+def _figure_columns(study: Study) -> list[tuple[str, str, str]]:
+    return [tuple(f) for f in _k.montecarlo_figures(list(study.alpha_altitudes))]  # type: ignore[misc]
+
+
+def _run_chunk(study: Study, c: int, frame: list[float] | None) -> dict[str, Any]:
+    """One Dask task: chunk ``c`` of ``study`` (inputs sampled here, from run ids only), run in one native call."""
+    start, stop = study.chunk_range(c)
+    x = study.inputs(start, stop)
+    kept = set(study.keep_ids)
+    keep = [study.history_interval if i in kept else None for i in range(start, stop)]
+    fig, status, hist = _k.montecarlo_chunk(study.resolved, study.keys, x.ravel().tolist(), frame,
+                                            list(study.alpha_altitudes), keep)
+    return {"chunk": c, "start": start, "inputs": x, "figures": np.asarray(fig), "status": status,
+            "histories": {start + j: h for j, h in enumerate(hist) if h is not None}}
+
+
+def _part_path(out: pathlib.Path, c: int) -> pathlib.Path:
+    return out / "runs" / f"part-{c:06d}.parquet"
+
+
+def _schema_metadata(study: Study, figures: list[tuple[str, str, str]]) -> dict[str, str]:
+    from . import __version__
+
+    return {"quatdyn.kind": "montecarlo-runs", "quatdyn.spec_hash": study.spec_hash, "quatdyn.version": __version__,
+            "quatdyn.seed": str(study.seed),
+            "quatdyn.dispersions": json.dumps({d.name: d.describe() for d in study.dispersions}),
+            "quatdyn.figures": json.dumps({n: {"unit": u, "description": d} for n, u, d in figures})}
+
+
+def _write_part(out: pathlib.Path, study: Study, figures: list[tuple[str, str, str]], res: dict[str, Any]) -> None:
+    import pyarrow as pa  # type: ignore[import-untyped]
+    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+
+    from ._files import atomic_path
+
+    start, n = res["start"], len(res["status"])
+    ok = [s[0] for s in res["status"]]
+    fields = [pa.field("run_id", pa.int64(), metadata={"description": "run index (inputs depend on seed and it)"})]
+    arrays = [pa.array(np.arange(start, start + n, dtype=np.int64))]
+    col = 0
+    for d in study.dispersions:
+        for j, name in enumerate(d.columns):
+            meta = {"unit": d.unit, "key": d.keys[j], "distribution": d.distribution,
+                    "nominal": repr(d.nominal[j])}
+            fields.append(pa.field(name, pa.float64(), metadata=meta))
+            arrays.append(pa.array(res["inputs"][:, col]))
+            col += 1
+    fields += [pa.field("status", pa.string()), pa.field("stopped_by", pa.string()), pa.field("message", pa.string())]
+    arrays += [pa.array(["ok" if o else "failed" for o in ok]),
+               pa.array([s[1] if s[0] else "" for s in res["status"]]),
+               pa.array(["" if s[0] else s[1] for s in res["status"]])]
+    for j, (name, unit, desc) in enumerate(figures):
+        fields.append(pa.field(name, pa.float64(), metadata={"unit": unit, "description": desc}))
+        arrays.append(pa.array(res["figures"][:, j]))
+    table = pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=_schema_metadata(study, figures)))
+    with atomic_path(_part_path(out, res["chunk"])) as tmp:
+        pq.write_table(table, tmp)
+
+
+def _part_ok(path: pathlib.Path, study: Study, c: int) -> bool:
+    """A part file is complete when it opens, belongs to this study and holds exactly chunk c's run ids."""
+    import pyarrow.parquet as pq
+
+    try:
+        f = pq.ParquetFile(path)
+        meta = {k.decode(): v.decode() for k, v in (f.schema_arrow.metadata or {}).items()}
+        if meta.get("quatdyn.spec_hash") != study.spec_hash:
+            return False
+        ids = f.read(columns=["run_id"]).column("run_id").to_numpy()
+    except Exception:  # any unreadable file is recomputed
+        return False
+    start, stop = study.chunk_range(c)
+    return bool(ids.size == stop - start and np.array_equal(ids, np.arange(start, stop)))
+
+
+def _write_history(out: pathlib.Path, run_id: int, table: Any, study: Study, status: str) -> pathlib.Path:
+    from ._files import write_parquet
+    from .reentry import COLUMNS, CONVENTIONS
+
+    meta = {"quatdyn.kind": "reentry", "quatdyn.case": f"run {run_id}", "quatdyn.stopped_by": status,
+            "quatdyn.conventions": json.dumps(CONVENTIONS), "quatdyn.units": json.dumps({c[0]: c[1] for c in COLUMNS}),
+            "quatdyn.descriptions": json.dumps({c[0]: c[2] for c in COLUMNS}), "quatdyn.spec_hash": study.spec_hash,
+            "quatdyn.scenario": scenario_of(study, run_id)}
+    p = out / "histories" / f"run-{run_id:06d}.parquet"
+    return write_parquet(p, ((c[0], c[1], c[2], table[:, i]) for i, c in enumerate(COLUMNS)), meta)
+
+
+def scenario_of(study: Study, run_id: int) -> str:
+    """The resolved scenario of run ``run_id`` (its dispersed values written in)."""
+    if not 0 <= run_id < study.runs:
+        raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
+    x = study.inputs(run_id, run_id + 1)[0]
+    return str(_k.montecarlo_scenario(study.resolved, study.keys, x.tolist()))
+
+
+def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_file: str | None) -> tuple[Any, Any]:
+    """(client, cluster to close or None)."""
+    try:
+        import distributed
+    except ImportError:
+        raise ImportError("Monte Carlo studies need dask.distributed: pip install 'quatdyn[montecarlo]'") from None
+    if client is not None:
+        return client, None
+    if scheduler or scheduler_file:
+        try:
+            return distributed.Client(scheduler, scheduler_file=scheduler_file, timeout="20s"), None
+        except (OSError, TimeoutError) as e:
+            raise StudyError(f"cannot reach the Dask scheduler {scheduler or scheduler_file}: {e}") from None
+    n = workers or os.cpu_count() or 1
+    if n < 1:
+        raise SpecError(f"workers must be >= 1, got {n}")
+    cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                                       silence_logs=logging.ERROR)
+    return distributed.Client(cluster), cluster
+
+
+def _check_out(out: pathlib.Path, study: Study, resume: bool) -> dict[str, Any] | None:
+    """The existing manifest when resuming; refuses a directory holding another (or any, without resume) study."""
+    mf = out / "manifest.json"
+    if not mf.exists():
+        if resume:
+            raise StudyError(f"--resume: {out} holds no study (no manifest.json)")
+        if out.exists() and any(out.iterdir()):
+            if (out / "runs").exists():
+                raise StudyError(f"{out} holds files of a study without a manifest; choose another directory")
+        return None
+    try:
+        manifest = json.loads(mf.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:
+        raise StudyError(f"{mf} is damaged ({e}); move it away to start a new study there") from None
+    if not resume:
+        raise StudyError(f"{out} already holds a study; continue it with --resume (resume=True) or choose "
+                         "another --out")
+    if manifest.get("spec_hash") != study.spec_hash:
+        raise StudyError(f"--resume: {out} holds a different study (spec hash {str(manifest.get('spec_hash'))[:12]}…, "
+                         f"this one {study.spec_hash[:12]}…): same scenario, dispersions, runs, seed, sampling and "
+                         "chunk are needed")
+    return dict(manifest)
+
+
+def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: str | pathlib.Path | None = None,
+        client: Any = None, workers: int | None = None, scheduler: str | None = None,
+        scheduler_file: str | None = None, chunk: int | None = None, sampling: str | None = None,
+        resume: bool = False, progress: Callable[[int, int, int], Any] | None = None,
+        max_in_flight: int | None = None) -> "MonteCarloResult":
+    """Runs (or with ``resume`` continues) a Monte Carlo study and returns its result.
+
+    ``scenario``: a study TOML file, its text, or a :class:`quatdyn.reentry.Scenario`. ``runs``, ``seed``,
+    ``chunk``, ``sampling`` override the file's ``[montecarlo]`` values. ``client``: a ``distributed.Client`` to
+    use (not closed); else ``scheduler``/``scheduler_file`` attach to a running cluster; else a LocalCluster of
+    ``workers`` single-threaded processes (default: one per core) is started and closed. ``progress(done_runs,
+    failed_runs, total_runs)`` is called as chunks complete. Everything is validated before anything runs or is
+    written (:class:`SpecError`); an interrupted study raises :class:`StudyInterrupted` and keeps its
+    complete part files.
+    """
+    from . import __version__
+    from ._files import write_text_atomic
+    from .reentry import Scenario, run as run_entry
+
+    text, default_out = _study_text(scenario)
+    study = load(text, runs=runs, seed=seed, chunk=chunk, sampling=sampling)
+    if max_in_flight is not None and max_in_flight < 1:
+        raise SpecError("max_in_flight must be >= 1")
+    if workers is not None and workers < 1:
+        raise SpecError(f"workers must be >= 1, got {workers}")
+    outp = pathlib.Path(out) if out is not None else pathlib.Path("out/montecarlo") / default_out
+    manifest = _check_out(outp, study, resume)
+    figures = _figure_columns(study)
+    if manifest is None:
+        nom_fig, frame, stopped = _k.montecarlo_nominal(study.resolved, list(study.alpha_altitudes))
+        if stopped != "altitude":
+            raise SpecError(f"the nominal run ends by {stopped}, not at the stop altitude: no impact point to "
+                            "measure the footprint from")
+        for sub in ("runs", "histories"):
+            (outp / sub).mkdir(parents=True, exist_ok=True)
+        nominal = run_entry(Scenario(study.resolved))
+        nominal.case = "nominal"
+        nominal.to_parquet(outp / "nominal.parquet")
+        write_text_atomic(outp / "study.toml", text)
+        write_text_atomic(outp / "scenario.toml", study.resolved)
+        write_text_atomic(outp / "spec.json", json.dumps(study.describe(), indent=1))
+        manifest = {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
+                    "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
+                    "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                    "impact_frame": list(frame), "nominal": {n: _num(v) for (n, _, _), v in zip(figures, nom_fig)},
+                    "figures": [list(f) for f in figures], "inputs": study.columns,
+                    "confidence": study.confidence}
+        write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
+    frame = [float(x) for x in manifest["impact_frame"]]
+    todo = [c for c in range(study.n_chunks) if not _part_ok(_part_path(outp, c), study, c)]
+    done_runs = sum(study.chunk_range(c)[1] - study.chunk_range(c)[0] for c in range(study.n_chunks)
+                    if c not in set(todo))
+    failed = _count_failed(outp, study, todo)
+    if progress:
+        progress(done_runs, failed, study.runs)
+    if todo:
+        cl, cluster = _client(client, workers, scheduler, scheduler_file)
+        try:
+            _execute(cl, study, outp, figures, frame, todo, done_runs, failed, progress, max_in_flight)
+        finally:
+            if cluster is not None:
+                cl.close()
+                cluster.close()
+    result = read(outp)
+    write_text_atomic(outp / "summary.json", json.dumps(_jsonable(result.summary()), indent=1))
+    return result
+
+
+def _count_failed(out: pathlib.Path, study: Study, todo: list[int]) -> int:
+    import pyarrow.parquet as pq
+
+    n = 0
+    skip = set(todo)
+    for c in range(study.n_chunks):
+        if c not in skip:
+            s = pq.read_table(_part_path(out, c), columns=["status"]).column("status").to_pylist()
+            n += sum(1 for x in s if x != "ok")
+    return n
+
+
+def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, str, str]], frame: list[float],
+             todo: list[int], done_runs: int, failed: int, progress: Callable[[int, int, int], Any] | None,
+             max_in_flight: int | None) -> None:
+    """Submits the chunks in ``todo`` with at most ``max_in_flight`` outstanding, writing parts as they finish."""
+    from distributed import as_completed
+
+    threads = sum(cl.nthreads().values()) or 1
+    limit = max_in_flight or max(4, 2 * threads + 2)
+    tag = f"quatdyn-mc-{study.spec_hash[:12]}-{uuid.uuid4().hex[:8]}"
+    pending = iter(todo)
+    ac = as_completed()
+    in_flight: dict[Any, int] = {}
+
+    def submit() -> None:
+        c = next(pending, None)
+        if c is not None:
+            # unique keys: chunks are distinct calls Dask must not deduplicate; retried as is if a worker dies
+            f = cl.submit(_run_chunk, study, c, frame, key=f"{tag}-{c:06d}", pure=False)
+            in_flight[f] = c
+            ac.add(f)
+
+    written = len(set(range(study.n_chunks)) - set(todo))
+    try:
+        for _ in range(limit):
+            submit()
+        for fut in ac:
+            c = in_flight.pop(fut)
+            try:
+                res = fut.result()
+            except Exception as e:
+                raise StudyError(f"chunk {c} failed on a worker: {type(e).__name__}: {e}") from e
+            fut.release()
+            _write_part(out, study, figures, res)
+            for rid, h in res["histories"].items():
+                ok = res["status"][rid - res["start"]]
+                _write_history(out, rid, h, study, ok[1] if ok[0] else "failed")
+            written += 1
+            n = len(res["status"])
+            done_runs += n
+            failed += sum(1 for s in res["status"] if not s[0])
+            if progress:
+                progress(done_runs, failed, study.runs)
+            submit()
+    except KeyboardInterrupt:
+        raise StudyInterrupted(written, study.n_chunks, out) from None
+    finally:
+        for f in list(in_flight):
+            f.cancel()
+
+
+def _study_text(scenario: Any) -> tuple[str, str]:
+    """(study TOML text, default output directory name)."""
+    from .reentry import Scenario
+
+    if isinstance(scenario, Scenario):
+        return scenario.text, "study"
+    if isinstance(scenario, pathlib.Path) or (isinstance(scenario, str) and "\n" not in scenario
+                                              and scenario.endswith(".toml")):
+        p = pathlib.Path(scenario)
+        try:
+            return p.read_text(encoding="utf-8"), p.stem
+        except OSError as e:
+            raise SpecError(f"cannot read study {p}: {e.strerror}") from None
+    if isinstance(scenario, str):
+        return scenario, "study"
+    raise TypeError("scenario: a path, TOML text or a quatdyn.reentry.Scenario")
+
+
+def _num(v: float) -> float | None:
+    return float(v) if math.isfinite(v) else None
+
+
+def _jsonable(v: Any) -> Any:
+    if isinstance(v, dict):
+        return {str(k): _jsonable(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_jsonable(x) for x in v]
+    if isinstance(v, (float, np.floating)):
+        return _num(float(v))
+    if isinstance(v, np.integer):
+        return int(v)
+    return v
+
+
+@dataclass
+class MonteCarloResult:
+    """A study on disk: its manifest, the runs table (``runs``, pandas), the nominal figures, and statistics."""
+
+    path: pathlib.Path
+    manifest: dict[str, Any]
+    table: Any
+    confidence: float = 0.95
+    _runs: Any = field(default=None, repr=False)
+    _summary: Any = field(default=None, repr=False)
+
+    @property
+    def runs(self) -> Any:
+        """One row per run as a pandas DataFrame (units in ``.attrs['units']``)."""
+        if self._runs is None:
+            df = self.table.to_pandas()
+            df.attrs["units"] = self.units
+            self._runs = df
+        return self._runs
+
+    @property
+    def units(self) -> dict[str, str]:
+        return {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in self.table.schema}
+
+    @property
+    def figures(self) -> list[str]:
+        return [f[0] for f in self.manifest["figures"]]
+
+    @property
+    def inputs(self) -> list[str]:
+        return list(self.manifest["inputs"])
+
+    def column(self, name: str) -> Any:
+        return self.table.column(name).to_numpy(zero_copy_only=False).astype(np.float64)
+
+    @property
+    def n_failed(self) -> int:
+        return int(sum(1 for s in self.table.column("status").to_pylist() if s != "ok"))
+
+    def summary(self) -> dict[str, Any]:
+        """Per figure of merit: mean, σ, percentiles with intervals, min/max, NaNs; the footprint; the
+        sensitivity (Spearman ρ of each main figure on each input); the failures."""
+        if self._summary is None:
+            self._summary = self._compute_summary()
+        return dict(self._summary)
+
+    def _compute_summary(self) -> dict[str, Any]:
+        from . import _mcstats as st
+
+        figs = {n: st.describe(self.column(n), self.confidence) for n in self.figures}
+        fp = st.footprint(self.column("downrange"), self.column("crossrange"), self.confidence)
+        ins = {n: self.column(n) for n in self.inputs}
+        outs = {n: self.column(n) for n in MAIN_FIGURES if n in self.figures}
+        fails = [(int(i), m) for i, s, m in zip(self.table.column("run_id").to_pylist(),
+                                                self.table.column("status").to_pylist(),
+                                                self.table.column("message").to_pylist()) if s != "ok"]
+        return {"runs": self.table.num_rows, "failed": len(fails), "failures": fails[:20], "figures": figs,
+                "footprint": fp, "sensitivity": st.sensitivity(ins, outs) if ins else {},
+                "confidence": self.confidence, "units": self.units}
+
+
+def read(path: str | pathlib.Path) -> MonteCarloResult:
+    """Reads a study directory written by :func:`run` (complete or not: the parts present)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    p = pathlib.Path(path)
+    mf = p / "manifest.json"
+    try:
+        manifest = json.loads(mf.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:
+        raise StudyError(f"{p} is not a quatdyn Monte Carlo study ({mf}: {e})") from None
+    if manifest.get("format") != FORMAT:
+        raise StudyError(f"{mf}: unknown format {manifest.get('format')!r}")
+    parts = sorted((p / "runs").glob("part-*.parquet"))
+    tables = []
+    for f in parts:
+        try:
+            tables.append(pq.read_table(f))
+        except Exception as e:  # a damaged part: resume recomputes it
+            raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
+    if not tables:
+        raise StudyError(f"{p} holds no complete chunk yet")
+    table = pa.concat_tables(tables).sort_by("run_id")
+    return MonteCarloResult(p, manifest, table, float(manifest.get("confidence", 0.95)))
+
+
+def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float], bool | None]:
+    """Replays run ``run_id`` of the study in ``path`` alone, with its full time history: (an
+    :class:`quatdyn.reentry.EntryResult`, its figures, whether inputs and figures equal the study's row bit for
+    bit — None when that row is not written yet)."""
+    from .reentry import COLUMNS, EntryResult
+
+    study = _study_from(pathlib.Path(path))
+    try:
+        res: MonteCarloResult | None = read(path)
+    except StudyError:
+        res = None
+    if not 0 <= run_id < study.runs:
+        raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
+    x = study.inputs(run_id, run_id + 1)
+    frame = json.loads((pathlib.Path(path) / "manifest.json").read_text(encoding="utf-8"))["impact_frame"]
+    fig, status, hist = _k.montecarlo_chunk(study.resolved, study.keys, x.ravel().tolist(), frame,
+                                            list(study.alpha_altitudes), [0.0])
+    names = [f[0] for f in _figure_columns(study)]
+    figures = {n: float(v) for n, v in zip(names, np.asarray(fig)[0])}
+    ok, why = status[0]
+    if not ok:
+        raise StudyError(f"run {run_id} fails: {why}")
+    table = hist[0]
+    entry = EntryResult(case=f"run {run_id}", columns={c[0]: np.ascontiguousarray(table[:, i])
+                                                        for i, c in enumerate(COLUMNS)},
+                        units={c[0]: c[1] for c in COLUMNS}, descriptions={c[0]: c[2] for c in COLUMNS},
+                        summary=dict(figures), summary_units={f[0]: f[1] for f in _figure_columns(study)},
+                        scenario=scenario_of(study, run_id), stopped_by=why)
+    same: bool | None = None
+    if res is not None:
+        ids = res.table.column("run_id").to_numpy()
+        k = np.flatnonzero(ids == run_id)
+        if k.size:
+            same = all(np.array_equal(np.float64(figures[n]), res.column(n)[k[0]], equal_nan=True) for n in names)
+            same = same and all(np.array_equal(x[0, j], res.column(cn)[k[0]]) for j, cn in enumerate(study.columns))
+    return entry, figures, same
+
+
+def _study_from(path: pathlib.Path) -> Study:
+    """The study of a directory, rebuilt from study.toml and the manifest's overrides, its hash checked."""
+    try:
+        manifest = json.loads((path / "manifest.json").read_text(encoding="utf-8"))
+        text = (path / "study.toml").read_text(encoding="utf-8")
+    except (OSError, ValueError) as e:
+        raise StudyError(f"{path} is not a quatdyn Monte Carlo study: {e}") from None
+    study = load(text, runs=manifest["runs"], seed=manifest["seed"], chunk=manifest["chunk"],
+                 sampling=manifest["sampling"])
+    if study.spec_hash != manifest["spec_hash"]:
+        raise StudyError(f"{path}: study.toml no longer matches the manifest's spec hash")
+    return study
