@@ -37,7 +37,7 @@ def _shown(s: dict[str, Any]) -> list[tuple[str, str, float]]:
 
 def summary_rows(s: dict[str, Any]) -> list[tuple[str, ...]]:
     """(figure, unit, mean, σ, p1, p50, p99 [interval], min, max) for the figures shown."""
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for name, unit, k in _shown(s):
         d = s["figures"][name]
         p = d["percentiles"]

@@ -78,7 +78,7 @@ class Dispersion:
 
     def values(self, u: F64) -> F64:
         """(n, n_uniforms) uniforms in (0, 1) → (n, len(keys)) SI values."""
-        from scipy import stats
+        from scipy import stats  # type: ignore[import-untyped]
 
         p = self.params
         d = self.distribution
@@ -177,7 +177,7 @@ class Study:
         if self.sampling == "sobol":
             import warnings
 
-            from scipy.stats import qmc
+            from scipy.stats import qmc  # type: ignore[import-untyped]
 
             sob = qmc.Sobol(d=max(dim, 1), scramble=True, rng=np.random.default_rng(
                 np.random.SeedSequence(self.seed, spawn_key=(2,))))
@@ -200,7 +200,7 @@ class Study:
 
     def inputs(self, start: int, stop: int) -> F64:
         """(n, len(columns)) SI inputs of runs start … stop − 1."""
-        from scipy import stats
+        from scipy import stats  # type: ignore[import-untyped]
 
         u = self.uniforms(start, stop)
         if self.correlation_names:
@@ -259,7 +259,7 @@ def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nomina
             lo, hi = q("low", -math.inf), q("high", math.inf)
             if "low" in t and "high" in t and not lo < hi:
                 raise SpecError(f"{where}: low ({t['low']}) must be below high ({t['high']})")
-            from scipy import stats
+            from scipy import stats  # type: ignore[import-untyped]
 
             mass = stats.norm.cdf((hi - mean) / sigma) - stats.norm.cdf((lo - mean) / sigma)
             if not mass > 1e-12:
@@ -462,9 +462,10 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
             r = np.array(mat, dtype=np.float64)
         except (TypeError, ValueError):
             raise SpecError("montecarlo.correlation.matrix must be a square table of numbers") from None
-        k = len(names)
-        if r.shape != (k, k):
-            raise SpecError(f"montecarlo.correlation.matrix must be {k}×{k} (one row per name), got shape {r.shape}")
+        size = len(names)
+        if r.shape != (size, size):
+            raise SpecError(f"montecarlo.correlation.matrix must be {size}×{size} (one row per name), got shape "
+                            f"{r.shape}")
         if not np.all(np.isfinite(r)) or not np.allclose(r, r.T, atol=1e-12, rtol=0):
             raise SpecError("montecarlo.correlation.matrix must be finite and symmetric")
         if not np.allclose(np.diag(r), 1.0, atol=1e-12, rtol=0) or np.any(np.abs(r) > 1):
@@ -476,7 +477,7 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
             raise SpecError(f"montecarlo.correlation.matrix is not positive definite (smallest eigenvalue "
                             f"{w:.3g}): not a valid correlation matrix") from None
         order = {d.name: i for i, d in enumerate(ds)}
-        perm = sorted(range(k), key=lambda i: order[names[i]])  # canonical order: that of the dispersions
+        perm = sorted(range(size), key=lambda i: order[names[i]])  # canonical order: that of the dispersions
         corr_names = tuple(names[i] for i in perm)
         corr = tuple(tuple(float(r[i, j]) for j in perm) for i in perm)
         chol = np.linalg.cholesky(np.array(corr))

@@ -43,6 +43,12 @@ __all__ = [
     "reentry_info",
     "reentry_vehicle",
     "reentry_run",
+    "montecarlo_parameters",
+    "montecarlo_figures",
+    "parse_quantity_si",
+    "montecarlo_nominal",
+    "montecarlo_chunk",
+    "montecarlo_scenario",
     "ussa76_state",
     "newtonian_static",
     "kf_run",
@@ -217,6 +223,19 @@ def reentry_vehicle(scenario: str, case: str | None = None, mach: float = 20.0) 
 def reentry_run(
     scenario: str, case: str | None = None, progress: Callable[[float, float], Any] | None = None
 ) -> tuple[_F64, list[tuple[str, float, str]], str, str]: ...
+def montecarlo_parameters(scenario: str) -> list[tuple[str, str, float]]: ...
+def montecarlo_figures(alpha_altitudes: Sequence[float]) -> list[tuple[str, str, str]]: ...
+def parse_quantity_si(text: str, si_unit: str) -> float: ...
+def montecarlo_nominal(scenario: str, alpha_altitudes: Sequence[float]) -> tuple[list[float], list[float], str]: ...
+def montecarlo_chunk(
+    scenario: str,
+    keys: Sequence[str],
+    values: Sequence[float],
+    frame: Sequence[float] | None,
+    alpha_altitudes: Sequence[float],
+    keep: Sequence[float | None],
+) -> tuple[_F64, list[tuple[bool, str]], list[_F64 | None]]: ...
+def montecarlo_scenario(scenario: str, keys: Sequence[str], values: Sequence[float]) -> str: ...
 def ussa76_state(altitude: Any, density_scale: float = 1.0) -> _F64: ...
 def newtonian_static(
     half_angle: float,

@@ -155,25 +155,25 @@ def scenario_of(study: Study, run_id: int) -> str:
     return str(_k.montecarlo_scenario(study.resolved, study.keys, x.tolist()))
 
 
-def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_file: str | None) -> tuple[Any, Any]:
-    """(client, cluster to close or None)."""
+def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_file: str | None) -> tuple[Any, list[Any]]:
+    """(client, what to close afterwards: nothing for a client given, else the client and any cluster made)."""
     try:
         import distributed
     except ImportError:
         raise ImportError("Monte Carlo studies need dask.distributed: pip install 'quatdyn[montecarlo]'") from None
     if client is not None:
-        return client, None
+        return client, []
     if scheduler or scheduler_file:
         try:
-            return distributed.Client(scheduler, scheduler_file=scheduler_file, timeout="20s"), None
+            c = distributed.Client(scheduler, scheduler_file=scheduler_file, timeout="20s")
         except (OSError, TimeoutError) as e:
             raise StudyError(f"cannot reach the Dask scheduler {scheduler or scheduler_file}: {e}") from None
-    n = workers or os.cpu_count() or 1
-    if n < 1:
-        raise SpecError(f"workers must be >= 1, got {n}")
-    cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                                       silence_logs=logging.ERROR)
-    return distributed.Client(cluster), cluster
+        return c, [c]
+    # any free port for the HTTP endpoint, so several studies (or a user's own cluster) can run side by side
+    cluster = distributed.LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                                       processes=True, dashboard_address=":0", silence_logs=logging.ERROR)
+    c = distributed.Client(cluster)
+    return c, [c, cluster]
 
 
 def _check_out(out: pathlib.Path, study: Study, resume: bool) -> dict[str, Any] | None:
@@ -256,13 +256,12 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     if progress:
         progress(done_runs, failed, study.runs)
     if todo:
-        cl, cluster = _client(client, workers, scheduler, scheduler_file)
+        cl, owned = _client(client, workers, scheduler, scheduler_file)
         try:
             _execute(cl, study, outp, figures, frame, todo, done_runs, failed, progress, max_in_flight)
         finally:
-            if cluster is not None:
-                cl.close()
-                cluster.close()
+            for o in owned:
+                o.close()
     result = read(outp)
     write_text_atomic(outp / "summary.json", json.dumps(_jsonable(result.summary()), indent=1))
     return result
@@ -474,6 +473,8 @@ def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float],
     if not ok:
         raise StudyError(f"run {run_id} fails: {why}")
     table = hist[0]
+    if table is None:
+        raise StudyError(f"run {run_id}: no time history came back (internal error, please report)")
     entry = EntryResult(case=f"run {run_id}", columns={c[0]: np.ascontiguousarray(table[:, i])
                                                         for i, c in enumerate(COLUMNS)},
                         units={c[0]: c[1] for c in COLUMNS}, descriptions={c[0]: c[2] for c in COLUMNS},

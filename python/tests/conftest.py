@@ -31,3 +31,14 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):  # noqa: ARG0
         return
     names = ", ".join(sorted({r.nodeid.split("::")[-1] for r in skipped}))
     terminalreporter.write_line(f"quatdyn: {len(skipped)} check(s) SKIPPED: {names}", yellow=True, bold=True)
+
+
+@pytest.fixture(scope="session")
+def dask_client():
+    """One LocalCluster of two single-threaded worker processes shared by the Monte Carlo tests."""
+    import logging
+
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                  silence_logs=logging.ERROR) as cluster, distributed.Client(cluster) as client:
+        yield client

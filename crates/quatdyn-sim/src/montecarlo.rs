@@ -284,10 +284,12 @@ pub struct ChunkSpec<'a> {
     pub alpha_altitudes: &'a [f64],
 }
 
+type Outcome = (Vec<f64>, &'static str, Option<Vec<[f64; 40]>>);
+
 /// Runs one set of values (one per key); a failure is an `Err` message in the output, never a panic.
 pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Option<f64>) -> RunOutput {
     let n_fig = FIGURES.len() + spec.alpha_altitudes.len();
-    let attempt = || -> Result<(Vec<f64>, &'static str, Option<Vec<[f64; 40]>>), SimError> {
+    let attempt = || -> Result<Outcome, SimError> {
         let kv: Vec<(String, f64)> = spec.keys.iter().cloned().zip(values.iter().copied()).collect();
         let case = t.with_values(&kv)?.to_case(None)?;
         let traj = case.run()?;
@@ -301,10 +303,20 @@ pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Opti
     }
 }
 
-/// Runs `values.len() / keys.len()` runs in order (row-major values); `keep[i]` = keep run i's history at
-/// that interval.
+/// Runs `keep.len()` runs in order: run i takes `values[i·k .. (i+1)·k]` for the k keys (a short `values` makes
+/// the runs it cannot fill fail); `keep[i]` = keep run i's history at that interval.
 pub fn run_chunk(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: &[Option<f64>]) -> Vec<RunOutput> {
     let k = spec.keys.len();
-    let n = if k == 0 { keep.len() } else { values.len() / k };
-    (0..n).map(|i| run_values(t, spec, &values[i * k..(i + 1) * k], keep.get(i).copied().flatten())).collect()
+    let n_fig = FIGURES.len() + spec.alpha_altitudes.len();
+    keep.iter()
+        .enumerate()
+        .map(|(i, kp)| match values.get(i * k..(i + 1) * k) {
+            Some(v) => run_values(t, spec, v, *kp),
+            None => RunOutput {
+                figures: vec![f64::NAN; n_fig],
+                result: Err(format!("run {i} of the chunk has no values")),
+                history: None,
+            },
+        })
+        .collect()
 }
