@@ -333,4 +333,4 @@ def test_report_has_the_monte_carlo_section(reference, tmp_path) -> None:
                                        "report.html"}
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     assert 'id="montecarlo"' in page and "CEP50" in page and "99 % ellipse" in page
-    assert page.count("data:image/png;base64,") == 4
+    assert page.count("<img alt=") == 4
