@@ -6,14 +6,25 @@ REF_VENV := .venv-ref
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: demo test test-rust test-python develop browser nostd soak bench bench-python lint fmt reference clean
+.PHONY: demo test test-rust test-python develop browser nostd soak bench bench-python bench-montecarlo montecarlo \
+	lint fmt reference clean
 
-# the worked rotation table, the kinematics-accuracy table, then seed 001's re-entry cone study (three cases)
-# with its plots, animations and out/reentry/report.html
+MC_DEMO := out/montecarlo/warhead
+MC_LARGE := out/montecarlo/warhead-10k
+
+# the worked rotation table, the kinematics-accuracy table, seed 001's re-entry cone study (three cases) with its
+# plots, animations and out/reentry/report.html, then a small Monte Carlo study of the warhead case on Dask
 demo: develop
 	$(CARGO) run --quiet --release -p $(CORE) --example demo
 	$(CARGO) run --quiet --release -p quatdyn-dyn --example kinematics_accuracy
 	$(PY) -m quatdyn reentry --case all --out out/reentry --report
+	rm -rf $(MC_DEMO)
+	$(PY) -m quatdyn montecarlo examples/montecarlo_warhead.toml --runs 64 --out $(MC_DEMO) --report
+
+# the example study at its full 10⁴ runs (about 5 min on 2 cores); run again to resume an interrupted one
+montecarlo: develop
+	$(PY) -m quatdyn montecarlo examples/montecarlo_warhead.toml --out $(MC_LARGE) --report \
+		$$(test -f $(MC_LARGE)/manifest.json && echo --resume)
 
 test: test-rust nostd test-python
 
@@ -61,6 +72,9 @@ bench-python: develop
 	OPENBLAS_NUM_THREADS=1 $(PY) bench/python_tracking.py
 	$(PY) bench/python_reentry.py
 	$(PY) bench/python_views.py
+
+bench-montecarlo: develop
+	$(PY) bench/python_montecarlo.py --large
 
 lint: develop
 	$(CARGO) fmt --all -- --check

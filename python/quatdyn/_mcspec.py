@@ -419,6 +419,7 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     known = sorted(set(params) | set(VECTOR_KEYS))
     ds: list[Dispersion] = []
     used: dict[str, str] = {}
+    reserved = {"run_id", "status", "stopped_by", "message"} | {f[0] for f in _k.montecarlo_figures(list(alpha_alt))}
     for name, t in disp.items():
         where = f"dispersion.{name}"
         if not isinstance(t, dict):
@@ -435,6 +436,10 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
         else:
             unit, nominal = params[key]
             d = _scalar_dispersion(name, t, key, unit, nominal)
+        for col in d.columns:
+            if col in reserved:
+                raise SpecError(f"{where}: the name gives a column `{col}` that the runs table already has "
+                                "(a figure of merit or run_id/status/stopped_by/message); rename the dispersion")
         for k in d.keys:
             if k in used:
                 raise SpecError(f"{where}: `{k}` is already dispersed by dispersion.{used[k]}")

@@ -139,9 +139,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
 
     console = Console()
     if args.rerun is not None:
-        if args.out is None:
-            raise ValueError("--rerun needs --out: the study directory holding the run")
-        out = pathlib.Path(args.out)
+        out = pathlib.Path(args.out) if args.out else pathlib.Path("out/montecarlo") / pathlib.Path(args.scenario).stem
         entry, figures, same = mc.rerun(out, args.rerun)
         (out / "rerun").mkdir(exist_ok=True)
         path = entry.to_parquet(out / "rerun" / f"run-{args.rerun:06d}.parquet")
@@ -190,6 +188,12 @@ def _montecarlo(args: argparse.Namespace) -> int:
         console.print(f"footprint: CEP50 {fp['cep50'][0]:.1f} m [{fp['cep50'][1]:.1f}, {fp['cep50'][2]:.1f}], "
                       f"CEP90 {fp['cep90'][0]:.1f} m; mean impact {fp['bias']:.1f} m from the nominal; "
                       f"99 % ellipse {fp['ellipses'][2]['semi_axes'][0]:.1f} × {fp['ellipses'][2]['semi_axes'][1]:.1f} m")
+    se = res.session
+    if se.get("chunks_run"):
+        busy = se["worker_run_seconds"] + se["worker_sampling_seconds"]
+        console.print(f"engine: {se['engine_wall_seconds']:.1f} s for {se['chunks_run']} chunks; workers spent "
+                      f"{se['worker_run_seconds']:.1f} s running and {se['worker_sampling_seconds']:.2f} s sampling "
+                      f"({busy / max(se['engine_wall_seconds'], 1e-9):.2f} worker-seconds per second)")
     console.print(f"wrote {res.path}/ (runs/: {res.manifest['n_chunks']} Parquet parts; summary.json)")
     if args.report:
         from ._mcplots import write_report

@@ -28,6 +28,7 @@ import logging
 import math
 import os
 import pathlib
+import time
 import uuid
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -64,16 +65,47 @@ def _figure_columns(study: Study) -> list[tuple[str, str, str]]:
     return [tuple(f) for f in _k.montecarlo_figures(list(study.alpha_altitudes))]  # type: ignore[misc]
 
 
-def _run_chunk(study: Study, c: int, frame: list[float] | None) -> dict[str, Any]:
-    """One Dask task: chunk ``c`` of ``study`` (inputs sampled here, from run ids only), run in one native call."""
+def _run_chunk(study: Study, c: int, frame: list[float] | None, version: str | None = None) -> dict[str, Any]:
+    """One Dask task: chunk ``c`` of ``study`` (inputs sampled here, from run ids only), run in one native call.
+    ``version``: the client's quatdyn version, which the worker's must equal (same code, same numbers)."""
+    from . import __version__
+
+    _keep_freed_memory()
+    if version is not None and version != __version__:
+        raise RuntimeError(f"this worker runs quatdyn {__version__}, the client {version}: install the same "
+                           "version on every worker")
+    t0 = time.perf_counter()
     start, stop = study.chunk_range(c)
     x = study.inputs(start, stop)
     kept = set(study.keep_ids)
     keep = [study.history_interval if i in kept else None for i in range(start, stop)]
+    t1 = time.perf_counter()
     fig, status, hist = _k.montecarlo_chunk(study.resolved, study.keys, x.ravel().tolist(), frame,
                                             list(study.alpha_altitudes), keep)
     return {"chunk": c, "start": start, "inputs": x, "figures": np.asarray(fig), "status": status,
-            "histories": {start + j: h for j, h in enumerate(hist) if h is not None}}
+            "histories": {start + j: h for j, h in enumerate(hist) if h is not None},
+            "seconds": {"sampling": t1 - t0, "runs": time.perf_counter() - t1}}
+
+
+_MALLOC_TUNED = False
+
+
+def _keep_freed_memory() -> None:
+    """Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, which also fixes glibc's mmap threshold at
+    128 KiB: every run's multi-megabyte tables are then mapped, faulted in and unmapped again (measured 10–25 %
+    slower runs). Raise both thresholds once per worker process (glibc only; elsewhere nothing happens)."""
+    global _MALLOC_TUNED
+    if _MALLOC_TUNED or "MALLOC_TRIM_THRESHOLD_" not in os.environ:
+        return
+    _MALLOC_TUNED = True
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None)
+        libc.mallopt(-1, 128 << 20)  # M_TRIM_THRESHOLD
+        libc.mallopt(-3, 32 << 20)  # M_MMAP_THRESHOLD
+    except (OSError, AttributeError):
+        pass
 
 
 def _part_path(out: pathlib.Path, c: int) -> pathlib.Path:
@@ -229,10 +261,9 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     manifest = _check_out(outp, study, resume)
     figures = _figure_columns(study)
     if manifest is None:
-        nom_fig, frame, stopped = _k.montecarlo_nominal(study.resolved, list(study.alpha_altitudes))
-        if stopped != "altitude":
-            raise SpecError(f"the nominal run ends by {stopped}, not at the stop altitude: no impact point to "
-                            "measure the footprint from")
+        nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.resolved, list(study.alpha_altitudes))
+        # without a nominal impact (a time or Mach stop) there is no footprint origin: offsets stay NaN
+        frame_or_none = list(nom_frame) if stopped == "altitude" else None
         for sub in ("runs", "histories"):
             (outp / sub).mkdir(parents=True, exist_ok=True)
         nominal = run_entry(Scenario(study.resolved))
@@ -244,26 +275,32 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
         manifest = {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
                     "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
                     "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                    "impact_frame": list(frame), "nominal": {n: _num(v) for (n, _, _), v in zip(figures, nom_fig)},
+                    "impact_frame": frame_or_none, "nominal_stopped_by": stopped, "nominal": {n: _num(v) for (n, _, _), v in zip(figures, nom_fig)},
                     "figures": [list(f) for f in figures], "inputs": study.columns,
                     "confidence": study.confidence}
         write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
-    frame = [float(x) for x in manifest["impact_frame"]]
+    frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
     todo = [c for c in range(study.n_chunks) if not _part_ok(_part_path(outp, c), study, c)]
     done_runs = sum(study.chunk_range(c)[1] - study.chunk_range(c)[0] for c in range(study.n_chunks)
                     if c not in set(todo))
     failed = _count_failed(outp, study, todo)
     if progress:
         progress(done_runs, failed, study.runs)
+    t0 = time.perf_counter()
+    spent = {"sampling": 0.0, "runs": 0.0}
     if todo:
         cl, owned = _client(client, workers, scheduler, scheduler_file)
         try:
-            _execute(cl, study, outp, figures, frame, todo, done_runs, failed, progress, max_in_flight)
+            t0 = time.perf_counter()  # the engine's own time, after any cluster start
+            spent = _execute(cl, study, outp, figures, frame, todo, done_runs, failed, progress, max_in_flight)
         finally:
             for o in owned:
                 o.close()
     result = read(outp)
-    write_text_atomic(outp / "summary.json", json.dumps(_jsonable(result.summary()), indent=1))
+    result.session = {"chunks_run": len(todo), "engine_wall_seconds": time.perf_counter() - t0,
+                      "worker_sampling_seconds": spent["sampling"], "worker_run_seconds": spent["runs"]}
+    write_text_atomic(outp / "summary.json", json.dumps(_jsonable({**result.summary(), "session": result.session}),
+                                                        indent=1))
     return result
 
 
@@ -279,11 +316,14 @@ def _count_failed(out: pathlib.Path, study: Study, todo: list[int]) -> int:
     return n
 
 
-def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, str, str]], frame: list[float],
+def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, str, str]], frame: list[float] | None,
              todo: list[int], done_runs: int, failed: int, progress: Callable[[int, int, int], Any] | None,
-             max_in_flight: int | None) -> None:
-    """Submits the chunks in ``todo`` with at most ``max_in_flight`` outstanding, writing parts as they finish."""
+             max_in_flight: int | None) -> dict[str, float]:
+    """Submits the chunks in ``todo`` with at most ``max_in_flight`` outstanding, writing parts as they finish;
+    returns the seconds the workers spent sampling and running, summed over the chunks."""
     from distributed import as_completed
+
+    from . import __version__
 
     threads = sum(cl.nthreads().values()) or 1
     limit = max_in_flight or max(4, 2 * threads + 2)
@@ -296,11 +336,12 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
         c = next(pending, None)
         if c is not None:
             # unique keys: chunks are distinct calls Dask must not deduplicate; retried as is if a worker dies
-            f = cl.submit(_run_chunk, study, c, frame, key=f"{tag}-{c:06d}", pure=False)
+            f = cl.submit(_run_chunk, study, c, frame, __version__, key=f"{tag}-{c:06d}", pure=False)
             in_flight[f] = c
             ac.add(f)
 
     written = len(set(range(study.n_chunks)) - set(todo))
+    spent = {"sampling": 0.0, "runs": 0.0}
     try:
         for _ in range(limit):
             submit()
@@ -311,6 +352,8 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
             except Exception as e:
                 raise StudyError(f"chunk {c} failed on a worker: {type(e).__name__}: {e}") from e
             fut.release()
+            for k in spent:
+                spent[k] += res["seconds"][k]
             _write_part(out, study, figures, res)
             for rid, h in res["histories"].items():
                 ok = res["status"][rid - res["start"]]
@@ -327,6 +370,7 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
     finally:
         for f in list(in_flight):
             f.cancel()
+    return spent
 
 
 def _study_text(scenario: Any) -> tuple[str, str]:
@@ -373,6 +417,8 @@ class MonteCarloResult:
     confidence: float = 0.95
     _runs: Any = field(default=None, repr=False)
     _summary: Any = field(default=None, repr=False)
+    #: this session's timing (``run`` only): chunks run, engine wall time, worker seconds sampling and running
+    session: dict[str, Any] = field(default_factory=dict)
 
     @property
     def runs(self) -> Any:

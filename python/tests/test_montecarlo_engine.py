@@ -219,6 +219,9 @@ def test_scheduler_and_workers_as_separate_dask_processes(tmp_path, reference) -
         f.write_text(study(), encoding="utf-8")
         assert main(["montecarlo", str(f), "--out", str(tmp_path / "remote"), "--scheduler", address]) == 0
         assert_same_rows(reference, mc.read(tmp_path / "remote"))
+        assert main(["montecarlo", str(f), "--out", str(tmp_path / "by-file"), "--scheduler-file",
+                     str(sched_file)]) == 0
+        assert_same_rows(reference, mc.read(tmp_path / "by-file"))
     finally:
         for p in reversed(procs):
             p.terminate()

@@ -63,6 +63,8 @@ BAD = [
     ('[dispersion.c]\nkey = "vehicle.cg_offset"\ndistribution = "normal"\nsigma = ["1 mm"]\n',
      "one value or 2 (y, z)"),
     (GAMMA + GAMMA.replace("gamma", "gamma2"), "already dispersed by dispersion.gamma"),
+    ('[dispersion.mass]\nkey = "vehicle.component.warhead.mass"\ndistribution = "normal"\nsigma = "1 kg"\n',
+     "column `mass` that the runs table already has"),
     ('[dispersion.m]\nkey = "integrator.method"\ndistribution = "choice"\nvalues = [1]\n', "not a numeric"),
 ]
 
