@@ -44,7 +44,7 @@ chunk = 250
 key = "entry.flight_path_angle"
 distribution = "normal"
 sigma = "0.1 deg"
-[dispersion.mass]
+[dispersion.warhead_mass]
 key = "vehicle.component.warhead.mass"
 distribution = "normal"
 sigma = "0.5 kg"

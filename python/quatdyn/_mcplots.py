@@ -166,6 +166,31 @@ def plot_convergence(res: "MonteCarloResult", path: pathlib.Path, name: str = "p
     return path
 
 
+def footprint_figure(res: "MonteCarloResult") -> Any:
+    """Interactive footprint (plotly): hover shows each impact's run id, the one to pass to ``--rerun``."""
+    from .viz import _plotly_go
+
+    go = _plotly_go()
+    x, y = res.column("downrange"), res.column("crossrange")
+    ids = res.table.column("run_id").to_numpy()
+    ok = np.isfinite(x) & np.isfinite(y)
+    fig = go.Figure(go.Scattergl(x=x[ok], y=y[ok], mode="markers", marker={"size": 5, "opacity": 0.6},
+                                 text=[f"run {i}" for i in ids[ok]], name="impacts",
+                                 hovertemplate="%{text}<br>downrange %{x:.1f} m<br>crossrange %{y:.1f} m"))
+    fp = res.summary()["footprint"]
+    t = np.linspace(0, 2 * np.pi, 200)
+    for e in fp.get("ellipses", []):
+        a, b = e["semi_axes"]
+        ang = math.radians(e["angle_deg"])
+        ex, ey = a * np.cos(t), b * np.sin(t)
+        fig.add_trace(go.Scatter(x=e["center"][0] + ex * math.cos(ang) - ey * math.sin(ang),
+                                 y=e["center"][1] + ex * math.sin(ang) + ey * math.cos(ang), mode="lines",
+                                 name=f"{e['probability'] * 100:g} % ellipse", hoverinfo="skip"))
+    fig.update_layout(xaxis_title="downrange (m)", yaxis_title="crossrange, right of track (m)", height=520,
+                      yaxis={"scaleanchor": "x"}, margin={"l": 60, "r": 20, "t": 30, "b": 50})
+    return fig
+
+
 def montecarlo_section(res: "MonteCarloResult", pngs: list[pathlib.Path]) -> str:
     """The report's Monte Carlo section: spec, summary with intervals, footprint figures, failures, PNGs."""
     from .report import _png, _table
@@ -194,8 +219,23 @@ def montecarlo_section(res: "MonteCarloResult", pngs: list[pathlib.Path]) -> str
     if s["failures"]:
         parts += ["<h3>Failed runs</h3>", _table(["run id", "message"], [(str(i), msg) for i, msg in s["failures"]],
                                                   numeric_from=9)]
+    from .report import _figure_div
+
+    parts += ["<h3>Footprint (interactive: hover for the run id to pass to <code>--rerun</code>)</h3>",
+              _figure_div(footprint_figure(res), "mc-footprint")]
     parts += [_png(p, p.stem) for p in pngs]
     return "".join(parts)
+
+
+def nominal_section(res: "MonteCarloResult") -> str:
+    """The nominal run's summary (the study's reference trajectory)."""
+    from . import reentry as rt
+    from .report import _table
+
+    nom = rt.read_result(res.path / "nominal.parquet")
+    rows = [(label, unit, *cells) for label, unit, cells in rt.summary_rows([nom])]
+    return (f"<p>The undispersed scenario, ended by {html.escape(nom.stop_description)}; its impact point is the "
+            "footprint's origin.</p>" + _table(["quantity", "unit", "nominal"], rows, numeric_from=2))
 
 
 def _spec(res: "MonteCarloResult") -> dict[str, Any]:
@@ -219,6 +259,7 @@ def write_report(res: "MonteCarloResult", out: pathlib.Path,
     intro = (f"<p>Monte Carlo dispersion study of <code>{html.escape(str(res.path))}</code>. Inputs in SI; "
              "ellipses from the sample covariance with the two-dimensional χ² scale; percentile intervals from "
              "order statistics (docs/montecarlo.md).</p>")
-    page = _page("quatdyn Monte Carlo study", [("montecarlo", "Monte Carlo", montecarlo_section(res, pngs))], intro)
+    page = _page("quatdyn Monte Carlo study", [("montecarlo", "Monte Carlo", montecarlo_section(res, pngs)),
+                                                ("nominal", "Nominal run", nominal_section(res))], intro)
     report = write_text_atomic(out / "report.html", page)
     return pngs + [report]

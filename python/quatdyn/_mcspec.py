@@ -31,6 +31,12 @@ SAMPLING = ("random", "lhs", "sobol")
 #: vector dispersions: key → component keys (body y–z CG shift; body-axis rotation vector after the angles)
 VECTOR_KEYS = {"vehicle.cg_offset": ("y", "z"), "attitude.rotation_error": ("x", "y", "z")}
 DEFAULT_CHUNK = 32
+
+
+def default_chunk(runs: int) -> int:
+    """32 runs per task (≈ 2 s of warhead runs: Dask's per-task cost of a few ms is then < 0.5 %), fewer for small
+    studies so that there are about 64 tasks to balance over the workers, but never below 8 runs."""
+    return min(DEFAULT_CHUNK, max(8, -(-runs // 64)))
 DEFAULT_ALPHA_ALTITUDES = ("60 km", "30 km", "10 km")
 _MC_KEYS = {"runs", "seed", "sampling", "chunk", "keep_histories", "history_interval", "alpha_altitudes",
             "correlation", "confidence"}
@@ -139,6 +145,8 @@ class Study:
     history_interval: float = 0.05
     alpha_altitudes: tuple[float, ...] = (60e3, 30e3, 10e3)
     confidence: float = 0.95
+    #: whether ``chunk`` was asked for (file or argument) rather than defaulted; a resume keeps the study's own
+    chunk_given: bool = False
     _chol: Any = field(default=None, compare=False, repr=False)
 
     @property
@@ -157,8 +165,9 @@ class Study:
         return c * self.chunk, min(self.runs, (c + 1) * self.chunk)
 
     def describe(self) -> dict[str, Any]:
-        """Everything that decides the results, JSON-ready (its hash identifies the study)."""
-        return {"runs": self.runs, "seed": self.seed, "sampling": self.sampling, "chunk": self.chunk,
+        """Everything that decides the results, JSON-ready (its hash identifies the study). Not the chunking:
+        results do not depend on it."""
+        return {"runs": self.runs, "seed": self.seed, "sampling": self.sampling,
                 "dispersions": {d.name: d.describe() for d in self.dispersions},
                 "correlation": {"names": list(self.correlation_names), "matrix": [list(r) for r in self.correlation]},
                 "keep_ids": list(self.keep_ids), "history_interval": self.history_interval,
@@ -384,7 +393,8 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     sampling = sampling or mc.get("sampling", "random")
     if sampling not in SAMPLING:
         raise SpecError(f"montecarlo.sampling = {sampling!r}: expected one of {', '.join(SAMPLING)}")
-    chunk = _int(chunk if chunk is not None else mc.get("chunk", DEFAULT_CHUNK), "montecarlo.chunk", 1)
+    chunk_given = chunk is not None or "chunk" in mc
+    chunk = _int(chunk if chunk is not None else mc.get("chunk", default_chunk(runs)), "montecarlo.chunk", 1)
     conf = mc.get("confidence", 0.95)
     if isinstance(conf, bool) or not isinstance(conf, (int, float)) or not 0 < conf < 1:
         raise SpecError(f"montecarlo.confidence = {conf!r}: expected a number in (0, 1)")
@@ -486,7 +496,7 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
         corr_names = tuple(names[i] for i in perm)
         corr = tuple(tuple(float(r[i, j]) for j in perm) for i in perm)
         chol = np.linalg.cholesky(np.array(corr))
-    return Study(scenario=scenario_text, resolved=resolved, runs=runs, seed=seed, sampling=sampling, chunk=chunk,
+    return Study(scenario=scenario_text, resolved=resolved, runs=runs, seed=seed, sampling=sampling, chunk=chunk, chunk_given=chunk_given,
                  dispersions=tuple(ds), correlation_names=corr_names, correlation=corr,
                  keep_ids=tuple(sorted(ids)), history_interval=interval, alpha_altitudes=alpha_alt,
                  confidence=float(conf), _chol=chol)

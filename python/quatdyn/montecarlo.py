@@ -22,6 +22,7 @@ Output directory::
 
 from __future__ import annotations
 
+import dataclasses
 import datetime
 import json
 import logging
@@ -214,9 +215,9 @@ def _check_out(out: pathlib.Path, study: Study, resume: bool) -> dict[str, Any] 
     if not mf.exists():
         if resume:
             raise StudyError(f"--resume: {out} holds no study (no manifest.json)")
-        if out.exists() and any(out.iterdir()):
-            if (out / "runs").exists():
-                raise StudyError(f"{out} holds files of a study without a manifest; choose another directory")
+        # the manifest is written last when a study is set up: part files without one are not ours to replace
+        if any((out / "runs").glob("part-*.parquet")):
+            raise StudyError(f"{out} holds part files but no manifest.json; choose another directory")
         return None
     try:
         manifest = json.loads(mf.read_text(encoding="utf-8"))
@@ -228,7 +229,7 @@ def _check_out(out: pathlib.Path, study: Study, resume: bool) -> dict[str, Any] 
     if manifest.get("spec_hash") != study.spec_hash:
         raise StudyError(f"--resume: {out} holds a different study (spec hash {str(manifest.get('spec_hash'))[:12]}…, "
                          f"this one {study.spec_hash[:12]}…): same scenario, dispersions, runs, seed, sampling and "
-                         "chunk are needed")
+                         "kept histories are needed")
     return dict(manifest)
 
 
@@ -259,6 +260,11 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
         raise SpecError(f"workers must be >= 1, got {workers}")
     outp = pathlib.Path(out) if out is not None else pathlib.Path("out/montecarlo") / default_out
     manifest = _check_out(outp, study, resume)
+    if manifest is not None and manifest["chunk"] != study.chunk:
+        if study.chunk_given:
+            raise StudyError(f"--resume: the study in {outp} is chunked by {manifest['chunk']} runs, not "
+                             f"{study.chunk}; resume it without --chunk")
+        study = dataclasses.replace(study, chunk=int(manifest["chunk"]))
     figures = _figure_columns(study)
     if manifest is None:
         nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.resolved, list(study.alpha_altitudes))
@@ -275,9 +281,9 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
         manifest = {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
                     "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
                     "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                    "impact_frame": frame_or_none, "nominal_stopped_by": stopped, "nominal": {n: _num(v) for (n, _, _), v in zip(figures, nom_fig)},
-                    "figures": [list(f) for f in figures], "inputs": study.columns,
-                    "confidence": study.confidence}
+                    "impact_frame": frame_or_none, "nominal_stopped_by": stopped,
+                    "nominal": {n: _num(v) for (n, _, _), v in zip(figures, nom_fig)},
+                    "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
         write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
     frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
     todo = [c for c in range(study.n_chunks) if not _part_ok(_part_path(outp, c), study, c)]

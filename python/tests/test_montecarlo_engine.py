@@ -60,8 +60,9 @@ sigma_log = 0.05
 """
 
 
-def study(runs: int = 24, chunk: int = 5, extra: str = "") -> str:
-    return f"{FAST}\n[montecarlo]\nruns = {runs}\nseed = 42\nchunk = {chunk}\nkeep_histories = [3]\n{extra}\n" \
+def study(runs: int = 24, chunk: int | None = 5, extra: str = "") -> str:
+    chunking = "" if chunk is None else f"chunk = {chunk}\n"
+    return f"{FAST}\n[montecarlo]\nruns = {runs}\nseed = 42\n{chunking}keep_histories = [3]\n{extra}\n" \
            f"{DISPERSIONS}"
 
 
@@ -145,6 +146,23 @@ def test_interrupted_study_resumes_to_the_same_results(tmp_path, reference, dask
         mc.run(study(extra="sampling = \"lhs\""), out=out, client=dask_client, resume=True)
     assert len(list((out / "runs").glob("part-*"))) == 1  # refused runs touched nothing
     assert_same_rows(reference, mc.run(study(), out=out, client=dask_client, resume=True))
+
+
+def test_resume_keeps_the_study_chunking(tmp_path, reference, dask_client) -> None:
+    out = tmp_path / "s"
+
+    def stop(done: int, failed: int, total: int) -> None:
+        if done > 0:
+            raise KeyboardInterrupt
+
+    with pytest.raises(mc.StudyInterrupted):
+        mc.run(study(chunk=None), out=out, client=dask_client, progress=stop)  # default chunk: 8 for 24 runs
+    with pytest.raises(mc.StudyError, match="chunked by 8 runs, not 5"):
+        mc.run(study(chunk=None), out=out, client=dask_client, resume=True, chunk=5)
+    res = mc.run(study(chunk=None), out=out, client=dask_client, resume=True)
+    assert len(list((out / "runs").glob("part-*"))) == 3
+    assert res.manifest["spec_hash"] == reference.manifest["spec_hash"]  # chunking is not part of the study
+    assert_same_rows(reference, res)
 
 
 def test_truncated_and_missing_parts_are_recomputed_on_resume(tmp_path, reference, dask_client) -> None:
@@ -336,4 +354,4 @@ def test_report_has_the_monte_carlo_section(reference, tmp_path) -> None:
                                        "report.html"}
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     assert 'id="montecarlo"' in page and "CEP50" in page and "99 % ellipse" in page
-    assert page.count("<img alt=") == 4
+    assert page.count("<img alt=") == 4 and "mc-footprint" in page and "Nominal run" in page

@@ -54,7 +54,7 @@ impl Template {
         Ok(Self { table })
     }
 
-    /// Every number and quantity of the resolved scenario, in document order.
+    /// Every number and quantity of the resolved scenario, sorted by key.
     pub fn parameters(&self) -> Vec<Parameter> {
         let mut out = Vec::new();
         collect("", &self.table, &mut out);
