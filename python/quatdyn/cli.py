@@ -154,15 +154,15 @@ def _montecarlo(args: argparse.Namespace) -> int:
     with Progress(TextColumn("[bold]runs"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[failed]}"),
                   TextColumn("{task.fields[rate]}"), TimeRemainingColumn(), console=console) as bar:
         task = bar.add_task("runs", total=None, failed="", rate="")
-        start: list[int] = []
+        first: list[float] = []  # runs already done (a resume) and when the engine reported first
 
         def progress(done: int, failed: int, total: int) -> None:
-            if not start:
-                start.append(done)
-            el = time.perf_counter() - t0
-            rate = (done - start[0]) / el if el > 0 else 0.0
+            if not first:
+                first.extend((done, time.perf_counter()))
+            el = time.perf_counter() - first[1]
+            rate = (done - first[0]) / el if el > 0 else 0.0
             bar.update(task, completed=done, total=total, failed=f"{failed} failed",
-                       rate=f"{rate:6.1f} runs/s" if done > start[0] else "")
+                       rate=f"{rate:6.1f} runs/s" if done > first[0] else "")
 
         try:
             res = mc.run(args.scenario, runs=args.runs, seed=args.seed, out=args.out, workers=args.workers,
@@ -178,10 +178,10 @@ def _montecarlo(args: argparse.Namespace) -> int:
 
     s = res.summary()
     table = Table(title=f"Monte Carlo: {s['runs']} runs, {s['failed']} failed ({wall:.1f} s)")
-    for h in ("figure", "unit", "mean", "σ", "p1", "p50", "p99 [95 % interval]", "min", "max"):
+    for h in ("figure", "unit", "mean", "σ", "p1", "p50", f"p99 [{res.confidence * 100:g} % interval]"):
         table.add_column(h, justify="left" if h in ("figure", "unit") else "right")
     for row in summary_rows(s):
-        table.add_row(*row)
+        table.add_row(*row[:7])  # min and max are in summary.json and the report
     console.print(table)
     fp = s["footprint"]
     if "cep50" in fp:

@@ -20,21 +20,13 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
+from mc_cases import FAST
 from quatdyn import _quatdyn as _k
 from quatdyn import montecarlo as mc
 from quatdyn.cli import main
 
 pytest.importorskip("distributed")
 
-FAST = """
-[vehicle]
-preset = "warhead"
-[output]
-interval = "0.05 s"
-[integrator]
-rtol = 1e-6
-atol = 1e-6
-"""
 
 DISPERSIONS = """
 [dispersion.gamma]

@@ -12,21 +12,13 @@ import numpy as np
 import pytest
 from scipy import stats
 
+from mc_cases import FAST
 from quatdyn import montecarlo as mc
 from quatdyn._mcspec import load
 
-BASE = """
-[vehicle]
-preset = "warhead"
-[output]
-interval = "0.05 s"
-[integrator]
-rtol = 1e-6
-atol = 1e-6
-"""
 
 
-def study(mc_table: str = "", dispersions: str = "", base: str = BASE) -> str:
+def study(mc_table: str = "", dispersions: str = "", base: str = FAST) -> str:
     return f"{base}\n[montecarlo]\n{mc_table}\n{dispersions}"
 
 
