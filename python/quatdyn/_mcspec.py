@@ -115,16 +115,19 @@ class Dispersion:
     def describe(self) -> dict[str, Any]:
         """JSON-ready description (written into the runs table's metadata)."""
         return {"key": self.key, "unit": self.unit, "distribution": self.distribution,
-                "nominal": list(self.nominal), "params": _jsonable(self.params), "columns": list(self.columns)}
+                "nominal": list(self.nominal), "params": jsonable(self.params), "columns": list(self.columns)}
 
 
-def _jsonable(v: Any) -> Any:
+def jsonable(v: Any) -> Any:
+    """``v`` with numpy scalars and arrays as Python numbers and lists, NaN and infinities as None (JSON null)."""
     if isinstance(v, dict):
-        return {k: _jsonable(x) for k, x in v.items()}
+        return {str(k): jsonable(x) for k, x in v.items()}
     if isinstance(v, (list, tuple, np.ndarray)):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, (np.floating, float)):
-        return float(v)
+        return [jsonable(x) for x in v]
+    if isinstance(v, (float, np.floating)):
+        return float(v) if math.isfinite(v) else None
+    if isinstance(v, np.integer):
+        return int(v)
     return v
 
 
@@ -250,7 +253,7 @@ def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nomina
         raise SpecError(f"{where}: {', '.join(sorted(extra))} not used by a {dist} distribution "
                         f"(it takes {', '.join(sorted(allowed))})")
 
-    def q(k: str, default: float | None = None, diff: bool = False) -> float:
+    def q(k: str, default: float | None = None) -> float:
         if k not in t:
             if default is None:
                 raise SpecError(f"{where}: a {dist} distribution needs `{k}`")

@@ -37,7 +37,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _quatdyn as _k
-from ._mcspec import SpecError, Study, load
+from ._mcspec import SpecError, Study, jsonable, load
 
 __all__ = ["MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
 
@@ -305,7 +305,7 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     result = read(outp)
     result.session = {"chunks_run": len(todo), "engine_wall_seconds": time.perf_counter() - t0,
                       "worker_sampling_seconds": spent["sampling"], "worker_run_seconds": spent["runs"]}
-    write_text_atomic(outp / "summary.json", json.dumps(_jsonable({**result.summary(), "session": result.session}),
+    write_text_atomic(outp / "summary.json", json.dumps(jsonable({**result.summary(), "session": result.session}),
                                                         indent=1))
     return result
 
@@ -399,18 +399,6 @@ def _study_text(scenario: Any) -> tuple[str, str]:
 
 def _num(v: float) -> float | None:
     return float(v) if math.isfinite(v) else None
-
-
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, dict):
-        return {str(k): _jsonable(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, (float, np.floating)):
-        return _num(float(v))
-    if isinstance(v, np.integer):
-        return int(v)
-    return v
 
 
 @dataclass

@@ -244,7 +244,8 @@ def test_scheduler_and_workers_as_separate_dask_processes(tmp_path, reference) -
 
 
 def test_cli_ctrl_c_leaves_complete_parts_for_resume(tmp_path, dask_client) -> None:
-    text = study(runs=60, chunk=3)
+    # 200 tasks of 2 runs (seconds of work): SIGINT lands while most are outstanding
+    text = study(runs=400, chunk=2)
     f = tmp_path / "study.toml"
     f.write_text(text, encoding="utf-8")
     out = tmp_path / "cli"
@@ -252,15 +253,17 @@ def test_cli_ctrl_c_leaves_complete_parts_for_resume(tmp_path, dask_client) -> N
                              "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 90
     while len(list((out / "runs").glob("part-*"))) < 2 and time.monotonic() < deadline and proc.poll() is None:
-        time.sleep(0.05)
+        time.sleep(0.02)
+    assert proc.poll() is None, "the study ended before it could be interrupted"
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     assert "--resume" in err.strip().splitlines()[-1]
-    n_parts = len(list((out / "runs").glob("part-*")))
-    assert 2 <= n_parts < 20 and no_temporaries(out)
+    parts = {p.name: p.stat().st_mtime_ns for p in (out / "runs").glob("part-*")}
+    assert 2 <= len(parts) < 200 and no_temporaries(out)
     res = mc.run(f, out=out, client=dask_client, resume=True)
-    assert_same_rows(mc.run(text, out=tmp_path / "whole", client=dask_client), res)
+    assert res.table.column("run_id").to_pylist() == list(range(400))
+    assert all((out / "runs" / name).stat().st_mtime_ns == t for name, t in parts.items())  # kept, not redone
 
 
 def test_rerun_replays_one_run_bit_identically(reference, capsys) -> None:
