@@ -249,8 +249,10 @@ def test_cli_ctrl_c_leaves_complete_parts_for_resume(tmp_path, dask_client) -> N
     f = tmp_path / "study.toml"
     f.write_text(text, encoding="utf-8")
     out = tmp_path / "cli"
+    # a shell's background job inherits SIGINT ignored, and Python keeps it so: give the child the default back
     proc = subprocess.Popen([sys.executable, "-m", "quatdyn", "montecarlo", str(f), "--out", str(out), "--workers",
-                             "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 90
     while len(list((out / "runs").glob("part-*"))) < 2 and time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.02)
