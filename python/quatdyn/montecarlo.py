@@ -310,6 +310,42 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     return result
 
 
+class _CtrlC:
+    """While the engine runs, SIGINT only sets a flag that the loop checks between results: a KeyboardInterrupt
+    raised at an arbitrary point can land in a garbage-collector callback (Dask installs one), where Python
+    prints and drops it. A second Ctrl-C interrupts at once. Only in the main thread (signals go there)."""
+
+    def __init__(self) -> None:
+        import signal
+        import threading
+
+        self.hit = False
+        self.old: Any = None
+        # a process started with SIGINT ignored (a script's background job) keeps it ignored
+        if threading.current_thread() is threading.main_thread() and signal.getsignal(signal.SIGINT) is not \
+                signal.SIG_IGN:
+            try:
+                self.old = signal.signal(signal.SIGINT, self._on_sigint)
+            except ValueError:  # not the main interpreter
+                self.old = None
+
+    def _on_sigint(self, signum: int, frame: Any) -> None:
+        if self.hit:
+            raise KeyboardInterrupt
+        self.hit = True
+
+    def check(self) -> None:
+        if self.hit:
+            raise KeyboardInterrupt
+
+    def restore(self) -> None:
+        import signal
+
+        if self.old is not None:
+            signal.signal(signal.SIGINT, self.old)
+            self.old = None
+
+
 def _count_failed(out: pathlib.Path, study: Study, todo: list[int]) -> int:
     import pyarrow.parquet as pq
 
@@ -348,32 +384,39 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
 
     written = len(set(range(study.n_chunks)) - set(todo))
     spent = {"sampling": 0.0, "runs": 0.0}
+    stop = _CtrlC()
     try:
         for _ in range(limit):
             submit()
-        for fut in ac:
-            c = in_flight.pop(fut)
-            try:
-                res = fut.result()
-            except Exception as e:
-                raise StudyError(f"chunk {c} failed on a worker: {type(e).__name__}: {e}") from e
-            fut.release()
-            for k in spent:
-                spent[k] += res["seconds"][k]
-            _write_part(out, study, figures, res)
-            for rid, h in res["histories"].items():
-                ok = res["status"][rid - res["start"]]
-                _write_history(out, rid, h, study, ok[1] if ok[0] else "failed")
-            written += 1
-            n = len(res["status"])
-            done_runs += n
-            failed += sum(1 for s in res["status"] if not s[0])
-            if progress:
-                progress(done_runs, failed, study.runs)
-            submit()
+        while in_flight:
+            stop.check()
+            ready = ac.next_batch(block=False)
+            if not ready:
+                time.sleep(0.01)  # workers hold queued tasks, so this wait never idles them
+                continue
+            for fut in ready:
+                c = in_flight.pop(fut)
+                try:
+                    res = fut.result()
+                except Exception as e:
+                    raise StudyError(f"chunk {c} failed on a worker: {type(e).__name__}: {e}") from e
+                fut.release()
+                for k in spent:
+                    spent[k] += res["seconds"][k]
+                _write_part(out, study, figures, res)
+                for rid, h in res["histories"].items():
+                    ok = res["status"][rid - res["start"]]
+                    _write_history(out, rid, h, study, ok[1] if ok[0] else "failed")
+                written += 1
+                done_runs += len(res["status"])
+                failed += sum(1 for s in res["status"] if not s[0])
+                if progress:
+                    progress(done_runs, failed, study.runs)
+                submit()
     except KeyboardInterrupt:
         raise StudyInterrupted(written, study.n_chunks, out) from None
     finally:
+        stop.restore()
         for f in list(in_flight):
             f.cancel()
     return spent
