@@ -2,12 +2,15 @@
 
 ``Rotation``, ``Slerp`` and ``RotationSpline`` are drop-ins for ``scipy.spatial.transform`` (scipy's conventions:
 scalar-last quaternions by default). ``Quaternion`` is the seeds' algebra on numpy arrays, scalar first
-(w, x, y, z), Hamilton product. Conventions: CONVENTIONS.md.
+(w, x, y, z), Hamilton product. Conventions: CONVENTIONS.md. Every error quatdyn raises on purpose is a
+``QuatdynError`` (a ``ValueError``): see ``quatdyn.errors``.
 """
 
 from ._quatdyn import __version__
 from ._quaternion import Quaternion
 from ._rotation import Rotation, Slerp
 from ._spline import RotationSpline
+from .errors import InputError, IntegrationError, InternalError, QuatdynError, ResultFileError, ScenarioError
 
-__all__ = ["Quaternion", "Rotation", "RotationSpline", "Slerp", "__version__"]
+__all__ = ["InputError", "IntegrationError", "InternalError", "QuatdynError", "Quaternion", "ResultFileError",
+           "Rotation", "RotationSpline", "ScenarioError", "Slerp", "__version__"]

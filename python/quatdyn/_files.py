@@ -9,6 +9,8 @@ import pathlib
 import uuid
 from typing import Any, Iterable, Iterator
 
+from .errors import ResultFileError
+
 
 @contextlib.contextmanager
 def atomic_path(path: str | pathlib.Path) -> Iterator[pathlib.Path]:
@@ -37,7 +39,7 @@ def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
     try:
         table = pq.read_table(p)
     except (OSError, ValueError) as e:
-        raise ValueError(f"cannot read {p} as Parquet: {e}") from None
+        raise ResultFileError(f"cannot read {p} as Parquet: {e}", path=str(p)) from None
     return table, {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
 
 

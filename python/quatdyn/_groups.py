@@ -13,6 +13,7 @@ import itertools
 import numpy as np
 
 from ._arrays import F64
+from .errors import InputError
 
 _PHI = (1.0 + np.sqrt(5.0)) / 2.0
 
@@ -48,10 +49,10 @@ def _tetrahedral() -> list[tuple[float, ...]]:
 
 def create_group(group: object, axis: str = "Z") -> F64:
     if not isinstance(group, str):
-        raise ValueError("`group` argument must be a string")
+        raise InputError("`group` argument must be a string")
     permitted = ["x", "y", "z", "X", "Y", "Z"]
     if axis not in permitted:
-        raise ValueError("`axis` must be one of " + ", ".join(permitted))
+        raise InputError("`axis` must be one of " + ", ".join(permitted))
     if group in ("I", "O", "T"):
         rows = _tetrahedral()
         if group == "O":
@@ -83,4 +84,4 @@ def create_group(group: object, axis: str = "Z") -> F64:
         d[:, a1] = np.cos(half)
         d[:, a2] = np.sin(half)
         return np.ascontiguousarray(np.concatenate([q, d]))
-    raise ValueError("`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'")
+    raise InputError("`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'")

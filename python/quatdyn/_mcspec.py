@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _quatdyn as _k
+from .errors import ScenarioError
 
 F64 = NDArray[np.float64]
 
@@ -42,8 +43,8 @@ _MC_KEYS = {"runs", "seed", "sampling", "chunk", "keep_histories", "history_inte
             "correlation", "confidence"}
 
 
-class SpecError(ValueError):
-    """An invalid Monte Carlo spec (raised before any run)."""
+class SpecError(ScenarioError):
+    """An invalid Monte Carlo spec (raised before any run); a :class:`quatdyn.ScenarioError`."""
 
 
 def _qty(text: Any, unit: str, where: str) -> float:

@@ -14,13 +14,14 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._arrays import F64, f64
+from .errors import InputError
 
 
 def _pair(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...]]:
     try:
         shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1])
     except ValueError:
-        raise ValueError(f"cannot broadcast {what} shapes {a.shape[:-1]} and {b.shape[:-1]}") from None
+        raise InputError(f"cannot broadcast {what} shapes {a.shape[:-1]} and {b.shape[:-1]}") from None
     if not ((a.shape[:-1] == shape or a[..., 0].size == 1) and (b.shape[:-1] == shape or b[..., 0].size == 1)):
         a = np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:]))
         b = np.ascontiguousarray(np.broadcast_to(b, shape + b.shape[-1:]))
@@ -52,10 +53,10 @@ class Quaternion:
             else:
                 q = np.array(f64(w), dtype=np.float64, order="C", copy=True)
                 if q.ndim == 0 or q.shape[-1] != 4:
-                    raise ValueError(f"Quaternion(array) needs shape (..., 4) in (w, x, y, z) order, got {q.shape}")
+                    raise InputError(f"Quaternion(array) needs shape (..., 4) in (w, x, y, z) order, got {q.shape}")
         else:
             if x is None or y is None or z is None:
-                raise ValueError("Quaternion(w, x, y, z) needs all four components (or one array of shape (..., 4))")
+                raise InputError("Quaternion(w, x, y, z) needs all four components (or one array of shape (..., 4))")
             parts = np.broadcast_arrays(f64(w), f64(x), f64(y), f64(z))
             q = np.ascontiguousarray(np.stack(parts, axis=-1))
         self._q = q
@@ -71,7 +72,7 @@ class Quaternion:
         """From a scalar part and a vector part (..., 3): ⟨q₀, q⟩."""
         v = f64(vector)
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"`vector` must have shape (..., 3), got {v.shape}")
+            raise InputError(f"`vector` must have shape (..., 3), got {v.shape}")
         s = f64(scalar)
         shape = np.broadcast_shapes(s.shape, v.shape[:-1])
         q = np.empty(shape + (4,))
@@ -270,10 +271,10 @@ class Quaternion:
     def normalized(self) -> Quaternion:
         """Q/|Q|. Raises ValueError for zero or non-finite quaternions."""
         if not np.all(np.isfinite(self._q)):
-            raise ValueError("cannot normalize a quaternion containing NaN or infinity")
+            raise InputError("cannot normalize a quaternion containing NaN or infinity")
         n = self.norm()
         if np.any(n == 0):
-            raise ValueError("cannot normalize a zero quaternion")
+            raise InputError("cannot normalize a zero quaternion")
         return Quaternion._raw(self._q / n[..., None])
 
     def _unary(self, op: str, t: float = 0.0) -> Quaternion:
@@ -294,7 +295,7 @@ class Quaternion:
     def __pow__(self, t: Any) -> Quaternion:
         """qᵗ = exp(t·log q) for a real scalar t."""
         if np.ndim(t) != 0:
-            raise ValueError("quaternion power takes a real scalar exponent")
+            raise InputError("quaternion power takes a real scalar exponent")
         return self._unary("pow", float(t))
 
     def left_matrix(self) -> F64:
@@ -320,6 +321,6 @@ class Quaternion:
     def _rot(self, v: Any, frame: bool) -> F64:
         vv = f64(v)
         if vv.ndim == 0 or vv.shape[-1] != 3:
-            raise ValueError(f"vectors must have shape (..., 3), got {vv.shape}")
+            raise InputError(f"vectors must have shape (..., 3), got {vv.shape}")
         a, b, shape = _pair(self._q, vv, "quaternion/vector")
         return _k.q_rotate(a, b, frame).reshape(shape + (3,))

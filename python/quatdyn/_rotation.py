@@ -18,6 +18,7 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._arrays import F64, f64
+from .errors import InputError
 
 _DEG = np.pi / 180.0
 _new = object.__new__
@@ -36,17 +37,17 @@ def _parse_seq(seq: Any, exact3: bool) -> tuple[tuple[int, ...], bool]:
     except (KeyError, TypeError):
         pass
     if not isinstance(seq, str):
-        raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
+        raise InputError(f"Expected `seq` to be a string, got {type(seq).__name__}")
     if exact3 and len(seq) != 3:
-        raise ValueError(f"Expected 3 axes, got {seq}.")
+        raise InputError(f"Expected 3 axes, got {seq}.")
     if not 1 <= len(seq) <= 3:
-        raise ValueError(f"Expected axis specification to be a non-empty string of upto 3 characters, got {seq}")
+        raise InputError(f"Expected axis specification to be a non-empty string of upto 3 characters, got {seq}")
     intrinsic = re.fullmatch(r"[XYZ]{1,3}", seq) is not None
     extrinsic = re.fullmatch(r"[xyz]{1,3}", seq) is not None
     if not (intrinsic or extrinsic):
-        raise ValueError(f"Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}")
+        raise InputError(f"Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}")
     if any(seq[i] == seq[i + 1] for i in range(len(seq) - 1)):
-        raise ValueError(f"Expected consecutive axes to be different, got {seq}")
+        raise InputError(f"Expected consecutive axes to be different, got {seq}")
     out = (tuple("xyz".index(c) for c in seq.lower()), intrinsic)
     _SEQ_CACHE[seq, exact3] = out
     return out
@@ -58,7 +59,7 @@ def _order(order: Any) -> bool:
         return False
     if order in ("i", "intrinsic"):
         return True
-    raise ValueError(
+    raise InputError(
         "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for intrinsic sequences, "
         f"got {order}"
     )
@@ -73,7 +74,7 @@ def _broadcast(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...] | N
     try:
         shape = np.broadcast_shapes(sa, sb)
     except ValueError:
-        raise ValueError(what.format(sa=sa, sb=sb)) from None
+        raise InputError(what.format(sa=sa, sb=sb)) from None
     na, nb = math.prod(sa), math.prod(sb)
     if not ((sa == shape or na == 1) and (sb == shape or nb == 1)):
         a = np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:]))
@@ -120,7 +121,7 @@ class Rotation:
             return
         q = f64(quat)
         if q.ndim == 0 or q.shape[-1] != 4:
-            raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
+            raise InputError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
         if copy or not (q.flags.c_contiguous and q.flags.aligned):
             q = np.array(q, dtype=np.float64, order="C", copy=True)
         self._quat = q
@@ -162,7 +163,7 @@ class Rotation:
         if a.ndim == 0:
             a = a.reshape(1)
         if a.shape[-1] != len(axes):
-            raise ValueError(
+            raise InputError(
                 "Expected last dimension of `angles` to match number of sequence axes specified, "
                 f"got {a.shape[-1]}."
             )
@@ -177,18 +178,18 @@ class Rotation:
         intrinsic = _order(order)
         ax = f64(axes)
         if ax.shape[-1] != 3:
-            raise ValueError("Axes must be vectors of length 3.")
+            raise InputError("Axes must be vectors of length 3.")
         ax = np.atleast_2d(ax)
         n_axes = ax.shape[-2]
         if not 1 <= n_axes <= 3:
-            raise ValueError(f"Expected up to 3 axes, got {n_axes}")
+            raise InputError(f"Expected up to 3 axes, got {n_axes}")
         norms = np.linalg.norm(ax, axis=-1, keepdims=True)
         if np.any(norms == 0) or not np.all(np.isfinite(ax)):
-            raise ValueError("Axes must be finite, non-zero vectors.")
+            raise InputError("Axes must be finite, non-zero vectors.")
         ax = ax / norms
         for i in range(n_axes - 1):
             if np.any(np.abs(np.sum(ax[..., i, :] * ax[..., i + 1, :], axis=-1)) > 1e-7):
-                raise ValueError("Consecutive axes must be orthogonal.")
+                raise InputError("Consecutive axes must be orthogonal.")
         a = np.atleast_1d(f64(angles))
         if degrees:
             a = a * _DEG
@@ -198,7 +199,7 @@ class Rotation:
         except ValueError:
             ok = False
         if not ok:
-            raise ValueError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape} axes.")
+            raise InputError(f"Expected `angles` to match number of axes, got {a.shape} angles and {ax.shape} axes.")
         q = np.zeros(a.shape[:-1] + (4,))
         q[..., 3] = 1.0
         for i in range(n_axes):
@@ -209,7 +210,7 @@ class Rotation:
     @staticmethod
     def identity(num: int | None = None, *, shape: int | tuple[int, ...] | None = None) -> Rotation:
         if num is not None and shape is not None:
-            raise ValueError("Only one of `num` or `shape` can be specified.")
+            raise InputError("Only one of `num` or `shape` can be specified.")
         shp = _shape(num, shape)
         q = np.zeros(shp + (4,))
         q[..., 3] = 1.0
@@ -226,10 +227,10 @@ class Rotation:
         """Uniform random rotations: normalized 4-d standard normal samples, as scipy draws them, so the same
         generator state gives the same rotations."""
         if num is not None and shape is not None:
-            raise ValueError("Only one of `num` or `shape` can be specified.")
+            raise InputError("Only one of `num` or `shape` can be specified.")
         if random_state is not None:
             if rng is not None:
-                raise ValueError("Use only one of `rng` and `random_state`.")
+                raise InputError("Use only one of `rng` and `random_state`.")
             gen: Any = (
                 random_state
                 if isinstance(random_state, (np.random.RandomState, np.random.Generator))
@@ -257,15 +258,15 @@ class Rotation:
         a0, b0 = f64(a), f64(b)
         a2, b2 = np.atleast_2d(a0), np.atleast_2d(b0)
         if a2.shape[-1] != 3:
-            raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
+            raise InputError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
         if b2.shape[-1] != 3:
-            raise ValueError(f"Expected input `b` to have shape (3,) or (N, 3), got {b0.shape}")
+            raise InputError(f"Expected input `b` to have shape (3,) or (N, 3), got {b0.shape}")
         if a2.shape != b2.shape:
-            raise ValueError(
+            raise InputError(
                 f"Expected inputs `a` and `b` to have same shapes, got {a0.shape} and {b0.shape} respectively."
             )
         if a2.ndim > 2:
-            raise ValueError(
+            raise InputError(
                 f"Expected inputs `a` and `b` to have shape (3,) or (N, 3), got {a0.shape} and {b0.shape} "
                 "respectively."
             )
@@ -279,30 +280,30 @@ class Rotation:
         else:
             w = f64(weights)
             if w.ndim != 1:
-                raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+                raise InputError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
             if n > 1 and w.shape[0] != n:
-                raise ValueError(
+                raise InputError(
                     "Expected `weights` to have number of values equal to number of input vectors, "
                     f"got {w.shape[0]} values and {n} vectors."
                 )
             if np.any(w < 0):
-                raise ValueError("`weights` may not contain negative values")
+                raise InputError("`weights` may not contain negative values")
             if np.any(np.isnan(w)):
-                raise ValueError("`weights` may not contain NaN")
+                raise InputError("`weights` may not contain NaN")
         w_user = w
         inf = np.isinf(w) if n > 1 else np.array([True])
         if inf.sum() > 1:
-            raise ValueError("Only one infinite weight is allowed")
+            raise InputError("Only one infinite weight is allowed")
         if inf.sum() == 1 and return_sensitivity:
-            raise ValueError("Cannot return sensitivity matrix with an infinite weight or one vector pair")
+            raise InputError("Cannot return sensitivity matrix with an infinite weight or one vector pair")
         if inf.any():
             k = int(np.argmax(inf))
             if np.linalg.norm(a2[k]) == 0 or np.linalg.norm(b2[k]) == 0:
-                raise ValueError("Cannot align zero length primary vectors")
+                raise InputError("Cannot align zero length primary vectors")
             w = w.copy()
             w[k] = np.inf
         if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))):
-            raise ValueError("`a` and `b` must be finite")
+            raise InputError("`a` and `b` must be finite")
         q, rssd = _k.align_vectors(a2, b2, w[:n] if w.shape[0] >= n else np.repeat(w, n))
         rot = Rotation._raw(q)
         if n == 1 and np.isfinite(w_user[0]):
@@ -368,11 +369,11 @@ class Rotation:
         intrinsic = _order(order)
         ax = f64(axes)
         if ax.ndim < 2 or ax.shape[-2] != 3:
-            raise ValueError(f"Expected 3 axes, got {ax.shape}.")
+            raise InputError(f"Expected 3 axes, got {ax.shape}.")
         if ax.shape[-1] != 3:
-            raise ValueError("Axes must be vectors of length 3.")
+            raise InputError("Axes must be vectors of length 3.")
         if ax.shape != (3, 3):
-            raise ValueError("as_davenport takes one set of axes of shape (3, 3)")
+            raise InputError("as_davenport takes one set of axes of shape (3, 3)")
         angles, locked = _k.as_davenport(self._quat, ax, intrinsic, 1.0 / _DEG if degrees else 1.0)
         if locked and not suppress_warnings:
             warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
@@ -382,7 +383,7 @@ class Rotation:
     def apply(self, vectors: Any, inverse: bool = False) -> F64:
         v = vectors if type(vectors) is np.ndarray else f64(vectors)
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
+            raise InputError(f"Expected input of shape (..., 3), got {v.shape}.")
         q = self._quat
         if q.ndim == 1 or v.ndim == 1 or q.shape[:-1] == v.shape[:-1]:
             return _k.apply(q, v, inverse)
@@ -408,7 +409,7 @@ class Rotation:
             if n.shape == (1,):
                 n = n[0]
             elif n.ndim != 0:
-                raise ValueError("Array exponent must be a scalar")
+                raise InputError("Array exponent must be a scalar")
         n = float(n)
         if n == 0:
             return Rotation.identity(shape=self.shape)
@@ -442,20 +443,20 @@ class Rotation:
         """Weighted mean rotation (Markley et al. 2007): the dominant eigenvector of Σ wᵢ qᵢ qᵢᵀ."""
         if weights is None and axis is None:
             if self._quat.size == 0:
-                raise ValueError("Mean of an empty rotation set is undefined.")
+                raise InputError("Mean of an empty rotation set is undefined.")
             return Rotation._raw(_k.mean(self._quat.reshape(-1, 4)))
         q = np.atleast_2d(self._quat)
         if q.shape[0] == 0 or q.size == 0:
-            raise ValueError("Mean of an empty rotation set is undefined.")
+            raise InputError("Mean of an empty rotation set is undefined.")
         nd = q.ndim - 1
         if weights is not None:
             w = f64(weights)
             if np.any(w < 0):
-                raise ValueError("`weights` must be non-negative.")
+                raise InputError("`weights` must be non-negative.")
             try:
                 w = np.broadcast_to(w, q.shape[:-1])
             except ValueError:
-                raise ValueError(
+                raise InputError(
                     "Expected `weights` to be broadcastable to rotation shape, got shape "
                     f"{w.shape} for {q.shape[:-1]} rotations."
                 ) from None
@@ -463,14 +464,14 @@ class Rotation:
             w = None
         if axis is None:
             if w is not None and not np.any(w > 0):
-                raise ValueError("`weights` must not all be zero.")
+                raise InputError("`weights` must not all be zero.")
             m = _k.mean(q.reshape(-1, 4), None if w is None else w.reshape(-1))
             return Rotation._raw(m)
         axes = (axis,) if isinstance(axis, (int, np.integer)) else axis
         if not isinstance(axes, tuple):
-            raise ValueError("`axis` must be None, int, or tuple of ints.")
+            raise InputError("`axis` must be None, int, or tuple of ints.")
         if axes and (min(axes) < -nd or max(axes) > nd - 1):
-            raise ValueError(f"axis {axis} is out of bounds for rotation with shape {q.shape[:-1]}.")
+            raise InputError(f"axis {axis} is out of bounds for rotation with shape {q.shape[:-1]}.")
         axes = tuple(sorted({int(a) % nd for a in axes}))
         wq = q if w is None else q * w[..., None]
         k = np.einsum("...i,...j->...ij", wq, q)
@@ -568,21 +569,21 @@ class Slerp:
         if not isinstance(rotations, Rotation):
             raise TypeError("`rotations` must be a `Rotation` instance.")
         if rotations.single or len(rotations) <= 1:
-            raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
+            raise InputError("`rotations` must be a sequence of at least 2 rotations.")
         if len(rotations.shape) > 1:
-            raise ValueError("Rotations with more than 1 leading dimension are not supported.")
+            raise InputError("Rotations with more than 1 leading dimension are not supported.")
         t = f64(times)
         if t.ndim != 1:
-            raise ValueError(f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions.")
+            raise InputError(f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions.")
         if t.shape[0] != len(rotations):
-            raise ValueError(
+            raise InputError(
                 "Expected number of rotations to be equal to number of timestamps given, got "
                 f"{len(rotations)} rotations and {t.shape[0]} timestamps."
             )
         self.times = t
         self.timedelta = np.diff(t)
         if np.any(self.timedelta <= 0):
-            raise ValueError("Times must be in strictly increasing order.")
+            raise InputError("Times must be in strictly increasing order.")
         self.rotations = rotations[:-1]
         self.rotvecs = (self.rotations.inv() * rotations[1:]).as_rotvec()
         self._keys = rotations._quat
@@ -590,6 +591,6 @@ class Slerp:
     def __call__(self, times: Any) -> Rotation:
         t = f64(times)
         if t.ndim > 1:
-            raise ValueError("`times` must be at most 1-dimensional.")
+            raise InputError("`times` must be at most 1-dimensional.")
         # one native pass: interval search, range check, fraction and slerp (a 0-d time gives a single rotation)
         return Rotation._raw(_k.slerp(self._keys, self.times, t))

@@ -20,6 +20,7 @@ import numpy as np
 
 from ._arrays import F64, f64
 from ._rotation import Rotation
+from .errors import InputError
 
 
 def _skew(x: F64) -> F64:
@@ -95,22 +96,22 @@ class RotationSpline:
         if not isinstance(rotations, Rotation):
             raise TypeError("`rotations` must be a `Rotation` instance.")
         if rotations.single:
-            raise ValueError("`rotations` must be a sequence of rotations.")
+            raise InputError("`rotations` must be a sequence of rotations.")
         if len(rotations.shape) > 1:
-            raise ValueError("Rotations with more than 1 leading dimension are not supported.")
+            raise InputError("Rotations with more than 1 leading dimension are not supported.")
         if len(rotations) == 1:
-            raise ValueError("`rotations` must contain at least 2 rotations.")
+            raise InputError("`rotations` must contain at least 2 rotations.")
         t = f64(times)
         if t.ndim != 1:
-            raise ValueError("`times` must be 1-dimensional.")
+            raise InputError("`times` must be 1-dimensional.")
         if len(t) != len(rotations):
-            raise ValueError(
+            raise InputError(
                 "Expected number of rotations to be equal to number of timestamps given, "
                 f"got {len(rotations)} rotations and {len(t)} timestamps."
             )
         dt = np.diff(t)
         if np.any(dt <= 0):
-            raise ValueError("Values in `times` must be in a strictly increasing order.")
+            raise InputError("Values in `times` must be in a strictly increasing order.")
         phi = (rotations[:-1].inv() * rotations[1:]).as_rotvec()
         n_seg = len(dt)
         omega = np.zeros((n_seg + 1, 3))
@@ -144,10 +145,10 @@ class RotationSpline:
 
     def __call__(self, times: Any, order: int = 0) -> Any:
         if order not in (0, 1, 2):
-            raise ValueError("`order` must be 0, 1 or 2.")
+            raise InputError("`order` must be 0, 1 or 2.")
         t = f64(times)
         if t.ndim > 1:
-            raise ValueError("`times` must be at most 1-dimensional.")
+            raise InputError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
         t = np.atleast_1d(t)
         i = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, len(self.times) - 2)

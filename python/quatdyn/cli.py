@@ -11,6 +11,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from .errors import InputError, ResultFileError
+
 
 def _accuracy(args: argparse.Namespace) -> int:
     from .dynamics import kinematics_accuracy
@@ -213,13 +215,13 @@ def _view(args: argparse.Namespace) -> int:
     paths = [pathlib.Path(p) for p in args.results]
     for p in paths:
         if not p.is_file():
-            raise ValueError(f"no such result file: {p}")
+            raise ResultFileError(f"no such result file: {p}", path=str(p))
     kinds = [result_kind(p) for p in paths]
     out = pathlib.Path(args.out) if args.out else paths[0].parent / f"{paths[0].stem}_view"
     console = Console()
     if "attitude" in kinds:
         if len(paths) > 1:
-            raise ValueError("attitude results are viewed one at a time (re-entry results can be overlaid)")
+            raise InputError("attitude results are viewed one at a time (re-entry results can be overlaid)")
         from .dynamics import read_attitude_result
 
         res, inertia = read_attitude_result(paths[0])
@@ -248,6 +250,7 @@ def _add_view_options(p: argparse.ArgumentParser) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="quatdyn", description="quaternion rigid-body toolkit")
+    p.add_argument("--debug", action="store_true", help="show the traceback of an error instead of one line")
     sub = p.add_subparsers(dest="command", required=True)
     a = sub.add_parser("accuracy", help="quaternion vs DCM vs Euler-angle kinematics (seed 001), with a PNG plot")
     a.add_argument("--t-end", type=float, default=600.0, help="run length (s)")
@@ -297,12 +300,31 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = p.parse_args(argv)
     try:
         return int(args.run(args))
-    except (ValueError, ImportError) as e:
-        print(f"quatdyn: error: {e}", file=sys.stderr)
+    except (ValueError, ImportError, OSError) as e:
+        if args.debug:
+            raise
+        print(f"quatdyn: error: {_one_line(e)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
+        if args.debug:
+            raise
         print("quatdyn: interrupted", file=sys.stderr)
         return 130
+
+
+def _one_line(e: BaseException) -> str:
+    """An error as one line: a scenario error as FILE:LINE:COLUMN: the parser's last line (its verdict); anything
+    else with its line breaks folded."""
+    from .errors import ScenarioError
+
+    if isinstance(e, OSError) and e.strerror:
+        return f"{e.filename + ': ' if e.filename else ''}{e.strerror}"
+    text = str(e)
+    if isinstance(e, ScenarioError) and e.line is not None:
+        where = ":".join(str(x) for x in (e.file, e.line, e.column) if x is not None)
+        verdict = text.strip().splitlines()[-1].strip()
+        return f"{where}: {e.key + ': ' if e.key else ''}{verdict}"
+    return " ".join(part.strip() for part in text.splitlines() if part.strip())
 
 
 if __name__ == "__main__":

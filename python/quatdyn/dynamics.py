@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _quatdyn as _k
 from ._quaternion import Quaternion
 from ._rotation import Rotation
+from .errors import InputError, ResultFileError
 
 __all__ = [
     "ATTITUDE_COLUMNS",
@@ -44,9 +45,9 @@ _METHODS = ("rk4", "rkmk4", "rk45", "dop853")
 def _vec(x: ArrayLike, n: int, name: str) -> F64:
     a = np.asarray(x, dtype=np.float64)
     if a.shape != (n,):
-        raise ValueError(f"Expected `{name}` to have shape ({n},), got {a.shape}.")
+        raise InputError(f"Expected `{name}` to have shape ({n},), got {a.shape}.")
     if not np.all(np.isfinite(a)):
-        raise ValueError(f"`{name}` contains NaN or infinity.")
+        raise InputError(f"`{name}` contains NaN or infinity.")
     return a
 
 
@@ -56,7 +57,7 @@ def _quat_wxyz(q: Any, name: str = "q0") -> F64:
     a = _vec(q, 4, name)
     n = float(np.linalg.norm(a))
     if n == 0.0:
-        raise ValueError(f"`{name}` has zero norm.")
+        raise InputError(f"`{name}` has zero norm.")
     return a / n
 
 
@@ -90,7 +91,7 @@ class MassProperties:
                  frame: str = "body") -> None:
         j = np.zeros((3, 3)) if inertia_cg_b is None else np.asarray(inertia_cg_b, dtype=np.float64)
         if j.shape != (3, 3):
-            raise ValueError(f"Expected `inertia_cg_b` to have shape (3, 3), got {j.shape}.")
+            raise InputError(f"Expected `inertia_cg_b` to have shape (3, 3), got {j.shape}.")
         cg = _vec(cg_b, 3, "cg_b")
         self._set(_k.mp_new(float(mass), cg.tolist(), j.tolist()))
         self.frame = frame
@@ -133,7 +134,7 @@ class MassProperties:
         if not isinstance(other, MassProperties):
             raise TypeError(f"can only combine MassProperties, not {type(other).__name__}")
         if other.frame != self.frame:
-            raise ValueError(f"parts are in different frames ({self.frame!r} and {other.frame!r}); place them first")
+            raise InputError(f"parts are in different frames ({self.frame!r} and {other.frame!r}); place them first")
 
     def __add__(self, other: MassProperties) -> MassProperties:
         self._same_frame(other)
@@ -146,7 +147,7 @@ class MassProperties:
     @staticmethod
     def sum(parts: Sequence[MassProperties]) -> MassProperties:
         if not parts:
-            raise ValueError("no parts to combine")
+            raise InputError("no parts to combine")
         for p in parts[1:]:
             parts[0]._same_frame(p)
         return MassProperties._raw(_k.mp_combine([p._tuple() for p in parts]), parts[0].frame)
@@ -247,7 +248,7 @@ def _inertia(inertia: Any) -> F64:
     if j.shape == (3,):
         j = np.diag(j)
     if j.shape != (3, 3):
-        raise ValueError(f"Expected `inertia` to have shape (3, 3) or (3,) (principal moments), got {j.shape}.")
+        raise InputError(f"Expected `inertia` to have shape (3, 3) or (3,) (principal moments), got {j.shape}.")
     return np.ascontiguousarray(j)
 
 
@@ -264,11 +265,11 @@ def _events(events: Sequence[Callable[..., float]]) -> list[tuple[Callable[..., 
 def _common(method: str, dt: float | None, t_span: Sequence[float]) -> tuple[str, tuple[float, float]]:
     m = method.lower()
     if m not in _METHODS:
-        raise ValueError(f"unknown method {method!r}; use one of {', '.join(_METHODS)}")
+        raise InputError(f"unknown method {method!r}; use one of {', '.join(_METHODS)}")
     if m in ("rk4", "rkmk4") and dt is None:
-        raise ValueError(f"method {method!r} is fixed-step: give `dt`")
+        raise InputError(f"method {method!r} is fixed-step: give `dt`")
     if len(t_span) != 2:
-        raise ValueError("`t_span` must be (t_start, t_end)")
+        raise InputError("`t_span` must be (t_start, t_end)")
     return m, (float(t_span[0]), float(t_span[1]))
 
 
@@ -351,10 +352,10 @@ def read_attitude_result(path: Any) -> tuple[AttitudeResult, F64 | None]:
     p = pathlib.Path(path)
     table, meta = read_parquet(p)
     if meta.get("quatdyn.kind") != "attitude":
-        raise ValueError(f"{p} is not a quatdyn attitude result (no quatdyn.kind = attitude metadata)")
+        raise ResultFileError(f"{p} is not a quatdyn attitude result (no quatdyn.kind = attitude metadata)", path=str(p))
     missing = [n for n, _, _ in ATTITUDE_COLUMNS if n not in table.column_names]
     if missing:
-        raise ValueError(f"{p} lacks the columns {', '.join(missing)}")
+        raise ResultFileError(f"{p} lacks the columns {', '.join(missing)}", path=str(p))
     col = {n: table.column(n).to_numpy() for n, _, _ in ATTITUDE_COLUMNS}
 
     def stack(*names: str) -> F64:
@@ -401,7 +402,7 @@ def simulate_attitude(inertia: Any, q0: Any, omega0: ArrayLike, t_span: Sequence
         kw["torque_fn"] = torque
     elif torque is not None:
         if torque_frame not in ("body", "reference"):
-            raise ValueError("`torque_frame` must be 'body' or 'reference'")
+            raise InputError("`torque_frame` must be 'body' or 'reference'")
         kw["torque_b" if torque_frame == "body" else "torque_ref"] = _vec(torque, 3, "torque")
     te = None if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
     t, y, ev, term, (nfev, nst, nrej) = _k.propagate(
@@ -520,7 +521,7 @@ def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 
     ‖AᵀA − I‖_F for the DCM; the Euler angles have none), plus ``pitch`` (rad) of the exact solution.
     """
     if not (math.isfinite(dt) and dt > 0 and math.isfinite(t_end) and t_end > dt):
-        raise ValueError(f"need 0 < dt < t_end, got dt = {dt}, t_end = {t_end}")
+        raise InputError(f"need 0 < dt < t_end, got dt = {dt}, t_end = {t_end}")
     j = np.diag([i_t, i_t, i_a])
     w0 = _vec(omega0_b, 3, "omega0_b")
     q0 = np.array([1.0, 0.0, 0.0, 0.0])

@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
 from ._quaternion import Quaternion
+from .errors import InputError
 
 __all__ = [
     "MU_EARTH",
@@ -72,7 +73,7 @@ def _stack(*parts: ArrayLike) -> F64:
 def _vec3(x: ArrayLike, name: str) -> F64:
     a = np.asarray(x, dtype=np.float64)
     if a.ndim == 0 or a.shape[-1] != 3:
-        raise ValueError(f"Expected `{name}` to have shape (..., 3), got {a.shape}.")
+        raise InputError(f"Expected `{name}` to have shape (..., 3), got {a.shape}.")
     return a
 
 
@@ -168,7 +169,7 @@ class RadarFace:
     def measure_ecef(self, xyz: ArrayLike, v_ecef: ArrayLike | None = None) -> F64:
         """The same from ECEF positions (and velocities, relative to the Earth); needs ``site``."""
         if self.site is None:
-            raise ValueError("RadarFace.measure_ecef needs the antenna `site` (lat, lon, h)")
+            raise InputError("RadarFace.measure_ecef needs the antenna `site` (lat, lon, h)")
         enu = _k.ecef_to_local(_vec3(xyz, "xyz"), self.site, False)
         v = None if v_ecef is None else _k.ecef_to_local(_vec3(v_ecef, "v_ecef"), self.site, False, True)
         return self.measure(enu, v)
@@ -198,7 +199,7 @@ class Epoch:
         """
         t = np.asarray(np.datetime64(utc) if isinstance(utc, (str, _dt.datetime)) else utc).astype("datetime64[ns]")
         if np.any(np.isnat(t)):
-            raise ValueError("`utc` contains NaT")
+            raise InputError("`utc` contains NaT")
         ns = (t - np.datetime64("1858-11-17T00:00:00", "ns")).astype(np.int64)
         mjd = np.floor_divide(ns, 86_400_000_000_000)
         frac_s = (ns - mjd * 86_400_000_000_000) / 1e9
@@ -375,7 +376,7 @@ def gravity_ecef(xyz: ArrayLike, model: str = "j2", *, mu: float = MU_EARTH) -> 
     """Gravitational acceleration (m/s²) at ECEF positions: ``model`` "point", "j2", "j3" or "j4" (EGM96 zonals)."""
     degree = {"point": 1, "j2": 2, "j3": 3, "j4": 4}.get(model)
     if degree is None:
-        raise ValueError(f"unknown gravity model {model!r}; use 'point', 'j2', 'j3' or 'j4'")
+        raise InputError(f"unknown gravity model {model!r}; use 'point', 'j2', 'j3' or 'j4'")
     return _k.gravity_ecef(_vec3(xyz, "xyz"), degree, float(mu))
 
 

@@ -38,6 +38,7 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._mcspec import SpecError, Study, jsonable, load
+from .errors import QuatdynError
 
 __all__ = ["MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
 
@@ -48,7 +49,7 @@ MAIN_FIGURES = ("downrange", "crossrange", "impact_speed", "impact_time", "peak_
                 "flight_time")
 
 
-class StudyError(ValueError):
+class StudyError(QuatdynError):
     """A study that cannot start or continue: an output directory holding another study, a damaged manifest,
     a task that failed on a worker."""
 
@@ -73,7 +74,7 @@ def _run_chunk(study: Study, c: int, frame: list[float] | None, version: str | N
 
     _keep_freed_memory()
     if version is not None and version != __version__:
-        raise RuntimeError(f"this worker runs quatdyn {__version__}, the client {version}: install the same "
+        raise QuatdynError(f"this worker runs quatdyn {__version__}, the client {version}: install the same "
                            "version on every worker")
     t0 = time.perf_counter()
     start, stop = study.chunk_range(c)

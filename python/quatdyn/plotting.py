@@ -6,6 +6,8 @@ import math
 import pathlib
 from typing import Any, Sequence
 
+from .errors import InputError
+
 
 def _pyplot() -> Any:
     try:
@@ -303,7 +305,7 @@ def plot_reentry(results: Sequence[Any], out_dir: str | pathlib.Path, dashboards
     plt = _pyplot()
     rs = list(results)
     if not rs:
-        raise ValueError("no results to plot")
+        raise InputError("no results to plot")
     out = pathlib.Path(out_dir)
     colors = [f"C{i % 10}" for i in range(len(rs))]
     paths = []

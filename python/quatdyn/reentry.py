@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
+from .errors import InputError, ResultFileError, ScenarioError
 
 __all__ = [
     "PRESETS",
@@ -68,7 +69,10 @@ class Scenario:
     def __init__(self, text: str = "") -> None:
         if not isinstance(text, str):
             raise TypeError("scenario text must be a str")
-        _k.reentry_check(text)
+        try:
+            _k.reentry_check(text)
+        except ScenarioError as e:
+            raise _with_key(e, text) from None
         self.text = text
 
     @classmethod
@@ -77,11 +81,13 @@ class Scenario:
         try:
             text = p.read_text(encoding="utf-8")
         except OSError as e:
-            raise ValueError(f"cannot read scenario {p}: {e.strerror}") from None
+            raise ScenarioError(f"cannot read scenario: {e.strerror}", file=str(p)) from None
+        except UnicodeDecodeError as e:
+            raise ScenarioError(f"not UTF-8 text (byte {e.start})", file=str(p)) from None
         try:
             return cls(text)
-        except ValueError as e:
-            raise ValueError(f"{p}: {e}") from None
+        except ScenarioError as e:
+            raise ScenarioError(str(e), key=e.key, line=e.line, column=e.column, file=str(p)) from None
 
     def info(self, case: str | None = None) -> dict[str, Any]:
         """Vehicle name, entry and stop altitudes (m) and output formats of this scenario (or of preset ``case``)."""
@@ -95,9 +101,26 @@ class Scenario:
         return f"Scenario({len(self.text)} characters)"
 
 
+def _with_key(e: ScenarioError, text: str) -> ScenarioError:
+    """``e`` with its dotted key found from the line the TOML parser names: the nearest ``[table]`` header above
+    and the ``name =`` on that line."""
+    if e.line is None:
+        return e
+    lines = text.splitlines()
+    if not 1 <= e.line <= len(lines):
+        return e
+    name = re.match(r"\s*([A-Za-z_][\w-]*)\s*=", lines[e.line - 1])
+    table = next((m.group(1) for l in reversed(lines[:e.line - 1])
+                  if (m := re.match(r"\s*\[+\s*([\w.-]+)\s*\]+", l))), None)
+    key = ".".join(x for x in (table, name.group(1) if name else None) if x) or None
+    if key is None or (e.key is not None and not key.endswith(e.key)):
+        return e
+    return ScenarioError(str(e), key=key, line=e.line, column=e.column)
+
+
 def _case(case: str | None) -> str | None:
     if case is not None and case not in PRESETS:
-        raise ValueError(f"unknown case {case!r}: expected one of {', '.join(PRESETS)}")
+        raise InputError(f"unknown case {case!r}: expected one of {', '.join(PRESETS)}")
     return case
 
 
@@ -250,7 +273,7 @@ class EntryResult:
         formats = list(formats)
         for fmt in formats:
             if fmt not in ("parquet", "csv"):
-                raise ValueError(f"unknown output format {fmt!r}: expected parquet or csv")
+                raise InputError(f"unknown output format {fmt!r}: expected parquet or csv")
         if "parquet" in formats:
             out.append(self.to_parquet(d / f"{stem}.parquet"))
         if "csv" in formats:
@@ -297,9 +320,9 @@ def read_result(path: str | pathlib.Path) -> EntryResult:
     p = pathlib.Path(path)
     table, meta = read_parquet(p)
     if "quatdyn.units" not in meta:
-        raise ValueError(f"{p} is not a quatdyn result (no quatdyn metadata)")
+        raise ResultFileError(f"{p} is not a quatdyn result (no quatdyn metadata)", path=str(p))
     if meta.get("quatdyn.kind", "reentry") != "reentry":
-        raise ValueError(f"{p} is a quatdyn {meta['quatdyn.kind']} result, not a re-entry result")
+        raise ResultFileError(f"{p} is a quatdyn {meta['quatdyn.kind']} result, not a re-entry result", path=str(p))
     units = json.loads(meta["quatdyn.units"])
     summ = json.loads(meta.get("quatdyn.summary", "{}"))
     return EntryResult(

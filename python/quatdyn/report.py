@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 import numpy as np
 
+from .errors import InputError, ResultFileError
+
 if TYPE_CHECKING:
     from .dynamics import AttitudeResult
     from .reentry import EntryResult, VehicleProperties
@@ -111,7 +113,7 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
 
     rs = list(results)
     if not rs:
-        raise ValueError("no results to report")
+        raise InputError("no results to report")
     path = pathlib.Path(path)
     vehicles = [_vehicle_of(r) for r in rs]
     summary = _table(["quantity", "unit"] + [r.case for r in rs],
@@ -161,7 +163,7 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     out = pathlib.Path(out_dir)
     rs = list(results)
     if not rs:
-        raise ValueError("no results to plot")
+        raise InputError("no results to plot")
     say("writing plots")
     pngs = plot_reentry(rs, out)
     written: list[pathlib.Path] = list(pngs)
@@ -186,7 +188,7 @@ def check_view_options(video: str, n_frames: int, exaggerate: float = 1.0, repor
     from .viz import _check_exaggerate, _check_frames, _plotly_go
 
     if video not in VIDEO_CHOICES:
-        raise ValueError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
+        raise InputError(f"unknown video choice {video!r}: expected one of {', '.join(VIDEO_CHOICES)}")
     _check_frames(n_frames)
     _check_exaggerate(exaggerate)
     _pyplot()
@@ -213,13 +215,13 @@ def result_kind(path: str | pathlib.Path) -> str:
     try:
         meta = pq.read_schema(p).metadata or {}
     except (OSError, ValueError) as e:
-        raise ValueError(f"cannot read {p} as Parquet: {e}") from None
+        raise ResultFileError(f"cannot read {p} as Parquet: {e}", path=str(p)) from None
     kind = meta.get(b"quatdyn.kind", b"").decode()
     if kind == "attitude":
         return kind
     if b"quatdyn.units" in meta:
         return "reentry"
-    raise ValueError(f"{p} is not a quatdyn result (no quatdyn metadata)")
+    raise ResultFileError(f"{p} is not a quatdyn result (no quatdyn metadata)", path=str(p))
 
 
 def write_attitude_views(result: "AttitudeResult", out_dir: str | pathlib.Path, inertia: Any = None,

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
+from .errors import InputError
 
 __all__ = [
     "ExtendedKalmanFilter",
@@ -56,7 +57,7 @@ class KalmanFilter:
 
     def __init__(self, x0: ArrayLike, P0: ArrayLike, *, method: str = "joseph") -> None:
         if method not in METHODS:
-            raise ValueError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
+            raise InputError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
         self._core = _k.KalmanCore(_v(x0), _m(P0), method)
 
     @classmethod
@@ -93,7 +94,7 @@ class KalmanFilter:
     def _last(self) -> tuple[F64, F64, float]:
         last = self._core.last_update()
         if last is None:
-            raise ValueError("no measurement update yet")
+            raise InputError("no measurement update yet")
         return last
 
     @property
@@ -143,7 +144,7 @@ def run(x0: ArrayLike, P0: ArrayLike, F: ArrayLike, Q: ArrayLike, H: ArrayLike, 
     """A whole track in one call: for each row of ``zs`` predict with (F, Q), then update with (z, H, R); a row of
     NaNs is a missed measurement (predict only). ``smooth=True`` adds the Rauch–Tung–Striebel smoother."""
     if method not in METHODS:
-        raise ValueError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
+        raise InputError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
     z = np.ascontiguousarray(np.asarray(zs, dtype=np.float64))
     if z.ndim == 1:
         z = z[:, None]
@@ -201,7 +202,7 @@ class RadarTracker:
     def __init__(self, R0: float, *, sigma_range: float, sigma_range_rate: float, sigma_u: float,
                  q_accel: float = 1.0, method: str = "joseph") -> None:
         if not all(math.isfinite(v) and v > 0 for v in (R0, sigma_range, sigma_range_rate, sigma_u)):
-            raise ValueError("R0 and the measurement sigmas must be positive")
+            raise InputError("R0 and the measurement sigmas must be positive")
         self.R0 = float(R0)
         self.sigmas = (float(sigma_range), float(sigma_range_rate), float(sigma_u))
         self.q_accel = float(q_accel)
@@ -227,7 +228,7 @@ class RadarTracker:
     def step(self, dt: float, range_m: float, u_left: float, u_up: float, range_rate: float) -> float:
         """Predicts over dt and updates with one measurement; returns the NIS."""
         if self.kf is None:
-            raise ValueError("call initialize() first")
+            raise InputError("call initialize() first")
         sr, srd, su = self.sigmas
         xm, phi = _k.radar_transition(self.kf.x, float(dt))
         q = _k.radar_process_noise(self.R0 * math.exp(xm[0]), float(dt), self.q_accel)
@@ -244,13 +245,13 @@ class RadarTracker:
     @property
     def x(self) -> F64:
         if self.kf is None:
-            raise ValueError("call initialize() first")
+            raise InputError("call initialize() first")
         return self.kf.x
 
     @property
     def P(self) -> F64:
         if self.kf is None:
-            raise ValueError("call initialize() first")
+            raise InputError("call initialize() first")
         return self.kf.P
 
     @property
@@ -277,7 +278,7 @@ def singer(dt: float, alpha: float, sigma_m: float, dims: int = 1) -> tuple[F64,
 
 def _stack(fq: tuple[F64, F64], dims: int) -> tuple[F64, F64]:
     if dims < 1:
-        raise ValueError("dims must be >= 1")
+        raise InputError("dims must be >= 1")
     eye = np.eye(dims)
     return np.asarray(np.kron(fq[0], eye), dtype=np.float64), np.asarray(np.kron(fq[1], eye), dtype=np.float64)
 

@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._rotation import Rotation
+from .errors import InputError, QuatdynError
 
 if TYPE_CHECKING:
     from .dynamics import AttitudeResult
@@ -160,7 +161,7 @@ class Scene:
         """The nose direction (deg, right +y_w, up −z_w) from the previous frame to frame k, and a half-width
         for the inset's axes that holds it (at least 0.01°, rounded up to 1, 2 or 5 × 10ⁿ)."""
         if self.rosette_deg is None:
-            raise ValueError("this scene has no rosette")
+            raise InputError("this scene has no rosette")
         pts = self.rosette_deg[self._since_last(k, max_points)]
         m = max(float(np.max(np.abs(pts))) * 1.15, 0.01)
         decade = 10.0 ** math.floor(math.log10(m))
@@ -169,12 +170,12 @@ class Scene:
 
 def _check_frames(n_frames: int) -> None:
     if n_frames < 2:
-        raise ValueError(f"n_frames must be at least 2, got {n_frames}")
+        raise InputError(f"n_frames must be at least 2, got {n_frames}")
 
 
 def _check_exaggerate(factor: float) -> None:
     if not (math.isfinite(factor) and 1.0 <= factor <= 100.0):
-        raise ValueError(f"exaggerate must be between 1 and 100, got {factor}")
+        raise InputError(f"exaggerate must be between 1 and 100, got {factor}")
 
 
 def _frame_indices(t: F64, n_frames: int) -> NDArray[np.int64]:
@@ -190,7 +191,7 @@ def _vehicle_of(result: "EntryResult") -> "VehicleProperties":
     from . import reentry as rt
 
     if not result.scenario.strip():
-        raise ValueError(f"result {result.case!r} carries no scenario, so its vehicle is unknown: pass vehicle=")
+        raise InputError(f"result {result.case!r} carries no scenario, so its vehicle is unknown: pass vehicle=")
     return rt.vehicle(None, rt.Scenario(result.scenario))
 
 
@@ -216,7 +217,7 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
     keep the true α_t) so a coning of tenths of a degree can be seen."""
     _check_exaggerate(exaggerate)
     if len(result) < 2:
-        raise ValueError("the result has fewer than two samples; nothing to animate")
+        raise InputError("the result has fewer than two samples; nothing to animate")
     v = vehicle if vehicle is not None else _vehicle_of(result)
     verts, tris = sphere_cone_mesh(math.radians(v.half_angle_deg), v.base_radius, v.nose_radius, v.length)
     verts = verts - v.cg_b
@@ -313,17 +314,17 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
     from .plotting import _pyplot
 
     if gif is None and mp4 is None:
-        raise ValueError("give a gif and/or an mp4 path")
+        raise InputError("give a gif and/or an mp4 path")
     if not 1 <= fps <= 120:
-        raise ValueError(f"fps must be between 1 and 120, got {fps}")
+        raise InputError(f"fps must be between 1 and 120, got {fps}")
     w_px, h_px = (int(v) for v in size_px)
     if w_px % 2 or h_px % 2 or w_px < 64 or h_px < 64:
-        raise ValueError(f"size_px must be even and at least 64 pixels, got {size_px}")
+        raise InputError(f"size_px must be even and at least 64 pixels, got {size_px}")
     ffmpeg = None
     if mp4 is not None:
         ffmpeg = ffmpeg_executable()
         if ffmpeg is None:
-            raise ValueError("MP4 needs ffmpeg: install it (Debian: apt install ffmpeg) or pip install "
+            raise InputError("MP4 needs ffmpeg: install it (Debian: apt install ffmpeg) or pip install "
                              "'quatdyn[video]', or write a GIF")
     plt = _pyplot()
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
@@ -421,7 +422,7 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
             proc.stdin.close()
             err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
             if proc.wait() != 0:
-                raise ValueError(f"ffmpeg failed writing {mp4}: {err.strip()[-500:]}")
+                raise QuatdynError(f"ffmpeg failed writing {mp4}: {err.strip()[-500:]}")
     out = []
     if gif is not None:
         gif = pathlib.Path(gif)

@@ -7,7 +7,6 @@
 use std::sync::Mutex;
 
 use numpy::{PyArray1, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use quatdyn_dyn::attitude::{
     attitude_of, initial_quaternion, AttitudeOde, DcmOde, EulerAngleOde, RigidBody, TorqueModel,
@@ -20,12 +19,12 @@ use quatdyn_dyn::DynError;
 use quatdyn_rot::vector::{self, Mat3, Vec3};
 use quatdyn_rot::Quaternion;
 
-use super::{ro, slice, to_py, Out};
+use super::{errors, ro, slice, to_py, Out};
 
 type Mp = (f64, [f64; 3], [[f64; 3]; 3]);
 
 fn dyn_err(e: DynError) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    errors::from_dyn(e)
 }
 
 fn mp_out(m: &MassProperties) -> Mp {
@@ -38,7 +37,7 @@ fn mp_in(p: Mp) -> PyResult<MassProperties> {
 
 fn need(params: &[f64], n: usize, kind: &str) -> PyResult<()> {
     if params.len() != n {
-        return Err(PyValueError::new_err(format!("primitive `{kind}` takes {n} parameters, got {}", params.len())));
+        return Err(errors::input(format!("primitive `{kind}` takes {n} parameters, got {}", params.len())));
     }
     Ok(())
 }
@@ -67,7 +66,7 @@ pub fn mp_primitive(kind: &str, params: Vec<f64>) -> PyResult<Mp> {
         "spherical_shell_zone" => {
             need(p, 4, kind).map(|_| MassProperties::spherical_shell_zone(p[0], p[1], p[2], p[3]))?
         }
-        _ => return Err(PyValueError::new_err(format!("unknown primitive `{kind}`"))),
+        _ => return Err(errors::input(format!("unknown primitive `{kind}`"))),
     };
     r.map(|m| mp_out(&m)).map_err(dyn_err)
 }
@@ -102,10 +101,10 @@ pub fn mp_inertia_about(a: Mp, point_b: [f64; 3]) -> PyResult<[[f64; 3]; 3]> {
 #[pyfunction]
 pub fn mp_from_elements(masses: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Mp> {
     let (ma, pa) = (ro(masses)?, ro(points)?);
-    let m = ma.as_slice().map_err(|_| PyValueError::new_err("`masses` must be contiguous"))?;
+    let m = ma.as_slice().map_err(|_| errors::input("`masses` must be contiguous"))?;
     let p = slice(&pa, "points", &[3])?;
     if ma.ndim() != 1 || p.len() != 3 * m.len() {
-        return Err(PyValueError::new_err(format!(
+        return Err(errors::input(format!(
             "`masses` must have shape (N,) and `points` (N, 3); got {} masses and {} points",
             m.len(),
             p.len() / 3
@@ -132,9 +131,9 @@ enum PyTorque {
 /// A Python return value as a 3-vector.
 fn vec3_from(o: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec3<f64>> {
     let a = ro(o)?;
-    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("{what} must return a contiguous array")))?;
+    let s = a.as_slice().map_err(|_| errors::input(format!("{what} must return a contiguous array")))?;
     if s.len() != 3 {
-        return Err(PyValueError::new_err(format!("{what} must return 3 numbers, got {}", s.len())));
+        return Err(errors::input(format!("{what} must return 3 numbers, got {}", s.len())));
     }
     Ok([s[0], s[1], s[2]])
 }
@@ -201,9 +200,9 @@ impl LoadModel for PyLoads {
             let y = s.to_array();
             let res: PyResult<(Vec3<f64>, Vec3<f64>)> = Python::attach(|py| {
                 let out = cb.bind(py).call1((t, PyArray1::from_slice(py, &y)))?;
-                let (fi, tb): (Bound<'_, PyAny>, Bound<'_, PyAny>) = out.extract().map_err(|_| {
-                    PyValueError::new_err("loads(t, state) must return (force_i, torque_b), two 3-vectors")
-                })?;
+                let (fi, tb): (Bound<'_, PyAny>, Bound<'_, PyAny>) = out
+                    .extract()
+                    .map_err(|_| errors::input("loads(t, state) must return (force_i, torque_b), two 3-vectors"))?;
                 Ok((vec3_from(&fi, "loads: force_i")?, vec3_from(&tb, "loads: torque_b")?))
             });
             match res {
@@ -232,14 +231,13 @@ fn options(
     max_steps: usize,
     t_eval: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Options> {
-    let method = Method::parse(method).ok_or_else(|| {
-        PyValueError::new_err(format!("unknown method `{method}`; use 'rk4', 'rkmk4', 'rk45' or 'dop853'"))
-    })?;
+    let method = Method::parse(method)
+        .ok_or_else(|| errors::input(format!("unknown method `{method}`; use 'rk4', 'rkmk4', 'rk45' or 'dop853'")))?;
     let t_eval = match t_eval {
         None => None,
         Some(o) => {
             let a = ro(o)?;
-            Some(a.as_slice().map_err(|_| PyValueError::new_err("`t_eval` must be 1-D"))?.to_vec())
+            Some(a.as_slice().map_err(|_| errors::input("`t_eval` must be 1-D"))?.to_vec())
         }
     };
     Ok(Options { method, rtol, atol, dt, max_step, max_steps, t_eval })
@@ -291,7 +289,7 @@ where
         py.detach(|| guard(&mut sys, &mut []))
     };
     let sol: Solution<N> = match result {
-        Err(_) => return Err(PyRuntimeError::new_err("internal error in the propagator (please report)")),
+        Err(_) => return Err(errors::internal("internal error in the propagator (please report)")),
         Ok(Err(e)) => {
             if let Some(pe) = take_error(&mut sys) {
                 return Err(pe);
@@ -315,12 +313,12 @@ where
 
 fn arr<const K: usize>(o: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; K]> {
     let a = ro(o)?;
-    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("`{name}` must be contiguous")))?;
+    let s = a.as_slice().map_err(|_| errors::input(format!("`{name}` must be contiguous")))?;
     if s.len() != K {
-        return Err(PyValueError::new_err(format!("`{name}` must have {K} elements, got shape {:?}", a.shape())));
+        return Err(errors::input(format!("`{name}` must have {K} elements, got shape {:?}", a.shape())));
     }
     if s.iter().any(|x| !x.is_finite()) {
-        return Err(PyValueError::new_err(format!("`{name}` contains NaN or infinity")));
+        return Err(errors::input(format!("`{name}` contains NaN or infinity")));
     }
     Ok(core::array::from_fn(|i| s[i]))
 }
@@ -328,7 +326,7 @@ fn arr<const K: usize>(o: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; K]> {
 fn mat3(o: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3<f64>> {
     let a = ro(o)?;
     if a.shape() != [3, 3] {
-        return Err(PyValueError::new_err(format!("`{name}` must have shape (3, 3), got {:?}", a.shape())));
+        return Err(errors::input(format!("`{name}` must have shape (3, 3), got {:?}", a.shape())));
     }
     let s: [f64; 9] = arr(o, name)?;
     Ok([[s[0], s[1], s[2]], [s[3], s[4], s[5]], [s[6], s[7], s[8]]])
@@ -370,7 +368,7 @@ pub fn propagate<'py>(
     let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
     let opts = options(method, rtol, atol, dt, max_step, max_steps, t_eval)?;
     if !stabilization.is_finite() || stabilization < 0.0 {
-        return Err(PyValueError::new_err("`stabilization` must be a finite gain >= 0 (1/s)"));
+        return Err(errors::input("`stabilization` must be a finite gain >= 0 (1/s)"));
     }
     let v3 = |o: Option<&Bound<'py, PyAny>>, name: &str| {
         o.map(|o| arr::<3>(o, name)).transpose().map(|v| v.unwrap_or([0.0; 3]))
@@ -397,7 +395,7 @@ pub fn propagate<'py>(
         "sixdof" => {
             let y: [f64; 13] = arr(y0, "y0")?;
             if has_torque_fn {
-                return Err(PyValueError::new_err("6-DOF takes torques through `loads`, not `torque`"));
+                return Err(errors::input("6-DOF takes torques through `loads`, not `torque`"));
             }
             let loads = PyLoads {
                 mu,
@@ -412,17 +410,15 @@ pub fn propagate<'py>(
             let sys = SixDofOde::new(mass, body, loads, stabilization).map_err(dyn_err)?;
             run(py, sys, t_span, y, &opts, events, cb, |s| s.loads.error.take())
         }
-        _ => Err(PyValueError::new_err(format!(
-            "unknown system `{system}`; use 'quaternion', 'dcm', 'euler' or 'sixdof'"
-        ))),
+        _ => Err(errors::input(format!("unknown system `{system}`; use 'quaternion', 'dcm', 'euler' or 'sixdof'"))),
     }
 }
 
 fn times(t: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     let a = ro(t)?;
-    let s = a.as_slice().map_err(|_| PyValueError::new_err("`t` must be contiguous"))?.to_vec();
+    let s = a.as_slice().map_err(|_| errors::input("`t` must be contiguous"))?.to_vec();
     if s.iter().any(|x| !x.is_finite()) {
-        return Err(PyValueError::new_err("`t` contains NaN or infinity"));
+        return Err(errors::input("`t` contains NaN or infinity"));
     }
     Ok(s)
 }

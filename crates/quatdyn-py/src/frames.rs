@@ -1,7 +1,6 @@
 //! Kernels of `quatdyn.frames`. Angles arrive in radians times `scale` (so degrees cost no extra pass); an item
 //! that fails names its index and the reason.
 
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quatdyn_frames::earth::{self, RadarFace, RadarMeasurement, Site};
 use quatdyn_frames::eci;
@@ -10,7 +9,7 @@ use quatdyn_frames::orbit::{self, Elements};
 use quatdyn_frames::time::{self, Epoch, TimeOffsets};
 use quatdyn_frames::FrameError;
 
-use super::{map_items, ItemReason, Out};
+use super::{errors, map_items, ItemReason, Out};
 
 impl ItemReason for FrameError {
     fn message(self, what: &str, i: usize) -> String {
@@ -34,7 +33,7 @@ where
 }
 
 fn frame_err(e: FrameError) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    errors::input(e.to_string())
 }
 
 #[pyfunction]
@@ -234,7 +233,7 @@ pub fn kepler<'py>(py: Python<'py>, me: &Bound<'py, PyAny>, kind: u8) -> PyResul
 #[pyfunction]
 pub fn gravity_ecef<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, degree: usize, mu: f64) -> PyResult<Out<'py>> {
     if !(1..=4).contains(&degree) {
-        return Err(PyValueError::new_err("gravity degree must be 1 (point mass), 2 (J2), 3 (J3) or 4 (J4)"));
+        return Err(errors::input("gravity degree must be 1 (point mass), 2 (J2), 3 (J3) or 4 (J4)"));
     }
     let g = ZonalGravity { degree, mu, ..ZonalGravity::j4() };
     map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| g.acceleration(&r))

@@ -9,7 +9,6 @@
 
 use numpy::ndarray::IxDyn;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::IntoPyDict;
@@ -18,6 +17,7 @@ use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod dynamics;
+mod errors;
 mod frames;
 mod montecarlo;
 mod reentry;
@@ -55,15 +55,12 @@ fn slice<'a>(a: &'a Arr<'_>, name: &str, tail: &[usize]) -> PyResult<&'a [f64]> 
         let want: Vec<String> = tail.iter().map(|d| d.to_string()).collect();
         let got: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
         let got = if got.len() == 1 { format!("({},)", got[0]) } else { format!("({})", got.join(", ")) };
-        return Err(PyValueError::new_err(format!(
-            "Expected `{name}` to have shape (..., {}), got {got}.",
-            want.join(", ")
-        )));
+        return Err(errors::input(format!("Expected `{name}` to have shape (..., {}), got {got}.", want.join(", "))));
     }
     if !a.is_aligned() {
-        return Err(PyValueError::new_err(format!("`{name}` is not aligned")));
+        return Err(errors::input(format!("`{name}` is not aligned")));
     }
-    a.as_slice().map_err(|_| PyValueError::new_err(format!("`{name}` must be C-contiguous")))
+    a.as_slice().map_err(|_| errors::input(format!("`{name}` must be C-contiguous")))
 }
 
 static NP_ARRAY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
@@ -88,7 +85,7 @@ fn ro<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Arr<'py>> {
         }
         Err(_) => numpy_fn(py, &NP_ASCONTIGUOUS, "ascontiguousarray")?.call1((obj, "float64"))?.cast_into()?,
     };
-    arr.try_readonly().map_err(|e| PyValueError::new_err(format!("array is not readable: {e}")))
+    arr.try_readonly().map_err(|e| errors::input(format!("array is not readable: {e}")))
 }
 
 /// Fills a new numpy array of `shape` (n·O elements) with `f(i)` for i in 0..n, without the GIL, in parallel for
@@ -104,9 +101,9 @@ where
     let arr = PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false);
     {
         let mut rw = arr.readwrite();
-        let out = rw.as_slice_mut().map_err(|_| PyValueError::new_err("internal: output not contiguous"))?;
+        let out = rw.as_slice_mut().map_err(|_| errors::internal("internal: output not contiguous"))?;
         if out.len() != n * O {
-            return Err(PyValueError::new_err(format!("internal: output shape {shape:?} for {n} items")));
+            return Err(errors::internal(format!("internal: output shape {shape:?} for {n} items")));
         }
         // a bug must surface as a ValueError, not as pyo3's PanicException (a BaseException that kills Dask tasks)
         let mut work = || {
@@ -125,9 +122,9 @@ where
         let res = if n >= DETACH_MIN { py.detach(work) } else { work() };
         match res {
             Err(_) => {
-                return Err(PyValueError::new_err(format!("internal error in the kernel for `{what}` (please report)")))
+                return Err(errors::internal(format!("internal error in the kernel for `{what}` (please report)")))
             }
-            Ok(Err(ItemError(i, e))) => return Err(PyValueError::new_err(e.message(what, i))),
+            Ok(Err(ItemError(i, e))) => return Err(errors::input(e.message(what, i))),
             Ok(Ok(())) => {}
         }
     }
@@ -153,10 +150,16 @@ where
     Ok(())
 }
 
-/// Runs `f` without the GIL; a panic becomes a ValueError instead of crossing into Python.
+/// Runs `f` without the GIL; a panic becomes an `InternalError` instead of crossing into Python.
 fn guarded<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, what: &str, f: F) -> PyResult<T> {
     py.detach(|| std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)))
-        .map_err(|_| PyValueError::new_err(format!("internal error in the kernel for `{what}` (please report)")))
+        .map_err(|_| errors::internal(format!("internal error in the kernel for `{what}` (please report)")))
+}
+
+/// Panics inside the boundary on purpose: the test that a caught panic arrives as `quatdyn.InternalError`.
+#[pyfunction]
+fn _internal_panic_probe(py: Python<'_>) -> PyResult<()> {
+    guarded(py, "the panic probe", || -> () { panic!("the panic probe panics by design") })
 }
 
 fn to_py<'py>(py: Python<'py>, v: Vec<f64>, shape: &[usize]) -> PyResult<Out<'py>> {
@@ -198,7 +201,7 @@ fn paired(na: usize, nb: usize, what_a: &str, what_b: &str) -> PyResult<usize> {
         _ if na == nb => Ok(na),
         (1, _) => Ok(nb),
         (_, 1) => Ok(na),
-        _ => Err(PyValueError::new_err(format!("Cannot broadcast {na} {what_a} to {nb} {what_b}."))),
+        _ => Err(errors::input(format!("Cannot broadcast {na} {what_a} to {nb} {what_b}."))),
     }
 }
 
@@ -423,7 +426,7 @@ fn as_mrp<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> 
 }
 
 fn sequence(axes: [u8; 3], intrinsic: bool) -> PyResult<EulerSequence> {
-    EulerSequence::new(axes, intrinsic).map_err(|e| PyValueError::new_err(format!("seq: {e}")))
+    EulerSequence::new(axes, intrinsic).map_err(|e| errors::input(format!("seq: {e}")))
 }
 
 #[pyfunction]
@@ -502,12 +505,12 @@ fn as_davenport<'py>(
     let axes = ro(axes)?;
     let a = slice(&axes, "axes", &[3, 3])?;
     if a.len() != 9 {
-        return Err(PyValueError::new_err("`axes` must be one set of 3 axes, shape (3, 3)"));
+        return Err(errors::input("`axes` must be one set of 3 axes, shape (3, 3)"));
     }
     let ax = [[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]];
     UnitQuaternion::<f64>::identity()
         .to_davenport(ax, intrinsic)
-        .map_err(|_| PyValueError::new_err("Consecutive axes must be orthogonal."))?;
+        .map_err(|_| errors::input("Consecutive axes must be orthogonal."))?;
     angles_with_locks(
         py,
         quat,
@@ -580,13 +583,13 @@ fn slerp<'py>(
     let (keys, times, t) = (ro(keys)?, ro(times)?, ro(t)?);
     let k = slice(&keys, "keys", &[4])?;
     let tk = slice(&times, "times", &[])?;
-    let ts = t.as_slice().map_err(|_| PyValueError::new_err("`times` must be C-contiguous"))?;
+    let ts = t.as_slice().map_err(|_| errors::input("`times` must be C-contiguous"))?;
     if tk.len() != k.len() / 4 || tk.len() < 2 {
-        return Err(PyValueError::new_err("slerp: need one time per key and at least 2 keys"));
+        return Err(errors::input("slerp: need one time per key and at least 2 keys"));
     }
     let (first, last) = (tk[0], tk[tk.len() - 1]);
     if let Some(bad) = ts.iter().find(|&&x| !(first..=last).contains(&x)) {
-        return Err(PyValueError::new_err(format!(
+        return Err(errors::input(format!(
             "Interpolation times must be within the range [{first}, {last}], both inclusive (got {bad})."
         )));
     }
@@ -620,10 +623,10 @@ fn mean<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, weights: Option<&Bound<'
         None => None,
     };
     if n == 0 || w.is_some_and(|w| w.len() != n) {
-        return Err(PyValueError::new_err("mean: need at least one rotation and one weight per rotation"));
+        return Err(errors::input("mean: need at least one rotation and one weight per rotation"));
     }
     if w.is_some_and(|w| w.iter().any(|x| !x.is_finite() || *x < 0.0)) {
-        return Err(PyValueError::new_err("`weights` must be finite and non-negative."));
+        return Err(errors::input("`weights` must be finite and non-negative."));
     }
     let moment = |lo: usize, hi: usize| {
         let mut m = [[0.0f64; 4]; 4];
@@ -658,7 +661,7 @@ fn mean<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, weights: Option<&Bound<'
         let m: [[f64; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| u[r.min(c)][r.max(c)]));
         m
     })?;
-    let q = UnitQuaternion::mean_from_moment(&m).map_err(|e| PyValueError::new_err(format!("mean: {e}")))?;
+    let q = UnitQuaternion::mean_from_moment(&m).map_err(|e| errors::input(format!("mean: {e}")))?;
     to_py(py, xyzw(q).to_vec(), &[4])
 }
 
@@ -676,7 +679,7 @@ fn align_vectors<'py>(
     let (sa, sb, w) = (slice(&a, "a", &[3])?, slice(&b, "b", &[3])?, slice(&weights, "weights", &[])?);
     let (va, vb) = (sa.as_chunks::<3>().0, sb.as_chunks::<3>().0);
     let out = guarded(py, "a", || UnitQuaternion::align_vectors(va, vb, Some(w)))?
-        .map_err(|e| PyValueError::new_err(format!("align_vectors: {e}")))?;
+        .map_err(|e| errors::input(format!("align_vectors: {e}")))?;
     Ok((to_py(py, xyzw(out.rotation).to_vec(), &[4])?, out.rssd))
 }
 
@@ -696,7 +699,7 @@ fn q_unary<'py>(py: Python<'py>, q: &Bound<'py, PyAny>, op: &str, exponent: f64)
         "log" => |q, _| q.log(),
         "sqrt" => |q, _| q.sqrt(),
         "pow" => |q, t| q.powf(t),
-        _ => return Err(PyValueError::new_err(format!("unknown operation {op:?}"))),
+        _ => return Err(errors::input(format!("unknown operation {op:?}"))),
     };
     map1::<4, 4, _>(
         py,
@@ -733,6 +736,7 @@ fn num_threads() -> usize {
 fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("PARALLEL_MIN_ITEMS", PAR_MIN)?;
+    m.add_function(wrap_pyfunction!(_internal_panic_probe, m)?)?;
     dynamics::register(m)?;
     frames::register(m)?;
     tracking::register(m)?;

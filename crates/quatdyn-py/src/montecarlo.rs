@@ -4,7 +4,6 @@
 
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quatdyn_sim::entry::COLUMNS;
 use quatdyn_sim::montecarlo::{envelope_name, figures, run_chunk, ChunkSpec, ImpactFrame, Template, FIGURES};
@@ -12,10 +11,10 @@ use quatdyn_sim::scenario::Scenario;
 use quatdyn_sim::units::{dim_of_si, parse_quantity};
 use quatdyn_sim::SimError;
 
-use super::guarded;
+use super::{errors, guarded};
 
 fn err(e: SimError) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    errors::from_sim(e)
 }
 
 fn template(scenario: &str) -> PyResult<Template> {
@@ -44,9 +43,8 @@ fn montecarlo_figures(alpha_altitudes: Vec<f64>) -> Vec<(String, &'static str, S
 /// "<number> <unit>" in SI for the dimension whose SI unit is `si_unit`; raises ValueError saying why not.
 #[pyfunction]
 fn parse_quantity_si(text: &str, si_unit: &str) -> PyResult<f64> {
-    let dim =
-        dim_of_si(si_unit).ok_or_else(|| PyValueError::new_err(format!("no dimension has SI unit {si_unit:?}")))?;
-    parse_quantity(text, dim).map_err(PyValueError::new_err)
+    let dim = dim_of_si(si_unit).ok_or_else(|| errors::input(format!("no dimension has SI unit {si_unit:?}")))?;
+    parse_quantity(text, dim).map_err(errors::input)
 }
 
 /// The nominal run: (its figures with downrange/crossrange zero, its impact frame (9 floats), stop reason).
@@ -71,7 +69,7 @@ fn montecarlo_nominal(
 #[pyfunction]
 fn montecarlo_scenario(py: Python<'_>, scenario: &str, keys: Vec<String>, values: Vec<f64>) -> PyResult<String> {
     if keys.len() != values.len() {
-        return Err(PyValueError::new_err("keys and values differ in length"));
+        return Err(errors::input("keys and values differ in length"));
     }
     guarded(py, "the scenario writer", || {
         let t = template(scenario)?;
@@ -98,7 +96,7 @@ fn montecarlo_chunk<'py>(
 ) -> PyResult<ChunkOut<'py>> {
     let n = keep.len();
     if values.len() != n * keys.len() {
-        return Err(PyValueError::new_err(format!(
+        return Err(errors::input(format!(
             "values has {} numbers; {} runs of {} keys need {}",
             values.len(),
             n,
@@ -115,8 +113,7 @@ fn montecarlo_chunk<'py>(
     let outs = guarded(py, "the Monte Carlo chunk", || run_chunk(&t, &spec, &values, &keep))?;
     let m = FIGURES.len() + alpha_altitudes.len();
     let flat: Vec<f64> = outs.iter().flat_map(|o| o.figures.iter().copied()).collect();
-    let fig =
-        Array2::from_shape_vec((n, m), flat).map_err(|_| PyValueError::new_err("internal error: figure table"))?;
+    let fig = Array2::from_shape_vec((n, m), flat).map_err(|_| errors::internal("internal error: figure table"))?;
     let mut status = Vec::with_capacity(n);
     let mut hist = Vec::with_capacity(n);
     for o in outs {
@@ -128,7 +125,7 @@ fn montecarlo_chunk<'py>(
             Some(rows) => {
                 let k = rows.len();
                 let a = Array2::from_shape_vec((k, COLUMNS.len()), rows.into_iter().flatten().collect())
-                    .map_err(|_| PyValueError::new_err("internal error: history table"))?;
+                    .map_err(|_| errors::internal("internal error: history table"))?;
                 Some(a.into_pyarray(py))
             }
             None => None,

@@ -6,7 +6,6 @@ use std::sync::Mutex;
 
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 use quatdyn_sim::aero::{CpMax, NewtonianAero, PitchDamping, SphereCone};
@@ -17,7 +16,7 @@ use quatdyn_sim::summary::{derivatives, Summary};
 use quatdyn_sim::vehicle::{principal_axis_tilt, PRESETS};
 use quatdyn_sim::SimError;
 
-use super::{guarded, map_items, ItemReason, Out};
+use super::{errors, guarded, map_items, ItemReason, Out};
 
 impl ItemReason for SimError {
     fn message(self, what: &str, i: usize) -> String {
@@ -26,11 +25,11 @@ impl ItemReason for SimError {
 }
 
 fn err(e: SimError) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    errors::from_sim(e)
 }
 
 fn internal(what: &str) -> PyErr {
-    PyValueError::new_err(format!("internal error in {what} (please report)"))
+    errors::internal(format!("internal error in {what} (please report)"))
 }
 
 fn caught<T>(what: &str, f: impl FnOnce() -> Result<T, SimError>) -> PyResult<T> {
@@ -118,7 +117,7 @@ fn reentry_vehicle<'py>(
     }
     d.set_item("parts", parts)?;
     if !(mach.is_finite() && mach > 0.0) {
-        return Err(PyValueError::new_err("mach must be positive"));
+        return Err(errors::input("mach must be positive"));
     }
     if let quatdyn_sim::aero::Aerodynamics::Newtonian(n) = &c.aero {
         let dv = derivatives(n, &m.cg_b(), m.mass(), mach);
@@ -221,7 +220,7 @@ fn newtonian_static<'py>(
     };
     let aero = NewtonianAero::new(g, cp, PitchDamping::Newtonian, 0.0).map_err(err)?;
     if cg.iter().any(|x| !x.is_finite()) || !(mach.is_finite() && mach > 0.0) {
-        return Err(PyValueError::new_err("cg must be finite and mach positive"));
+        return Err(errors::input("cg must be finite and mach positive"));
     }
     map_items(py, alpha, "alpha", &[], &[3], move |[a]: [f64; 1]| {
         if !a.is_finite() {

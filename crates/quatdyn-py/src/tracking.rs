@@ -3,38 +3,34 @@
 
 use nalgebra::{DMatrix, DVector};
 use numpy::PyUntypedArrayMethods;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quatdyn_est::filter::{KalmanFilter, Method};
 use quatdyn_est::{batch, consistency, models, radar, EstError};
 
-use super::{ro, to_py, Out};
+use super::{errors, ro, to_py, Out};
 
 fn est_err(e: EstError) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    errors::input(e.to_string())
 }
 
 fn mat(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<DMatrix<f64>> {
     let a = ro(obj)?;
     let shape = a.shape().to_vec();
-    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("`{name}` must be contiguous")))?;
+    let s = a.as_slice().map_err(|_| errors::input(format!("`{name}` must be contiguous")))?;
     match shape.as_slice() {
         [r, c] => Ok(DMatrix::from_row_slice(*r, *c, s)),
         [n] => Ok(DMatrix::from_row_slice(1, *n, s)),
         [] => Ok(DMatrix::from_element(1, 1, s[0])),
-        _ => Err(PyValueError::new_err(format!("Expected `{name}` to be a matrix (2-D), got shape {shape:?}."))),
+        _ => Err(errors::input(format!("Expected `{name}` to be a matrix (2-D), got shape {shape:?}."))),
     }
 }
 
 fn vector(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<DVector<f64>> {
     let a = ro(obj)?;
     if a.ndim() > 1 {
-        return Err(PyValueError::new_err(format!(
-            "Expected `{name}` to be a vector (1-D), got shape {:?}.",
-            a.shape()
-        )));
+        return Err(errors::input(format!("Expected `{name}` to be a vector (1-D), got shape {:?}.", a.shape())));
     }
-    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("`{name}` must be contiguous")))?;
+    let s = a.as_slice().map_err(|_| errors::input(format!("`{name}` must be contiguous")))?;
     Ok(DVector::from_column_slice(s))
 }
 
@@ -50,7 +46,7 @@ fn vec_out<'py>(py: Python<'py>, v: &DVector<f64>) -> PyResult<Out<'py>> {
 fn guarded<T>(what: &str, f: impl FnOnce() -> Result<T, EstError>) -> PyResult<T> {
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
         Ok(r) => r.map_err(est_err),
-        Err(_) => Err(PyValueError::new_err(format!("internal error in `{what}` (please report)"))),
+        Err(_) => Err(errors::internal(format!("internal error in `{what}` (please report)"))),
     }
 }
 
@@ -62,7 +58,7 @@ pub struct KalmanCore {
 
 fn method_of(method: &str) -> PyResult<Method> {
     Method::parse(method).ok_or_else(|| {
-        PyValueError::new_err(format!("unknown method `{method}`; use 'conventional', 'joseph', 'ud' or 'srif'"))
+        errors::input(format!("unknown method `{method}`; use 'conventional', 'joseph', 'ud' or 'srif'"))
     })
 }
 
@@ -165,16 +161,16 @@ pub fn kf_run<'py>(
     let shape = za.shape().to_vec();
     let (nz, mz) = match shape.as_slice() {
         [n, m] => (*n, *m),
-        _ => return Err(PyValueError::new_err(format!("Expected `zs` with shape (N, m), got {shape:?}."))),
+        _ => return Err(errors::input(format!("Expected `zs` with shape (N, m), got {shape:?}."))),
     };
     if mz != h.nrows() {
-        return Err(PyValueError::new_err(format!(
+        return Err(errors::input(format!(
             "each measurement must have {} elements (H has {} rows), `zs` has {mz} columns",
             h.nrows(),
             h.nrows()
         )));
     }
-    let zsl = za.as_slice().map_err(|_| PyValueError::new_err("`zs` must be contiguous"))?.to_vec();
+    let zsl = za.as_slice().map_err(|_| errors::input("`zs` must be contiguous"))?.to_vec();
     if !smooth {
         // small problems run allocation-free; larger ones fall through to the general path
         let fast = py.detach(|| guarded("run", || quatdyn_est::fast::run(&x0, &p0, m, &f, &q, &h, &r, &zsl)))?;
@@ -216,13 +212,13 @@ pub fn kf_run<'py>(
 #[pyfunction]
 pub fn motion_model<'py>(py: Python<'py>, kind: &str, dt: f64, params: Vec<f64>) -> PyResult<(Out<'py>, Out<'py>)> {
     if !dt.is_finite() || dt <= 0.0 {
-        return Err(PyValueError::new_err("dt must be positive"));
+        return Err(errors::input("dt must be positive"));
     }
     let (phi, q) = match (kind, params.as_slice()) {
         ("cv", [q]) => models::constant_velocity(dt, *q),
         ("ca", [q]) => models::constant_acceleration(dt, *q),
         ("singer", [a, s]) => guarded("singer", || models::singer(dt, *a, *s))?,
-        _ => return Err(PyValueError::new_err(format!("unknown motion model `{kind}` or wrong parameters"))),
+        _ => return Err(errors::input(format!("unknown motion model `{kind}` or wrong parameters"))),
     };
     Ok((mat_out(py, &phi)?, mat_out(py, &q)?))
 }
@@ -244,7 +240,7 @@ pub fn van_loan<'py>(
 #[pyfunction]
 pub fn chi2_bounds(dim: usize, runs: usize, confidence: f64) -> PyResult<(f64, f64)> {
     if dim == 0 || runs == 0 || !(confidence > 0.0 && confidence < 1.0) {
-        return Err(PyValueError::new_err("need dim >= 1, runs >= 1 and 0 < confidence < 1"));
+        return Err(errors::input("need dim >= 1, runs >= 1 and 0 < confidence < 1"));
     }
     Ok(consistency::average_bounds(dim, runs, confidence))
 }
@@ -260,7 +256,7 @@ pub fn radar_transition<'py>(py: Python<'py>, x: &Bound<'py, PyAny>, dt: f64) ->
 pub fn radar_measurement<'py>(py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<(Out<'py>, Out<'py>)> {
     let x = vector(x, "x")?;
     if x.len() != 6 {
-        return Err(PyValueError::new_err("the radar-tracker state has 6 elements"));
+        return Err(errors::input("the radar-tracker state has 6 elements"));
     }
     let (y, h) = radar::measurement(&x);
     Ok((vec_out(py, &y)?, mat_out(py, &h)?))
@@ -294,7 +290,7 @@ pub fn radar_state_from_cartesian<'py>(py: Python<'py>, r: [f64; 3], v: [f64; 3]
 pub fn radar_guard<'py>(py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<(Out<'py>, bool)> {
     let mut x = vector(x, "x")?;
     if x.len() != 6 {
-        return Err(PyValueError::new_err("the radar-tracker state has 6 elements"));
+        return Err(errors::input("the radar-tracker state has 6 elements"));
     }
     let moved = radar::guard(&mut x);
     Ok((vec_out(py, &x)?, moved))

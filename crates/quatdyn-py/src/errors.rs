@@ -1,0 +1,70 @@
+//! quatdyn's Python exceptions (python/quatdyn/errors.py) raised from the kernels: `InputError` for a bad
+//! argument, `ScenarioError` for a bad scenario, `IntegrationError` for a run that could not finish,
+//! `InternalError` for a caught panic. The classes are Python ones, looked up once; their constructors parse the
+//! argument name, index, key, line and column out of the message where the kernel does not pass them.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyModule};
+use quatdyn_dyn::DynError;
+use quatdyn_sim::SimError;
+
+static MODULE: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
+
+fn make(class: &str, msg: String, kwargs: &[(&str, Option<f64>)]) -> PyErr {
+    Python::attach(|py| {
+        let built = (|| -> PyResult<PyErr> {
+            let m = MODULE.get_or_try_init(py, || py.import("quatdyn.errors").map(Bound::unbind))?.bind(py);
+            let kw = PyDict::new(py);
+            for (k, v) in kwargs {
+                if let Some(v) = v {
+                    kw.set_item(k, v)?;
+                }
+            }
+            Ok(PyErr::from_value(m.getattr(class)?.call((msg.clone(),), Some(&kw))?))
+        })();
+        // the errors module ships with the extension; should it fail to import, the message still arrives
+        built.unwrap_or_else(|_| PyValueError::new_err(msg))
+    })
+}
+
+/// A bad argument (the message names it in backticks; an array's first bad index as "index N"/"item N").
+pub fn input(msg: impl Into<String>) -> PyErr {
+    make("InputError", msg.into(), &[])
+}
+
+/// A bad scenario (the message names the key, and the line when the TOML parser knows it).
+pub fn scenario(msg: impl Into<String>) -> PyErr {
+    make("ScenarioError", msg.into(), &[])
+}
+
+/// A caught panic or a broken internal invariant: a bug to report.
+pub fn internal(msg: impl Into<String>) -> PyErr {
+    make("InternalError", msg.into(), &[])
+}
+
+/// An integration that could not finish, with the time it reached when known.
+pub fn integration(msg: impl Into<String>, t: Option<f64>, step: Option<usize>) -> PyErr {
+    make("IntegrationError", msg.into(), &[("t", t), ("step", step.map(|s| s as f64))])
+}
+
+/// The class a dynamics error belongs to: integrator failures are `IntegrationError`, the rest bad input.
+pub fn from_dyn(e: DynError) -> PyErr {
+    let msg = e.to_string();
+    match e {
+        DynError::StepSizeTooSmall(t) | DynError::StateNotFinite(t) => integration(msg, Some(t), None),
+        DynError::TooManySteps(n) => integration(msg, None, Some(n)),
+        DynError::Model(_) => integration(msg, None, None),
+        _ => input(msg),
+    }
+}
+
+/// Scenario and parameter errors of the simulation are `ScenarioError`; integrator failures `IntegrationError`.
+pub fn from_sim(e: SimError) -> PyErr {
+    match e {
+        SimError::Dyn(d) => from_dyn(d),
+        SimError::Altitude(_) => integration(e.to_string(), None, None),
+        other => scenario(other.to_string()),
+    }
+}

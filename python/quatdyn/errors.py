@@ -1,0 +1,82 @@
+"""quatdyn's exceptions: one family, every one a ``ValueError`` (so code written for scipy's errors keeps working).
+
+- :class:`QuatdynError`: the base; catch it to catch everything quatdyn refuses.
+- :class:`ScenarioError`: a scenario or study file (TOML) is invalid: ``key``, ``line``, ``column``, ``file`` when
+  known.
+- :class:`InputError`: a function argument is invalid: ``argument`` and, for arrays, the first bad ``index``.
+- :class:`IntegrationError`: an integration could not finish: ``t`` (s), ``step``, ``reason``.
+- :class:`ResultFileError`: a result file or study directory cannot be read (``path``).
+- :class:`InternalError`: a bug caught at the Rust boundary (a panic); please report it.
+
+Wrong *types* (a str where an array is expected) stay ``TypeError``, as in numpy and scipy. docs/errors.md lists
+the classes, the CLI's exit codes and what is left on disk when a run fails or is interrupted.
+
+>>> import quatdyn
+>>> try:
+...     quatdyn.Rotation.from_quat([0.0, 0.0, 0.0, 0.0])
+... except quatdyn.InputError as e:
+...     print(type(e).__name__, isinstance(e, ValueError), e.argument, e.index)
+InputError True quat 0
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["InputError", "IntegrationError", "InternalError", "QuatdynError", "ResultFileError", "ScenarioError"]
+
+
+class QuatdynError(ValueError):
+    """Base of every error quatdyn raises on purpose."""
+
+
+class ScenarioError(QuatdynError):
+    """An invalid scenario: the message names the key; ``key``, ``line``, ``column`` (1-based) and ``file`` are
+    set when known."""
+
+    def __init__(self, message: str, *, key: str | None = None, line: int | None = None, column: int | None = None,
+                 file: str | None = None) -> None:
+        m = re.search(r"line (\d+), column (\d+)", message)
+        if m and line is None:
+            line, column = int(m.group(1)), int(m.group(2))
+        if key is None:
+            k = re.search(r"(?:unknown field|missing field) `([^`]+)`", message) or re.match(
+                r"(?:scenario: )?([A-Za-z_][\w]*(?:\.[\w]+)+)(?: =|:| needs| must|\b)", message)
+            key = k.group(1) if k else None
+        self.key, self.line, self.column, self.file = key, line, column, file
+        super().__init__(f"{file}: {message}" if file else message)
+
+
+class InputError(QuatdynError):
+    """An invalid argument: ``argument`` (its name, when known) and ``index`` (the first bad item of an array)."""
+
+    def __init__(self, message: str, *, argument: str | None = None, index: int | None = None) -> None:
+        if argument is None:
+            a = re.search(r"`([A-Za-z_]\w*)`", message)
+            argument = a.group(1) if a else None
+        if index is None:
+            i = re.search(r"(?:index|item) (\d+)", message)
+            index = int(i.group(1)) if i else None
+        self.argument, self.index = argument, index
+        super().__init__(message)
+
+
+class IntegrationError(QuatdynError):
+    """An integration stopped short: ``t`` (s) where it stopped, ``step`` count, ``reason`` in words."""
+
+    def __init__(self, message: str, *, t: float | None = None, step: int | None = None,
+                 reason: str | None = None) -> None:
+        self.t, self.step, self.reason = t, None if step is None else int(step), reason or message
+        super().__init__(message)
+
+
+class ResultFileError(QuatdynError):
+    """A result file or study directory that cannot be read as one (``path``)."""
+
+    def __init__(self, message: str, *, path: str | None = None) -> None:
+        self.path = path
+        super().__init__(message)
+
+
+class InternalError(QuatdynError):
+    """A bug: a panic caught at the Rust boundary (the message says where). Please report it."""
