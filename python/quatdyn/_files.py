@@ -14,15 +14,34 @@ from .errors import ResultFileError
 
 @contextlib.contextmanager
 def atomic_path(path: str | pathlib.Path) -> Iterator[pathlib.Path]:
-    """A temporary name beside ``path`` (hidden: dot-prefixed, so dataset readers skip it) renamed onto ``path``
-    when the block succeeds and removed when it fails: readers see the old file or the whole new one."""
+    """A temporary name beside ``path`` (hidden: dot-prefixed, so dataset readers skip it; ending in ``path``'s
+    suffix, so writers that pick the format from it still do) renamed onto ``path`` when the block succeeds and
+    removed when it fails or is interrupted: readers see the old file or the whole new one."""
     p = pathlib.Path(path)
-    tmp = p.with_name(f".{p.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp")
+    tmp = p.with_name(f".{p.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp{p.suffix}")
     try:
         yield tmp
         os.replace(tmp, p)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def writable_dir(path: str | pathlib.Path) -> pathlib.Path:
+    """``path`` as an output directory, created, checked writable before any work: an ``InputError`` naming it
+    otherwise (a file in the way, no permission)."""
+    from .errors import InputError
+
+    d = pathlib.Path(path)
+    if d.exists() and not d.is_dir():
+        raise InputError(f"output directory {d} is a file", argument="out")
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        with atomic_path(d / ".quatdyn-write-check") as tmp:
+            tmp.write_bytes(b"")
+        (d / ".quatdyn-write-check").unlink()
+    except OSError as e:
+        raise InputError(f"cannot write into {d}: {e.strerror}", argument="out") from None
+    return d
 
 
 def write_text_atomic(path: str | pathlib.Path, text: str) -> pathlib.Path:
@@ -31,11 +50,22 @@ def write_text_atomic(path: str | pathlib.Path, text: str) -> pathlib.Path:
     return pathlib.Path(path)
 
 
+def save_figure(fig: Any, path: str | pathlib.Path, dpi: int = 100) -> pathlib.Path:
+    """``fig.savefig`` through :func:`atomic_path` (the parent directory is created)."""
+    p = pathlib.Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(p) as tmp:
+        fig.savefig(tmp, dpi=dpi)
+    return p
+
+
 def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
     """(pyarrow table, file metadata as str → str); a ValueError naming the file when it is not Parquet."""
     import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
     p = pathlib.Path(path)
+    if p.is_dir():  # pyarrow would read every file below it as one table
+        raise ResultFileError(f"{p} is a directory: give one result file", path=str(p))
     try:
         table = pq.read_table(p)
     except (OSError, ValueError) as e:

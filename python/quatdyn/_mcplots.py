@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any, Callable
 import numpy as np
 
 from . import _mcstats as st
+from ._files import save_figure
 
 if TYPE_CHECKING:
     from .montecarlo import MonteCarloResult
@@ -89,7 +90,7 @@ def plot_footprint(res: "MonteCarloResult", path: pathlib.Path) -> pathlib.Path:
     ax.legend(fontsize=8, loc="best")
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path
 
@@ -116,7 +117,7 @@ def plot_distributions(res: "MonteCarloResult", path: pathlib.Path) -> pathlib.P
         ax.axis("off")
     fig.suptitle("figures of merit: histogram (density) and empirical CDF")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
     return path
 
@@ -140,7 +141,7 @@ def plot_tornado(res: "MonteCarloResult", path: pathlib.Path, outputs: tuple[str
         ax.tick_params(labelsize=8)
     fig.suptitle("sensitivity: rank correlation of each output with each input")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
     return path
 
@@ -161,7 +162,7 @@ def plot_convergence(res: "MonteCarloResult", path: pathlib.Path, name: str = "p
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path
 

@@ -9,6 +9,8 @@ from typing import Any
 
 import numpy as np
 
+from ._files import save_figure
+
 from . import dynamics as dyn
 from . import frames as fr
 from . import tracking as tr
@@ -93,7 +95,7 @@ def plot(result: dict[str, Any], out_dir: str | pathlib.Path) -> list[pathlib.Pa
         ax[row, 0].legend(fontsize=7, loc="upper right")
     fig.suptitle("Seed 001 radar tracker on a ballistic target: estimation error with ±2σ, each filter form")
     p = out_dir / "tracking_errors.png"
-    fig.savefig(p, dpi=100)
+    save_figure(fig, p, dpi=100)
     plt.close(fig)
     paths.append(p)
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5), constrained_layout=True)
@@ -110,7 +112,7 @@ def plot(result: dict[str, Any], out_dir: str | pathlib.Path) -> list[pathlib.Pa
         a.grid(True, which="both", lw=0.3)
         a.legend(fontsize=8)
     p = out_dir / "tracking_consistency.png"
-    fig.savefig(p, dpi=100)
+    save_figure(fig, p, dpi=100)
     plt.close(fig)
     paths.append(p)
     return paths

@@ -67,7 +67,9 @@ def _reentry(args: argparse.Namespace) -> int:
         cases = [None]
     else:
         cases = [args.case]
-    out = pathlib.Path(args.out)
+    from ._files import writable_dir
+
+    out = writable_dir(args.out)  # before the runs, not after them
     console = Console()
     results = []
     with Progress(TextColumn("[bold]{task.description:<8}"), BarColumn(), TextColumn("{task.fields[alt]:>9}"),

@@ -55,17 +55,18 @@ def plot_kinematics_accuracy(result: dict[str, Any], path: str | pathlib.Path) -
     ax[2].legend(loc="upper left", fontsize=8)
     for a in ax:
         a.grid(True, which="both", lw=0.3)
-    path = pathlib.Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    from ._files import save_figure
+
+    path = save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path
 
 
 def _save(fig: Any, path: pathlib.Path, dpi: int = 100) -> pathlib.Path:
+    from ._files import save_figure
+
     plt = _pyplot()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=dpi)
+    save_figure(fig, path, dpi=dpi)
     plt.close(fig)
     return path
 

@@ -243,10 +243,12 @@ class EntryResult:
         """Writes the time series as CSV: '#'-comment header lines with the metadata, then a header row of
         ``name [unit]`` and one row per sample (``numpy.loadtxt(path, delimiter=',', skiprows=...)``, or pandas
         with ``comment='#'``)."""
+        from ._files import atomic_path
+
         p = pathlib.Path(path)
         names = list(self.columns)
         data = np.column_stack([self.columns[n] for n in names])
-        with p.open("w", encoding="utf-8", newline="\n") as f:
+        with atomic_path(p) as tmp, tmp.open("w", encoding="utf-8", newline="\n") as f:
             for k, v in self.file_metadata().items():
                 if k == "quatdyn.scenario":
                     f.write("# quatdyn.scenario:\n")
@@ -266,23 +268,26 @@ class EntryResult:
     def write(self, out_dir: str | pathlib.Path, formats: Iterable[str] = ("parquet", "csv")) -> list[pathlib.Path]:
         """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json`` (the case
         name with anything but letters, digits, ``_ . -`` replaced by ``_``)."""
+        from ._files import write_text_atomic
+
+        # a single format given as a str is that format, not its letters; refuse before creating anything
+        formats = [formats] if isinstance(formats, str) else list(formats)
+        for fmt in formats:
+            if fmt not in ("parquet", "csv"):
+                raise InputError(f"unknown output format {fmt!r}: expected parquet or csv", argument="formats")
         d = pathlib.Path(out_dir)
+        if d.exists() and not d.is_dir():
+            raise InputError(f"output directory {d} is a file", argument="out_dir")
         d.mkdir(parents=True, exist_ok=True)
         stem = self.file_stem
         out = []
-        formats = list(formats)
-        for fmt in formats:
-            if fmt not in ("parquet", "csv"):
-                raise InputError(f"unknown output format {fmt!r}: expected parquet or csv")
         if "parquet" in formats:
             out.append(self.to_parquet(d / f"{stem}.parquet"))
         if "csv" in formats:
             out.append(self.to_csv(d / f"{stem}.csv"))
-        sc = d / f"{stem}.scenario.toml"
-        sc.write_text(self.scenario, encoding="utf-8")
-        sj = d / f"{stem}.summary.json"
-        sj.write_text(json.dumps({k: {"value": _json_num(v), "unit": self.summary_units[k]}
-                                  for k, v in self.summary.items()}, indent=1), encoding="utf-8")
+        sc = write_text_atomic(d / f"{stem}.scenario.toml", self.scenario)
+        sj = write_text_atomic(d / f"{stem}.summary.json", json.dumps(
+            {k: {"value": _json_num(v), "unit": self.summary_units[k]} for k, v in self.summary.items()}, indent=1))
         return out + [sc, sj]
 
 

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 import numpy as np
 
+from ._files import write_text_atomic
 from .errors import InputError, ResultFileError
 
 if TYPE_CHECKING:
@@ -145,7 +146,7 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
         sections.append(("files", "Files beside this report", listing))
     intro = f"<p>Cases: {html.escape(', '.join(r.case for r in rs))}.</p>"
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(_page(title, sections, intro), encoding="utf-8")
+    write_text_atomic(path, _page(title, sections, intro))
     return path
 
 
@@ -277,6 +278,6 @@ def attitude_report(result: "AttitudeResult", path: str | pathlib.Path, inertia:
                 ("animation", "3D animation", "<p>Body (box with the inertia's proportions) in the reference "
                  "frame; the dashed arrow is the angular momentum H.</p>" + anim), ("plots", "Plots", img)]
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(_page(title, sections, ""), encoding="utf-8")
+    write_text_atomic(path, _page(title, sections, ""))
     return path
 

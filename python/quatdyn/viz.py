@@ -425,9 +425,12 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
                 raise QuatdynError(f"ffmpeg failed writing {mp4}: {err.strip()[-500:]}")
     out = []
     if gif is not None:
+        from ._files import atomic_path
+
         gif = pathlib.Path(gif)
         gif.parent.mkdir(parents=True, exist_ok=True)
-        images[0].save(gif, save_all=True, append_images=images[1:], duration=round(1000 / fps), loop=0)
+        with atomic_path(gif) as tmp:
+            images[0].save(tmp, save_all=True, append_images=images[1:], duration=round(1000 / fps), loop=0)
         out.append(gif)
     if mp4 is not None:
         out.append(pathlib.Path(mp4))

@@ -96,7 +96,9 @@ pub fn check_transition(n: usize, phi: &DMatrix<f64>, q: &DMatrix<f64>) -> Resul
     square("Q", q, n)?;
     check("F", phi.as_slice())?;
     check("Q", q.as_slice())?;
-    symmetric("Q", q)
+    symmetric("Q", q)?;
+    // every form needs Q ⪰ 0 (the U-D and SRIF forms factor it; the others would carry a negative variance on)
+    ud_factor(q).map(|_| ()).map_err(|_| EstError::NotPositiveDefinite("Q (it must be positive semi-definite)"))
 }
 
 /// The checks [`KalmanFilter::update`] makes on (H, R) of an n-state model: shapes, finiteness, R symmetric and

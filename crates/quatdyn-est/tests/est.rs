@@ -407,3 +407,18 @@ fn ekf_on_a_linear_model_is_the_kalman_filter_and_drives_the_radar_model() {
     .unwrap();
     assert!(nis < 1e-12 && (kf.x().unwrap() - &truth).abs().max() < 1e-12);
 }
+
+#[test]
+fn every_form_refuses_a_negative_process_noise() {
+    // a negative Q would drive the conventional and Joseph covariances negative; U-D and SRIF cannot factor it
+    use quatdyn_est::EstError;
+    let f = nalgebra::DMatrix::<f64>::identity(2, 2);
+    for method in [Method::Conventional, Method::Joseph, Method::Ud, Method::Srif] {
+        let mut kf = KalmanFilter::new(nalgebra::DVector::zeros(2), nalgebra::DMatrix::identity(2, 2), method).unwrap();
+        let e = kf.predict(&f, &(-nalgebra::DMatrix::<f64>::identity(2, 2))).unwrap_err();
+        assert!(matches!(e, EstError::NotPositiveDefinite(w) if w.starts_with('Q')), "{method:?}: {e}");
+        // a positive semi-definite Q (a zero row) is still fine
+        let q = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, 0.0, 0.0, 1e-3]);
+        kf.predict(&f, &q).unwrap();
+    }
+}

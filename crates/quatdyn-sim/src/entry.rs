@@ -251,10 +251,21 @@ impl EntryCase {
         if e.latitude.abs() > PI / 2.0 {
             return Err(bad("entry.latitude must be within ±90 deg"));
         }
+        // beyond ±90° the angle would describe a flight backwards along `heading`
+        if e.flight_path_angle.abs() > PI / 2.0 {
+            return Err(bad("entry.flight_path_angle must be within ±90 deg (negative: descending)"));
+        }
         let st = &self.stop;
         if let Some(m) = st.mach {
             if !(m.is_finite() && m > 0.0) {
                 return Err(bad("stop.mach must be positive"));
+            }
+            // the run stops once Mach ≤ stop.mach: at or above the entry Mach it would stop before it starts
+            let entry_mach = e.speed / self.atmosphere.at(e.altitude)?.speed_of_sound;
+            if m >= entry_mach {
+                return Err(bad(format!(
+                    "stop.mach = {m} is not below the entry Mach number {entry_mach:.2}: the run would end at once"
+                )));
             }
         }
         if !(st.time.is_finite() && st.time > 0.0) {

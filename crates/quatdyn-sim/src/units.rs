@@ -176,12 +176,26 @@ fn example(dim: Dim) -> &'static str {
     }
 }
 
-/// How a value is written back: SI, except angles in degrees (readable; round trip to 1 ulp).
+/// How a value is written back: SI, except angles in degrees, with the fewest decimals that parse back to the
+/// same radians ("-30 deg", not "-29.999999999999996 deg").
 fn written(dim: Dim, v: f64) -> String {
     match dim {
-        Dim::Angle => format!("{} deg", v.to_degrees()),
+        Dim::Angle => format!("{} deg", degrees(v)),
         _ => format!("{} {}", v, dim.si()),
     }
+}
+
+/// The shortest decimal degrees d with d·π/180 == `rad` exactly (as [`parse_quantity`] reads it), else the
+/// shortest representation of rad·180/π.
+fn degrees(rad: f64) -> String {
+    let d = rad.to_degrees();
+    for decimals in 0..=15 {
+        let s = format!("{d:.decimals$}");
+        if s.parse::<f64>().map(|x| x * DEG) == Ok(rad) {
+            return s;
+        }
+    }
+    format!("{d}")
 }
 
 struct QVisitor(Dim);
@@ -224,6 +238,24 @@ macro_rules! quantity {
             }
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_are_written_short_and_read_back_exactly() {
+        for deg in [-30.0, -25.0, 10.0, 0.1, 89.999, 1e-7, 123.456_789] {
+            let rad = parse_quantity(&format!("{deg} deg"), Dim::Angle).unwrap();
+            let w = written(Dim::Angle, rad);
+            assert_eq!(w, format!("{deg} deg"));
+            assert_eq!(parse_quantity(&w, Dim::Angle).unwrap().to_bits(), rad.to_bits());
+        }
+        // a radian value no short decimal of degrees reaches still reads back exactly
+        let rad = 0.123_456_789_012_345_67_f64;
+        assert_eq!(parse_quantity(&written(Dim::Angle, rad), Dim::Angle).unwrap().to_bits(), rad.to_bits());
+    }
 }
 
 quantity!(Length, Dim::Length);

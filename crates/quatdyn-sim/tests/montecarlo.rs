@@ -33,7 +33,7 @@ fn every_dimensional_key_is_listed_in_si_and_replaced_exactly() {
     assert_eq!(get("attitude.spin_rate").value, 2.0 * core::f64::consts::TAU);
     assert!(p.iter().all(|p| p.value.is_finite()));
     // values travel as shortest round-trip decimal strings: awkward doubles come back bit for bit
-    for v in [0.1 + 0.2, -0.436_332_312_998_582_4, 1e-300, 7.123_456_789_012_345e3] {
+    for v in [0.1 + 0.2, -0.436_332_312_998_582_4, 1e-300, -1.234_567_890_123_456_7] {
         let s = t
             .with_values(&[("entry.flight_path_angle".into(), v), ("atmosphere.density_scale".into(), v.abs())])
             .unwrap();

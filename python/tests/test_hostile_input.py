@@ -1,0 +1,85 @@
+"""Defects a hostile new user found (issue 16), each reproduced: refused with a clear error before any work, or
+written so that an interruption leaves no partial file."""
+
+from __future__ import annotations
+
+import pathlib
+
+import numpy as np
+import pytest
+
+import quatdyn
+from quatdyn import reentry as rt
+from quatdyn import tracking
+from quatdyn.cli import main
+
+FAST = '[output]\ninterval = "0.05 s"\n[integrator]\nrtol = 1e-6\natol = 1e-6\n'
+
+
+def leftovers(d: pathlib.Path) -> list[str]:
+    return [p.name for p in d.rglob("*") if ".tmp" in p.name]
+
+
+def test_interrupted_csv_write_leaves_no_partial_file(tmp_path: pathlib.Path, monkeypatch) -> None:
+    # (1) SIGINT while writing the CSV used to leave a truncated file: now a hidden temporary is renamed at the end
+    res = rt.run(FAST, case="empty")
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(np, "savetxt", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        res.write(tmp_path, formats=("csv",))
+    assert not (tmp_path / "empty.csv").exists() and leftovers(tmp_path) == []
+
+
+def test_read_result_refuses_a_directory(tmp_path: pathlib.Path) -> None:
+    # (6) two results in a directory were read as one
+    res = rt.run(FAST, case="empty")
+    res.to_parquet(tmp_path / "a.parquet")
+    res.to_parquet(tmp_path / "b.parquet")
+    with pytest.raises(quatdyn.ResultFileError, match="is a directory"):
+        rt.read_result(tmp_path)
+
+
+def test_cli_checks_the_output_directory_before_running(tmp_path: pathlib.Path, capsys, monkeypatch) -> None:
+    # (7) `--out FILE` simulated first, then died with a traceback
+    f = tmp_path / "taken"
+    f.write_text("x", encoding="utf-8")
+    monkeypatch.setattr(rt, "run", lambda *a, **k: pytest.fail("ran before checking --out"))
+    assert main(["reentry", "--case", "empty", "--out", str(f)]) == 2
+    assert capsys.readouterr().err.strip() == f"quatdyn: error: output directory {f} is a file"
+
+
+@pytest.mark.parametrize("text, phrase", [
+    ('[stop]\nmach = 100\n', "is not below the entry Mach number"),  # (13) was silently ignored
+    ('[entry]\nflight_path_angle = "-91 deg"\n', "within ±90 deg"),  # (15) was accepted
+])
+def test_scenario_values_that_cannot_mean_anything_are_refused(text: str, phrase: str) -> None:
+    with pytest.raises(quatdyn.ScenarioError, match=phrase):
+        rt.Scenario(text)
+
+
+def test_write_takes_one_format_as_a_string_and_refuses_before_creating(tmp_path: pathlib.Path) -> None:
+    # (14) write(d, "csv") said "unknown output format 'c'"; write(d, ["hdf5"]) created d first
+    res = rt.run(FAST, case="empty")
+    paths = res.write(tmp_path / "one", "csv")
+    assert sorted(p.suffix for p in paths) == [".csv", ".json", ".toml"]
+    with pytest.raises(quatdyn.InputError, match="unknown output format 'hdf5'"):
+        res.write(tmp_path / "never", ["hdf5"])
+    assert not (tmp_path / "never").exists()
+
+
+@pytest.mark.parametrize("method", tracking.METHODS)
+def test_every_filter_form_refuses_a_negative_process_noise(method: str) -> None:
+    # (3) joseph and conventional accepted -I and returned negative variances
+    kf = tracking.KalmanFilter(np.zeros(2), np.eye(2), method=method)
+    with pytest.raises(quatdyn.InputError, match="Q .*positive semi-definite"):
+        kf.predict(np.eye(2), -np.eye(2))
+    assert np.all(np.diag(kf.P) > 0)
+
+
+def test_resolved_angles_are_written_as_given() -> None:
+    # the resolved scenario printed -29.999999999999996 deg for -30 deg
+    text = rt.Scenario('[entry]\nflight_path_angle = "-30 deg"\n').resolved()
+    assert 'flight_path_angle = "-30 deg"' in text
