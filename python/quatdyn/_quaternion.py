@@ -248,8 +248,12 @@ class Quaternion:
     conjugate = conj
 
     def norm(self) -> F64:
-        """Length |Q| = √(q₀² + q₁² + q₂² + q₃²)."""
-        return np.sqrt(self.norm2())
+        """Length |Q| = √(q₀² + q₁² + q₂² + q₃²), scaled by the largest component first so that tiny (1e-200) and
+        huge (1e200) quaternions neither underflow to 0 nor overflow to ∞."""
+        m = np.max(np.abs(self._q), axis=-1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            s = self._q / np.where(m > 0, m, 1.0)[..., None]
+        return np.asarray(m * np.sqrt(np.einsum("...i,...i->...", s, s)), dtype=np.float64)
 
     def norm2(self) -> F64:
         """The seeds' N(Q) = Q Q* = q₀² + q₁² + q₂² + q₃² — the *squared* length."""
@@ -263,10 +267,11 @@ class Quaternion:
 
     def inverse(self) -> Quaternion:
         """Q⁻¹ = Q*/N(Q). Raises ZeroDivisionError for a zero quaternion."""
-        n = self.norm2()
+        n = self.norm()
         if np.any(n == 0):
             raise ZeroDivisionError("inverse of a zero quaternion")
-        return Quaternion._raw(self.conj()._q / n[..., None])
+        # Q*/|Q|/|Q| rather than Q*/|Q|²: |Q|² under- or overflows for |Q| beyond ~1e±154
+        return Quaternion._raw(self.conj()._q / n[..., None] / n[..., None])
 
     def normalized(self) -> Quaternion:
         """Q/|Q|. Raises ValueError for zero or non-finite quaternions."""

@@ -83,3 +83,15 @@ def test_resolved_angles_are_written_as_given() -> None:
     # the resolved scenario printed -29.999999999999996 deg for -30 deg
     text = rt.Scenario('[entry]\nflight_path_angle = "-30 deg"\n').resolved()
     assert 'flight_path_angle = "-30 deg"' in text
+
+
+def test_norms_neither_underflow_nor_overflow() -> None:
+    # (10) the squares of 1e-160 underflow and of 1e200 overflow; exact answers by hand: |(a, a, 0, 0)| = a√2
+    q = quatdyn.Rotation.from_quat([1e-160, 0.0, 0.0, 1e-160]).as_quat()
+    np.testing.assert_allclose(q, [2**-0.5, 0.0, 0.0, 2**-0.5], rtol=1e-15)
+    assert quatdyn.Quaternion(1e-200, 0, 0, 0).inverse().w == pytest.approx(1e200, rel=1e-15)
+    assert quatdyn.Quaternion(1e200, 0, 0, 0).inverse().w == pytest.approx(1e-200, rel=1e-15)
+    assert quatdyn.Quaternion(1e155, 1e155, 0, 0).norm() == pytest.approx(2**0.5 * 1e155, rel=1e-15)
+    assert quatdyn.Quaternion(0, 0, 0, 0).norm() == 0.0
+    with pytest.raises(ZeroDivisionError):
+        quatdyn.Quaternion(0, 0, 0, 0).inverse()

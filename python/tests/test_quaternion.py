@@ -1,5 +1,7 @@
 """quatdyn.Quaternion against numpy-quaternion (the oracle for the algebra) and the seeds' identities."""
 
+import math
+
 import numpy as np
 import pytest
 import quaternion as npq  # numpy-quaternion, scalar first like ours
@@ -34,7 +36,8 @@ def test_product_sum_conj_norm_match_numpy_quaternion(a, b):
     np.testing.assert_allclose(np.asarray(qa + qb), back(oracle(a) + oracle(b)), atol=1e-13)
     np.testing.assert_allclose(np.asarray(qa - qb), back(oracle(a) - oracle(b)), atol=1e-13)
     np.testing.assert_allclose(np.asarray(qa.conj()), back(oracle(a).conj()))
-    np.testing.assert_allclose(qa.norm(), np.abs(oracle(a)), rtol=1e-14)
+    # the norm against math.hypot (correctly scaled); numpy-quaternion's abs underflows to 0 below ~1e-154
+    np.testing.assert_allclose(qa.norm(), np.apply_along_axis(lambda v: math.hypot(*v), -1, a), rtol=1e-14)
     np.testing.assert_allclose(qa.norm2(), np.abs(oracle(a)) ** 2, rtol=1e-13)
     np.testing.assert_allclose(np.asarray(qa * 2.5), back(oracle(a) * 2.5))
     np.testing.assert_allclose(np.asarray(2.5 * qa), back(2.5 * oracle(a)))

@@ -49,6 +49,13 @@ pub(crate) fn atan2_over<T: Real>(s: T, c: T) -> T {
     }
 }
 
+/// Whether a sum of four squares is far enough from under- and overflow that its square root is accurate
+/// (every square then keeps full precision): [MIN_POSITIVE/ε, MAX·ε], about 1e-292 … 4e292 in f64.
+#[inline(always)]
+fn in_square_range<T: Real>(n2: T) -> bool {
+    n2 >= T::min_positive_value() / T::epsilon() && n2 <= T::max_value() * T::epsilon()
+}
+
 impl<T: Real> Quaternion<T> {
     /// From components in (w, x, y, z) order.
     #[inline(always)]
@@ -122,8 +129,22 @@ impl<T: Real> Quaternion<T> {
     /// Length |Q| = √N(Q).
     #[inline(always)]
     pub fn norm(&self) -> T {
-        // hypot-style scaling would cost more than it saves: components of rotation data are O(1)
-        self.norm_squared().sqrt()
+        let n2 = self.norm_squared();
+        if in_square_range(n2) {
+            return n2.sqrt();
+        }
+        // the squares under- or overflowed (|q| below ~1e-146 or above ~1e146 in f64): scale first, hypot-style
+        let m = self.max_abs();
+        if m == T::zero() || !m.is_finite() {
+            return if m.is_nan() { T::nan() } else { m };
+        }
+        (*self / m).norm_squared().sqrt() * m
+    }
+
+    /// The largest |component|.
+    #[inline(always)]
+    fn max_abs(&self) -> T {
+        self.w.abs().max(self.x.abs()).max(self.y.abs()).max(self.z.abs())
     }
 
     /// Euclidean dot product of the 4-vectors.
@@ -149,11 +170,17 @@ impl<T: Real> Quaternion<T> {
         if !self.is_finite() {
             return Err(RotError::NonFinite);
         }
-        let n = self.norm();
-        if n == T::zero() {
+        let n2 = self.norm_squared();
+        if in_square_range(n2) {
+            return Ok(self / n2.sqrt());
+        }
+        // tiny or huge components: divide by the largest first so the squares neither underflow nor overflow
+        let m = self.max_abs();
+        if m == T::zero() {
             return Err(RotError::ZeroNorm);
         }
-        Ok(self / n)
+        let s = self / m;
+        Ok(s / s.norm_squared().sqrt())
     }
 
     /// Right division q·p⁻¹.

@@ -5,7 +5,7 @@ mod common;
 use common::*;
 use quatdyn_rot::vector::any_perpendicular;
 use quatdyn_rot::{EulerSequence, Quaternion, RotError, UnitQuaternion};
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
 
 const AX: [f64; 3] = [0.48, -0.6, 0.64]; // unit: 0.2304 + 0.36 + 0.4096 = 1
 
@@ -223,4 +223,21 @@ fn f32_works_with_f32_tolerances() {
     assert!(UnitQuaternion::from_rotation_vector([1e-20f32, 0.0, 0.0]).unwrap().angle() < 1e-19);
     let mean = UnitQuaternion::mean(&[q, q], None).unwrap();
     assert!(mean.angle_to(&q) < 1e-6);
+}
+
+#[test]
+fn norm_and_normalize_survive_tiny_and_huge_components() {
+    // |(a, a, 0, 0)| = a√2 exactly by hand; the plain sum of squares underflows (a = 1e-160) or overflows
+    // (a = 1e155) in f64, and at 1e-20 / 1e20 in f32
+    for a in [1e-160, 1e-200, 1e155, 1e300, f64::MIN_POSITIVE] {
+        let q = Quaternion::new(a, a, 0.0, 0.0);
+        assert!((q.norm() / (a * 2f64.sqrt()) - 1.0).abs() < 4e-16, "{a}: {}", q.norm());
+        let u = q.normalize().unwrap();
+        assert!((u.w - FRAC_1_SQRT_2).abs() < 2e-16 && (u.x - FRAC_1_SQRT_2).abs() < 2e-16, "{a}: {u:?}");
+        assert!(UnitQuaternion::from_wxyz(a, 0.0, 0.0, a).is_ok());
+    }
+    let q = Quaternion::new(1e-25f32, 1e-25, 0.0, 0.0);
+    assert!((q.normalize().unwrap().w - core::f32::consts::FRAC_1_SQRT_2).abs() < 1e-7);
+    assert_eq!(Quaternion::new(0.0, 0.0, 0.0, 0.0).normalize().unwrap_err(), RotError::ZeroNorm);
+    assert!(Quaternion::new(f64::MAX, f64::MAX, 0.0, 0.0).norm().is_infinite());
 }
