@@ -250,6 +250,16 @@ def _add_view_options(p: argparse.ArgumentParser) -> None:
                    help="draw the cone's tilt from the velocity K times larger in the animations (1-100; default 1)")
 
 
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {v}")
+    return v
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="quatdyn", description="quaternion rigid-body toolkit")
     p.add_argument("--debug", action="store_true", help="show the traceback of an error instead of one line")
@@ -261,7 +271,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     a.add_argument("--out", default="out", help="output directory")
     a.set_defaults(run=_accuracy)
     t = sub.add_parser("track", help="seed 001's radar tracker on a ballistic target, each filter form, PNG plots")
-    t.add_argument("--runs", type=int, default=30, help="Monte Carlo runs per form")
+    t.add_argument("--runs", type=_positive_int, default=30, help="Monte Carlo runs per form")
     t.add_argument("--out", default="out", help="output directory")
     t.set_defaults(run=_track)
     r = sub.add_parser("reentry", help="seed 001's re-entry cone study: 6-DOF entries, summary, Parquet/CSV outputs")

@@ -262,15 +262,36 @@ def _events(events: Sequence[Callable[..., float]]) -> list[tuple[Callable[..., 
     return out
 
 
-def _common(method: str, dt: float | None, t_span: Sequence[float]) -> tuple[str, tuple[float, float]]:
+#: scipy's floor for rtol (100 ε): below it the error control asks for digits f64 does not have
+RTOL_MIN = 100 * np.finfo(np.float64).eps
+
+
+#: the largest kinematics-accuracy comparison (steps)
+ACCURACY_MAX_STEPS = 10_000_000
+
+
+def _common(method: str, dt: float | None, t_span: Sequence[float], rtol: float, atol: float,
+            max_steps: int) -> tuple[str, tuple[float, float]]:
+    if not isinstance(method, str):
+        raise InputError(f"`method` must be one of {', '.join(_METHODS)}, got {method!r}")
     m = method.lower()
     if m not in _METHODS:
-        raise InputError(f"unknown method {method!r}; use one of {', '.join(_METHODS)}")
+        raise InputError(f"unknown method {method!r}; use one of {', '.join(_METHODS)}", argument="method")
     if m in ("rk4", "rkmk4") and dt is None:
-        raise InputError(f"method {method!r} is fixed-step: give `dt`")
+        raise InputError(f"method {method!r} is fixed-step: give `dt`", argument="dt")
     if len(t_span) != 2:
         raise InputError("`t_span` must be (t_start, t_end)")
-    return m, (float(t_span[0]), float(t_span[1]))
+    span = (float(t_span[0]), float(t_span[1]))
+    if dt is not None and not (math.isfinite(dt) and 0 < dt <= abs(span[1] - span[0])):
+        # a step longer than the span is one giant Euler-like jump: ‖q‖ = 6e17 after dt = 100 over 10 s
+        raise InputError(f"`dt` = {dt} must be positive and no longer than the span {abs(span[1] - span[0])} s")
+    if m in ("rk45", "dop853") and not (math.isfinite(rtol) and rtol >= RTOL_MIN):
+        raise InputError(f"`rtol` = {rtol:g} is below what f64 can deliver (at least {RTOL_MIN:.1e})")
+    if not (math.isfinite(atol) and atol >= 0):
+        raise InputError(f"`atol` = {atol!r} must be finite and >= 0")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+        raise InputError(f"`max_steps` must be an integer >= 1, got {max_steps!r}")
+    return m, span
 
 
 @dataclass
@@ -395,7 +416,7 @@ def simulate_attitude(inertia: Any, q0: Any, omega0: ArrayLike, t_span: Sequence
     ``direction`` attributes, as in scipy.
     """
     j = _inertia(inertia)
-    m, span = _common(method, dt, t_span)
+    m, span = _common(method, dt, t_span, rtol, atol, max_steps)
     y0 = np.concatenate([_quat_wxyz(q0), _vec(omega0, 3, "omega0")])
     kw: dict[str, Any] = {}
     if callable(torque):
@@ -459,7 +480,7 @@ def simulate(mass: float, inertia: Any, r0: ArrayLike, v0: ArrayLike, q0: Any, o
     :func:`stop_below_radius` makes an impact event.
     """
     j = _inertia(inertia)
-    m, span = _common(method, dt, t_span)
+    m, span = _common(method, dt, t_span, rtol, atol, max_steps)
     y0 = np.concatenate([_vec(r0, 3, "r0"), _vec(v0, 3, "v0"), _quat_wxyz(q0), _vec(omega0, 3, "omega0")])
     kw: dict[str, Any] = {}
     for name, val in (("gravity_i", gravity), ("force_b", force_b), ("force_i", force_i), ("torque_b", torque_b)):
@@ -522,6 +543,10 @@ def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 
     """
     if not (math.isfinite(dt) and dt > 0 and math.isfinite(t_end) and t_end > dt):
         raise InputError(f"need 0 < dt < t_end, got dt = {dt}, t_end = {t_end}")
+    if t_end / dt > ACCURACY_MAX_STEPS:
+        # five methods keep several arrays of n samples each: 10⁷ steps is already ≈ 3 GB
+        raise InputError(f"t_end/dt = {t_end / dt:.3g} steps; at most {ACCURACY_MAX_STEPS:.0e} (shorten t_end or "
+                         "lengthen dt)")
     j = np.diag([i_t, i_t, i_a])
     w0 = _vec(omega0_b, 3, "omega0_b")
     q0 = np.array([1.0, 0.0, 0.0, 0.0])

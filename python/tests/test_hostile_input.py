@@ -95,3 +95,36 @@ def test_norms_neither_underflow_nor_overflow() -> None:
     assert quatdyn.Quaternion(0, 0, 0, 0).norm() == 0.0
     with pytest.raises(ZeroDivisionError):
         quatdyn.Quaternion(0, 0, 0, 0).inverse()
+
+
+@pytest.mark.parametrize("text, phrase", [
+    ('[attitude]\nspin_rate = "1e6 rev/s"\n', "beyond 100 rev/s"),  # (4) ran for hours
+    ('[entry]\nspeed = "1e308 m/s"\n', "beyond 100000 m/s"),  # (14) said "altitude is NaN or infinite"
+    ('[integrator]\nmethod = "rk4"\nstep = "-1 ms"\n', "integrator.step must be positive"),  # (14) "5000000 steps"
+    ('[integrator]\nrtol = 1e-20\n', "below what f64 can deliver"),  # (5)
+])
+def test_scenarios_that_would_run_for_hours_or_mislead_are_refused(text: str, phrase: str) -> None:
+    with pytest.raises(quatdyn.ScenarioError, match=phrase):
+        rt.Scenario(text)
+
+
+def test_propagation_arguments_are_checked_up_front() -> None:
+    from quatdyn import dynamics
+
+    j, q0, w0 = np.diag([1.0, 2.0, 3.0]), [1.0, 0.0, 0.0, 0.0], [0.1, 2.0, 0.1]
+    with pytest.raises(quatdyn.InputError, match="below what f64 can deliver"):  # (5) 37 s and 5.3 GB
+        dynamics.simulate_attitude(j, q0, w0, (0, 10), rtol=1e-20, atol=1e-30)
+    with pytest.raises(quatdyn.InputError, match="no longer than the span"):  # (15) ‖q‖ = 6e17 silently
+        dynamics.simulate_attitude(j, q0, w0, (0, 10), method="rk4", dt=100.0)
+    with pytest.raises(quatdyn.InputError, match="max_steps"):  # (14) OverflowError
+        dynamics.simulate_attitude(j, q0, w0, (0, 10), max_steps=-1)
+    with pytest.raises(quatdyn.InputError, match="`method` must be one of"):  # (14) AttributeError
+        dynamics.simulate_attitude(j, q0, w0, (0, 10), method=None)  # type: ignore[arg-type]
+    with pytest.raises(quatdyn.InputError, match="at most 1e"):  # (9) asked numpy for 373 GiB
+        dynamics.kinematics_accuracy(t_end=1e9)
+
+
+def test_track_refuses_a_negative_run_count(capsys) -> None:
+    with pytest.raises(SystemExit) as e:  # argparse: exit 2 with its usage line
+        main(["track", "--runs", "-1"])
+    assert e.value.code == 2 and "must be >= 1" in capsys.readouterr().err

@@ -140,6 +140,11 @@ pub struct InitialAttitude {
     pub omega_b: Vec3<f64>,
 }
 
+/// The fastest entry a scenario may start with (m/s) and the largest initial body rate (rad/s): 100 km/s and
+/// 100 rev/s.
+pub const MAX_ENTRY_SPEED: f64 = 100e3;
+pub const MAX_BODY_RATE: f64 = 100.0 * core::f64::consts::TAU;
+
 /// Stop conditions (a run also stops at `time`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stop {
@@ -248,6 +253,31 @@ impl EntryCase {
         if e.speed <= 0.0 {
             return Err(bad("entry.speed must be positive"));
         }
+        // meteors, the fastest natural entries, arrive below 72 km/s
+        if e.speed > MAX_ENTRY_SPEED {
+            return Err(bad(format!("entry.speed = {} m/s is beyond {MAX_ENTRY_SPEED} m/s", e.speed)));
+        }
+        let a = &self.attitude;
+        for (n, v) in [
+            ("attitude.total_angle_of_attack", a.alpha_total),
+            ("attitude.plane", a.alpha_plane),
+            ("attitude.roll", a.roll),
+            ("attitude.spin_rate", a.omega_b[0]),
+            ("attitude.pitch_rate", a.omega_b[1]),
+            ("attitude.yaw_rate", a.omega_b[2]),
+        ] {
+            if !v.is_finite() {
+                return Err(bad(format!("{n} must be finite")));
+            }
+        }
+        // spin-stabilized entry vehicles turn a few rev/s; 100 rev/s would need ~10⁵ steps per minute of flight
+        if let Some(w) = a.omega_b.iter().find(|w| w.abs() > MAX_BODY_RATE) {
+            return Err(bad(format!(
+                "attitude: a body rate of {:.4} rev/s is beyond {:.0} rev/s",
+                w / core::f64::consts::TAU,
+                MAX_BODY_RATE / core::f64::consts::TAU
+            )));
+        }
         if e.latitude.abs() > PI / 2.0 {
             return Err(bad("entry.latitude must be within ±90 deg"));
         }
@@ -283,6 +313,19 @@ impl EntryCase {
         }
         if i.max_step.is_nan() || i.max_step <= 0.0 {
             return Err(bad("integrator.max_step must be positive"));
+        }
+        if let Some(dt) = i.dt {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(bad(format!("integrator.step must be positive, got {dt} s")));
+            }
+        }
+        // scipy's floor for rtol (100 ε): below it the error control asks for digits f64 does not have
+        if i.rtol < 100.0 * f64::EPSILON {
+            return Err(bad(format!(
+                "integrator.rtol = {:e} is below what f64 can deliver (at least {:.1e})",
+                i.rtol,
+                100.0 * f64::EPSILON
+            )));
         }
         // a step size that cannot reach the time limit within MAX_STEPS is refused up front, not after minutes
         let smallest = if i.method.is_adaptive() { i.max_step } else { i.dt.unwrap_or(i.max_step) };
