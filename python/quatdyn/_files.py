@@ -1,5 +1,6 @@
 """The Parquet files quatdyn writes and reads (re-entry and attitude results): float64 columns carrying their
-unit and description, file metadata as str → str."""
+unit and description, file metadata as str → str. Every data page carries a CRC-32 written and verified on read,
+so a flipped byte is an error, not a silently different number."""
 
 from __future__ import annotations
 
@@ -67,7 +68,7 @@ def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
     if p.is_dir():  # pyarrow would read every file below it as one table
         raise ResultFileError(f"{p} is a directory: give one result file", path=str(p))
     try:
-        table = pq.read_table(p)
+        table = pq.read_table(p, page_checksum_verification=True)
     except (OSError, ValueError) as e:
         raise ResultFileError(f"cannot read {p} as Parquet: {e}", path=str(p)) from None
     return table, {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
@@ -84,5 +85,5 @@ def write_parquet(path: str | pathlib.Path, columns: Iterable[tuple[str, str, st
     table = pa.Table.from_arrays([pa.array(v) for *_, v in cols], schema=pa.schema(fields, metadata=metadata))
     p = pathlib.Path(path)
     with atomic_path(p) as tmp:
-        pq.write_table(table, tmp)
+        pq.write_table(table, tmp, write_page_checksum=True)
     return p

@@ -377,7 +377,12 @@ def read_attitude_result(path: Any) -> tuple[AttitudeResult, F64 | None]:
     missing = [n for n, _, _ in ATTITUDE_COLUMNS if n not in table.column_names]
     if missing:
         raise ResultFileError(f"{p} lacks the columns {', '.join(missing)}", path=str(p))
+    if table.num_rows < 2:
+        raise ResultFileError(f"{p} holds {table.num_rows} samples: a result needs at least two", path=str(p))
     col = {n: table.column(n).to_numpy() for n, _, _ in ATTITUDE_COLUMNS}
+    for n, arr in col.items():
+        if not np.isfinite(arr).any():
+            raise ResultFileError(f"{p}: column {n!r} holds no finite value", path=str(p))
 
     def stack(*names: str) -> F64:
         return np.ascontiguousarray(np.column_stack([col[n] for n in names]))

@@ -150,7 +150,7 @@ def _write_part(out: pathlib.Path, study: Study, figures: list[tuple[str, str, s
         arrays.append(pa.array(res["figures"][:, j]))
     table = pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=_schema_metadata(study, figures)))
     with atomic_path(_part_path(out, res["chunk"])) as tmp:
-        pq.write_table(table, tmp)
+        pq.write_table(table, tmp, write_page_checksum=True)
 
 
 def _part_ok(path: pathlib.Path, study: Study, c: int) -> bool:
@@ -158,7 +158,7 @@ def _part_ok(path: pathlib.Path, study: Study, c: int) -> bool:
     import pyarrow.parquet as pq
 
     try:
-        f = pq.ParquetFile(path)
+        f = pq.ParquetFile(path, page_checksum_verification=True)
         meta = {k.decode(): v.decode() for k, v in (f.schema_arrow.metadata or {}).items()}
         if meta.get("quatdyn.spec_hash") != study.spec_hash:
             return False
@@ -354,7 +354,7 @@ def _count_failed(out: pathlib.Path, study: Study, todo: list[int]) -> int:
     skip = set(todo)
     for c in range(study.n_chunks):
         if c not in skip:
-            s = pq.read_table(_part_path(out, c), columns=["status"]).column("status").to_pylist()
+            s = pq.read_table(_part_path(out, c), columns=["status"], page_checksum_verification=True).column("status").to_pylist()
             n += sum(1 for x in s if x != "ok")
     return n
 
@@ -525,7 +525,7 @@ def read(path: str | pathlib.Path) -> MonteCarloResult:
     tables = []
     for f in parts:
         try:
-            tables.append(pq.read_table(f))
+            tables.append(pq.read_table(f, page_checksum_verification=True))
         except Exception as e:  # a damaged part: resume recomputes it
             raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
     if not tables:

@@ -328,6 +328,14 @@ def read_result(path: str | pathlib.Path) -> EntryResult:
         raise ResultFileError(f"{p} is not a quatdyn result (no quatdyn metadata)", path=str(p))
     if meta.get("quatdyn.kind", "reentry") != "reentry":
         raise ResultFileError(f"{p} is a quatdyn {meta['quatdyn.kind']} result, not a re-entry result", path=str(p))
+    missing = [c[0] for c in COLUMNS if c[0] not in table.column_names]
+    if missing:
+        raise ResultFileError(f"{p} lacks the columns {', '.join(missing)}", path=str(p))
+    if table.num_rows < 2:
+        raise ResultFileError(f"{p} holds {table.num_rows} samples: a result needs at least two", path=str(p))
+    for name in ("t", "altitude", "x_i", "y_i", "z_i", "qw_ib"):
+        if not np.isfinite(table.column(name).to_numpy()).any():
+            raise ResultFileError(f"{p}: column {name!r} holds no finite value", path=str(p))
     units = json.loads(meta["quatdyn.units"])
     summ = json.loads(meta.get("quatdyn.summary", "{}"))
     return EntryResult(

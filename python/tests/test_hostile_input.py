@@ -128,3 +128,36 @@ def test_track_refuses_a_negative_run_count(capsys) -> None:
     with pytest.raises(SystemExit) as e:  # argparse: exit 2 with its usage line
         main(["track", "--runs", "-1"])
     assert e.value.code == 2 and "must be >= 1" in capsys.readouterr().err
+
+
+def test_a_flipped_byte_in_a_data_page_is_detected(tmp_path: pathlib.Path) -> None:
+    # (16) a corrupted page was read without complaint: pages carry CRC-32s, verified on read
+    res = rt.run(FAST, case="empty")
+    p = res.to_parquet(tmp_path / "r.parquet")
+    import pyarrow.parquet as pq
+
+    col = pq.ParquetFile(p).metadata.row_group(0).column(1)  # "altitude": one large page
+    data = bytearray(p.read_bytes())
+    data[col.data_page_offset + col.total_compressed_size // 2] ^= 0x10  # inside the page body, not its header
+    p.write_bytes(bytes(data))
+    with pytest.raises(quatdyn.ResultFileError, match="(?i)checksum|crc|corrupt"):
+        rt.read_result(p)
+
+
+@pytest.mark.parametrize("damage, phrase", [
+    (lambda t: t.slice(0, 0), "holds 0 samples"),
+    (lambda t: t.drop_columns(["alpha_total"]), "lacks the columns alpha_total"),
+    (lambda t: t.set_column(t.column_names.index("altitude"), t.schema.field("altitude"),
+                            __import__("pyarrow").array(np.full(t.num_rows, np.nan))), "'altitude' holds no finite"),
+])
+def test_view_refuses_a_damaged_result_and_writes_nothing(tmp_path: pathlib.Path, capsys, damage, phrase) -> None:
+    # (8) 0 rows or a missing column gave tracebacks and left PNGs behind; an all-NaN column rendered with exit 0
+    import pyarrow.parquet as pq
+
+    p = rt.run(FAST, case="empty").to_parquet(tmp_path / "r.parquet")
+    t = pq.read_table(p)
+    pq.write_table(damage(t).replace_schema_metadata(t.schema.metadata), p)
+    out = tmp_path / "view"
+    assert main(["view", str(p), "--out", str(out), "--video", "none"]) == 2
+    assert phrase in capsys.readouterr().err
+    assert not out.exists()
