@@ -161,3 +161,20 @@ def test_view_refuses_a_damaged_result_and_writes_nothing(tmp_path: pathlib.Path
     assert main(["view", str(p), "--out", str(out), "--video", "none"]) == 2
     assert phrase in capsys.readouterr().err
     assert not out.exists()
+
+
+@pytest.mark.parametrize("text, phrase", [
+    ('[vehicle]\npreset = "warhead"\n[[vehicle.component]]\nname = "big"\nshape = "cylinder"\nmass = "10 kg"\nstation = "1 m"\nradius = "3 m"\n'
+     'length = "0.2 m"\n', "wider than the body"),
+    ('[vehicle]\npreset = "warhead"\n[[vehicle.component]]\nname = "long"\nshape = "cylinder"\nmass = "10 kg"\nstation = "1.5 m"\n'
+     'radius = "0.1 m"\nlength = "0.5 m"\n', "outside the body"),
+    ('[vehicle]\npreset = "empty"\n[vehicle.shell]\ndensity = "1450 kg/m^3"\nthickness = "10 m"\n',
+     "not below the base radius"),
+    ('[vehicle]\nname = "x"\n[vehicle.base]\ndensity = "2700 kg/m^3"\nthickness = "4 mm"\n',
+     "without a preset both [vehicle.geometry] and [vehicle.shell] are required"),
+])
+def test_vehicles_that_cannot_be_built_are_refused(text: str, phrase: str) -> None:
+    # (12) a 3 m component in a 0.25 m cone, a 10 m shell, and a name + base silently taken as the warhead
+    with pytest.raises(quatdyn.ScenarioError) as e:
+        rt.Scenario(text)
+    assert phrase in str(e.value)

@@ -376,7 +376,13 @@ impl Scenario {
                 preset(p).map_err(|_| sc(format!("vehicle.preset = \"{p}\" is not one of empty, window, warhead")))?
             }
             (None, Some(_), Some(_)) => preset("empty")?,
-            (None, None, None) => preset("warhead")?,
+            // nothing about the vehicle: the study's warhead; a name, base, window or component alone describe a
+            // vehicle of their own, which needs its geometry
+            (None, None, None)
+                if v.name.is_none() && v.base.is_none() && v.window.is_none() && v.component.is_empty() =>
+            {
+                preset("warhead")?
+            }
             (None, _, _) => {
                 return Err(sc("vehicle: without a preset both [vehicle.geometry] and [vehicle.shell] are required"));
             }

@@ -99,6 +99,12 @@ impl VehicleSpec {
         for (n, l) in [("shell (nose)", &self.shell_nose), ("shell (base)", &self.shell_base)] {
             positive(&format!("{n} density"), l.density)?;
             positive(&format!("{n} thickness"), l.thickness)?;
+            if l.thickness >= g.base_radius {
+                return Err(bad(format!(
+                    "{n} thickness {} m is not below the base radius {} m",
+                    l.thickness, g.base_radius
+                )));
+            }
         }
         let (s_t, s_b) = g.slant_range();
         let apex = [g.x_apex(), 0.0, 0.0];
@@ -158,6 +164,24 @@ impl VehicleSpec {
                 return Err(bad(format!(
                     "component '{}' station {} m must lie inside the body (0, {length:.4}) m aft of the nose",
                     c.name, c.station
+                )));
+            }
+            // the part must lie within the body: no wider than the base, fore and aft ends between nose and base
+            let (r, fore, aft) = match c.shape {
+                Shape::Cylinder { radius, length: l } => (radius, c.station - l / 2.0, c.station + l / 2.0),
+                Shape::Cone { base_radius, length: l } => (base_radius, c.station - 0.75 * l, c.station + 0.25 * l),
+                Shape::Lumped { .. } => (0.0, c.station, c.station),
+            };
+            if r > g.base_radius {
+                return Err(bad(format!(
+                    "component '{}' radius {r} m is wider than the body (base radius {} m)",
+                    c.name, g.base_radius
+                )));
+            }
+            if fore < 0.0 || aft > length {
+                return Err(bad(format!(
+                    "component '{}' spans stations {fore:.4} … {aft:.4} m, outside the body (0 … {length:.4} m)",
+                    c.name
                 )));
             }
             let x = -c.station;

@@ -273,15 +273,20 @@ fn scenario_errors_name_the_key() {
     assert!(m.contains("needs a unit"), "{m}");
     let m = err("[entry]\nspeed = \"7 furlongs\"");
     assert!(m.contains("unknown unit 'furlongs'"), "{m}");
-    let m = err("[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"");
+    // without a preset a vehicle section needs geometry and shell (docs/reentry.md); with one it replaces the preset's
+    let m = err("[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"\nstation = \"0.9 m\"\nradius = \"0.1 m\"\nlength = \"0.1 m\"");
+    assert!(m.contains("without a preset both [vehicle.geometry] and [vehicle.shell] are required"), "{m}");
+    let m = err(
+        "[vehicle]\npreset = \"warhead\"\n[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"",
+    );
     assert!(m.contains("missing field") && m.contains("station"), "{m}");
-    let m = err("[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"\nstation = \"0.5 m\"");
+    let m = err("[vehicle]\npreset = \"warhead\"\n[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"\nstation = \"0.5 m\"");
     assert!(m.contains("needs `radius`"), "{m}");
     let m = err("[vehicle]\npreset = \"full\"");
     assert!(m.contains("not one of empty, window, warhead"), "{m}");
     let m = err("[earth]\nmodel = \"flat\"");
     assert!(m.contains("rotating = false"), "{m}");
-    let m = err("[vehicle.window]\nslant_start = \"0.01 m\"\nslant_end = \"0.3 m\"\nazimuth_start = \"0 deg\"\nazimuth_end = \"30 deg\"\ndensity = \"2000 kg/m^3\"\nthickness = \"1 cm\"");
+    let m = err("[vehicle]\npreset = \"window\"\n[vehicle.window]\nslant_start = \"0.01 m\"\nslant_end = \"0.3 m\"\nazimuth_start = \"0 deg\"\nazimuth_end = \"30 deg\"\ndensity = \"2000 kg/m^3\"\nthickness = \"1 cm\"");
     assert!(m.contains("window slant range"), "{m}");
     let m = err("[integrator]\nmethod = \"rk4\"");
     assert!(m.contains("needs `step`"), "{m}");
