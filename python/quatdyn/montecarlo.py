@@ -169,16 +169,17 @@ def _part_ok(path: pathlib.Path, study: Study, c: int) -> bool:
     return bool(ids.size == stop - start and np.array_equal(ids, np.arange(start, stop)))
 
 
-def _write_history(out: pathlib.Path, run_id: int, table: Any, study: Study, status: str) -> pathlib.Path:
-    from ._files import write_parquet
-    from .reentry import COLUMNS, CONVENTIONS
+def _run_entry(table: Any, run_id: int, study: Study, stopped_by: str, figures: dict[str, float],
+               units: dict[str, str]) -> Any:
+    """Run ``run_id``'s time history (rows × COLUMNS) as a re-entry result: `quatdyn view` reads it, its summary
+    is the run's figures of merit."""
+    from .reentry import COLUMNS, EntryResult
 
-    meta = {"quatdyn.kind": "reentry", "quatdyn.case": f"run {run_id}", "quatdyn.stopped_by": status,
-            "quatdyn.conventions": json.dumps(CONVENTIONS), "quatdyn.units": json.dumps({c[0]: c[1] for c in COLUMNS}),
-            "quatdyn.descriptions": json.dumps({c[0]: c[2] for c in COLUMNS}), "quatdyn.spec_hash": study.spec_hash,
-            "quatdyn.scenario": scenario_of(study, run_id)}
-    p = out / "histories" / f"run-{run_id:06d}.parquet"
-    return write_parquet(p, ((c[0], c[1], c[2], table[:, i]) for i, c in enumerate(COLUMNS)), meta)
+    return EntryResult(case=f"run {run_id}", columns={c[0]: np.ascontiguousarray(table[:, i])
+                                                      for i, c in enumerate(COLUMNS)},
+                       units={c[0]: c[1] for c in COLUMNS}, descriptions={c[0]: c[2] for c in COLUMNS},
+                       summary=dict(figures), summary_units=dict(units), scenario=scenario_of(study, run_id),
+                       stopped_by=stopped_by, metadata={"quatdyn.spec_hash": study.spec_hash})
 
 
 def scenario_of(study: Study, run_id: int) -> str:
@@ -283,7 +284,7 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
                     "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
                     "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                     "impact_frame": frame_or_none, "nominal_stopped_by": stopped,
-                    "nominal": {n: _num(v) for (n, _, _), v in zip(figures, nom_fig)},
+                    "nominal": jsonable({n: v for (n, _, _), v in zip(figures, nom_fig)}),
                     "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
         write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
     frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
@@ -406,8 +407,11 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
                     spent[k] += res["seconds"][k]
                 _write_part(out, study, figures, res)
                 for rid, h in res["histories"].items():
-                    ok = res["status"][rid - res["start"]]
-                    _write_history(out, rid, h, study, ok[1] if ok[0] else "failed")
+                    j = rid - res["start"]
+                    ok, why = res["status"][j]
+                    row = {n: float(v) for (n, _, _), v in zip(figures, res["figures"][j])}
+                    _run_entry(h, rid, study, why if ok else "failed", row, {n: u for n, u, _ in figures}).to_parquet(
+                        out / "histories" / f"run-{rid:06d}.parquet")
                 written += 1
                 done_runs += len(res["status"])
                 failed += sum(1 for s in res["status"] if not s[0])
@@ -439,10 +443,6 @@ def _study_text(scenario: Any) -> tuple[str, str]:
     if isinstance(scenario, str):
         return scenario, "study"
     raise TypeError("scenario: a path, TOML text or a quatdyn.reentry.Scenario")
-
-
-def _num(v: float) -> float | None:
-    return float(v) if math.isfinite(v) else None
 
 
 @dataclass
@@ -538,8 +538,6 @@ def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float],
     """Replays run ``run_id`` of the study in ``path`` alone, with its full time history: (an
     :class:`quatdyn.reentry.EntryResult`, its figures, whether inputs and figures equal the study's row bit for
     bit — None when that row is not written yet)."""
-    from .reentry import COLUMNS, EntryResult
-
     study = _study_from(pathlib.Path(path))
     try:
         res: MonteCarloResult | None = read(path)
@@ -559,11 +557,7 @@ def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float],
     table = hist[0]
     if table is None:
         raise StudyError(f"run {run_id}: no time history came back (internal error, please report)")
-    entry = EntryResult(case=f"run {run_id}", columns={c[0]: np.ascontiguousarray(table[:, i])
-                                                        for i, c in enumerate(COLUMNS)},
-                        units={c[0]: c[1] for c in COLUMNS}, descriptions={c[0]: c[2] for c in COLUMNS},
-                        summary=dict(figures), summary_units={f[0]: f[1] for f in _figure_columns(study)},
-                        scenario=scenario_of(study, run_id), stopped_by=why)
+    entry = _run_entry(table, run_id, study, why, figures, {f[0]: f[1] for f in _figure_columns(study)})
     same: bool | None = None
     if res is not None:
         ids = res.table.column("run_id").to_numpy()

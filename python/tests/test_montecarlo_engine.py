@@ -87,7 +87,10 @@ def test_study_is_complete_and_readable_by_pandas_and_dask(reference: mc.MonteCa
     assert r.table.column("run_id").to_pylist() == list(range(24))
     assert r.n_failed == 0 and set(r.table.column("status").to_pylist()) == {"ok"}
     assert len(list((r.path / "runs").glob("part-*.parquet"))) == 5
-    assert (r.path / "histories" / "run-000003.parquet").is_file()
+    from quatdyn import reentry as rt
+
+    kept = rt.read_result(r.path / "histories" / "run-000003.parquet")  # a re-entry result: `quatdyn view` reads it
+    assert kept.summary["downrange"] == r.column("downrange")[3] and kept.stopped_by == "altitude"
     df = pd.read_parquet(r.path / "runs")
     assert sorted(df["run_id"]) == list(range(24))
     ddf = dd.read_parquet(str(r.path / "runs")).compute()

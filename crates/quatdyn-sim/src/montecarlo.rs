@@ -220,7 +220,8 @@ pub fn figures(
     let last = rows.last().copied().unwrap_or([nan; 40]);
     let c = |n: &str| last[col(n)];
     let peak = |k: usize| {
-        rows.iter().fold((nan, f64::NEG_INFINITY), |a, r| if r[k] > a.1 { (r[col("altitude")], r[k]) } else { a })
+        let (i, v) = crate::summary::peak(rows, k);
+        (rows.get(i).map_or(nan, |r| r[col("altitude")]), v)
     };
     let (h_al, al) = peak(col("axial_load"));
     let (h_q, q) = peak(col("dynamic_pressure"));

@@ -85,6 +85,11 @@ pub fn trim_angle(aero: &NewtonianAero, cg: &Vec3<f64>, mach: f64) -> f64 {
     a.hypot(b).atan()
 }
 
+/// (row index, value) of the first largest value of column `k` ((0, −∞) for no rows).
+pub fn peak(rows: &[[f64; 40]], k: usize) -> (usize, f64) {
+    rows.iter().enumerate().fold((0, f64::NEG_INFINITY), |acc, (i, r)| if r[k] > acc.1 { (i, r[k]) } else { acc })
+}
+
 /// The first altitude where the spin |p|/2π crosses the pitch frequency (linear between samples; NaN if never).
 pub fn roll_resonance_altitude(rows: &[[f64; 40]]) -> f64 {
     let (ih, ip, ifp) = (col("altitude"), col("p"), col("pitch_frequency"));
@@ -138,13 +143,8 @@ impl Summary {
         let c = |n: &str| col(n);
         let (ih, ia, iq, ip, ifp) =
             (c("altitude"), c("axial_load"), c("dynamic_pressure"), c("p"), c("pitch_frequency"));
-        let peak = |k: usize| {
-            rows.iter()
-                .enumerate()
-                .fold((0usize, f64::NEG_INFINITY), |acc, (i, r)| if r[k] > acc.1 { (i, r[k]) } else { acc })
-        };
-        let (i_al, al) = peak(ia);
-        let (i_q, qmax) = peak(iq);
+        let (i_al, al) = peak(rows, ia);
+        let (i_q, qmax) = peak(rows, iq);
         let last = rows.last().copied().unwrap_or([f64::NAN; 40]);
         let envelope = [60e3, 30e3, 10e3].map(|h| (h, crate::montecarlo::alpha_envelope(rows, h)));
         let resonance = roll_resonance_altitude(rows);
