@@ -178,3 +178,24 @@ def test_vehicles_that_cannot_be_built_are_refused(text: str, phrase: str) -> No
     with pytest.raises(quatdyn.ScenarioError) as e:
         rt.Scenario(text)
     assert phrase in str(e.value)
+
+
+@pytest.mark.parametrize("a, b, w", [
+    ([[0, 0, 0], [0, 0, 0]], [[1, 0, 0], [0, 1, 0]], None),
+    ([[1, 0, 0], [0, 0, 0]], [[0, 0, 0], [0, 1, 0]], [1.0, 2.0]),
+])
+def test_align_vectors_with_zero_vectors_matches_scipy(a, b, w) -> None:
+    # raised "input is degenerate" where scipy (the oracle) returns the identity and its rssd
+    from scipy.spatial.transform import Rotation as SciRotation
+
+    r, rssd = quatdyn.Rotation.align_vectors(a, b, w)
+    r_s, rssd_s = SciRotation.align_vectors(a, b, w)
+    np.testing.assert_array_equal(r.as_quat(), r_s.as_quat())
+    assert rssd == pytest.approx(rssd_s, rel=1e-15)
+
+
+def test_a_wrong_length_measurement_is_named_as_such() -> None:
+    # (14) a 3-element z against a 2×2 H was reported as "H must be 3×2"
+    kf = tracking.KalmanFilter(np.zeros(2), np.eye(2))
+    with pytest.raises(quatdyn.InputError, match="z has 3 elements but H has 2 rows"):
+        kf.update(np.zeros(3), np.eye(2), np.eye(2))

@@ -168,7 +168,7 @@ def test_radar_tracker_is_consistent_and_its_dynamics_exact():
         (lambda: tr.KalmanFilter([0, 0], [[1, 0], [0, -1]]), "positive definite"),
         (lambda: tr.KalmanFilter([0, 0], np.eye(2), method="kalman"), "unknown method"),
         (lambda: tr.KalmanFilter([0, np.nan], np.eye(2)), "NaN"),
-        (lambda: tr.KalmanFilter([0, 0], np.eye(2)).update([1.0], [[1, 0, 0]], [[1]]), "H must be"),
+        (lambda: tr.KalmanFilter([0, 0], np.eye(2)).update([1.0], [[1, 0, 0]], [[1]]), "H must have 2 columns"),
         (lambda: tr.KalmanFilter([0, 0], np.eye(2)).update([1.0], [[1, 0]], [[-1]]), "positive definite"),
         (lambda: tr.KalmanFilter([0, 0], np.eye(2), method="srif").predict(np.zeros((2, 2)), np.eye(2)),
          "singular"),

@@ -323,8 +323,11 @@ impl KalmanFilter {
     /// Measurement update with z = H x + v, v ~ N(0, R).
     pub fn update(&mut self, z: &DVector<f64>, h: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<&UpdateInfo, EstError> {
         let (n, m) = (self.dim(), z.len());
-        if h.nrows() != m || h.ncols() != n {
-            return Err(EstError::Shape(format!("H must be {m}×{n}, got {}×{}", h.nrows(), h.ncols())));
+        if h.nrows() != m {
+            return Err(EstError::Shape(format!("z has {m} elements but H has {} rows", h.nrows())));
+        }
+        if h.ncols() != n {
+            return Err(EstError::Shape(format!("H must have {n} columns (the state size), got {}", h.ncols())));
         }
         check_measurement(n, h, r)?;
         check("z", z.as_slice())?;
