@@ -10,7 +10,7 @@ import pathlib
 import uuid
 from typing import Any, Iterable, Iterator
 
-from .errors import ResultFileError
+from .errors import InputError, ResultFileError
 
 
 @contextlib.contextmanager
@@ -30,16 +30,15 @@ def atomic_path(path: str | pathlib.Path) -> Iterator[pathlib.Path]:
 def writable_dir(path: str | pathlib.Path) -> pathlib.Path:
     """``path`` as an output directory, created, checked writable before any work: an ``InputError`` naming it
     otherwise (a file in the way, no permission)."""
-    from .errors import InputError
+    import tempfile
 
     d = pathlib.Path(path)
     if d.exists() and not d.is_dir():
         raise InputError(f"output directory {d} is a file", argument="out")
     try:
         d.mkdir(parents=True, exist_ok=True)
-        with atomic_path(d / ".quatdyn-write-check") as tmp:
-            tmp.write_bytes(b"")
-        (d / ".quatdyn-write-check").unlink()
+        with tempfile.TemporaryFile(dir=d):
+            pass
     except OSError as e:
         raise InputError(f"cannot write into {d}: {e.strerror}", argument="out") from None
     return d

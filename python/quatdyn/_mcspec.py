@@ -382,7 +382,7 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     """Parses and validates a study; every error is a :class:`SpecError` naming the table and key."""
     from .reentry import Scenario
 
-    Scenario(scenario_text)  # the scenario itself, errors naming key and line
+    resolved = Scenario(scenario_text).resolved()  # the scenario itself first, errors naming key and line
     doc = tomllib.loads(scenario_text)
     mc = doc.get("montecarlo", {})
     disp = doc.get("dispersion", {})
@@ -428,7 +428,6 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
             raise SpecError(f"montecarlo.keep_histories: run id {i!r} is not an integer in 0 … {runs - 1}")
         ids.add(i)
 
-    resolved = Scenario(scenario_text).resolved()
     params = _parameters(scenario_text)
     known = sorted(set(params) | set(VECTOR_KEYS))
     ds: list[Dispersion] = []

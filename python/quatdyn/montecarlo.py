@@ -153,20 +153,23 @@ def _write_part(out: pathlib.Path, study: Study, figures: list[tuple[str, str, s
         pq.write_table(table, tmp, write_page_checksum=True)
 
 
-def _part_ok(path: pathlib.Path, study: Study, c: int) -> bool:
-    """A part file is complete when it opens, belongs to this study and holds exactly chunk c's run ids."""
+def _part_failures(path: pathlib.Path, study: Study, c: int) -> int | None:
+    """The failed runs of a complete part file; None when it is not one (unreadable, another study's, or not
+    exactly chunk c's run ids), so that it is recomputed. Reads run_id and status only."""
     import pyarrow.parquet as pq
 
     try:
         f = pq.ParquetFile(path, page_checksum_verification=True)
         meta = {k.decode(): v.decode() for k, v in (f.schema_arrow.metadata or {}).items()}
         if meta.get("quatdyn.spec_hash") != study.spec_hash:
-            return False
-        ids = f.read(columns=["run_id"]).column("run_id").to_numpy()
+            return None
+        t = f.read(columns=["run_id", "status"])
     except Exception:  # any unreadable file is recomputed
-        return False
+        return None
     start, stop = study.chunk_range(c)
-    return bool(ids.size == stop - start and np.array_equal(ids, np.arange(start, stop)))
+    if not np.array_equal(t.column("run_id").to_numpy(), np.arange(start, stop)):
+        return None
+    return sum(1 for x in t.column("status").to_pylist() if x != "ok")
 
 
 def _run_entry(table: Any, run_id: int, study: Study, stopped_by: str, figures: dict[str, float],
@@ -288,10 +291,14 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
                     "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
         write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
     frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
-    todo = [c for c in range(study.n_chunks) if not _part_ok(_part_path(outp, c), study, c)]
-    done_runs = sum(study.chunk_range(c)[1] - study.chunk_range(c)[0] for c in range(study.n_chunks)
-                    if c not in set(todo))
-    failed = _count_failed(outp, study, todo)
+    todo, done_runs, failed = [], 0, 0
+    for c in range(study.n_chunks):
+        bad = _part_failures(_part_path(outp, c), study, c)
+        if bad is None:
+            todo.append(c)
+        else:
+            start, stop = study.chunk_range(c)
+            done_runs, failed = done_runs + stop - start, failed + bad
     if progress:
         progress(done_runs, failed, study.runs)
     t0 = time.perf_counter()
@@ -346,18 +353,6 @@ class _CtrlC:
         if self.old is not None:
             signal.signal(signal.SIGINT, self.old)
             self.old = None
-
-
-def _count_failed(out: pathlib.Path, study: Study, todo: list[int]) -> int:
-    import pyarrow.parquet as pq
-
-    n = 0
-    skip = set(todo)
-    for c in range(study.n_chunks):
-        if c not in skip:
-            s = pq.read_table(_part_path(out, c), columns=["status"], page_checksum_verification=True).column("status").to_pylist()
-            n += sum(1 for x in s if x != "ok")
-    return n
 
 
 def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, str, str]], frame: list[float] | None,
