@@ -12,18 +12,22 @@ Everything here is SI (angles in rad); the TOML gives units as the scenario does
 from __future__ import annotations
 
 import difflib
+import functools
 import hashlib
 import json
 import math
 import tomllib
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from . import _quatdyn as _k
 from .errors import ScenarioError
+
+if TYPE_CHECKING:
+    from .reentry import Scenario
 
 F64 = NDArray[np.float64]
 
@@ -153,6 +157,11 @@ class Study:
     chunk_given: bool = False
     _chol: Any = field(default=None, compare=False, repr=False)
 
+    @functools.cached_property
+    def core(self) -> Any:
+        """The resolved scenario parsed once (Rust), what the kernels run."""
+        return _k.ScenarioCore(self.resolved)
+
     @property
     def keys(self) -> list[str]:
         return [k for d in self.dispersions for k in d.keys]
@@ -232,8 +241,8 @@ class Study:
         return np.hstack(out) if out else np.empty((stop - start, 0))
 
 
-def _parameters(scenario: str) -> dict[str, tuple[str, float]]:
-    return {k: (u, v) for k, u, v in _k.montecarlo_parameters(scenario)}
+def _parameters(scenario: Scenario) -> dict[str, tuple[str, float]]:
+    return {k: (u, v) for k, u, v in _k.montecarlo_parameters(scenario._core)}
 
 
 def _suggest(key: str, known: list[str]) -> str:
@@ -382,7 +391,8 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     """Parses and validates a study; every error is a :class:`SpecError` naming the table and key."""
     from .reentry import Scenario
 
-    resolved = Scenario(scenario_text).resolved()  # the scenario itself first, errors naming key and line
+    base = Scenario(scenario_text)  # the scenario itself first, errors naming key and line
+    resolved = base.resolved()
     doc = tomllib.loads(scenario_text)
     mc = doc.get("montecarlo", {})
     disp = doc.get("dispersion", {})
@@ -428,7 +438,7 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
             raise SpecError(f"montecarlo.keep_histories: run id {i!r} is not an integer in 0 … {runs - 1}")
         ids.add(i)
 
-    params = _parameters(scenario_text)
+    params = _parameters(base)
     known = sorted(set(params) | set(VECTOR_KEYS))
     ds: list[Dispersion] = []
     used: dict[str, str] = {}

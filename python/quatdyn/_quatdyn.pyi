@@ -38,11 +38,13 @@ __all__ = [
     "KalmanCore",
     "reentry_presets",
     "reentry_columns",
-    "reentry_check",
-    "reentry_resolved",
-    "reentry_info",
-    "reentry_vehicle",
-    "reentry_run",
+    "ScenarioCore",
+    "MassPropertiesCore",
+    "PropagationOptions",
+    "propagate_attitude",
+    "propagate_dcm",
+    "propagate_euler_angles",
+    "propagate_sixdof",
     "_internal_panic_probe",
     "montecarlo_parameters",
     "montecarlo_figures",
@@ -82,15 +84,7 @@ __all__ = [
     "OMEGA_EARTH_WGS84",
     "OMEGA_EARTH_ERA",
     "MU_EARTH",
-    "mp_combine",
-    "mp_from_elements",
-    "mp_inertia_about",
-    "mp_new",
-    "mp_placed",
-    "mp_primitive",
     "mp_principal",
-    "mp_subtract",
-    "propagate",
     "torque_free_axisymmetric",
     "torque_free_jacobi",
 ]
@@ -119,42 +113,111 @@ def q_unary(q: _F64, op: str, exponent: float) -> _F64: ...
 def q_rotate(q: _F64, vectors: _F64, frame: bool) -> _F64: ...
 def num_threads() -> int: ...
 
-_Mp = tuple[float, list[float], list[list[float]]]
-_MpIn = tuple[float, Sequence[float], Sequence[Sequence[float]]]
 _Event = tuple[Callable[..., float], int, bool]
+_Run = tuple[_F64, _F64, list[tuple[int, float, _F64]], int | None, tuple[int, int, int]]
 
-def mp_primitive(kind: str, params: Sequence[float]) -> _Mp: ...
-def mp_new(mass: float, cg_b: Sequence[float], inertia_cg_b: Sequence[Sequence[float]]) -> _Mp: ...
-def mp_combine(parts: Sequence[_MpIn]) -> _Mp: ...
-def mp_subtract(a: _MpIn, cutout: _MpIn) -> _Mp: ...
-def mp_placed(a: _MpIn, q_ab: Sequence[float], origin_a: Sequence[float]) -> _Mp: ...
-def mp_inertia_about(a: _MpIn, point_b: Sequence[float]) -> list[list[float]]: ...
-def mp_from_elements(masses: _F64, points: _F64) -> _Mp: ...
+@final
+class MassPropertiesCore:
+    def __new__(cls, mass: float, cg_b: Sequence[float], inertia_cg_b: Sequence[Sequence[float]]) -> MassPropertiesCore: ...
+    def __reduce__(self) -> tuple[Any, ...]: ...
+    @property
+    def mass(self) -> float: ...
+    @property
+    def cg_b(self) -> list[float]: ...
+    @property
+    def inertia_cg_b(self) -> list[list[float]]: ...
+    @staticmethod
+    def primitive(kind: str, params: Sequence[float]) -> MassPropertiesCore: ...
+    @staticmethod
+    def from_elements(masses: _F64, points: _F64) -> MassPropertiesCore: ...
+    @staticmethod
+    def combine(parts: Sequence[MassPropertiesCore]) -> MassPropertiesCore: ...
+    def subtract(self, cutout: MassPropertiesCore) -> MassPropertiesCore: ...
+    def placed(self, q_ab: Sequence[float], origin_a: Sequence[float]) -> MassPropertiesCore: ...
+    def inertia_about(self, point_b: Sequence[float]) -> list[list[float]]: ...
+
+@final
+class PropagationOptions:
+    def __new__(
+        cls,
+        *,
+        method: str | None = None,
+        rtol: float = 1e-9,
+        atol: float = 1e-12,
+        dt: float | None = None,
+        max_step: float = ...,
+        max_steps: int | None = None,
+        stabilization: float = 1.0,
+        t_eval: _F64 | None = None,
+        max_output: int | None = None,
+    ) -> PropagationOptions: ...
+    def __getnewargs_ex__(self) -> tuple[tuple[()], dict[str, Any]]: ...
+    @property
+    def method(self) -> str: ...
+    @property
+    def rtol(self) -> float: ...
+    @property
+    def atol(self) -> float: ...
+    @property
+    def dt(self) -> float | None: ...
+    @property
+    def max_step(self) -> float: ...
+    @property
+    def max_steps(self) -> int: ...
+    @property
+    def max_output(self) -> int: ...
+    @property
+    def stabilization(self) -> float: ...
+
 def mp_principal(inertia: Sequence[Sequence[float]], rel_tol: float) -> tuple[list[float], list[float]]: ...
-def propagate(
-    system: str,
+def propagate_attitude(
     inertia: _F64,
     y0: _F64,
     t_span: tuple[float, float],
-    method: str,
-    rtol: float,
-    atol: float,
-    dt: float | None,
-    max_step: float,
-    max_steps: int,
-    stabilization: float,
-    t_eval: _F64 | None = None,
+    options: PropagationOptions,
+    *,
     torque_b: _F64 | None = None,
     torque_ref: _F64 | None = None,
     torque_fn: Callable[..., Any] | None = None,
-    mass: float = 1.0,
+    events: Sequence[_Event] = ...,
+) -> _Run: ...
+def propagate_dcm(
+    inertia: _F64,
+    y0: _F64,
+    t_span: tuple[float, float],
+    options: PropagationOptions,
+    *,
+    torque_b: _F64 | None = None,
+    torque_ref: _F64 | None = None,
+    torque_fn: Callable[..., Any] | None = None,
+    events: Sequence[_Event] = ...,
+) -> _Run: ...
+def propagate_euler_angles(
+    inertia: _F64,
+    y0: _F64,
+    t_span: tuple[float, float],
+    options: PropagationOptions,
+    *,
+    torque_b: _F64 | None = None,
+    torque_ref: _F64 | None = None,
+    torque_fn: Callable[..., Any] | None = None,
+    events: Sequence[_Event] = ...,
+) -> _Run: ...
+def propagate_sixdof(
+    mass: float,
+    inertia: _F64,
+    y0: _F64,
+    t_span: tuple[float, float],
+    options: PropagationOptions,
+    *,
     mu: float | None = None,
     gravity_i: _F64 | None = None,
     force_b: _F64 | None = None,
     force_i: _F64 | None = None,
+    torque_b: _F64 | None = None,
     loads_fn: Callable[..., Any] | None = None,
     events: Sequence[_Event] = ...,
-) -> tuple[_F64, _F64, list[tuple[int, float, _F64]], int | None, tuple[int, int, int]]: ...
+) -> _Run: ...
 def torque_free_axisymmetric(
     i_t: float, i_a: float, omega0_b: Sequence[float], q0_nb: Sequence[float], t: _F64
 ) -> tuple[_F64, _F64, float, float, float]: ...
@@ -217,27 +280,34 @@ def radar_guard(x: _F64) -> tuple[_F64, bool]: ...
 
 def reentry_presets() -> list[str]: ...
 def reentry_columns() -> list[tuple[str, str, str]]: ...
-def reentry_check(scenario: str) -> None: ...
-def reentry_resolved(scenario: str, case: str | None = None) -> str: ...
-def reentry_info(scenario: str, case: str | None = None) -> dict[str, Any]: ...
-def reentry_vehicle(scenario: str, case: str | None = None, mach: float = 20.0) -> dict[str, Any]: ...
-def reentry_run(
-    scenario: str, case: str | None = None, progress: Callable[[float, float], Any] | None = None
-) -> tuple[_F64, list[tuple[str, float, str]], str, str]: ...
+
+@final
+class ScenarioCore:
+    def __new__(cls, text: str) -> ScenarioCore: ...
+    def __reduce__(self) -> tuple[Any, tuple[str]]: ...
+    @property
+    def text(self) -> str: ...
+    def resolved(self, case: str | None = None) -> str: ...
+    def info(self, case: str | None = None) -> dict[str, Any]: ...
+    def vehicle(self, case: str | None = None, mach: float = 20.0) -> dict[str, Any]: ...
+    def run(
+        self, case: str | None = None, progress: Callable[[float, float], Any] | None = None
+    ) -> tuple[_F64, list[tuple[str, float, str]], str, str]: ...
+
 def _internal_panic_probe() -> None: ...
-def montecarlo_parameters(scenario: str) -> list[tuple[str, str, float]]: ...
+def montecarlo_parameters(scenario: ScenarioCore) -> list[tuple[str, str, float]]: ...
 def montecarlo_figures(alpha_altitudes: Sequence[float]) -> list[tuple[str, str, str]]: ...
 def parse_quantity_si(text: str, si_unit: str) -> float: ...
-def montecarlo_nominal(scenario: str, alpha_altitudes: Sequence[float]) -> tuple[list[float], list[float], str]: ...
+def montecarlo_nominal(scenario: ScenarioCore, alpha_altitudes: Sequence[float]) -> tuple[list[float], list[float], str]: ...
 def montecarlo_chunk(
-    scenario: str,
+    scenario: ScenarioCore,
     keys: Sequence[str],
     values: Sequence[float],
     frame: Sequence[float] | None,
     alpha_altitudes: Sequence[float],
     keep: Sequence[float | None],
 ) -> tuple[_F64, list[tuple[bool, str]], list[_F64 | None]]: ...
-def montecarlo_scenario(scenario: str, keys: Sequence[str], values: Sequence[float]) -> str: ...
+def montecarlo_scenario(scenario: ScenarioCore, keys: Sequence[str], values: Sequence[float]) -> str: ...
 def ussa76_state(altitude: Any, density_scale: float = 1.0) -> _F64: ...
 def newtonian_static(
     half_angle: float,

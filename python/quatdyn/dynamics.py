@@ -1,8 +1,13 @@
 """quatdyn.dynamics: mass properties, attitude and 6-DOF propagation, torque-free closed forms.
 
-Conventions (CONVENTIONS.md): quaternions scalar-first (w, x, y, z), Hamilton product; ``q`` (or ``q_nb``) rotates
-body vectors into the reference frame, v_ref = q ⊗ v_b ⊗ q*; ``omega_b`` is the body rate relative to the reference
-frame in body axes (rad/s); inertia about the CG in body axes (kg·m²); SI units throughout.
+Conventions (CONVENTIONS.md): quaternions scalar-first (w, x, y, z), Hamilton product; ``q_nb`` rotates body
+vectors into the inertial reference frame n, v_n = q_nb ⊗ v_b ⊗ q_nb* (``q_ib`` in the 6-DOF, i the inertial
+frame); ``omega_b`` is the body rate relative to that inertial frame, in body axes (rad/s) — Euler's equations hold
+only for the rate relative to an inertial frame; inertia about the CG in body axes (kg·m²); SI units throughout.
+The names without a frame (``q0``, ``omega0``, ``result.q``) still work and warn (DeprecationWarning).
+
+Options of a run are a :class:`PropagationOptions` (validated once, picklable) or the same keywords given to
+:func:`simulate_attitude` / :func:`simulate` directly.
 
 Each propagation is one call into Rust. Python callables (torques, loads, events) are accepted for prototyping;
 they are called several times per step with the GIL held, so such runs are much slower than the built-in models.
@@ -10,10 +15,12 @@ they are called several times per step with the GIL held, so such runs are much 
 
 from __future__ import annotations
 
+import functools
 import math
 import pathlib
+import warnings
 from dataclasses import dataclass, field
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Sequence, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -28,6 +35,7 @@ __all__ = [
     "AttitudeResult",
     "MassProperties",
     "PrincipalAxes",
+    "PropagationOptions",
     "SixDofResult",
     "kinematics_accuracy",
     "read_attitude_result",
@@ -40,6 +48,39 @@ __all__ = [
 
 F64 = NDArray[np.float64]
 _METHODS = ("rk4", "rkmk4", "rk45", "dop853")
+
+#: Propagation options, validated once in Rust (method, rtol, atol, dt, max_step, max_steps, stabilization, t_eval,
+#: max_output); keyword-only, picklable.
+PropagationOptions = _k.PropagationOptions
+
+_F = TypeVar("_F", bound=Callable[..., Any])
+
+
+def _renamed(**old_to_new: str) -> Callable[[_F], _F]:
+    """Accepts the old keyword names (without their frame) as deprecated aliases of the new ones."""
+
+    def wrap(f: _F) -> _F:
+        @functools.wraps(f)
+        def inner(*args: Any, **kw: Any) -> Any:
+            for old, new in old_to_new.items():
+                if old in kw:
+                    if new in kw:
+                        raise TypeError(f"{f.__name__}() got both `{old}` and its new name `{new}`")
+                    warnings.warn(f"`{old}` is deprecated; use `{new}`", DeprecationWarning, stacklevel=2)
+                    kw[new] = kw.pop(old)
+            return f(*args, **kw)
+
+        return inner  # type: ignore[return-value]
+
+    return wrap
+
+
+def _deprecated_alias(new: str) -> property:
+    def get(self: Any) -> Any:
+        warnings.warn(f"`.q` is deprecated; use `.{new}`", DeprecationWarning, stacklevel=2)
+        return getattr(self, new)
+
+    return property(get, doc=f"Deprecated alias of ``{new}``.")
 
 
 def _vec(x: ArrayLike, n: int, name: str) -> F64:
@@ -85,7 +126,7 @@ class MassProperties:
     the result (positive mass; symmetric, positive semi-definite inertia obeying the triangle inequality).
     """
 
-    __slots__ = ("_m", "_cg", "_j", "frame")
+    __slots__ = ("_core", "_cg", "_j", "frame")
 
     def __init__(self, mass: float, cg_b: ArrayLike = (0.0, 0.0, 0.0), inertia_cg_b: ArrayLike | None = None, *,
                  frame: str = "body") -> None:
@@ -93,29 +134,35 @@ class MassProperties:
         if j.shape != (3, 3):
             raise InputError(f"Expected `inertia_cg_b` to have shape (3, 3), got {j.shape}.")
         cg = _vec(cg_b, 3, "cg_b")
-        self._set(_k.mp_new(float(mass), cg.tolist(), j.tolist()))
+        self._set(_k.MassPropertiesCore(float(mass), cg.tolist(), j.tolist()))
         self.frame = frame
 
-    def _set(self, raw: tuple[float, Sequence[float], Sequence[Sequence[float]]]) -> None:
-        self._m = float(raw[0])
-        self._cg = np.array(raw[1], dtype=np.float64)
-        self._j = np.array(raw[2], dtype=np.float64)
+    def _set(self, core: Any) -> None:
+        self._core = core
+        self._cg = np.array(core.cg_b, dtype=np.float64)
+        self._j = np.array(core.inertia_cg_b, dtype=np.float64)
         self._cg.flags.writeable = False
         self._j.flags.writeable = False
 
     @classmethod
-    def _raw(cls, raw: tuple[float, Sequence[float], Sequence[Sequence[float]]], frame: str) -> MassProperties:
+    def _wrap(cls, core: Any, frame: str) -> MassProperties:
         obj = cls.__new__(cls)
-        obj._set(raw)
+        obj._set(core)
         obj.frame = frame
         return obj
 
-    def _tuple(self) -> tuple[float, list[float], list[list[float]]]:
-        return (self._m, self._cg.tolist(), self._j.tolist())
+    def __reduce__(self) -> tuple[Any, tuple[Any, str]]:
+        return (MassProperties._wrap, (self._core, self.frame))
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, MassProperties) and other.frame == self.frame and other.mass == self.mass
+                and np.array_equal(other._cg, self._cg) and np.array_equal(other._j, self._j))
+
+    __hash__ = None  # type: ignore[assignment]
 
     @property
     def mass(self) -> float:
-        return self._m
+        return float(self._core.mass)
 
     @property
     def cg_b(self) -> F64:
@@ -127,7 +174,7 @@ class MassProperties:
 
     def __repr__(self) -> str:
         pa = self.principal_axes()
-        return (f"MassProperties(mass={self._m:.6g} kg, cg_b={np.array2string(self._cg, precision=6)} m, "
+        return (f"MassProperties(mass={self.mass:.6g} kg, cg_b={np.array2string(self._cg, precision=6)} m, "
                 f"principal moments={np.array2string(pa.moments, precision=6)} kg m^2, frame={self.frame!r})")
 
     def _same_frame(self, other: MassProperties) -> None:
@@ -138,11 +185,11 @@ class MassProperties:
 
     def __add__(self, other: MassProperties) -> MassProperties:
         self._same_frame(other)
-        return MassProperties._raw(_k.mp_combine([self._tuple(), other._tuple()]), self.frame)
+        return MassProperties._wrap(_k.MassPropertiesCore.combine([self._core, other._core]), self.frame)
 
     def __sub__(self, other: MassProperties) -> MassProperties:
         self._same_frame(other)
-        return MassProperties._raw(_k.mp_subtract(self._tuple(), other._tuple()), self.frame)
+        return MassProperties._wrap(self._core.subtract(other._core), self.frame)
 
     @staticmethod
     def sum(parts: Sequence[MassProperties]) -> MassProperties:
@@ -150,22 +197,21 @@ class MassProperties:
             raise InputError("no parts to combine")
         for p in parts[1:]:
             parts[0]._same_frame(p)
-        return MassProperties._raw(_k.mp_combine([p._tuple() for p in parts]), parts[0].frame)
+        return MassProperties._wrap(_k.MassPropertiesCore.combine([p._core for p in parts]), parts[0].frame)
 
     def placed(self, q_ab: Any = (1.0, 0.0, 0.0, 0.0), origin_a: ArrayLike = (0.0, 0.0, 0.0), *,
                frame: str = "body") -> MassProperties:
         """This part expressed in frame ``frame`` (a): q_ab rotates this part's axes into a (scalar-first or a
         ``Quaternion``), ``origin_a`` is where this part's origin sits in a (m)."""
         q = _quat_wxyz(q_ab, "q_ab")
-        return MassProperties._raw(_k.mp_placed(self._tuple(), q.tolist(), _vec(origin_a, 3, "origin_a").tolist()),
-                                   frame)
+        return MassProperties._wrap(self._core.placed(q.tolist(), _vec(origin_a, 3, "origin_a").tolist()), frame)
 
     def translated(self, offset: ArrayLike) -> MassProperties:
         return self.placed((1.0, 0.0, 0.0, 0.0), offset, frame=self.frame)
 
     def inertia_about(self, point_b: ArrayLike) -> F64:
         """Inertia tensor about a point of the body frame (parallel-axis theorem), kg·m²."""
-        return np.array(_k.mp_inertia_about(self._tuple(), _vec(point_b, 3, "point_b").tolist()))
+        return np.array(self._core.inertia_about(_vec(point_b, 3, "point_b").tolist()))
 
     def principal_axes(self, rel_tol: float = 1e-9) -> PrincipalAxes:
         """Principal moments ascending and axes as a right-handed rotation; moments within ``rel_tol`` of each
@@ -177,7 +223,7 @@ class MassProperties:
     # primitives ------------------------------------------------------------------------------------------------
     @classmethod
     def _prim(cls, kind: str, params: Sequence[float], frame: str) -> MassProperties:
-        return cls._raw(_k.mp_primitive(kind, [float(p) for p in params]), frame)
+        return cls._wrap(_k.MassPropertiesCore.primitive(kind, [float(p) for p in params]), frame)
 
     @classmethod
     def point_mass(cls, mass: float, position: ArrayLike = (0.0, 0.0, 0.0), *, frame: str = "body") -> MassProperties:
@@ -237,8 +283,8 @@ class MassProperties:
     def from_mass_elements(cls, masses: ArrayLike, points: ArrayLike, *, frame: str = "body") -> MassProperties:
         """Seed 001's inertia integral M = Σ((xᵀx)I − xxᵀ)mᵢ over mass elements (mᵢ, xᵢ), x from the CG: use it
         with quadrature or Monte Carlo samples of any density to check a closed form."""
-        return cls._raw(_k.mp_from_elements(np.asarray(masses, dtype=np.float64),
-                                            np.asarray(points, dtype=np.float64)), frame)
+        return cls._wrap(_k.MassPropertiesCore.from_elements(np.asarray(masses, dtype=np.float64),
+                                                              np.asarray(points, dtype=np.float64)), frame)
 
 
 def _inertia(inertia: Any) -> F64:
@@ -270,28 +316,23 @@ RTOL_MIN = 100 * np.finfo(np.float64).eps
 ACCURACY_MAX_STEPS = 10_000_000
 
 
-def _common(method: str, dt: float | None, t_span: Sequence[float], rtol: float, atol: float,
-            max_steps: int) -> tuple[str, tuple[float, float]]:
-    if not isinstance(method, str):
-        raise InputError(f"`method` must be one of {', '.join(_METHODS)}, got {method!r}")
-    m = method.lower()
-    if m not in _METHODS:
-        raise InputError(f"unknown method {method!r}; use one of {', '.join(_METHODS)}", argument="method")
-    if m in ("rk4", "rkmk4") and dt is None:
-        raise InputError(f"method {method!r} is fixed-step: give `dt`", argument="dt")
+def _options(options: Any, t_eval: ArrayLike | None, **kw: Any) -> Any:
+    """The run's :class:`PropagationOptions`: ``options`` as given, else built from the keywords (validated in
+    Rust: the one place an option is defined)."""
+    if options is not None:
+        if not isinstance(options, PropagationOptions):
+            raise InputError(f"`options` must be a PropagationOptions, got {type(options).__name__}")
+        return options
+    if not isinstance(kw["method"], str):  # None would silently mean the default
+        raise InputError(f"`method` must be one of {', '.join(_METHODS)}, got {kw['method']!r}")
+    te = None if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
+    return PropagationOptions(t_eval=te, **kw)
+
+
+def _span(t_span: Sequence[float]) -> tuple[float, float]:
     if len(t_span) != 2:
         raise InputError("`t_span` must be (t_start, t_end)")
-    span = (float(t_span[0]), float(t_span[1]))
-    if dt is not None and not (math.isfinite(dt) and 0 < dt <= abs(span[1] - span[0])):
-        # a step longer than the span is one giant Euler-like jump: ‖q‖ = 6e17 after dt = 100 over 10 s
-        raise InputError(f"`dt` = {dt} must be positive and no longer than the span {abs(span[1] - span[0])} s")
-    if m in ("rk45", "dop853") and not (math.isfinite(rtol) and rtol >= RTOL_MIN):
-        raise InputError(f"`rtol` = {rtol:g} is below what f64 can deliver (at least {RTOL_MIN:.1e})")
-    if not (math.isfinite(atol) and atol >= 0):
-        raise InputError(f"`atol` = {atol!r} must be finite and >= 0")
-    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
-        raise InputError(f"`max_steps` must be an integer >= 1, got {max_steps!r}")
-    return m, span
+    return float(t_span[0]), float(t_span[1])
 
 
 @dataclass
@@ -305,12 +346,12 @@ class EventRecord:
 
 @dataclass
 class AttitudeResult:
-    """Output of :func:`simulate_attitude`: ``t`` (N,), ``q`` (N, 4) scalar-first as integrated (its norm shows
-    the integrator's drift), ``omega_b`` (N, 3), ``energy`` (N,) J, ``momentum_ref`` (N, 3) kg·m²/s in the
-    reference frame, and the located ``events``."""
+    """Output of :func:`simulate_attitude`: ``t`` (N,), ``q_nb`` (N, 4) scalar-first body → inertial reference
+    frame n as integrated (its norm shows the integrator's drift), ``omega_b`` (N, 3) the body rate relative to n
+    in body axes, ``energy`` (N,) J, ``momentum_ref`` (N, 3) kg·m²/s in n, and the located ``events``."""
 
     t: F64
-    q: F64
+    q_nb: F64
     omega_b: F64
     energy: F64
     momentum_ref: F64
@@ -320,13 +361,15 @@ class AttitudeResult:
     n_steps: int = 0
     n_rejected: int = 0
 
+    q = _deprecated_alias("q_nb")
+
     @property
     def quaternion(self) -> Quaternion:
-        return Quaternion(self.q)
+        return Quaternion(self.q_nb)
 
     @property
     def q_norm_error(self) -> F64:
-        return np.linalg.norm(self.q, axis=1) - 1.0
+        return np.linalg.norm(self.q_nb, axis=1) - 1.0
 
     def to_parquet(self, path: Any, inertia: Any = None, name: str = "attitude") -> pathlib.Path:
         """Writes the run as Parquet (columns in :data:`ATTITUDE_COLUMNS`, units and conventions in the
@@ -335,7 +378,7 @@ class AttitudeResult:
 
         from ._files import write_parquet
 
-        data = np.column_stack([self.t, self.q, self.omega_b, self.energy, self.momentum_ref])
+        data = np.column_stack([self.t, self.q_nb, self.omega_b, self.energy, self.momentum_ref])
         meta = {"quatdyn.kind": "attitude", "quatdyn.case": name,
                 "quatdyn.units": json.dumps({n: u for n, u, _ in ATTITUDE_COLUMNS}),
                 "quatdyn.conventions": json.dumps({
@@ -356,7 +399,7 @@ ATTITUDE_COLUMNS: tuple[tuple[str, str, str], ...] = (
     ("t", "s", "time"),
     ("qw_rb", "1", "attitude q_rb (body -> reference), scalar part, as integrated"),
     ("qx_rb", "1", "attitude q_rb, x"), ("qy_rb", "1", "attitude q_rb, y"), ("qz_rb", "1", "attitude q_rb, z"),
-    ("wx_b", "rad/s", "body rate about x_b relative to the reference frame, in b"),
+    ("wx_b", "rad/s", "body rate about x_b relative to the (inertial) reference frame, in b"),
     ("wy_b", "rad/s", "body rate about y_b"), ("wz_b", "rad/s", "body rate about z_b"),
     ("energy", "J", "rotational kinetic energy"),
     ("hx_ref", "kg m^2/s", "angular momentum about the CG in the reference frame, x"),
@@ -403,26 +446,32 @@ def _energy_momentum(j: F64, q: F64, w: F64) -> tuple[F64, F64]:
     return energy, np.asarray(momentum)
 
 
-def simulate_attitude(inertia: Any, q0: Any, omega0: ArrayLike, t_span: Sequence[float], *,
+@_renamed(q0="q0_nb", omega0="omega0_b")
+def simulate_attitude(inertia: Any, q0_nb: Any, omega0_b: ArrayLike, t_span: Sequence[float], *,
                       torque: ArrayLike | Callable[[float, F64, F64], ArrayLike] | None = None,
                       torque_frame: str = "body", method: str = "dop853", rtol: float = 1e-9, atol: float = 1e-12,
                       dt: float | None = None, stabilization: float = 1.0, t_eval: ArrayLike | None = None,
                       events: Sequence[Callable[[float, F64], float]] = (), max_step: float = math.inf,
-                      max_steps: int = 50_000_000) -> AttitudeResult:
+                      max_steps: int = 50_000_000, max_output: int = 20_000_000,
+                      options: Any = None) -> AttitudeResult:
     """Propagates Euler's equations and q̇ = ½ q ⊗ (s, ω_b) with the stabilizing scalar s (gain ``stabilization``,
     1/s; 0 disables it).
 
-    ``inertia`` (3, 3) about the CG in body axes, (3,) principal moments, or a :class:`MassProperties`; ``q0``
-    scalar-first body → reference (normalized); ``omega0`` body rates (rad/s). ``torque``: None, a constant
-    3-vector (in body axes, or in the reference frame with ``torque_frame="reference"``), or a callable
-    ``torque(t, q, omega_b) -> (3,)`` in body axes (slow path). ``method``: "rk4" or "rkmk4" (fixed step ``dt``;
-    rkmk4 keeps ‖q‖ = 1 by construction), "rk45" or "dop853" (adaptive, ``rtol``/``atol``; dense output at
-    ``t_eval``). ``events``: callables g(t, y) on the state y = [q, ω] with optional ``terminal`` and
-    ``direction`` attributes, as in scipy.
+    ``inertia`` (3, 3) about the CG in body axes, (3,) principal moments, or a :class:`MassProperties`; ``q0_nb``
+    scalar-first body → inertial reference frame n (normalized); ``omega0_b`` body rates relative to n (rad/s).
+    ``torque``: None, a constant 3-vector (in body axes, or in the reference frame with
+    ``torque_frame="reference"``), or a callable ``torque(t, q_nb, omega_b) -> (3,)`` in body axes (slow path).
+    ``method``: "rk4" or "rkmk4" (fixed step ``dt``; rkmk4 keeps ‖q‖ = 1 by construction), "rk45" or "dop853"
+    (adaptive, ``rtol``/``atol``; dense output at ``t_eval``). ``events``: callables g(t, y) on the state
+    y = [q_nb, ω_b] with optional ``terminal`` and ``direction`` attributes, as in scipy. ``options``: a
+    :class:`PropagationOptions` instead of the separate keywords. Ctrl-C stops a long run (KeyboardInterrupt);
+    a run that would keep more than ``max_output`` samples stops with an IntegrationError.
     """
     j = _inertia(inertia)
-    m, span = _common(method, dt, t_span, rtol, atol, max_steps)
-    y0 = np.concatenate([_quat_wxyz(q0), _vec(omega0, 3, "omega0")])
+    span = _span(t_span)
+    opts = _options(options, t_eval, method=method, rtol=rtol, atol=atol, dt=dt, max_step=max_step,
+                    max_steps=max_steps, stabilization=stabilization, max_output=max_output)
+    y0 = np.concatenate([_quat_wxyz(q0_nb, "q0_nb"), _vec(omega0_b, 3, "omega0_b")])
     kw: dict[str, Any] = {}
     if callable(torque):
         kw["torque_fn"] = torque
@@ -430,10 +479,7 @@ def simulate_attitude(inertia: Any, q0: Any, omega0: ArrayLike, t_span: Sequence
         if torque_frame not in ("body", "reference"):
             raise InputError("`torque_frame` must be 'body' or 'reference'")
         kw["torque_b" if torque_frame == "body" else "torque_ref"] = _vec(torque, 3, "torque")
-    te = None if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
-    t, y, ev, term, (nfev, nst, nrej) = _k.propagate(
-        "quaternion", j, y0, span, m, float(rtol), float(atol), dt, float(max_step), int(max_steps),
-        float(stabilization), t_eval=te, events=_events(events), **kw)
+    t, y, ev, term, (nfev, nst, nrej) = _k.propagate_attitude(j, y0, span, opts, events=_events(events), **kw)
     q, w = np.ascontiguousarray(y[:, :4]), np.ascontiguousarray(y[:, 4:])
     energy, momentum = _energy_momentum(j, q, w)
     return AttitudeResult(t, q, w, energy, momentum, [EventRecord(i, ti, yi) for i, ti, yi in ev], term, nfev, nst,
@@ -443,12 +489,13 @@ def simulate_attitude(inertia: Any, q0: Any, omega0: ArrayLike, t_span: Sequence
 @dataclass
 class SixDofResult:
     """Output of :func:`simulate`: ``t`` (N,), ``r_i`` and ``v_i`` (N, 3) in the inertial frame (m, m/s),
-    ``q`` (N, 4) scalar-first body → inertial, ``omega_b`` (N, 3), ``y`` the raw (N, 13) state, ``events``."""
+    ``q_ib`` (N, 4) scalar-first body → inertial, ``omega_b`` (N, 3) the body rate relative to the inertial frame
+    in body axes, ``y`` the raw (N, 13) state, ``events``."""
 
     t: F64
     r_i: F64
     v_i: F64
-    q: F64
+    q_ib: F64
     omega_b: F64
     y: F64
     events: list[EventRecord] = field(default_factory=list)
@@ -456,6 +503,8 @@ class SixDofResult:
     nfev: int = 0
     n_steps: int = 0
     n_rejected: int = 0
+
+    q = _deprecated_alias("q_ib")
 
 
 def stop_below_radius(radius: float) -> Callable[[float, F64], float]:
@@ -469,24 +518,29 @@ def stop_below_radius(radius: float) -> Callable[[float, F64], float]:
     return g
 
 
-def simulate(mass: float, inertia: Any, r0: ArrayLike, v0: ArrayLike, q0: Any, omega0: ArrayLike,
+@_renamed(r0="r0_i", v0="v0_i", q0="q0_ib", omega0="omega0_b")
+def simulate(mass: float, inertia: Any, r0_i: ArrayLike, v0_i: ArrayLike, q0_ib: Any, omega0_b: ArrayLike,
              t_span: Sequence[float], *, mu: float | None = None, gravity: ArrayLike | None = None,
              force_b: ArrayLike | None = None, force_i: ArrayLike | None = None, torque_b: ArrayLike | None = None,
              loads: Callable[[float, F64], tuple[ArrayLike, ArrayLike]] | None = None, method: str = "dop853",
              rtol: float = 1e-9, atol: float = 1e-9, dt: float | None = None, stabilization: float = 1.0,
              t_eval: ArrayLike | None = None, events: Sequence[Callable[[float, F64], float]] = (),
-             max_step: float = math.inf, max_steps: int = 50_000_000) -> SixDofResult:
-    """Full 6-DOF of a constant-mass rigid body in an inertial frame.
+             max_step: float = math.inf, max_steps: int = 50_000_000, max_output: int = 20_000_000,
+             options: Any = None) -> SixDofResult:
+    """Full 6-DOF of a constant-mass rigid body in an inertial frame i.
 
-    State y = [r_i (3), v_i (3), q (4, body → inertial), ω_b (3)]. Loads add up: point-mass gravity ``mu``
-    (m³/s², e.g. 3.986004418e14 for the Earth), uniform ``gravity`` (m/s², inertial axes), constant ``force_b``
-    (body axes), ``force_i`` (inertial axes) and ``torque_b`` (about the CG, body axes), and an optional callable
-    ``loads(t, y) -> (force_i, torque_b)`` (slow path). Events as in :func:`simulate_attitude`, on the 13-state;
-    :func:`stop_below_radius` makes an impact event.
+    State y = [r_i (3), v_i (3), q_ib (4, body → inertial), ω_b (3, relative to i)]. Loads add up: point-mass
+    gravity ``mu`` (m³/s², e.g. 3.986004418e14 for the Earth), uniform ``gravity`` (m/s², inertial axes),
+    constant ``force_b`` (body axes), ``force_i`` (inertial axes) and ``torque_b`` (about the CG, body axes), and
+    an optional callable ``loads(t, y) -> (force_i, torque_b)`` (slow path). Events as in
+    :func:`simulate_attitude`, on the 13-state; :func:`stop_below_radius` makes an impact event.
     """
     j = _inertia(inertia)
-    m, span = _common(method, dt, t_span, rtol, atol, max_steps)
-    y0 = np.concatenate([_vec(r0, 3, "r0"), _vec(v0, 3, "v0"), _quat_wxyz(q0), _vec(omega0, 3, "omega0")])
+    span = _span(t_span)
+    opts = _options(options, t_eval, method=method, rtol=rtol, atol=atol, dt=dt, max_step=max_step,
+                    max_steps=max_steps, stabilization=stabilization, max_output=max_output)
+    y0 = np.concatenate([_vec(r0_i, 3, "r0_i"), _vec(v0_i, 3, "v0_i"), _quat_wxyz(q0_ib, "q0_ib"),
+                         _vec(omega0_b, 3, "omega0_b")])
     kw: dict[str, Any] = {}
     for name, val in (("gravity_i", gravity), ("force_b", force_b), ("force_i", force_i), ("torque_b", torque_b)):
         if val is not None:
@@ -495,39 +549,40 @@ def simulate(mass: float, inertia: Any, r0: ArrayLike, v0: ArrayLike, q0: Any, o
         if not callable(loads):
             raise TypeError("`loads` must be a callable loads(t, y) -> (force_i, torque_b)")
         kw["loads_fn"] = loads
-    te = None if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
-    t, y, ev, term, (nfev, nst, nrej) = _k.propagate(
-        "sixdof", j, y0, span, m, float(rtol), float(atol), dt, float(max_step), int(max_steps),
-        float(stabilization), t_eval=te, mass=float(mass), mu=mu, events=_events(events), **kw)
+    t, y, ev, term, (nfev, nst, nrej) = _k.propagate_sixdof(float(mass), j, y0, span, opts, mu=mu,
+                                                           events=_events(events), **kw)
     return SixDofResult(t, y[:, 0:3], y[:, 3:6], y[:, 6:10], y[:, 10:13], y,
                         [EventRecord(i, ti, yi) for i, ti, yi in ev], term, nfev, nst, nrej)
 
 
-def torque_free_axisymmetric(i_t: float, i_a: float, omega0_b: ArrayLike, q0: Any, t: ArrayLike) -> dict[str, Any]:
+@_renamed(q0="q0_nb")
+def torque_free_axisymmetric(i_t: float, i_a: float, omega0_b: ArrayLike, q0_nb: Any, t: ArrayLike) -> dict[str, Any]:
     """Closed-form torque-free motion of an axisymmetric body (symmetry axis = body z).
 
-    Returns ``q`` (N, 4) and ``omega_b`` (N, 3) at times ``t``, the body-frame precession rate
+    Returns ``q_nb`` (N, 4; also under the old key ``q``) and ``omega_b`` (N, 3) at times ``t``, the body-frame precession rate
     λ = (I_a − I_t)n/I_t, the inertial coning rate |h|/I_t and the nutation (space-cone half-) angle, rad.
     """
     q, w, lam, rate, nut = _k.torque_free_axisymmetric(float(i_t), float(i_a), _vec(omega0_b, 3, "omega0_b").tolist(),
-                                                       _quat_wxyz(q0).tolist(), np.asarray(t, dtype=np.float64))
-    return {"q": q, "omega_b": w, "body_precession_rate": lam, "inertial_precession_rate": rate,
+                                                       _quat_wxyz(q0_nb, "q0_nb").tolist(),
+                                                       np.asarray(t, dtype=np.float64))
+    return {"q_nb": q, "q": q, "omega_b": w, "body_precession_rate": lam, "inertial_precession_rate": rate,
             "nutation_angle": nut}
 
 
+@_renamed(q0="q0_nb")
 def torque_free_jacobi(moments: ArrayLike, omega0_b: ArrayLike, t: ArrayLike,
-                       q0: Any = (1.0, 0.0, 0.0, 0.0)) -> dict[str, Any]:
+                       q0_nb: Any = (1.0, 0.0, 0.0, 0.0)) -> dict[str, Any]:
     """Closed-form torque-free motion of an asymmetric body: ω_b(t) by Jacobi elliptic functions and the attitude by
     Landau & Lifshitz's Euler angles about h (Mechanics §37), φ by quadrature of its analytic rate.
 
-    ``moments``: the three distinct principal moments along body x, y, z; ``q0`` the initial attitude
-    (scalar-first, body → reference). Returns ``omega_b`` (N, 3), ``q`` (N, 4), the period 4K(k)/r of ω (the
+    ``moments``: the three distinct principal moments along body x, y, z; ``q0_nb`` the initial attitude
+    (scalar-first, body → inertial reference). Returns ``omega_b`` (N, 3), ``q_nb`` (N, 4; also as ``q``), the period 4K(k)/r of ω (the
     intermediate-axis component changes sign twice per period) and the parameter m = k².
     """
     w, q, period, m = _k.torque_free_jacobi(_vec(moments, 3, "moments").tolist(),
                                             _vec(omega0_b, 3, "omega0_b").tolist(), np.asarray(t, dtype=np.float64),
-                                            _quat_wxyz(q0).tolist())
-    return {"omega_b": w, "q": q, "period": period, "parameter": m}
+                                            _quat_wxyz(q0_nb, "q0_nb").tolist())
+    return {"omega_b": w, "q_nb": q, "q": q, "period": period, "parameter": m}
 
 
 def _angle_between(q: F64, q_ref: F64) -> F64:
@@ -559,13 +614,14 @@ def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 
     exact = torque_free_axisymmetric(i_t, i_a, w0, q0, t_eval)
     out: dict[str, Any] = {"t": t_eval, "dt": dt}
     span = (0.0, float(t_eval[-1]))
+    def rk4(k: float) -> Any:
+        return PropagationOptions(method="rk4", dt=dt, stabilization=k, t_eval=t_eval)
+
     for name, k in (("quaternion", 0.0), ("quaternion_stabilized", stabilization)):
-        t, y, *_ = _k.propagate("quaternion", j, np.concatenate([q0, w0]), span, "rk4", 1e-9, 1e-12, dt, math.inf,
-                                50_000_000, k, t_eval=t_eval)
+        t, y, *_ = _k.propagate_attitude(j, np.concatenate([q0, w0]), span, rk4(k))
         out[name] = {"attitude_error": _angle_between(y[:, :4], exact["q"]),
                      "constraint_error": np.linalg.norm(y[:, :4], axis=1) - 1.0}
-    t, y, *_ = _k.propagate("dcm", j, np.concatenate([np.eye(3).ravel(), w0]), span, "rk4", 1e-9, 1e-12, dt,
-                            math.inf, 50_000_000, 0.0, t_eval=t_eval)
+    t, y, *_ = _k.propagate_dcm(j, np.concatenate([np.eye(3).ravel(), w0]), span, rk4(0.0))
     a = y[:, :9].reshape(-1, 3, 3)
     ata = np.einsum("nki,nkj->nij", a, a) - np.eye(3)
     q_dcm = _k.from_matrix(np.ascontiguousarray(a), False)
@@ -573,8 +629,7 @@ def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 
     out["dcm"] = {"attitude_error": _angle_between(q_dcm, exact["q"]),
                   "constraint_error": np.linalg.norm(ata, axis=(1, 2))}
     try:
-        t, y, *_ = _k.propagate("euler", j, np.concatenate([[0.0, 0.0, 0.0], w0]), span, "rk4", 1e-9, 1e-12, dt,
-                                math.inf, 50_000_000, 0.0, t_eval=t_eval)
+        t, y, *_ = _k.propagate_euler_angles(j, np.concatenate([[0.0, 0.0, 0.0], w0]), span, rk4(0.0))
         n = len(t)
         ypr = y[:, :3]
         q_e = Rotation.from_euler("ZYX", ypr).as_quat(scalar_first=True)

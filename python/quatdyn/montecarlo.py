@@ -82,7 +82,7 @@ def _run_chunk(study: Study, c: int, frame: list[float] | None, version: str | N
     kept = set(study.keep_ids)
     keep = [study.history_interval if i in kept else None for i in range(start, stop)]
     t1 = time.perf_counter()
-    fig, status, hist = _k.montecarlo_chunk(study.resolved, study.keys, x.ravel().tolist(), frame,
+    fig, status, hist = _k.montecarlo_chunk(study.core, study.keys, x.ravel().tolist(), frame,
                                             list(study.alpha_altitudes), keep)
     return {"chunk": c, "start": start, "inputs": x, "figures": np.asarray(fig), "status": status,
             "histories": {start + j: h for j, h in enumerate(hist) if h is not None},
@@ -190,7 +190,7 @@ def scenario_of(study: Study, run_id: int) -> str:
     if not 0 <= run_id < study.runs:
         raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
     x = study.inputs(run_id, run_id + 1)[0]
-    return str(_k.montecarlo_scenario(study.resolved, study.keys, x.tolist()))
+    return str(_k.montecarlo_scenario(study.core, study.keys, x.tolist()))
 
 
 def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_file: str | None) -> tuple[Any, list[Any]]:
@@ -272,7 +272,7 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
         study = dataclasses.replace(study, chunk=int(manifest["chunk"]))
     figures = _figure_columns(study)
     if manifest is None:
-        nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.resolved, list(study.alpha_altitudes))
+        nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.core, list(study.alpha_altitudes))
         # without a nominal impact (a time or Mach stop) there is no footprint origin: offsets stay NaN
         frame_or_none = list(nom_frame) if stopped == "altitude" else None
         for sub in ("runs", "histories"):
@@ -542,7 +542,7 @@ def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float],
         raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
     x = study.inputs(run_id, run_id + 1)
     frame = json.loads((pathlib.Path(path) / "manifest.json").read_text(encoding="utf-8"))["impact_frame"]
-    fig, status, hist = _k.montecarlo_chunk(study.resolved, study.keys, x.ravel().tolist(), frame,
+    fig, status, hist = _k.montecarlo_chunk(study.core, study.keys, x.ravel().tolist(), frame,
                                             list(study.alpha_altitudes), [0.0])
     names = [f[0] for f in _figure_columns(study)]
     figures = {n: float(v) for n, v in zip(names, np.asarray(fig)[0])}

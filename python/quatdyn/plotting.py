@@ -78,7 +78,7 @@ def plot_attitude(result: Any, path: str | pathlib.Path, title: str = "attitude 
     import numpy as np
 
     plt = _pyplot()
-    t, q = np.asarray(result.t), np.asarray(result.q)
+    t, q = np.asarray(result.t), np.asarray(result.q_nb)
     e, h = np.asarray(result.energy), np.asarray(result.momentum_ref)
     fig, ax = plt.subplots(4, 1, figsize=(9, 10), sharex=True, constrained_layout=True)
     for i, (name, color) in enumerate(zip(("w", "x", "y", "z"), ("k", "C0", "C1", "C2"))):

@@ -64,16 +64,30 @@ CONVENTIONS: dict[str, str] = {
 
 
 class Scenario:
-    """A validated TOML scenario. ``Scenario()`` is the study's default entry; ``Scenario.from_file(path)``."""
+    """A validated TOML scenario, parsed once and held in Rust. ``Scenario()`` is the study's default entry;
+    ``Scenario.from_file(path)``. It pickles (as its text), so it can be sent to Dask workers."""
 
     def __init__(self, text: str = "") -> None:
         if not isinstance(text, str):
             raise TypeError("scenario text must be a str")
         try:
-            _k.reentry_check(text)
+            self._core = _k.ScenarioCore(text)
         except ScenarioError as e:
             raise _with_key(e, text) from None
-        self.text = text
+
+    @property
+    def text(self) -> str:
+        """The TOML text it was parsed from."""
+        return self._core.text
+
+    def __reduce__(self) -> tuple[Any, tuple[str]]:
+        return (Scenario, (self.text,))
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Scenario) and other.text == self.text
+
+    def __hash__(self) -> int:
+        return hash(self.text)
 
     @classmethod
     def from_file(cls, path: str | pathlib.Path) -> "Scenario":
@@ -91,11 +105,11 @@ class Scenario:
 
     def info(self, case: str | None = None) -> dict[str, Any]:
         """Vehicle name, entry and stop altitudes (m) and output formats of this scenario (or of preset ``case``)."""
-        return dict(_k.reentry_info(self.text, _case(case)))
+        return dict(self._core.info(_case(case)))
 
     def resolved(self, case: str | None = None) -> str:
         """The scenario with every default filled in and the vehicle (or preset ``case``) expanded, in SI."""
-        return str(_k.reentry_resolved(self.text, _case(case)))
+        return str(self._core.resolved(_case(case)))
 
     def __repr__(self) -> str:
         return f"Scenario({len(self.text)} characters)"
@@ -167,7 +181,7 @@ class VehicleProperties:
 
 def vehicle(case: str | None = None, scenario: Scenario | str | None = None, mach: float = 20.0) -> VehicleProperties:
     """Mass properties of preset ``case`` (or of the scenario's vehicle), derivatives at ``mach``."""
-    d = _k.reentry_vehicle(_scenario(scenario).text, _case(case), float(mach))
+    d = _scenario(scenario)._core.vehicle(_case(case), float(mach))
     return VehicleProperties(
         name=d["name"],
         mass=d["mass"],
@@ -301,10 +315,10 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
     (default: the scenario's vehicle). ``progress(t, altitude)`` is called about every 0.5 % of the descent;
     returning False cancels the run (ValueError), an exception it raises propagates."""
     sc = _scenario(scenario)
-    table, summary, resolved, stopped = _k.reentry_run(sc.text, _case(case), progress)
+    table, summary, resolved, stopped = sc._core.run(_case(case), progress)
     names = [c[0] for c in COLUMNS]
     cols = {n: np.ascontiguousarray(table[:, i]) for i, n in enumerate(names)}
-    name = case or str(_k.reentry_info(sc.text, None)["name"])
+    name = case or str(sc._core.info(None)["name"])
     return EntryResult(
         case=name,
         columns=cols,

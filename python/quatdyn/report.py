@@ -265,7 +265,7 @@ def attitude_report(result: "AttitudeResult", path: str | pathlib.Path, inertia:
     else:
         with tempfile.TemporaryDirectory() as tmp:
             img = _png(plot_attitude(result, pathlib.Path(tmp) / "attitude.png", title=title), "attitude")
-    q = np.asarray(result.q)
+    q = np.asarray(result.q_nb)
     e = np.asarray(result.energy)
     h = np.asarray(result.momentum_ref)
     rows = [["samples", "", str(len(result.t))], ["time span", "s", f"{result.t[0]:.6g} – {result.t[-1]:.6g}"],

@@ -246,7 +246,7 @@ def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int 
     in the reference frame. Without ``inertia`` a 1 × 0.7 × 0.4 box along the body axes."""
     from .dynamics import _inertia
 
-    q = np.asarray(result.q)
+    q = np.asarray(result.q_nb)
     r = Rotation.from_quat(q / np.linalg.norm(q, axis=1, keepdims=True), scalar_first=True)
     r_bp = np.eye(3)
     if inertia is None:

@@ -43,9 +43,9 @@ def test_simulate_attitude_matches_scipy_dop853_for_a_full_inertia_tensor():
                        ("rkmk4", {"dt": 1e-3})):
         res = dyn.simulate_attitude(J_FULL, q0, w0, (0, 30), method=method, t_eval=t_eval,
                                     **({"rtol": 1e-12, "atol": 1e-14} | kw))
-        assert res.q.shape == (61, 4) and res.omega_b.shape == (61, 3)
+        assert res.q_nb.shape == (61, 4) and res.omega_b.shape == (61, 3)
         err_w = np.max(np.abs(res.omega_b - ref.y[4:].T))
-        err_q = np.max(np.abs(res.q - ref.y[:4].T))
+        err_q = np.max(np.abs(res.q_nb - ref.y[:4].T))
         assert err_w < 1e-8 and err_q < 1e-8, (method, err_w, err_q)
         # energy and inertial momentum are invariants of the torque-free motion
         assert np.ptp(res.energy) / res.energy[0] < 1e-9
@@ -60,7 +60,7 @@ def test_jacobi_and_axisymmetric_closed_forms_match_scipy():
     q0 = np.array([0.5, 0.5, -0.5, 0.5])
     ref = solve_ivp(euler_rhs, (0, 50), np.concatenate([q0, w0]), method="DOP853", rtol=1e-13,
                     atol=1e-15, t_eval=t, args=(j,))
-    jac = dyn.torque_free_jacobi([2.0, 3.0, 4.0], w0, t, q0=q0)
+    jac = dyn.torque_free_jacobi([2.0, 3.0, 4.0], w0, t, q0_nb=q0)
     assert np.max(np.abs(jac["omega_b"] - ref.y[4:].T)) < 1e-10
     sign = np.sign(np.sum(jac["q"] * ref.y[:4].T, axis=1, keepdims=True))
     assert np.max(np.abs(jac["q"] - sign * ref.y[:4].T)) < 1e-10
@@ -276,7 +276,7 @@ def test_reference_frame_torque_where_body_and_reference_differ():
     t = np.linspace(0.0, 20.0, 81)
     res = dyn.simulate_attitude(j, q0, w0, (0.0, 20.0), torque=tau_n, torque_frame="reference", rtol=1e-12,
                                 atol=1e-14, t_eval=t)
-    rot = SR.from_quat(res.q[:, [1, 2, 3, 0]])  # body → reference, scalar last for scipy
+    rot = SR.from_quat(res.q_nb[:, [1, 2, 3, 0]])  # body → reference, scalar last for scipy
     h_n = rot.apply(res.omega_b @ j.T)
     h0 = SR.from_quat(q0[[1, 2, 3, 0]]).apply(j @ w0)
     law = np.max(np.linalg.norm(h_n - (h0 + np.outer(t, tau_n)), axis=1))
@@ -288,7 +288,7 @@ def test_reference_frame_torque_where_body_and_reference_differ():
         return np.concatenate([qw, np.linalg.solve(j, tau_b - np.cross(w, j @ w))])
 
     sol = solve_ivp(f, (0.0, 20.0), np.concatenate([q0, w0]), method="DOP853", rtol=1e-12, atol=1e-14, t_eval=t)
-    dq = np.min([np.linalg.norm(res.q - sol.y[:4].T, axis=1), np.linalg.norm(res.q + sol.y[:4].T, axis=1)], axis=0)
+    dq = np.min([np.linalg.norm(res.q_nb - sol.y[:4].T, axis=1), np.linalg.norm(res.q_nb + sol.y[:4].T, axis=1)], axis=0)
     dw = np.linalg.norm(res.omega_b - sol.y[4:].T, axis=1)
     # the same components in body axes give another motion: the frames do differ here
     body = dyn.simulate_attitude(j, q0, w0, (0.0, 20.0), torque=tau_n, rtol=1e-12, atol=1e-14, t_eval=t)

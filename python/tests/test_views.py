@@ -187,7 +187,7 @@ def test_attitude_result_round_trip_and_view(tmp_path: pathlib.Path) -> None:
                                      t_eval=np.linspace(0, 20, 401))
     path = res.to_parquet(tmp_path / "spin.parquet", inertia=j)
     back, inertia = dynamics.read_attitude_result(path)
-    assert np.array_equal(back.q, res.q) and np.array_equal(back.momentum_ref, res.momentum_ref)
+    assert np.array_equal(back.q_nb, res.q_nb) and np.array_equal(back.momentum_ref, res.momentum_ref)
     assert np.array_equal(inertia, j) and back.n_steps == res.n_steps
     with pytest.raises(ValueError, match="not a re-entry result"):
         rt.read_result(path)

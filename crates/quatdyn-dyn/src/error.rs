@@ -27,6 +27,10 @@ pub enum DynError {
     StepSizeTooSmall(f64),
     /// More steps than `max_steps` were needed.
     TooManySteps(usize),
+    /// The run would store more than `max_output` samples.
+    TooMuchOutput(usize),
+    /// The caller asked the run to stop (Ctrl-C) at this time.
+    Interrupted(f64),
     /// The state became NaN or infinite at this time (a model returned NaN, or the solution blew up).
     StateNotFinite(f64),
     /// A model (torque, force, event) reported an error at this time.
@@ -53,6 +57,10 @@ impl fmt::Display for DynError {
             DynError::BadOptions(why) => write!(f, "bad integrator options: {why}"),
             DynError::StepSizeTooSmall(t) => write!(f, "step size fell below the resolution of t at t = {t}"),
             DynError::TooManySteps(n) => write!(f, "more than max_steps = {n} steps needed"),
+            DynError::TooMuchOutput(n) => {
+                write!(f, "more than {n} output samples; give t_eval or loosen the tolerances")
+            }
+            DynError::Interrupted(t) => write!(f, "interrupted at t = {t}"),
             DynError::StateNotFinite(t) => write!(f, "state became NaN or infinite at t = {t}"),
             DynError::Model(msg) => write!(f, "model error: {msg}"),
         }

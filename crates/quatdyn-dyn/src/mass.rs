@@ -132,10 +132,13 @@ impl MassProperties {
     /// Primitives are placed in a body this way.
     pub fn placed(&self, q_ab: &UnitQuaternion<f64>, origin_a: Vec3<f64>) -> Self {
         let r = q_ab.to_matrix();
+        // R·J·Rᵀ is symmetric in exact arithmetic only (1e-17 apart in f64): symmetrized so that the result is
+        // the fixed point `new` keeps (a pickled copy is then bit-identical)
+        let j = mat_mul(&mat_mul(&r, &self.inertia_cg_b), &transpose(&r));
         Self {
             mass: self.mass,
             cg_b: vector::add(&q_ab.rotate_vector(self.cg_b), &origin_a),
-            inertia_cg_b: mat_mul(&mat_mul(&r, &self.inertia_cg_b), &transpose(&r)),
+            inertia_cg_b: mat_scale(&mat_add(&j, &transpose(&j)), 0.5),
         }
     }
 

@@ -281,3 +281,18 @@ fn placement_rotates_and_moves() {
     // about the apex, transverse: (3/5) m (r²/4 + h²) (Meriam & Kraige Table D/4)
     assert!((about_apex[1][1] - 0.6 * 5.0 * (0.01 + 1.0)).abs() < 1e-13);
 }
+
+#[test]
+fn a_placed_part_stays_exactly_symmetric() {
+    // R·J·Rᵀ for a general rotation left J[1][2] and J[2][1] 2.8e-17 apart; new() symmetrizes, so a part
+    // rebuilt from its own numbers (a pickled copy) differed from the original
+    let body = MassProperties::solid_cylinder(10.0, 0.3, 1.2).unwrap();
+    let q = UnitQuaternion::from_rotation_vector([0.1, 0.2, 0.3]).unwrap();
+    let placed = body.placed(&q, [0.4, 0.0, -0.1]);
+    let j = placed.inertia_cg_b();
+    for (i, k) in [(0, 1), (0, 2), (1, 2)] {
+        assert_eq!(j[i][k].to_bits(), j[k][i].to_bits());
+    }
+    let again = MassProperties::new(placed.mass(), placed.cg_b(), j).unwrap();
+    assert_eq!(again.inertia_cg_b(), j);
+}

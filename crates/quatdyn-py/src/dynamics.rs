@@ -8,6 +8,7 @@ use std::sync::Mutex;
 
 use numpy::{PyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use quatdyn_dyn::attitude::{
     attitude_of, initial_quaternion, AttitudeOde, DcmOde, EulerAngleOde, RigidBody, TorqueModel,
 };
@@ -19,20 +20,13 @@ use quatdyn_dyn::DynError;
 use quatdyn_rot::vector::{self, Mat3, Vec3};
 use quatdyn_rot::Quaternion;
 
-use super::{errors, ro, slice, to_py, Out};
+use crate::errors;
+use crate::ffi::{ro, slice, to_py, Out};
 
 type Mp = (f64, [f64; 3], [[f64; 3]; 3]);
 
 fn dyn_err(e: DynError) -> PyErr {
     errors::from_dyn(e)
-}
-
-fn mp_out(m: &MassProperties) -> Mp {
-    (m.mass(), m.cg_b(), m.inertia_cg_b())
-}
-
-fn mp_in(p: Mp) -> PyResult<MassProperties> {
-    MassProperties::new(p.0, p.1, p.2).map_err(dyn_err)
 }
 
 fn need(params: &[f64], n: usize, kind: &str) -> PyResult<()> {
@@ -42,82 +36,113 @@ fn need(params: &[f64], n: usize, kind: &str) -> PyResult<()> {
     Ok(())
 }
 
-/// A closed-form primitive in its local frame (symmetry axis +z).
-#[pyfunction]
-pub fn mp_primitive(kind: &str, params: Vec<f64>) -> PyResult<Mp> {
-    let p = &params;
-    let r = match kind {
-        "point_mass" => {
-            need(p, 4, kind)?;
-            MassProperties::point_mass(p[0], [p[1], p[2], p[3]])
-        }
-        "solid_sphere" => need(p, 2, kind).map(|_| MassProperties::solid_sphere(p[0], p[1]))?,
-        "spherical_shell" => need(p, 2, kind).map(|_| MassProperties::spherical_shell(p[0], p[1]))?,
-        "solid_cylinder" => need(p, 3, kind).map(|_| MassProperties::solid_cylinder(p[0], p[1], p[2]))?,
-        "thin_disk" => need(p, 2, kind).map(|_| MassProperties::thin_disk(p[0], p[1]))?,
-        "solid_cone" => need(p, 3, kind).map(|_| MassProperties::solid_cone(p[0], p[1], p[2]))?,
-        "conical_shell" => need(p, 3, kind).map(|_| MassProperties::conical_shell(p[0], p[1], p[2]))?,
-        "conical_frustum_shell" => {
-            need(p, 4, kind).map(|_| MassProperties::conical_frustum_shell(p[0], p[1], p[2], p[3]))?
-        }
-        "conical_shell_patch" => {
-            need(p, 6, kind).map(|_| MassProperties::conical_shell_patch(p[0], p[1], p[2], p[3], p[4], p[5]))?
-        }
-        "spherical_shell_zone" => {
-            need(p, 4, kind).map(|_| MassProperties::spherical_shell_zone(p[0], p[1], p[2], p[3]))?
-        }
-        _ => return Err(errors::input(format!("unknown primitive `{kind}`"))),
-    };
-    r.map(|m| mp_out(&m)).map_err(dyn_err)
-}
+/// Validated mass properties held in Rust (mass, CG and inertia about the CG in one body frame); the Python
+/// `quatdyn.dynamics.MassProperties` wraps one. Pickles as (mass, cg_b, inertia_cg_b).
+#[pyclass(name = "MassPropertiesCore", module = "quatdyn._quatdyn", frozen)]
+#[derive(Clone)]
+pub struct PyMass(pub MassProperties);
 
-#[pyfunction]
-pub fn mp_new(mass: f64, cg_b: [f64; 3], inertia_cg_b: [[f64; 3]; 3]) -> PyResult<Mp> {
-    mp_in((mass, cg_b, inertia_cg_b)).map(|m| mp_out(&m))
-}
-
-#[pyfunction]
-pub fn mp_combine(parts: Vec<Mp>) -> PyResult<Mp> {
-    let parts: Vec<MassProperties> = parts.into_iter().map(mp_in).collect::<PyResult<_>>()?;
-    MassProperties::sum(&parts).map(|m| mp_out(&m)).map_err(dyn_err)
-}
-
-#[pyfunction]
-pub fn mp_subtract(a: Mp, cutout: Mp) -> PyResult<Mp> {
-    mp_in(a)?.subtract(&mp_in(cutout)?).map(|m| mp_out(&m)).map_err(dyn_err)
-}
-
-#[pyfunction]
-pub fn mp_placed(a: Mp, q_ab: [f64; 4], origin_a: [f64; 3]) -> PyResult<Mp> {
-    let q = initial_quaternion(q_ab).map_err(dyn_err)?;
-    Ok(mp_out(&mp_in(a)?.placed(&q, origin_a)))
-}
-
-#[pyfunction]
-pub fn mp_inertia_about(a: Mp, point_b: [f64; 3]) -> PyResult<[[f64; 3]; 3]> {
-    Ok(mp_in(a)?.inertia_about_b(&point_b))
-}
-
-#[pyfunction]
-pub fn mp_from_elements(masses: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Mp> {
-    let (ma, pa) = (ro(masses)?, ro(points)?);
-    let m = ma.as_slice().map_err(|_| errors::input("`masses` must be contiguous"))?;
-    let p = slice(&pa, "points", &[3])?;
-    if ma.ndim() != 1 || p.len() != 3 * m.len() {
-        return Err(errors::input(format!(
-            "`masses` must have shape (N,) and `points` (N, 3); got {} masses and {} points",
-            m.len(),
-            p.len() / 3
-        )));
+#[pymethods]
+impl PyMass {
+    #[new]
+    fn py_new(mass: f64, cg_b: [f64; 3], inertia_cg_b: [[f64; 3]; 3]) -> PyResult<Self> {
+        MassProperties::new(mass, cg_b, inertia_cg_b).map(PyMass).map_err(dyn_err)
     }
-    let el: Vec<(f64, Vec3<f64>)> = (0..m.len()).map(|i| (m[i], [p[3 * i], p[3 * i + 1], p[3 * i + 2]])).collect();
-    MassProperties::from_mass_elements(&el).map(|m| mp_out(&m)).map_err(dyn_err)
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Mp)> {
+        let m = &slf.get().0;
+        Ok((slf.get_type().into_any(), (m.mass(), m.cg_b(), m.inertia_cg_b())))
+    }
+
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.0.mass()
+    }
+
+    #[getter]
+    fn cg_b(&self) -> [f64; 3] {
+        self.0.cg_b()
+    }
+
+    #[getter]
+    fn inertia_cg_b(&self) -> [[f64; 3]; 3] {
+        self.0.inertia_cg_b()
+    }
+
+    /// A closed-form primitive in its local frame (symmetry axis +z).
+    #[staticmethod]
+    fn primitive(kind: &str, params: Vec<f64>) -> PyResult<Self> {
+        let p = &params;
+        let r = match kind {
+            "point_mass" => {
+                need(p, 4, kind)?;
+                MassProperties::point_mass(p[0], [p[1], p[2], p[3]])
+            }
+            "solid_sphere" => need(p, 2, kind).map(|_| MassProperties::solid_sphere(p[0], p[1]))?,
+            "spherical_shell" => need(p, 2, kind).map(|_| MassProperties::spherical_shell(p[0], p[1]))?,
+            "solid_cylinder" => need(p, 3, kind).map(|_| MassProperties::solid_cylinder(p[0], p[1], p[2]))?,
+            "thin_disk" => need(p, 2, kind).map(|_| MassProperties::thin_disk(p[0], p[1]))?,
+            "solid_cone" => need(p, 3, kind).map(|_| MassProperties::solid_cone(p[0], p[1], p[2]))?,
+            "conical_shell" => need(p, 3, kind).map(|_| MassProperties::conical_shell(p[0], p[1], p[2]))?,
+            "conical_frustum_shell" => {
+                need(p, 4, kind).map(|_| MassProperties::conical_frustum_shell(p[0], p[1], p[2], p[3]))?
+            }
+            "conical_shell_patch" => {
+                need(p, 6, kind).map(|_| MassProperties::conical_shell_patch(p[0], p[1], p[2], p[3], p[4], p[5]))?
+            }
+            "spherical_shell_zone" => {
+                need(p, 4, kind).map(|_| MassProperties::spherical_shell_zone(p[0], p[1], p[2], p[3]))?
+            }
+            _ => return Err(errors::input(format!("unknown primitive `{kind}`"))),
+        };
+        r.map(PyMass).map_err(dyn_err)
+    }
+
+    /// Seed 001's inertia integral over mass elements (m_i, x_i).
+    #[staticmethod]
+    fn from_elements(masses: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let (ma, pa) = (ro(masses)?, ro(points)?);
+        let m = ma.as_slice().map_err(|_| errors::input("`masses` must be contiguous"))?;
+        let p = slice(&pa, "points", &[3])?;
+        if ma.ndim() != 1 || p.len() != 3 * m.len() {
+            return Err(errors::input(format!(
+                "`masses` must have shape (N,) and `points` (N, 3); got {} masses and {} points",
+                m.len(),
+                p.len() / 3
+            )));
+        }
+        let el: Vec<(f64, Vec3<f64>)> = (0..m.len()).map(|i| (m[i], [p[3 * i], p[3 * i + 1], p[3 * i + 2]])).collect();
+        MassProperties::from_mass_elements(&el).map(PyMass).map_err(dyn_err)
+    }
+
+    /// The parts combined (parallel-axis theorem).
+    #[staticmethod]
+    fn combine(parts: Vec<PyRef<'_, PyMass>>) -> PyResult<Self> {
+        let parts: Vec<MassProperties> = parts.iter().map(|p| p.0.clone()).collect();
+        MassProperties::sum(&parts).map(PyMass).map_err(dyn_err)
+    }
+
+    /// This part with `cutout` removed.
+    fn subtract(&self, cutout: &PyMass) -> PyResult<Self> {
+        self.0.subtract(&cutout.0).map(PyMass).map_err(dyn_err)
+    }
+
+    /// This part in frame a: `q_ab` (scalar-first) rotates its axes into a, `origin_a` is its origin in a.
+    fn placed(&self, q_ab: [f64; 4], origin_a: [f64; 3]) -> PyResult<Self> {
+        let q = initial_quaternion(q_ab).map_err(dyn_err)?;
+        Ok(PyMass(self.0.placed(&q, origin_a)))
+    }
+
+    /// The inertia tensor about `point_b` (parallel-axis theorem).
+    fn inertia_about(&self, point_b: [f64; 3]) -> [[f64; 3]; 3] {
+        self.0.inertia_about_b(&point_b)
+    }
 }
 
 /// (moments ascending, q_bp scalar-first) of a symmetric tensor (validated first).
 #[pyfunction]
 pub fn mp_principal(inertia: [[f64; 3]; 3], rel_tol: f64) -> PyResult<([f64; 3], [f64; 4])> {
-    let mp = mp_in((1.0, [0.0; 3], inertia))?;
+    let mp = MassProperties::new(1.0, [0.0; 3], inertia).map_err(dyn_err)?;
     let pa = principal_axes(&mp.inertia_cg_b(), rel_tol);
     Ok((pa.moments, pa.q_bp.to_array()))
 }
@@ -222,25 +247,179 @@ impl LoadModel for PyLoads {
 
 type RunOut<'py> = (Out<'py>, Out<'py>, Vec<(usize, f64, Out<'py>)>, Option<usize>, (usize, usize, usize));
 
-fn options(
-    method: &str,
-    rtol: f64,
-    atol: f64,
-    dt: Option<f64>,
-    max_step: f64,
-    max_steps: usize,
-    t_eval: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Options> {
-    let method = Method::parse(method)
-        .ok_or_else(|| errors::input(format!("unknown method `{method}`; use 'rk4', 'rkmk4', 'rk45' or 'dop853'")))?;
-    let t_eval = match t_eval {
-        None => None,
-        Some(o) => {
-            let a = ro(o)?;
-            Some(a.as_slice().map_err(|_| errors::input("`t_eval` must be 1-D"))?.to_vec())
+/// scipy's floor for rtol (100 ε): below it the error control asks for digits f64 does not have.
+const RTOL_MIN: f64 = 100.0 * f64::EPSILON;
+
+/// Asked by the solver every few thousand steps: a pending Ctrl-C stops the run (only the main thread sees it).
+fn ctrl_c_pending() -> bool {
+    Python::attach(|py| py.check_signals().is_err())
+}
+
+/// Propagation options, validated once: the one place a new option is added (plus its stub). Pickles.
+#[pyclass(name = "PropagationOptions", module = "quatdyn._quatdyn", frozen)]
+#[derive(Clone)]
+pub struct PyOptions {
+    opts: Options,
+    method_name: String,
+    stabilization: f64,
+}
+
+#[pymethods]
+impl PyOptions {
+    #[new]
+    #[pyo3(signature = (*, method=None, rtol=1e-9, atol=1e-12, dt=None, max_step=f64::INFINITY,
+        max_steps=None, stabilization=1.0, t_eval=None, max_output=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn py_new(
+        method: Option<&Bound<'_, PyAny>>,
+        rtol: f64,
+        atol: f64,
+        dt: Option<f64>,
+        max_step: f64,
+        max_steps: Option<&Bound<'_, PyAny>>,
+        stabilization: f64,
+        t_eval: Option<&Bound<'_, PyAny>>,
+        max_output: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        const NAMES: &str = "'rk4', 'rkmk4', 'rk45', 'dop853'";
+        let name: String = match method {
+            None => Method::DEFAULT_NAME.into(),
+            Some(m) => m.extract().map_err(|_| errors::input(format!("`method` must be one of {NAMES}, got {m}")))?,
+        };
+        let method = Method::parse(&name)
+            .ok_or_else(|| errors::input(format!("unknown method '{name}'; use one of {NAMES} (`method`)")))?;
+        if !method.is_adaptive() && dt.is_none() {
+            return Err(errors::input(format!("method '{name}' is fixed-step: give `dt`")));
         }
-    };
-    Ok(Options { method, rtol, atol, dt, max_step, max_steps, t_eval })
+        if let Some(h) = dt {
+            if !(h.is_finite() && h > 0.0) {
+                return Err(errors::input(format!("`dt` = {h} must be positive and finite")));
+            }
+        }
+        if method.is_adaptive() && !(rtol.is_finite() && rtol >= RTOL_MIN) {
+            return Err(errors::input(format!(
+                "`rtol` = {rtol:e} is below what f64 can deliver (at least {RTOL_MIN:.1e})"
+            )));
+        }
+        if !(atol.is_finite() && atol >= 0.0) {
+            return Err(errors::input(format!("`atol` = {atol} must be finite and >= 0")));
+        }
+        if max_step.is_nan() || max_step <= 0.0 {
+            return Err(errors::input(format!("`max_step` = {max_step} must be positive")));
+        }
+        if !(stabilization.is_finite() && stabilization >= 0.0) {
+            return Err(errors::input("`stabilization` must be a finite gain >= 0 (1/s)"));
+        }
+        let count = |o: Option<&Bound<'_, PyAny>>, name: &str, default: usize| -> PyResult<usize> {
+            let Some(o) = o else { return Ok(default) };
+            let n: Option<i64> = if o.is_instance_of::<pyo3::types::PyBool>() { None } else { o.extract().ok() };
+            match n {
+                Some(n) if n >= 1 => Ok(n as usize),
+                _ => Err(errors::input(format!("`{name}` must be an integer >= 1, got {o}"))),
+            }
+        };
+        let t_eval = match t_eval {
+            None => None,
+            Some(o) => {
+                let a = ro(o)?;
+                if a.ndim() != 1 {
+                    return Err(errors::input("`t_eval` must be 1-D"));
+                }
+                Some(a.as_slice().map_err(|_| errors::input("`t_eval` must be 1-D"))?.to_vec())
+            }
+        };
+        let opts = Options {
+            method,
+            rtol,
+            atol,
+            dt,
+            max_step,
+            max_steps: count(max_steps, "max_steps", Options::default().max_steps)?,
+            t_eval,
+            max_output: count(max_output, "max_output", Options::default().max_output)?,
+            interrupt: Some(ctrl_c_pending),
+        };
+        Ok(PyOptions { opts, method_name: name.to_ascii_lowercase(), stabilization })
+    }
+
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<((), Bound<'py, PyDict>)> {
+        let o = &self.opts;
+        let kw = PyDict::new(py);
+        kw.set_item("method", &self.method_name)?;
+        kw.set_item("rtol", o.rtol)?;
+        kw.set_item("atol", o.atol)?;
+        kw.set_item("dt", o.dt)?;
+        kw.set_item("max_step", o.max_step)?;
+        kw.set_item("max_steps", o.max_steps)?;
+        kw.set_item("stabilization", self.stabilization)?;
+        kw.set_item("t_eval", o.t_eval.as_ref().map(|t| PyArray1::from_slice(py, t)))?;
+        kw.set_item("max_output", o.max_output)?;
+        Ok(((), kw))
+    }
+
+    fn __repr__(&self) -> String {
+        let o = &self.opts;
+        let step = match o.dt {
+            Some(dt) => format!(", dt={dt}"),
+            None => String::new(),
+        };
+        format!(
+            "PropagationOptions(method='{}', rtol={:e}, atol={:e}{step}, max_steps={}, stabilization={})",
+            self.method_name, o.rtol, o.atol, o.max_steps, self.stabilization
+        )
+    }
+
+    #[getter]
+    fn method(&self) -> &str {
+        &self.method_name
+    }
+    #[getter]
+    fn rtol(&self) -> f64 {
+        self.opts.rtol
+    }
+    #[getter]
+    fn atol(&self) -> f64 {
+        self.opts.atol
+    }
+    #[getter]
+    fn dt(&self) -> Option<f64> {
+        self.opts.dt
+    }
+    #[getter]
+    fn max_step(&self) -> f64 {
+        self.opts.max_step
+    }
+    #[getter]
+    fn max_steps(&self) -> usize {
+        self.opts.max_steps
+    }
+    #[getter]
+    fn max_output(&self) -> usize {
+        self.opts.max_output
+    }
+    #[getter]
+    fn stabilization(&self) -> f64 {
+        self.stabilization
+    }
+}
+
+impl PyOptions {
+    /// The options for one run over `t_span`: a fixed step longer than the span is one giant jump (‖q‖ = 6e17
+    /// after dt = 100 over 10 s), refused.
+    fn for_span(&self, (t0, t1): (f64, f64)) -> PyResult<&Options> {
+        if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+            return Err(errors::input(format!("`t_span` = ({t0}, {t1}) must be finite with t_end > t_start")));
+        }
+        if let Some(dt) = self.opts.dt {
+            if dt > t1 - t0 {
+                return Err(errors::input(format!(
+                    "`dt` = {dt} must be positive and no longer than the span {} s",
+                    t1 - t0
+                )));
+            }
+        }
+        Ok(&self.opts)
+    }
 }
 
 /// Runs the solver on system `sys`, turning Python callback errors back into the original exception.
@@ -332,86 +511,142 @@ fn mat3(o: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3<f64>> {
     Ok([[s[0], s[1], s[2]], [s[3], s[4], s[5]], [s[6], s[7], s[8]]])
 }
 
-/// Propagates one of the attitude systems: "quaternion" (state q, ω), "dcm" (A row-major, ω), "euler"
-/// (yaw, pitch, roll, ω), or "sixdof" (r, v, q, ω). Returns (t, y, events, terminated_by, (n_rhs, n_steps,
-/// n_rejected)).
+/// The state's quaternion slot must be unit (the Python layer normalizes it): a zero or scaled quaternion would
+/// integrate a meaningless attitude without complaint.
+fn unit_slot(y: &[f64], at: usize) -> PyResult<()> {
+    let n = y[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
+    if (n - 1.0).abs() > 1e-6 {
+        return Err(errors::input(format!("`y0` holds a quaternion of norm {n} at {at}..{}: it must be unit", at + 4)));
+    }
+    Ok(())
+}
+
+fn v3(o: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Vec3<f64>> {
+    o.map(|o| arr::<3>(o, name)).transpose().map(|v| v.unwrap_or([0.0; 3]))
+}
+
+fn torque_model(
+    torque_b: Option<&Bound<'_, PyAny>>,
+    torque_ref: Option<&Bound<'_, PyAny>>,
+    torque_fn: Option<Py<PyAny>>,
+) -> PyResult<PyTorque> {
+    Ok(match torque_fn {
+        Some(f) => PyTorque::Callable { f, error: None },
+        None => PyTorque::Constant { body: v3(torque_b, "torque_b")?, reference: v3(torque_ref, "torque_ref")? },
+    })
+}
+
+/// Euler's equations with q̇ = ½ q ⊗ (s, ω_b) (state [q_nb scalar-first, ω_b]); the stabilizing gain is the
+/// options'. Returns (t, y, events, terminated_by, (n_rhs, n_steps, n_rejected)).
 #[pyfunction]
-#[pyo3(signature = (system, inertia, y0, t_span, method, rtol, atol, dt, max_step, max_steps, stabilization,
-    t_eval=None, torque_b=None, torque_ref=None, torque_fn=None, mass=1.0, mu=None, gravity_i=None, force_b=None,
-    force_i=None, loads_fn=None, events=Vec::new()))]
+#[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
+    events=Vec::new()))]
 #[allow(clippy::too_many_arguments)]
-pub fn propagate<'py>(
+pub fn propagate_attitude<'py>(
     py: Python<'py>,
-    system: &str,
     inertia: &Bound<'py, PyAny>,
     y0: &Bound<'py, PyAny>,
     t_span: (f64, f64),
-    method: &str,
-    rtol: f64,
-    atol: f64,
-    dt: Option<f64>,
-    max_step: f64,
-    max_steps: usize,
-    stabilization: f64,
-    t_eval: Option<&Bound<'py, PyAny>>,
+    options: &PyOptions,
     torque_b: Option<&Bound<'py, PyAny>>,
     torque_ref: Option<&Bound<'py, PyAny>>,
     torque_fn: Option<Py<PyAny>>,
+    events: Vec<(Py<PyAny>, i8, bool)>,
+) -> PyResult<RunOut<'py>> {
+    let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
+    let opts = options.for_span(t_span)?;
+    let cb = torque_fn.is_some();
+    let torque = torque_model(torque_b, torque_ref, torque_fn)?;
+    let y: [f64; 7] = arr(y0, "y0")?;
+    unit_slot(&y, 0)?;
+    let sys = AttitudeOde { body, torque, stabilization: options.stabilization };
+    run(py, sys, t_span, y, opts, events, cb, |s| s.torque.take_error())
+}
+
+/// Euler's equations with the direction-cosine matrix Ȧ = A·S_ω (state [A row-major (9), ω_b]).
+#[pyfunction]
+#[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
+    events=Vec::new()))]
+#[allow(clippy::too_many_arguments)]
+pub fn propagate_dcm<'py>(
+    py: Python<'py>,
+    inertia: &Bound<'py, PyAny>,
+    y0: &Bound<'py, PyAny>,
+    t_span: (f64, f64),
+    options: &PyOptions,
+    torque_b: Option<&Bound<'py, PyAny>>,
+    torque_ref: Option<&Bound<'py, PyAny>>,
+    torque_fn: Option<Py<PyAny>>,
+    events: Vec<(Py<PyAny>, i8, bool)>,
+) -> PyResult<RunOut<'py>> {
+    let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
+    let opts = options.for_span(t_span)?;
+    let cb = torque_fn.is_some();
+    let torque = torque_model(torque_b, torque_ref, torque_fn)?;
+    let y: [f64; 12] = arr(y0, "y0")?;
+    run(py, DcmOde { body, torque }, t_span, y, opts, events, cb, |s| s.torque.take_error())
+}
+
+/// Euler's equations with 3-2-1 Euler-angle rates (state [yaw, pitch, roll, ω_b]).
+#[pyfunction]
+#[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
+    events=Vec::new()))]
+#[allow(clippy::too_many_arguments)]
+pub fn propagate_euler_angles<'py>(
+    py: Python<'py>,
+    inertia: &Bound<'py, PyAny>,
+    y0: &Bound<'py, PyAny>,
+    t_span: (f64, f64),
+    options: &PyOptions,
+    torque_b: Option<&Bound<'py, PyAny>>,
+    torque_ref: Option<&Bound<'py, PyAny>>,
+    torque_fn: Option<Py<PyAny>>,
+    events: Vec<(Py<PyAny>, i8, bool)>,
+) -> PyResult<RunOut<'py>> {
+    let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
+    let opts = options.for_span(t_span)?;
+    let cb = torque_fn.is_some();
+    let torque = torque_model(torque_b, torque_ref, torque_fn)?;
+    let y: [f64; 6] = arr(y0, "y0")?;
+    run(py, EulerAngleOde { body, torque }, t_span, y, opts, events, cb, |s| s.torque.take_error())
+}
+
+/// The 6-DOF of a constant-mass rigid body in an inertial frame (state [r_i, v_i, q_ib, ω_b]); loads add up.
+#[pyfunction]
+#[pyo3(signature = (mass, inertia, y0, t_span, options, *, mu=None, gravity_i=None, force_b=None, force_i=None,
+    torque_b=None, loads_fn=None, events=Vec::new()))]
+#[allow(clippy::too_many_arguments)]
+pub fn propagate_sixdof<'py>(
+    py: Python<'py>,
     mass: f64,
+    inertia: &Bound<'py, PyAny>,
+    y0: &Bound<'py, PyAny>,
+    t_span: (f64, f64),
+    options: &PyOptions,
     mu: Option<f64>,
     gravity_i: Option<&Bound<'py, PyAny>>,
     force_b: Option<&Bound<'py, PyAny>>,
     force_i: Option<&Bound<'py, PyAny>>,
+    torque_b: Option<&Bound<'py, PyAny>>,
     loads_fn: Option<Py<PyAny>>,
     events: Vec<(Py<PyAny>, i8, bool)>,
 ) -> PyResult<RunOut<'py>> {
     let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
-    let opts = options(method, rtol, atol, dt, max_step, max_steps, t_eval)?;
-    if !stabilization.is_finite() || stabilization < 0.0 {
-        return Err(errors::input("`stabilization` must be a finite gain >= 0 (1/s)"));
-    }
-    let v3 = |o: Option<&Bound<'py, PyAny>>, name: &str| {
-        o.map(|o| arr::<3>(o, name)).transpose().map(|v| v.unwrap_or([0.0; 3]))
+    let opts = options.for_span(t_span)?;
+    let y: [f64; 13] = arr(y0, "y0")?;
+    unit_slot(&y, 6)?;
+    let loads = PyLoads {
+        mu,
+        gravity_i: v3(gravity_i, "gravity_i")?,
+        force_b: v3(force_b, "force_b")?,
+        force_i: v3(force_i, "force_i")?,
+        torque_b: v3(torque_b, "torque_b")?,
+        callable: loads_fn,
+        error: None,
     };
-    let has_torque_fn = torque_fn.is_some();
-    let torque = match torque_fn {
-        Some(f) => PyTorque::Callable { f, error: None },
-        None => PyTorque::Constant { body: v3(torque_b, "torque_b")?, reference: v3(torque_ref, "torque_ref")? },
-    };
-    match system {
-        "quaternion" => {
-            let y: [f64; 7] = arr(y0, "y0")?;
-            let sys = AttitudeOde { body, torque, stabilization };
-            run(py, sys, t_span, y, &opts, events, has_torque_fn, |s| s.torque.take_error())
-        }
-        "dcm" => {
-            let y: [f64; 12] = arr(y0, "y0")?;
-            run(py, DcmOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| s.torque.take_error())
-        }
-        "euler" => {
-            let y: [f64; 6] = arr(y0, "y0")?;
-            run(py, EulerAngleOde { body, torque }, t_span, y, &opts, events, has_torque_fn, |s| s.torque.take_error())
-        }
-        "sixdof" => {
-            let y: [f64; 13] = arr(y0, "y0")?;
-            if has_torque_fn {
-                return Err(errors::input("6-DOF takes torques through `loads`, not `torque`"));
-            }
-            let loads = PyLoads {
-                mu,
-                gravity_i: v3(gravity_i, "gravity_i")?,
-                force_b: v3(force_b, "force_b")?,
-                force_i: v3(force_i, "force_i")?,
-                torque_b: v3(torque_b, "torque_b")?,
-                callable: loads_fn,
-                error: None,
-            };
-            let cb = loads.callable.is_some();
-            let sys = SixDofOde::new(mass, body, loads, stabilization).map_err(dyn_err)?;
-            run(py, sys, t_span, y, &opts, events, cb, |s| s.loads.error.take())
-        }
-        _ => Err(errors::input(format!("unknown system `{system}`; use 'quaternion', 'dcm', 'euler' or 'sixdof'"))),
-    }
+    let cb = loads.callable.is_some();
+    let sys = SixDofOde::new(mass, body, loads, options.stabilization).map_err(dyn_err)?;
+    run(py, sys, t_span, y, opts, events, cb, |s| s.loads.error.take())
 }
 
 fn times(t: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
@@ -472,15 +707,13 @@ pub fn torque_free_jacobi<'py>(
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(mp_primitive, m)?)?;
-    m.add_function(wrap_pyfunction!(mp_new, m)?)?;
-    m.add_function(wrap_pyfunction!(mp_combine, m)?)?;
-    m.add_function(wrap_pyfunction!(mp_subtract, m)?)?;
-    m.add_function(wrap_pyfunction!(mp_placed, m)?)?;
-    m.add_function(wrap_pyfunction!(mp_inertia_about, m)?)?;
-    m.add_function(wrap_pyfunction!(mp_from_elements, m)?)?;
+    m.add_class::<PyMass>()?;
+    m.add_class::<PyOptions>()?;
     m.add_function(wrap_pyfunction!(mp_principal, m)?)?;
-    m.add_function(wrap_pyfunction!(propagate, m)?)?;
+    m.add_function(wrap_pyfunction!(propagate_attitude, m)?)?;
+    m.add_function(wrap_pyfunction!(propagate_dcm, m)?)?;
+    m.add_function(wrap_pyfunction!(propagate_euler_angles, m)?)?;
+    m.add_function(wrap_pyfunction!(propagate_sixdof, m)?)?;
     m.add_function(wrap_pyfunction!(torque_free_axisymmetric, m)?)?;
     m.add_function(wrap_pyfunction!(torque_free_jacobi, m)?)?;
     Ok(())

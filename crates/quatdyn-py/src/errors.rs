@@ -55,6 +55,9 @@ pub fn from_dyn(e: DynError) -> PyErr {
     match e {
         DynError::StepSizeTooSmall(t) | DynError::StateNotFinite(t) => integration(msg, Some(t), None),
         DynError::TooManySteps(n) => integration(msg, None, Some(n)),
+        DynError::TooMuchOutput(_) => integration(msg, None, None),
+        // Ctrl-C inside a long run: Python's own exception, as if the run had been Python code
+        DynError::Interrupted(_) => pyo3::exceptions::PyKeyboardInterrupt::new_err(msg),
         DynError::Model(_) => integration(msg, None, None),
         _ => input(msg),
     }

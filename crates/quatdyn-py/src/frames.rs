@@ -9,7 +9,8 @@ use quatdyn_frames::orbit::{self, Elements};
 use quatdyn_frames::time::{self, Epoch, TimeOffsets};
 use quatdyn_frames::FrameError;
 
-use super::{errors, map_items, ItemReason, Out};
+use crate::errors;
+use crate::ffi::{map_items, ItemReason, Out};
 
 impl ItemReason for FrameError {
     fn message(self, what: &str, i: usize) -> String {

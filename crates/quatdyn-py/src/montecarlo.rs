@@ -1,31 +1,35 @@
 //! Kernels of `quatdyn.montecarlo`: a scenario's parameters by key, the nominal run's impact frame and a chunk of
 //! runs with replaced values in one call without the GIL (a Dask task). Only plain Python values cross: the
-//! scenario as TOML text, keys, flat value lists, so every task argument pickles.
+//! scenario as a `ScenarioCore` (it pickles as its text), keys, flat value lists, so every task argument pickles.
 
+use crate::reentry::PyScenario;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
 use quatdyn_sim::entry::COLUMNS;
 use quatdyn_sim::montecarlo::{envelope_name, figures, run_chunk, ChunkSpec, ImpactFrame, Template, FIGURES};
-use quatdyn_sim::scenario::Scenario;
 use quatdyn_sim::units::{dim_of_si, parse_quantity};
 use quatdyn_sim::SimError;
 
-use super::{errors, guarded};
+use crate::errors;
+use crate::ffi::guarded;
 
 fn err(e: SimError) -> PyErr {
     errors::from_sim(e)
 }
 
-fn template(scenario: &str) -> PyResult<Template> {
-    let s = Scenario::from_toml(scenario).map_err(err)?;
-    Template::new(&s).map_err(err)
+fn template(scenario: &PyScenario) -> Result<Template, SimError> {
+    Template::new(&scenario.inner)
 }
 
 /// (key, SI unit or "", nominal SI value) of every number in the resolved scenario.
 #[pyfunction]
-fn montecarlo_parameters(py: Python<'_>, scenario: &str) -> PyResult<Vec<(String, &'static str, f64)>> {
-    let t = guarded(py, "the scenario parameters", || template(scenario))??;
+fn montecarlo_parameters(
+    py: Python<'_>,
+    scenario: &Bound<'_, PyScenario>,
+) -> PyResult<Vec<(String, &'static str, f64)>> {
+    let sc = scenario.get();
+    let t = guarded(py, "the scenario parameters", || template(sc))?.map_err(err)?;
     Ok(t.parameters().into_iter().map(|p| (p.key, p.unit, p.value)).collect())
 }
 
@@ -51,11 +55,12 @@ fn parse_quantity_si(text: &str, si_unit: &str) -> PyResult<f64> {
 #[pyfunction]
 fn montecarlo_nominal(
     py: Python<'_>,
-    scenario: &str,
+    scenario: &Bound<'_, PyScenario>,
     alpha_altitudes: Vec<f64>,
 ) -> PyResult<(Vec<f64>, [f64; 9], &'static str)> {
+    let sc = scenario.get();
     guarded(py, "the nominal run", || {
-        let case = Scenario::from_toml(scenario)?.to_case(None)?;
+        let case = sc.inner.to_case(None)?;
         let traj = case.run()?;
         let rows = case.table(&traj)?;
         let frame = ImpactFrame::at_end(&case, &rows)?;
@@ -67,12 +72,18 @@ fn montecarlo_nominal(
 
 /// The resolved scenario (SI, every default) with `values` replacing the values of `keys`.
 #[pyfunction]
-fn montecarlo_scenario(py: Python<'_>, scenario: &str, keys: Vec<String>, values: Vec<f64>) -> PyResult<String> {
+fn montecarlo_scenario(
+    py: Python<'_>,
+    scenario: &Bound<'_, PyScenario>,
+    keys: Vec<String>,
+    values: Vec<f64>,
+) -> PyResult<String> {
     if keys.len() != values.len() {
         return Err(errors::input("keys and values differ in length"));
     }
+    let sc = scenario.get();
     guarded(py, "the scenario writer", || {
-        let t = template(scenario)?;
+        let t = template(sc).map_err(err)?;
         let kv: Vec<(String, f64)> = keys.into_iter().zip(values).collect();
         t.with_values(&kv).and_then(|s| s.to_toml(None)).map_err(err)
     })?
@@ -87,7 +98,7 @@ type ChunkOut<'py> = (Bound<'py, PyArray2<f64>>, Vec<(bool, String)>, Vec<Option
 #[pyo3(signature = (scenario, keys, values, frame, alpha_altitudes, keep))]
 fn montecarlo_chunk<'py>(
     py: Python<'py>,
-    scenario: &str,
+    scenario: &Bound<'_, PyScenario>,
     keys: Vec<String>,
     values: Vec<f64>,
     frame: Option<[f64; 9]>,
@@ -104,7 +115,7 @@ fn montecarlo_chunk<'py>(
             n * keys.len()
         )));
     }
-    let t = template(scenario)?;
+    let t = template(scenario.get()).map_err(err)?;
     let spec = ChunkSpec {
         keys: &keys,
         frame: frame.as_ref().map(ImpactFrame::from_array),

@@ -1,6 +1,6 @@
-//! Kernels of `quatdyn.reentry`: scenarios in, the run's table, summary and resolved scenario out. Runs release
-//! the GIL; a progress callback re-takes it briefly (and lets Ctrl-C through). Errors are ValueErrors whose
-//! message names the scenario key; a panic becomes a ValueError too.
+//! Kernels of `quatdyn.reentry`: a scenario parsed once (`ScenarioCore`), the run's table, summary and resolved
+//! scenario out. Runs release the GIL; a progress callback re-takes it briefly (and lets Ctrl-C through). Errors
+//! are `ScenarioError`s naming the scenario key; a caught panic is an `InternalError`.
 
 use std::sync::Mutex;
 
@@ -16,7 +16,8 @@ use quatdyn_sim::summary::{derivatives, Summary};
 use quatdyn_sim::vehicle::{principal_axis_tilt, PRESETS};
 use quatdyn_sim::SimError;
 
-use super::{errors, guarded, map_items, ItemReason, Out};
+use crate::errors;
+use crate::ffi::{guarded, map_items, ItemReason, Out};
 
 impl ItemReason for SimError {
     fn message(self, what: &str, i: usize) -> String {
@@ -54,136 +55,141 @@ fn reentry_columns() -> Vec<(&'static str, &'static str, &'static str)> {
     COLUMNS.to_vec()
 }
 
-/// Validates a scenario; raises ValueError naming the key.
-#[pyfunction]
-fn reentry_check(scenario: &str) -> PyResult<()> {
-    parse(scenario).map(|_| ())
-}
-
-/// The scenario with every default written out and the vehicle (or preset `case`) expanded, in SI.
-#[pyfunction]
-#[pyo3(signature = (scenario, case=None))]
-fn reentry_resolved(scenario: &str, case: Option<&str>) -> PyResult<String> {
-    let s = parse(scenario)?;
-    caught("the scenario writer", || s.to_toml(case))
-}
-
-/// Facts of a scenario the front end needs: vehicle name, entry and stop altitudes (m), output formats.
-#[pyfunction]
-#[pyo3(signature = (scenario, case=None))]
-fn reentry_info<'py>(py: Python<'py>, scenario: &str, case: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
-    let s = parse(scenario)?;
-    let spec = caught("the scenario", || s.vehicle_spec(case))?;
-    let d = PyDict::new(py);
-    d.set_item("name", spec.name)?;
-    d.set_item("entry_altitude", s.entry.altitude.0)?;
-    d.set_item("stop_altitude", s.stop.altitude.0)?;
-    d.set_item("formats", s.output.formats.clone())?;
-    Ok(d)
-}
-
-/// Mass properties, geometry and hypersonic derivatives of the scenario's vehicle (or of preset `case`).
-#[pyfunction]
-#[pyo3(signature = (scenario, case=None, mach=20.0))]
-fn reentry_vehicle<'py>(
-    py: Python<'py>,
-    scenario: &str,
-    case: Option<&str>,
-    mach: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let s = parse(scenario)?;
-    let c = caught("the vehicle builder", || s.to_case(case))?;
-    let v = &c.vehicle;
-    let m = &v.mass;
-    let pa = m.principal_axes();
-    let g = v.spec.shape;
-    let d = PyDict::new(py);
-    d.set_item("name", &v.spec.name)?;
-    d.set_item("mass", m.mass())?;
-    d.set_item("cg_b", m.cg_b().to_vec())?;
-    d.set_item("inertia_cg_b", m.inertia_cg_b().iter().map(|r| r.to_vec()).collect::<Vec<_>>())?;
-    d.set_item("principal_moments", pa.moments.to_vec())?;
-    d.set_item("q_bp", pa.q_bp.to_array().to_vec())?;
-    d.set_item("principal_axis_tilt", principal_axis_tilt(m))?;
-    d.set_item("half_angle", g.half_angle)?;
-    d.set_item("base_radius", g.base_radius)?;
-    d.set_item("nose_radius", g.nose_radius)?;
-    d.set_item("length", g.length())?;
-    d.set_item("reference_area", g.reference_area())?;
-    d.set_item("reference_length", g.reference_length())?;
-    let parts = PyList::empty(py);
-    for (name, p) in &v.parts {
-        parts.append((name, p.mass(), p.cg_b().to_vec()))?;
-    }
-    d.set_item("parts", parts)?;
-    if !(mach.is_finite() && mach > 0.0) {
-        return Err(errors::input("mach must be positive"));
-    }
-    if let quatdyn_sim::aero::Aerodynamics::Newtonian(n) = &c.aero {
-        let dv = derivatives(n, &m.cg_b(), m.mass(), mach);
-        let dd = PyDict::new(py);
-        dd.set_item("mach", dv.mach)?;
-        dd.set_item("c_a0", dv.c_a0)?;
-        dd.set_item("c_n_alpha", dv.c_n_alpha)?;
-        dd.set_item("c_m_alpha", dv.c_m_alpha)?;
-        dd.set_item("c_mq", dv.c_mq)?;
-        dd.set_item("static_margin", dv.static_margin)?;
-        dd.set_item("ballistic_coefficient", dv.ballistic_coefficient)?;
-        dd.set_item("trim_angle", dv.trim_angle)?;
-        d.set_item("derivatives", dd)?;
-    }
-    Ok(d)
-}
-
 type RunOut<'py> = (Bound<'py, PyArray2<f64>>, Vec<(String, f64, &'static str)>, String, &'static str);
 
-/// Runs one entry: (table (n, len(columns)), summary rows (key, value, unit), resolved scenario, stop reason).
-/// `progress(t, altitude)` is called about every 0.5 % of the descent; returning False cancels the run.
-#[pyfunction]
-#[pyo3(signature = (scenario, case=None, progress=None))]
-fn reentry_run<'py>(
-    py: Python<'py>,
-    scenario: &str,
-    case: Option<&str>,
-    progress: Option<Py<PyAny>>,
-) -> PyResult<RunOut<'py>> {
-    let s = parse(scenario)?;
-    let c = caught("the scenario", || s.to_case(case))?;
-    let resolved = caught("the scenario writer", || s.to_toml(case))?;
-    let py_error: Mutex<Option<PyErr>> = Mutex::new(None);
-    let result = guarded(py, "the re-entry run", || {
-        let mut report = |t: f64, h: f64| -> bool {
-            Python::attach(|py| {
-                let r = py.check_signals().and_then(|_| match &progress {
-                    // None or any non-bool continues; an explicit False cancels
-                    Some(f) => {
-                        f.bind(py).call1((t, h)).map(|v| v.cast::<PyBool>().map(|b| b.is_true()).unwrap_or(true))
-                    }
-                    None => Ok(true),
-                });
-                match r {
-                    Ok(go) => go,
-                    Err(e) => {
-                        *py_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
-                        false
-                    }
-                }
-            })
-        };
-        let traj = c.run_with_progress(&mut report)?;
-        let rows = c.table(&traj)?;
-        let summary = Summary::new(&c, &traj, &rows);
-        Ok::<_, SimError>((rows, summary, traj.stopped_by.as_str()))
-    });
-    // an exception raised by the progress callback is the real cause of a cancelled run
-    if let Some(e) = py_error.lock().unwrap_or_else(|p| p.into_inner()).take() {
-        return Err(e);
+/// A scenario parsed and validated once, held in Rust; the Python `quatdyn.reentry.Scenario` wraps it. It
+/// pickles as its TOML text (parsed again on unpickling), so it travels to Dask workers.
+#[pyclass(name = "ScenarioCore", module = "quatdyn._quatdyn", frozen)]
+pub struct PyScenario {
+    text: String,
+    pub inner: Scenario,
+}
+
+#[pymethods]
+impl PyScenario {
+    /// Parses and validates `text`; raises `ScenarioError` naming the key.
+    #[new]
+    fn py_new(text: &str) -> PyResult<Self> {
+        Ok(PyScenario { text: text.to_owned(), inner: parse(text)? })
     }
-    let (rows, summary, stopped) = result?.map_err(err)?;
-    let n = rows.len();
-    let flat: Vec<f64> = rows.into_iter().flatten().collect();
-    let arr = Array2::from_shape_vec((n, COLUMNS.len()), flat).map_err(|_| internal("the run table"))?;
-    Ok((arr.into_pyarray(py), summary.items(), resolved, stopped))
+
+    /// The TOML text it was parsed from.
+    #[getter]
+    fn text(&self) -> &str {
+        &self.text
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((slf.get_type().into_any(), (slf.get().text.clone(),)))
+    }
+
+    /// The scenario with every default written out and the vehicle (or preset `case`) expanded, in SI.
+    #[pyo3(signature = (case=None))]
+    fn resolved(&self, case: Option<&str>) -> PyResult<String> {
+        caught("the scenario writer", || self.inner.to_toml(case))
+    }
+
+    /// Facts of a scenario the front end needs: vehicle name, entry and stop altitudes (m), output formats.
+    #[pyo3(signature = (case=None))]
+    fn info<'py>(&self, py: Python<'py>, case: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
+        let s = &self.inner;
+        let spec = caught("the scenario", || s.vehicle_spec(case))?;
+        let d = PyDict::new(py);
+        d.set_item("name", spec.name)?;
+        d.set_item("entry_altitude", s.entry.altitude.0)?;
+        d.set_item("stop_altitude", s.stop.altitude.0)?;
+        d.set_item("formats", s.output.formats.clone())?;
+        Ok(d)
+    }
+
+    /// Mass properties, geometry and hypersonic derivatives of the scenario's vehicle (or of preset `case`).
+    #[pyo3(signature = (case=None, mach=20.0))]
+    fn vehicle<'py>(&self, py: Python<'py>, case: Option<&str>, mach: f64) -> PyResult<Bound<'py, PyDict>> {
+        let c = caught("the vehicle builder", || self.inner.to_case(case))?;
+        let v = &c.vehicle;
+        let m = &v.mass;
+        let pa = m.principal_axes();
+        let g = v.spec.shape;
+        let d = PyDict::new(py);
+        d.set_item("name", &v.spec.name)?;
+        d.set_item("mass", m.mass())?;
+        d.set_item("cg_b", m.cg_b().to_vec())?;
+        d.set_item("inertia_cg_b", m.inertia_cg_b().iter().map(|r| r.to_vec()).collect::<Vec<_>>())?;
+        d.set_item("principal_moments", pa.moments.to_vec())?;
+        d.set_item("q_bp", pa.q_bp.to_array().to_vec())?;
+        d.set_item("principal_axis_tilt", principal_axis_tilt(m))?;
+        d.set_item("half_angle", g.half_angle)?;
+        d.set_item("base_radius", g.base_radius)?;
+        d.set_item("nose_radius", g.nose_radius)?;
+        d.set_item("length", g.length())?;
+        d.set_item("reference_area", g.reference_area())?;
+        d.set_item("reference_length", g.reference_length())?;
+        let parts = PyList::empty(py);
+        for (name, p) in &v.parts {
+            parts.append((name, p.mass(), p.cg_b().to_vec()))?;
+        }
+        d.set_item("parts", parts)?;
+        if !(mach.is_finite() && mach > 0.0) {
+            return Err(errors::input("mach must be positive"));
+        }
+        if let quatdyn_sim::aero::Aerodynamics::Newtonian(n) = &c.aero {
+            let dv = derivatives(n, &m.cg_b(), m.mass(), mach);
+            let dd = PyDict::new(py);
+            dd.set_item("mach", dv.mach)?;
+            dd.set_item("c_a0", dv.c_a0)?;
+            dd.set_item("c_n_alpha", dv.c_n_alpha)?;
+            dd.set_item("c_m_alpha", dv.c_m_alpha)?;
+            dd.set_item("c_mq", dv.c_mq)?;
+            dd.set_item("static_margin", dv.static_margin)?;
+            dd.set_item("ballistic_coefficient", dv.ballistic_coefficient)?;
+            dd.set_item("trim_angle", dv.trim_angle)?;
+            d.set_item("derivatives", dd)?;
+        }
+        Ok(d)
+    }
+
+    /// Runs one entry: (table (n, len(columns)), summary rows (key, value, unit), resolved scenario, stop reason).
+    /// `progress(t, altitude)` is called about every 0.5 % of the descent; returning False cancels the run.
+    #[pyo3(signature = (case=None, progress=None))]
+    fn run<'py>(&self, py: Python<'py>, case: Option<&str>, progress: Option<Py<PyAny>>) -> PyResult<RunOut<'py>> {
+        let s = &self.inner;
+        let c = caught("the scenario", || s.to_case(case))?;
+        let resolved = caught("the scenario writer", || s.to_toml(case))?;
+        let py_error: Mutex<Option<PyErr>> = Mutex::new(None);
+        let result = guarded(py, "the re-entry run", || {
+            let mut report = |t: f64, h: f64| -> bool {
+                Python::attach(|py| {
+                    let r = py.check_signals().and_then(|_| match &progress {
+                        // None or any non-bool continues; an explicit False cancels
+                        Some(f) => {
+                            f.bind(py).call1((t, h)).map(|v| v.cast::<PyBool>().map(|b| b.is_true()).unwrap_or(true))
+                        }
+                        None => Ok(true),
+                    });
+                    match r {
+                        Ok(go) => go,
+                        Err(e) => {
+                            *py_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+                            false
+                        }
+                    }
+                })
+            };
+            let traj = c.run_with_progress(&mut report)?;
+            let rows = c.table(&traj)?;
+            let summary = Summary::new(&c, &traj, &rows);
+            Ok::<_, SimError>((rows, summary, traj.stopped_by.as_str()))
+        });
+        // an exception raised by the progress callback is the real cause of a cancelled run
+        if let Some(e) = py_error.lock().unwrap_or_else(|p| p.into_inner()).take() {
+            return Err(e);
+        }
+        let (rows, summary, stopped) = result?.map_err(err)?;
+        let n = rows.len();
+        let flat: Vec<f64> = rows.into_iter().flatten().collect();
+        let arr = Array2::from_shape_vec((n, COLUMNS.len()), flat).map_err(|_| internal("the run table"))?;
+        Ok((arr.into_pyarray(py), summary.items(), resolved, stopped))
+    }
 }
 
 /// USSA76 at geometric altitudes (m), scaled: (..., 4) = [density, pressure, temperature, speed of sound].
@@ -234,11 +240,7 @@ fn newtonian_static<'py>(
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(reentry_presets, m)?)?;
     m.add_function(wrap_pyfunction!(reentry_columns, m)?)?;
-    m.add_function(wrap_pyfunction!(reentry_check, m)?)?;
-    m.add_function(wrap_pyfunction!(reentry_resolved, m)?)?;
-    m.add_function(wrap_pyfunction!(reentry_info, m)?)?;
-    m.add_function(wrap_pyfunction!(reentry_vehicle, m)?)?;
-    m.add_function(wrap_pyfunction!(reentry_run, m)?)?;
+    m.add_class::<PyScenario>()?;
     m.add_function(wrap_pyfunction!(ussa76_state, m)?)?;
     m.add_function(wrap_pyfunction!(newtonian_static, m)?)?;
     Ok(())

@@ -7,7 +7,8 @@ use pyo3::prelude::*;
 use quatdyn_est::filter::{KalmanFilter, Method};
 use quatdyn_est::{batch, consistency, models, radar, EstError};
 
-use super::{errors, ro, to_py, Out};
+use crate::errors;
+use crate::ffi::{ro, to_py, Out};
 
 fn est_err(e: EstError) -> PyErr {
     errors::input(e.to_string())

@@ -407,6 +407,7 @@ impl EntryCase {
             max_step: i.max_step,
             max_steps: MAX_STEPS,
             t_eval,
+            ..Options::default()
         };
         let stop_alt = self.stop.altitude;
         let h0 = self.entry.altitude;

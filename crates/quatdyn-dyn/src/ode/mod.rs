@@ -41,6 +41,9 @@ pub enum Method {
 }
 
 impl Method {
+    /// The default method's name ([`Options::default`]).
+    pub const DEFAULT_NAME: &'static str = "dop853";
+
     pub fn parse(name: &str) -> Option<Self> {
         match name.to_ascii_lowercase().as_str() {
             "rk4" => Some(Method::Rk4),
@@ -67,7 +70,16 @@ pub struct Options {
     pub max_steps: usize,
     /// Output times (sorted, inside the span); `None` outputs every step.
     pub t_eval: Option<Vec<f64>>,
+    /// Most output samples kept: a run that would store more stops with [`DynError::TooMuchOutput`] instead of
+    /// exhausting memory (rtol 1e-20 asked for 5.3 GB of steps).
+    pub max_output: usize,
+    /// Asked every [`INTERRUPT_EVERY`] steps whether to stop (a front end's Ctrl-C); `true` ends the run with
+    /// [`DynError::Interrupted`].
+    pub interrupt: Option<fn() -> bool>,
 }
+
+/// Steps between two calls of [`Options::interrupt`].
+pub const INTERRUPT_EVERY: usize = 4096;
 
 impl Default for Options {
     fn default() -> Self {
@@ -79,6 +91,8 @@ impl Default for Options {
             max_step: f64::INFINITY,
             max_steps: 50_000_000,
             t_eval: None,
+            max_output: 20_000_000,
+            interrupt: None,
         }
     }
 }
@@ -528,6 +542,14 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
     loop {
         if sol.n_steps >= o.max_steps {
             return Err(DynError::TooManySteps(o.max_steps));
+        }
+        if sol.t.len() > o.max_output {
+            return Err(DynError::TooMuchOutput(o.max_output));
+        }
+        if let Some(stop) = o.interrupt {
+            if sol.n_steps % INTERRUPT_EVERY == INTERRUPT_EVERY - 1 && stop() {
+                return Err(DynError::Interrupted(t));
+            }
         }
         // fixed steps land exactly on t0 + k·dt, the last one shortened to end at t_end
         let (h_try, t_new_exact) = if fixed {

@@ -1,0 +1,283 @@
+//! The FFI machinery every kernel shares: numpy arrays in (`ro`, `slice`) and out (`run`, `to_py`), the GIL
+//! released for more than a few items, rayon above `PAR_MIN` items, per-item errors carrying their index, and
+//! `catch_unwind` so that a panic arrives as `quatdyn.InternalError` instead of crossing into Python.
+
+use numpy::ndarray::IxDyn;
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::IntoPyDict;
+use quatdyn_rot::RotError;
+use rayon::prelude::*;
+
+use crate::errors;
+
+pub const PAR_MIN: usize = 100_000;
+
+pub type Arr<'py> = PyReadonlyArrayDyn<'py, f64>;
+pub type Out<'py> = Bound<'py, PyArrayDyn<f64>>;
+
+/// A failed item: its index and why.
+pub struct ItemError<E = RotError>(pub usize, pub E);
+
+/// How a kernel's per-item error reads as a Python exception message.
+pub trait ItemReason: Send {
+    fn message(self, what: &str, i: usize) -> String;
+}
+
+impl ItemReason for RotError {
+    fn message(self, what: &str, i: usize) -> String {
+        match self {
+            RotError::ZeroNorm => format!("Found zero norm quaternions in `{what}` (first at index {i})."),
+            RotError::NonFinite => format!("`{what}` contains NaN or infinity (first at index {i})."),
+            RotError::Reflection => {
+                format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}.")
+            }
+            other => format!("`{what}` item {i}: {other}"),
+        }
+    }
+}
+
+pub fn slice<'a>(a: &'a Arr<'_>, name: &str, tail: &[usize]) -> PyResult<&'a [f64]> {
+    let shape = a.shape();
+    if shape.len() < tail.len().max(1) || shape[shape.len() - tail.len()..] != *tail {
+        let want: Vec<String> = tail.iter().map(|d| d.to_string()).collect();
+        let got: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
+        let got = if got.len() == 1 { format!("({},)", got[0]) } else { format!("({})", got.join(", ")) };
+        return Err(errors::input(format!("Expected `{name}` to have shape (..., {}), got {got}.", want.join(", "))));
+    }
+    if !a.is_aligned() {
+        return Err(errors::input(format!("`{name}` is not aligned")));
+    }
+    a.as_slice().map_err(|_| errors::input(format!("`{name}` must be C-contiguous")))
+}
+
+static NP_ARRAY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+static NP_ASCONTIGUOUS: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+
+pub fn numpy_fn<'py>(py: Python<'py>, cell: &'static PyOnceLock<Py<PyAny>>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+    Ok(cell.get_or_try_init(py, || py.import("numpy")?.getattr(name).map(Bound::unbind))?.bind(py).clone())
+}
+
+/// `obj` as a C-contiguous, aligned float64 array: the object itself when it already is one (no copy), else
+/// numpy's conversion — other dtypes, lists, Fortran order, strided views and misaligned buffers (arrays
+/// unpickled on Dask workers, where rust-numpy's as_array would panic) are copied, so kernels read a plain
+/// aligned slice.
+pub fn ro<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Arr<'py>> {
+    let py = obj.py();
+    let arr: Bound<'py, PyArrayDyn<f64>> = match obj.cast::<PyArrayDyn<f64>>() {
+        Ok(a) if a.is_c_contiguous() && a.is_aligned() => a.clone(),
+        Ok(_) => {
+            let kw = [("dtype", "float64"), ("order", "C")].into_py_dict(py)?;
+            kw.set_item("copy", true)?;
+            numpy_fn(py, &NP_ARRAY, "array")?.call((obj,), Some(&kw))?.cast_into()?
+        }
+        Err(_) => numpy_fn(py, &NP_ASCONTIGUOUS, "ascontiguousarray")?.call1((obj, "float64"))?.cast_into()?,
+    };
+    arr.try_readonly().map_err(|e| errors::input(format!("array is not readable: {e}")))
+}
+
+/// Fills a new numpy array of `shape` (n·O elements) with `f(i)` for i in 0..n, without the GIL, in parallel for
+/// large n. The output is numpy's allocation (with its huge-page hint), not a Rust Vec: for outputs above
+/// glibc's 32 MiB mmap threshold, page faults on fresh 4 KiB pages otherwise cost more than the arithmetic.
+/// A failing item is reported by the lowest index that failed, also when the batch ran in parallel.
+#[inline(always)]
+pub fn run<'py, const O: usize, E, F>(
+    py: Python<'py>,
+    shape: &[usize],
+    n: usize,
+    what: &str,
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    E: ItemReason,
+    F: Fn(usize) -> Result<[f64; O], ItemError<E>> + Sync + Send,
+{
+    let arr = PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false);
+    {
+        let mut rw = arr.readwrite();
+        let out = rw.as_slice_mut().map_err(|_| errors::internal("internal: output not contiguous"))?;
+        if out.len() != n * O {
+            return Err(errors::internal(format!("internal: output shape {shape:?} for {n} items")));
+        }
+        // a bug must surface as a ValueError, not as pyo3's PanicException (a BaseException that kills Dask tasks)
+        let mut work = || {
+            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                if n >= PAR_MIN {
+                    // every chunk reports its first failure; chunks are in index order
+                    let per_chunk: Vec<Result<(), ItemError<E>>> =
+                        out.par_chunks_mut(O * CHUNK).enumerate().map(|(c, ch)| fill(c * CHUNK, ch, &f)).collect();
+                    per_chunk.into_iter().find(Result::is_err).unwrap_or(Ok(()))
+                } else {
+                    fill(0, out, &f)
+                }
+            }))
+        };
+        // releasing and re-taking the GIL costs more than a few items of work
+        let res = if n >= DETACH_MIN { py.detach(work) } else { work() };
+        match res {
+            Err(_) => {
+                return Err(errors::internal(format!("internal error in the kernel for `{what}` (please report)")))
+            }
+            Ok(Err(ItemError(i, e))) => return Err(errors::input(e.message(what, i))),
+            Ok(Ok(())) => {}
+        }
+    }
+    Ok(arr)
+}
+
+/// Batches smaller than this keep the GIL (a release/re-acquire pair costs ~0.1 µs).
+const DETACH_MIN: usize = 256;
+
+/// Items per parallel task.
+const CHUNK: usize = 8192;
+
+/// The per-item loop, inlined into each kernel so the item function inlines into it (a call per item costs
+/// more than the quaternion arithmetic).
+#[inline(always)]
+pub fn fill<const O: usize, E, F>(start: usize, chunk: &mut [f64], f: &F) -> Result<(), ItemError<E>>
+where
+    F: Fn(usize) -> Result<[f64; O], ItemError<E>>,
+{
+    for (k, o) in chunk.chunks_exact_mut(O).enumerate() {
+        o.copy_from_slice(&f(start + k)?);
+    }
+    Ok(())
+}
+
+/// Runs `f` without the GIL; a panic becomes an `InternalError` instead of crossing into Python.
+pub fn guarded<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, what: &str, f: F) -> PyResult<T> {
+    py.detach(|| std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)))
+        .map_err(|_| errors::internal(format!("internal error in the kernel for `{what}` (please report)")))
+}
+
+pub fn to_py<'py>(py: Python<'py>, v: Vec<f64>, shape: &[usize]) -> PyResult<Out<'py>> {
+    PyArray1::from_vec(py, v).reshape(shape)
+}
+
+#[inline(always)]
+pub fn rd<const K: usize>(s: &[f64], i: usize) -> [f64; K] {
+    let mut o = [0.0; K];
+    o.copy_from_slice(&s[i * K..i * K + K]);
+    o
+}
+
+/// Index into an operand that is either one item (broadcast) or n items.
+#[inline(always)]
+pub fn bi(len: usize, i: usize) -> usize {
+    if len == 1 {
+        0
+    } else {
+        i
+    }
+}
+
+/// The item count of a kernel pairing n_a with n_b items (equal counts, or one side a single item).
+pub fn paired(na: usize, nb: usize, what_a: &str, what_b: &str) -> PyResult<usize> {
+    match (na, nb) {
+        _ if na == nb => Ok(na),
+        (1, _) => Ok(nb),
+        (_, 1) => Ok(na),
+        _ => Err(errors::input(format!("Cannot broadcast {na} {what_a} to {nb} {what_b}."))),
+    }
+}
+
+/// Leading shape of a kernel result pairing n_a items of shape `a` (last axis included) with n_b of `b`, where
+/// one side is a single item or both have equal shapes: numpy's broadcast for those cases.
+pub fn broadcast_lead(a: &[usize], b: &[usize], na: usize, nb: usize) -> Vec<usize> {
+    let (la, lb) = (&a[..a.len() - 1], &b[..b.len() - 1]);
+    if na == nb {
+        if lb.len() > la.len() {
+            lb.to_vec()
+        } else {
+            la.to_vec()
+        }
+    } else if na == 1 {
+        lb.to_vec()
+    } else {
+        la.to_vec()
+    }
+}
+
+pub fn shape_of(a: &Arr<'_>) -> Vec<usize> {
+    a.shape().to_vec()
+}
+
+pub fn with_last(shape: &[usize], drop: usize, add: &[usize]) -> Vec<usize> {
+    let mut s = shape[..shape.len() - drop].to_vec();
+    s.extend_from_slice(add);
+    s
+}
+
+/// The shape of every single-input kernel: each item of `obj` (trailing dims `tail`, K numbers) maps to O numbers
+/// with trailing dims `out_tail`; an item's error carries its index.
+#[inline(always)]
+pub fn map1<'py, const K: usize, const O: usize, F>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    tail: &[usize],
+    out_tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    F: Fn([f64; K]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    map_items(py, obj, name, tail, out_tail, f)
+}
+
+/// [`map1`] for any per-item error type (the frames kernels use theirs).
+#[inline(always)]
+pub fn map_items<'py, const K: usize, const O: usize, E, F>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    tail: &[usize],
+    out_tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    E: ItemReason,
+    F: Fn([f64; K]) -> Result<[f64; O], E> + Sync + Send,
+{
+    let arr = ro(obj)?;
+    let s = slice(&arr, name, tail)?;
+    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
+    run::<O, E, _>(
+        py,
+        &shape,
+        s.len() / K,
+        name,
+        #[inline(always)]
+        |i| f(rd::<K>(s, i)).map_err(|e| ItemError(i, e)),
+    )
+}
+
+/// The shape of every paired kernel: item i of `a` (KA numbers) with item i of `b` (KB numbers), where either
+/// operand may hold a single item that pairs with all; the result has numpy's broadcast leading shape.
+#[inline(always)]
+pub fn map2<'py, const KA: usize, const KB: usize, const O: usize, F>(
+    py: Python<'py>,
+    (a, b): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
+    names: [&str; 2],
+    items: [&str; 2],
+    out_tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    F: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    let (aa, bb) = (ro(a)?, ro(b)?);
+    let (sa, sb) = (slice(&aa, names[0], &[KA])?, slice(&bb, names[1], &[KB])?);
+    let (na, nb) = (sa.len() / KA, sb.len() / KB);
+    let n = paired(na, nb, items[0], items[1])?;
+    let shape = with_last(&broadcast_lead(&shape_of(&aa), &shape_of(&bb), na, nb), 0, out_tail);
+    run::<O, RotError, _>(
+        py,
+        &shape,
+        n,
+        names[1],
+        #[inline(always)]
+        |i| f(rd::<KA>(sa, bi(na, i)), rd::<KB>(sb, bi(nb, i))).map_err(|e| ItemError(i, e)),
+    )
+}
