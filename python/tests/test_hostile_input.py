@@ -199,3 +199,12 @@ def test_a_wrong_length_measurement_is_named_as_such() -> None:
     kf = tracking.KalmanFilter(np.zeros(2), np.eye(2))
     with pytest.raises(quatdyn.InputError, match="z has 3 elements but H has 2 rows"):
         kf.update(np.zeros(3), np.eye(2), np.eye(2))
+
+
+def test_the_summary_does_not_depend_on_the_output_interval() -> None:
+    # (11) at interval = "1 s" the α envelope at 30 km was 1.09° against 1.38° at 2 ms: figures now come from
+    # the integrator's steps
+    coarse = rt.run(FAST.replace('"0.05 s"', '"1 s"'), case="warhead")
+    fine = rt.run(FAST, case="warhead")
+    assert len(coarse["t"]) < len(fine["t"]) / 10
+    assert coarse.summary == fine.summary

@@ -148,7 +148,9 @@ def test_run_summary_and_columns(warhead: rt.EntryResult) -> None:
     assert np.max(np.abs(np.linalg.norm(q, axis=1) - 1)) < 1e-6
     assert np.allclose(np.linalg.norm(q, axis=1) - 1, r["qnorm_error"], atol=1e-15)
     i = int(np.argmax(r["axial_load"]))
-    assert math.isclose(r.summary["peak_axial_load"], r["axial_load"][i])
+    # the summary's peak is the largest over the integrator's steps, the column's over 2 ms output samples of its
+    # dense output: the two agree to the sampling of either (here 2.5e-7 relative)
+    assert math.isclose(r.summary["peak_axial_load"], r["axial_load"][i], rel_tol=1e-6)
     assert math.isclose(r.summary["flight_time"], r["t"][-1])
     assert r.summary_units["peak_axial_load"] == "g" and r.units["altitude"] == "m"
     assert np.all(np.diff(r["t"]) > 0)

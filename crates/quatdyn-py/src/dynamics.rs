@@ -337,6 +337,7 @@ impl PyOptions {
             max_steps: count(max_steps, "max_steps", Options::default().max_steps)?,
             t_eval,
             max_output: count(max_output, "max_output", Options::default().max_output)?,
+            record_steps: false,
             interrupt: Some(ctrl_c_pending),
         };
         Ok(PyOptions { opts, method_name: name.to_ascii_lowercase(), stabilization })

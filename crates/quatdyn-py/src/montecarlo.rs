@@ -62,9 +62,9 @@ fn montecarlo_nominal(
     guarded(py, "the nominal run", || {
         let case = sc.inner.to_case(None)?;
         let traj = case.run()?;
-        let rows = case.table(&traj)?;
-        let frame = ImpactFrame::at_end(&case, &rows)?;
-        let f = figures(&case, &traj, &rows, Some(&frame), &alpha_altitudes);
+        let steps = case.step_table(&traj)?;
+        let frame = ImpactFrame::at_end(&case, &steps)?;
+        let f = figures(&case, &traj, &steps, Some(&frame), &alpha_altitudes);
         Ok::<_, SimError>((f, frame.to_array(), traj.stopped_by.as_str()))
     })?
     .map_err(err)
@@ -135,7 +135,7 @@ fn montecarlo_chunk<'py>(
         hist.push(match o.history {
             Some(rows) => {
                 let k = rows.len();
-                let a = Array2::from_shape_vec((k, COLUMNS.len()), rows.into_iter().flatten().collect())
+                let a = Array2::from_shape_vec((k, COLUMNS.len()), rows.iter().flat_map(|r| r.to_array()).collect())
                     .map_err(|_| errors::internal("internal error: history table"))?;
                 Some(a.into_pyarray(py))
             }

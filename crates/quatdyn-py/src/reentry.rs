@@ -177,7 +177,7 @@ impl PyScenario {
             };
             let traj = c.run_with_progress(&mut report)?;
             let rows = c.table(&traj)?;
-            let summary = Summary::new(&c, &traj, &rows);
+            let summary = Summary::new(&c, &traj, &c.step_table(&traj)?);
             Ok::<_, SimError>((rows, summary, traj.stopped_by.as_str()))
         });
         // an exception raised by the progress callback is the real cause of a cancelled run
@@ -186,7 +186,7 @@ impl PyScenario {
         }
         let (rows, summary, stopped) = result?.map_err(err)?;
         let n = rows.len();
-        let flat: Vec<f64> = rows.into_iter().flatten().collect();
+        let flat: Vec<f64> = rows.iter().flat_map(|r| r.to_array()).collect();
         let arr = Array2::from_shape_vec((n, COLUMNS.len()), flat).map_err(|_| internal("the run table"))?;
         Ok((arr.into_pyarray(py), summary.items(), resolved, stopped))
     }

@@ -13,7 +13,7 @@ fn main() {
         let traj = case.run().unwrap();
         let dt = t0.elapsed();
         let rows = case.table(&traj).unwrap();
-        let s = Summary::new(&case, &traj, &rows);
+        let s = Summary::new(&case, &traj, &case.step_table(&traj).unwrap());
         println!(
             "{name}: {:.1} ms, {} steps ({} rejected), {} samples",
             dt.as_secs_f64() * 1e3,

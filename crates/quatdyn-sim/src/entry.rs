@@ -407,6 +407,7 @@ impl EntryCase {
             max_step: i.max_step,
             max_steps: MAX_STEPS,
             t_eval,
+            record_steps: true,
             ..Options::default()
         };
         let stop_alt = self.stop.altitude;
@@ -463,7 +464,16 @@ impl EntryCase {
                 y.push(hit.y);
             }
         }
-        Ok(Trajectory { t, y, stopped_by, n_steps: sol.n_steps, n_rejected: sol.n_rejected, n_rhs: sol.n_rhs })
+        Ok(Trajectory {
+            t,
+            y,
+            step_t: sol.step_t,
+            step_y: sol.step_y,
+            stopped_by,
+            n_steps: sol.n_steps,
+            n_rejected: sol.n_rejected,
+            n_rhs: sol.n_rhs,
+        })
     }
 }
 
@@ -515,62 +525,33 @@ impl StopReason {
 /// The integrated states and work counters of a run.
 #[derive(Clone, Debug)]
 pub struct Trajectory {
+    /// Output samples (the scenario's output interval, or every step), ending at the stop point.
     pub t: Vec<f64>,
     pub y: Vec<[f64; 13]>,
+    /// Every integrator step, ending at the stop point.
+    pub step_t: Vec<f64>,
+    pub step_y: Vec<[f64; 13]>,
     pub stopped_by: StopReason,
     pub n_steps: usize,
     pub n_rejected: usize,
     pub n_rhs: usize,
 }
 
-/// Output columns: name, unit, meaning. The quaternion is scalar-first Hamilton q_ib (body → inertial); the
-/// Euler angles are the aerospace yaw-pitch-roll (intrinsic z-y'-x'') of body relative to local NED.
-pub const COLUMNS: [(&str, &str, &str); 40] = [
-    ("t", "s", "time since entry"),
-    ("altitude", "m", "geodetic height of the CG above WGS-84 (flat Earth: height above the plane)"),
-    ("latitude", "deg", "geodetic latitude of the CG (flat Earth: of the entry point)"),
-    ("longitude", "deg", "longitude of the CG (flat Earth: of the entry point)"),
-    ("speed", "m/s", "CG speed relative to the atmosphere"),
-    ("speed_inertial", "m/s", "CG speed in the inertial frame i"),
-    ("flight_path_angle", "deg", "air-relative flight-path angle above the local horizontal"),
-    ("heading", "deg", "air-relative heading from north toward east"),
-    ("mach", "1", "Mach number"),
-    ("dynamic_pressure", "Pa", "q = rho V^2 / 2"),
-    ("density", "kg/m^3", "air density"),
-    ("alpha_total", "deg", "total angle of attack between x_b and the air-relative velocity"),
-    ("alpha_plane", "deg", "wind-plane angle about x_b from +z_b toward +y_b"),
-    ("p", "rad/s", "body rate about x_b (spin) relative to i"),
-    ("q", "rad/s", "body rate about y_b relative to i"),
-    ("r", "rad/s", "body rate about z_b relative to i"),
-    ("axial_load", "g", "aerodynamic force along -x_b over m g0 (deceleration positive)"),
-    ("normal_load", "g", "aerodynamic force normal to x_b over m g0"),
-    ("c_a", "1", "axial force coefficient, -F_x/(q S)"),
-    ("c_n", "1", "normal force coefficient, |F_yz|/(q S)"),
-    ("cp_max", "1", "Newtonian C_p,max used"),
-    ("x_i", "m", "CG position in i"),
-    ("y_i", "m", "CG position in i"),
-    ("z_i", "m", "CG position in i"),
-    ("vx_i", "m/s", "CG velocity in i"),
-    ("vy_i", "m/s", "CG velocity in i"),
-    ("vz_i", "m/s", "CG velocity in i"),
-    ("qw_ib", "1", "attitude q_ib, scalar part (body -> i, Hamilton)"),
-    ("qx_ib", "1", "attitude q_ib, x"),
-    ("qy_ib", "1", "attitude q_ib, y"),
-    ("qz_ib", "1", "attitude q_ib, z"),
-    ("yaw", "deg", "yaw of body relative to local NED (aerospace z-y'-x'')"),
-    ("pitch", "deg", "pitch of body relative to local NED"),
-    ("roll", "deg", "roll of body relative to local NED"),
-    ("x_ecef", "m", "CG position, Earth-fixed (flat Earth: = i)"),
-    ("y_ecef", "m", "CG position, Earth-fixed"),
-    ("z_ecef", "m", "CG position, Earth-fixed"),
-    ("qnorm_error", "1", "|q| - 1 of the integrated quaternion"),
-    ("energy_specific", "J/kg", "V_i^2/2 + g0 h (approximate specific energy)"),
-    ("pitch_frequency", "Hz", "non-spinning pitch natural frequency sqrt(-C_m_alpha q S d / I_t) / 2 pi"),
-];
+pub use crate::table::{Row, COLUMNS};
 
 impl EntryCase {
-    /// Output table, one row per sample, columns [`COLUMNS`].
-    pub fn table(&self, traj: &Trajectory) -> Result<Vec<[f64; 40]>, SimError> {
+    /// Output table, one row per output sample, columns [`COLUMNS`].
+    pub fn table(&self, traj: &Trajectory) -> Result<Vec<Row>, SimError> {
+        self.rows(&traj.t, &traj.y)
+    }
+
+    /// The same columns at every step the integrator took (its own error control chose them, whatever the output
+    /// interval): what the figures of merit are computed from.
+    pub fn step_table(&self, traj: &Trajectory) -> Result<Vec<Row>, SimError> {
+        self.rows(&traj.step_t, &traj.step_y)
+    }
+
+    fn rows(&self, ts: &[f64], ys: &[[f64; 13]]) -> Result<Vec<Row>, SimError> {
         let m = self.vehicle.mass.mass();
         let (s_ref, d_ref) = self.reference();
         // C_mα about the CG per unit C_p,max: every Newtonian coefficient scales with C_p,max
@@ -581,8 +562,8 @@ impl EntryCase {
         };
         let pa = self.vehicle.mass.principal_axes().moments;
         let i_t = 0.5 * (pa[1] + pa[2]);
-        let mut rows = Vec::with_capacity(traj.t.len());
-        for (t, y) in traj.t.iter().zip(&traj.y) {
+        let mut rows = Vec::with_capacity(ts.len());
+        for (t, y) in ts.iter().zip(ys) {
             let s = RigidState::from_array(y);
             let f = self.flight(*t, &s)?;
             let v = norm(&f.v_air_i);
@@ -603,48 +584,49 @@ impl EntryCase {
             let qs = if q_dyn > 0.0 { q_dyn * s_ref } else { f64::NAN };
             let qi = s.q_ib;
             let qn = (qi.w * qi.w + qi.x * qi.x + qi.y * qi.y + qi.z * qi.z).sqrt();
-            rows.push([
-                *t,
-                h,
-                lat_o.to_degrees(),
-                lon_o.to_degrees(),
-                v,
-                norm(&s.v_i),
-                gamma.to_degrees(),
-                heading.to_degrees(),
-                v / f.air.speed_of_sound,
-                q_dyn,
-                f.air.density,
-                alpha.to_degrees(),
-                plane.to_degrees(),
-                s.omega_b[0],
-                s.omega_b[1],
-                s.omega_b[2],
-                -fb[0] / (m * G0),
-                fb[1].hypot(fb[2]) / (m * G0),
-                -fb[0] / qs,
-                fb[1].hypot(fb[2]) / qs,
-                f.aero.cp_max,
-                s.r_i[0],
-                s.r_i[1],
-                s.r_i[2],
-                s.v_i[0],
-                s.v_i[1],
-                s.v_i[2],
-                qi.w,
-                qi.x,
-                qi.y,
-                qi.z,
-                ypr[0].to_degrees(),
-                ypr[1].to_degrees(),
-                ypr[2].to_degrees(),
-                f.r_fixed[0],
-                f.r_fixed[1],
-                f.r_fixed[2],
-                qn - 1.0,
-                0.5 * dot(&s.v_i, &s.v_i) + G0 * h,
-                (-cma_unit * f.aero.cp_max * q_dyn * s_ref * d_ref / i_t).max(0.0).sqrt() / core::f64::consts::TAU,
-            ]);
+            rows.push(Row {
+                t: *t,
+                altitude: h,
+                latitude: lat_o.to_degrees(),
+                longitude: lon_o.to_degrees(),
+                speed: v,
+                speed_inertial: norm(&s.v_i),
+                flight_path_angle: gamma.to_degrees(),
+                heading: heading.to_degrees(),
+                mach: v / f.air.speed_of_sound,
+                dynamic_pressure: q_dyn,
+                density: f.air.density,
+                alpha_total: alpha.to_degrees(),
+                alpha_plane: plane.to_degrees(),
+                p: s.omega_b[0],
+                q: s.omega_b[1],
+                r: s.omega_b[2],
+                axial_load: -fb[0] / (m * G0),
+                normal_load: fb[1].hypot(fb[2]) / (m * G0),
+                c_a: -fb[0] / qs,
+                c_n: fb[1].hypot(fb[2]) / qs,
+                cp_max: f.aero.cp_max,
+                x_i: s.r_i[0],
+                y_i: s.r_i[1],
+                z_i: s.r_i[2],
+                vx_i: s.v_i[0],
+                vy_i: s.v_i[1],
+                vz_i: s.v_i[2],
+                qw_ib: qi.w,
+                qx_ib: qi.x,
+                qy_ib: qi.y,
+                qz_ib: qi.z,
+                yaw: ypr[0].to_degrees(),
+                pitch: ypr[1].to_degrees(),
+                roll: ypr[2].to_degrees(),
+                x_ecef: f.r_fixed[0],
+                y_ecef: f.r_fixed[1],
+                z_ecef: f.r_fixed[2],
+                qnorm_error: qn - 1.0,
+                energy_specific: 0.5 * dot(&s.v_i, &s.v_i) + G0 * h,
+                pitch_frequency: (-cma_unit * f.aero.cp_max * q_dyn * s_ref * d_ref / i_t).max(0.0).sqrt()
+                    / core::f64::consts::TAU,
+            });
         }
         Ok(rows)
     }

@@ -26,6 +26,7 @@ pub mod error;
 pub mod montecarlo;
 pub mod scenario;
 pub mod summary;
+pub mod table;
 pub mod units;
 pub mod vehicle;
 #[rustfmt::skip]

@@ -26,7 +26,7 @@ use quatdyn_rot::vector::{dot, Vec3};
 use crate::entry::{Earth, EntryCase, Trajectory};
 use crate::error::SimError;
 use crate::scenario::Scenario;
-use crate::summary::column_index;
+use crate::table::Row;
 use crate::units::parse_any;
 
 fn sc(msg: impl Into<String>) -> SimError {
@@ -149,20 +149,19 @@ impl ImpactFrame {
     }
 
     /// The frame at the last row of a run table (the nominal run's).
-    pub fn at_end(case: &EntryCase, rows: &[[f64; 40]]) -> Result<Self, SimError> {
+    pub fn at_end(case: &EntryCase, rows: &[Row]) -> Result<Self, SimError> {
         let last = rows.last().ok_or_else(|| SimError::BadParameter("the nominal run has no samples".into()))?;
-        let c = |n: &str| last[col(n)];
-        let (s_az, c_az) = c("heading").to_radians().sin_cos();
+        let (s_az, c_az) = last.heading.to_radians().sin_cos();
         // ENU: downrange (sin az, cos az, 0), right of track (cos az, −sin az, 0)
         let (d_enu, x_enu) = ([s_az, c_az, 0.0], [c_az, -s_az, 0.0]);
         let (d, x) = match case.earth {
             Earth::Ellipsoid { .. } => {
-                let q = q_ecef_enu(c("latitude").to_radians(), c("longitude").to_radians());
+                let q = q_ecef_enu(last.latitude.to_radians(), last.longitude.to_radians());
                 (q.rotate_vector(d_enu), q.rotate_vector(x_enu))
             }
             Earth::Flat { .. } => (d_enu, x_enu),
         };
-        Ok(Self { origin_e: [c("x_ecef"), c("y_ecef"), c("z_ecef")], downrange_e: d, crossrange_e: x })
+        Ok(Self { origin_e: [last.x_ecef, last.y_ecef, last.z_ecef], downrange_e: d, crossrange_e: x })
     }
 
     /// (downrange, crossrange) of an Earth-fixed position (m).
@@ -172,14 +171,14 @@ impl ImpactFrame {
     }
 }
 
-fn col(name: &str) -> usize {
-    column_index(name).unwrap_or(usize::MAX)
-}
-
 /// The largest α_t (rad) among samples within ±1 km of `altitude` (NaN when the run never passed there).
-pub fn alpha_envelope(rows: &[[f64; 40]], altitude: f64) -> f64 {
-    let (ih, ia) = (col("altitude"), col("alpha_total"));
-    rows.iter().filter(|r| (r[ih] - altitude).abs() <= 1e3).map(|r| r[ia]).fold(f64::NAN, f64::max).to_radians()
+#[must_use]
+pub fn alpha_envelope(rows: &[Row], altitude: f64) -> f64 {
+    rows.iter()
+        .filter(|r| (r.altitude - altitude).abs() <= 1e3)
+        .map(|r| r.alpha_total)
+        .fold(f64::NAN, f64::max)
+        .to_radians()
 }
 
 /// Name of the α_t-envelope figure at `altitude` (m): `alpha_envelope_30km`, `alpha_envelope_2.5km`.
@@ -208,46 +207,47 @@ pub const FIGURES: &[(&str, &str, &str)] = &[
     ("cg_offset", "m", "CG distance from the symmetry axis"),
 ];
 
-/// One run's figures of merit ([`FIGURES`], then the envelopes at `alpha_altitudes`).
+/// One run's figures of merit ([`FIGURES`], then the envelopes at `alpha_altitudes`) from `rows`, the run's
+/// [`EntryCase::step_table`] (every integrator step: no figure depends on the output interval).
+#[must_use]
 pub fn figures(
     case: &EntryCase,
     traj: &Trajectory,
-    rows: &[[f64; 40]],
+    rows: &[Row],
     frame: Option<&ImpactFrame>,
     alpha_altitudes: &[f64],
 ) -> Vec<f64> {
     let nan = f64::NAN;
-    let last = rows.last().copied().unwrap_or([nan; 40]);
-    let c = |n: &str| last[col(n)];
-    let peak = |k: usize| {
-        let (i, v) = crate::summary::peak(rows, k);
-        (rows.get(i).map_or(nan, |r| r[col("altitude")]), v)
+    let last = rows.last().copied().unwrap_or(Row::NAN);
+    let peak = |column: fn(&Row) -> f64| {
+        let (i, v) = crate::summary::peak(rows, column);
+        (rows.get(i).map_or(nan, |r| r.altitude), v)
     };
-    let (h_al, al) = peak(col("axial_load"));
-    let (h_q, q) = peak(col("dynamic_pressure"));
+    let (h_al, al) = peak(|r| r.axial_load);
+    let (h_q, q) = peak(|r| r.dynamic_pressure);
     let impact = traj.stopped_by.as_str() == "altitude" && !rows.is_empty();
     let only = |x: f64| if impact { x } else { nan };
     let (down, cross) = match frame {
-        Some(f) if impact => f.offsets(&[c("x_ecef"), c("y_ecef"), c("z_ecef")]),
+        Some(f) if impact => f.offsets(&[last.x_ecef, last.y_ecef, last.z_ecef]),
         _ => (nan, nan),
     };
     let resonance = crate::summary::roll_resonance_altitude(rows);
     let cg = case.vehicle.mass.cg_b();
     let mut v = vec![
-        only(c("latitude")),
-        only(c("longitude")),
-        only(c("t")),
-        only(c("speed")),
+        only(last.latitude),
+        only(last.longitude),
+        only(last.t),
+        only(last.speed),
         down,
         cross,
         al,
         h_al,
         q,
         h_q,
-        c("p") / TAU,
+        last.p / TAU,
         resonance,
-        c("t"),
-        c("altitude"),
+        last.t,
+        last.altitude,
         case.vehicle.mass.mass(),
         cg[1].hypot(cg[2]),
     ];
@@ -256,14 +256,15 @@ pub fn figures(
 }
 
 /// Rows at least `interval` apart in time (the first and last always kept): a kept history's decimation.
-pub fn decimate(rows: &[[f64; 40]], interval: f64) -> Vec<[f64; 40]> {
+#[must_use]
+pub fn decimate(rows: &[Row], interval: f64) -> Vec<Row> {
     let mut out = Vec::new();
     let mut next = f64::NEG_INFINITY;
     for (i, r) in rows.iter().enumerate() {
         // a relative slack so sample times k·dt that round below the next multiple are not skipped
-        if r[0] >= next - 1e-9 * interval.max(1.0) || i + 1 == rows.len() {
+        if r.t >= next - 1e-9 * interval.max(1.0) || i + 1 == rows.len() {
             out.push(*r);
-            next = r[0] + interval;
+            next = r.t + interval;
         }
     }
     out
@@ -274,7 +275,7 @@ pub fn decimate(rows: &[[f64; 40]], interval: f64) -> Vec<[f64; 40]> {
 pub struct RunOutput {
     pub figures: Vec<f64>,
     pub result: Result<&'static str, String>,
-    pub history: Option<Vec<[f64; 40]>>,
+    pub history: Option<Vec<Row>>,
 }
 
 /// What a chunk needs besides its values: the parameter keys, the impact frame, the envelope altitudes.
@@ -285,7 +286,7 @@ pub struct ChunkSpec<'a> {
     pub alpha_altitudes: &'a [f64],
 }
 
-type Outcome = (Vec<f64>, &'static str, Option<Vec<[f64; 40]>>);
+type Outcome = (Vec<f64>, &'static str, Option<Vec<Row>>);
 
 /// Runs one set of values (one per key); a failure is an `Err` message in the output, never a panic.
 pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Option<f64>) -> RunOutput {
@@ -294,9 +295,12 @@ pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Opti
         let kv: Vec<(String, f64)> = spec.keys.iter().cloned().zip(values.iter().copied()).collect();
         let case = t.with_values(&kv)?.to_case(None)?;
         let traj = case.run()?;
-        let rows = case.table(&traj)?;
-        let f = figures(&case, &traj, &rows, spec.frame.as_ref(), spec.alpha_altitudes);
-        Ok((f, traj.stopped_by.as_str(), keep.map(|dt| decimate(&rows, dt))))
+        let f = figures(&case, &traj, &case.step_table(&traj)?, spec.frame.as_ref(), spec.alpha_altitudes);
+        let history = match keep {
+            Some(dt) => Some(decimate(&case.table(&traj)?, dt)),
+            None => None,
+        };
+        Ok((f, traj.stopped_by.as_str(), history))
     };
     match attempt() {
         Ok((figures, stop, history)) => RunOutput { figures, result: Ok(stop), history },

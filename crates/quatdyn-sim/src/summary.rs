@@ -6,18 +6,10 @@ use core::f64::consts::TAU;
 use quatdyn_rot::vector::Vec3;
 
 use crate::aero::{Aerodynamics, NewtonianAero};
-use crate::entry::{EntryCase, Trajectory, COLUMNS};
+use crate::entry::{EntryCase, Trajectory};
+pub use crate::table::column_index;
+use crate::table::Row;
 use crate::vehicle::principal_axis_tilt;
-
-/// Index of a column of the run table ([`COLUMNS`]) by name.
-pub fn column_index(name: &str) -> Option<usize> {
-    COLUMNS.iter().position(|c| c.0 == name)
-}
-
-/// Index of one of this crate's own column names (all constants of [`COLUMNS`], checked by the tests).
-fn col(name: &str) -> usize {
-    column_index(name).unwrap_or(usize::MAX)
-}
 
 /// Static aerodynamic derivatives about the CG at one Mach number.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -85,20 +77,21 @@ pub fn trim_angle(aero: &NewtonianAero, cg: &Vec3<f64>, mach: f64) -> f64 {
     a.hypot(b).atan()
 }
 
-/// (row index, value) of the first largest value of column `k` ((0, −∞) for no rows).
-pub fn peak(rows: &[[f64; 40]], k: usize) -> (usize, f64) {
-    rows.iter().enumerate().fold((0, f64::NEG_INFINITY), |acc, (i, r)| if r[k] > acc.1 { (i, r[k]) } else { acc })
+/// (row index, value) of the first largest value of `column` ((0, −∞) for no rows).
+#[must_use]
+pub fn peak(rows: &[Row], column: impl Fn(&Row) -> f64) -> (usize, f64) {
+    rows.iter().map(column).enumerate().fold((0, f64::NEG_INFINITY), |acc, (i, v)| if v > acc.1 { (i, v) } else { acc })
 }
 
 /// The first altitude where the spin |p|/2π crosses the pitch frequency (linear between samples; NaN if never).
-pub fn roll_resonance_altitude(rows: &[[f64; 40]]) -> f64 {
-    let (ih, ip, ifp) = (col("altitude"), col("p"), col("pitch_frequency"));
+#[must_use]
+pub fn roll_resonance_altitude(rows: &[Row]) -> f64 {
     for w in rows.windows(2) {
-        let d0 = w[0][ip].abs() / TAU - w[0][ifp];
-        let d1 = w[1][ip].abs() / TAU - w[1][ifp];
+        let d0 = w[0].p.abs() / TAU - w[0].pitch_frequency;
+        let d1 = w[1].p.abs() / TAU - w[1].pitch_frequency;
         if d0.is_finite() && d1.is_finite() && d0.signum() != d1.signum() {
             let f = d0 / (d0 - d1);
-            return w[0][ih] + f * (w[1][ih] - w[0][ih]);
+            return w[0].altitude + f * (w[1].altitude - w[0].altitude);
         }
     }
     f64::NAN
@@ -139,23 +132,23 @@ pub struct Summary {
 }
 
 impl Summary {
-    pub fn new(case: &EntryCase, traj: &Trajectory, rows: &[[f64; 40]]) -> Summary {
-        let c = |n: &str| col(n);
-        let (ih, ia, iq, ip, ifp) =
-            (c("altitude"), c("axial_load"), c("dynamic_pressure"), c("p"), c("pitch_frequency"));
-        let (i_al, al) = peak(rows, ia);
-        let (i_q, qmax) = peak(rows, iq);
-        let last = rows.last().copied().unwrap_or([f64::NAN; 40]);
+    /// The summary of a run from `rows`, the run's [`EntryCase::step_table`] (every integrator step), so that no
+    /// figure depends on the output interval.
+    #[must_use]
+    pub fn new(case: &EntryCase, traj: &Trajectory, rows: &[Row]) -> Summary {
+        let (i_al, al) = peak(rows, |r| r.axial_load);
+        let (i_q, qmax) = peak(rows, |r| r.dynamic_pressure);
+        let last = rows.last().copied().unwrap_or(Row::NAN);
         let envelope = [60e3, 30e3, 10e3].map(|h| (h, crate::montecarlo::alpha_envelope(rows, h)));
         let resonance = roll_resonance_altitude(rows);
         let m = &case.vehicle.mass;
         let cg = m.cg_b();
-        let mach_q = if rows.is_empty() { 20.0 } else { rows[i_q][c("mach")] };
+        let mach_q = if rows.is_empty() { 20.0 } else { rows[i_q].mach };
         let derivatives = match &case.aero {
             Aerodynamics::Newtonian(n) => Some(derivatives(n, &cg, m.mass(), mach_q)),
             Aerodynamics::ConstantDrag { .. } => None,
         };
-        let at = |i: usize, k: usize| rows.get(i).map(|r| r[k]).unwrap_or(f64::NAN);
+        let at = |i: usize| rows.get(i).copied().unwrap_or(Row::NAN);
         Summary {
             case: case.vehicle.spec.name.clone(),
             mass: m.mass(),
@@ -165,18 +158,18 @@ impl Summary {
             principal_axis_tilt: principal_axis_tilt(m),
             length: case.vehicle.spec.shape.length(),
             peak_axial_load_g: al,
-            peak_axial_load_altitude: at(i_al, ih),
-            peak_axial_load_time: at(i_al, 0),
+            peak_axial_load_altitude: at(i_al).altitude,
+            peak_axial_load_time: at(i_al).t,
             peak_dynamic_pressure: qmax,
-            peak_dynamic_pressure_altitude: at(i_q, ih),
-            spin_at_peak_q_hz: at(i_q, ip) / TAU,
-            pitch_frequency_at_peak_q_hz: at(i_q, ifp),
+            peak_dynamic_pressure_altitude: at(i_q).altitude,
+            spin_at_peak_q_hz: at(i_q).p / TAU,
+            pitch_frequency_at_peak_q_hz: at(i_q).pitch_frequency,
             roll_resonance_altitude: resonance,
-            final_speed: last[c("speed")],
-            flight_time: last[0],
-            final_latitude_deg: last[c("latitude")],
-            final_longitude_deg: last[c("longitude")],
-            final_altitude: last[ih],
+            final_speed: last.speed,
+            flight_time: last.t,
+            final_latitude_deg: last.latitude,
+            final_longitude_deg: last.longitude,
+            final_altitude: last.altitude,
             stopped_by: traj.stopped_by.as_str(),
             alpha_envelope: envelope,
             derivatives,

@@ -3,7 +3,7 @@
 
 use quatdyn_sim::montecarlo::{decimate, run_chunk, run_values, ChunkSpec, ImpactFrame, Template, FIGURES};
 use quatdyn_sim::scenario::Scenario;
-use quatdyn_sim::summary::column_index;
+use quatdyn_sim::table::Row;
 
 const FAST: &str = r#"
 [vehicle]
@@ -67,7 +67,6 @@ fn rotation_error_about_a_transverse_axis_adds_to_the_angle_of_attack() {
     // in the y–z plane); a turn about x_b leaves α_t at 0
     let zero = format!("{FAST}\n[attitude]\ntotal_angle_of_attack = \"0 deg\"\n");
     let t = template(&zero);
-    let ia = column_index("alpha_total").unwrap();
     let first_alpha = |kv: &[(String, f64)]| {
         let case = t.with_values(kv).unwrap().to_case(None).unwrap();
         let y0 = case.initial_state().unwrap();
@@ -75,7 +74,7 @@ fn rotation_error_about_a_transverse_axis_adds_to_the_angle_of_attack() {
         c.stop.time = 1e-3;
         let traj = c.run().unwrap();
         let rows = c.table(&traj).unwrap();
-        (y0, rows[0][ia])
+        (y0, rows[0].alpha_total)
     };
     let d = 0.03_f64;
     let (_, a) = first_alpha(&[("attitude.rotation_error.y".into(), d)]);
@@ -94,8 +93,7 @@ fn chunk_equals_its_runs_alone_and_failures_are_recorded() {
     let alts = [30e3, 10e3];
     let nominal = Scenario::from_toml(FAST).unwrap().to_case(None).unwrap();
     let traj = nominal.run().unwrap();
-    let rows = nominal.table(&traj).unwrap();
-    let frame = ImpactFrame::at_end(&nominal, &rows).unwrap();
+    let frame = ImpactFrame::at_end(&nominal, &nominal.step_table(&traj).unwrap()).unwrap();
     let spec = ChunkSpec { keys: &keys, frame: Some(frame), alpha_altitudes: &alts };
     // the second run has a negative shell: the vehicle is invalid, the run fails with the reason
     let values = [-0.44, 0.03, -0.43, -0.001, -0.45, 0.031];
@@ -111,7 +109,7 @@ fn chunk_equals_its_runs_alone_and_failures_are_recorded() {
         assert!(alone.figures.iter().zip(&o.figures).all(|(a, b)| a.to_bits() == b.to_bits()));
     }
     let h = out[2].history.as_ref().unwrap();
-    assert!(h.windows(2).all(|w| w[1][0] - w[0][0] >= 0.5 - 1e-9 || w[1] == *h.last().unwrap()));
+    assert!(h.windows(2).all(|w| w[1].t - w[0].t >= 0.5 - 1e-9 || w[1] == *h.last().unwrap()));
     // the nominal's own impact is the footprint's origin; a steeper entry lands short (downrange < 0)
     let same = run_values(&t, &spec, &[nominal.entry.flight_path_angle, 0.03], None);
     let i_down = FIGURES.iter().position(|f| f.0 == "downrange").unwrap();
@@ -121,15 +119,9 @@ fn chunk_equals_its_runs_alone_and_failures_are_recorded() {
 
 #[test]
 fn decimation_keeps_first_last_and_spacing() {
-    let rows: Vec<[f64; 40]> = (0..101)
-        .map(|i| {
-            let mut r = [0.0; 40];
-            r[0] = i as f64 * 0.01;
-            r
-        })
-        .collect();
+    let rows: Vec<Row> = (0..101).map(|i| Row { t: i as f64 * 0.01, ..Row::NAN }).collect();
     let d = decimate(&rows, 0.1);
-    let t: Vec<f64> = d.iter().map(|r| r[0]).collect();
+    let t: Vec<f64> = d.iter().map(|r| r.t).collect();
     assert_eq!(t.len(), 11);
     assert_eq!(t[0], 0.0);
     assert_eq!(*t.last().unwrap(), 1.0);

@@ -10,24 +10,26 @@ use quatdyn_sim::atmosphere::ussa76;
 use quatdyn_sim::entry::{captive_attitude, FlightCondition, G0};
 use quatdyn_sim::scenario::Scenario;
 use quatdyn_sim::summary::{column_index, Summary};
+use quatdyn_sim::table::N_COLUMNS;
+use quatdyn_sim::vehicle::{Layer, VehicleSpec};
+use quatdyn_sim::SimError;
 
 fn col(name: &str) -> usize {
     column_index(name).unwrap()
 }
-use quatdyn_sim::vehicle::{Layer, VehicleSpec};
-use quatdyn_sim::SimError;
 
-fn run(text: &str, case: Option<&str>) -> (quatdyn_sim::entry::EntryCase, Vec<[f64; 40]>, Summary) {
+/// The output table as plain rows indexed by [`col`] (the way a user of the Python table reads it).
+fn run(text: &str, case: Option<&str>) -> (quatdyn_sim::entry::EntryCase, Vec<[f64; N_COLUMNS]>, Summary) {
     let sc = Scenario::from_toml(text).unwrap();
     let case = sc.to_case(case).unwrap();
     let traj = case.run().unwrap();
-    let rows = case.table(&traj).unwrap();
-    let s = Summary::new(&case, &traj, &rows);
+    let rows = case.table(&traj).unwrap().iter().map(|r| r.to_array()).collect();
+    let s = Summary::new(&case, &traj, &case.step_table(&traj).unwrap());
     (case, rows, s)
 }
 
 /// Parabola through the three samples around the maximum of column k: (x at peak, peak value).
-fn refined_peak(rows: &[[f64; 40]], k: usize, x: usize) -> (f64, f64) {
+fn refined_peak(rows: &[[f64; N_COLUMNS]], k: usize, x: usize) -> (f64, f64) {
     let i = (1..rows.len() - 1).max_by(|&a, &b| rows[a][k].total_cmp(&rows[b][k])).unwrap();
     let (x0, x1, x2) = (rows[i - 1][x], rows[i][x], rows[i + 1][x]);
     let (y0, y1, y2) = (rows[i - 1][k], rows[i][k], rows[i + 1][k]);
@@ -174,7 +176,7 @@ fn tobak_allen_amplitude_law() {
     // the law's prediction, integrated along the simulated trajectory
     let mut log_damp = vec![0.0; rows.len()];
     for i in 1..rows.len() {
-        let c = |r: &[f64; 40]| {
+        let c = |r: &[f64; N_COLUMNS]| {
             let k = aero.cp_max_at(r[im]) / cp20;
             let (q, v) = (r[iq], r[iv]);
             q * s_ref * k * (cna - c0.c_a) / (m.mass() * v) - q * s_ref * d * d * k * cmq / (2.0 * i_t * v)
@@ -182,7 +184,7 @@ fn tobak_allen_amplitude_law() {
         let dt = rows[i][0] - rows[i - 1][0];
         log_damp[i] = log_damp[i - 1] - 0.25 * (c(&rows[i]) + c(&rows[i - 1])) * dt;
     }
-    let omega = |r: &[f64; 40]| (-cma * aero.cp_max_at(r[im]) / cp20 * r[iq] * s_ref * d / i_t).sqrt();
+    let omega = |r: &[f64; N_COLUMNS]| (-cma * aero.cp_max_at(r[im]) / cp20 * r[iq] * s_ref * d / i_t).sqrt();
     // local maxima of α_t between 70 and 25 km; normalize at the first
     let peaks: Vec<usize> = (1..rows.len() - 1)
         .filter(|&i| rows[i][ia] > rows[i - 1][ia] && rows[i][ia] >= rows[i + 1][ia])
@@ -231,7 +233,7 @@ fn the_three_cases_of_seed_001() {
     // entering with no α, the spinning window case cones about the velocity at a nearly constant α_t equal to its
     // static trim once the transients have died out (20–10 km); the empty cone has nothing to trim it
     let (_, rows_w0, _) = run("[attitude]\ntotal_angle_of_attack = \"0 deg\"", Some("window"));
-    let band = |rows: &[[f64; 40]]| {
+    let band = |rows: &[[f64; N_COLUMNS]]| {
         rows.iter()
             .filter(|r| r[ih] < 20e3 && r[ih] > 10e3)
             .fold((f64::INFINITY, 0.0f64), |(l, h), r| (l.min(r[ia]), h.max(r[ia])))
@@ -307,4 +309,16 @@ fn scenario_round_trip_and_units() {
     let b = sc.to_case(Some("warhead")).unwrap().vehicle.mass;
     assert!((a.mass() - b.mass()).abs() < 1e-12 && (a.cg_b()[0] - b.cg_b()[0]).abs() < 1e-12);
     assert!(out.contains("half_angle") && out.contains(" m\""));
+}
+
+#[test]
+fn figures_of_merit_do_not_depend_on_the_output_interval() {
+    // issue 16 (11): at a 1 s output interval the α envelope at 30 km read 1.09° against 1.38° at 2 ms, and the
+    // peak load 52.32 against 52.57 g — the summary now comes from the integrator's own steps
+    let base = "[integrator]\nrtol = 1e-7\natol = 1e-7\n[output]\ninterval = ";
+    let (_, _, fine) = run(&format!("{base}\"2 ms\"\n"), Some("warhead"));
+    let (_, rows, coarse) = run(&format!("{base}\"1 s\"\n"), Some("warhead"));
+    assert!(rows.len() < 200, "{} output rows", rows.len());
+    assert_eq!(fine.items(), coarse.items());
+    assert!(coarse.peak_axial_load_g > 40.0 && coarse.alpha_envelope[1].1 > 0.0);
 }

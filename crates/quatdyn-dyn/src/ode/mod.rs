@@ -73,6 +73,9 @@ pub struct Options {
     /// Most output samples kept: a run that would store more stops with [`DynError::TooMuchOutput`] instead of
     /// exhausting memory (rtol 1e-20 asked for 5.3 GB of steps).
     pub max_output: usize,
+    /// Also keep every accepted step in [`Solution::step_t`]/[`Solution::step_y`] (figures of merit that must
+    /// not depend on the output interval).
+    pub record_steps: bool,
     /// Asked every [`INTERRUPT_EVERY`] steps whether to stop (a front end's Ctrl-C); `true` ends the run with
     /// [`DynError::Interrupted`].
     pub interrupt: Option<fn() -> bool>,
@@ -92,6 +95,7 @@ impl Default for Options {
             max_steps: 50_000_000,
             t_eval: None,
             max_output: 20_000_000,
+            record_steps: false,
             interrupt: None,
         }
     }
@@ -133,6 +137,10 @@ pub struct Solution<const N: usize> {
     pub n_rhs: usize,
     pub n_steps: usize,
     pub n_rejected: usize,
+    /// With [`Options::record_steps`]: the start and the end of every accepted step (the last one cut at a
+    /// terminal event), whatever `t_eval` asked for; empty otherwise.
+    pub step_t: Vec<f64>,
+    pub step_y: Vec<[f64; N]>,
 }
 
 #[inline(always)]
@@ -503,7 +511,13 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
         n_rhs: 0,
         n_steps: 0,
         n_rejected: 0,
+        step_t: Vec::new(),
+        step_y: Vec::new(),
     };
+    if o.record_steps {
+        sol.step_t.push(t0);
+        sol.step_y.push(y0);
+    }
     let mut next_eval = 0usize;
     match &o.t_eval {
         None => {
@@ -543,7 +557,7 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
         if sol.n_steps >= o.max_steps {
             return Err(DynError::TooManySteps(o.max_steps));
         }
-        if sol.t.len() > o.max_output {
+        if sol.t.len() + sol.step_t.len() > o.max_output {
             return Err(DynError::TooMuchOutput(o.max_output));
         }
         if let Some(stop) = o.interrupt {
@@ -630,6 +644,14 @@ pub fn solve<const N: usize, S: OdeSystem<N>>(
             sol.events.push(EventHit { index: idx, t: te, y: at(te) });
         }
 
+        if o.record_steps {
+            let (ts, ys) = match stop {
+                Some((ts, _)) => (ts, at(ts)),
+                None => (t_new, step.y1),
+            };
+            sol.step_t.push(ts);
+            sol.step_y.push(ys);
+        }
         match &o.t_eval {
             None => {
                 if let Some((ts, _)) = stop {
