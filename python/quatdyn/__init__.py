@@ -10,7 +10,8 @@ from ._quatdyn import __version__
 from ._quaternion import Quaternion
 from ._rotation import Rotation, Slerp
 from ._spline import RotationSpline
-from .errors import InputError, IntegrationError, InternalError, QuatdynError, ResultFileError, ScenarioError
+from .errors import (InputError, IntegrationError, InternalError, MissingExtraError, QuatdynError, ResultFileError,
+                     ScenarioError)
 
-__all__ = ["InputError", "IntegrationError", "InternalError", "QuatdynError", "Quaternion", "ResultFileError",
-           "Rotation", "RotationSpline", "ScenarioError", "Slerp", "__version__"]
+__all__ = ["InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError", "Quaternion",
+           "ResultFileError", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "__version__"]

@@ -11,6 +11,7 @@ import uuid
 from typing import Any, Iterable, Iterator
 
 from .errors import InputError, ResultFileError
+from ._extras import needs
 
 
 @contextlib.contextmanager
@@ -61,7 +62,8 @@ def save_figure(fig: Any, path: str | pathlib.Path, dpi: int = 100) -> pathlib.P
 
 def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
     """(pyarrow table, file metadata as str → str); a ValueError naming the file when it is not Parquet."""
-    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+    with needs("study", "reading and writing Parquet files"):
+        import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
     p = pathlib.Path(path)
     if p.is_dir():  # pyarrow would read every file below it as one table
@@ -76,8 +78,9 @@ def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
 def write_parquet(path: str | pathlib.Path, columns: Iterable[tuple[str, str, str, Any]],
                   metadata: dict[str, str]) -> pathlib.Path:
     """Writes (name, unit, description, values) columns as float64 with the file ``metadata``."""
-    import pyarrow as pa  # type: ignore[import-untyped]
-    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+    with needs("study", "reading and writing Parquet files"):
+        import pyarrow as pa  # type: ignore[import-untyped]
+        import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
     cols = list(columns)
     fields = [pa.field(n, pa.float64(), metadata={"unit": u, "description": d}) for n, u, d, _ in cols]

@@ -13,6 +13,7 @@ import numpy as np
 
 from . import _mcstats as st
 from ._files import save_figure
+from ._extras import needs
 
 if TYPE_CHECKING:
     from .montecarlo import MonteCarloResult
@@ -49,13 +50,11 @@ def summary_rows(s: dict[str, Any]) -> list[tuple[str, ...]]:
 
 
 def _plt() -> Any:
-    try:
+    with needs("plot", "Monte Carlo plots"):
         import matplotlib
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-    except ImportError:
-        raise ImportError("Monte Carlo plots need matplotlib: pip install 'quatdyn[plot]'") from None
     return plt
 
 

@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 
 from . import _quatdyn as _k
 from .errors import ScenarioError
+from ._extras import needs
 
 if TYPE_CHECKING:
     from .reentry import Scenario
@@ -89,7 +90,8 @@ class Dispersion:
 
     def values(self, u: F64) -> F64:
         """(n, n_uniforms) uniforms in (0, 1) → (n, len(keys)) SI values."""
-        from scipy import stats  # type: ignore[import-untyped]
+        with needs("montecarlo", "Monte Carlo sampling"):
+            from scipy import stats  # type: ignore[import-untyped]
 
         p = self.params
         d = self.distribution
@@ -199,7 +201,8 @@ class Study:
         if self.sampling == "sobol":
             import warnings
 
-            from scipy.stats import qmc  # type: ignore[import-untyped]
+            with needs("montecarlo", "Monte Carlo sampling"):
+                from scipy.stats import qmc  # type: ignore[import-untyped]
 
             sob = qmc.Sobol(d=max(dim, 1), scramble=True, rng=np.random.default_rng(
                 np.random.SeedSequence(self.seed, spawn_key=(2,))))
@@ -222,7 +225,8 @@ class Study:
 
     def inputs(self, start: int, stop: int) -> F64:
         """(n, len(columns)) SI inputs of runs start … stop − 1."""
-        from scipy import stats  # type: ignore[import-untyped]
+        with needs("montecarlo", "Monte Carlo sampling"):
+            from scipy import stats  # type: ignore[import-untyped]
 
         u = self.uniforms(start, stop)
         if self.correlation_names:
@@ -281,7 +285,8 @@ def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nomina
             lo, hi = q("low", -math.inf), q("high", math.inf)
             if "low" in t and "high" in t and not lo < hi:
                 raise SpecError(f"{where}: low ({t['low']}) must be below high ({t['high']})")
-            from scipy import stats  # type: ignore[import-untyped]
+            with needs("montecarlo", "Monte Carlo sampling"):
+                from scipy import stats  # type: ignore[import-untyped]
 
             mass = stats.norm.cdf((hi - mean) / sigma) - stats.norm.cdf((lo - mean) / sigma)
             if not mass > 1e-12:

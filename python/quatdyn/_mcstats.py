@@ -20,6 +20,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._extras import needs
+
 F64 = NDArray[np.float64]
 PERCENTILES = (1.0, 5.0, 50.0, 95.0, 99.0)
 ELLIPSE_PROBABILITIES = (0.5, 0.9, 0.99)
@@ -27,7 +29,8 @@ ELLIPSE_PROBABILITIES = (0.5, 0.9, 0.99)
 
 def quantile_interval(x: ArrayLike, p: float, confidence: float = 0.95) -> tuple[float, float, float]:
     """(estimate, lower, upper) of the p-quantile (0 < p < 1) of the finite values of ``x``."""
-    from scipy import stats  # type: ignore[import-untyped]
+    with needs("montecarlo", "Monte Carlo statistics"):
+        from scipy import stats  # type: ignore[import-untyped]
 
     v = np.sort(np.asarray(x, dtype=np.float64))
     v = v[np.isfinite(v)]
@@ -91,7 +94,8 @@ def footprint(downrange: ArrayLike, crossrange: ArrayLike, confidence: float = 0
 
 def sensitivity(inputs: dict[str, F64], outputs: dict[str, F64]) -> dict[str, dict[str, float]]:
     """Spearman rank correlation ρ[output][input] over rows where both are finite (NaN if constant)."""
-    from scipy import stats  # type: ignore[import-untyped]
+    with needs("montecarlo", "Monte Carlo statistics"):
+        from scipy import stats  # type: ignore[import-untyped]
 
     res: dict[str, dict[str, float]] = {}
     for on, y in outputs.items():

@@ -19,6 +19,7 @@ import numpy as np
 from . import _quatdyn as _k
 from ._arrays import F64, f64
 from .errors import InputError
+from ._extras import needs
 
 _DEG = np.pi / 180.0
 _new = object.__new__
@@ -342,7 +343,8 @@ class Rotation:
 
     def to_scipy(self) -> Any:
         """As a ``scipy.spatial.transform.Rotation`` (requires scipy)."""
-        from scipy.spatial.transform import Rotation as ScipyRotation  # type: ignore[import-untyped]
+        with needs(None, "Rotation.to_scipy"):
+            from scipy.spatial.transform import Rotation as ScipyRotation  # type: ignore[import-untyped]
 
         return ScipyRotation.from_quat(self._quat)
 

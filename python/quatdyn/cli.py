@@ -12,6 +12,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from .errors import InputError, ResultFileError
+from ._extras import needs
 
 
 def _accuracy(args: argparse.Namespace) -> int:
@@ -46,9 +47,10 @@ def _track(args: argparse.Namespace) -> int:
 def _reentry(args: argparse.Namespace) -> int:
     import time
 
-    from rich.console import Console
-    from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn
-    from rich.table import Table
+    with needs("study", "the quatdyn command line"):
+        from rich.console import Console
+        from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn
+        from rich.table import Table
 
     from . import reentry as rt
 
@@ -119,7 +121,8 @@ def _views(results: list[Any], out: pathlib.Path, args: argparse.Namespace, cons
 
 def _dim(console: Any) -> Any:
     """A progress logger printing through a rich Console, its text taken literally."""
-    from rich.markup import escape
+    with needs("study", "the quatdyn command line"):
+        from rich.markup import escape
 
     return lambda m: console.print(f"[dim]{escape(m)}[/dim]")
 
@@ -136,8 +139,9 @@ def _listed(console: Any, written: list[pathlib.Path]) -> pathlib.Path:
 def _montecarlo(args: argparse.Namespace) -> int:
     import time
 
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+    with needs("study", "the quatdyn command line"):
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from . import montecarlo as mc
 
@@ -178,7 +182,8 @@ def _montecarlo(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - t0
     from ._mcplots import summary_rows
 
-    from rich.table import Table
+    with needs("study", "the quatdyn command line"):
+        from rich.table import Table
 
     s = res.summary()
     table = Table(title=f"Monte Carlo: {s['runs']} runs, {s['failed']} failed ({wall:.1f} s)")
@@ -208,7 +213,8 @@ def _montecarlo(args: argparse.Namespace) -> int:
 
 
 def _view(args: argparse.Namespace) -> int:
-    from rich.console import Console
+    with needs("study", "the quatdyn command line"):
+        from rich.console import Console
 
     from . import reentry as rt
     from .report import check_view_options, result_kind, write_attitude_views

@@ -23,7 +23,8 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["InputError", "IntegrationError", "InternalError", "QuatdynError", "ResultFileError", "ScenarioError"]
+__all__ = ["InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError", "ResultFileError",
+           "ScenarioError"]
 
 
 class QuatdynError(ValueError):
@@ -80,3 +81,13 @@ class ResultFileError(QuatdynError):
 
 class InternalError(QuatdynError):
     """A bug: a panic caught at the Rust boundary (the message says where). Please report it."""
+
+
+class MissingExtraError(ImportError, QuatdynError):
+    """A feature needs a package that sits behind an extra: ``pip install 'quatdyn[extra]'`` (``extra`` names
+    it; for scipy interoperability it is the package itself). Also an ImportError, so ``except ImportError`` keeps
+    working."""
+
+    def __init__(self, message: str, *, extra: str, module: str | None = None) -> None:
+        super().__init__(message, name=module)
+        self.extra = extra

@@ -39,6 +39,7 @@ import numpy as np
 from . import _quatdyn as _k
 from ._mcspec import SpecError, Study, jsonable, load
 from .errors import QuatdynError
+from ._extras import needs
 
 __all__ = ["MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
 
@@ -124,8 +125,9 @@ def _schema_metadata(study: Study, figures: list[tuple[str, str, str]]) -> dict[
 
 
 def _write_part(out: pathlib.Path, study: Study, figures: list[tuple[str, str, str]], res: dict[str, Any]) -> None:
-    import pyarrow as pa  # type: ignore[import-untyped]
-    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+    with needs("study", "Monte Carlo studies"):
+        import pyarrow as pa  # type: ignore[import-untyped]
+        import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
     from ._files import atomic_path
 
@@ -156,7 +158,8 @@ def _write_part(out: pathlib.Path, study: Study, figures: list[tuple[str, str, s
 def _part_failures(path: pathlib.Path, study: Study, c: int) -> int | None:
     """The failed runs of a complete part file; None when it is not one (unreadable, another study's, or not
     exactly chunk c's run ids), so that it is recomputed. Reads run_id and status only."""
-    import pyarrow.parquet as pq
+    with needs("study", "Monte Carlo studies"):
+        import pyarrow.parquet as pq
 
     try:
         f = pq.ParquetFile(path, page_checksum_verification=True)
@@ -195,10 +198,8 @@ def scenario_of(study: Study, run_id: int) -> str:
 
 def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_file: str | None) -> tuple[Any, list[Any]]:
     """(client, what to close afterwards: nothing for a client given, else the client and any cluster made)."""
-    try:
+    with needs("montecarlo", "Monte Carlo studies"):
         import distributed
-    except ImportError:
-        raise ImportError("Monte Carlo studies need dask.distributed: pip install 'quatdyn[montecarlo]'") from None
     if client is not None:
         return client, []
     if scheduler or scheduler_file:
@@ -360,7 +361,8 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
              max_in_flight: int | None) -> dict[str, float]:
     """Submits the chunks in ``todo`` with at most ``max_in_flight`` outstanding, writing parts as they finish;
     returns the seconds the workers spent sampling and running, summed over the chunks."""
-    from distributed import as_completed
+    with needs("montecarlo", "Monte Carlo studies"):
+        from distributed import as_completed
 
     from . import __version__
 
@@ -505,8 +507,9 @@ class MonteCarloResult:
 
 def read(path: str | pathlib.Path) -> MonteCarloResult:
     """Reads a study directory written by :func:`run` (complete or not: the parts present)."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+    with needs("study", "Monte Carlo studies"):
+        import pyarrow as pa
+        import pyarrow.parquet as pq
 
     p = pathlib.Path(path)
     mf = p / "manifest.json"

@@ -7,16 +7,15 @@ import pathlib
 from typing import Any, Sequence
 
 from .errors import InputError
+from ._extras import needs
 
 
 def _pyplot() -> Any:
-    try:
+    with needs("plot", "plots"):
         import matplotlib
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-    except ImportError as e:  # pragma: no cover - exercised only without matplotlib
-        raise ImportError("plots need matplotlib: pip install 'quatdyn[plot]'") from e
     return plt
 
 
@@ -234,7 +233,8 @@ def _p_rosette(ax: Any, r: Any, color: str) -> None:
     """x_b on the unit sphere about the velocity, azimuthal equidistant projection: the distance from the
     centre is α_t; right is +y_w, up is −z_w (local up side of the path)."""
     import numpy as np
-    from matplotlib.collections import LineCollection
+    with needs("plot", "plots"):
+        from matplotlib.collections import LineCollection
 
     from .viz import nose_rosette_deg, velocity_frame_attitude
 

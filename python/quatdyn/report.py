@@ -17,6 +17,7 @@ import numpy as np
 
 from ._files import write_text_atomic
 from .errors import InputError, ResultFileError
+from ._extras import needs
 
 if TYPE_CHECKING:
     from .dynamics import AttitudeResult
@@ -64,7 +65,8 @@ def _page(title: str, sections: list[tuple[str, str, str]], intro: str) -> str:
     from .viz import _plotly_go
 
     _plotly_go()
-    import plotly.offline  # type: ignore[import-untyped]
+    with needs("plot", "the HTML report"):
+        import plotly.offline  # type: ignore[import-untyped]
 
     nav = "".join(f'<a href="#{sid}">{html.escape(name)}</a>' for sid, name, _ in sections)
     body = "".join(f'<h2 id="{sid}">{html.escape(name)}</h2>{content}' for sid, name, content in sections)
@@ -210,7 +212,8 @@ def _video_targets(video: str, say: Callable[[str], Any]) -> tuple[bool, bool]:
 
 def result_kind(path: str | pathlib.Path) -> str:
     """"attitude" or "reentry" for a Parquet file written by quatdyn (ValueError otherwise)."""
-    import pyarrow.parquet as pq  # type: ignore[import-untyped]
+    with needs("study", "the HTML report"):
+        import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
     p = pathlib.Path(path)
     try:

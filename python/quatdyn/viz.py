@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 
 from ._rotation import Rotation
 from .errors import InputError, QuatdynError
+from ._extras import needs
 
 if TYPE_CHECKING:
     from .dynamics import AttitudeResult
@@ -357,7 +358,8 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
     moving = [*axes_lines, arrow_line, trail_line, body]
     inset = None
     if scene.rosette_deg is not None:
-        from matplotlib.ticker import MaxNLocator
+        with needs("plot", "animations"):
+            from matplotlib.ticker import MaxNLocator
 
         inset = fig.add_axes((0.77, 0.3, 0.21, 0.3))
         inset.set_aspect("equal")
@@ -438,10 +440,8 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
 
 
 def _plotly_go() -> Any:
-    try:
+    with needs("plot", "the interactive animation and report"):
         import plotly.graph_objects as go  # type: ignore[import-untyped]
-    except ImportError as e:  # pragma: no cover - exercised only without plotly
-        raise ImportError("the interactive animation and report need plotly: pip install 'quatdyn[plot]'") from e
     return go
 
 

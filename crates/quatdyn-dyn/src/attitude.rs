@@ -55,12 +55,14 @@ impl RigidBody {
         })
     }
 
+    #[must_use]
     pub fn inertia_b(&self) -> Mat3<f64> {
         self.inertia_b
     }
 
     /// ω̇_b = J⁻¹(τ_b − ω_b × J ω_b) (Euler's equations).
     #[inline(always)]
+    #[must_use]
     pub fn omega_dot(&self, omega_b: &Vec3<f64>, torque_b: &Vec3<f64>) -> Vec3<f64> {
         if let Some((inv, c)) = &self.diagonal {
             let [p, q, r] = *omega_b;
@@ -76,11 +78,13 @@ impl RigidBody {
     }
 
     /// Rotational kinetic energy ½ ω_bᵀ J ω_b (J).
+    #[must_use]
     pub fn kinetic_energy(&self, omega_b: &Vec3<f64>) -> f64 {
         0.5 * dot(omega_b, &mat_vec(&self.inertia_b, omega_b))
     }
 
     /// Angular momentum J ω_b in body axes (kg·m²/s).
+    #[must_use]
     pub fn momentum_b(&self, omega_b: &Vec3<f64>) -> Vec3<f64> {
         mat_vec(&self.inertia_b, omega_b)
     }
@@ -218,6 +222,7 @@ impl<M: TorqueModel> OdeSystem<6> for EulerAngleOde<M> {
 
 /// The rotation an integrated (slightly non-unit) quaternion stands for: q/‖q‖, the identity for q = 0.
 #[inline]
+#[must_use]
 pub fn attitude_of(q: &Quaternion<f64>) -> UnitQuaternion<f64> {
     UnitQuaternion::new_unchecked(q.normalize().unwrap_or(Quaternion::one()))
 }

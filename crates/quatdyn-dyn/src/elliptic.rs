@@ -8,6 +8,7 @@
 use core::f64::consts::{FRAC_PI_2, PI};
 
 /// (sn u, cn u, dn u) for parameter m ∈ [0, 1].
+#[must_use]
 pub fn jacobi_sn_cn_dn(u: f64, m: f64) -> (f64, f64, f64) {
     if m < 1e-300 {
         let (s, c) = u.sin_cos();
@@ -56,6 +57,7 @@ fn agm(mut a: f64, mut b: f64) -> f64 {
 }
 
 /// Complete elliptic integral of the first kind K(m); +∞ at m = 1.
+#[must_use]
 pub fn ellip_k(m: f64) -> f64 {
     if m >= 1.0 {
         return f64::INFINITY;
@@ -64,6 +66,7 @@ pub fn ellip_k(m: f64) -> f64 {
 }
 
 /// Carlson's symmetric integral R_F(x, y, z), x, y, z ≥ 0, at most one zero.
+#[must_use]
 pub fn carlson_rf(mut x: f64, mut y: f64, mut z: f64) -> f64 {
     for _ in 0..100 {
         let a = (x + y + z) / 3.0;
@@ -86,6 +89,7 @@ pub fn carlson_rf(mut x: f64, mut y: f64, mut z: f64) -> f64 {
 }
 
 /// Incomplete elliptic integral of the first kind F(φ|m), any real φ, m ∈ [0, 1].
+#[must_use]
 pub fn ellip_f(phi: f64, m: f64) -> f64 {
     let j = (phi / PI).round();
     let r = phi - j * PI; // r ∈ [−π/2, π/2]

@@ -24,6 +24,8 @@
 //! assert!((x_n[0]).abs() < 1e-10 && (x_n[1] - 1.0).abs() < 1e-10);
 //! ```
 
+#![warn(clippy::must_use_candidate)]
+
 pub mod attitude;
 pub mod elliptic;
 pub mod error;

@@ -34,6 +34,7 @@ pub struct PrincipalAxes {
 }
 
 /// |d|²I − d dᵀ: the inertia of a unit point mass at d about the origin (seed 001's integrand).
+#[must_use]
 pub fn point_inertia(d: &Vec3<f64>) -> Mat3<f64> {
     let d2 = dot(d, d);
     let mut m = [[0.0; 3]; 3];
@@ -107,21 +108,25 @@ impl MassProperties {
         Self::new(m, cg, j)
     }
 
+    #[must_use]
     pub fn mass(&self) -> f64 {
         self.mass
     }
 
     /// Centre of gravity in body axes (m).
+    #[must_use]
     pub fn cg_b(&self) -> Vec3<f64> {
         self.cg_b
     }
 
     /// Inertia tensor about the CG in body axes (kg·m²).
+    #[must_use]
     pub fn inertia_cg_b(&self) -> Mat3<f64> {
         self.inertia_cg_b
     }
 
     /// Inertia about an arbitrary point `p_b` of the body frame (parallel-axis theorem).
+    #[must_use]
     pub fn inertia_about_b(&self, p_b: &Vec3<f64>) -> Mat3<f64> {
         let d = vector::sub(&self.cg_b, p_b);
         mat_add(&self.inertia_cg_b, &mat_scale(&point_inertia(&d), self.mass))
@@ -130,6 +135,7 @@ impl MassProperties {
     /// The same body expressed in another frame a, where q_ab rotates b-vectors into a (v_a = q_ab v_b q_ab*)
     /// and `origin_a` is the position of b's origin in a: CG_a = R·CG_b + origin_a, J_a = R·J_b·Rᵀ.
     /// Primitives are placed in a body this way.
+    #[must_use]
     pub fn placed(&self, q_ab: &UnitQuaternion<f64>, origin_a: Vec3<f64>) -> Self {
         let r = q_ab.to_matrix();
         // R·J·Rᵀ is symmetric in exact arithmetic only (1e-17 apart in f64): symmetrized so that the result is
@@ -143,12 +149,14 @@ impl MassProperties {
     }
 
     /// Shifted by `offset` (same axes).
+    #[must_use]
     pub fn translated(&self, offset: Vec3<f64>) -> Self {
         Self { cg_b: vector::add(&self.cg_b, &offset), ..*self }
     }
 
     /// Sum over parts with the parallel-axis theorem: m = Σmᵢ, c = Σmᵢcᵢ/m, J = Σ(Jᵢ + mᵢ(|dᵢ|²I − dᵢdᵢᵀ)),
     /// dᵢ = cᵢ − c.
+    #[must_use]
     pub fn combine(&self, other: &Self) -> Self {
         let m = self.mass + other.mass;
         let c = vector::scale(
@@ -180,6 +188,7 @@ impl MassProperties {
     }
 
     /// Principal moments and axes with the default degeneracy tolerance (1e-9 of the largest moment).
+    #[must_use]
     pub fn principal_axes(&self) -> PrincipalAxes {
         principal_axes(&self.inertia_cg_b, 1e-9)
     }
@@ -192,6 +201,7 @@ impl MassProperties {
 /// - axisymmetric pair: the distinct axis as above; the first axis of the pair is the body basis vector least
 ///   aligned with the distinct axis, projected into the pair's plane; the last completes a right-handed set;
 /// - all equal (sphere-like): q_bp = identity.
+#[must_use]
 pub fn principal_axes(j: &Mat3<f64>, rel_tol: f64) -> PrincipalAxes {
     let eig = SymmetricEigen::new(to_na(j));
     let mut idx = [0usize, 1, 2];

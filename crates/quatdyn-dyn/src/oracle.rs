@@ -36,16 +36,19 @@ impl AxisymmetricTorqueFree {
     }
 
     /// Body-frame precession rate λ = (I_a − I_t)·n/I_t (rad/s), n = ω_z.
+    #[must_use]
     pub fn body_precession_rate(&self) -> f64 {
         (self.i_a - self.i_t) * self.omega0_b[2] / self.i_t
     }
 
     /// Inertial precession (coning) rate |h|/I_t of the symmetry axis about h (rad/s).
+    #[must_use]
     pub fn inertial_precession_rate(&self) -> f64 {
         vector::norm(&self.h_n) / self.i_t
     }
 
     /// Half-angle of the space cone (nutation angle) between the symmetry axis and h (rad).
+    #[must_use]
     pub fn nutation_angle(&self) -> f64 {
         let h = vector::norm(&self.h_n);
         let axial = self.i_a * self.omega0_b[2];
@@ -53,16 +56,19 @@ impl AxisymmetricTorqueFree {
     }
 
     /// Angular momentum in the inertial frame (constant).
+    #[must_use]
     pub fn momentum_n(&self) -> Vec3<f64> {
         self.h_n
     }
 
+    #[must_use]
     pub fn omega_b(&self, t: f64) -> Vec3<f64> {
         let (s, c) = (self.body_precession_rate() * t).sin_cos();
         let w = self.omega0_b;
         [c * w[0] - s * w[1], s * w[0] + c * w[1], w[2]]
     }
 
+    #[must_use]
     pub fn q_nb(&self, t: f64) -> UnitQuaternion<f64> {
         let rate = self.inertial_precession_rate();
         let hn = vector::norm(&self.h_n);
@@ -118,6 +124,7 @@ pub struct JacobiTorqueFree {
 }
 
 /// Gauss–Legendre nodes and weights on [−1, 1] by Newton's iteration on P_n (Abramowitz & Stegun 25.4.29).
+#[must_use]
 pub fn gauss_legendre<const N: usize>() -> ([f64; N], [f64; N]) {
     let mut x = [0.0; N];
     let mut w = [0.0; N];
@@ -220,6 +227,7 @@ impl JacobiTorqueFree {
     }
 
     /// The same motion starting from attitude `q0_nb` at t = 0 (the default is the identity).
+    #[must_use]
     pub fn with_attitude(mut self, q0_nb: UnitQuaternion<f64>) -> Self {
         self.q0_nb = q0_nb;
         if self.steady.is_none() {
@@ -268,6 +276,7 @@ impl JacobiTorqueFree {
     }
 
     /// Attitude q_nb(t) (body → inertial) for the initial attitude given by [`with_attitude`](Self::with_attitude).
+    #[must_use]
     pub fn q_nb(&self, t: f64) -> UnitQuaternion<f64> {
         if let Some(w) = self.steady {
             return self.q0_nb * UnitQuaternion::exp_map(&vector::scale(&w, t));
@@ -283,6 +292,7 @@ impl JacobiTorqueFree {
     }
 
     /// Body rates at time t (principal axes, the user's axis order).
+    #[must_use]
     pub fn omega_b(&self, t: f64) -> Vec3<f64> {
         if let Some(w) = self.steady {
             return w;
@@ -293,11 +303,13 @@ impl JacobiTorqueFree {
     }
 
     /// Elliptic parameter m = k².
+    #[must_use]
     pub fn parameter(&self) -> f64 {
         self.m
     }
 
     /// Period of ω(t), 4K(k)/r (s); +∞ for a steady spin or on the separatrix.
+    #[must_use]
     pub fn period(&self) -> f64 {
         if self.steady.is_some() || self.rate == 0.0 {
             return f64::INFINITY;
@@ -307,6 +319,7 @@ impl JacobiTorqueFree {
 }
 
 /// Kinetic energy ½ωᵀJω and inertial angular momentum h_n = R(q_nb)·J·ω_b of a body state.
+#[must_use]
 pub fn energy_and_momentum(
     inertia_b: &quatdyn_rot::vector::Mat3<f64>,
     q_nb: &UnitQuaternion<f64>,

@@ -14,7 +14,18 @@ use crate::attitude::RigidBody;
 use crate::error::DynError;
 use crate::ode::OdeSystem;
 
-/// Unpacked 6-DOF state (see the module docs).
+/// The typed view of the 6-DOF state buffer (see the module docs): the only place that knows the layout
+/// `[r_i, v_i, q_ib (w, x, y, z), ω_b]`; everything else reads and writes named parts.
+///
+/// ```
+/// use quatdyn_dyn::sixdof::RigidState;
+/// use quatdyn_rot::Quaternion;
+/// let s = RigidState { r_i: [1.0, 2.0, 3.0], v_i: [4.0, 5.0, 6.0], q_ib: Quaternion::new(1.0, 0.0, 0.0, 0.0),
+///                      omega_b: [0.1, 0.2, 0.3] };
+/// let y = s.to_array();
+/// assert_eq!(y[6], 1.0); // the scalar part sits after r_i and v_i
+/// assert_eq!(RigidState::from_array(&y), s);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RigidState {
     pub r_i: Vec3<f64>,
@@ -24,23 +35,29 @@ pub struct RigidState {
 }
 
 impl RigidState {
+    /// Number of state components.
+    pub const LEN: usize = 13;
+
     #[inline(always)]
+    #[must_use]
     pub fn from_array(y: &[f64; 13]) -> Self {
-        Self {
-            r_i: [y[0], y[1], y[2]],
-            v_i: [y[3], y[4], y[5]],
-            q_ib: Quaternion::new(y[6], y[7], y[8], y[9]),
-            omega_b: [y[10], y[11], y[12]],
-        }
+        let [rx, ry, rz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz] = *y;
+        Self { r_i: [rx, ry, rz], v_i: [vx, vy, vz], q_ib: Quaternion::new(qw, qx, qy, qz), omega_b: [wx, wy, wz] }
     }
 
     #[inline(always)]
+    #[must_use]
     pub fn to_array(&self) -> [f64; 13] {
-        let (r, v, q, w) = (self.r_i, self.v_i, self.q_ib, self.omega_b);
-        [r[0], r[1], r[2], v[0], v[1], v[2], q.w, q.x, q.y, q.z, w[0], w[1], w[2]]
+        let ([rx, ry, rz], [vx, vy, vz], [wx, wy, wz]) = (self.r_i, self.v_i, self.omega_b);
+        let Quaternion { w: qw, x: qx, y: qy, z: qz } = self.q_ib;
+        [rx, ry, rz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz]
     }
+
+    /// Index of the quaternion's scalar part in the buffer.
+    pub const QUATERNION_SLOT: usize = 6;
 
     /// The attitude as a unit quaternion (normalized: the integrated q may be off by the integrator's error).
+    #[must_use]
     pub fn attitude(&self) -> UnitQuaternion<f64> {
         crate::attitude::attitude_of(&self.q_ib)
     }
@@ -181,10 +198,10 @@ impl<L: LoadModel> OdeSystem<13> for SixDofOde<L> {
         let qd = qdot_stabilized_sq(&s.q_ib, &s.omega_b, self.stabilization);
         let wd = self.body.omega_dot(&s.omega_b, &l.torque_b);
         let a = vector::scale(&l.force_i, 1.0 / self.mass);
-        Ok([s.v_i[0], s.v_i[1], s.v_i[2], a[0], a[1], a[2], qd.w, qd.x, qd.y, qd.z, wd[0], wd[1], wd[2]])
+        Ok(RigidState { r_i: s.v_i, v_i: a, q_ib: qd, omega_b: wd }.to_array())
     }
 
     fn quaternion_slot(&self) -> Option<usize> {
-        Some(6)
+        Some(RigidState::QUATERNION_SLOT)
     }
 }

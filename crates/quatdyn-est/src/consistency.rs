@@ -21,6 +21,7 @@ fn erfc(x: f64) -> f64 {
 }
 
 /// Standard normal CDF (Marsaglia 2004, J. Stat. Softw. 11(4): Taylor series of Φ, accurate to 1e-15).
+#[must_use]
 pub fn normal_cdf(x: f64) -> f64 {
     if x < -38.0 {
         return 0.0;
@@ -41,6 +42,7 @@ pub fn normal_cdf(x: f64) -> f64 {
 }
 
 /// Standard normal quantile (Acklam's algorithm plus a Halley refinement).
+#[must_use]
 pub fn normal_quantile(p: f64) -> f64 {
     const A: [f64; 6] = [
         -3.969683028665376e1,
@@ -89,6 +91,7 @@ pub fn normal_quantile(p: f64) -> f64 {
 }
 
 /// Quantile of χ²(k) by Wilson–Hilferty: k(1 − 2/(9k) + z√(2/(9k)))³.
+#[must_use]
 pub fn chi2_quantile(p: f64, dof: f64) -> f64 {
     let z = normal_quantile(p);
     let c = 2.0 / (9.0 * dof);
@@ -96,6 +99,7 @@ pub fn chi2_quantile(p: f64, dof: f64) -> f64 {
 }
 
 /// Two-sided bounds for an average over `runs` of a χ²(`dim`) statistic at `confidence` (e.g. 0.95).
+#[must_use]
 pub fn average_bounds(dim: usize, runs: usize, confidence: f64) -> (f64, f64) {
     let k = (dim * runs) as f64;
     let a = 0.5 * (1.0 - confidence);

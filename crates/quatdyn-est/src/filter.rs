@@ -26,6 +26,7 @@ pub enum Method {
 }
 
 impl Method {
+    #[must_use]
     pub fn parse(s: &str) -> Option<Self> {
         match s.to_ascii_lowercase().as_str() {
             "conventional" => Some(Method::Conventional),
@@ -198,10 +199,12 @@ impl KalmanFilter {
         Ok(Self { method: Method::Srif, repr: Repr::Srif { r, z }, last: None })
     }
 
+    #[must_use]
     pub fn method(&self) -> Method {
         self.method
     }
 
+    #[must_use]
     pub fn dim(&self) -> usize {
         match &self.repr {
             Repr::Cov { x, .. } | Repr::Ud { x, .. } => x.len(),
@@ -239,6 +242,7 @@ impl KalmanFilter {
     }
 
     /// U and D of the U-D form (None for the other forms).
+    #[must_use]
     pub fn ud(&self) -> Option<(DMatrix<f64>, DVector<f64>)> {
         match &self.repr {
             Repr::Ud { u, d, .. } => Some((u.clone(), d.clone())),
@@ -247,6 +251,7 @@ impl KalmanFilter {
     }
 
     /// R̃ and z̃ of the SRIF (None for the other forms).
+    #[must_use]
     pub fn information(&self) -> Option<(DMatrix<f64>, DVector<f64>)> {
         match &self.repr {
             Repr::Srif { r, z } => Some((r.clone(), z.clone())),
@@ -255,6 +260,7 @@ impl KalmanFilter {
     }
 
     /// The last update's innovation, its covariance and NIS.
+    #[must_use]
     pub fn last_update(&self) -> Option<&UpdateInfo> {
         self.last.as_ref()
     }

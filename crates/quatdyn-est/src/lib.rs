@@ -11,6 +11,8 @@
 //! assert!((x[0] - (-6.45 + 0.99036678467355 * 0.22)).abs() < 1e-12);
 //! ```
 
+#![warn(clippy::must_use_candidate)]
+
 pub mod batch;
 pub mod consistency;
 pub mod ekf;

@@ -36,6 +36,7 @@ pub fn van_loan(
 }
 
 /// Constant velocity, one axis, state (position, velocity), white acceleration of PSD q (m²/s³).
+#[must_use]
 pub fn constant_velocity(dt: f64, q: f64) -> (DMatrix<f64>, DMatrix<f64>) {
     let phi = DMatrix::from_row_slice(2, 2, &[1.0, dt, 0.0, 1.0]);
     let qm = DMatrix::from_row_slice(2, 2, &[dt.powi(3) / 3.0, dt * dt / 2.0, dt * dt / 2.0, dt]) * q;
@@ -43,6 +44,7 @@ pub fn constant_velocity(dt: f64, q: f64) -> (DMatrix<f64>, DMatrix<f64>) {
 }
 
 /// Constant acceleration, one axis, state (position, velocity, acceleration), white jerk of PSD q (m²/s⁵).
+#[must_use]
 pub fn constant_acceleration(dt: f64, q: f64) -> (DMatrix<f64>, DMatrix<f64>) {
     let t = dt;
     let phi = DMatrix::from_row_slice(3, 3, &[1.0, t, t * t / 2.0, 0.0, 1.0, t, 0.0, 0.0, 1.0]);
@@ -77,6 +79,7 @@ pub fn singer(dt: f64, alpha: f64, sigma_m: f64) -> Result<(DMatrix<f64>, DMatri
 }
 
 /// A one-axis model for d axes, states ordered by derivative: [p₁..p_d, v₁..v_d, …] (Φ ⊗ I_d, Q ⊗ I_d).
+#[must_use]
 pub fn stack_axes(m: &DMatrix<f64>, d: usize) -> DMatrix<f64> {
     m.kronecker(&DMatrix::<f64>::identity(d, d))
 }

@@ -83,6 +83,7 @@ pub fn transition(x: &DVector<f64>, dt: f64) -> Result<(DVector<f64>, DMatrix<f6
 }
 
 /// h(x) = [R/R₀, u_L, u_U, Ṙ/R] and the slide's H.
+#[must_use]
 pub fn measurement(x: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
     let e = x[0].exp();
     let y = DVector::from_vec(vec![e, x[1], x[2], x[3]]);
@@ -96,6 +97,7 @@ pub fn measurement(x: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
 
 /// Covariance of y = [R/R₀, u_L, u_U, Ṙ/R] from raw errors σ_R (m), σ_Ṙ (m/s), σ_u (direction cosine), with
 /// Ṙ/R computed from the measured R and Ṙ (first-order propagation).
+#[must_use]
 pub fn measurement_covariance(
     range: f64,
     range_rate: f64,
@@ -118,6 +120,7 @@ pub fn measurement_covariance(
 /// Process noise for white acceleration of PSD q (m²/s³) mapped to the tracker state at range R: a component
 /// along the line of sight drives Ṙ/R, across it u̇, both scaled by 1/R; discretized like the constant-velocity
 /// model (an approximation valid while R changes little over dt).
+#[must_use]
 pub fn process_noise(range: f64, dt: f64, q: f64) -> DMatrix<f64> {
     let qs = q / (range * range);
     let (a, b, c) = (dt.powi(3) / 3.0, dt * dt / 2.0, dt);
@@ -146,6 +149,7 @@ pub fn guard(x: &mut DVector<f64>) -> bool {
 }
 
 /// Tracker state from a Cartesian target state in the radar face frame (m, m/s) and the reference range R₀.
+#[must_use]
 pub fn state_from_cartesian(r: &[f64; 3], v: &[f64; 3], r0: f64) -> DVector<f64> {
     let rn = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
     let u = [r[0] / rn, r[1] / rn, r[2] / rn];

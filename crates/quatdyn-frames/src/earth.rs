@@ -65,6 +65,7 @@ pub fn ecef_to_geodetic(r: &Vec3<f64>) -> Result<Vec3<f64>, FrameError> {
 }
 
 /// q_ecef_enu: ENU vectors at (lat, lon) → ECEF vectors; the columns of its matrix are east, north, up.
+#[must_use]
 pub fn q_ecef_enu(lat: f64, lon: f64) -> UnitQuaternion<f64> {
     // R = R_z(λ + 90°)·R_x(90° − φ) as vector rotations (intrinsic "ZX")
     let qz = UnitQuaternion::about_axis(2, lon + core::f64::consts::FRAC_PI_2);
@@ -73,6 +74,7 @@ pub fn q_ecef_enu(lat: f64, lon: f64) -> UnitQuaternion<f64> {
 }
 
 /// q_ecef_ned: NED vectors → ECEF vectors (= q_ecef_enu ⊗ q_enu_ned, q_enu_ned the 180° turn about (1,1,0)/√2).
+#[must_use]
 pub fn q_ecef_ned(lat: f64, lon: f64) -> UnitQuaternion<f64> {
     let h = core::f64::consts::FRAC_1_SQRT_2;
     let q_enu_ned = UnitQuaternion::from_wxyz(0.0, h, h, 0.0).unwrap_or(UnitQuaternion::identity());
@@ -91,16 +93,19 @@ impl Site {
         Ok(Self { origin_ecef: geodetic_to_ecef(lat, lon, h)?, q_ecef_enu: q_ecef_enu(lat, lon) })
     }
 
+    #[must_use]
     pub fn ecef_to_enu(&self, r: &Vec3<f64>) -> Vec3<f64> {
         let d = [r[0] - self.origin_ecef[0], r[1] - self.origin_ecef[1], r[2] - self.origin_ecef[2]];
         self.ecef_to_enu_vector(&d)
     }
 
     /// A free vector (a velocity, a direction) from ECEF to ENU axes: rotation only.
+    #[must_use]
     pub fn ecef_to_enu_vector(&self, v: &Vec3<f64>) -> Vec3<f64> {
         self.q_ecef_enu.transform_frame(*v)
     }
 
+    #[must_use]
     pub fn enu_to_ecef(&self, enu: &Vec3<f64>) -> Vec3<f64> {
         let d = self.q_ecef_enu.rotate_vector(*enu);
         [d[0] + self.origin_ecef[0], d[1] + self.origin_ecef[1], d[2] + self.origin_ecef[2]]
@@ -108,6 +113,7 @@ impl Site {
 }
 
 /// ENU → (azimuth clockwise from north in [0, 2π), elevation, slant range).
+#[must_use]
 pub fn enu_to_aer(enu: &Vec3<f64>) -> Vec3<f64> {
     let [e, n, u] = *enu;
     let horiz = e.hypot(n);
@@ -115,6 +121,7 @@ pub fn enu_to_aer(enu: &Vec3<f64>) -> Vec3<f64> {
 }
 
 /// (azimuth, elevation, range) → ENU.
+#[must_use]
 pub fn aer_to_enu(aer: &Vec3<f64>) -> Vec3<f64> {
     let [az, el, r] = *aer;
     let (se, ce) = el.sin_cos();

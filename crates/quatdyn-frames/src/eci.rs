@@ -37,6 +37,7 @@ fn rz(a: f64) -> Mat3<f64> {
 
 /// IAU 2006 Fukushima–Williams precession angles (γ̄, φ̄, ψ̄) and mean obliquity ε_A, rad, at TT centuries t
 /// (Hilton et al. 2006, Celest. Mech. 94, 351; IERS Conventions 2010 eqs. 5.39–5.40 and 5.12).
+#[must_use]
 pub fn precession_fw2006(t: f64) -> [f64; 4] {
     let gamb = -0.052_928
         + (10.556_378 + (0.493_204_4 + (-0.000_312_38 + (-0.000_002_788 + 0.000_000_026_0 * t) * t) * t) * t) * t;
@@ -48,6 +49,7 @@ pub fn precession_fw2006(t: f64) -> [f64; 4] {
 }
 
 /// Mean obliquity of the ecliptic, IAU 2006 (IERS Conventions 2010 eq. 5.40), rad.
+#[must_use]
 pub fn mean_obliquity_2006(t: f64) -> f64 {
     (84_381.406
         + (-46.836_769 + (-0.000_183_1 + (0.002_003_40 + (-0.000_000_576 - 0.000_000_043_4 * t) * t) * t) * t) * t)
@@ -57,6 +59,7 @@ pub fn mean_obliquity_2006(t: f64) -> f64 {
 /// Nutation (Δψ, Δε), IAU 2000B, rad, at TT centuries t (McCarthy & Luzum 2003): the 77 luni-solar terms with
 /// the linear Delaunay arguments of that model, plus the fixed offsets −0.135 mas and +0.388 mas that stand for
 /// the planetary terms.
+#[must_use]
 pub fn nutation_2000b(t: f64) -> (f64, f64) {
     let turn = 1_296_000.0;
     let fa = [
@@ -80,6 +83,7 @@ pub fn nutation_2000b(t: f64) -> (f64, f64) {
 
 /// Bias-precession-nutation matrix, GCRS → true equator and equinox of date:
 /// R₁(−ε_A − Δε)·R₃(−ψ̄ − Δψ)·R₁(φ̄)·R₃(γ̄) (IERS Conventions 2010 eq. 5.41).
+#[must_use]
 pub fn bias_precession_nutation(t: f64) -> Mat3<f64> {
     let [g, p, s, e] = precession_fw2006(t);
     let (dpsi, deps) = nutation_2000b(t);
@@ -88,6 +92,7 @@ pub fn bias_precession_nutation(t: f64) -> Mat3<f64> {
 
 /// Greenwich apparent sidereal time consistent with IAU 2006/2000B: GMST + Δψ cos ε_A + the two largest
 /// complementary terms of the equation of the equinoxes (IERS Conventions 2010 eq. 5.30, Table 5.2e), rad.
+#[must_use]
 pub fn gast(e: &Epoch) -> f64 {
     let t = e.tt_centuries();
     let (dpsi, _) = nutation_2000b(t);
@@ -97,6 +102,7 @@ pub fn gast(e: &Epoch) -> f64 {
 }
 
 /// Polar-motion matrix W = R₁(−y_p)·R₂(−x_p)·R₃(s′) with s′ = −47 μas·t (IERS Conventions 2010 eqs. 5.3, 5.13).
+#[must_use]
 pub fn polar_motion(xp: f64, yp: f64, t: f64) -> Mat3<f64> {
     let sp = -47e-6 * ARCSEC * t;
     mat_mul(&mat_mul(&rx(-yp), &ry(-xp)), &rz(sp))
@@ -104,6 +110,7 @@ pub fn polar_motion(xp: f64, yp: f64, t: f64) -> Mat3<f64> {
 
 /// C with v_itrs = C·v_gcrs: W·R₃(GAST)·NPB (equinox-based form of IERS Conventions 2010 eq. 5.1).
 /// `polar` = (x_p, y_p) in rad from IERS Bulletin A, or None for none.
+#[must_use]
 pub fn gcrs_to_itrs_matrix(e: &Epoch, polar: Option<(f64, f64)>) -> Mat3<f64> {
     let t = e.tt_centuries();
     let c = mat_mul(&rz(gast(e)), &bias_precession_nutation(t));
@@ -114,12 +121,14 @@ pub fn gcrs_to_itrs_matrix(e: &Epoch, polar: Option<(f64, f64)>) -> Mat3<f64> {
 }
 
 /// The same as a quaternion q_itrs_gcrs (GCRS vectors → ITRS vectors).
+#[must_use]
 pub fn q_itrs_gcrs(e: &Epoch, polar: Option<(f64, f64)>) -> UnitQuaternion<f64> {
     UnitQuaternion::from_matrix_unchecked(&gcrs_to_itrs_matrix(e, polar)).renormalized()
 }
 
 /// Position and velocity GCRS → ITRS: r_t = C r, v_t = C v − ω × r_t with ω = (0, 0, dERA/dt)
 /// (the precession–nutation and polar-motion rates, < 1e-7 of ω, are neglected).
+#[must_use]
 pub fn gcrs_to_itrs_state(c: &Mat3<f64>, r: &Vec3<f64>, v: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
     let rt = mat_vec(c, r);
     let vt = mat_vec(c, v);
@@ -127,6 +136,7 @@ pub fn gcrs_to_itrs_state(c: &Mat3<f64>, r: &Vec3<f64>, v: &Vec3<f64>) -> (Vec3<
 }
 
 /// Inverse of [`gcrs_to_itrs_state`]: r = Cᵀ r_t, v = Cᵀ (v_t + ω × r_t).
+#[must_use]
 pub fn itrs_to_gcrs_state(c: &Mat3<f64>, rt: &Vec3<f64>, vt: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
     let ct = transpose(c);
     let vi = [vt[0] - OMEGA_EARTH_ERA * rt[1], vt[1] + OMEGA_EARTH_ERA * rt[0], vt[2]];
@@ -135,6 +145,7 @@ pub fn itrs_to_gcrs_state(c: &Mat3<f64>, rt: &Vec3<f64>, vt: &Vec3<f64>) -> (Vec
 
 /// The launch-epoch inertial frame L: the ECEF frame frozen at t0, about which the Earth turns at
 /// ω_E = 7.292115e-5 rad/s. At time t after t0: r_ecef = R₃(ω_E t)·r_L, v_ecef = R₃(ω_E t)·v_L − ω × r_ecef.
+#[must_use]
 pub fn launch_to_ecef_state(t: f64, r_l: &Vec3<f64>, v_l: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
     let c = rz(OMEGA_EARTH_WGS84 * t);
     let re = mat_vec(&c, r_l);
@@ -143,6 +154,7 @@ pub fn launch_to_ecef_state(t: f64, r_l: &Vec3<f64>, v_l: &Vec3<f64>) -> (Vec3<f
 }
 
 /// Inverse of [`launch_to_ecef_state`].
+#[must_use]
 pub fn ecef_to_launch_state(t: f64, r_e: &Vec3<f64>, v_e: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
     let ct = transpose(&rz(OMEGA_EARTH_WGS84 * t));
     let vi = [v_e[0] - OMEGA_EARTH_WGS84 * r_e[1], v_e[1] + OMEGA_EARTH_WGS84 * r_e[0], v_e[2]];
@@ -150,6 +162,7 @@ pub fn ecef_to_launch_state(t: f64, r_e: &Vec3<f64>, v_e: &Vec3<f64>) -> (Vec3<f
 }
 
 /// q_ecef_launch at time t after the launch epoch (launch-frame vectors → ECEF vectors).
+#[must_use]
 pub fn q_ecef_launch(t: f64) -> UnitQuaternion<f64> {
     UnitQuaternion::about_axis(2, -OMEGA_EARTH_WGS84 * t)
 }

@@ -23,14 +23,17 @@ pub struct ZonalGravity {
 }
 
 impl ZonalGravity {
+    #[must_use]
     pub const fn point_mass() -> Self {
         Self { mu: MU_EARTH, radius: WGS84_A, j: EGM96_J, degree: 1 }
     }
 
+    #[must_use]
     pub const fn j2() -> Self {
         Self { mu: MU_EARTH, radius: WGS84_A, j: EGM96_J, degree: 2 }
     }
 
+    #[must_use]
     pub const fn j4() -> Self {
         Self { mu: MU_EARTH, radius: WGS84_A, j: EGM96_J, degree: 4 }
     }
@@ -64,6 +67,7 @@ impl ZonalGravity {
     }
 
     /// The potential U (m²/s²), for energy checks.
+    #[must_use]
     pub fn potential(&self, r: &Vec3<f64>) -> f64 {
         let rn = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
         let s = r[2] / rn;
@@ -84,6 +88,7 @@ impl ZonalGravity {
 
 /// Apparent acceleration in a frame rotating at ω (rad/s, in that frame): Coriolis −2ω × v and
 /// centrifugal −ω × (ω × r).
+#[must_use]
 pub fn rotating_frame_acceleration(omega: &Vec3<f64>, r: &Vec3<f64>, v: &Vec3<f64>) -> Vec3<f64> {
     let cor = cross(omega, v);
     let cen = cross(omega, &cross(omega, r));

@@ -13,6 +13,8 @@
 //! assert!(back[0].abs() < 1e-15 && back[2].abs() < 1e-8);
 //! ```
 
+#![warn(clippy::must_use_candidate)]
+
 pub mod earth;
 pub mod eci;
 pub mod error;

@@ -144,11 +144,13 @@ impl Epoch {
     }
 
     /// Julian centuries of TT since J2000.0.
+    #[must_use]
     pub fn tt_centuries(&self) -> f64 {
         ((self.tt.0 - J2000) + self.tt.1) / DAYS_PER_CENTURY
     }
 
     /// This epoch shifted by `seconds` (same ΔUT1 and TT − UTC).
+    #[must_use]
     pub fn plus_seconds(&self, seconds: f64) -> Self {
         let d = seconds / 86_400.0;
         Self { tt: (self.tt.0, self.tt.1 + d), ut1: (self.ut1.0, self.ut1.1 + d), ..*self }
@@ -156,6 +158,7 @@ impl Epoch {
 }
 
 /// Earth rotation angle θ(UT1) (IERS Conventions 2010, eq. 5.15), rad in [0, 2π).
+#[must_use]
 pub fn earth_rotation_angle(e: &Epoch) -> f64 {
     let (d1, d2) = e.ut1;
     let t = (d1 - J2000) + d2;
@@ -165,6 +168,7 @@ pub fn earth_rotation_angle(e: &Epoch) -> f64 {
 }
 
 /// Greenwich mean sidereal time, IAU 2006 (IERS Conventions 2010, eq. 5.32; Capitaine et al. 2003), rad.
+#[must_use]
 pub fn gmst(e: &Epoch) -> f64 {
     let t = e.tt_centuries();
     let poly = 0.014_506

@@ -118,7 +118,7 @@ impl PyMass {
     /// The parts combined (parallel-axis theorem).
     #[staticmethod]
     fn combine(parts: Vec<PyRef<'_, PyMass>>) -> PyResult<Self> {
-        let parts: Vec<MassProperties> = parts.iter().map(|p| p.0.clone()).collect();
+        let parts: Vec<MassProperties> = parts.iter().map(|p| p.0).collect();
         MassProperties::sum(&parts).map(PyMass).map_err(dyn_err)
     }
 

@@ -46,15 +46,18 @@ impl EulerSequence {
     }
 
     /// The three axes, 0 = x, 1 = y, 2 = z.
+    #[must_use]
     pub fn axes(&self) -> [u8; 3] {
         self.axes
     }
 
+    #[must_use]
     pub fn is_intrinsic(&self) -> bool {
         self.intrinsic
     }
 
     /// Proper Euler (first axis = third, e.g. zxz) rather than Tait–Bryan (e.g. zyx).
+    #[must_use]
     pub fn is_proper(&self) -> bool {
         self.axes[0] == self.axes[2]
     }

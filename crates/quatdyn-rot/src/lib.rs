@@ -17,6 +17,7 @@
 //! let v = q.rotate_vector([1.0, 0.0, 0.0]);
 //! assert!(v[0].abs() < 1e-15 && (v[1] - 1.0).abs() < 1e-15 && v[2].abs() < 1e-15);
 //! ```
+#![warn(clippy::must_use_candidate)]
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 

@@ -87,10 +87,12 @@ impl<T: Real> Quaternion<T> {
         [self.w, self.x, self.y, self.z]
     }
 
+    #[must_use]
     pub fn zero() -> Self {
         Quaternion::new(T::zero(), T::zero(), T::zero(), T::zero())
     }
 
+    #[must_use]
     pub fn one() -> Self {
         Quaternion::new(T::one(), T::zero(), T::zero(), T::zero())
     }

@@ -10,6 +10,7 @@ pub trait Real: Float + FloatConst + Debug + Display + Default + Send + Sync + '
     /// Widens to `f64` (for reporting and tolerance arithmetic).
     fn to_f64_lossy(self) -> f64;
     /// A tolerance for "numerically zero" in angle tests: about sqrt(ε), 1.5e-8 for f64, 3.5e-4 for f32.
+    #[must_use]
     fn sqrt_eps() -> Self {
         Float::sqrt(Self::epsilon())
     }

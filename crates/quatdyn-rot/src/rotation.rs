@@ -32,6 +32,7 @@ impl<T: Real> Default for UnitQuaternion<T> {
 }
 
 impl<T: Real> UnitQuaternion<T> {
+    #[must_use]
     pub fn identity() -> Self {
         UnitQuaternion(Quaternion::one())
     }

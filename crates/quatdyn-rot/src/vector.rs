@@ -86,6 +86,7 @@ pub fn sub_projector<T: Real>(v: &Vec3<T>) -> Result<Mat3<T>, RotError> {
     Ok(m)
 }
 
+#[must_use]
 pub fn identity3<T: Real>() -> Mat3<T> {
     let (o, z) = (T::one(), T::zero());
     [[o, z, z], [z, o, z], [z, z, o]]

@@ -47,49 +47,58 @@ impl SphereCone {
 
     /// x_b and radius of the circle where the nose sphere meets the cone (the sphere's polar angle from +x_b
     /// there is 90° − θ_c).
+    #[must_use]
     pub fn tangent_point(&self) -> (f64, f64) {
         let (s, c) = self.half_angle.sin_cos();
         (-self.nose_radius * (1.0 - s), self.nose_radius * c)
     }
 
     /// Slant length of the conical part from the tangent circle to the base rim.
+    #[must_use]
     pub fn cone_slant_length(&self) -> f64 {
         (self.base_radius - self.tangent_point().1) / self.half_angle.sin()
     }
 
     /// Overall length (nose tip to base), m.
+    #[must_use]
     pub fn length(&self) -> f64 {
         let (x_t, _) = self.tangent_point();
         -x_t + self.cone_slant_length() * self.half_angle.cos()
     }
 
     /// x_b of the base plane.
+    #[must_use]
     pub fn x_base(&self) -> f64 {
         -self.length()
     }
 
     /// x_b of the virtual sharp apex (ahead of the nose when blunted).
+    #[must_use]
     pub fn x_apex(&self) -> f64 {
         let (x_t, r_t) = self.tangent_point();
         x_t + r_t / self.half_angle.tan()
     }
 
     /// Slant distance from the virtual apex of the tangent circle and of the base rim.
+    #[must_use]
     pub fn slant_range(&self) -> (f64, f64) {
         let s = self.half_angle.sin();
         (self.tangent_point().1 / s, self.base_radius / s)
     }
 
     /// Reference area S = π r_b² and length d = 2 r_b (the base diameter).
+    #[must_use]
     pub fn reference_area(&self) -> f64 {
         PI * self.base_radius * self.base_radius
     }
 
+    #[must_use]
     pub fn reference_length(&self) -> f64 {
         2.0 * self.base_radius
     }
 
     /// Total wetted area including the base (m²).
+    #[must_use]
     pub fn surface_area(&self) -> f64 {
         let (s1, s2) = self.slant_range();
         let cap = 2.0 * PI * self.nose_radius.powi(2) * (1.0 - self.half_angle.sin());
@@ -109,6 +118,7 @@ pub enum CpMax {
 /// Pressure coefficient at the stagnation point, (p₀′ − p∞)/q∞. Supersonic: behind a normal shock, the
 /// Rayleigh pitot formula (NACA Report 1135, eq. 100; Anderson §3.3); subsonic: the isentropic stagnation
 /// pressure (NACA 1135 eq. 44), which meets the supersonic branch at M = 1. Tends to 1.839 for γ = 1.4, M → ∞.
+#[must_use]
 pub fn cp_max_stagnation(mach: f64, gamma: f64) -> f64 {
     let m2 = mach * mach;
     if m2 < 1e-12 {
@@ -169,6 +179,7 @@ pub enum Aerodynamics {
 impl Aerodynamics {
     /// Loads for the CG moving at `v_b` (m/s, relative to the air, body axes) with body rate `omega_b` (rad/s),
     /// CG at `cg_b`, in air of density `rho` and speed of sound `a`.
+    #[must_use]
     pub fn loads(&self, v_b: &Vec3<f64>, omega_b: &Vec3<f64>, cg_b: &Vec3<f64>, rho: f64, a: f64) -> AeroLoads {
         let v = norm(v_b);
         if v == 0.0 || rho == 0.0 {
@@ -273,6 +284,7 @@ impl NewtonianAero {
         Ok(Self { geometry, cp_max, pitch_damping, roll_damping })
     }
 
+    #[must_use]
     pub fn cp_max_at(&self, mach: f64) -> f64 {
         match self.cp_max {
             CpMax::Fixed(c) => c,
@@ -282,6 +294,7 @@ impl NewtonianAero {
 
     /// Dimensional loads: CG velocity `v_b` relative to the air (m/s), body rate (rad/s), CG `cg_b`, dynamic
     /// pressure `q` (Pa) and Mach number.
+    #[must_use]
     pub fn loads(&self, v_b: &Vec3<f64>, omega_b: &Vec3<f64>, cg_b: &Vec3<f64>, q: f64, mach: f64) -> AeroLoads {
         let v = norm(v_b);
         let v_hat = scale(v_b, 1.0 / v);
@@ -309,6 +322,7 @@ impl NewtonianAero {
     /// fully shadowed; those boundaries are exact (see below). Shadowed segments are skipped, fully wetted
     /// cone and base segments have polynomial integrands of degree ≤ 3 in the meridian parameter and take a
     /// 3-point rule (exact), the rest the 8-point rule.
+    #[must_use]
     pub fn surface(&self, v: &Vec3<f64>, w: &Vec3<f64>, c: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
         let g = &self.geometry;
         let mut acc = Acc { f: [0.0; 3], m: [0.0; 3] };
@@ -440,6 +454,7 @@ impl NewtonianAero {
 
     /// Dimensionless force coefficients (body axes, per q S) and moment coefficients about `c` (per q S d) for
     /// unit velocity `v_hat` and rate ω̂ = ω/V (rad/m), at C_p,max `cp`.
+    #[must_use]
     pub fn coefficients(&self, v_hat: &Vec3<f64>, w_hat: &Vec3<f64>, c: &Vec3<f64>, cp: f64) -> (Vec3<f64>, Vec3<f64>) {
         let (f, m) = self.surface(v_hat, w_hat, c);
         let s_ref = self.geometry.reference_area();
@@ -447,6 +462,7 @@ impl NewtonianAero {
     }
 
     /// C_A, C_N, C_m (about `c`) at total angle of attack α (rad) in the x–z plane, no rotation.
+    #[must_use]
     pub fn static_coefficients(&self, alpha: f64, c: &Vec3<f64>, mach: f64) -> StaticCoefficients {
         let (sa, ca) = alpha.sin_cos();
         let (f, m) = self.coefficients(&[ca, 0.0, sa], &[0.0; 3], c, self.cp_max_at(mach));
@@ -454,6 +470,7 @@ impl NewtonianAero {
     }
 
     /// Slopes at α = 0 (per radian): (C_Nα, C_mα about `c`), by a central difference of ±1e-4 rad.
+    #[must_use]
     pub fn slopes(&self, c: &Vec3<f64>, mach: f64) -> (f64, f64) {
         let h = 1e-4;
         let p = self.static_coefficients(h, c, mach);
@@ -462,6 +479,7 @@ impl NewtonianAero {
     }
 
     /// C_mq of the Newtonian rotation term about `c` (per radian of q d/(2V)), at α = 0.
+    #[must_use]
     pub fn newtonian_cmq(&self, c: &Vec3<f64>, mach: f64) -> f64 {
         let d = self.geometry.reference_length();
         let qhat = 1e-4; // q d/(2V)
@@ -475,6 +493,7 @@ impl NewtonianAero {
 
 /// (α_t, φ_α) of the air-relative CG velocity in body axes: the total angle of attack between x_b and v_b,
 /// and the wind-plane angle about x_b from +z_b toward +y_b, so v̂_b = (cos α_t, sin α_t sin φ_α, sin α_t cos φ_α).
+#[must_use]
 pub fn total_angle_of_attack(v_b: &Vec3<f64>) -> (f64, f64) {
     let vp = v_b[1].hypot(v_b[2]);
     (vp.atan2(v_b[0]), v_b[1].atan2(v_b[2]))

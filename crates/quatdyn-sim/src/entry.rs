@@ -374,12 +374,11 @@ impl EntryCase {
         let q_err = UnitQuaternion::from_rotation_vector(a.rotation_error_b)
             .map_err(|_| bad("attitude.rotation_error must be finite"))?;
         let q_ib = (q_iw * q_wb * q_err).quaternion();
-        let w_b = a.omega_b;
-        Ok([r_i[0], r_i[1], r_i[2], v_i[0], v_i[1], v_i[2], q_ib.w, q_ib.x, q_ib.y, q_ib.z, w_b[0], w_b[1], w_b[2]])
+        Ok(RigidState { r_i, v_i, q_ib, omega_b: a.omega_b }.to_array())
     }
 
     fn altitude(&self, t: f64, y: &[f64; 13]) -> Result<f64, DynError> {
-        Ok(self.earth.geodetic(t, &[y[0], y[1], y[2]])?[2])
+        Ok(self.earth.geodetic(t, &RigidState::from_array(y).r_i)?[2])
     }
 
     /// Integrates the entry to a stop condition.
@@ -513,6 +512,7 @@ pub enum StopReason {
 }
 
 impl StopReason {
+    #[must_use]
     pub fn as_str(&self) -> &'static str {
         match self {
             StopReason::Altitude => "altitude",
@@ -632,6 +632,7 @@ impl EntryCase {
     }
 
     /// Reference area and length of the aerodynamic model (m², m).
+    #[must_use]
     pub fn reference(&self) -> (f64, f64) {
         match &self.aero {
             Aerodynamics::Newtonian(n) => (n.geometry.reference_area(), n.geometry.reference_length()),

@@ -19,6 +19,8 @@
 //! assert!(v.mass.cg_b()[0] > e.mass.cg_b()[0]);
 //! ```
 
+#![warn(clippy::must_use_candidate)]
+
 pub mod aero;
 pub mod atmosphere;
 pub mod entry;

@@ -55,6 +55,7 @@ impl Template {
     }
 
     /// Every number and quantity of the resolved scenario, sorted by key.
+    #[must_use]
     pub fn parameters(&self) -> Vec<Parameter> {
         let mut out = Vec::new();
         collect("", &self.table, &mut out);
@@ -139,11 +140,13 @@ pub struct ImpactFrame {
 }
 
 impl ImpactFrame {
+    #[must_use]
     pub fn to_array(&self) -> [f64; 9] {
         let (a, b, c) = (self.origin_e, self.downrange_e, self.crossrange_e);
         [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]
     }
 
+    #[must_use]
     pub fn from_array(v: &[f64; 9]) -> Self {
         Self { origin_e: [v[0], v[1], v[2]], downrange_e: [v[3], v[4], v[5]], crossrange_e: [v[6], v[7], v[8]] }
     }
@@ -165,6 +168,7 @@ impl ImpactFrame {
     }
 
     /// (downrange, crossrange) of an Earth-fixed position (m).
+    #[must_use]
     pub fn offsets(&self, r_e: &Vec3<f64>) -> (f64, f64) {
         let d = [r_e[0] - self.origin_e[0], r_e[1] - self.origin_e[1], r_e[2] - self.origin_e[2]];
         (dot(&d, &self.downrange_e), dot(&d, &self.crossrange_e))
@@ -182,6 +186,7 @@ pub fn alpha_envelope(rows: &[Row], altitude: f64) -> f64 {
 }
 
 /// Name of the α_t-envelope figure at `altitude` (m): `alpha_envelope_30km`, `alpha_envelope_2.5km`.
+#[must_use]
 pub fn envelope_name(altitude: f64) -> String {
     format!("alpha_envelope_{}km", altitude / 1e3)
 }
@@ -289,6 +294,7 @@ pub struct ChunkSpec<'a> {
 type Outcome = (Vec<f64>, &'static str, Option<Vec<Row>>);
 
 /// Runs one set of values (one per key); a failure is an `Err` message in the output, never a panic.
+#[must_use]
 pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Option<f64>) -> RunOutput {
     let n_fig = FIGURES.len() + spec.alpha_altitudes.len();
     let attempt = || -> Result<Outcome, SimError> {
@@ -310,6 +316,7 @@ pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Opti
 
 /// Runs `keep.len()` runs in order: run i takes `values[i·k .. (i+1)·k]` for the k keys (a short `values` makes
 /// the runs it cannot fill fail); `keep[i]` = keep run i's history at that interval.
+#[must_use]
 pub fn run_chunk(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: &[Option<f64>]) -> Vec<RunOutput> {
     let k = spec.keys.len();
     let n_fig = FIGURES.len() + spec.alpha_altitudes.len();

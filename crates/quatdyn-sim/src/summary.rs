@@ -31,6 +31,7 @@ pub struct Derivatives {
 }
 
 /// Derivatives of a Newtonian vehicle about its CG.
+#[must_use]
 pub fn derivatives(aero: &NewtonianAero, cg: &Vec3<f64>, mass: f64, mach: f64) -> Derivatives {
     let c0 = aero.static_coefficients(0.0, cg, mach);
     let (cna, cma) = aero.slopes(cg, mach);
@@ -48,6 +49,7 @@ pub fn derivatives(aero: &NewtonianAero, cg: &Vec3<f64>, mass: f64, mach: f64) -
 
 /// The static trim: the direction of the air-relative velocity in body axes, v̂ ∝ (1, a, b), where the
 /// moment about the CG (no rotation) vanishes, by Newton's method on (M_y, M_z)(a, b) from (0, 0).
+#[must_use]
 pub fn trim_angle(aero: &NewtonianAero, cg: &Vec3<f64>, mach: f64) -> f64 {
     let cp = aero.cp_max_at(mach);
     let m = |a: f64, b: f64| {
@@ -180,6 +182,7 @@ impl Summary {
     }
 
     /// (key, value, unit) rows for tables and metadata.
+    #[must_use]
     pub fn items(&self) -> Vec<(String, f64, &'static str)> {
         let mut v: Vec<(String, f64, &'static str)> = vec![
             ("mass".into(), self.mass, "kg"),

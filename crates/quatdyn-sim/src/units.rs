@@ -24,6 +24,7 @@ pub enum Dim {
 }
 
 impl Dim {
+    #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Dim::Length => "a length",
@@ -40,6 +41,7 @@ impl Dim {
         }
     }
 
+    #[must_use]
     pub fn si(self) -> &'static str {
         match self {
             Dim::Length => "m",
@@ -133,6 +135,7 @@ pub fn parse_quantity(text: &str, dim: Dim) -> Result<f64, String> {
 }
 
 /// The SI value and dimension of "<number> <unit>" for any known unit (None when it is not a quantity).
+#[must_use]
 pub fn parse_any(text: &str) -> Option<(f64, Dim)> {
     let s = text.trim();
     let split = s.find(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))?;
@@ -142,6 +145,7 @@ pub fn parse_any(text: &str) -> Option<(f64, Dim)> {
 }
 
 /// The dimension whose SI unit is `si` ("m", "rad", "kg*m^2", …).
+#[must_use]
 pub fn dim_of_si(si: &str) -> Option<Dim> {
     ALL_DIMS.iter().copied().find(|d| d.si() == si)
 }

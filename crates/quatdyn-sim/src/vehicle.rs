@@ -18,6 +18,7 @@ pub struct Layer {
 }
 
 impl Layer {
+    #[must_use]
     pub fn areal_density(&self) -> f64 {
         self.density * self.thickness
     }
@@ -253,6 +254,7 @@ pub fn preset(name: &str) -> Result<VehicleSpec, SimError> {
 }
 
 /// Angle (rad) between x_b and the principal axis nearest to it.
+#[must_use]
 pub fn principal_axis_tilt(m: &MassProperties) -> f64 {
     let pa = m.principal_axes();
     let r = pa.q_bp.to_matrix();

@@ -44,6 +44,7 @@ impl Method {
     /// The default method's name ([`Options::default`]).
     pub const DEFAULT_NAME: &'static str = "dop853";
 
+    #[must_use]
     pub fn parse(name: &str) -> Option<Self> {
         match name.to_ascii_lowercase().as_str() {
             "rk4" => Some(Method::Rk4),
@@ -54,6 +55,7 @@ impl Method {
         }
     }
 
+    #[must_use]
     pub fn is_adaptive(self) -> bool {
         matches!(self, Method::Dopri5 | Method::Dop853)
     }
