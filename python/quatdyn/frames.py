@@ -195,14 +195,23 @@ class Epoch:
         """From UTC: a ``datetime`` (naive = UTC), an ISO string, numpy ``datetime64`` (arrays too).
 
         ΔUT1 = UT1 − UTC (s) comes from IERS Bulletin A; without it 0 is used and a warning is issued.
-        TAI − UTC defaults to the built-in leap-second table (1972 to the 2017 step).
+        TAI − UTC defaults to the built-in leap-second table (1972 to the 2017 step, that value after it); before
+        1972 give it. Years 1000 to 2999 are accepted (the precession-nutation models' span).
         """
-        t = np.asarray(np.datetime64(utc) if isinstance(utc, (str, _dt.datetime)) else utc).astype("datetime64[ns]")
+        t = np.asarray(np.datetime64(utc) if isinstance(utc, (str, _dt.datetime)) else utc)
+        if not np.issubdtype(t.dtype, np.datetime64):
+            raise InputError(f"`utc` must be datetimes, ISO strings or datetime64, got {t.dtype}")
         if np.any(np.isnat(t)):
             raise InputError("`utc` contains NaT")
-        ns = (t - np.datetime64("1858-11-17T00:00:00", "ns")).astype(np.int64)
-        mjd = np.floor_divide(ns, 86_400_000_000_000)
-        frac_s = (ns - mjd * 86_400_000_000_000) / 1e9
+        # in the input's own unit (seconds at least): datetime64[ns] ends in 2262 and its distance from 1858 in
+        # 2152, where the nanoseconds since the MJD epoch overflowed into a 2015 date
+        unit = np.datetime_data(t.dtype)[0]
+        if unit not in ("s", "ms", "us", "ns", "ps", "fs", "as"):
+            t, unit = t.astype("datetime64[s]"), "s"
+        since = t - np.datetime64("1858-11-17T00:00:00", unit)
+        day = np.timedelta64(1, "D").astype(f"timedelta64[{unit}]")
+        mjd = np.floor_divide(since, day).astype(np.int64)
+        frac_s = (since - mjd * day) / np.timedelta64(1, "s")
         assumed = ut1_minus_utc is None
         if ut1_minus_utc is None:
             warnings.warn("UT1 - UTC not given: using 0 s (Earth rotation angle off by up to 13.5 arcsec); pass "

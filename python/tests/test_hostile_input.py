@@ -208,3 +208,41 @@ def test_the_summary_does_not_depend_on_the_output_interval() -> None:
     fine = rt.run(FAST, case="warhead")
     assert len(coarse["t"]) < len(fine["t"]) / 10
     assert coarse.summary == fine.summary
+
+
+@pytest.mark.parametrize("when", ["2152-01-01T00:00:00", "2200-06-01T12:30:00", "2600-01-01T00:00:00",
+                                  "2999-12-31T23:59:59"])
+def test_epochs_beyond_2152_are_the_dates_given(when: str) -> None:
+    # (2) datetime64[ns] nanoseconds since 1858 overflowed in 2152: 2600 came back as a 2015 date and 2152–2300
+    # were refused as "before 1972". Oracle: erfa (SOFA) dtf2d → utctai → taitt, TAI − UTC held at 37 s
+    import warnings
+
+    import erfa
+
+    from quatdyn import frames as fr
+
+    e = fr.Epoch.from_utc(when, ut1_minus_utc=0.0)
+    y, mo, d = int(when[:4]), int(when[5:7]), int(when[8:10])
+    h, mi, s = int(when[11:13]), int(when[14:16]), float(when[17:19])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # erfa calls years after its leap-second table "dubious"
+        u1, u2 = erfa.dtf2d("UTC", y, mo, d, h, mi, s)
+        t1, t2 = erfa.taitt(*erfa.utctai(u1, u2))
+    assert abs((e.tt1 - t1) + (e.tt2 - t2)) * 86_400 < 1e-6  # s
+    assert e.tt1 == t1
+
+
+def test_epochs_outside_the_models_span_are_refused_clearly() -> None:
+    from quatdyn import frames as fr
+
+    for when in ("3000-01-01T00:00:00", "0999-12-31T00:00:00"):
+        with pytest.raises(quatdyn.InputError, match="outside the years 1000 to 2999"):
+            fr.Epoch.from_utc(when, ut1_minus_utc=0.0)
+    with pytest.raises(quatdyn.InputError, match="before 1972"):
+        fr.Epoch.from_utc("1600-01-01T00:00:00", ut1_minus_utc=0.0)
+    # the day's own unit and a day-unit array both work; nanoseconds are kept
+    d = fr.Epoch.from_utc(np.array(["2020-01-01", "2020-01-02"], dtype="datetime64[D]"), ut1_minus_utc=0.0)
+    assert np.allclose(np.diff(d.jd_tt), 1.0, atol=1e-12)
+    ns = fr.Epoch.from_utc(np.datetime64("2020-01-01T00:00:00.000000001"), ut1_minus_utc=0.0)
+    s0 = fr.Epoch.from_utc(np.datetime64("2020-01-01T00:00:00"), ut1_minus_utc=0.0)
+    assert abs((ns.tt2 - s0.tt2) * 86_400 - 1e-9) < 1e-13  # s: the ulp of tt2 there is 7e-15 s

@@ -8,6 +8,10 @@
 use crate::error::{finite, FrameError};
 
 pub const MJD_ZERO: f64 = 2_400_000.5;
+/// The first and last MJD an epoch may have: 1000-01-01 and 2999-12-31, proleptic Gregorian (J2000 ± 1000 years; the IAU 2006 P03
+/// precession is a polynomial in time, Capitaine, Wallace & Chapront 2003, A&A 412, for use within that span).
+pub const MJD_FIRST: i64 = -313_698;
+pub const MJD_LAST: i64 = 416_786;
 pub const J2000: f64 = 2_451_545.0;
 pub const DAYS_PER_CENTURY: f64 = 36_525.0;
 pub const TT_MINUS_TAI: f64 = 32.184;
@@ -117,6 +121,12 @@ impl Epoch {
     /// From a UTC day (Modified Julian Date) and the UTC seconds into it (up to 86 400.999 on a leap-second day).
     pub fn from_utc_mjd(mjd: i64, utc_sec: f64, offsets: TimeOffsets) -> Result<Self, FrameError> {
         finite("seconds", &[utc_sec])?;
+        if !(MJD_FIRST..=MJD_LAST).contains(&mjd) {
+            return Err(FrameError::BadDate(format!(
+                "MJD {mjd} is outside the years 1000 to 2999 (J2000 ± 1000 years), where the IAU 2006/2000A \
+                 precession-nutation polynomials are meant to be used"
+            )));
+        }
         if !(0.0..86_401.0).contains(&utc_sec) {
             return Err(FrameError::BadDate(format!("{utc_sec} s is not a time of day")));
         }
