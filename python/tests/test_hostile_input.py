@@ -246,3 +246,18 @@ def test_epochs_outside_the_models_span_are_refused_clearly() -> None:
     ns = fr.Epoch.from_utc(np.datetime64("2020-01-01T00:00:00.000000001"), ut1_minus_utc=0.0)
     s0 = fr.Epoch.from_utc(np.datetime64("2020-01-01T00:00:00"), ut1_minus_utc=0.0)
     assert abs((ns.tt2 - s0.tt2) * 86_400 - 1e-9) < 1e-13  # s: the ulp of tt2 there is 7e-15 s
+
+
+def test_geodetic_conversions_refuse_what_they_cannot_give_back() -> None:
+    # (15) ecef_to_geodetic([1e308, 1e308, 0]) was NaN; a point 7000 km below the surface came back as another
+    from quatdyn import frames as fr
+
+    with pytest.raises(quatdyn.InputError, match="beyond 1e15 m"):
+        fr.ecef_to_geodetic([1e308, 1e308, 0.0])
+    with pytest.raises(quatdyn.InputError, match="not a unique geodetic point"):
+        fr.geodetic_to_ecef(30.0, 40.0, -7000e3)
+    back = fr.ecef_to_geodetic(fr.geodetic_to_ecef(30.0, 40.0, -6000e3))
+    assert np.allclose(back, [30.0, 40.0, -6000e3], rtol=0, atol=1e-6)
+    # far away the geodetic latitude tends to the geocentric one (their gap is ~e²a/r = 4e-11 rad at 1e15 m)
+    far = fr.ecef_to_geodetic([9e14, 3e14, 2e14])
+    assert abs(far[0] - np.degrees(np.arctan2(2e14, np.hypot(9e14, 3e14)))) < 1e-8

@@ -13,6 +13,10 @@ use crate::error::{finite, FrameError};
 pub const WGS84_A: f64 = 6_378_137.0;
 pub const WGS84_F: f64 = 1.0 / 298.257_223_563;
 pub const WGS84_E2: f64 = WGS84_F * (2.0 - WGS84_F);
+/// a(1 − e²): the deepest height whose geodetic coordinates are unique (6335.439 km).
+pub const MIN_HEIGHT: f64 = WGS84_A * (1.0 - WGS84_E2);
+/// The farthest point (m, per ECEF component or height) given geodetic coordinates: 1e15 m, 6700 au.
+pub const MAX_DISTANCE: f64 = 1e15;
 
 /// Geodetic (lat φ, lon λ, height h above the ellipsoid) → ECEF: (N + h)cos φ cos λ, (N + h)cos φ sin λ,
 /// (N(1 − e²) + h) sin φ with N = a/√(1 − e² sin²φ).
@@ -20,6 +24,16 @@ pub fn geodetic_to_ecef(lat: f64, lon: f64, h: f64) -> Result<Vec3<f64>, FrameEr
     finite("geodetic coordinates", &[lat, lon, h])?;
     if lat.abs() > core::f64::consts::FRAC_PI_2 * (1.0 + 1e-15) {
         return Err(FrameError::OutOfRange("latitude must be within ±90°"));
+    }
+    // below −a(1 − e²), the smallest (meridional, equatorial) radius of curvature, the normal through the point
+    // has crossed the evolute: another (φ, λ, h) names the same point, so the inverse cannot give these back
+    if h < -MIN_HEIGHT {
+        return Err(FrameError::OutOfRange(
+            "height below -6335.4 km (-a(1 - e²), the smallest radius of curvature): not a unique geodetic point",
+        ));
+    }
+    if h > MAX_DISTANCE {
+        return Err(FrameError::OutOfRange("height above 1e15 m: no geodetic coordinates there"));
     }
     let (sp, cp) = lat.sin_cos();
     let (sl, cl) = lon.sin_cos();
@@ -33,6 +47,10 @@ pub fn geodetic_to_ecef(lat: f64, lon: f64, h: f64) -> Result<Vec3<f64>, FrameEr
 /// on the polar axis λ = 0.
 pub fn ecef_to_geodetic(r: &Vec3<f64>) -> Result<Vec3<f64>, FrameError> {
     finite("ECEF position", r)?;
+    // the squares below overflow near 1e154 m (1e308 m gave NaN); a bound far beyond any use keeps them finite
+    if r.iter().any(|c| c.abs() > MAX_DISTANCE) {
+        return Err(FrameError::OutOfRange("ECEF position beyond 1e15 m: no geodetic coordinates there"));
+    }
     let [x, y, z] = *r;
     let a2 = WGS84_A * WGS84_A;
     let e4 = WGS84_E2 * WGS84_E2;
