@@ -17,7 +17,7 @@ MC_LARGE := out/montecarlo/warhead-10k
 demo: develop
 	$(CARGO) run --quiet --release -p $(CORE) --example demo
 	$(CARGO) run --quiet --release -p quatdyn-dyn --example kinematics_accuracy
-	$(PY) -m quatdyn reentry --case all --out out/reentry --report
+	$(PY) -m quatdyn reentry --case all --out out/reentry --report --force
 	rm -rf $(MC_DEMO)
 	$(PY) -m quatdyn montecarlo examples/montecarlo_warhead.toml --runs 64 --out $(MC_DEMO) --report
 

@@ -5,6 +5,7 @@ so a flipped byte is an error, not a silently different number."""
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import pathlib
 import uuid
@@ -89,3 +90,12 @@ def write_parquet(path: str | pathlib.Path, columns: Iterable[tuple[str, str, st
     with atomic_path(p) as tmp:
         pq.write_table(table, tmp, write_page_checksum=True)
     return p
+
+
+def refuse_existing(paths: Iterable[pathlib.Path], force: bool) -> None:
+    """Refuses, before any work, to replace files that exist (the command line's ``--force`` allows it)."""
+    if force:
+        return
+    for p in paths:
+        if p.exists():
+            raise FileExistsError(errno.EEXIST, "exists; pass --force to replace it", str(p))

@@ -19,6 +19,9 @@ def _accuracy(args: argparse.Namespace) -> int:
     from .dynamics import kinematics_accuracy
     from .plotting import plot_kinematics_accuracy
 
+    from ._files import refuse_existing
+
+    refuse_existing([pathlib.Path(args.out) / "kinematics_accuracy.png"], args.force)
     res = kinematics_accuracy(t_end=args.t_end, dt=args.dt, stabilization=args.gain)
     print(f"torque-free tumbling body, RK4 at dt = {args.dt} s for {args.t_end} s "
           f"(pitch reaches {np.degrees(np.max(np.abs(res['pitch']))):.2f} deg)")
@@ -36,6 +39,10 @@ def _accuracy(args: argparse.Namespace) -> int:
 def _track(args: argparse.Namespace) -> int:
     from . import _track_demo as demo
 
+    from ._files import refuse_existing
+
+    refuse_existing([pathlib.Path(args.out) / n for n in ("tracking_errors.png", "tracking_consistency.png")],
+                    args.force)
     res = demo.simulate_tracks(runs=args.runs)
     for line in demo.summary(res):
         print(line)
@@ -69,9 +76,17 @@ def _reentry(args: argparse.Namespace) -> int:
         cases = [None]
     else:
         cases = [args.case]
-    from ._files import writable_dir
+    from ._files import refuse_existing, writable_dir
 
     out = writable_dir(args.out)  # before the runs, not after them
+    if args.format is None:
+        formats = tuple(scenario.info()["formats"])
+    else:
+        formats = ("parquet", "csv") if args.format == "all" else (args.format,)
+    stems = [rt.file_stem(case or str(scenario.info(case)["name"])) for case in cases]
+    refuse_existing([out / f"{s}{ext}" for s in stems
+                     for ext in [f".{f}" for f in formats] + [".scenario.toml", ".summary.json"]]
+                    + ([out / "report.html"] if args.report else []), args.force)
     console = Console()
     results = []
     with Progress(TextColumn("[bold]{task.description:<8}"), BarColumn(), TextColumn("{task.fields[alt]:>9}"),
@@ -100,10 +115,6 @@ def _reentry(args: argparse.Namespace) -> int:
     console.print(table)
     for r in results:
         console.print(f"{r.case}: stopped by {r.stop_description}")
-        if args.format is None:
-            formats = tuple(scenario.info()["formats"])
-        else:
-            formats = ("parquet", "csv") if args.format == "all" else (args.format,)
         for p in r.write(out, formats):
             console.print(f"  wrote {p}")
     if args.report:
@@ -226,6 +237,9 @@ def _view(args: argparse.Namespace) -> int:
             raise ResultFileError(f"no such result file: {p}", path=str(p))
     kinds = [result_kind(p) for p in paths]
     out = pathlib.Path(args.out) if args.out else paths[0].parent / f"{paths[0].stem}_view"
+    from ._files import refuse_existing
+
+    refuse_existing([out / "report.html"], args.force)
     console = Console()
     if "attitude" in kinds:
         if len(paths) > 1:
@@ -256,6 +270,11 @@ def _add_view_options(p: argparse.ArgumentParser) -> None:
                    help="draw the cone's tilt from the velocity K times larger in the animations (1-100; default 1)")
 
 
+def _add_force(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--force", action="store_true",
+                   help="replace result files that already exist in --out (without it the command refuses)")
+
+
 def _positive_int(text: str) -> int:
     try:
         v = int(text)
@@ -275,10 +294,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     a.add_argument("--dt", type=float, default=0.02, help="RK4 step (s)")
     a.add_argument("--gain", type=float, default=1.0, help="stabilizing gain k (1/s)")
     a.add_argument("--out", default="out", help="output directory")
+    _add_force(a)
     a.set_defaults(run=_accuracy)
     t = sub.add_parser("track", help="seed 001's radar tracker on a ballistic target, each filter form, PNG plots")
     t.add_argument("--runs", type=_positive_int, default=30, help="Monte Carlo runs per form")
     t.add_argument("--out", default="out", help="output directory")
+    _add_force(t)
     t.set_defaults(run=_track)
     r = sub.add_parser("reentry", help="seed 001's re-entry cone study: 6-DOF entries, summary, Parquet/CSV outputs")
     r.add_argument("--case", choices=["empty", "window", "warhead", "all"], default=None,
@@ -292,6 +313,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     r.add_argument("--report", action="store_true",
                    help="also write PNG plots, animations and one self-contained report.html into --out")
     _add_view_options(r)
+    _add_force(r)
     r.set_defaults(run=_reentry)
     m = sub.add_parser("montecarlo", help="dispersion study of a scenario on Dask: runs table, footprint, statistics")
     m.add_argument("scenario", help="study TOML: a scenario with [montecarlo] and [dispersion.NAME] tables")
@@ -314,6 +336,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     v.add_argument("--out", default=None, help="output directory (default: <first result>_view beside it)")
     v.add_argument("--open", action="store_true", help="open report.html in the default web browser")
     _add_view_options(v)
+    _add_force(v)
     v.set_defaults(run=_view)
     args = p.parse_args(argv)
     try:

@@ -276,8 +276,8 @@ class EntryResult:
 
     @property
     def file_stem(self) -> str:
-        """The case name as a file-name stem: anything but letters, digits, ``_ . -`` replaced by ``_``."""
-        return re.sub(r"[^A-Za-z0-9_.-]+", "_", self.case).strip("._") or "vehicle"
+        """The case name as a file-name stem (:func:`file_stem`)."""
+        return file_stem(self.case)
 
     def write(self, out_dir: str | pathlib.Path, formats: Iterable[str] = ("parquet", "csv")) -> list[pathlib.Path]:
         """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json`` (the case
@@ -303,6 +303,11 @@ class EntryResult:
         sj = write_text_atomic(d / f"{stem}.summary.json", json.dumps(
             {k: {"value": _json_num(v), "unit": self.summary_units[k]} for k, v in self.summary.items()}, indent=1))
         return out + [sc, sj]
+
+
+def file_stem(name: str) -> str:
+    """A case name as a file-name stem: anything but letters, digits, ``_ . -`` replaced by ``_``."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("._") or "vehicle"
 
 
 def _json_num(v: float) -> float | None:

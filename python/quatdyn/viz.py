@@ -8,6 +8,7 @@ nose; ``q_wb`` rotates body vectors into w. Scene coordinates are metres about t
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import pathlib
@@ -376,59 +377,70 @@ def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: st
         art.set_animated(True)
     fig.canvas.draw()
     background = fig.canvas.copy_from_bbox(fig.bbox)  # type: ignore[attr-defined]
+    from ._files import atomic_path
+
     proc = None
+    # the MP4 is encoded under a hidden temporary name, renamed once ffmpeg has finished: an interrupted or failed
+    # encode leaves no partial file
+    encoding = contextlib.ExitStack()
     if mp4 is not None:
         assert ffmpeg is not None
         mp4 = pathlib.Path(mp4)
         mp4.parent.mkdir(parents=True, exist_ok=True)
+        mp4_tmp = encoding.enter_context(atomic_path(mp4))
         proc = subprocess.Popen(
             [ffmpeg, "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{w_px}x{h_px}",
              "-r", str(fps), "-i", "-", "-an", "-vcodec", "libx264", "-pix_fmt", "yuv420p", "-movflags",
-             "+faststart", str(mp4)], stdin=subprocess.PIPE, stderr=subprocess.PIPE)
+             "+faststart", str(mp4_tmp)], stdin=subprocess.PIPE, stderr=subprocess.PIPE)
     images = []
-    try:
-        for k in range(len(scene.frames)):
-            v = scene.vertices(k)
-            tri = v[scene.triangles]
-            body.set_verts(tri)
-            body.set_facecolor(_shade(tri))
-            for line, axis in zip(axes_lines, scene.body_axes(k)):
-                line.set_data_3d([0.0, axis[0]], [0.0, axis[1]], [0.0, axis[2]])
-            a = scene.arrow_d[k] * 0.98 * e
-            arrow_line.set_data_3d([0.0, a[0]], [0.0, a[1]], [0.0, a[2]])
-            tr = scene.trail(k)
-            trail_line.set_data_3d(tr[:, 0], tr[:, 1], tr[:, 2])
-            caption.set_text(scene.captions[k])
-            fig.canvas.restore_region(background)  # type: ignore[attr-defined]
-            body.do_3d_projection()
-            for art in moving:
-                ax.draw_artist(art)
-            fig.draw_artist(caption)
-            if inset is not None:
-                pts, lim = scene.rosette(k)
-                rosette_line.set_data(pts[:, 0], pts[:, 1])
-                rosette_dot.set_data(pts[-1:, 0], pts[-1:, 1])
-                inset.set_xlim(-lim, lim)
-                inset.set_ylim(-lim, lim)
-                fig.draw_artist(inset)
-            rgb = np.asarray(fig.canvas.buffer_rgba())[..., :3]  # type: ignore[attr-defined]
+    with encoding:
+        try:
+            for k in range(len(scene.frames)):
+                v = scene.vertices(k)
+                tri = v[scene.triangles]
+                body.set_verts(tri)
+                body.set_facecolor(_shade(tri))
+                for line, axis in zip(axes_lines, scene.body_axes(k)):
+                    line.set_data_3d([0.0, axis[0]], [0.0, axis[1]], [0.0, axis[2]])
+                a = scene.arrow_d[k] * 0.98 * e
+                arrow_line.set_data_3d([0.0, a[0]], [0.0, a[1]], [0.0, a[2]])
+                tr = scene.trail(k)
+                trail_line.set_data_3d(tr[:, 0], tr[:, 1], tr[:, 2])
+                caption.set_text(scene.captions[k])
+                fig.canvas.restore_region(background)  # type: ignore[attr-defined]
+                body.do_3d_projection()
+                for art in moving:
+                    ax.draw_artist(art)
+                fig.draw_artist(caption)
+                if inset is not None:
+                    pts, lim = scene.rosette(k)
+                    rosette_line.set_data(pts[:, 0], pts[:, 1])
+                    rosette_dot.set_data(pts[-1:, 0], pts[-1:, 1])
+                    inset.set_xlim(-lim, lim)
+                    inset.set_ylim(-lim, lim)
+                    fig.draw_artist(inset)
+                rgb = np.asarray(fig.canvas.buffer_rgba())[..., :3]  # type: ignore[attr-defined]
+                if proc is not None:
+                    assert proc.stdin is not None
+                    proc.stdin.write(np.ascontiguousarray(rgb).tobytes())
+                if gif is not None:
+                    images.append(Image.fromarray(rgb).quantize(colors=96, method=Image.Quantize.FASTOCTREE))
+        except BaseException:
+            if proc is not None:  # stop the encoder; the temporary file goes with the atomic write
+                proc.kill()
+                proc.wait()
+                proc = None
+            raise
+        finally:
+            plt.close(fig)
             if proc is not None:
                 assert proc.stdin is not None
-                proc.stdin.write(np.ascontiguousarray(rgb).tobytes())
-            if gif is not None:
-                images.append(Image.fromarray(rgb).quantize(colors=96, method=Image.Quantize.FASTOCTREE))
-    finally:
-        plt.close(fig)
-        if proc is not None:
-            assert proc.stdin is not None
-            proc.stdin.close()
-            err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
-            if proc.wait() != 0:
-                raise QuatdynError(f"ffmpeg failed writing {mp4}: {err.strip()[-500:]}")
+                proc.stdin.close()
+                err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
+                if proc.wait() != 0:
+                    raise QuatdynError(f"ffmpeg failed writing {mp4}: {err.strip()[-500:]}")
     out = []
     if gif is not None:
-        from ._files import atomic_path
-
         gif = pathlib.Path(gif)
         gif.parent.mkdir(parents=True, exist_ok=True)
         with atomic_path(gif) as tmp:

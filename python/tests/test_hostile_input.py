@@ -261,3 +261,19 @@ def test_geodetic_conversions_refuse_what_they_cannot_give_back() -> None:
     # far away the geodetic latitude tends to the geocentric one (their gap is ~e²a/r = 4e-11 rad at 1e15 m)
     far = fr.ecef_to_geodetic([9e14, 3e14, 2e14])
     assert abs(far[0] - np.degrees(np.arctan2(2e14, np.hypot(9e14, 3e14)))) < 1e-8
+
+
+def test_existing_results_are_not_replaced_without_force(tmp_path: pathlib.Path, capsys) -> None:
+    # (also) outputs were overwritten without a word: the command refuses before running, --force replaces
+    sc = tmp_path / "fast.toml"
+    sc.write_text(FAST + '[vehicle]\npreset = "empty"\n')
+    args = ["reentry", "--scenario", str(sc), "--out", str(tmp_path / "o"), "--format", "csv"]
+    assert main(args) == 0
+    first = (tmp_path / "o" / "empty.csv").stat().st_mtime_ns
+    capsys.readouterr()
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "empty.csv: exists; pass --force" in err[0], err
+    assert (tmp_path / "o" / "empty.csv").stat().st_mtime_ns == first
+    assert main(args + ["--force"]) == 0
+    assert (tmp_path / "o" / "empty.csv").stat().st_mtime_ns != first

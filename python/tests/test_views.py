@@ -221,6 +221,30 @@ def test_mp4_is_h264_yuv420p(results: list[rt.EntryResult], tmp_path: pathlib.Pa
     assert len(frames) == 30 and np.std(frames[0]) > 5
 
 
+def test_an_interrupted_mp4_leaves_no_partial_file(results: list[rt.EntryResult], tmp_path: pathlib.Path,
+                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    # (issue 16) the MP4 was streamed into ffmpeg under its final name: Ctrl-C mid-encode left a partial file
+    if viz.ffmpeg_executable() is None:
+        skip_unless_required("mp4", "no ffmpeg (PATH or imageio-ffmpeg): MP4 not testable here")
+    scene = viz.reentry_scene(results[0], n_frames=20)
+    calls = {"n": 0}
+    real = scene.captions.__class__.__getitem__
+
+    class Interrupting(list):  # the Ctrl-C arrives while frame 10 is drawn
+        def __getitem__(self, k):  # type: ignore[no-untyped-def]
+            calls["n"] += 1
+            if calls["n"] == 10:
+                raise KeyboardInterrupt
+            return real(self, k)
+
+    monkeypatch.setattr(scene, "captions", Interrupting(scene.captions))
+    (tmp_path / "w.mp4").write_bytes(b"the previous video")
+    with pytest.raises(KeyboardInterrupt):
+        viz.write_animation(scene, mp4=tmp_path / "w.mp4")
+    assert (tmp_path / "w.mp4").read_bytes() == b"the previous video"
+    assert [p.name for p in tmp_path.iterdir()] == ["w.mp4"]
+
+
 def test_no_ffmpeg_gives_a_clear_error(results: list[rt.EntryResult], tmp_path: pathlib.Path,
                                        monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("QUATDYN_FFMPEG", "/nonexistent/ffmpeg")
