@@ -298,3 +298,22 @@ def test_reference_frame_torque_where_body_and_reference_differ():
     # measured 5.9e-11, 2.8e-12 and 3.0e-12
     assert law < 1e-9 and dq.max() < 5e-11 and dw.max() < 5e-11
     assert apart > 0.5
+
+
+def test_dop853_norm_error_at_dense_output_is_the_interpolant_not_the_stabilizing_term() -> None:
+    # issue 16 asked why DOP853 at rtol 1e-12 showed a larger ‖q‖ − 1 with the stabilizing term (1.1e-11) than
+    # without (5.4e-12). Measured: at the integrator's own steps the term lowers the error 25× (8.3e-13 → 3.3e-14
+    # after 1000 s); at t_eval points the error is that of the 7th-order dense interpolant between steps
+    # (1.6e-12 with or without the term), which the term cannot act on — which run shows more depends on where
+    # the samples fall, so either can be the larger by a factor ~2
+    j, w0 = [5.0, 2.5, 3.2], [0.7, -0.3, -0.9]
+    at_steps = {k: dyn.simulate_attitude(j, [1, 0, 0, 0], w0, (0, 1000.0), rtol=1e-12, atol=1e-14,
+                                         stabilization=k) for k in (0.0, 1.0)}
+    te = np.linspace(0.0, 1000.0, 20001)
+    dense = {k: dyn.simulate_attitude(j, [1, 0, 0, 0], w0, (0, 1000.0), rtol=1e-12, atol=1e-14, stabilization=k,
+                                      t_eval=te) for k in (0.0, 1.0)}
+    step_err = {k: abs(r.q_norm_error[-1]) for k, r in at_steps.items()}
+    dense_max = {k: float(np.max(np.abs(r.q_norm_error))) for k, r in dense.items()}
+    assert step_err[1.0] < step_err[0.0] / 10
+    assert 0.5 < dense_max[1.0] / dense_max[0.0] < 2.0
+    assert dense_max[1.0] > 10 * step_err[1.0]

@@ -453,6 +453,19 @@ fn stabilized_rk4_keeps_the_norm_for_ten_million_steps() {
     assert!((50.0..100.0).contains(&(stiff / fast)), "k = 10: {:.0}×", stiff / fast);
 }
 
+/// Issue 16: 10⁸ RK4 steps at dt = 0.01 s (a 278-hour run, `make soak`): the free norm error keeps growing
+/// linearly, the stabilized one stays at the floor the 10⁶- and 10⁷-step runs found.
+#[test]
+#[ignore]
+fn stabilized_rk4_keeps_the_norm_for_a_hundred_million_steps() {
+    let (free, free_tenth) = rk4_norm_drift(0.0, 1.0, 100_000_000);
+    let (stab, stab_tenth) = rk4_norm_drift(1.0, 1.0, 100_000_000);
+    println!("free {free:.3e} (a tenth of the run: {free_tenth:.3e}); stabilized {stab:.3e} ({stab_tenth:.3e})");
+    assert!((8.0..12.0).contains(&(free / free_tenth)), "free drift not linear: {free:e} vs {free_tenth:e}");
+    assert!((2.5e-8..5e-8).contains(&free), "free {free:e}");
+    assert!((1.0e-11..1.6e-11).contains(&stab) && stab / stab_tenth < 1.2, "stabilized {stab:e} vs {stab_tenth:e}");
+}
+
 #[test]
 fn dcm_and_euler_angle_kinematics_agree_with_quaternions_away_from_lock() {
     let m = [2.0, 3.0, 4.0];
