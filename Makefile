@@ -1,4 +1,5 @@
 # quatdyn — `make demo` and `make test` are the two commands a fresh machine needs.
+SHELL := /bin/bash
 CARGO ?= cargo
 CORE := quatdyn-rot
 NOSTD_TARGET := thumbv7em-none-eabihf
@@ -7,7 +8,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 
 .PHONY: demo test test-rust test-python develop browser nostd soak bench bench-python bench-montecarlo montecarlo \
-	lint fmt reference clean
+	lint fmt reference clean fuzz
 
 MC_DEMO := out/montecarlo/warhead
 MC_LARGE := out/montecarlo/warhead-10k
@@ -56,7 +57,19 @@ nostd:
 		$(CARGO) build -p $(CORE) --no-default-features --target $(NOSTD_TARGET); \
 	else echo "nostd: $(NOSTD_TARGET) not installed; bare-metal build skipped (host no_std build passed)"; fi
 
-# long runs kept out of `make test`: seed 001's 10⁷-step norm-stabilization claim (docs/dynamics.md)
+# libFuzzer on each harness of crates/quatdyn-fuzz (nightly toolchain; cargo-fuzz installed from the registry when
+# missing), FUZZ_RUNS executions each, then the result readers under mutation. A crash stops the run: its input
+# is under fuzz/artifacts/<target>/; copy it to fuzz/regressions/<target>/ with the fix (cargo test replays them).
+FUZZ_RUNS ?= 1000000
+FUZZ_TARGETS := scenario conversions filters
+fuzz: develop
+	@command -v cargo-fuzz >/dev/null 2>&1 || $(CARGO) install cargo-fuzz --locked
+	cd fuzz && for t in $(FUZZ_TARGETS); do mkdir -p corpus/$$t && \
+		$(CARGO) +nightly fuzz run -O $$t corpus/$$t seeds/$$t -- -runs=$(FUZZ_RUNS) -print_final_stats=1 \
+		2>&1 | grep -E 'stat::number_of_executed_units|Done|SUMMARY|panicked' ; test $${PIPESTATUS[0]} -eq 0 || exit 1; done
+	$(PY) tools/fuzz_readers.py --runs $(FUZZ_RUNS)
+
+# long runs kept out of `make test`: seed 001's norm-stabilization claim over 10⁷ and 10⁸ steps (docs/dynamics.md)
 soak:
 	$(CARGO) test --release -p quatdyn-dyn --test ode -- --ignored --nocapture
 

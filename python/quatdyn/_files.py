@@ -64,6 +64,7 @@ def save_figure(fig: Any, path: str | pathlib.Path, dpi: int = 100) -> pathlib.P
 def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
     """(pyarrow table, file metadata as str → str); a ValueError naming the file when it is not Parquet."""
     with needs("study", "reading and writing Parquet files"):
+        import pyarrow as pa  # type: ignore[import-untyped]
         import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
     p = pathlib.Path(path)
@@ -71,9 +72,27 @@ def read_parquet(path: str | pathlib.Path) -> tuple[Any, dict[str, str]]:
         raise ResultFileError(f"{p} is a directory: give one result file", path=str(p))
     try:
         table = pq.read_table(p, page_checksum_verification=True)
-    except (OSError, ValueError) as e:
+        meta = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+        wrong = [f.name for f in table.schema if str(f.type) != "double"]
+        _ = table.column_names  # decodes every name: damaged bytes raise here, not in a caller
+    except (OSError, ValueError, pa.ArrowException) as e:  # damaged names and metadata (UnicodeDecodeError) too
         raise ResultFileError(f"cannot read {p} as Parquet: {e}", path=str(p)) from None
-    return table, {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+    if wrong:
+        raise ResultFileError(f"{p}: columns {', '.join(wrong)} are not float64, as quatdyn writes them", path=str(p))
+    return table, meta
+
+
+def meta_json(meta: dict[str, str], key: str, path: pathlib.Path, default: Any) -> Any:
+    """The JSON value stored under ``key`` in a result file's metadata (``default`` when absent); damaged JSON is
+    a ResultFileError naming the file and key."""
+    import json
+
+    if key not in meta:
+        return default
+    try:
+        return json.loads(meta[key])
+    except ValueError as e:
+        raise ResultFileError(f"{path}: metadata {key!r} is damaged ({e})", path=str(path)) from None
 
 
 def write_parquet(path: str | pathlib.Path, columns: Iterable[tuple[str, str, str, Any]],

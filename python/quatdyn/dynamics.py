@@ -430,12 +430,18 @@ def read_attitude_result(path: Any) -> tuple[AttitudeResult, F64 | None]:
     def stack(*names: str) -> F64:
         return np.ascontiguousarray(np.column_stack([col[n] for n in names]))
 
-    work = json.loads(meta.get("quatdyn.integrator", "{}"))
+    from ._files import meta_json
+
+    work = meta_json(meta, "quatdyn.integrator", p, {})
+    inertia_list = meta_json(meta, "quatdyn.inertia_b", p, None)
+    try:
+        nfev, n_steps, n_rejected = (int(work.get(k, 0)) for k in ("nfev", "n_steps", "n_rejected"))
+        inertia = None if inertia_list is None else np.array(inertia_list, dtype=np.float64).reshape(3, 3)
+    except (AttributeError, TypeError, ValueError):
+        raise ResultFileError(f"{p}: the integrator or inertia metadata is damaged", path=str(p)) from None
     res = AttitudeResult(col["t"], stack("qw_rb", "qx_rb", "qy_rb", "qz_rb"), stack("wx_b", "wy_b", "wz_b"),
                          np.ascontiguousarray(col["energy"]), stack("hx_ref", "hy_ref", "hz_ref"),
-                         nfev=int(work.get("nfev", 0)), n_steps=int(work.get("n_steps", 0)),
-                         n_rejected=int(work.get("n_rejected", 0)))
-    inertia = np.array(json.loads(meta["quatdyn.inertia_b"])) if "quatdyn.inertia_b" in meta else None
+                         nfev=nfev, n_steps=n_steps, n_rejected=n_rejected)
     return res, inertia
 
 

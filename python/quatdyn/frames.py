@@ -208,7 +208,7 @@ class Epoch:
         unit = np.datetime_data(t.dtype)[0]
         if unit not in ("s", "ms", "us", "ns", "ps", "fs", "as"):
             t, unit = t.astype("datetime64[s]"), "s"
-        since = t - np.datetime64("1858-11-17T00:00:00", unit)
+        since = t - np.datetime64("1858-11-17T00:00:00").astype(f"datetime64[{unit}]")
         day = np.timedelta64(1, "D").astype(f"timedelta64[{unit}]")
         mjd = np.floor_divide(since, day).astype(np.int64)
         frac_s = (since - mjd * day) / np.timedelta64(1, "s")

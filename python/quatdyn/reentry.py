@@ -339,7 +339,7 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
 
 def read_result(path: str | pathlib.Path) -> EntryResult:
     """Reads a result written by :meth:`EntryResult.to_parquet` back (columns, units, summary, scenario)."""
-    from ._files import read_parquet
+    from ._files import meta_json, read_parquet
 
     p = pathlib.Path(path)
     table, meta = read_parquet(p)
@@ -355,13 +355,18 @@ def read_result(path: str | pathlib.Path) -> EntryResult:
     for name in ("t", "altitude", "x_i", "y_i", "z_i", "qw_ib"):
         if not np.isfinite(table.column(name).to_numpy()).any():
             raise ResultFileError(f"{p}: column {name!r} holds no finite value", path=str(p))
-    units = json.loads(meta["quatdyn.units"])
-    summ = json.loads(meta.get("quatdyn.summary", "{}"))
+    units = meta_json(meta, "quatdyn.units", p, {})
+    summ = meta_json(meta, "quatdyn.summary", p, {})
+    descriptions = meta_json(meta, "quatdyn.descriptions", p, {})
+    if not (isinstance(units, dict) and isinstance(summ, dict) and isinstance(descriptions, dict)
+            and all(isinstance(v, list) and len(v) == 2 and (v[0] is None or isinstance(v[0], (int, float)))
+                    for v in summ.values())):
+        raise ResultFileError(f"{p}: the units, summary or descriptions metadata is damaged", path=str(p))
     return EntryResult(
         case=meta.get("quatdyn.case", p.stem),
         columns={n: table.column(n).to_numpy() for n in table.column_names},
         units=units,
-        descriptions=json.loads(meta.get("quatdyn.descriptions", "{}")),
+        descriptions=descriptions,
         summary={k: (math.nan if v[0] is None else v[0]) for k, v in summ.items()},
         summary_units={k: v[1] for k, v in summ.items()},
         scenario=meta.get("quatdyn.scenario", ""),

@@ -16,6 +16,8 @@ pub enum EstError {
     Unobservable,
     /// A parameter is out of range (explains which).
     BadParameter(&'static str),
+    /// A step's result overflowed f64 (names the step); the filter was left as it was.
+    Overflow(&'static str),
 }
 
 impl fmt::Display for EstError {
@@ -29,6 +31,9 @@ impl fmt::Display for EstError {
                 f.write_str("the information matrix is singular: some state components are not determined yet")
             }
             EstError::BadParameter(w) => write!(f, "{w}"),
+            EstError::Overflow(w) => {
+                write!(f, "{w} overflowed f64 (inputs of extreme magnitude); the filter is unchanged")
+            }
         }
     }
 }

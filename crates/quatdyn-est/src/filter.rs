@@ -56,6 +56,17 @@ pub struct UpdateInfo {
     pub nis: f64,
 }
 
+impl Repr {
+    fn is_finite(&self) -> bool {
+        let all = |m: &[f64]| m.iter().all(|v| v.is_finite());
+        match self {
+            Repr::Cov { x, p } => all(x.as_slice()) && all(p.as_slice()),
+            Repr::Ud { x, u, d } => all(x.as_slice()) && all(u.as_slice()) && all(d.as_slice()),
+            Repr::Srif { r, z } => all(r.as_slice()) && all(z.as_slice()),
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct KalmanFilter {
     method: Method,
@@ -137,6 +148,11 @@ pub fn ud_factor(p: &DMatrix<f64>) -> Result<(DMatrix<f64>, DVector<f64>), EstEr
             for k in j + 1..n {
                 s -= d[k] * u[(i, k)] * u[(j, k)];
             }
+            // a zero pivot admits no coupling to it: for P ⪰ 0, |p_ij|² ≤ p_ii·p_jj. [[10, 10], [10, 0]] (det −100)
+            // was factored as diag(10, 0) and the filters ran on with an indefinite Q (found by fuzzing)
+            if d[j] == 0.0 && s.abs() > 1e-9 * scale {
+                return Err(EstError::NotPositiveDefinite("covariance (U-D factorization)"));
+            }
             u[(i, j)] = if d[j] > 0.0 { s / d[j] } else { 0.0 };
         }
     }
@@ -146,6 +162,12 @@ pub fn ud_factor(p: &DMatrix<f64>) -> Result<(DMatrix<f64>, DVector<f64>), EstEr
 /// Upper-triangular factor of A by Householder QR (nalgebra); rows beyond the column count are dropped.
 fn triangularize(a: DMatrix<f64>) -> DMatrix<f64> {
     a.qr().r()
+}
+
+/// (M + Mᵀ)/2: a covariance product symmetric in exact arithmetic only (A·Aᵀ and the Joseph form are not, to
+/// rounding), returned exactly symmetric.
+fn symmetrized(m: DMatrix<f64>) -> DMatrix<f64> {
+    0.5 * (&m + m.transpose())
 }
 
 fn lower_cholesky(name: &'static str, m: &DMatrix<f64>) -> Result<DMatrix<f64>, EstError> {
@@ -220,7 +242,11 @@ impl KalmanFilter {
                 if (0..r.nrows()).any(|i| r[(i, i)].abs() <= 1e-300) {
                     return Err(EstError::Unobservable);
                 }
-                r.solve_upper_triangular(z).ok_or(EstError::Unobservable)
+                let x = r.solve_upper_triangular(z).ok_or(EstError::Unobservable)?;
+                if !x.iter().all(|v| v.is_finite()) {
+                    return Err(EstError::Overflow("the state from the square-root information factor"));
+                }
+                Ok(x)
             }
         }
     }
@@ -229,14 +255,25 @@ impl KalmanFilter {
     pub fn p(&self) -> Result<DMatrix<f64>, EstError> {
         match &self.repr {
             Repr::Cov { p, .. } => Ok(p.clone()),
-            Repr::Ud { u, d, .. } => Ok(u * DMatrix::from_diagonal(d) * u.transpose()),
+            Repr::Ud { u, d, .. } => {
+                let p = symmetrized(u * DMatrix::from_diagonal(d) * u.transpose());
+                if !p.iter().all(|v| v.is_finite()) {
+                    return Err(EstError::Overflow("the covariance from its U-D factors"));
+                }
+                Ok(p)
+            }
             Repr::Srif { r, .. } => {
                 let n = r.nrows();
                 if (0..n).any(|i| r[(i, i)].abs() <= 1e-300) {
                     return Err(EstError::Unobservable);
                 }
                 let rinv = r.solve_upper_triangular(&DMatrix::identity(n, n)).ok_or(EstError::Unobservable)?;
-                Ok(&rinv * rinv.transpose())
+                let p = symmetrized(&rinv * rinv.transpose());
+                // a nearly singular information factor: P is beyond f64 even though R̃ is finite
+                if !p.iter().all(|v| v.is_finite()) {
+                    return Err(EstError::Overflow("the covariance from the square-root information factor"));
+                }
+                Ok(p)
             }
         }
     }
@@ -279,9 +316,28 @@ impl KalmanFilter {
     }
 
     /// Time update with transition Φ and process-noise covariance Q.
+    /// A step whose result overflows f64 (inputs of extreme magnitude) is refused with
+    /// [`EstError::Overflow`] and leaves the filter as it was; so does any other error.
     pub fn predict(&mut self, phi: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<(), EstError> {
         check_transition(self.dim(), phi, q)?;
-        self.predict_unchecked(phi, q)
+        let before = self.repr.clone();
+        let r = self.predict_unchecked(phi, q);
+        self.keep_if_finite(before, r, "the time update")
+    }
+
+    /// `r` if it succeeded with a finite state, else the filter as `before` and the error.
+    fn keep_if_finite<T>(&mut self, before: Repr, r: Result<T, EstError>, what: &'static str) -> Result<T, EstError> {
+        match r {
+            Ok(v) if self.repr.is_finite() => Ok(v),
+            Ok(_) => {
+                self.repr = before;
+                Err(EstError::Overflow(what))
+            }
+            Err(e) => {
+                self.repr = before;
+                Err(e)
+            }
+        }
     }
 
     /// [`predict`](Self::predict) without the input checks (shapes, finiteness, symmetry), for loops that checked
@@ -337,7 +393,13 @@ impl KalmanFilter {
         }
         check_measurement(n, h, r)?;
         check("z", z.as_slice())?;
-        self.update_unchecked(z, h, r)
+        let (before, last) = (self.repr.clone(), self.last.take());
+        let done = self.update_unchecked(z, h, r).map(|_| ());
+        if let Err(e) = self.keep_if_finite(before, done, "the measurement update") {
+            self.last = last;
+            return Err(e);
+        }
+        Ok(self.last.as_ref().expect("set by the update"))
     }
 
     /// [`update`](Self::update) without the input checks on H and R (z is still checked for finiteness by the
@@ -359,11 +421,11 @@ impl KalmanFilter {
                 let k = &ph * &s_inv;
                 *x += &k * &nu;
                 let ikh = DMatrix::<f64>::identity(n, n) - &k * h;
-                *p = if self.method == Method::Joseph {
+                *p = symmetrized(if self.method == Method::Joseph {
                     &ikh * &*p * ikh.transpose() + &k * r * k.transpose()
                 } else {
                     &ikh * &*p
-                };
+                });
                 let nis = (nu.transpose() * &s_inv * &nu)[(0, 0)];
                 UpdateInfo { innovation: nu, innovation_cov: s, nis }
             }

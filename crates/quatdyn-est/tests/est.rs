@@ -422,3 +422,35 @@ fn every_form_refuses_a_negative_process_noise() {
         kf.predict(&f, &q).unwrap();
     }
 }
+
+#[test]
+fn an_indefinite_process_noise_with_a_zero_diagonal_is_refused() {
+    // found by the filters fuzz target: Q = [[10, 10], [10, 0]] (eigenvalues 5 ± 11.2) passed the U-D check as
+    // diag(10, 0) and the Joseph form then returned P[0,0] = −1e6
+    use quatdyn_est::EstError;
+    let q = nalgebra::DMatrix::from_row_slice(2, 2, &[10.0, 10.0, 10.0, 0.0]);
+    let f = nalgebra::DMatrix::<f64>::identity(2, 2);
+    for method in [Method::Conventional, Method::Joseph, Method::Ud, Method::Srif] {
+        let mut kf = KalmanFilter::new(nalgebra::DVector::zeros(2), nalgebra::DMatrix::identity(2, 2), method).unwrap();
+        assert!(matches!(kf.predict(&f, &q), Err(EstError::NotPositiveDefinite(_))), "{method:?}");
+        assert_eq!(kf.p().unwrap(), nalgebra::DMatrix::identity(2, 2), "{method:?} changed on refusal");
+    }
+}
+
+#[test]
+fn a_step_that_overflows_is_refused_and_leaves_the_filter_as_it_was() {
+    // found by fuzzing: a 1e147 state with 1e129 H and a 1e219 Q gave x = NaN from an accepted update
+    use quatdyn_est::EstError;
+    let mut kf = KalmanFilter::new(
+        nalgebra::DVector::from_element(1, 2.8e147),
+        nalgebra::DMatrix::identity(1, 1),
+        Method::Conventional,
+    )
+    .unwrap();
+    kf.predict(&nalgebra::DMatrix::identity(1, 1), &nalgebra::DMatrix::from_element(1, 1, 8.7e219)).unwrap();
+    let (x, p) = (kf.x().unwrap(), kf.p().unwrap());
+    let h = nalgebra::DMatrix::from_row_slice(2, 1, &[1e-300, 3.4e129]);
+    let e = kf.update(&nalgebra::DVector::zeros(2), &h, &nalgebra::DMatrix::identity(2, 2)).unwrap_err();
+    assert!(matches!(e, EstError::Overflow(_) | EstError::Singular(_)), "{e}");
+    assert_eq!((kf.x().unwrap(), kf.p().unwrap()), (x, p));
+}

@@ -140,7 +140,13 @@ impl<T: Real> Quaternion<T> {
         if m == T::zero() || !m.is_finite() {
             return if m.is_nan() { T::nan() } else { m };
         }
-        (*self / m).norm_squared().sqrt() * m
+        self.div_each(m).norm_squared().sqrt() * m
+    }
+
+    /// Each component divided by `k` (not multiplied by 1/k, which is infinite for a subnormal k).
+    #[inline(always)]
+    fn div_each(&self, k: T) -> Self {
+        Quaternion::new(self.w / k, self.x / k, self.y / k, self.z / k)
     }
 
     /// The largest |component|.
@@ -160,11 +166,23 @@ impl<T: Real> Quaternion<T> {
         if !self.is_finite() {
             return Err(RotError::NonFinite);
         }
-        let n = self.norm_squared();
-        if n == T::zero() {
+        let n2 = self.norm_squared();
+        if in_square_range(n2) {
+            return Ok(self.conj() / n2);
+        }
+        // q⁻¹ = q*/|q|² with q = m·s: s*/(|s|²·m), so that |q|² neither underflows to 0 (a ZeroNorm for 1e-200)
+        // nor overflows (0 for 1e200)
+        let m = self.max_abs();
+        if m == T::zero() {
             return Err(RotError::ZeroNorm);
         }
-        Ok(self.conj() / n)
+        let s = self.div_each(m);
+        let inv = s.conj().div_each(s.norm_squared()).div_each(m);
+        // |q| below ~1/f64::MAX: the inverse is not representable
+        if !inv.is_finite() {
+            return Err(RotError::NonFinite);
+        }
+        Ok(inv)
     }
 
     /// Q/|Q|. Error for zero or non-finite input.
@@ -181,8 +199,8 @@ impl<T: Real> Quaternion<T> {
         if m == T::zero() {
             return Err(RotError::ZeroNorm);
         }
-        let s = self / m;
-        Ok(s / s.norm_squared().sqrt())
+        let s = self.div_each(m);
+        Ok(s.div_each(s.norm_squared().sqrt()))
     }
 
     /// Right division q·p⁻¹.

@@ -241,3 +241,23 @@ fn norm_and_normalize_survive_tiny_and_huge_components() {
     assert_eq!(Quaternion::new(0.0, 0.0, 0.0, 0.0).normalize().unwrap_err(), RotError::ZeroNorm);
     assert!(Quaternion::new(f64::MAX, f64::MAX, 0.0, 0.0).norm().is_infinite());
 }
+#[test]
+fn norm_normalize_and_inverse_hold_over_the_whole_f64_range() {
+    // found by the conversions fuzz target: 1.86e-314 (subnormal) normalized to NaN, because q/m was computed as
+    // q·(1/m) and 1/m is infinite; |q|² underflowing to 0 also made the inverse of 1e-200 a ZeroNorm error
+    for w in [1.8620797597e-314, 5e-324, 1e-200, 1e-160, 1e160, 1e200, 1e300] {
+        let q = Quaternion::new(w, 0.0, 0.0, 0.0);
+        let u = q.normalize().unwrap();
+        assert_eq!(u, Quaternion::new(1.0, 0.0, 0.0, 0.0), "{w}");
+        let two = Quaternion::new(w, w, 0.0, 0.0);
+        let n = two.norm();
+        assert!((n / (w * 2f64.sqrt()) - 1.0).abs() < 1e-15, "|({w}, {w}, 0, 0)| = {n}");
+        let inv = Quaternion::new(w, w, 0.0, 0.0).inverse();
+        if 1.0 / w < f64::MAX / 2.0 {
+            let p = two * inv.unwrap();
+            assert!((p.w - 1.0).abs() < 1e-15 && p.x.abs() < 1e-15, "q·q⁻¹ = {p:?} for {w}");
+        } else {
+            assert!(inv.is_err(), "the inverse of {w} is not representable");
+        }
+    }
+}

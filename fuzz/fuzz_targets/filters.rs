@@ -1,0 +1,4 @@
+#![no_main]
+//! libFuzzer entry for [`quatdyn_fuzz::filters`] (the harness and its invariants live there).
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| quatdyn_fuzz::filters(data));
