@@ -11,7 +11,7 @@ from ._quaternion import Quaternion
 from ._rotation import Rotation, Slerp
 from ._spline import RotationSpline
 from .errors import (InputError, IntegrationError, InternalError, MissingExtraError, QuatdynError, ResultFileError,
-                     ScenarioError)
+                     ScenarioError, ZeroNormError)
 
 __all__ = ["InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError", "Quaternion",
-           "ResultFileError", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "__version__"]
+           "ResultFileError", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "ZeroNormError", "__version__"]

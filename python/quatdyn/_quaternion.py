@@ -14,7 +14,7 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._arrays import F64, f64
-from .errors import InputError
+from .errors import InputError, ZeroNormError
 
 
 def _pair(a: F64, b: F64, what: str) -> tuple[F64, F64, tuple[int, ...]]:
@@ -212,7 +212,7 @@ class Quaternion:
             return self.div_right(o)
         s = f64(o)
         if np.any(s == 0):
-            raise ZeroDivisionError("division of a quaternion by zero")
+            raise ZeroNormError("division of a quaternion by zero")
         return Quaternion._raw(self._q / s[..., None])
 
     def __rtruediv__(self, o: Any) -> Quaternion:
@@ -266,10 +266,10 @@ class Quaternion:
         return np.einsum("...i,...i->...", self._q, o._q)
 
     def inverse(self) -> Quaternion:
-        """Q⁻¹ = Q*/N(Q). Raises ZeroDivisionError for a zero quaternion."""
+        """Q⁻¹ = Q*/N(Q). Raises :class:`quatdyn.ZeroNormError` (a ZeroDivisionError) for a zero quaternion."""
         n = self.norm()
         if np.any(n == 0):
-            raise ZeroDivisionError("inverse of a zero quaternion")
+            raise ZeroNormError("inverse of a zero quaternion")
         # Q*/|Q|/|Q| rather than Q*/|Q|²: |Q|² under- or overflows for |Q| beyond ~1e±154
         return Quaternion._raw(self.conj()._q / n[..., None] / n[..., None])
 

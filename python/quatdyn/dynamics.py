@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
+from ._arrays import floats
 from ._quaternion import Quaternion
 from ._rotation import Rotation
 from .errors import InputError, ResultFileError
@@ -84,7 +85,7 @@ def _deprecated_alias(new: str) -> property:
 
 
 def _vec(x: ArrayLike, n: int, name: str) -> F64:
-    a = np.asarray(x, dtype=np.float64)
+    a = floats(x, name)
     if a.shape != (n,):
         raise InputError(f"Expected `{name}` to have shape ({n},), got {a.shape}.")
     if not np.all(np.isfinite(a)):
@@ -290,7 +291,7 @@ class MassProperties:
 def _inertia(inertia: Any) -> F64:
     if isinstance(inertia, MassProperties):
         return np.array(inertia.inertia_cg_b)
-    j = np.asarray(inertia, dtype=np.float64)
+    j = floats(inertia, "inertia")
     if j.shape == (3,):
         j = np.diag(j)
     if j.shape != (3, 3):

@@ -24,7 +24,7 @@ from __future__ import annotations
 import re
 
 __all__ = ["InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError", "ResultFileError",
-           "ScenarioError"]
+           "ScenarioError", "ZeroNormError"]
 
 
 class QuatdynError(ValueError):
@@ -91,3 +91,8 @@ class MissingExtraError(ImportError, QuatdynError):
     def __init__(self, message: str, *, extra: str, module: str | None = None) -> None:
         super().__init__(message, name=module)
         self.extra = extra
+
+
+class ZeroNormError(InputError, ZeroDivisionError):
+    """Division by a zero quaternion (its inverse, a quotient): an :class:`InputError` that is also the
+    ``ZeroDivisionError`` Python raises for ``1 / 0``."""

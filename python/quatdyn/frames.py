@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
+from ._arrays import floats
 from ._quaternion import Quaternion
 from .errors import InputError
 
@@ -66,12 +67,12 @@ def _scale(deg: bool) -> float:
 
 
 def _stack(*parts: ArrayLike) -> F64:
-    arrs = np.broadcast_arrays(*[np.asarray(p, dtype=np.float64) for p in parts])
+    arrs = np.broadcast_arrays(*[floats(p, "input") for p in parts])
     return np.ascontiguousarray(np.stack(arrs, axis=-1))
 
 
 def _vec3(x: ArrayLike, name: str) -> F64:
-    a = np.asarray(x, dtype=np.float64)
+    a = floats(x, name)
     if a.ndim == 0 or a.shape[-1] != 3:
         raise InputError(f"Expected `{name}` to have shape (..., 3), got {a.shape}.")
     return a

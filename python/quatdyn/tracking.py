@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
+from ._arrays import floats
 from .errors import InputError
 
 __all__ = [
@@ -38,12 +39,12 @@ F64 = NDArray[np.float64]
 METHODS = ("conventional", "joseph", "ud", "srif")
 
 
-def _m(a: ArrayLike) -> F64:
-    return np.ascontiguousarray(np.atleast_2d(np.asarray(a, dtype=np.float64)))
+def _m(a: ArrayLike, name: str = "matrix") -> F64:
+    return np.ascontiguousarray(np.atleast_2d(floats(a, name)))
 
 
-def _v(a: ArrayLike) -> F64:
-    return np.ascontiguousarray(np.atleast_1d(np.asarray(a, dtype=np.float64)))
+def _v(a: ArrayLike, name: str = "vector") -> F64:
+    return np.ascontiguousarray(np.atleast_1d(floats(a, name)))
 
 
 class KalmanFilter:
@@ -58,14 +59,14 @@ class KalmanFilter:
     def __init__(self, x0: ArrayLike, P0: ArrayLike, *, method: str = "joseph") -> None:
         if method not in METHODS:
             raise InputError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
-        self._core = _k.KalmanCore(_v(x0), _m(P0), method)
+        self._core = _k.KalmanCore(_v(x0, "x0"), _m(P0, "P0"), method)
 
     @classmethod
     def from_information(cls, R0: ArrayLike, z0: ArrayLike) -> KalmanFilter:
         """A square-root information filter from R̃₀ (R̃₀ᵀR̃₀ = P₀⁻¹; zero rows = no information, infinite variance)
         and z̃₀ = R̃₀ x₀. ``x``/``P`` raise ValueError until every component is determined."""
         obj = cls.__new__(cls)
-        obj._core = _k.KalmanCore.from_information(_m(R0), _v(z0))
+        obj._core = _k.KalmanCore.from_information(_m(R0, "R0"), _v(z0, "z0"))
         return obj
 
     @property
@@ -73,11 +74,11 @@ class KalmanFilter:
         return str(self._core.method)
 
     def predict(self, F: ArrayLike, Q: ArrayLike) -> None:
-        self._core.predict(_m(F), _m(Q))
+        self._core.predict(_m(F, "F"), _m(Q, "Q"))
 
     def update(self, z: ArrayLike, H: ArrayLike, R: ArrayLike) -> float:
         """Measurement update; returns the NIS νᵀS⁻¹ν."""
-        return float(self._core.update(_v(z), _m(H), _m(R)))
+        return float(self._core.update(_v(z, "z"), _m(H, "H"), _m(R, "R")))
 
     @property
     def x(self) -> F64:
@@ -85,7 +86,7 @@ class KalmanFilter:
 
     @x.setter
     def x(self, value: ArrayLike) -> None:
-        self._core.set_x(_v(value))
+        self._core.set_x(_v(value, "x"))
 
     @property
     def P(self) -> F64:

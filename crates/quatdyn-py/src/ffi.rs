@@ -72,9 +72,22 @@ pub fn ro<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Arr<'py>> {
             kw.set_item("copy", true)?;
             numpy_fn(py, &NP_ARRAY, "array")?.call((obj,), Some(&kw))?.cast_into()?
         }
-        Err(_) => numpy_fn(py, &NP_ASCONTIGUOUS, "ascontiguousarray")?.call1((obj, "float64"))?.cast_into()?,
+        Err(_) => numpy_fn(py, &NP_ASCONTIGUOUS, "ascontiguousarray")?
+            .call1((obj, "float64"))
+            .map_err(|e| not_numbers(py, e))?
+            .cast_into()?,
     };
     arr.try_readonly().map_err(|e| errors::input(format!("array is not readable: {e}")))
+}
+
+/// numpy's ValueError for what it cannot read as numbers (a string, a ragged list) as an `InputError` (still a
+/// ValueError, as scipy's); a TypeError (None) stays one.
+fn not_numbers(py: Python<'_>, e: PyErr) -> PyErr {
+    if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) {
+        errors::input(format!("not an array of real numbers: {}", e.value(py)))
+    } else {
+        e
+    }
 }
 
 /// Fills a new numpy array of `shape` (n·O elements) with `f(i)` for i in 0..n, without the GIL, in parallel for
