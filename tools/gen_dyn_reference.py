@@ -15,14 +15,14 @@ Output: crates/quatdyn-dyn/tests/data/scipy_dynamics.json
 
 from __future__ import annotations
 
-import datetime
-import json
 import pathlib
 
 import numpy as np
 import scipy
 from scipy.integrate import solve_ivp
 from scipy.special import ellipj, ellipk, ellipkinc
+
+from _provenance import provenance, write
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "crates/quatdyn-dyn/tests/data/scipy_dynamics.json"
 
@@ -105,15 +105,14 @@ def torque_free():
 def main():
     rng = np.random.default_rng(20261212)
     data = {
-        "generated": datetime.date.today().isoformat(),
-        "scipy": scipy.__version__,
-        "numpy": np.__version__,
+        "provenance": provenance(__file__, {"scipy": scipy.__version__, "numpy": np.__version__},
+                                 "scipy.special.ellipj/ellipk, solve_ivp(DOP853, rtol 1e-13) of Euler's equations "
+                                 "and the quaternion kinematics, the axisymmetric closed form"),
         "elliptic": elliptic(rng),
         "torque_free": torque_free(),
         "axisymmetric": axisymmetric(),
     }
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(data, indent=1))
+    write(OUT, data)
     print(f"wrote {OUT}")
 
 

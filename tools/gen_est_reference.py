@@ -15,9 +15,8 @@ Output: crates/quatdyn-est/tests/data/reference.json
 
 from __future__ import annotations
 
-import datetime
-import json
 import pathlib
+from importlib import metadata
 
 import mpmath as mp
 import numpy as np
@@ -25,6 +24,8 @@ import scipy
 from filterpy.kalman import KalmanFilter
 from scipy.linalg import expm
 from scipy.stats import chi2
+
+from _provenance import provenance, write
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "crates/quatdyn-est/tests/data/reference.json"
 mp.mp.dps = 60
@@ -106,16 +107,15 @@ def singer():
 def main():
     rng = np.random.default_rng(20261212)
     data = {
-        "generated": datetime.date.today().isoformat(),
-        "scipy": scipy.__version__,
-        "filterpy": "1.4.5",
+        "provenance": provenance(__file__, {"scipy": scipy.__version__, "filterpy": metadata.version("filterpy")},
+                                 "filterpy's KalmanFilter (standard and Joseph updates) on seeded cases, scipy.linalg "
+                                 "for the hard cases, scipy.stats.chi2 quantiles"),
         "filterpy_cases": filterpy_cases(rng),
         "hard": hard_cases(),
         "singer": singer(),
         "chi2": [{"p": p, "dof": k, "q": float(chi2.ppf(p, k))} for p in (0.025, 0.5, 0.975) for k in (30, 300, 2000)],
     }
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(data, indent=1))
+    write(OUT, data)
     print(f"wrote {OUT}")
 
 

@@ -14,8 +14,6 @@ Output: crates/quatdyn-frames/tests/data/reference.json
 
 from __future__ import annotations
 
-import datetime
-import json
 import pathlib
 
 import warnings
@@ -23,6 +21,8 @@ import warnings
 import erfa
 import numpy as np
 import pymap3d
+
+from _provenance import provenance, write
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "crates/quatdyn-frames/tests/data/reference.json"
 
@@ -107,16 +107,15 @@ def main():
     rng = np.random.default_rng(20261212)
     fwd, inv = geodesy(rng)
     data = {
-        "generated": datetime.date.today().isoformat(),
-        "pymap3d": pymap3d.__version__,
-        "pyerfa": erfa.__version__,
+        "provenance": provenance(__file__, {"pymap3d": pymap3d.__version__, "pyerfa": erfa.__version__},
+                                 "pymap3d geodetic and local-frame conversions; erfa (SOFA) time scales, Earth "
+                                 "rotation angle, GMST/GAST and the IAU 2006/2000A GCRS-ITRS matrix"),
         "geodetic_to_ecef": fwd,
         "ecef_to_geodetic": inv,
         "local": local(rng),
         "earth_orientation": earth_orientation(rng),
     }
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(data, indent=1))
+    write(OUT, data)
     print(f"wrote {OUT}")
 
 

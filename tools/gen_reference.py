@@ -14,8 +14,6 @@ Output: crates/quatdyn-rot/tests/data/scipy_reference.json
 
 from __future__ import annotations
 
-import datetime
-import json
 import pathlib
 import warnings
 
@@ -24,6 +22,8 @@ import scipy
 import sympy
 from scipy.spatial.transform import Rotation, Slerp
 from sympy.algebras.quaternion import Quaternion as SQ
+
+from _provenance import provenance, write
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "crates/quatdyn-rot/tests/data/scipy_reference.json"
 SEQS = [a + b + c for a in "xyz" for b in "xyz" for c in "xyz" if a != b and b != c]
@@ -70,14 +70,11 @@ def polar_factor(m: np.ndarray) -> np.ndarray:
 def main() -> None:
     rng = np.random.default_rng(20261212)
     data: dict = {
-        "provenance": {
-            "generator": "tools/gen_reference.py",
-            "scipy": scipy.__version__,
-            "numpy": np.__version__,
-            "sympy": sympy.__version__,
-            "date": datetime.date.today().isoformat(),
-            "quaternion_order": "w, x, y, z (scalar first)",
-        }
+        "provenance": provenance(__file__, {"scipy": scipy.__version__, "numpy": np.__version__,
+                                            "sympy": sympy.__version__},
+                                 "scipy.spatial.transform conversions, compositions, slerp, mean, align_vectors and "
+                                 "the nearest rotation (numpy polar factor); exact quaternion products by sympy. "
+                                 "Quaternions w, x, y, z (scalar first)"),
     }
 
     qs = quats(rng)
@@ -184,7 +181,7 @@ def main() -> None:
     data["sympy_products"] = exact
 
     OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(data, indent=None, separators=(",", ":")) + "\n")
+    write(OUT, data)
     print(f"wrote {OUT} ({OUT.stat().st_size} bytes)")
 
 

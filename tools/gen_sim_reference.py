@@ -18,12 +18,14 @@ Output: crates/quatdyn-sim/src/ussa76_upper.rs, crates/quatdyn-sim/tests/data/re
 
 from __future__ import annotations
 
-import json
 import pathlib
+from importlib import metadata
 
 import numpy as np
 from ussa1976 import compute
 from ussa76_table_i import TABLE_I
+
+from _provenance import provenance, write
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 TABLE_RS = ROOT / "crates/quatdyn-sim/src/ussa76_upper.rs"
@@ -145,15 +147,15 @@ def main():
     z, lp, lr, cp, cr = upper_table()
     write_table(z, lp, lr)
     data = {
-        "source": "tools/gen_sim_reference.py: NASA-TM-X-74335 Table I, ussa1976 0.3, midpoint Newtonian quadrature",
+        "provenance": provenance(__file__, {"ussa1976": metadata.version("ussa1976"), "numpy": np.__version__},
+                                 "NASA-TM-X-74335 Table I, the ussa1976 package, midpoint Newtonian quadrature"),
         "table_i": [{"z": r[0] * 1e3, "p": r[1], "rho": r[2]} for r in TABLE_I],
         "ussa1976_correction_at_table_i": {"ln_p": cp.tolist(), "ln_rho": cr.tolist()},
         "lower": lower_samples(rng),
         "upper_ussa1976": upper_samples(rng),
         "newtonian": aero_cases(),
     }
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(data, indent=1))
+    write(OUT, data)
     print(f"wrote {TABLE_RS.relative_to(ROOT)} ({len(z)} rows), {OUT.relative_to(ROOT)}")
     print("ussa1976 vs Table I (ln rho):", np.round(cr, 4))
 

@@ -29,12 +29,14 @@ reproduces the standard's own numbers) and a grid between them.
 
 from __future__ import annotations
 
-import json
 import pathlib
 
 import numpy as np
+import scipy
 from scipy.integrate import quad, solve_ivp
 from ussa76_table_i import TABLE_I
+
+from _provenance import provenance, write
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "crates/quatdyn-sim/tests/data/ussa76_equations.json"
 
@@ -198,13 +200,14 @@ def main():
         t, p, rho, _ = state(ln_n, zk)
         between.append({"z": zk * 1e3, "t": t, "p": p, "rho": rho})
     data = {
-        "source": "tools/gen_ussa76_reference.py: the U.S. Standard Atmosphere 1976 upper-atmosphere equations "
-                  "integrated independently (scipy DOP853, rtol 1e-12)",
+        "provenance": provenance(__file__, {"scipy": scipy.__version__},
+                                 "the U.S. Standard Atmosphere 1976 upper-atmosphere equations integrated "
+                                 "independently (scipy DOP853, rtol 1e-12)"),
         "table_i_check": {"worst_rel_p": worst_p, "worst_rel_rho": worst_r},
         "table_i": table,
         "between": between,
     }
-    OUT.write_text(json.dumps(data, indent=1))
+    write(OUT, data)
     print(f"wrote {OUT.name}: {len(table)} printed altitudes, {len(between)} between")
 
 
