@@ -48,24 +48,10 @@ fn angle_between(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> f64 {
     2.0 * d.acos()
 }
 
-const DIMS: [Dim; 11] = [
-    Dim::Length,
-    Dim::Speed,
-    Dim::Angle,
-    Dim::AngularRate,
-    Dim::Time,
-    Dim::Mass,
-    Dim::Density,
-    Dim::Acceleration,
-    Dim::Temperature,
-    Dim::Inertia,
-    Dim::Rate,
-];
-
 /// The scenario parser and the unit parser on arbitrary text.
 pub fn scenario(data: &[u8]) {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    for dim in DIMS {
+    for dim in Dim::ALL {
         if let Ok(v) = parse_quantity(text, dim) {
             assert!(v.is_finite(), "{text:?} parsed as {v} {dim:?}");
         }

@@ -537,80 +537,65 @@ fn torque_model(
     })
 }
 
-/// Euler's equations with q̇ = ½ q ⊗ (s, ω_b) (state [q_nb scalar-first, ω_b]); the stabilizing gain is the
-/// options'. Returns (t, y, events, terminated_by, (n_rhs, n_steps, n_rejected)).
-#[pyfunction]
-#[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
-    events=Vec::new()))]
-#[allow(clippy::too_many_arguments)]
-pub fn propagate_attitude<'py>(
-    py: Python<'py>,
-    inertia: &Bound<'py, PyAny>,
-    y0: &Bound<'py, PyAny>,
-    t_span: (f64, f64),
-    options: &PyOptions,
-    torque_b: Option<&Bound<'py, PyAny>>,
-    torque_ref: Option<&Bound<'py, PyAny>>,
-    torque_fn: Option<Py<PyAny>>,
-    events: Vec<(Py<PyAny>, i8, bool)>,
-) -> PyResult<RunOut<'py>> {
-    let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
-    let opts = options.for_span(t_span)?;
-    let cb = torque_fn.is_some();
-    let torque = torque_model(torque_b, torque_ref, torque_fn)?;
-    let y: [f64; 7] = arr(y0, "y0")?;
-    unit_slot(&y, 0)?;
-    let sys = AttitudeOde { body, torque, stabilization: options.stabilization };
-    run(py, sys, t_span, y, opts, events, cb, |s| s.torque.take_error())
+/// One kernel per attitude system, all with the same arguments: the inertia, the state, the span, the options and
+/// the torque (constant in body or reference axes, or a Python callable), events. `$build(body, torque, options)`
+/// makes the system; `$check(&y0)` validates the state. Returns (t, y, events, terminated_by, (n_rhs, n_steps,
+/// n_rejected)).
+macro_rules! attitude_kernel {
+    ($(#[$doc:meta])* $name:ident, $n:literal, $check:expr, $build:expr) => {
+        $(#[$doc])*
+        #[pyfunction]
+        #[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
+            events=Vec::new()))]
+        #[allow(clippy::too_many_arguments)]
+        pub fn $name<'py>(
+            py: Python<'py>,
+            inertia: &Bound<'py, PyAny>,
+            y0: &Bound<'py, PyAny>,
+            t_span: (f64, f64),
+            options: &PyOptions,
+            torque_b: Option<&Bound<'py, PyAny>>,
+            torque_ref: Option<&Bound<'py, PyAny>>,
+            torque_fn: Option<Py<PyAny>>,
+            events: Vec<(Py<PyAny>, i8, bool)>,
+        ) -> PyResult<RunOut<'py>> {
+            let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
+            let opts = options.for_span(t_span)?;
+            let cb = torque_fn.is_some();
+            let torque = torque_model(torque_b, torque_ref, torque_fn)?;
+            let y: [f64; $n] = arr(y0, "y0")?;
+            let check: fn(&[f64; $n]) -> PyResult<()> = $check;
+            check(&y)?;
+            let build = $build;
+            let sys = build(body, torque, options);
+            run(py, sys, t_span, y, opts, events, cb, |s| s.torque.take_error())
+        }
+    };
 }
 
-/// Euler's equations with the direction-cosine matrix Ȧ = A·S_ω (state [A row-major (9), ω_b]).
-#[pyfunction]
-#[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
-    events=Vec::new()))]
-#[allow(clippy::too_many_arguments)]
-pub fn propagate_dcm<'py>(
-    py: Python<'py>,
-    inertia: &Bound<'py, PyAny>,
-    y0: &Bound<'py, PyAny>,
-    t_span: (f64, f64),
-    options: &PyOptions,
-    torque_b: Option<&Bound<'py, PyAny>>,
-    torque_ref: Option<&Bound<'py, PyAny>>,
-    torque_fn: Option<Py<PyAny>>,
-    events: Vec<(Py<PyAny>, i8, bool)>,
-) -> PyResult<RunOut<'py>> {
-    let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
-    let opts = options.for_span(t_span)?;
-    let cb = torque_fn.is_some();
-    let torque = torque_model(torque_b, torque_ref, torque_fn)?;
-    let y: [f64; 12] = arr(y0, "y0")?;
-    run(py, DcmOde { body, torque }, t_span, y, opts, events, cb, |s| s.torque.take_error())
-}
+attitude_kernel!(
+    /// Euler's equations with q̇ = ½ q ⊗ (s, ω_b) (state [q_nb scalar-first, ω_b]), s the options' gain.
+    propagate_attitude,
+    7,
+    |y| unit_slot(y, 0),
+    |body, torque, o: &PyOptions| AttitudeOde { body, torque, stabilization: o.stabilization }
+);
 
-/// Euler's equations with 3-2-1 Euler-angle rates (state [yaw, pitch, roll, ω_b]).
-#[pyfunction]
-#[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
-    events=Vec::new()))]
-#[allow(clippy::too_many_arguments)]
-pub fn propagate_euler_angles<'py>(
-    py: Python<'py>,
-    inertia: &Bound<'py, PyAny>,
-    y0: &Bound<'py, PyAny>,
-    t_span: (f64, f64),
-    options: &PyOptions,
-    torque_b: Option<&Bound<'py, PyAny>>,
-    torque_ref: Option<&Bound<'py, PyAny>>,
-    torque_fn: Option<Py<PyAny>>,
-    events: Vec<(Py<PyAny>, i8, bool)>,
-) -> PyResult<RunOut<'py>> {
-    let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
-    let opts = options.for_span(t_span)?;
-    let cb = torque_fn.is_some();
-    let torque = torque_model(torque_b, torque_ref, torque_fn)?;
-    let y: [f64; 6] = arr(y0, "y0")?;
-    run(py, EulerAngleOde { body, torque }, t_span, y, opts, events, cb, |s| s.torque.take_error())
-}
+attitude_kernel!(
+    /// Euler's equations with the direction-cosine matrix Ȧ = A·S_ω (state [A row-major (9), ω_b]).
+    propagate_dcm,
+    12,
+    |_| Ok(()),
+    |body, torque, _: &PyOptions| DcmOde { body, torque }
+);
+
+attitude_kernel!(
+    /// Euler's equations with 3-2-1 Euler-angle rates (state [yaw, pitch, roll, ω_b]).
+    propagate_euler_angles,
+    6,
+    |_| Ok(()),
+    |body, torque, _: &PyOptions| EulerAngleOde { body, torque }
+);
 
 /// The 6-DOF of a constant-mass rigid body in an inertial frame (state [r_i, v_i, q_ib, ω_b]); loads add up.
 #[pyfunction]

@@ -147,22 +147,25 @@ pub fn parse_any(text: &str) -> Option<(f64, Dim)> {
 /// The dimension whose SI unit is `si` ("m", "rad", "kg*m^2", …).
 #[must_use]
 pub fn dim_of_si(si: &str) -> Option<Dim> {
-    ALL_DIMS.iter().copied().find(|d| d.si() == si)
+    Dim::ALL.iter().copied().find(|d| d.si() == si)
 }
 
-const ALL_DIMS: [Dim; 11] = [
-    Dim::Length,
-    Dim::Speed,
-    Dim::Angle,
-    Dim::AngularRate,
-    Dim::Time,
-    Dim::Mass,
-    Dim::Density,
-    Dim::Acceleration,
-    Dim::Temperature,
-    Dim::Inertia,
-    Dim::Rate,
-];
+impl Dim {
+    /// Every dimension a scenario quantity can have.
+    pub const ALL: [Dim; 11] = [
+        Dim::Length,
+        Dim::Speed,
+        Dim::Angle,
+        Dim::AngularRate,
+        Dim::Time,
+        Dim::Mass,
+        Dim::Density,
+        Dim::Acceleration,
+        Dim::Temperature,
+        Dim::Inertia,
+        Dim::Rate,
+    ];
+}
 
 fn example(dim: Dim) -> &'static str {
     match dim {
