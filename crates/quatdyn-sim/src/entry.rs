@@ -406,7 +406,8 @@ impl EntryCase {
             max_step: i.max_step,
             max_steps: MAX_STEPS,
             t_eval,
-            record_steps: true,
+            // with an output interval the steps are kept besides the samples; without one the samples are the steps
+            record_steps: self.output_dt.is_some(),
             ..Options::default()
         };
         let stop_alt = self.stop.altitude;
@@ -528,7 +529,8 @@ pub struct Trajectory {
     /// Output samples (the scenario's output interval, or every step), ending at the stop point.
     pub t: Vec<f64>,
     pub y: Vec<[f64; 13]>,
-    /// Every integrator step, ending at the stop point.
+    /// Every integrator step, ending at the stop point; empty when the output is every step (`t`, `y` are then
+    /// the steps).
     pub step_t: Vec<f64>,
     pub step_y: Vec<[f64; 13]>,
     pub stopped_by: StopReason,
@@ -548,6 +550,9 @@ impl EntryCase {
     /// The same columns at every step the integrator took (its own error control chose them, whatever the output
     /// interval): what the figures of merit are computed from.
     pub fn step_table(&self, traj: &Trajectory) -> Result<Vec<Row>, SimError> {
+        if traj.step_t.is_empty() {
+            return self.rows(&traj.t, &traj.y);
+        }
         self.rows(&traj.step_t, &traj.step_y)
     }
 

@@ -299,7 +299,12 @@ pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Opti
     let n_fig = FIGURES.len() + spec.alpha_altitudes.len();
     let attempt = || -> Result<Outcome, SimError> {
         let kv: Vec<(String, f64)> = spec.keys.iter().cloned().zip(values.iter().copied()).collect();
-        let case = t.with_values(&kv)?.to_case(None)?;
+        let mut case = t.with_values(&kv)?.to_case(None)?;
+        // the figures come from the integrator's steps; output samples are only worth their dense-output work
+        // when the run's history is kept (the steps, and so the figures, are the same either way)
+        if keep.is_none() {
+            case.output_dt = None;
+        }
         let traj = case.run()?;
         let f = figures(&case, &traj, &case.step_table(&traj)?, spec.frame.as_ref(), spec.alpha_altitudes);
         let history = match keep {
