@@ -46,7 +46,7 @@ fn data() -> Data {
     };
     let a: Vec<_> = (0..N).map(|_| rq()).collect();
     let b: Vec<_> = (0..N).map(|_| rq()).collect();
-    let v: Vec<[f64; 3]> = b.iter().map(|q| q.to_rotation_vector()).collect();
+    let v: Vec<[f64; 3]> = b.iter().map(|q| q.to_rotation_vector().0).collect();
     let m: Vec<_> = a.iter().map(|q| q.to_matrix()).collect();
     let seq = EulerSequence::parse("ZYX").unwrap();
     let e: Vec<_> = a.iter().map(|q| q.to_euler(seq).angles).collect();
@@ -78,7 +78,7 @@ fn data() -> Data {
 macro_rules! map_into {
     ($out:expr, $iter:expr) => {{
         for (o, x) in $out.iter_mut().zip($iter) {
-            *o = x;
+            *o = x.into();
         }
         black_box(&$out);
     }};

@@ -63,14 +63,14 @@ impl RigidBody {
     /// ω̇_b = J⁻¹(τ_b − ω_b × J ω_b) (Euler's equations).
     #[inline(always)]
     #[must_use]
-    pub fn omega_dot(&self, omega_b: &Vec3<f64>, torque_b: &Vec3<f64>) -> Vec3<f64> {
+    pub fn omega_dot(&self, omega_b: &[f64; 3], torque_b: &[f64; 3]) -> Vec3<f64> {
         if let Some((inv, c)) = &self.diagonal {
             let [p, q, r] = *omega_b;
-            return [
+            return quatdyn_rot::Vec3([
                 c[0] * q * r + inv[0] * torque_b[0],
                 c[1] * r * p + inv[1] * torque_b[1],
                 c[2] * p * q + inv[2] * torque_b[2],
-            ];
+            ]);
         }
         let h = mat_vec(&self.inertia_b, omega_b);
         let g = cross(omega_b, &h);
@@ -79,20 +79,20 @@ impl RigidBody {
 
     /// Rotational kinetic energy ½ ω_bᵀ J ω_b (J).
     #[must_use]
-    pub fn kinetic_energy(&self, omega_b: &Vec3<f64>) -> f64 {
+    pub fn kinetic_energy(&self, omega_b: &[f64; 3]) -> f64 {
         0.5 * dot(omega_b, &mat_vec(&self.inertia_b, omega_b))
     }
 
     /// Angular momentum J ω_b in body axes (kg·m²/s).
     #[must_use]
-    pub fn momentum_b(&self, omega_b: &Vec3<f64>) -> Vec3<f64> {
+    pub fn momentum_b(&self, omega_b: &[f64; 3]) -> Vec3<f64> {
         mat_vec(&self.inertia_b, omega_b)
     }
 }
 
 /// Torque about the CG in body axes, as a function of time and attitude state.
 pub trait TorqueModel {
-    fn torque_b(&mut self, t: f64, q_nb: &Quaternion<f64>, omega_b: &Vec3<f64>) -> Result<Vec3<f64>, DynError>;
+    fn torque_b(&mut self, t: f64, q_nb: &Quaternion<f64>, omega_b: &[f64; 3]) -> Result<Vec3<f64>, DynError>;
 }
 
 /// No torque (free rigid body).
@@ -101,8 +101,8 @@ pub struct NoTorque;
 
 impl TorqueModel for NoTorque {
     #[inline(always)]
-    fn torque_b(&mut self, _: f64, _: &Quaternion<f64>, _: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
-        Ok([0.0; 3])
+    fn torque_b(&mut self, _: f64, _: &Quaternion<f64>, _: &[f64; 3]) -> Result<Vec3<f64>, DynError> {
+        Ok(quatdyn_rot::Vec3([0.0; 3]))
     }
 }
 
@@ -112,7 +112,7 @@ pub struct BodyTorque(pub Vec3<f64>);
 
 impl TorqueModel for BodyTorque {
     #[inline(always)]
-    fn torque_b(&mut self, _: f64, _: &Quaternion<f64>, _: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
+    fn torque_b(&mut self, _: f64, _: &Quaternion<f64>, _: &[f64; 3]) -> Result<Vec3<f64>, DynError> {
         Ok(self.0)
     }
 }
@@ -124,7 +124,7 @@ pub struct ReferenceTorque(pub Vec3<f64>);
 
 impl TorqueModel for ReferenceTorque {
     #[inline(always)]
-    fn torque_b(&mut self, _: f64, q: &Quaternion<f64>, _: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
+    fn torque_b(&mut self, _: f64, q: &Quaternion<f64>, _: &[f64; 3]) -> Result<Vec3<f64>, DynError> {
         Ok(attitude_of(q).transform_frame(self.0))
     }
 }
@@ -137,8 +137,8 @@ where
     F: FnMut(f64, &Quaternion<f64>, &Vec3<f64>) -> Result<Vec3<f64>, DynError>,
 {
     #[inline(always)]
-    fn torque_b(&mut self, t: f64, q: &Quaternion<f64>, w: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
-        (self.0)(t, q, w)
+    fn torque_b(&mut self, t: f64, q: &Quaternion<f64>, w: &[f64; 3]) -> Result<Vec3<f64>, DynError> {
+        (self.0)(t, q, &Vec3(*w))
     }
 }
 
@@ -192,7 +192,7 @@ impl<M: TorqueModel> OdeSystem<12> for DcmOde<M> {
                 out[3 * i + k] = (0..3).map(|j| a[i][j] * s[j][k]).sum();
             }
         }
-        out[9..12].copy_from_slice(&wd);
+        out[9..12].copy_from_slice(&*wd);
         Ok(out)
     }
 }
@@ -229,7 +229,7 @@ pub fn attitude_of(q: &Quaternion<f64>) -> UnitQuaternion<f64> {
 
 /// Checks and normalizes an initial quaternion: finite, non-zero; returns it divided by its norm.
 pub fn initial_quaternion(q: [f64; 4]) -> Result<UnitQuaternion<f64>, DynError> {
-    check_finite("q0", &q)?;
+    check_finite("q0", q)?;
     let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
     if n == 0.0 {
         return Err(DynError::NotUnitQuaternion(0.0));

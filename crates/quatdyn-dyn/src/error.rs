@@ -69,7 +69,8 @@ impl fmt::Display for DynError {
 
 impl std::error::Error for DynError {}
 
-pub(crate) fn check_finite(what: &'static str, v: &[f64]) -> Result<(), DynError> {
+pub(crate) fn check_finite(what: &'static str, v: impl AsRef<[f64]>) -> Result<(), DynError> {
+    let v = v.as_ref();
     if v.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {

@@ -35,7 +35,7 @@ pub struct PrincipalAxes {
 
 /// |d|²I − d dᵀ: the inertia of a unit point mass at d about the origin (seed 001's integrand).
 #[must_use]
-pub fn point_inertia(d: &Vec3<f64>) -> Mat3<f64> {
+pub fn point_inertia(d: &[f64; 3]) -> Mat3<f64> {
     let d2 = dot(d, d);
     let mut m = [[0.0; 3]; 3];
     for (i, row) in m.iter_mut().enumerate() {
@@ -75,9 +75,10 @@ fn validate_inertia(j: &Mat3<f64>) -> Result<Mat3<f64>, DynError> {
 impl MassProperties {
     /// Validated mass properties: mass > 0; the inertia about the CG symmetric (to 1e-9 relative; it is then
     /// symmetrized), positive semi-definite and satisfying the triangle inequality of its principal moments.
-    pub fn new(mass: f64, cg_b: Vec3<f64>, inertia_cg_b: Mat3<f64>) -> Result<Self, DynError> {
-        check_finite("mass", &[mass])?;
-        check_finite("centre of gravity", &cg_b)?;
+    pub fn new(mass: f64, cg_b: impl Into<Vec3<f64>>, inertia_cg_b: Mat3<f64>) -> Result<Self, DynError> {
+        let cg_b: Vec3<f64> = cg_b.into();
+        check_finite("mass", [mass])?;
+        check_finite("centre of gravity", cg_b)?;
         if mass <= 0.0 {
             return Err(DynError::NonPositiveMass(mass));
         }
@@ -89,13 +90,13 @@ impl MassProperties {
     /// M = Σ((xᵢᵀxᵢ)I − xᵢxᵢᵀ)mᵢ with xᵢ measured from the CG. Use it with quadrature or Monte Carlo samples
     /// (mᵢ = ρ(xᵢ)·ΔVᵢ) of any density to check a closed form. Negative element masses are allowed (cut-outs)
     /// as long as the total is a valid body.
-    pub fn from_mass_elements(elements: &[(f64, Vec3<f64>)]) -> Result<Self, DynError> {
+    pub fn from_mass_elements(elements: &[(f64, [f64; 3])]) -> Result<Self, DynError> {
         let mut m = 0.0;
         let mut first = [0.0; 3];
         for (mi, x) in elements {
-            check_finite("mass element", &[*mi, x[0], x[1], x[2]])?;
+            check_finite("mass element", [*mi, x[0], x[1], x[2]])?;
             m += mi;
-            first = vector::add(&first, &vector::scale(x, *mi));
+            first = *vector::add(&first, &vector::scale(x, *mi));
         }
         if m <= 0.0 {
             return Err(DynError::NonPositiveMass(m));
@@ -127,7 +128,7 @@ impl MassProperties {
 
     /// Inertia about an arbitrary point `p_b` of the body frame (parallel-axis theorem).
     #[must_use]
-    pub fn inertia_about_b(&self, p_b: &Vec3<f64>) -> Mat3<f64> {
+    pub fn inertia_about_b(&self, p_b: &[f64; 3]) -> Mat3<f64> {
         let d = vector::sub(&self.cg_b, p_b);
         mat_add(&self.inertia_cg_b, &mat_scale(&point_inertia(&d), self.mass))
     }
@@ -136,7 +137,8 @@ impl MassProperties {
     /// and `origin_a` is the position of b's origin in a: CG_a = R·CG_b + origin_a, J_a = R·J_b·Rᵀ.
     /// Primitives are placed in a body this way.
     #[must_use]
-    pub fn placed(&self, q_ab: &UnitQuaternion<f64>, origin_a: Vec3<f64>) -> Self {
+    pub fn placed(&self, q_ab: &UnitQuaternion<f64>, origin_a: impl Into<Vec3<f64>>) -> Self {
+        let origin_a: Vec3<f64> = origin_a.into();
         let r = q_ab.to_matrix();
         // R·J·Rᵀ is symmetric in exact arithmetic only (1e-17 apart in f64): symmetrized so that the result is
         // the fixed point `new` keeps (a pickled copy is then bit-identical)
@@ -150,7 +152,8 @@ impl MassProperties {
 
     /// Shifted by `offset` (same axes).
     #[must_use]
-    pub fn translated(&self, offset: Vec3<f64>) -> Self {
+    pub fn translated(&self, offset: impl Into<Vec3<f64>>) -> Self {
+        let offset: Vec3<f64> = offset.into();
         Self { cg_b: vector::add(&self.cg_b, &offset), ..*self }
     }
 
@@ -214,14 +217,14 @@ pub fn principal_axes(j: &Mat3<f64>, rel_tol: f64) -> PrincipalAxes {
         if v[k] < 0.0 {
             vector::scale(&v, -1.0)
         } else {
-            v
+            quatdyn_rot::Vec3(v)
         }
     };
     let tol = rel_tol * moments[2].abs().max(f64::MIN_POSITIVE);
     let eq01 = (moments[1] - moments[0]).abs() <= tol;
     let eq12 = (moments[2] - moments[1]).abs() <= tol;
     let axes: [Vec3<f64>; 3] = match (eq01, eq12) {
-        (true, true) => identity3(),
+        (true, true) => identity3().map(Vec3),
         (false, false) => {
             let a1 = col(idx[0]);
             let a2 = col(idx[1]);
@@ -245,12 +248,12 @@ pub fn principal_axes(j: &Mat3<f64>, rel_tol: f64) -> PrincipalAxes {
         moments
     };
     // columns of R_bp are the principal axes in body axes
-    let r_bp = transpose(&axes);
+    let r_bp = transpose(&axes.map(|a| a.0));
     PrincipalAxes { moments, q_bp: UnitQuaternion::from_matrix_unchecked(&r_bp).canonical() }
 }
 
 /// The body basis vector least aligned with unit `d` (lowest index on ties), projected ⟂ d and normalized.
-fn pair_axis(d: &Vec3<f64>) -> Vec3<f64> {
+fn pair_axis(d: &[f64; 3]) -> Vec3<f64> {
     let k = (0..3).min_by(|&a, &b| d[a].abs().total_cmp(&d[b].abs()).then(a.cmp(&b))).unwrap_or(0);
     let mut e = [0.0; 3];
     e[k] = 1.0;
@@ -278,12 +281,14 @@ fn axisymmetric(mass: f64, z_cg: f64, transverse: f64, axial: f64) -> Result<Mas
 /// ("Properties of homogeneous solids"), unless stated. Local frame: symmetry axis +z.
 impl MassProperties {
     /// A point mass at `position` (zero inertia about its own CG).
-    pub fn point_mass(mass: f64, position: Vec3<f64>) -> Result<Self, DynError> {
+    pub fn point_mass(mass: f64, position: impl Into<Vec3<f64>>) -> Result<Self, DynError> {
+        let position: Vec3<f64> = position.into();
         Self::new(mass, position, [[0.0; 3]; 3])
     }
 
     /// A point mass that also carries its own inertia about its CG (e.g. a warhead modelled as a lump).
-    pub fn lumped(mass: f64, position: Vec3<f64>, inertia_cg: Mat3<f64>) -> Result<Self, DynError> {
+    pub fn lumped(mass: f64, position: impl Into<Vec3<f64>>, inertia_cg: Mat3<f64>) -> Result<Self, DynError> {
+        let position: Vec3<f64> = position.into();
         Self::new(mass, position, inertia_cg)
     }
 
@@ -375,7 +380,7 @@ impl MassProperties {
         phi1: f64,
         phi2: f64,
     ) -> Result<Self, DynError> {
-        check_finite("conical patch parameters", &[sigma1, sigma2, half_angle, s1, s2, phi1, phi2])?;
+        check_finite("conical patch parameters", [sigma1, sigma2, half_angle, s1, s2, phi1, phi2])?;
         positive("areal density must be positive", sigma1)?;
         positive("areal density must be positive", sigma2)?;
         if !(half_angle > 0.0 && half_angle < core::f64::consts::FRAC_PI_2) {
@@ -424,7 +429,7 @@ impl MassProperties {
     /// 2πr²(cos θ1 − cos θ2) and its mass spreads uniformly along z; the second moments follow from
     /// ∫z² dA = 2πr⁴(c1³ − c2³)/3 and ∫x² dA = ∫y² dA = ½(r²·A − ∫z² dA). Used for sphere-cone nose caps.
     pub fn spherical_shell_zone(areal_density: f64, radius: f64, theta1: f64, theta2: f64) -> Result<Self, DynError> {
-        check_finite("spherical zone parameters", &[areal_density, radius, theta1, theta2])?;
+        check_finite("spherical zone parameters", [areal_density, radius, theta1, theta2])?;
         positive("areal density must be positive", areal_density)?;
         positive("radius must be positive", radius)?;
         if !(theta1 >= 0.0 && theta2 > theta1 && theta2 <= core::f64::consts::PI) {

@@ -25,9 +25,15 @@ pub struct AxisymmetricTorqueFree {
 }
 
 impl AxisymmetricTorqueFree {
-    pub fn new(i_t: f64, i_a: f64, omega0_b: Vec3<f64>, q0_nb: UnitQuaternion<f64>) -> Result<Self, DynError> {
-        check_finite("moments", &[i_t, i_a])?;
-        check_finite("omega0_b", &omega0_b)?;
+    pub fn new(
+        i_t: f64,
+        i_a: f64,
+        omega0_b: impl Into<Vec3<f64>>,
+        q0_nb: UnitQuaternion<f64>,
+    ) -> Result<Self, DynError> {
+        let omega0_b: Vec3<f64> = omega0_b.into();
+        check_finite("moments", [i_t, i_a])?;
+        check_finite("omega0_b", omega0_b)?;
         if !(i_t > 0.0 && i_a > 0.0 && i_a <= 2.0 * i_t) {
             return Err(DynError::BadParameter("need I_t > 0 and 0 < I_a <= 2 I_t (triangle inequality)"));
         }
@@ -65,7 +71,7 @@ impl AxisymmetricTorqueFree {
     pub fn omega_b(&self, t: f64) -> Vec3<f64> {
         let (s, c) = (self.body_precession_rate() * t).sin_cos();
         let w = self.omega0_b;
-        [c * w[0] - s * w[1], s * w[0] + c * w[1], w[2]]
+        quatdyn_rot::Vec3([c * w[0] - s * w[1], s * w[0] + c * w[1], w[2]])
     }
 
     #[must_use]
@@ -154,9 +160,10 @@ pub fn gauss_legendre<const N: usize>() -> ([f64; N], [f64; N]) {
 impl JacobiTorqueFree {
     /// `moments` are the principal moments along body x, y, z (distinct, in any order); `omega0_b` the initial
     /// body rates in those axes.
-    pub fn new(moments: [f64; 3], omega0_b: Vec3<f64>) -> Result<Self, DynError> {
-        check_finite("moments", &moments)?;
-        check_finite("omega0_b", &omega0_b)?;
+    pub fn new(moments: [f64; 3], omega0_b: impl Into<Vec3<f64>>) -> Result<Self, DynError> {
+        let omega0_b: Vec3<f64> = omega0_b.into();
+        check_finite("moments", moments)?;
+        check_finite("omega0_b", omega0_b)?;
         if moments.iter().any(|&i| i <= 0.0) {
             return Err(DynError::BadParameter("principal moments must be positive"));
         }
@@ -239,7 +246,7 @@ impl JacobiTorqueFree {
 
     fn omega_c(&self, t: f64) -> Vec3<f64> {
         let (sn, cn, dn) = jacobi_sn_cn_dn(self.rate * t + self.tau0, self.m);
-        [self.amp[0] * cn, self.s2 * self.amp[1] * sn, self.s3 * self.amp[2] * dn]
+        quatdyn_rot::Vec3([self.amp[0] * cn, self.s2 * self.amp[1] * sn, self.s3 * self.amp[2] * dn])
     }
 
     /// Landau & Lifshitz eq. 37.16: φ̇ = M(I₁ω₁² + I₂ω₂²)/(I₁²ω₁² + I₂²ω₂²).
@@ -299,7 +306,7 @@ impl JacobiTorqueFree {
         }
         let wc = self.omega_c(t);
         // user = Pᵀ·canonical
-        core::array::from_fn(|j| (0..3).map(|i| self.p[i][j] * wc[i]).sum())
+        quatdyn_rot::Vec3(core::array::from_fn(|j| (0..3).map(|i| self.p[i][j] * wc[i]).sum()))
     }
 
     /// Elliptic parameter m = k².
@@ -323,7 +330,7 @@ impl JacobiTorqueFree {
 pub fn energy_and_momentum(
     inertia_b: &quatdyn_rot::vector::Mat3<f64>,
     q_nb: &UnitQuaternion<f64>,
-    omega_b: &Vec3<f64>,
+    omega_b: &[f64; 3],
 ) -> (f64, Vec3<f64>) {
     let h_b = quatdyn_rot::vector::mat_vec(inertia_b, omega_b);
     (0.5 * dot(omega_b, &h_b), q_nb.rotate_vector(h_b))

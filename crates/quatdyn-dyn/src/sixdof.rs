@@ -20,8 +20,8 @@ use crate::ode::OdeSystem;
 /// ```
 /// use quatdyn_dyn::sixdof::RigidState;
 /// use quatdyn_rot::Quaternion;
-/// let s = RigidState { r_i: [1.0, 2.0, 3.0], v_i: [4.0, 5.0, 6.0], q_ib: Quaternion::new(1.0, 0.0, 0.0, 0.0),
-///                      omega_b: [0.1, 0.2, 0.3] };
+/// let s = RigidState { r_i: [1.0, 2.0, 3.0].into(), v_i: [4.0, 5.0, 6.0].into(),
+///                      q_ib: Quaternion::new(1.0, 0.0, 0.0, 0.0), omega_b: [0.1, 0.2, 0.3].into() };
 /// let y = s.to_array();
 /// assert_eq!(y[6], 1.0); // the scalar part sits after r_i and v_i
 /// assert_eq!(RigidState::from_array(&y), s);
@@ -42,13 +42,18 @@ impl RigidState {
     #[must_use]
     pub fn from_array(y: &[f64; 13]) -> Self {
         let [rx, ry, rz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz] = *y;
-        Self { r_i: [rx, ry, rz], v_i: [vx, vy, vz], q_ib: Quaternion::new(qw, qx, qy, qz), omega_b: [wx, wy, wz] }
+        Self {
+            r_i: quatdyn_rot::Vec3([rx, ry, rz]),
+            v_i: quatdyn_rot::Vec3([vx, vy, vz]),
+            q_ib: Quaternion::new(qw, qx, qy, qz),
+            omega_b: quatdyn_rot::Vec3([wx, wy, wz]),
+        }
     }
 
     #[inline(always)]
     #[must_use]
     pub fn to_array(&self) -> [f64; 13] {
-        let ([rx, ry, rz], [vx, vy, vz], [wx, wy, wz]) = (self.r_i, self.v_i, self.omega_b);
+        let ([rx, ry, rz], [vx, vy, vz], [wx, wy, wz]) = (self.r_i.0, self.v_i.0, self.omega_b.0);
         let Quaternion { w: qw, x: qx, y: qy, z: qz } = self.q_ib;
         [rx, ry, rz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz]
     }
@@ -73,7 +78,7 @@ pub struct Loads {
 impl core::ops::Add for Loads {
     type Output = Loads;
     fn add(self, o: Loads) -> Loads {
-        Loads { force_i: vector::add(&self.force_i, &o.force_i), torque_b: vector::add(&self.torque_b, &o.torque_b) }
+        Loads { force_i: self.force_i + o.force_i, torque_b: self.torque_b + o.torque_b }
     }
 }
 
@@ -97,7 +102,7 @@ impl LoadModel for PointMassGravity {
             return Err(DynError::Model(format!("point-mass gravity at the centre (r = 0) at t = {t}")));
         }
         let k = -self.mu * mass / (r * r * r);
-        Ok(Loads { force_i: vector::scale(&s.r_i, k), torque_b: [0.0; 3] })
+        Ok(Loads { force_i: s.r_i * k, torque_b: Vec3::zero() })
     }
 }
 
@@ -107,7 +112,7 @@ pub struct UniformGravity(pub Vec3<f64>);
 
 impl LoadModel for UniformGravity {
     fn loads(&mut self, _: f64, _: &RigidState, mass: f64) -> Result<Loads, DynError> {
-        Ok(Loads { force_i: vector::scale(&self.0, mass), torque_b: [0.0; 3] })
+        Ok(Loads { force_i: self.0 * mass, torque_b: Vec3::zero() })
     }
 }
 
@@ -123,7 +128,7 @@ pub struct ConstantLoads {
 impl LoadModel for ConstantLoads {
     fn loads(&mut self, _: f64, s: &RigidState, _: f64) -> Result<Loads, DynError> {
         let fb_i = s.attitude().rotate_vector(self.force_b);
-        Ok(Loads { force_i: vector::add(&fb_i, &self.force_i), torque_b: self.torque_b })
+        Ok(Loads { force_i: fb_i + self.force_i, torque_b: self.torque_b })
     }
 }
 
@@ -197,7 +202,7 @@ impl<L: LoadModel> OdeSystem<13> for SixDofOde<L> {
         let l = self.loads.loads(t, &s, self.mass)?;
         let qd = qdot_stabilized_sq(&s.q_ib, &s.omega_b, self.stabilization);
         let wd = self.body.omega_dot(&s.omega_b, &l.torque_b);
-        let a = vector::scale(&l.force_i, 1.0 / self.mass);
+        let a = l.force_i * (1.0 / self.mass);
         Ok(RigidState { r_i: s.v_i, v_i: a, q_ib: qd, omega_b: wd }.to_array())
     }
 

@@ -25,7 +25,7 @@ fn f(v: &Value) -> f64 {
 }
 
 fn vec3(v: &Value) -> Vec3<f64> {
-    [f(&v[0]), f(&v[1]), f(&v[2])]
+    quatdyn_rot::Vec3([f(&v[0]), f(&v[1]), f(&v[2])])
 }
 
 fn diag(m: [f64; 3]) -> [[f64; 3]; 3] {
@@ -84,12 +84,12 @@ fn observed_orders_of_convergence() {
     let t_end = 4.0;
     let err = |method: Method, h: f64| {
         let mut ode = attitude(m);
-        let mut y = state(&UnitQuaternion::identity(), w0);
+        let mut y = state(&UnitQuaternion::identity(), quatdyn_rot::Vec3(w0));
         let n = (t_end / h).round() as usize;
         for i in 0..n {
             y = single_step(&mut ode, method, i as f64 * h, &y, h).unwrap();
         }
-        norm3([y[4], y[5], y[6]], jac.omega_b(t_end))
+        norm3(quatdyn_rot::Vec3([y[4], y[5], y[6]]), jac.omega_b(t_end))
     };
     for (method, order, h) in
         [(Method::Rk4, 4.0, 0.04), (Method::Rkmk4, 4.0, 0.04), (Method::Dopri5, 5.0, 0.1), (Method::Dop853, 8.0, 0.4)]
@@ -112,7 +112,7 @@ fn rk4_observed_order_on_the_attitude_of_a_spinning_cone() {
     let exact = AxisymmetricTorqueFree::new(it, ia, w0, q0).unwrap();
     let err = |h: f64| {
         let mut ode = attitude([it, it, ia]);
-        let mut y = state(&q0, w0);
+        let mut y = state(&q0, quatdyn_rot::Vec3(w0));
         let n = (5.0 / h).round() as usize;
         for i in 0..n {
             y = single_step(&mut ode, Method::Rk4, i as f64 * h, &y, h).unwrap();
@@ -130,9 +130,9 @@ fn jacobi_solution_matches_scipy_dop853_and_ours_matches_it_to_1e_10() {
     for case in r["torque_free"].as_array().unwrap() {
         let m = vec3(&case["moments"]);
         let w0 = vec3(&case["omega0"]);
-        let jac = JacobiTorqueFree::new(m, w0).unwrap();
+        let jac = JacobiTorqueFree::new(*m, w0).unwrap();
         let ts: Vec<f64> = case["t"].as_array().unwrap().iter().map(f).collect();
-        let mut ode = attitude(m);
+        let mut ode = attitude(*m);
         let opts = Options {
             method: Method::Dop853,
             rtol: 1e-12,
@@ -148,7 +148,7 @@ fn jacobi_solution_matches_scipy_dop853_and_ours_matches_it_to_1e_10() {
             let w_cf = jac.omega_b(ts[k]);
             let y = sol.y[k];
             worst_ref = worst_ref.max(norm3(w_cf, w_ref));
-            worst_ours = worst_ours.max(norm3([y[4], y[5], y[6]], w_cf));
+            worst_ours = worst_ours.max(norm3(quatdyn_rot::Vec3([y[4], y[5], y[6]]), w_cf));
         }
         assert!(worst_ref < 1e-10, "{m:?}: Jacobi vs scipy {worst_ref:e} rad/s");
         // the attitude: Landau–Lifshitz Euler angles with φ by quadrature, against scipy's integrated quaternion
@@ -252,7 +252,7 @@ fn conservation_of_energy_and_inertial_momentum() {
     {
         let mut ode = attitude(m);
         let opts = Options { method, rtol: 1e-12, atol: 1e-14, dt, ..Options::default() };
-        let sol = solve(&mut ode, (0.0, 100.0), state(&q0, w0), &opts, &mut []).unwrap();
+        let sol = solve(&mut ode, (0.0, 100.0), state(&q0, quatdyn_rot::Vec3(w0)), &opts, &mut []).unwrap();
         let y = sol.y.last().unwrap();
         let q = UnitQuaternion::new_normalize(Quaternion::new(y[0], y[1], y[2], y[3])).unwrap();
         let (e, h) = energy_and_momentum(&j, &q, &[y[4], y[5], y[6]]);
@@ -267,7 +267,7 @@ fn constant_body_torque_spin_up_is_exact() {
     // τ = (0, 0, τz) from rest about a principal axis: ω_z = τz t/I_z, yaw angle ½ τz t²/I_z
     let mut ode = AttitudeOde {
         body: RigidBody::new(diag([2.0, 3.0, 4.0])).unwrap(),
-        torque: BodyTorque([0.0, 0.0, 0.8]),
+        torque: BodyTorque(quatdyn_rot::Vec3([0.0, 0.0, 0.8])),
         stabilization: 1.0,
     };
     let opts = Options { method: Method::Dop853, rtol: 1e-12, atol: 1e-14, ..Options::default() };
@@ -290,20 +290,20 @@ fn reference_frame_torque_follows_the_inertial_momentum_law() {
     let ts: Vec<f64> = (0..=40).map(|k| 0.5 * k as f64).collect();
     let opts = Options { method: Method::Dop853, rtol: 1e-12, atol: 1e-14, t_eval: Some(ts), ..Options::default() };
     let body = RigidBody::new(j).unwrap();
-    let mut ode = AttitudeOde { body, torque: ReferenceTorque(tau_n), stabilization: 1.0 };
-    let sol = solve(&mut ode, (0.0, 20.0), state(&q0, w0), &opts, &mut []).unwrap();
+    let mut ode = AttitudeOde { body, torque: ReferenceTorque(quatdyn_rot::Vec3(tau_n)), stabilization: 1.0 };
+    let sol = solve(&mut ode, (0.0, 20.0), state(&q0, quatdyn_rot::Vec3(w0)), &opts, &mut []).unwrap();
     let (_, h0) = energy_and_momentum(&j, &q0, &w0);
     let mut worst = 0.0f64;
     for (t, y) in sol.t.iter().zip(&sol.y) {
         let q = UnitQuaternion::new_normalize(Quaternion::new(y[0], y[1], y[2], y[3])).unwrap();
         let (_, h) = energy_and_momentum(&j, &q, &[y[4], y[5], y[6]]);
-        worst = worst.max(norm3(h, core::array::from_fn(|i| h0[i] + tau_n[i] * t)));
+        worst = worst.max(norm3(h, quatdyn_rot::Vec3(core::array::from_fn(|i| h0[i] + tau_n[i] * t))));
     }
     // the same components as a body torque: another motion (so the frames are really apart here)
-    let mut in_body = AttitudeOde { body, torque: BodyTorque(tau_n), stabilization: 1.0 };
-    let other = solve(&mut in_body, (0.0, 20.0), state(&q0, w0), &opts, &mut []).unwrap();
+    let mut in_body = AttitudeOde { body, torque: BodyTorque(quatdyn_rot::Vec3(tau_n)), stabilization: 1.0 };
+    let other = solve(&mut in_body, (0.0, 20.0), state(&q0, quatdyn_rot::Vec3(w0)), &opts, &mut []).unwrap();
     let (a, b) = (sol.y.last().unwrap(), other.y.last().unwrap());
-    let apart = norm3([a[4], a[5], a[6]], [b[4], b[5], b[6]]);
+    let apart = norm3(quatdyn_rot::Vec3([a[4], a[5], a[6]]), quatdyn_rot::Vec3([b[4], b[5], b[6]]));
     println!(
         "reference torque: h_n(t) − (h_n(0) + τ_n t) ≤ {worst:.1e} kg·m²/s; body torque ends {apart:.2} rad/s away"
     );
@@ -316,7 +316,7 @@ fn reference_frame_torque_follows_the_inertial_momentum_law() {
     let w0_b = q0.transform_frame(core::array::from_fn(|i| w * n[i]));
     let mut sphere = AttitudeOde {
         body: RigidBody::new(diag([jj; 3])).unwrap(),
-        torque: ReferenceTorque(core::array::from_fn(|i| tq * n[i])),
+        torque: ReferenceTorque(quatdyn_rot::Vec3(core::array::from_fn(|i| tq * n[i]))),
         stabilization: 1.0,
     };
     let o = Options { method: Method::Dop853, rtol: 1e-12, atol: 1e-14, ..Options::default() };
@@ -330,7 +330,8 @@ fn reference_frame_torque_follows_the_inertial_momentum_law() {
 #[test]
 fn time_varying_torque_through_a_closure() {
     // τ_z = A sin(ωt) from rest: ω_z(t) = A(1 − cos ωt)/(ω I_z)
-    let torque = TorqueFn(|t: f64, _: &Quaternion<f64>, _: &Vec3<f64>| Ok([0.0, 0.0, 0.5 * (3.0 * t).sin()]));
+    let torque =
+        TorqueFn(|t: f64, _: &Quaternion<f64>, _: &Vec3<f64>| Ok(quatdyn_rot::Vec3([0.0, 0.0, 0.5 * (3.0 * t).sin()])));
     let mut ode = AttitudeOde { body: RigidBody::new(diag([1.0, 1.0, 2.0])).unwrap(), torque, stabilization: 1.0 };
     let opts = Options {
         method: Method::Dopri5,
@@ -350,9 +351,13 @@ fn time_varying_torque_through_a_closure() {
 fn dense_output_and_events_locate_impact_exactly() {
     // a body dropped from 1000 m in uniform gravity: impact at √(2h/g), speed g·t
     let g = 9.80665;
-    let mut ode =
-        SixDofOde::new(2.0, RigidBody::new(diag([1.0, 1.0, 1.0])).unwrap(), UniformGravity([0.0, 0.0, -g]), 1.0)
-            .unwrap();
+    let mut ode = SixDofOde::new(
+        2.0,
+        RigidBody::new(diag([1.0, 1.0, 1.0])).unwrap(),
+        UniformGravity(quatdyn_rot::Vec3([0.0, 0.0, -g])),
+        1.0,
+    )
+    .unwrap();
     let y0 = [0.0, 0.0, 1000.0, 30.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3];
     let t_hit = (2.0 * 1000.0 / g).sqrt();
     for method in [Method::Dopri5, Method::Dop853, Method::Rk4] {
@@ -473,7 +478,7 @@ fn dcm_and_euler_angle_kinematics_agree_with_quaternions_away_from_lock() {
     let q0 = UnitQuaternion::from_yaw_pitch_roll(0.3, 0.2, -0.1).unwrap();
     let opts = Options { method: Method::Dop853, rtol: 1e-12, atol: 1e-14, ..Options::default() };
     let mut qode = attitude(m);
-    let sol = solve(&mut qode, (0.0, 3.0), state(&q0, w0), &opts, &mut []).unwrap();
+    let sol = solve(&mut qode, (0.0, 3.0), state(&q0, quatdyn_rot::Vec3(w0)), &opts, &mut []).unwrap();
     let y = sol.y.last().unwrap();
     let q = UnitQuaternion::new_normalize(Quaternion::new(y[0], y[1], y[2], y[3])).unwrap();
     let a = q0.to_matrix();

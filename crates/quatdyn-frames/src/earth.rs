@@ -21,7 +21,7 @@ pub const MAX_DISTANCE: f64 = 1e15;
 /// Geodetic (lat φ, lon λ, height h above the ellipsoid) → ECEF: (N + h)cos φ cos λ, (N + h)cos φ sin λ,
 /// (N(1 − e²) + h) sin φ with N = a/√(1 − e² sin²φ).
 pub fn geodetic_to_ecef(lat: f64, lon: f64, h: f64) -> Result<Vec3<f64>, FrameError> {
-    finite("geodetic coordinates", &[lat, lon, h])?;
+    finite("geodetic coordinates", [lat, lon, h])?;
     if lat.abs() > core::f64::consts::FRAC_PI_2 * (1.0 + 1e-15) {
         return Err(FrameError::OutOfRange("latitude must be within ±90°"));
     }
@@ -38,14 +38,14 @@ pub fn geodetic_to_ecef(lat: f64, lon: f64, h: f64) -> Result<Vec3<f64>, FrameEr
     let (sp, cp) = lat.sin_cos();
     let (sl, cl) = lon.sin_cos();
     let n = WGS84_A / (1.0 - WGS84_E2 * sp * sp).sqrt();
-    Ok([(n + h) * cp * cl, (n + h) * cp * sl, (n * (1.0 - WGS84_E2) + h) * sp])
+    Ok(quatdyn_rot::Vec3([(n + h) * cp * cl, (n + h) * cp * sl, (n * (1.0 - WGS84_E2) + h) * sp]))
 }
 
 /// ECEF → geodetic (lat, lon, h) in closed form (Vermeille 2004, J. Geodesy 78, 94–95): exact, no iteration,
 /// valid everywhere outside the ellipsoid's evolute, i.e. farther than ≈ 43 km (e²a) from the geocentre;
 /// nearer points are refused. Longitude by the half-angle form 2·atan2(y, x + ρ) (π on the −x axis);
 /// on the polar axis λ = 0.
-pub fn ecef_to_geodetic(r: &Vec3<f64>) -> Result<Vec3<f64>, FrameError> {
+pub fn ecef_to_geodetic(r: &[f64; 3]) -> Result<Vec3<f64>, FrameError> {
     finite("ECEF position", r)?;
     // the squares below overflow near 1e154 m (1e308 m gave NaN); a bound far beyond any use keeps them finite
     if r.iter().any(|c| c.abs() > MAX_DISTANCE) {
@@ -79,7 +79,7 @@ pub fn ecef_to_geodetic(r: &Vec3<f64>) -> Result<Vec3<f64>, FrameError> {
     } else {
         y.atan2(x)
     };
-    Ok([lat, lon, h])
+    Ok(quatdyn_rot::Vec3([lat, lon, h]))
 }
 
 /// q_ecef_enu: ENU vectors at (lat, lon) → ECEF vectors; the columns of its matrix are east, north, up.
@@ -112,39 +112,39 @@ impl Site {
     }
 
     #[must_use]
-    pub fn ecef_to_enu(&self, r: &Vec3<f64>) -> Vec3<f64> {
+    pub fn ecef_to_enu(&self, r: &[f64; 3]) -> Vec3<f64> {
         let d = [r[0] - self.origin_ecef[0], r[1] - self.origin_ecef[1], r[2] - self.origin_ecef[2]];
         self.ecef_to_enu_vector(&d)
     }
 
     /// A free vector (a velocity, a direction) from ECEF to ENU axes: rotation only.
     #[must_use]
-    pub fn ecef_to_enu_vector(&self, v: &Vec3<f64>) -> Vec3<f64> {
+    pub fn ecef_to_enu_vector(&self, v: &[f64; 3]) -> Vec3<f64> {
         self.q_ecef_enu.transform_frame(*v)
     }
 
     #[must_use]
-    pub fn enu_to_ecef(&self, enu: &Vec3<f64>) -> Vec3<f64> {
+    pub fn enu_to_ecef(&self, enu: &[f64; 3]) -> Vec3<f64> {
         let d = self.q_ecef_enu.rotate_vector(*enu);
-        [d[0] + self.origin_ecef[0], d[1] + self.origin_ecef[1], d[2] + self.origin_ecef[2]]
+        quatdyn_rot::Vec3([d[0] + self.origin_ecef[0], d[1] + self.origin_ecef[1], d[2] + self.origin_ecef[2]])
     }
 }
 
 /// ENU → (azimuth clockwise from north in [0, 2π), elevation, slant range).
 #[must_use]
-pub fn enu_to_aer(enu: &Vec3<f64>) -> Vec3<f64> {
+pub fn enu_to_aer(enu: &[f64; 3]) -> Vec3<f64> {
     let [e, n, u] = *enu;
     let horiz = e.hypot(n);
-    [e.atan2(n).rem_euclid(core::f64::consts::TAU), u.atan2(horiz), norm(enu)]
+    quatdyn_rot::Vec3([e.atan2(n).rem_euclid(core::f64::consts::TAU), u.atan2(horiz), norm(enu)])
 }
 
 /// (azimuth, elevation, range) → ENU.
 #[must_use]
-pub fn aer_to_enu(aer: &Vec3<f64>) -> Vec3<f64> {
+pub fn aer_to_enu(aer: &[f64; 3]) -> Vec3<f64> {
     let [az, el, r] = *aer;
     let (se, ce) = el.sin_cos();
     let (sa, ca) = az.sin_cos();
-    [r * ce * sa, r * ce * ca, r * se]
+    quatdyn_rot::Vec3([r * ce * sa, r * ce * ca, r * se])
 }
 
 /// Seed 001's radar face frame: origin at the antenna, X horizontal to the left looking out, Y up along the face,
@@ -171,7 +171,7 @@ pub struct RadarMeasurement {
 
 impl RadarFace {
     pub fn new(azimuth: f64, tilt: f64) -> Result<Self, FrameError> {
-        finite("radar azimuth/tilt", &[azimuth, tilt])?;
+        finite("radar azimuth/tilt", [azimuth, tilt])?;
         if tilt.abs() >= core::f64::consts::FRAC_PI_2 {
             return Err(FrameError::OutOfRange("radar tilt must be within (−90°, 90°)"));
         }
@@ -185,8 +185,8 @@ impl RadarFace {
     }
 
     /// From a target position (and velocity) in the radar's ENU frame.
-    pub fn measure(&self, r_enu: &Vec3<f64>, v_enu: &Vec3<f64>) -> Result<RadarMeasurement, FrameError> {
-        finite("target state", &[r_enu[0], r_enu[1], r_enu[2], v_enu[0], v_enu[1], v_enu[2]])?;
+    pub fn measure(&self, r_enu: &[f64; 3], v_enu: &[f64; 3]) -> Result<RadarMeasurement, FrameError> {
+        finite("target state", [r_enu[0], r_enu[1], r_enu[2], v_enu[0], v_enu[1], v_enu[2]])?;
         let r = self.q_enu_radar.transform_frame(*r_enu);
         let v = self.q_enu_radar.transform_frame(*v_enu);
         let range = norm(&r);
@@ -210,7 +210,7 @@ impl RadarFace {
     /// in front of the face (w = √(1 − u² − v²) > 0). u² + v² > 1 is refused.
     pub fn unmeasure(&self, m: &RadarMeasurement) -> Result<(Vec3<f64>, Vec3<f64>), FrameError> {
         let (u, v) = (m.u_left, m.u_up);
-        finite("radar measurement", &[m.range, u, v, m.range_rate, m.u_left_rate, m.u_up_rate])?;
+        finite("radar measurement", [m.range, u, v, m.range_rate, m.u_left_rate, m.u_up_rate])?;
         let w2 = 1.0 - u * u - v * v;
         if w2 < 0.0 || m.range < 0.0 {
             return Err(FrameError::OutOfRange("direction cosines need u² + v² ≤ 1 and range ≥ 0"));

@@ -129,15 +129,15 @@ pub fn q_itrs_gcrs(e: &Epoch, polar: Option<(f64, f64)>) -> UnitQuaternion<f64> 
 /// Position and velocity GCRS → ITRS: r_t = C r, v_t = C v − ω × r_t with ω = (0, 0, dERA/dt)
 /// (the precession–nutation and polar-motion rates, < 1e-7 of ω, are neglected).
 #[must_use]
-pub fn gcrs_to_itrs_state(c: &Mat3<f64>, r: &Vec3<f64>, v: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
+pub fn gcrs_to_itrs_state(c: &Mat3<f64>, r: &[f64; 3], v: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
     let rt = mat_vec(c, r);
     let vt = mat_vec(c, v);
-    (rt, [vt[0] + OMEGA_EARTH_ERA * rt[1], vt[1] - OMEGA_EARTH_ERA * rt[0], vt[2]])
+    (rt, quatdyn_rot::Vec3([vt[0] + OMEGA_EARTH_ERA * rt[1], vt[1] - OMEGA_EARTH_ERA * rt[0], vt[2]]))
 }
 
 /// Inverse of [`gcrs_to_itrs_state`]: r = Cᵀ r_t, v = Cᵀ (v_t + ω × r_t).
 #[must_use]
-pub fn itrs_to_gcrs_state(c: &Mat3<f64>, rt: &Vec3<f64>, vt: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
+pub fn itrs_to_gcrs_state(c: &Mat3<f64>, rt: &[f64; 3], vt: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
     let ct = transpose(c);
     let vi = [vt[0] - OMEGA_EARTH_ERA * rt[1], vt[1] + OMEGA_EARTH_ERA * rt[0], vt[2]];
     (mat_vec(&ct, rt), mat_vec(&ct, &vi))
@@ -146,16 +146,16 @@ pub fn itrs_to_gcrs_state(c: &Mat3<f64>, rt: &Vec3<f64>, vt: &Vec3<f64>) -> (Vec
 /// The launch-epoch inertial frame L: the ECEF frame frozen at t0, about which the Earth turns at
 /// ω_E = 7.292115e-5 rad/s. At time t after t0: r_ecef = R₃(ω_E t)·r_L, v_ecef = R₃(ω_E t)·v_L − ω × r_ecef.
 #[must_use]
-pub fn launch_to_ecef_state(t: f64, r_l: &Vec3<f64>, v_l: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
+pub fn launch_to_ecef_state(t: f64, r_l: &[f64; 3], v_l: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
     let c = rz(OMEGA_EARTH_WGS84 * t);
     let re = mat_vec(&c, r_l);
     let ve = mat_vec(&c, v_l);
-    (re, [ve[0] + OMEGA_EARTH_WGS84 * re[1], ve[1] - OMEGA_EARTH_WGS84 * re[0], ve[2]])
+    (re, quatdyn_rot::Vec3([ve[0] + OMEGA_EARTH_WGS84 * re[1], ve[1] - OMEGA_EARTH_WGS84 * re[0], ve[2]]))
 }
 
 /// Inverse of [`launch_to_ecef_state`].
 #[must_use]
-pub fn ecef_to_launch_state(t: f64, r_e: &Vec3<f64>, v_e: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
+pub fn ecef_to_launch_state(t: f64, r_e: &[f64; 3], v_e: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
     let ct = transpose(&rz(OMEGA_EARTH_WGS84 * t));
     let vi = [v_e[0] - OMEGA_EARTH_WGS84 * r_e[1], v_e[1] + OMEGA_EARTH_WGS84 * r_e[0], v_e[2]];
     (mat_vec(&ct, r_e), mat_vec(&ct, &vi))

@@ -30,7 +30,8 @@ impl fmt::Display for FrameError {
 
 impl std::error::Error for FrameError {}
 
-pub(crate) fn finite(what: &'static str, v: &[f64]) -> Result<(), FrameError> {
+pub(crate) fn finite(what: &'static str, v: impl AsRef<[f64]>) -> Result<(), FrameError> {
+    let v = v.as_ref();
     if v.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {

@@ -39,7 +39,7 @@ impl ZonalGravity {
     }
 
     /// Gravitational acceleration (m/s²) at r in the Earth-fixed frame (z along the pole).
-    pub fn acceleration(&self, r: &Vec3<f64>) -> Result<Vec3<f64>, FrameError> {
+    pub fn acceleration(&self, r: &[f64; 3]) -> Result<Vec3<f64>, FrameError> {
         finite("position", r)?;
         let rn = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
         if rn < 1.0 {
@@ -63,12 +63,12 @@ impl ZonalGravity {
             }
             a[2] += k * dp;
         }
-        Ok(a)
+        Ok(quatdyn_rot::Vec3(a))
     }
 
     /// The potential U (m²/s²), for energy checks.
     #[must_use]
-    pub fn potential(&self, r: &Vec3<f64>) -> f64 {
+    pub fn potential(&self, r: &[f64; 3]) -> f64 {
         let rn = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
         let s = r[2] / rn;
         let p = [
@@ -89,8 +89,8 @@ impl ZonalGravity {
 /// Apparent acceleration in a frame rotating at ω (rad/s, in that frame): Coriolis −2ω × v and
 /// centrifugal −ω × (ω × r).
 #[must_use]
-pub fn rotating_frame_acceleration(omega: &Vec3<f64>, r: &Vec3<f64>, v: &Vec3<f64>) -> Vec3<f64> {
+pub fn rotating_frame_acceleration(omega: &[f64; 3], r: &[f64; 3], v: &[f64; 3]) -> Vec3<f64> {
     let cor = cross(omega, v);
     let cen = cross(omega, &cross(omega, r));
-    core::array::from_fn(|k| -2.0 * cor[k] - cen[k])
+    quatdyn_rot::Vec3(core::array::from_fn(|k| -2.0 * cor[k] - cen[k]))
 }

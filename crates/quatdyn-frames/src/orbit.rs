@@ -41,7 +41,7 @@ const SINGULAR: f64 = 1e-11;
 
 /// Position and velocity (m, m/s) in the inertial frame from elements.
 pub fn elements_to_state(el: &Elements, mu: f64) -> Result<(Vec3<f64>, Vec3<f64>), FrameError> {
-    finite("orbital elements", &[el.a, el.e, el.i, el.raan, el.argp, el.nu, mu])?;
+    finite("orbital elements", [el.a, el.e, el.i, el.raan, el.argp, el.nu, mu])?;
     if mu <= 0.0 || el.e < 0.0 || (el.e - 1.0).abs() < 1e-12 {
         return Err(FrameError::OutOfRange("need mu > 0, e >= 0 and e != 1 (parabolic orbits are not supported)"));
     }
@@ -60,15 +60,15 @@ pub fn elements_to_state(el: &Elements, mu: f64) -> Result<(Vec3<f64>, Vec3<f64>
     Ok((q.rotate_vector([r, 0.0, 0.0]), q.rotate_vector([k * el.e * el.nu.sin(), k * den, 0.0])))
 }
 
-fn angle(a: &Vec3<f64>, b: &Vec3<f64>, axis: &Vec3<f64>) -> f64 {
+fn angle(a: &[f64; 3], b: &[f64; 3], axis: &[f64; 3]) -> f64 {
     // signed angle from a to b about `axis`, in [0, 2π)
     dot(&cross(a, b), axis).atan2(dot(a, b)).rem_euclid(core::f64::consts::TAU)
 }
 
 /// Elements from position and velocity (Vallado Algorithm 9 with atan2 angles; singular cases as in the module
 /// docs). A rectilinear state (r ∥ v, zero angular momentum) is refused.
-pub fn state_to_elements(r: &Vec3<f64>, v: &Vec3<f64>, mu: f64) -> Result<StateElements, FrameError> {
-    finite("state", &[r[0], r[1], r[2], v[0], v[1], v[2], mu])?;
+pub fn state_to_elements(r: &[f64; 3], v: &[f64; 3], mu: f64) -> Result<StateElements, FrameError> {
+    finite("state", [r[0], r[1], r[2], v[0], v[1], v[2], mu])?;
     let rn = norm(r);
     let h = cross(r, v);
     let hn = norm(&h);
@@ -78,7 +78,7 @@ pub fn state_to_elements(r: &Vec3<f64>, v: &Vec3<f64>, mu: f64) -> Result<StateE
     let hhat = h.map(|c| c / hn);
     let v2 = dot(v, v);
     let rv = dot(r, v);
-    let evec: Vec3<f64> = core::array::from_fn(|k| ((v2 - mu / rn) * r[k] - rv * v[k]) / mu);
+    let evec: Vec3<f64> = quatdyn_rot::Vec3(core::array::from_fn(|k| ((v2 - mu / rn) * r[k] - rv * v[k]) / mu));
     let e = norm(&evec);
     let energy = 0.5 * v2 - mu / rn;
     if (e - 1.0).abs() < 1e-12 {
@@ -107,7 +107,7 @@ type Slope = fn(f64, f64) -> f64;
 /// Eccentric (e < 1) or hyperbolic (e > 1) anomaly from the mean anomaly: Newton's method on
 /// E − e sin E = M or e sinh H − H = M, safeguarded by bisection on a bracket, to 4ε relative.
 pub fn solve_kepler(mean_anomaly: f64, e: f64) -> Result<f64, FrameError> {
-    finite("Kepler inputs", &[mean_anomaly, e])?;
+    finite("Kepler inputs", [mean_anomaly, e])?;
     if e < 0.0 || (e - 1.0).abs() < 1e-12 {
         return Err(FrameError::OutOfRange("eccentricity must be >= 0 and != 1"));
     }
@@ -170,7 +170,7 @@ pub fn mean_to_true_anomaly(mean_anomaly: f64, e: f64) -> Result<f64, FrameError
 
 /// Mean anomaly from the true anomaly.
 pub fn true_to_mean_anomaly(nu: f64, e: f64) -> Result<f64, FrameError> {
-    finite("anomaly", &[nu, e])?;
+    finite("anomaly", [nu, e])?;
     if e < 1.0 {
         let ecc = 2.0 * ((1.0 - e).sqrt() * (0.5 * nu).sin()).atan2((1.0 + e).sqrt() * (0.5 * nu).cos());
         Ok(ecc - e * ecc.sin())

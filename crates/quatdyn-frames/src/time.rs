@@ -110,7 +110,7 @@ impl Epoch {
         second: f64,
         offsets: TimeOffsets,
     ) -> Result<Self, FrameError> {
-        finite("seconds", &[second])?;
+        finite("seconds", [second])?;
         if hour > 23 || minute > 59 || !(0.0..61.0).contains(&second) {
             return Err(FrameError::BadDate(format!("time of day {hour:02}:{minute:02}:{second}")));
         }
@@ -120,7 +120,7 @@ impl Epoch {
 
     /// From a UTC day (Modified Julian Date) and the UTC seconds into it (up to 86 400.999 on a leap-second day).
     pub fn from_utc_mjd(mjd: i64, utc_sec: f64, offsets: TimeOffsets) -> Result<Self, FrameError> {
-        finite("seconds", &[utc_sec])?;
+        finite("seconds", [utc_sec])?;
         if !(MJD_FIRST..=MJD_LAST).contains(&mjd) {
             return Err(FrameError::BadDate(format!(
                 "MJD {mjd} is outside the years 1000 to 2999 (J2000 ± 1000 years), where the IAU 2006/2000A \
@@ -149,7 +149,7 @@ impl Epoch {
 
     /// From a TT two-part Julian date and UT1 − TT in seconds (≈ −69.2 s in 2025).
     pub fn from_tt(jd1: f64, jd2: f64, ut1_minus_tt: f64) -> Result<Self, FrameError> {
-        finite("Julian date", &[jd1, jd2, ut1_minus_tt])?;
+        finite("Julian date", [jd1, jd2, ut1_minus_tt])?;
         Ok(Self { tt: (jd1, jd2), ut1: (jd1, jd2 + ut1_minus_tt / 86_400.0), ut1_assumed: false })
     }
 

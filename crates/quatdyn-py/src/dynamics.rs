@@ -51,7 +51,7 @@ impl PyMass {
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Mp)> {
         let m = &slf.get().0;
-        Ok((slf.get_type().into_any(), (m.mass(), m.cg_b(), m.inertia_cg_b())))
+        Ok((slf.get_type().into_any(), (m.mass(), *m.cg_b(), m.inertia_cg_b())))
     }
 
     #[getter]
@@ -61,7 +61,7 @@ impl PyMass {
 
     #[getter]
     fn cg_b(&self) -> [f64; 3] {
-        self.0.cg_b()
+        *self.0.cg_b()
     }
 
     #[getter]
@@ -111,7 +111,7 @@ impl PyMass {
                 p.len() / 3
             )));
         }
-        let el: Vec<(f64, Vec3<f64>)> = (0..m.len()).map(|i| (m[i], [p[3 * i], p[3 * i + 1], p[3 * i + 2]])).collect();
+        let el: Vec<(f64, [f64; 3])> = (0..m.len()).map(|i| (m[i], [p[3 * i], p[3 * i + 1], p[3 * i + 2]])).collect();
         MassProperties::from_mass_elements(&el).map(PyMass).map_err(dyn_err)
     }
 
@@ -160,7 +160,7 @@ fn vec3_from(o: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec3<f64>> {
     if s.len() != 3 {
         return Err(errors::input(format!("{what} must return 3 numbers, got {}", s.len())));
     }
-    Ok([s[0], s[1], s[2]])
+    Ok(quatdyn_rot::Vec3([s[0], s[1], s[2]]))
 }
 
 impl PyTorque {
@@ -174,13 +174,13 @@ impl PyTorque {
 }
 
 impl TorqueModel for PyTorque {
-    fn torque_b(&mut self, t: f64, q: &Quaternion<f64>, w: &Vec3<f64>) -> Result<Vec3<f64>, DynError> {
+    fn torque_b(&mut self, t: f64, q: &Quaternion<f64>, w: &[f64; 3]) -> Result<Vec3<f64>, DynError> {
         match self {
             PyTorque::Constant { body, reference } => {
                 if reference.iter().all(|&x| x == 0.0) {
                     return Ok(*body);
                 }
-                Ok(vector::add(body, &attitude_of(q).transform_frame(*reference)))
+                Ok(*body + attitude_of(q).transform_frame(*reference))
             }
             PyTorque::Callable { f, error } => {
                 let qa = [q.w, q.x, q.y, q.z];
@@ -211,14 +211,13 @@ struct PyLoads {
 impl LoadModel for PyLoads {
     fn loads(&mut self, t: f64, s: &RigidState, mass: f64) -> Result<Loads, DynError> {
         let att = s.attitude();
-        let mut f = vector::add(&self.force_i, &att.rotate_vector(self.force_b));
-        f = vector::add(&f, &vector::scale(&self.gravity_i, mass));
+        let mut f = self.force_i + att.rotate_vector(self.force_b) + self.gravity_i * mass;
         if let Some(mu) = self.mu {
             let r = vector::norm(&s.r_i);
             if r == 0.0 {
                 return Err(DynError::Model(format!("point-mass gravity at r = 0 (t = {t})")));
             }
-            f = vector::add(&f, &vector::scale(&s.r_i, -mu * mass / (r * r * r)));
+            f += s.r_i * (-mu * mass / (r * r * r));
         }
         let mut tau = self.torque_b;
         if let Some(cb) = &self.callable {
@@ -232,8 +231,8 @@ impl LoadModel for PyLoads {
             });
             match res {
                 Ok((fi, tb)) => {
-                    f = vector::add(&f, &fi);
-                    tau = vector::add(&tau, &tb);
+                    f += fi;
+                    tau += tb;
                 }
                 Err(e) => {
                     self.error = Some(e);
@@ -523,7 +522,7 @@ fn unit_slot(y: &[f64], at: usize) -> PyResult<()> {
 }
 
 fn v3(o: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Vec3<f64>> {
-    o.map(|o| arr::<3>(o, name)).transpose().map(|v| v.unwrap_or([0.0; 3]))
+    o.map(|o| arr::<3>(o, name)).transpose().map(|v| Vec3(v.unwrap_or([0.0; 3])))
 }
 
 fn torque_model(
@@ -662,7 +661,7 @@ pub fn torque_free_axisymmetric<'py>(
     let mut w = Vec::with_capacity(3 * ts.len());
     for &ti in &ts {
         q.extend_from_slice(&o.q_nb(ti).to_array());
-        w.extend_from_slice(&o.omega_b(ti));
+        w.extend_from_slice(&*o.omega_b(ti));
     }
     Ok((
         to_py(py, q, &[ts.len(), 4])?,

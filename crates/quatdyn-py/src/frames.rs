@@ -40,14 +40,14 @@ fn frame_err(e: FrameError) -> PyErr {
 #[pyfunction]
 pub fn geodetic_to_ecef<'py>(py: Python<'py>, lla: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
     map_frames::<3, 3, _>(py, lla, "lat, lon, h", &[3], &[3], |[la, lo, h]| {
-        earth::geodetic_to_ecef(la * scale, lo * scale, h)
+        earth::geodetic_to_ecef(la * scale, lo * scale, h).map(Into::into)
     })
 }
 
 #[pyfunction]
 pub fn ecef_to_geodetic<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
     map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], |r| {
-        let [la, lo, h] = earth::ecef_to_geodetic(&r)?;
+        let [la, lo, h] = earth::ecef_to_geodetic(&r)?.0;
         Ok([la / scale, lo / scale, h])
     })
 }
@@ -65,7 +65,7 @@ pub fn ecef_to_local<'py>(
     let s = Site::new(site[0], site[1], site[2]).map_err(frame_err)?;
     map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| {
         // points are relative to the site; free vectors (velocities) only rotate
-        let [e, n, u] = if vector { s.ecef_to_enu_vector(&r) } else { s.ecef_to_enu(&r) };
+        let [e, n, u] = if vector { s.ecef_to_enu_vector(&r) } else { s.ecef_to_enu(&r) }.0;
         Ok(if ned { [n, e, -u] } else { [e, n, u] })
     })
 }
@@ -75,14 +75,14 @@ pub fn local_to_ecef<'py>(py: Python<'py>, local: &Bound<'py, PyAny>, site: [f64
     let s = Site::new(site[0], site[1], site[2]).map_err(frame_err)?;
     map_frames::<3, 3, _>(py, local, "local", &[3], &[3], move |v| {
         let enu = if ned { [v[1], v[0], -v[2]] } else { v };
-        Ok(s.enu_to_ecef(&enu))
+        Ok(*s.enu_to_ecef(&enu))
     })
 }
 
 #[pyfunction]
 pub fn enu_to_aer<'py>(py: Python<'py>, enu: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
     map_frames::<3, 3, _>(py, enu, "enu", &[3], &[3], |v| {
-        let [a, e, r] = earth::enu_to_aer(&v);
+        let [a, e, r] = earth::enu_to_aer(&v).0;
         Ok([a / scale, e / scale, r])
     })
 }
@@ -93,7 +93,7 @@ pub fn aer_to_enu<'py>(py: Python<'py>, aer: &Bound<'py, PyAny>, scale: f64) -> 
         if !(a.is_finite() && e.is_finite() && r.is_finite()) {
             return Err(FrameError::NonFinite("aer"));
         }
-        Ok(earth::aer_to_enu(&[a * scale, e * scale, r]))
+        Ok(*earth::aer_to_enu(&[a * scale, e * scale, r]))
     })
 }
 
@@ -237,7 +237,7 @@ pub fn gravity_ecef<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, degree: usize
         return Err(errors::input("gravity degree must be 1 (point mass), 2 (J2), 3 (J3) or 4 (J4)"));
     }
     let g = ZonalGravity { degree, mu, ..ZonalGravity::j4() };
-    map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| g.acceleration(&r))
+    map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| g.acceleration(&r).map(Into::into))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

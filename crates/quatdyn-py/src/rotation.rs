@@ -139,7 +139,7 @@ fn as_mrp<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> 
         &[4],
         &[3],
         #[inline(always)]
-        |q| Ok(uq4(q).to_mrp()),
+        |q| Ok(*uq4(q).to_mrp()),
     )
 }
 
@@ -258,7 +258,7 @@ fn apply<'py>(
     // the inverse rotation is the conjugate: one code path, no branch per item
     let s = if inverse { -1.0 } else { 1.0 };
     map2::<4, 3, 3, _>(py, (quat, vectors), ["quat", "vectors"], ["rotations", "vectors"], &[3], |[x, y, z, w], v| {
-        Ok(UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z)).rotate_vector(v))
+        Ok(*UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z)).rotate_vector(v))
     })
 }
 
@@ -440,7 +440,7 @@ fn q_rotate<'py>(
 ) -> PyResult<Out<'py>> {
     map2::<4, 3, 3, _>(py, (q, vectors), ["q", "v"], ["quaternions", "vectors"], &[3], |a, v| {
         let u = UnitQuaternion::new_normalize(Quaternion::from_array(a))?;
-        Ok(if frame { u.transform_frame(v) } else { u.rotate_vector(v) })
+        Ok(if frame { *u.transform_frame(v) } else { *u.rotate_vector(v) })
     })
 }
 

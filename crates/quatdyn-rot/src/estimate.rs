@@ -4,7 +4,9 @@
 use nalgebra::{Matrix3, Matrix4, RealField, SymmetricEigen};
 use num_traits::Float;
 
-use crate::vector::{self, cross, dot, Mat3, Vec3};
+use core::borrow::Borrow;
+
+use crate::vector::{self, cross, dot, Mat3};
 use crate::{Quaternion, Real, RotError, UnitQuaternion};
 
 fn to_na<T: Real + RealField>(m: &Mat3<T>) -> Matrix3<T> {
@@ -115,9 +117,14 @@ impl<T: Real + RealField> UnitQuaternion<T> {
     /// B = Σ wᵢ·aᵢ·bᵢᵀ (Markley 1988). `weights` = None means 1 each; at most one weight may be +∞: that pair
     /// is then matched exactly and the others fix the rotation about it. One pair (or all parallel) gives the
     /// shortest-arc rotation with `unique` = false.
-    pub fn align_vectors(a: &[Vec3<T>], b: &[Vec3<T>], weights: Option<&[T]>) -> Result<Alignment<T>, RotError> {
-        let n = a.len();
-        if n == 0 || b.len() != n || weights.is_some_and(|w| w.len() != n) {
+    pub fn align_vectors<A: Borrow<[T; 3]>, B: Borrow<[T; 3]>>(
+        a_vecs: &[A],
+        b_vecs: &[B],
+        weights: Option<&[T]>,
+    ) -> Result<Alignment<T>, RotError> {
+        let (a, b) = (|i: usize| *a_vecs[i].borrow(), |i: usize| *b_vecs[i].borrow());
+        let n = a_vecs.len();
+        if n == 0 || b_vecs.len() != n || weights.is_some_and(|w| w.len() != n) {
             return Err(RotError::Degenerate);
         }
         let wt = |i: usize| weights.map_or(T::one(), |w| w[i]);
@@ -127,7 +134,7 @@ impl<T: Real + RealField> UnitQuaternion<T> {
             if Float::is_nan(w) || w < T::zero() {
                 return Err(RotError::Degenerate);
             }
-            if !vector::all_finite(&a[i]) || !vector::all_finite(&b[i]) {
+            if !vector::all_finite(a(i)) || !vector::all_finite(b(i)) {
                 return Err(RotError::NonFinite);
             }
             if Float::is_infinite(w) {
@@ -141,14 +148,14 @@ impl<T: Real + RealField> UnitQuaternion<T> {
         let unique;
         if let Some(p) = primary {
             // align the primary exactly, then the best rotation about it for the rest
-            let r1 = Self::from_two_vectors(b[p], a[p])?;
-            let u = vector::normalize(&a[p])?;
+            let r1 = Self::from_two_vectors(b(p), a(p))?;
+            let u = vector::normalize(&a(p))?;
             let (mut sn, mut cs) = (T::zero(), T::zero());
             for i in (0..n).filter(|&i| i != p) {
-                let bi = r1.rotate_vector(b[i]);
+                let bi = r1.rotate_vector(b(i));
                 let w = wt(i);
-                sn += w * dot(&a[i], &cross(&u, &bi));
-                cs += w * (dot(&a[i], &bi) - dot(&a[i], &u) * dot(&u, &bi));
+                sn += w * dot(&a(i), &cross(&u, &bi));
+                cs += w * (dot(&a(i), &bi) - dot(&a(i), &u) * dot(&u, &bi));
             }
             unique = Float::hypot(sn, cs) > T::epsilon();
             let theta = if unique { Float::atan2(sn, cs) } else { T::zero() };
@@ -156,10 +163,10 @@ impl<T: Real + RealField> UnitQuaternion<T> {
         } else {
             let mut bm = [[T::zero(); 3]; 3];
             for i in 0..n {
-                let w = wt(i);
-                for r in 0..3 {
-                    for c in 0..3 {
-                        bm[r][c] += w * a[i][r] * b[i][c];
+                let (w, ai, bi) = (wt(i), a(i), b(i));
+                for (row, ar) in bm.iter_mut().zip(ai) {
+                    for (m, bc) in row.iter_mut().zip(bi) {
+                        *m += w * ar * bc;
                     }
                 }
             }
@@ -174,20 +181,20 @@ impl<T: Real + RealField> UnitQuaternion<T> {
             } else {
                 let k = (0..n).max_by(|&i, &j| {
                     let (ni, nj) = (
-                        wt(i) * vector::norm(&a[i]) * vector::norm(&b[i]),
-                        wt(j) * vector::norm(&a[j]) * vector::norm(&b[j]),
+                        wt(i) * vector::norm(&a(i)) * vector::norm(&b(i)),
+                        wt(j) * vector::norm(&a(j)) * vector::norm(&b(j)),
                     );
                     ni.partial_cmp(&nj).unwrap_or(core::cmp::Ordering::Equal)
                 });
                 let k = k.ok_or(RotError::Degenerate)?;
-                Self::from_two_vectors(b[k], a[k])?
+                Self::from_two_vectors(b(k), a(k))?
             };
         }
         let mut ss = T::zero();
         for i in 0..n {
             let w = wt(i);
             if Float::is_finite(w) {
-                let d = vector::sub(&a[i], &rotation.rotate_vector(b[i]));
+                let d = vector::sub(&a(i), &rotation.rotate_vector(b(i)));
                 ss += w * dot(&d, &d);
             }
         }

@@ -209,7 +209,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// assert!((v[1] - 1.0).abs() < 1e-15);
     /// ```
     pub fn from_euler(seq: EulerSequence, angles: [T; 3]) -> Result<Self, RotError> {
-        if !vector::all_finite(&angles) {
+        if !vector::all_finite(angles) {
             return Err(RotError::NonFinite);
         }
         Ok(UnitQuaternion(with_const_seq!(seq, |ax, intr| quat_from_euler(ax, intr, &angles))))
@@ -223,9 +223,9 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// From Davenport angles about three axes (any non-zero length; normalized here) with axis 1 ⟂ axis 2 and
     /// axis 2 ⟂ axis 3 (|cos| ≤ 1e-7). `intrinsic` as for Euler sequences.
-    pub fn from_davenport(axes: [Vec3<T>; 3], intrinsic: bool, angles: [T; 3]) -> Result<Self, RotError> {
+    pub fn from_davenport(axes: [[T; 3]; 3], intrinsic: bool, angles: [T; 3]) -> Result<Self, RotError> {
         let n = check_davenport_axes(&axes)?;
-        if !vector::all_finite(&angles) {
+        if !vector::all_finite(angles) {
             return Err(RotError::NonFinite);
         }
         let r: [Self; 3] = core::array::from_fn(|i| Self::exp_map(&vector::scale(&n[i], angles[i])));
@@ -234,7 +234,7 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// Davenport angles about `axes` (Bernardes & Viollet 2022, general form). The middle angle lies in
     /// [−λ, π − λ] where λ is the angle from axis 1 to axis 3 about axis 2 (λ = π/2 reproduces Tait–Bryan).
-    pub fn to_davenport(&self, axes: [Vec3<T>; 3], intrinsic: bool) -> Result<EulerAngles<T>, RotError> {
+    pub fn to_davenport(&self, axes: [[T; 3]; 3], intrinsic: bool) -> Result<EulerAngles<T>, RotError> {
         let [mut n1, mut n2, mut n3] = check_davenport_axes(&axes)?;
         let extrinsic = !intrinsic;
         if !extrinsic {
@@ -315,7 +315,7 @@ fn mul_axis_left<T: Real>(k: usize, s: T, c: T, p: Quaternion<T>) -> Quaternion<
     Quaternion::new(p.w * c - v[k] * s, o[0], o[1], o[2])
 }
 
-fn check_davenport_axes<T: Real>(axes: &[Vec3<T>; 3]) -> Result<[Vec3<T>; 3], RotError> {
+fn check_davenport_axes<T: Real>(axes: &[[T; 3]; 3]) -> Result<[Vec3<T>; 3], RotError> {
     let n = [vector::normalize(&axes[0])?, vector::normalize(&axes[1])?, vector::normalize(&axes[2])?];
     let tol = T::c(1e-7).max(T::c(10.0) * T::epsilon());
     if dot(&n[0], &n[1]).abs() > tol || dot(&n[1], &n[2]).abs() > tol {

@@ -41,3 +41,4 @@ pub use euler::{EulerAngles, EulerSequence};
 pub use quaternion::Quaternion;
 pub use real::Real;
 pub use rotation::UnitQuaternion;
+pub use vector::{Mat3, Vec3};

@@ -33,7 +33,7 @@ fn coefficients<T: Real>(theta: T) -> (T, T, T) {
     }
 }
 
-fn jac<T: Real>(phi: &Vec3<T>, k1: impl Fn(T, T, T) -> (T, T)) -> Mat3<T> {
+fn jac<T: Real>(phi: &[T; 3], k1: impl Fn(T, T, T) -> (T, T)) -> Mat3<T> {
     let (a, b, c) = coefficients(vector::norm(phi));
     let (c1, c2) = k1(a, b, c);
     let s = skew(phi);
@@ -41,28 +41,29 @@ fn jac<T: Real>(phi: &Vec3<T>, k1: impl Fn(T, T, T) -> (T, T)) -> Mat3<T> {
 }
 
 /// Right Jacobian J_r(φ): Exp(φ + δ) ≈ Exp(φ) ⊗ Exp(J_r(φ)·δ).
-pub fn right_jacobian<T: Real>(phi: &Vec3<T>) -> Mat3<T> {
+pub fn right_jacobian<T: Real>(phi: &[T; 3]) -> Mat3<T> {
     jac(phi, |a, b, _| (-a, b))
 }
 
 /// Left Jacobian J_l(φ): Exp(φ + δ) ≈ Exp(J_l(φ)·δ) ⊗ Exp(φ).
-pub fn left_jacobian<T: Real>(phi: &Vec3<T>) -> Mat3<T> {
+pub fn left_jacobian<T: Real>(phi: &[T; 3]) -> Mat3<T> {
     jac(phi, |a, b, _| (a, b))
 }
 
 /// J_r⁻¹(φ), finite for |φ| < 2π.
-pub fn right_jacobian_inv<T: Real>(phi: &Vec3<T>) -> Mat3<T> {
+pub fn right_jacobian_inv<T: Real>(phi: &[T; 3]) -> Mat3<T> {
     jac(phi, |_, _, c| (T::c(0.5), c))
 }
 
 /// J_l⁻¹(φ), finite for |φ| < 2π.
-pub fn left_jacobian_inv<T: Real>(phi: &Vec3<T>) -> Mat3<T> {
+pub fn left_jacobian_inv<T: Real>(phi: &[T; 3]) -> Mat3<T> {
     jac(phi, |_, _, c| (T::c(-0.5), c))
 }
 
 impl<T: Real> UnitQuaternion<T> {
     /// Exp: so(3) → SO(3) (same as [`Self::from_rotation_vector`]).
-    pub fn exp(phi: Vec3<T>) -> Result<Self, RotError> {
+    pub fn exp(phi: impl Into<Vec3<T>>) -> Result<Self, RotError> {
+        let phi: Vec3<T> = phi.into();
         Self::from_rotation_vector(phi)
     }
 
@@ -72,7 +73,8 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     /// R ⊕ δ = R ⊗ Exp(δ) (δ in the local frame of R).
-    pub fn boxplus(&self, delta: Vec3<T>) -> Result<Self, RotError> {
+    pub fn boxplus(&self, delta: impl Into<Vec3<T>>) -> Result<Self, RotError> {
+        let delta: Vec3<T> = delta.into();
         Ok(*self * Self::from_rotation_vector(delta)?)
     }
 

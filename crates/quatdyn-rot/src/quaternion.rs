@@ -65,13 +65,15 @@ impl<T: Real> Quaternion<T> {
 
     /// From a scalar part and a vector part: ⟨q₀, q⟩ (seed 000).
     #[inline(always)]
-    pub fn from_parts(scalar: T, vector: Vec3<T>) -> Self {
+    pub fn from_parts(scalar: T, vector: impl Into<Vec3<T>>) -> Self {
+        let vector: Vec3<T> = vector.into();
         Quaternion::new(scalar, vector[0], vector[1], vector[2])
     }
 
     /// A pure quaternion ⟨0, v⟩: the seeds' embedding of a 3-vector.
     #[inline(always)]
-    pub fn pure(v: Vec3<T>) -> Self {
+    pub fn pure(v: impl Into<Vec3<T>>) -> Self {
+        let v: Vec3<T> = v.into();
         Self::from_parts(T::zero(), v)
     }
 
@@ -104,7 +106,7 @@ impl<T: Real> Quaternion<T> {
 
     #[inline(always)]
     pub fn vector(&self) -> Vec3<T> {
-        [self.x, self.y, self.z]
+        Vec3([self.x, self.y, self.z])
     }
 
     /// Zero scalar part (seed 000: pure quaternions are the vectors of ℝ³).
@@ -302,17 +304,17 @@ impl<T: Real> Quaternion<T> {
     /// The complex number a + b·i matching this quaternion in the field of quaternions coaxial with the unit
     /// vector `axis` (seed 001: "Coaxial quaternions form a field that is isometric to complex numbers"):
     /// returns (w, v·axis). Meaningful when [`Self::is_coaxial`] holds.
-    pub fn to_complex(&self, axis: &Vec3<T>) -> (T, T) {
+    pub fn to_complex(&self, axis: &[T; 3]) -> (T, T) {
         (self.w, dot(&self.vector(), axis))
     }
 
     /// a + b·axis: the quaternion matching the complex number a + b·i on the unit `axis`.
-    pub fn from_complex(re: T, im: T, axis: &Vec3<T>) -> Self {
+    pub fn from_complex(re: T, im: T, axis: &[T; 3]) -> Self {
         Quaternion::new(re, im * axis[0], im * axis[1], im * axis[2])
     }
 
     /// Whether the vector part is parallel to `axis` (|v × axis| ≤ tol·|v|); a real quaternion is coaxial with all.
-    pub fn is_coaxial(&self, axis: &Vec3<T>, tol: T) -> bool {
+    pub fn is_coaxial(&self, axis: &[T; 3], tol: T) -> bool {
         let v = self.vector();
         let c = cross(&v, axis);
         dot(&c, &c).sqrt() <= tol * dot(&v, &v).sqrt().max(T::min_positive_value())

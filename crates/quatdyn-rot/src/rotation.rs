@@ -90,7 +90,8 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// Rotation through `angle` (rad, right-hand rule) about `axis` (any non-zero length):
     /// q = cos(φ/2) + sin(φ/2)·u (seed 000, "Rotation of Vector using Quaternion").
-    pub fn from_axis_angle(axis: Vec3<T>, angle: T) -> Result<Self, RotError> {
+    pub fn from_axis_angle(axis: impl Into<Vec3<T>>, angle: T) -> Result<Self, RotError> {
+        let axis: Vec3<T> = axis.into();
         if !angle.is_finite() {
             return Err(RotError::NonFinite);
         }
@@ -120,7 +121,7 @@ impl<T: Real> UnitQuaternion<T> {
         let v = q.vector();
         let s = vector::norm(&v);
         if s == T::zero() {
-            return ([T::one(), T::zero(), T::zero()], T::zero());
+            return (Vec3([T::one(), T::zero(), T::zero()]), T::zero());
         }
         (vector::scale(&v, T::one() / s), T::c(2.0) * s.atan2(q.w))
     }
@@ -132,8 +133,9 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     /// From the rotation vector θ·u (rad): q = exp(θ/2·u), with sin(θ/2)/θ by Taylor series near 0.
-    pub fn from_rotation_vector(r: Vec3<T>) -> Result<Self, RotError> {
-        if !vector::all_finite(&r) {
+    pub fn from_rotation_vector(r: impl Into<Vec3<T>>) -> Result<Self, RotError> {
+        let r: Vec3<T> = r.into();
+        if !vector::all_finite(r) {
             return Err(RotError::NonFinite);
         }
         Ok(Self::exp_map(&r))
@@ -142,7 +144,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// Exp map so(3) → SO(3), q = (cos ½θ, sin(½θ)/θ·r), on a rotation vector the caller knows is finite (no check;
     /// [`from_rotation_vector`](Self::from_rotation_vector) is the checked form).
     #[inline(always)]
-    pub fn exp_map(r: &Vec3<T>) -> Self {
+    pub fn exp_map(r: &[T; 3]) -> Self {
         let half = T::c(0.5);
         let theta = vector::norm(r);
         let k = half * sinc(theta * half);
@@ -172,18 +174,20 @@ impl<T: Real> UnitQuaternion<T> {
     /// v_a = q ⊗ v_b ⊗ q*: the point (active) rotation L_Q(v) of seed 000; for `q_ab` it maps b-coordinates
     /// to a-coordinates. Evaluated as v + w·t + q×t with t = 2 q×v (15 multiplies).
     #[inline(always)]
-    pub fn rotate_vector(&self, v: Vec3<T>) -> Vec3<T> {
+    pub fn rotate_vector(&self, v: impl Into<Vec3<T>>) -> Vec3<T> {
+        let v: Vec3<T> = v.into();
         let q = &self.0;
         let u = [q.x, q.y, q.z];
         let t = vector::scale(&cross(&u, &v), T::c(2.0));
         let ut = cross(&u, &t);
-        [v[0] + q.w * t[0] + ut[0], v[1] + q.w * t[1] + ut[1], v[2] + q.w * t[2] + ut[2]]
+        Vec3([v[0] + q.w * t[0] + ut[0], v[1] + q.w * t[1] + ut[1], v[2] + q.w * t[2] + ut[2]])
     }
 
     /// v_b = q* ⊗ v_a ⊗ q: the frame (passive) reading L_Q*(v) of seed 000 — the coordinates of a fixed vector in
     /// the frame rotated by q. For `q_ab` it maps a-coordinates to b-coordinates. Equals `inverse().rotate_vector`.
     #[inline(always)]
-    pub fn transform_frame(&self, v: Vec3<T>) -> Vec3<T> {
+    pub fn transform_frame(&self, v: impl Into<Vec3<T>>) -> Vec3<T> {
+        let v: Vec3<T> = v.into();
         self.inverse().rotate_vector(v)
     }
 
@@ -269,8 +273,9 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// From MRPs (either set): q = ((1 − |p|²), 2p)/(1 + |p|²) (Schaub & Junkins, Analytical Mechanics of Space
     /// Systems, eq. 3.150).
-    pub fn from_mrp(p: Vec3<T>) -> Result<Self, RotError> {
-        if !vector::all_finite(&p) {
+    pub fn from_mrp(p: impl Into<Vec3<T>>) -> Result<Self, RotError> {
+        let p: Vec3<T> = p.into();
+        if !vector::all_finite(p) {
             return Err(RotError::NonFinite);
         }
         let n2 = dot(&p, &p);
@@ -289,8 +294,9 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     /// From a Gibbs vector: q = (1, g)/√(1 + |g|²).
-    pub fn from_gibbs(g: Vec3<T>) -> Result<Self, RotError> {
-        if !vector::all_finite(&g) {
+    pub fn from_gibbs(g: impl Into<Vec3<T>>) -> Result<Self, RotError> {
+        let g: Vec3<T> = g.into();
+        if !vector::all_finite(g) {
             return Err(RotError::NonFinite);
         }
         Self::new_normalize(Quaternion::from_parts(T::one(), g))
@@ -321,7 +327,9 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// The shortest-arc rotation taking direction `from` onto direction `to` (both non-zero).
     /// 180° branch: for opposite vectors the axis is a unit vector perpendicular to `from`.
-    pub fn from_two_vectors(from: Vec3<T>, to: Vec3<T>) -> Result<Self, RotError> {
+    pub fn from_two_vectors(from: impl Into<Vec3<T>>, to: impl Into<Vec3<T>>) -> Result<Self, RotError> {
+        let from: Vec3<T> = from.into();
+        let to: Vec3<T> = to.into();
         let a = vector::normalize(&from)?;
         let b = vector::normalize(&to)?;
         let c = dot(&a, &b);

@@ -23,7 +23,7 @@ fn small_and_large_angles_round_trip_analytically() {
         assert!(q.quaternion().approx_eq(&want, 1e-16 * 4.0), "θ = {theta}");
         let rv = q.to_rotation_vector();
         assert!(
-            max_abs(&rv, &[0.48 * theta, -0.6 * theta, 0.64 * theta]) <= 4e-16 * theta.max(1e-300) + 1e-300,
+            max_abs(rv, [0.48 * theta, -0.6 * theta, 0.64 * theta]) <= 4e-16 * theta.max(1e-300) + 1e-300,
             "rotvec at θ = {theta}: {rv:?}"
         );
         assert!((q.angle() - theta).abs() <= 1e-15 * theta.max(1.0), "angle at {theta}");
@@ -47,7 +47,7 @@ fn half_turn_from_matrix_is_exact_on_every_axis() {
         assert!(q.w().abs() < 1e-16);
         let (axis, angle) = q.to_axis_angle();
         assert!((angle - PI).abs() < 1e-15);
-        assert!(max_abs(&axis, &u) < 1e-15 || max_abs(&axis, &u.map(|x| -x)) < 1e-15);
+        assert!(max_abs(axis, u) < 1e-15 || max_abs(axis, u.map(|x| -x)) < 1e-15);
     }
 }
 
@@ -58,7 +58,7 @@ fn w_near_minus_one_is_canonicalized() {
     assert!(c.w() > 0.0);
     assert!(c.angle() < 5e-9);
     let rv = q.to_rotation_vector();
-    assert!(max_abs(&rv, &[-2e-9, 4e-9, -2e-9]) < 1e-22);
+    assert!(max_abs(rv, [-2e-9, 4e-9, -2e-9]) < 1e-22);
     // canonical rule at w = 0: first non-zero component positive
     let h = UnitQuaternion::from_wxyz(0.0, 0.0, -1.0, 0.0).unwrap().canonical();
     assert_eq!(h.to_array(), [0.0, 0.0, 1.0, 0.0]);
@@ -103,7 +103,10 @@ fn bad_input_is_an_error_not_a_panic() {
     assert_eq!(UnitQuaternion::mean(&one, Some(&[-1.0])), Err(RotError::Degenerate));
     assert_eq!(UnitQuaternion::mean(&one, Some(&[0.0])), Err(RotError::Degenerate));
     assert_eq!(UnitQuaternion::mean(&one, Some(&[nan])), Err(RotError::NonFinite));
-    assert_eq!(UnitQuaternion::align_vectors(&[[1.0, 0.0, 0.0]], &[], None), Err(RotError::Degenerate));
+    assert_eq!(
+        UnitQuaternion::<f64>::align_vectors(&[[1.0, 0.0, 0.0]], &[] as &[[f64; 3]], None),
+        Err(RotError::Degenerate)
+    );
     let two_inf = [f64::INFINITY, f64::INFINITY];
     let a = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
     assert_eq!(UnitQuaternion::align_vectors(&a, &a, Some(&two_inf)), Err(RotError::Degenerate));
@@ -141,7 +144,7 @@ fn two_vector_rotation_including_opposite_vectors() {
         let q = UnitQuaternion::from_two_vectors(v, v.map(|x| -x)).unwrap();
         assert!((q.angle() - PI).abs() < 1e-15);
         let out = q.rotate_vector(v);
-        assert!(max_abs(&out, &v.map(|x| -x)) < 1e-14);
+        assert!(max_abs(out, v.map(|x| -x)) < 1e-14);
         let p = any_perpendicular(&v);
         assert!(quatdyn_rot::vector::dot(&p, &v).abs() < 1e-15);
     }
@@ -175,7 +178,7 @@ fn squad_passes_through_keys_and_is_smooth() {
     let h = 1e-5;
     let w_in = seg(1.0 - h).rotation_to(&seg(1.0)).to_rotation_vector();
     let w_out = next(0.0).rotation_to(&next(h)).to_rotation_vector();
-    assert!(max_abs(&w_in, &w_out) < 1e-8, "{w_in:?} vs {w_out:?}");
+    assert!(max_abs(w_in, w_out) < 1e-8, "{w_in:?} vs {w_out:?}");
     // a constant-rate rotation about a fixed axis is reproduced exactly
     let line: Vec<_> = (0..4).map(|i| UnitQuaternion::from_axis_angle(AX, 0.3 * i as f64).unwrap()).collect();
     let c1 = line[1].squad_control_point(&line[0], &line[2]);
@@ -192,7 +195,7 @@ fn degenerate_alignments() {
     let a = [c.rotate_vector(b[0])];
     let out = UnitQuaternion::align_vectors(&a, &b, None).unwrap();
     assert!(!out.unique && out.rssd < 1e-14);
-    assert!(max_abs(&out.rotation.rotate_vector(b[0]), &a[0]) < 1e-14);
+    assert!(max_abs(out.rotation.rotate_vector(b[0]), a[0]) < 1e-14);
     let shortest = UnitQuaternion::from_two_vectors(b[0], a[0]).unwrap();
     assert!(out.rotation.angle_to(&shortest) < 1e-14);
     // two non-parallel exact pairs: the rotation itself
@@ -201,9 +204,9 @@ fn degenerate_alignments() {
     let out = UnitQuaternion::align_vectors(&a, &b, None).unwrap();
     assert!(out.unique && out.rotation.angle_to(&c) < 1e-14 && out.rssd < 1e-14);
     // infinite weight: the primary is matched exactly even when the secondary disagrees
-    let a2 = [a[0], [0.3, 0.9, 0.1]];
+    let a2 = [a[0], quatdyn_rot::Vec3([0.3, 0.9, 0.1])];
     let out = UnitQuaternion::align_vectors(&a2, &b, Some(&[f64::INFINITY, 1.0])).unwrap();
-    assert!(max_abs(&out.rotation.rotate_vector(b[0]), &a2[0]) < 1e-14);
+    assert!(max_abs(out.rotation.rotate_vector(b[0]), a2[0]) < 1e-14);
     // parallel vectors of several pairs
     let b = [[1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
     let a = [c.rotate_vector(b[0]), c.rotate_vector(b[1])];

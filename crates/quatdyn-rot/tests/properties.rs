@@ -149,19 +149,19 @@ fn rotations_preserve_length_and_axis_and_sign_does_not_matter() {
             prop_assert!((norm(&w) - norm(&v)).abs() < 1e-13 * (1.0 + norm(&v)));
             // the axis is fixed
             let (axis, _) = q.to_axis_angle();
-            prop_assert!(max_abs(&q.rotate_vector(axis), &axis) < 1e-14);
+            prop_assert!(max_abs(q.rotate_vector(axis), axis) < 1e-14);
             // L_{−Q} = L_Q
             let qn = UnitQuaternion::new_unchecked(-q.quaternion());
-            prop_assert!(max_abs(&qn.rotate_vector(v), &w) < 1e-13);
+            prop_assert!(max_abs(qn.rotate_vector(v), w) < 1e-13);
             // rotate_vector = q v q*; transform_frame = q* v q
             let full = q.quaternion() * Quaternion::pure(v) * q.quaternion().conj();
-            prop_assert!(max_abs(&full.vector(), &w) < 1e-13);
+            prop_assert!(max_abs(full.vector(), w) < 1e-13);
             let back = q.quaternion().conj() * Quaternion::pure(v) * q.quaternion();
-            prop_assert!(max_abs(&back.vector(), &q.transform_frame(v)) < 1e-13);
+            prop_assert!(max_abs(back.vector(), q.transform_frame(v)) < 1e-13);
             // the matrix acts the same way
             let m = q.to_matrix();
             let mv = quatdyn_rot::vector::mat_vec(&m, &v);
-            prop_assert!(max_abs(&mv, &w) < 1e-13);
+            prop_assert!(max_abs(mv, w) < 1e-13);
             Ok(())
         })
         .unwrap();
@@ -274,7 +274,7 @@ fn composition_is_associative_and_inverse_undoes() {
             prop_assert!(ang(&((a * b) * c), &(a * (b * c))) < 1e-14);
             prop_assert!(ang(&(a * a.inverse()), &UnitQuaternion::identity()) < 1e-14);
             // (a ⊗ b) applies b first
-            prop_assert!(max_abs(&(a * b).rotate_vector(v), &a.rotate_vector(b.rotate_vector(v))) < 1e-12);
+            prop_assert!(max_abs((a * b).rotate_vector(v), a.rotate_vector(b.rotate_vector(v))) < 1e-12);
             prop_assert!(ang(&(a * a.rotation_to(&b)), &b) < 1e-14);
             prop_assert!((a.angle_to(&b) - b.angle_to(&a)).abs() < 1e-14);
             // rotations keep lengths: |R v|² = |v|² (to rounding of the product)

@@ -17,10 +17,10 @@ fn matrix_rotvec_mrp_match_scipy() {
         let back = UnitQuaternion::from_matrix(&m_ref).unwrap();
         assert!(ang(&back, &q) < 1e-14, "from_matrix of {q:?}");
         let rv = q.to_rotation_vector();
-        assert!(max_abs(&rv, &v3(&e["rotvec"])) < 1e-14, "rotvec {rv:?} vs {:?}", e["rotvec"]);
+        assert!(max_abs(rv, v3(&e["rotvec"])) < 1e-14, "rotvec {rv:?} vs {:?}", e["rotvec"]);
         assert!((q.angle() - f(&e["magnitude"])).abs() < 1e-14);
         let p = q.to_mrp();
-        assert!(max_abs(&p, &v3(&e["mrp"])) < 1e-14, "mrp {p:?} vs {:?}", e["mrp"]);
+        assert!(max_abs(p, v3(&e["mrp"])) < 1e-14, "mrp {p:?} vs {:?}", e["mrp"]);
         let back = UnitQuaternion::from_mrp(v3(&e["mrp"])).unwrap();
         assert!(ang(&back, &q) < 1e-14);
     }
@@ -94,8 +94,8 @@ fn composition_apply_and_distance_match_scipy() {
         let (p, q) = (uq(&e["p"]), uq(&e["q"]));
         assert!(ang(&(p * q), &uq(&e["pq"])) < 1e-14);
         let v = v3(&e["v"]);
-        assert!(max_abs(&p.rotate_vector(v), &v3(&e["p_apply_v"])) < 1e-14);
-        assert!(max_abs(&p.transform_frame(v), &v3(&e["p_inv_apply_v"])) < 1e-14);
+        assert!(max_abs(p.rotate_vector(v), v3(&e["p_apply_v"])) < 1e-14);
+        assert!(max_abs(p.transform_frame(v), v3(&e["p_inv_apply_v"])) < 1e-14);
         assert!((p.angle_to(&q) - f(&e["angle_between"])).abs() < 1e-13);
     }
 }

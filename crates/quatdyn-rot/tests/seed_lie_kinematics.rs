@@ -101,7 +101,7 @@ fn seed_vector_identities() {
     // S_v² = −(vᵀv)·Sub_v
     assert!(max_abs(mat_mul(&s, &s).as_flattened(), mat_scale(&sub, -vv).as_flattened()) < 1e-14);
     // v × (v × w) = −(vᵀv)·Sub_v·w
-    assert!(max_abs(&cross(&v, &cross(&v, &w)), &scale(&mat_vec(&sub, &w), -vv)) < 1e-14);
+    assert!(max_abs(cross(&v, &cross(&v, &w)), scale(&mat_vec(&sub, &w), -vv)) < 1e-14);
     // Sub_v removes the component along v
     assert!(dot(&mat_vec(&sub, &w), &v).abs() < 1e-15);
     // L_Q(v) = (q0² − |q|²)v + 2(q·v)q + 2q0(q × v) (seed 000)
@@ -111,11 +111,11 @@ fn seed_vector_identities() {
         &add(&scale(&w, q0 * q0 - dot(&qv, &qv)), &scale(&qv, 2.0 * dot(&qv, &w))),
         &scale(&cross(&qv, &w), 2.0 * q0),
     );
-    assert!(max_abs(&lq, &q.rotate_vector(w)) < 1e-15 * 4.0);
+    assert!(max_abs(lq, q.rotate_vector(w)) < 1e-15 * 4.0);
     // q·v·(1/q) for a non-unit q is the rotation by q/|q| (seed 001, "How Do Quaternions Rotate vectors?")
     let big = Quaternion::new(1.8, -0.4, 0.6, 0.5);
     let r = big * Quaternion::pure(w) * big.inverse().unwrap();
-    assert!(max_abs(&r.vector(), &UnitQuaternion::new_normalize(big).unwrap().rotate_vector(w)) < 1e-14);
+    assert!(max_abs(r.vector(), UnitQuaternion::new_normalize(big).unwrap().rotate_vector(w)) < 1e-14);
 }
 
 #[test]
@@ -123,17 +123,17 @@ fn orbital_and_aerospace_helpers() {
     use std::f64::consts::FRAC_PI_2;
     // satellite at argument of latitude 90° on a 90°-inclined orbit with Ω = 0 is over the pole: r = ẑ
     let q = UnitQuaternion::from_orbit_angles(0.0, FRAC_PI_2, FRAC_PI_2).unwrap();
-    assert!(max_abs(&q.rotate_vector([1.0, 0.0, 0.0]), &[0.0, 0.0, 1.0]) < 1e-15 * 4.0);
+    assert!(max_abs(q.rotate_vector([1.0, 0.0, 0.0]), [0.0, 0.0, 1.0]) < 1e-15 * 4.0);
     let e = UnitQuaternion::from_orbit_angles(0.4, 0.9, -2.0).unwrap().to_orbit_angles();
-    assert!(max_abs(&e.angles, &[0.4, 0.9, -2.0]) < 1e-14);
+    assert!(max_abs(e.angles, [0.4, 0.9, -2.0]) < 1e-14);
     // 90° yaw (NED) turns the nose from north to east
     let q_nb = UnitQuaternion::from_yaw_pitch_roll(FRAC_PI_2, 0.0, 0.0).unwrap();
-    assert!(max_abs(&q_nb.rotate_vector([1.0, 0.0, 0.0]), &[0.0, 1.0, 0.0]) < 1e-15 * 4.0);
+    assert!(max_abs(q_nb.rotate_vector([1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]) < 1e-15 * 4.0);
     // nose-up pitch lifts the nose: NED z is down, so the nose gets a negative z component
     let q_nb = UnitQuaternion::from_yaw_pitch_roll(0.0, 0.1, 0.0).unwrap();
     assert!(q_nb.rotate_vector([1.0, 0.0, 0.0])[2] < 0.0);
     let e = UnitQuaternion::from_yaw_pitch_roll(-2.0, 0.5, 3.0).unwrap().to_yaw_pitch_roll();
-    assert!(max_abs(&e.angles, &[-2.0, 0.5, 3.0]) < 1e-14);
+    assert!(max_abs(e.angles, [-2.0, 0.5, 3.0]) < 1e-14);
 }
 
 fn fd_jacobian(phi: [f64; 3], left: bool) -> [[f64; 3]; 3] {
@@ -195,7 +195,7 @@ fn boxplus_boxminus_round_trip() {
     let r = UnitQuaternion::from_wxyz(0.3, -0.5, 0.7, 0.2).unwrap();
     for d in [[0.0, 0.0, 0.0], [1e-10, 0.0, -1e-10], [0.4, -0.2, 1.1], [2.0, 1.0, -1.5]] {
         let s = r.boxplus(d).unwrap();
-        assert!(max_abs(&s.boxminus(&r), &d) < 1e-14);
+        assert!(max_abs(s.boxminus(&r), d) < 1e-14);
     }
 }
 
@@ -227,8 +227,8 @@ fn kinematics_against_the_constant_rate_solution() {
     let qd_b = qdot_from_body_rate(&q0.quaternion(), &w_b);
     let qd_n = qdot_from_nav_rate(&q0.quaternion(), &q0.rotate_vector(w_b));
     assert!(qd_b.approx_eq(&qd_n, 1e-15 * 4.0));
-    assert!(max_abs(&body_rate_from_qdot(&q0.quaternion(), &qd_b).unwrap(), &w_b) < 1e-14);
-    assert!(max_abs(&nav_rate_from_qdot(&q0.quaternion(), &qd_b).unwrap(), &q0.rotate_vector(w_b)) < 1e-14);
+    assert!(max_abs(body_rate_from_qdot(&q0.quaternion(), &qd_b).unwrap(), w_b) < 1e-14);
+    assert!(max_abs(nav_rate_from_qdot(&q0.quaternion(), &qd_b).unwrap(), q0.rotate_vector(w_b)) < 1e-14);
 }
 
 #[test]
@@ -283,7 +283,7 @@ fn shoemake_rotations_are_uniform() {
     let qs: Vec<UnitQuaternion<f64>> = (0..n).map(|_| UnitQuaternion::<f64>::random(&mut rng)).collect();
     assert!(qs.iter().all(|q| (q.quaternion().norm() - 1.0).abs() < 1e-15));
     let d_angle = ks_statistic(qs.iter().map(|q| q.angle()).collect(), angle_cdf);
-    let axes: Vec<[f64; 3]> = qs.iter().map(|q| q.to_axis_angle().0).collect();
+    let axes: Vec<[f64; 3]> = qs.iter().map(|q| q.to_axis_angle().0 .0).collect();
     let mut ds = vec![("angle", d_angle)];
     ds.push(("axis z", ks_statistic(axes.iter().map(|a| a[2]).collect(), |z| (z + 1.0) / 2.0)));
     ds.push(("axis azimuth", ks_statistic(axes.iter().map(|a| a[1].atan2(a[0])).collect(), |p| (p + PI) / TAU)));

@@ -180,7 +180,7 @@ impl Aerodynamics {
     /// Loads for the CG moving at `v_b` (m/s, relative to the air, body axes) with body rate `omega_b` (rad/s),
     /// CG at `cg_b`, in air of density `rho` and speed of sound `a`.
     #[must_use]
-    pub fn loads(&self, v_b: &Vec3<f64>, omega_b: &Vec3<f64>, cg_b: &Vec3<f64>, rho: f64, a: f64) -> AeroLoads {
+    pub fn loads(&self, v_b: &[f64; 3], omega_b: &[f64; 3], cg_b: &[f64; 3], rho: f64, a: f64) -> AeroLoads {
         let v = norm(v_b);
         if v == 0.0 || rho == 0.0 {
             return AeroLoads { cp_max: 0.0, ..AeroLoads::default() };
@@ -189,7 +189,7 @@ impl Aerodynamics {
         match self {
             Aerodynamics::ConstantDrag { drag_coefficient, reference_area } => AeroLoads {
                 force_b: scale(v_b, -q * reference_area * drag_coefficient / v),
-                moment_b: [0.0; 3],
+                moment_b: quatdyn_rot::Vec3([0.0; 3]),
                 cp_max: 1.0,
             },
             Aerodynamics::Newtonian(n) => n.loads(v_b, omega_b, cg_b, q, v / a),
@@ -295,13 +295,13 @@ impl NewtonianAero {
     /// Dimensional loads: CG velocity `v_b` relative to the air (m/s), body rate (rad/s), CG `cg_b`, dynamic
     /// pressure `q` (Pa) and Mach number.
     #[must_use]
-    pub fn loads(&self, v_b: &Vec3<f64>, omega_b: &Vec3<f64>, cg_b: &Vec3<f64>, q: f64, mach: f64) -> AeroLoads {
+    pub fn loads(&self, v_b: &[f64; 3], omega_b: &[f64; 3], cg_b: &[f64; 3], q: f64, mach: f64) -> AeroLoads {
         let v = norm(v_b);
         let v_hat = scale(v_b, 1.0 / v);
         let g = &self.geometry;
         let (s_ref, d) = (g.reference_area(), g.reference_length());
         let newtonian_rate = matches!(self.pitch_damping, PitchDamping::Newtonian);
-        let w_hat = if newtonian_rate { scale(omega_b, 1.0 / v) } else { [0.0; 3] };
+        let w_hat = if newtonian_rate { scale(omega_b, 1.0 / v) } else { quatdyn_rot::Vec3([0.0; 3]) };
         let (f, m) = self.surface(&v_hat, &w_hat, cg_b);
         let cp = self.cp_max_at(mach);
         let k = q * cp;
@@ -323,9 +323,9 @@ impl NewtonianAero {
     /// cone and base segments have polynomial integrands of degree ≤ 3 in the meridian parameter and take a
     /// 3-point rule (exact), the rest the 8-point rule.
     #[must_use]
-    pub fn surface(&self, v: &Vec3<f64>, w: &Vec3<f64>, c: &Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
+    pub fn surface(&self, v: &[f64; 3], w: &[f64; 3], c: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
         let g = &self.geometry;
-        let mut acc = Acc { f: [0.0; 3], m: [0.0; 3] };
+        let mut acc = Acc { f: quatdyn_rot::Vec3([0.0; 3]), m: quatdyn_rot::Vec3([0.0; 3]) };
         // ring coefficients: w·n = a + C cos φ + D sin φ, with k = x n_ρ − ρ n_x the lever of p × n
         let wc_x = w[1] * c[2] - w[2] * c[1];
         let coeffs = |x: f64, rho: f64, nx: f64, nr: f64| {
@@ -455,7 +455,7 @@ impl NewtonianAero {
     /// Dimensionless force coefficients (body axes, per q S) and moment coefficients about `c` (per q S d) for
     /// unit velocity `v_hat` and rate ω̂ = ω/V (rad/m), at C_p,max `cp`.
     #[must_use]
-    pub fn coefficients(&self, v_hat: &Vec3<f64>, w_hat: &Vec3<f64>, c: &Vec3<f64>, cp: f64) -> (Vec3<f64>, Vec3<f64>) {
+    pub fn coefficients(&self, v_hat: &[f64; 3], w_hat: &[f64; 3], c: &[f64; 3], cp: f64) -> (Vec3<f64>, Vec3<f64>) {
         let (f, m) = self.surface(v_hat, w_hat, c);
         let s_ref = self.geometry.reference_area();
         (scale(&f, cp / s_ref), scale(&m, cp / (s_ref * self.geometry.reference_length())))
@@ -463,7 +463,7 @@ impl NewtonianAero {
 
     /// C_A, C_N, C_m (about `c`) at total angle of attack α (rad) in the x–z plane, no rotation.
     #[must_use]
-    pub fn static_coefficients(&self, alpha: f64, c: &Vec3<f64>, mach: f64) -> StaticCoefficients {
+    pub fn static_coefficients(&self, alpha: f64, c: &[f64; 3], mach: f64) -> StaticCoefficients {
         let (sa, ca) = alpha.sin_cos();
         let (f, m) = self.coefficients(&[ca, 0.0, sa], &[0.0; 3], c, self.cp_max_at(mach));
         StaticCoefficients { c_a: -f[0], c_n: -f[2], c_m: m[1] }
@@ -471,7 +471,7 @@ impl NewtonianAero {
 
     /// Slopes at α = 0 (per radian): (C_Nα, C_mα about `c`), by a central difference of ±1e-4 rad.
     #[must_use]
-    pub fn slopes(&self, c: &Vec3<f64>, mach: f64) -> (f64, f64) {
+    pub fn slopes(&self, c: &[f64; 3], mach: f64) -> (f64, f64) {
         let h = 1e-4;
         let p = self.static_coefficients(h, c, mach);
         let m = self.static_coefficients(-h, c, mach);
@@ -480,7 +480,7 @@ impl NewtonianAero {
 
     /// C_mq of the Newtonian rotation term about `c` (per radian of q d/(2V)), at α = 0.
     #[must_use]
-    pub fn newtonian_cmq(&self, c: &Vec3<f64>, mach: f64) -> f64 {
+    pub fn newtonian_cmq(&self, c: &[f64; 3], mach: f64) -> f64 {
         let d = self.geometry.reference_length();
         let qhat = 1e-4; // q d/(2V)
         let w = 2.0 * qhat / d;
@@ -494,7 +494,7 @@ impl NewtonianAero {
 /// (α_t, φ_α) of the air-relative CG velocity in body axes: the total angle of attack between x_b and v_b,
 /// and the wind-plane angle about x_b from +z_b toward +y_b, so v̂_b = (cos α_t, sin α_t sin φ_α, sin α_t cos φ_α).
 #[must_use]
-pub fn total_angle_of_attack(v_b: &Vec3<f64>) -> (f64, f64) {
+pub fn total_angle_of_attack(v_b: &[f64; 3]) -> (f64, f64) {
     let vp = v_b[1].hypot(v_b[2]);
     (vp.atan2(v_b[0]), v_b[1].atan2(v_b[2]))
 }

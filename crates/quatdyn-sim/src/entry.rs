@@ -17,7 +17,7 @@ use quatdyn_dyn::sixdof::{LoadModel, Loads, RigidState, SixDofOde};
 use quatdyn_frames::earth::{ecef_to_geodetic, geodetic_to_ecef, q_ecef_ned};
 use quatdyn_frames::eci::OMEGA_EARTH_WGS84;
 use quatdyn_frames::gravity::ZonalGravity;
-use quatdyn_rot::vector::{add, cross, dot, norm, normalize, scale, sub, Vec3};
+use quatdyn_rot::vector::{cross, dot, norm, normalize, scale, sub, Vec3};
 use quatdyn_rot::UnitQuaternion;
 
 use crate::aero::{total_angle_of_attack, AeroLoads, Aerodynamics};
@@ -58,47 +58,47 @@ impl Earth {
     }
 
     /// ECEF position at time t of the inertial position r_i (flat: r_i itself).
-    fn fixed_from_inertial(&self, t: f64, r_i: &Vec3<f64>) -> Vec3<f64> {
+    fn fixed_from_inertial(&self, t: f64, r_i: &[f64; 3]) -> Vec3<f64> {
         let th = self.omega() * t;
         if th == 0.0 {
-            return *r_i;
+            return quatdyn_rot::Vec3(*r_i);
         }
         let (s, c) = th.sin_cos();
-        [c * r_i[0] + s * r_i[1], -s * r_i[0] + c * r_i[1], r_i[2]]
+        quatdyn_rot::Vec3([c * r_i[0] + s * r_i[1], -s * r_i[0] + c * r_i[1], r_i[2]])
     }
 
-    fn inertial_from_fixed(&self, t: f64, v_e: &Vec3<f64>) -> Vec3<f64> {
+    fn inertial_from_fixed(&self, t: f64, v_e: &[f64; 3]) -> Vec3<f64> {
         let th = self.omega() * t;
         if th == 0.0 {
-            return *v_e;
+            return quatdyn_rot::Vec3(*v_e);
         }
         let (s, c) = th.sin_cos();
-        [c * v_e[0] - s * v_e[1], s * v_e[0] + c * v_e[1], v_e[2]]
+        quatdyn_rot::Vec3([c * v_e[0] - s * v_e[1], s * v_e[0] + c * v_e[1], v_e[2]])
     }
 
     /// Geodetic (lat, lon, h) of the inertial position at t. Flat: (0, 0, z) — see [`Geo`] for the ground point.
-    fn geodetic(&self, t: f64, r_i: &Vec3<f64>) -> Result<Vec3<f64>, SimError> {
+    fn geodetic(&self, t: f64, r_i: &[f64; 3]) -> Result<Vec3<f64>, SimError> {
         match self {
             Earth::Ellipsoid { .. } => Ok(ecef_to_geodetic(&self.fixed_from_inertial(t, r_i))?),
-            Earth::Flat { .. } => Ok([0.0, 0.0, r_i[2]]),
+            Earth::Flat { .. } => Ok(quatdyn_rot::Vec3([0.0, 0.0, r_i[2]])),
         }
     }
 
-    fn gravity_i(&self, t: f64, r_i: &Vec3<f64>) -> Result<Vec3<f64>, SimError> {
+    fn gravity_i(&self, t: f64, r_i: &[f64; 3]) -> Result<Vec3<f64>, SimError> {
         match self {
-            Earth::Ellipsoid { gravity: None, .. } => Ok([0.0; 3]),
+            Earth::Ellipsoid { gravity: None, .. } => Ok(quatdyn_rot::Vec3([0.0; 3])),
             Earth::Ellipsoid { gravity: Some(g), .. } => {
                 let a_e = g.acceleration(&self.fixed_from_inertial(t, r_i))?;
                 Ok(self.inertial_from_fixed(t, &a_e))
             }
-            Earth::Flat { g } => Ok([0.0, 0.0, -g]),
+            Earth::Flat { g } => Ok(quatdyn_rot::Vec3([0.0, 0.0, -g])),
         }
     }
 
     /// Air-relative velocity in i.
-    fn v_air(&self, r_i: &Vec3<f64>, v_i: &Vec3<f64>) -> Vec3<f64> {
+    fn v_air(&self, r_i: &[f64; 3], v_i: &[f64; 3]) -> Vec3<f64> {
         let w = self.omega();
-        [v_i[0] + w * r_i[1], v_i[1] - w * r_i[0], v_i[2]]
+        quatdyn_rot::Vec3([v_i[0] + w * r_i[1], v_i[1] - w * r_i[0], v_i[2]])
     }
 
     /// Local NED → i at the sub-vehicle point (flat: ENU axes of i give NED = (y, x, −z)).
@@ -360,7 +360,7 @@ impl EntryCase {
                 geodetic_to_ecef(e.latitude, e.longitude, e.altitude)?,
                 self.earth.q_i_ned(0.0, e.latitude, e.longitude),
             ),
-            Earth::Flat { .. } => ([0.0, 0.0, e.altitude], self.earth.q_i_ned(0.0, 0.0, 0.0)),
+            Earth::Flat { .. } => (Vec3([0.0, 0.0, e.altitude]), self.earth.q_i_ned(0.0, 0.0, 0.0)),
         };
         let v_air_i = q_i_ned.rotate_vector(v_ned);
         let w = self.earth.omega();
@@ -374,7 +374,7 @@ impl EntryCase {
         let q_err = UnitQuaternion::from_rotation_vector(a.rotation_error_b)
             .map_err(|_| bad("attitude.rotation_error must be finite"))?;
         let q_ib = (q_iw * q_wb * q_err).quaternion();
-        Ok(RigidState { r_i, v_i, q_ib, omega_b: a.omega_b }.to_array())
+        Ok(RigidState { r_i, v_i: quatdyn_rot::Vec3(v_i), q_ib, omega_b: a.omega_b }.to_array())
     }
 
     fn altitude(&self, t: f64, y: &[f64; 13]) -> Result<f64, DynError> {
@@ -478,7 +478,7 @@ impl EntryCase {
 }
 
 /// q_iw of the velocity frame (x_w along v, z_w toward `down_i` in the vertical plane).
-fn velocity_frame(v_i: &Vec3<f64>, down_i: &Vec3<f64>) -> Result<UnitQuaternion<f64>, SimError> {
+fn velocity_frame(v_i: &[f64; 3], down_i: &[f64; 3]) -> Result<UnitQuaternion<f64>, SimError> {
     let x = normalize(v_i).map_err(|_| bad("zero velocity"))?;
     let z0 = sub(down_i, &scale(&x, dot(down_i, &x)));
     // vertical flight: any horizontal direction will do for z_w
@@ -499,7 +499,7 @@ impl LoadModel for EntryLoads<'_> {
     #[inline]
     fn loads(&mut self, t: f64, s: &RigidState, mass: f64) -> Result<Loads, DynError> {
         let f = self.case.flight(t, s)?;
-        let force_i = add(&f.q_ib.rotate_vector(f.aero.force_b), &scale(&f.gravity_i, mass));
+        let force_i = f.q_ib.rotate_vector(f.aero.force_b) + f.gravity_i * mass;
         Ok(Loads { force_i, torque_b: f.aero.moment_b })
     }
 }
@@ -661,10 +661,11 @@ pub fn captive_attitude(
     aero: &Aerodynamics,
     condition: FlightCondition,
     alpha0: f64,
-    omega_b0: Vec3<f64>,
+    omega_b0: impl Into<Vec3<f64>>,
     t_end: f64,
     options: &Options,
 ) -> Result<quatdyn_dyn::ode::Solution<7>, SimError> {
+    let omega_b0: Vec3<f64> = omega_b0.into();
     use quatdyn_dyn::attitude::{AttitudeOde, TorqueFn};
     let cg = vehicle.mass.cg_b();
     let v_i = [condition.speed, 0.0, 0.0];

@@ -148,7 +148,11 @@ impl ImpactFrame {
 
     #[must_use]
     pub fn from_array(v: &[f64; 9]) -> Self {
-        Self { origin_e: [v[0], v[1], v[2]], downrange_e: [v[3], v[4], v[5]], crossrange_e: [v[6], v[7], v[8]] }
+        Self {
+            origin_e: quatdyn_rot::Vec3([v[0], v[1], v[2]]),
+            downrange_e: quatdyn_rot::Vec3([v[3], v[4], v[5]]),
+            crossrange_e: quatdyn_rot::Vec3([v[6], v[7], v[8]]),
+        }
     }
 
     /// The frame at the last row of a run table (the nominal run's).
@@ -162,14 +166,18 @@ impl ImpactFrame {
                 let q = q_ecef_enu(last.latitude.to_radians(), last.longitude.to_radians());
                 (q.rotate_vector(d_enu), q.rotate_vector(x_enu))
             }
-            Earth::Flat { .. } => (d_enu, x_enu),
+            Earth::Flat { .. } => (Vec3(d_enu), Vec3(x_enu)),
         };
-        Ok(Self { origin_e: [last.x_ecef, last.y_ecef, last.z_ecef], downrange_e: d, crossrange_e: x })
+        Ok(Self {
+            origin_e: quatdyn_rot::Vec3([last.x_ecef, last.y_ecef, last.z_ecef]),
+            downrange_e: d,
+            crossrange_e: x,
+        })
     }
 
     /// (downrange, crossrange) of an Earth-fixed position (m).
     #[must_use]
-    pub fn offsets(&self, r_e: &Vec3<f64>) -> (f64, f64) {
+    pub fn offsets(&self, r_e: &[f64; 3]) -> (f64, f64) {
         let d = [r_e[0] - self.origin_e[0], r_e[1] - self.origin_e[1], r_e[2] - self.origin_e[2]];
         (dot(&d, &self.downrange_e), dot(&d, &self.crossrange_e))
     }

@@ -546,8 +546,8 @@ impl Scenario {
             alpha_total: t.total_angle_of_attack.0,
             alpha_plane: t.plane.0,
             roll: t.roll.0,
-            rotation_error_b: [t.rotation_error.x.0, t.rotation_error.y.0, t.rotation_error.z.0],
-            omega_b: [t.spin_rate.0, t.pitch_rate.0, t.yaw_rate.0],
+            rotation_error_b: quatdyn_rot::Vec3([t.rotation_error.x.0, t.rotation_error.y.0, t.rotation_error.z.0]),
+            omega_b: quatdyn_rot::Vec3([t.spin_rate.0, t.pitch_rate.0, t.yaw_rate.0]),
         };
         let st = &self.stop;
         let stop = Stop { altitude: st.altitude.0, time: st.time.0, mach: st.mach };

@@ -3,8 +3,6 @@
 
 use core::f64::consts::TAU;
 
-use quatdyn_rot::vector::Vec3;
-
 use crate::aero::{Aerodynamics, NewtonianAero};
 use crate::entry::{EntryCase, Trajectory};
 pub use crate::table::column_index;
@@ -32,7 +30,7 @@ pub struct Derivatives {
 
 /// Derivatives of a Newtonian vehicle about its CG.
 #[must_use]
-pub fn derivatives(aero: &NewtonianAero, cg: &Vec3<f64>, mass: f64, mach: f64) -> Derivatives {
+pub fn derivatives(aero: &NewtonianAero, cg: &[f64; 3], mass: f64, mach: f64) -> Derivatives {
     let c0 = aero.static_coefficients(0.0, cg, mach);
     let (cna, cma) = aero.slopes(cg, mach);
     Derivatives {
@@ -50,7 +48,7 @@ pub fn derivatives(aero: &NewtonianAero, cg: &Vec3<f64>, mass: f64, mach: f64) -
 /// The static trim: the direction of the air-relative velocity in body axes, v̂ ∝ (1, a, b), where the
 /// moment about the CG (no rotation) vanishes, by Newton's method on (M_y, M_z)(a, b) from (0, 0).
 #[must_use]
-pub fn trim_angle(aero: &NewtonianAero, cg: &Vec3<f64>, mach: f64) -> f64 {
+pub fn trim_angle(aero: &NewtonianAero, cg: &[f64; 3], mach: f64) -> f64 {
     let cp = aero.cp_max_at(mach);
     let m = |a: f64, b: f64| {
         let n = (1.0 + a * a + b * b).sqrt();

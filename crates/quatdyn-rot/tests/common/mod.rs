@@ -45,6 +45,7 @@ pub fn wrap_diff(a: f64, b: f64) -> f64 {
     d.min(2.0 * std::f64::consts::PI - d)
 }
 
-pub fn max_abs(a: &[f64], b: &[f64]) -> f64 {
+pub fn max_abs(a: impl AsRef<[f64]>, b: impl AsRef<[f64]>) -> f64 {
+    let (a, b) = (a.as_ref(), b.as_ref());
     a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
 }
