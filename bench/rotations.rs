@@ -47,7 +47,7 @@ fn data() -> Data {
     let a: Vec<_> = (0..N).map(|_| rq()).collect();
     let b: Vec<_> = (0..N).map(|_| rq()).collect();
     let v: Vec<[f64; 3]> = b.iter().map(|q| q.to_rotation_vector().0).collect();
-    let m: Vec<_> = a.iter().map(|q| q.to_matrix()).collect();
+    let m: Vec<_> = a.iter().map(|q| q.to_matrix().0).collect();
     let seq = EulerSequence::parse("ZYX").unwrap();
     let e: Vec<_> = a.iter().map(|q| q.to_euler(seq).angles).collect();
     let na = |q: &UnitQuaternion<f64>| {

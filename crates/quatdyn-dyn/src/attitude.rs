@@ -30,7 +30,8 @@ pub struct RigidBody {
 impl RigidBody {
     /// From an inertia tensor about the CG in body axes: validated like [`MassProperties::new`], and it must be
     /// invertible (no zero principal moment).
-    pub fn new(inertia_b: Mat3<f64>) -> Result<Self, DynError> {
+    pub fn new(inertia_b: impl Into<Mat3<f64>>) -> Result<Self, DynError> {
+        let inertia_b: Mat3<f64> = inertia_b.into();
         let mp = MassProperties::new(1.0, [0.0; 3], inertia_b)?;
         Self::from_mass_properties(&mp)
     }
@@ -50,7 +51,7 @@ impl RigidBody {
         });
         Ok(Self {
             inertia_b: j,
-            inertia_inv_b: core::array::from_fn(|i| core::array::from_fn(|k| inv[(i, k)])),
+            inertia_inv_b: quatdyn_rot::Mat3(core::array::from_fn(|i| core::array::from_fn(|k| inv[(i, k)]))),
             diagonal,
         })
     }
@@ -180,7 +181,7 @@ pub struct DcmOde<M> {
 
 impl<M: TorqueModel> OdeSystem<12> for DcmOde<M> {
     fn rhs(&mut self, t: f64, y: &[f64; 12]) -> Result<[f64; 12], DynError> {
-        let a: Mat3<f64> = [[y[0], y[1], y[2]], [y[3], y[4], y[5]], [y[6], y[7], y[8]]];
+        let a: Mat3<f64> = quatdyn_rot::Mat3([[y[0], y[1], y[2]], [y[3], y[4], y[5]], [y[6], y[7], y[8]]]);
         let w = [y[9], y[10], y[11]];
         let q = UnitQuaternion::from_matrix_unchecked(&a).quaternion();
         let tau = self.torque.torque_b(t, &q, &w)?;

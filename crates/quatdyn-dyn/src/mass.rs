@@ -9,7 +9,7 @@
 //! [`MassProperties::placed`].
 
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
-use quatdyn_rot::vector::{self, cross, dot, identity3, mat_add, mat_mul, mat_scale, transpose, Mat3, Vec3};
+use quatdyn_rot::vector::{self, cross, dot, identity3, mat_add, mat_scale, transpose, Mat3, Vec3};
 use quatdyn_rot::UnitQuaternion;
 
 use crate::error::{check_finite, DynError};
@@ -43,15 +43,15 @@ pub fn point_inertia(d: &[f64; 3]) -> Mat3<f64> {
             *e = if i == j { d2 } else { 0.0 } - d[i] * d[j];
         }
     }
-    m
+    quatdyn_rot::Mat3(m)
 }
 
-fn to_na(m: &Mat3<f64>) -> Matrix3<f64> {
+fn to_na(m: &[[f64; 3]; 3]) -> Matrix3<f64> {
     Matrix3::from_fn(|i, j| m[i][j])
 }
 
 /// Symmetric, positive semi-definite, triangle inequality. Returns the symmetrized tensor.
-fn validate_inertia(j: &Mat3<f64>) -> Result<Mat3<f64>, DynError> {
+fn validate_inertia(j: &[[f64; 3]; 3]) -> Result<Mat3<f64>, DynError> {
     check_finite("inertia tensor", j.as_flattened())?;
     let scale = j.as_flattened().iter().fold(0.0f64, |a, x| a.max(x.abs()));
     let asym =
@@ -75,7 +75,8 @@ fn validate_inertia(j: &Mat3<f64>) -> Result<Mat3<f64>, DynError> {
 impl MassProperties {
     /// Validated mass properties: mass > 0; the inertia about the CG symmetric (to 1e-9 relative; it is then
     /// symmetrized), positive semi-definite and satisfying the triangle inequality of its principal moments.
-    pub fn new(mass: f64, cg_b: impl Into<Vec3<f64>>, inertia_cg_b: Mat3<f64>) -> Result<Self, DynError> {
+    pub fn new(mass: f64, cg_b: impl Into<Vec3<f64>>, inertia_cg_b: impl Into<Mat3<f64>>) -> Result<Self, DynError> {
+        let inertia_cg_b: Mat3<f64> = inertia_cg_b.into();
         let cg_b: Vec3<f64> = cg_b.into();
         check_finite("mass", [mass])?;
         check_finite("centre of gravity", cg_b)?;
@@ -104,7 +105,7 @@ impl MassProperties {
         let cg = vector::scale(&first, 1.0 / m);
         let mut j = [[0.0; 3]; 3];
         for (mi, x) in elements {
-            j = mat_add(&j, &mat_scale(&point_inertia(&vector::sub(x, &cg)), *mi));
+            j = *mat_add(&j, &mat_scale(&point_inertia(&vector::sub(x, &cg)), *mi));
         }
         Self::new(m, cg, j)
     }
@@ -142,11 +143,11 @@ impl MassProperties {
         let r = q_ab.to_matrix();
         // R·J·Rᵀ is symmetric in exact arithmetic only (1e-17 apart in f64): symmetrized so that the result is
         // the fixed point `new` keeps (a pickled copy is then bit-identical)
-        let j = mat_mul(&mat_mul(&r, &self.inertia_cg_b), &transpose(&r));
+        let j = r * self.inertia_cg_b * r.transpose();
         Self {
             mass: self.mass,
-            cg_b: vector::add(&q_ab.rotate_vector(self.cg_b), &origin_a),
-            inertia_cg_b: mat_scale(&mat_add(&j, &transpose(&j)), 0.5),
+            cg_b: q_ab.rotate_vector(self.cg_b) + origin_a,
+            inertia_cg_b: (j + j.transpose()) * 0.5,
         }
     }
 
@@ -205,7 +206,7 @@ impl MassProperties {
 ///   aligned with the distinct axis, projected into the pair's plane; the last completes a right-handed set;
 /// - all equal (sphere-like): q_bp = identity.
 #[must_use]
-pub fn principal_axes(j: &Mat3<f64>, rel_tol: f64) -> PrincipalAxes {
+pub fn principal_axes(j: &[[f64; 3]; 3], rel_tol: f64) -> PrincipalAxes {
     let eig = SymmetricEigen::new(to_na(j));
     let mut idx = [0usize, 1, 2];
     idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
@@ -270,7 +271,7 @@ fn positive(what: &'static str, x: f64) -> Result<(), DynError> {
 }
 
 fn diag(a: f64, b: f64, c: f64) -> Mat3<f64> {
-    [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]]
+    quatdyn_rot::Mat3([[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]])
 }
 
 fn axisymmetric(mass: f64, z_cg: f64, transverse: f64, axial: f64) -> Result<MassProperties, DynError> {
@@ -287,7 +288,12 @@ impl MassProperties {
     }
 
     /// A point mass that also carries its own inertia about its CG (e.g. a warhead modelled as a lump).
-    pub fn lumped(mass: f64, position: impl Into<Vec3<f64>>, inertia_cg: Mat3<f64>) -> Result<Self, DynError> {
+    pub fn lumped(
+        mass: f64,
+        position: impl Into<Vec3<f64>>,
+        inertia_cg: impl Into<Mat3<f64>>,
+    ) -> Result<Self, DynError> {
+        let inertia_cg: Mat3<f64> = inertia_cg.into();
         let position: Vec3<f64> = position.into();
         Self::new(mass, position, inertia_cg)
     }

@@ -328,7 +328,7 @@ impl JacobiTorqueFree {
 /// Kinetic energy ½ωᵀJω and inertial angular momentum h_n = R(q_nb)·J·ω_b of a body state.
 #[must_use]
 pub fn energy_and_momentum(
-    inertia_b: &quatdyn_rot::vector::Mat3<f64>,
+    inertia_b: &[[f64; 3]; 3],
     q_nb: &UnitQuaternion<f64>,
     omega_b: &[f64; 3],
 ) -> (f64, Vec3<f64>) {

@@ -217,14 +217,15 @@ fn principal_axes_reconstruct_the_tensor_and_are_deterministic_when_degenerate()
             }
             let Ok(r) = UnitQuaternion::from_wxyz(q[0], q[1], q[2], q[3]) else { return Ok(()) };
             let rm = r.to_matrix();
-            let d: Mat3<f64> = [[m[0], 0.0, 0.0], [0.0, m[1], 0.0], [0.0, 0.0, m[2]]];
+            let d: Mat3<f64> = quatdyn_rot::Mat3([[m[0], 0.0, 0.0], [0.0, m[1], 0.0], [0.0, 0.0, m[2]]]);
             let j = mat_mul(&mat_mul(&rm, &d), &transpose(&rm));
             let pa = principal_axes(&j, 1e-9);
             for k in 0..3 {
                 prop_assert!((pa.moments[k] - m[k]).abs() < 1e-12 * m[2]);
             }
             let p = pa.q_bp.to_matrix();
-            let dd: Mat3<f64> = [[pa.moments[0], 0.0, 0.0], [0.0, pa.moments[1], 0.0], [0.0, 0.0, pa.moments[2]]];
+            let dd: Mat3<f64> =
+                quatdyn_rot::Mat3([[pa.moments[0], 0.0, 0.0], [0.0, pa.moments[1], 0.0], [0.0, 0.0, pa.moments[2]]]);
             let back = mat_mul(&mat_mul(&p, &dd), &transpose(&p));
             for i in 0..3 {
                 for k in 0..3 {

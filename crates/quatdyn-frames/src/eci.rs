@@ -22,17 +22,17 @@ pub const OMEGA_EARTH_ERA: f64 = core::f64::consts::TAU * 1.002_737_811_911_354_
 
 fn rx(a: f64) -> Mat3<f64> {
     let (s, c) = a.sin_cos();
-    [[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]]
+    quatdyn_rot::Mat3([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])
 }
 
 fn ry(a: f64) -> Mat3<f64> {
     let (s, c) = a.sin_cos();
-    [[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]]
+    quatdyn_rot::Mat3([[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]])
 }
 
 fn rz(a: f64) -> Mat3<f64> {
     let (s, c) = a.sin_cos();
-    [[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]]
+    quatdyn_rot::Mat3([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
 }
 
 /// IAU 2006 Fukushima–Williams precession angles (γ̄, φ̄, ψ̄) and mean obliquity ε_A, rad, at TT centuries t
@@ -129,7 +129,7 @@ pub fn q_itrs_gcrs(e: &Epoch, polar: Option<(f64, f64)>) -> UnitQuaternion<f64> 
 /// Position and velocity GCRS → ITRS: r_t = C r, v_t = C v − ω × r_t with ω = (0, 0, dERA/dt)
 /// (the precession–nutation and polar-motion rates, < 1e-7 of ω, are neglected).
 #[must_use]
-pub fn gcrs_to_itrs_state(c: &Mat3<f64>, r: &[f64; 3], v: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
+pub fn gcrs_to_itrs_state(c: &[[f64; 3]; 3], r: &[f64; 3], v: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
     let rt = mat_vec(c, r);
     let vt = mat_vec(c, v);
     (rt, quatdyn_rot::Vec3([vt[0] + OMEGA_EARTH_ERA * rt[1], vt[1] - OMEGA_EARTH_ERA * rt[0], vt[2]]))
@@ -137,7 +137,7 @@ pub fn gcrs_to_itrs_state(c: &Mat3<f64>, r: &[f64; 3], v: &[f64; 3]) -> (Vec3<f6
 
 /// Inverse of [`gcrs_to_itrs_state`]: r = Cᵀ r_t, v = Cᵀ (v_t + ω × r_t).
 #[must_use]
-pub fn itrs_to_gcrs_state(c: &Mat3<f64>, rt: &[f64; 3], vt: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
+pub fn itrs_to_gcrs_state(c: &[[f64; 3]; 3], rt: &[f64; 3], vt: &[f64; 3]) -> (Vec3<f64>, Vec3<f64>) {
     let ct = transpose(c);
     let vi = [vt[0] - OMEGA_EARTH_ERA * rt[1], vt[1] + OMEGA_EARTH_ERA * rt[0], vt[2]];
     (mat_vec(&ct, rt), mat_vec(&ct, &vi))

@@ -29,7 +29,7 @@ fn v3(v: &Value) -> [f64; 3] {
 }
 
 fn m3(v: &Value) -> Mat3<f64> {
-    [v3(&v[0]), v3(&v[1]), v3(&v[2])]
+    quatdyn_rot::Mat3([v3(&v[0]), v3(&v[1]), v3(&v[2])])
 }
 
 fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {

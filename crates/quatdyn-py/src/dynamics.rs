@@ -51,7 +51,7 @@ impl PyMass {
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Mp)> {
         let m = &slf.get().0;
-        Ok((slf.get_type().into_any(), (m.mass(), *m.cg_b(), m.inertia_cg_b())))
+        Ok((slf.get_type().into_any(), (m.mass(), *m.cg_b(), *m.inertia_cg_b())))
     }
 
     #[getter]
@@ -66,7 +66,7 @@ impl PyMass {
 
     #[getter]
     fn inertia_cg_b(&self) -> [[f64; 3]; 3] {
-        self.0.inertia_cg_b()
+        *self.0.inertia_cg_b()
     }
 
     /// A closed-form primitive in its local frame (symmetry axis +z).
@@ -135,7 +135,7 @@ impl PyMass {
 
     /// The inertia tensor about `point_b` (parallel-axis theorem).
     fn inertia_about(&self, point_b: [f64; 3]) -> [[f64; 3]; 3] {
-        self.0.inertia_about_b(&point_b)
+        *self.0.inertia_about_b(&point_b)
     }
 }
 
@@ -508,7 +508,7 @@ fn mat3(o: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3<f64>> {
         return Err(errors::input(format!("`{name}` must have shape (3, 3), got {:?}", a.shape())));
     }
     let s: [f64; 9] = arr(o, name)?;
-    Ok([[s[0], s[1], s[2]], [s[3], s[4], s[5]], [s[6], s[7], s[8]]])
+    Ok(quatdyn_rot::Mat3([[s[0], s[1], s[2]], [s[3], s[4], s[5]], [s[6], s[7], s[8]]]))
 }
 
 /// The state's quaternion slot must be unit (the Python layer normalizes it): a zero or scaled quaternion would

@@ -53,7 +53,7 @@ fn as_matrix<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py
         &[3, 3],
         #[inline(always)]
         |q| {
-            let [r0, r1, r2] = uq4(q).to_matrix();
+            let [r0, r1, r2] = uq4(q).to_matrix().0;
             Ok([r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]])
         },
     )

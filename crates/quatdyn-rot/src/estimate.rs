@@ -9,18 +9,18 @@ use core::borrow::Borrow;
 use crate::vector::{self, cross, dot, Mat3};
 use crate::{Quaternion, Real, RotError, UnitQuaternion};
 
-fn to_na<T: Real + RealField>(m: &Mat3<T>) -> Matrix3<T> {
+fn to_na<T: Real + RealField>(m: &[[T; 3]; 3]) -> Matrix3<T> {
     Matrix3::new(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2])
 }
 
 fn from_na<T: Real + RealField>(m: &Matrix3<T>) -> Mat3<T> {
-    core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]))
+    Mat3(core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)])))
 }
 
 /// The rotation nearest to B in the Frobenius norm, maximizing tr(Rᵀ·B): R = U·diag(1, 1, d)·Vᵀ with
 /// d = det(U·Vᵀ) (Markley 1988, "Attitude determination using vector observations and the SVD", JAS 36(3)).
 /// Also returns the singular values in descending order.
-fn nearest_rotation_svd<T: Real + RealField>(b: &Mat3<T>) -> Option<(Mat3<T>, [T; 3])> {
+fn nearest_rotation_svd<T: Real + RealField>(b: &[[T; 3]; 3]) -> Option<(Mat3<T>, [T; 3])> {
     let svd = to_na(b).svd(true, true);
     let (u, vt) = (svd.u?, svd.v_t?);
     let s = svd.singular_values;
@@ -48,7 +48,7 @@ pub struct Alignment<T> {
 impl<T: Real + RealField> UnitQuaternion<T> {
     /// Projects a nearly orthogonal matrix onto SO(3) (nearest in the Frobenius norm) and returns its quaternion.
     /// Errors: non-finite entries; det ≤ 0 ([`RotError::Reflection`]).
-    pub fn from_matrix_nearest(m: &Mat3<T>) -> Result<Self, RotError> {
+    pub fn from_matrix_nearest(m: &[[T; 3]; 3]) -> Result<Self, RotError> {
         if !m.iter().all(|r| r.iter().all(|v| Float::is_finite(*v))) {
             return Err(RotError::NonFinite);
         }

@@ -200,20 +200,20 @@ impl<T: Real> UnitQuaternion<T> {
         let (xy, xz, yz) = (x * y, x * z, y * z);
         let (wx, wy, wz) = (w * x, w * y, w * z);
         let o = T::one();
-        [
+        Mat3([
             [o - two * (yy + zz), two * (xy - wz), two * (xz + wy)],
             [two * (xy + wz), o - two * (xx + zz), two * (yz - wx)],
             [two * (xz - wy), two * (yz + wx), o - two * (xx + yy)],
-        ]
+        ])
     }
 
     /// From a rotation matrix, checking ‖RᵀR − I‖_max ≤ 1e-6 (f64; 100 ε for f32) and det R > 0.
-    pub fn from_matrix(m: &Mat3<T>) -> Result<Self, RotError> {
+    pub fn from_matrix(m: &[[T; 3]; 3]) -> Result<Self, RotError> {
         Self::from_matrix_tol(m, T::c(1e-6).max(T::c(100.0) * T::epsilon()))
     }
 
     /// From a rotation matrix with a chosen orthogonality tolerance (max-abs entry of RᵀR − I).
-    pub fn from_matrix_tol(m: &Mat3<T>, tol: T) -> Result<Self, RotError> {
+    pub fn from_matrix_tol(m: &[[T; 3]; 3], tol: T) -> Result<Self, RotError> {
         if !m.iter().all(|r| vector::all_finite(r)) {
             return Err(RotError::NonFinite);
         }
@@ -233,7 +233,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// any angle, 180° included. The seed's tan(φ/2) route divides by sin φ and fails there (docs/seed-errata.md,
     /// E-5). The result has w ≥ 0.
     #[inline]
-    pub fn from_matrix_unchecked(m: &Mat3<T>) -> Self {
+    pub fn from_matrix_unchecked(m: &[[T; 3]; 3]) -> Self {
         let one = T::one();
         let (t, q) = if m[2][2] < T::zero() {
             if m[0][0] > m[1][1] {

@@ -27,16 +27,16 @@ pub fn matrix_from_euler_slide<T: Real>(roll: T, pitch: T, yaw: T) -> Mat3<T> {
     let (sf, cf) = roll.sin_cos();
     let (sg, cg) = pitch.sin_cos();
     let (sp, cp) = yaw.sin_cos();
-    [
+    Mat3([
         [cg * cp, -cg * sp, sg],
         [sf * sg * cp + cf * sp, -sf * sg * sp + cf * cp, -sf * cg],
         [-cf * sg * cp + sf * sp, cf * sg * sp + sf * cp, cf * cg],
-    ]
+    ])
 }
 
 /// (roll, pitch, yaw) from that matrix with the yaw line corrected: ψ = atan2(−A₁₂, A₁₁)
 /// (the slide's atan2(A₁₂, A₁₁) returns −ψ, erratum E-6). 1-based A_ij as on the slide.
-pub fn euler_from_matrix_slide<T: Real>(a: &Mat3<T>) -> (T, T, T) {
+pub fn euler_from_matrix_slide<T: Real>(a: &[[T; 3]; 3]) -> (T, T, T) {
     let yaw = (-a[0][1]).atan2(a[0][0]);
     let pitch = a[0][2].atan2(a[0][0].hypot(a[0][1]));
     let roll = (-a[1][2]).atan2(a[2][2]);
@@ -73,7 +73,7 @@ pub fn euler_from_quaternion_slide<T: Real>(q: &Quaternion<T>) -> (T, T, T) {
 /// the trace, then q = cos(φ/2) + sin(φ/2)·u via t = tan(φ/4) — the slide builds (1 − z²)/(1 + z²) + 2z/(1 + z²)·u
 /// from z = tan(φ/2), which is cos φ + sin φ·u, a rotation through 2φ. Singular at φ = 0 and φ = π (sin φ = 0);
 /// use [`UnitQuaternion::from_matrix`] in practice.
-pub fn quaternion_from_matrix_slide<T: Real>(a: &Mat3<T>) -> Result<UnitQuaternion<T>, RotError> {
+pub fn quaternion_from_matrix_slide<T: Real>(a: &[[T; 3]; 3]) -> Result<UnitQuaternion<T>, RotError> {
     let h = T::c(0.5);
     let asv = [(a[2][1] - a[1][2]) * h, (a[0][2] - a[2][0]) * h, (a[1][0] - a[0][1]) * h];
     let sin_phi = (asv[0] * asv[0] + asv[1] * asv[1] + asv[2] * asv[2]).sqrt();

@@ -165,8 +165,116 @@ impl<T: Real> core::ops::SubAssign for Vec3<T> {
         *self = *self - o;
     }
 }
-/// A 3×3 matrix, row-major.
-pub type Mat3<T> = [[T; 3]; 3];
+/// A 3×3 matrix, row-major (`m[row][col]`), with the products as operators (`a * b`, `m * v` for a [`Vec3`]),
+/// `a + b`, `a - b`, `m * s` and `transpose()`. It derefs to its rows and converts from and into
+/// `[[T; 3]; 3]`; functions that take a matrix accept either.
+///
+/// ```
+/// use quatdyn_rot::{Mat3, Vec3};
+/// let r = Mat3::from([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]); // 90° about z
+/// assert_eq!(r * Vec3::new(1.0, 0.0, 0.0), [0.0, 1.0, 0.0]);
+/// assert_eq!(r * r.transpose(), Mat3::identity());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[repr(transparent)]
+pub struct Mat3<T>(pub [[T; 3]; 3]);
+
+impl<T: Real> Mat3<T> {
+    #[inline(always)]
+    #[must_use]
+    pub fn identity() -> Self {
+        identity3()
+    }
+
+    #[inline(always)]
+    #[must_use]
+    pub fn transpose(&self) -> Self {
+        transpose(self)
+    }
+}
+
+impl<T> core::ops::Deref for Mat3<T> {
+    type Target = [[T; 3]; 3];
+    #[inline(always)]
+    fn deref(&self) -> &[[T; 3]; 3] {
+        &self.0
+    }
+}
+
+impl<T> core::ops::DerefMut for Mat3<T> {
+    #[inline(always)]
+    fn deref_mut(&mut self) -> &mut [[T; 3]; 3] {
+        &mut self.0
+    }
+}
+
+impl<T> From<[[T; 3]; 3]> for Mat3<T> {
+    #[inline(always)]
+    fn from(a: [[T; 3]; 3]) -> Self {
+        Mat3(a)
+    }
+}
+
+impl<T> From<Mat3<T>> for [[T; 3]; 3] {
+    #[inline(always)]
+    fn from(m: Mat3<T>) -> Self {
+        m.0
+    }
+}
+
+impl<T> core::borrow::Borrow<[[T; 3]; 3]> for Mat3<T> {
+    #[inline(always)]
+    fn borrow(&self) -> &[[T; 3]; 3] {
+        &self.0
+    }
+}
+
+impl<T: PartialEq> PartialEq<[[T; 3]; 3]> for Mat3<T> {
+    #[inline(always)]
+    fn eq(&self, o: &[[T; 3]; 3]) -> bool {
+        self.0 == *o
+    }
+}
+
+impl<T: Real> core::ops::Mul for Mat3<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        mat_mul(&self, &o)
+    }
+}
+
+impl<T: Real> core::ops::Mul<Vec3<T>> for Mat3<T> {
+    type Output = Vec3<T>;
+    #[inline(always)]
+    fn mul(self, v: Vec3<T>) -> Vec3<T> {
+        mat_vec(&self, &v)
+    }
+}
+
+impl<T: Real> core::ops::Mul<T> for Mat3<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, s: T) -> Self {
+        mat_scale(&self, s)
+    }
+}
+
+impl<T: Real> core::ops::Add for Mat3<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        mat_add(&self, &o)
+    }
+}
+
+impl<T: Real> core::ops::Sub for Mat3<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        mat_add(&self, &mat_scale(&o, -T::one()))
+    }
+}
 
 #[inline(always)]
 pub fn dot<T: Real>(a: &[T; 3], b: &[T; 3]) -> T {
@@ -223,7 +331,7 @@ pub fn normalize<T: Real>(v: &[T; 3]) -> Result<Vec3<T>, RotError> {
 /// ```
 pub fn skew<T: Real>(v: &[T; 3]) -> Mat3<T> {
     let z = T::zero();
-    [[z, -v[2], v[1]], [v[2], z, -v[0]], [-v[1], v[0], z]]
+    Mat3([[z, -v[2], v[1]], [v[2], z, -v[0]], [-v[1], v[0], z]])
 }
 
 /// Projector onto the plane normal to `v`: Sub_v = I − v·vᵀ/(vᵀ·v) (seed 001). Error for a zero vector.
@@ -247,54 +355,54 @@ pub fn sub_projector<T: Real>(v: &[T; 3]) -> Result<Mat3<T>, RotError> {
 #[must_use]
 pub fn identity3<T: Real>() -> Mat3<T> {
     let (o, z) = (T::one(), T::zero());
-    [[o, z, z], [z, o, z], [z, z, o]]
+    Mat3([[o, z, z], [z, o, z], [z, z, o]])
 }
 
 #[inline(always)]
-pub fn mat_vec<T: Real>(m: &Mat3<T>, v: &[T; 3]) -> Vec3<T> {
+pub fn mat_vec<T: Real>(m: &[[T; 3]; 3], v: &[T; 3]) -> Vec3<T> {
     Vec3([dot(&m[0], v), dot(&m[1], v), dot(&m[2], v)])
 }
 
-pub fn mat_mul<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Mat3<T> {
+pub fn mat_mul<T: Real>(a: &[[T; 3]; 3], b: &[[T; 3]; 3]) -> Mat3<T> {
     let mut c = [[T::zero(); 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
             c[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
         }
     }
-    c
+    Mat3(c)
 }
 
-pub fn transpose<T: Real>(a: &Mat3<T>) -> Mat3<T> {
-    [[a[0][0], a[1][0], a[2][0]], [a[0][1], a[1][1], a[2][1]], [a[0][2], a[1][2], a[2][2]]]
+pub fn transpose<T: Real>(a: &[[T; 3]; 3]) -> Mat3<T> {
+    Mat3([[a[0][0], a[1][0], a[2][0]], [a[0][1], a[1][1], a[2][1]], [a[0][2], a[1][2], a[2][2]]])
 }
 
-pub fn det<T: Real>(a: &Mat3<T>) -> T {
+pub fn det<T: Real>(a: &[[T; 3]; 3]) -> T {
     dot(&a[0], &cross(&a[1], &a[2]))
 }
 
-pub fn mat_add<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Mat3<T> {
+pub fn mat_add<T: Real>(a: &[[T; 3]; 3], b: &[[T; 3]; 3]) -> Mat3<T> {
     let mut c = *a;
     for i in 0..3 {
         for j in 0..3 {
             c[i][j] = c[i][j] + b[i][j];
         }
     }
-    c
+    Mat3(c)
 }
 
-pub fn mat_scale<T: Real>(a: &Mat3<T>, s: T) -> Mat3<T> {
+pub fn mat_scale<T: Real>(a: &[[T; 3]; 3], s: T) -> Mat3<T> {
     let mut c = *a;
     for row in c.iter_mut() {
         for e in row.iter_mut() {
             *e = *e * s;
         }
     }
-    c
+    Mat3(c)
 }
 
 /// Largest absolute entry of A − B (a max-norm distance between matrices).
-pub fn mat_max_abs_diff<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> T {
+pub fn mat_max_abs_diff<T: Real>(a: &[[T; 3]; 3], b: &[[T; 3]; 3]) -> T {
     let mut m = T::zero();
     for i in 0..3 {
         for j in 0..3 {
