@@ -1,4 +1,5 @@
-//! Small 3-vector and 3×3 matrix helpers on plain arrays (row-major matrices: `m[row][col]`).
+//! The one small-vector vocabulary: [`Vec3`] and [`Mat3`] (row-major, `m[row][col]`), newtypes over plain arrays
+//! with the arithmetic as operators; the free functions take the arrays, so either form can be passed.
 //!
 //! Seed 001, "Some Vector Identities We Will Need": the skew form S_v (v × w = S_v·w) and the projector
 //! Sub_v = I − v·vᵀ/(vᵀ·v) onto the plane normal to v, with S_v² = −(vᵀv)·Sub_v.
