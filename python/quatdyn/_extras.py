@@ -17,7 +17,7 @@ def needs(extra: str | None, what: str) -> Iterator[None]:
         yield
     except ModuleNotFoundError as e:
         top = (e.name or "").split(".")[0]
-        if not top or top in ("quatdyn",):
+        if not top or top == "quatdyn":
             raise
         how = f"pip install 'quatdyn[{extra}]'" if extra else f"pip install {top}"
         raise MissingExtraError(f"{what} needs {top}: {how}", extra=extra or top, module=top) from None

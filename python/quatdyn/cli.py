@@ -83,7 +83,8 @@ def _reentry(args: argparse.Namespace) -> int:
         formats = tuple(scenario.info()["formats"])
     else:
         formats = ("parquet", "csv") if args.format == "all" else (args.format,)
-    stems = [rt.file_stem(case or str(scenario.info(case)["name"])) for case in cases]
+    infos = [scenario.info(case) for case in cases]
+    stems = [rt.file_stem(case or str(info["name"])) for case, info in zip(cases, infos)]
     refuse_existing([out / f"{s}{ext}" for s in stems
                      for ext in [f".{f}" for f in formats] + [".scenario.toml", ".summary.json"]]
                     + ([out / "report.html"] if args.report else []), args.force)
@@ -91,8 +92,7 @@ def _reentry(args: argparse.Namespace) -> int:
     results = []
     with Progress(TextColumn("[bold]{task.description:<8}"), BarColumn(), TextColumn("{task.fields[alt]:>9}"),
                   TimeElapsedColumn(), console=console, transient=False) as bar:
-        for case in cases:
-            info = scenario.info(case)
+        for case, info in zip(cases, infos):
             h0, h1 = float(info["entry_altitude"]), float(info["stop_altitude"])
             label = case or str(info["name"])
             task = bar.add_task(label, total=h0 - h1, alt="")

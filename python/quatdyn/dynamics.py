@@ -309,10 +309,6 @@ def _events(events: Sequence[Callable[..., float]]) -> list[tuple[Callable[..., 
     return out
 
 
-#: scipy's floor for rtol (100 ε): below it the error control asks for digits f64 does not have
-RTOL_MIN = 100 * np.finfo(np.float64).eps
-
-
 #: the largest kinematics-accuracy comparison (steps)
 ACCURACY_MAX_STEPS = 10_000_000
 
