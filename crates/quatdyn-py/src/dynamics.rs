@@ -438,6 +438,10 @@ where
     S: OdeSystem<N> + Send,
     G: FnOnce(&mut S) -> Option<PyErr>,
 {
+    // the system names its quaternion slot; that quaternion must start unit
+    if let Some(k) = sys.quaternion_slot() {
+        unit_slot(&y0, k)?;
+    }
     let ev_error: Mutex<Option<PyErr>> = Mutex::new(None);
     let guard = |sys: &mut S, evs: &mut [Event<'_, N>]| {
         std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| solve(sys, t_span, y0, opts, evs)))
@@ -538,10 +542,10 @@ fn torque_model(
 
 /// One kernel per attitude system, all with the same arguments: the inertia, the state, the span, the options and
 /// the torque (constant in body or reference axes, or a Python callable), events. `$build(body, torque, options)`
-/// makes the system; `$check(&y0)` validates the state. Returns (t, y, events, terminated_by, (n_rhs, n_steps,
+/// makes the system; `run` checks its quaternion slot. Returns (t, y, events, terminated_by, (n_rhs, n_steps,
 /// n_rejected)).
 macro_rules! attitude_kernel {
-    ($(#[$doc:meta])* $name:ident, $n:literal, $check:expr, $build:expr) => {
+    ($(#[$doc:meta])* $name:ident, $n:literal, $build:expr) => {
         $(#[$doc])*
         #[pyfunction]
         #[pyo3(signature = (inertia, y0, t_span, options, *, torque_b=None, torque_ref=None, torque_fn=None,
@@ -563,8 +567,6 @@ macro_rules! attitude_kernel {
             let cb = torque_fn.is_some();
             let torque = torque_model(torque_b, torque_ref, torque_fn)?;
             let y: [f64; $n] = arr(y0, "y0")?;
-            let check: fn(&[f64; $n]) -> PyResult<()> = $check;
-            check(&y)?;
             let build = $build;
             let sys = build(body, torque, options);
             run(py, sys, t_span, y, opts, events, cb, |s| s.torque.take_error())
@@ -576,7 +578,6 @@ attitude_kernel!(
     /// Euler's equations with q̇ = ½ q ⊗ (s, ω_b) (state [q_nb scalar-first, ω_b]), s the options' gain.
     propagate_attitude,
     7,
-    |y| unit_slot(y, 0),
     |body, torque, o: &PyOptions| AttitudeOde { body, torque, stabilization: o.stabilization }
 );
 
@@ -584,7 +585,6 @@ attitude_kernel!(
     /// Euler's equations with the direction-cosine matrix Ȧ = A·S_ω (state [A row-major (9), ω_b]).
     propagate_dcm,
     12,
-    |_| Ok(()),
     |body, torque, _: &PyOptions| DcmOde { body, torque }
 );
 
@@ -592,7 +592,6 @@ attitude_kernel!(
     /// Euler's equations with 3-2-1 Euler-angle rates (state [yaw, pitch, roll, ω_b]).
     propagate_euler_angles,
     6,
-    |_| Ok(()),
     |body, torque, _: &PyOptions| EulerAngleOde { body, torque }
 );
 
@@ -619,7 +618,6 @@ pub fn propagate_sixdof<'py>(
     let body = RigidBody::new(mat3(inertia, "inertia")?).map_err(dyn_err)?;
     let opts = options.for_span(t_span)?;
     let y: [f64; 13] = arr(y0, "y0")?;
-    unit_slot(&y, 6)?;
     let loads = PyLoads {
         mu,
         gravity_i: v3(gravity_i, "gravity_i")?,
