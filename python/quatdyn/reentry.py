@@ -115,11 +115,32 @@ class Scenario:
         return f"Scenario({len(self.text)} characters)"
 
 
+def _line_of(key: str, text: str) -> int | None:
+    """The 1-based line where dotted ``key`` is set (``name =`` under its ``[table]``, or the table's header);
+    for a key inside an inline table or a missing key, the line of the nearest enclosing key that is there."""
+    lines = text.splitlines()
+    while key:
+        table, _, name = key.rpartition(".")
+        current = ""
+        for i, line in enumerate(lines, 1):
+            if m := re.match(r"\s*\[+\s*([\w.-]+)\s*\]+", line):
+                current = m.group(1)
+                if current == key:
+                    return i
+            elif current == table and re.match(rf"\s*{re.escape(name)}\s*=", line):
+                return i
+        key = table
+    return None
+
+
 def _with_key(e: ScenarioError, text: str) -> ScenarioError:
     """``e`` with its dotted key found from the line the TOML parser names: the nearest ``[table]`` header above
-    and the ``name =`` on that line."""
+    and the ``name =`` on that line; or, for an error found after parsing that names its key, the key's line."""
     if e.line is None:
-        return e
+        line = _line_of(e.key, text) if e.key else None
+        if line is None:
+            return e
+        return ScenarioError(f"{e} (line {line})", key=e.key, line=line)
     lines = text.splitlines()
     if not 1 <= e.line <= len(lines):
         return e

@@ -41,7 +41,11 @@ def test_no_bare_value_or_runtime_error_is_raised_in_the_package() -> None:
     ('[entry]\nspeed = 7\n', "entry.speed", 2, 9),
     ('title = "t"\n[attitude]\nspin_rate = "2 m"\n', "attitude.spin_rate", 3, 13),
     ('[entry]\nsped = "7 m/s"\n', "entry.sped", 2, 1),
-    ('[vehicle]\npreset = "wrhead"\n', "vehicle.preset", None, None),
+    # found after parsing: the key's own line, or its table's header when the key is missing
+    ('[vehicle]\npreset = "wrhead"\n', "vehicle.preset", 2, None),
+    ('[vehicle]\nmodel = "rigid"\n\n[stop]\ntime = "1 s"\n', "vehicle.mass", 1, None),
+    ('[aerodynamics]\nmodel = "coefficients"\nC_D = { mach = [0.5, 0.4], values = [1.0, 2.0] }\n',
+     "aerodynamics.C_D.mach", 3, None),
 ])
 def test_scenario_error_names_key_line_and_column(text: str, key: str, line: int | None,
                                                    column: int | None) -> None:

@@ -93,10 +93,12 @@ impl PyScenario {
     #[pyo3(signature = (case=None))]
     fn info<'py>(&self, py: Python<'py>, case: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
         let s = &self.inner;
-        let spec = caught("the scenario", || s.vehicle_spec(case))?;
+        let name = caught("the scenario", || s.vehicle_name(case))?;
         let d = PyDict::new(py);
-        d.set_item("name", spec.name)?;
-        d.set_item("entry_altitude", s.entry.altitude.0)?;
+        d.set_item("name", name)?;
+        d.set_item("entry_altitude", s.start_altitude())?;
+        d.set_item("stop_time", s.stop.time.0)?;
+        d.set_item("rigid", case.is_none() && caught("the scenario", || s.is_rigid())?)?;
         d.set_item("stop_altitude", s.stop.altitude.0)?;
         d.set_item("formats", s.output.formats.clone())?;
         Ok(d)
@@ -109,21 +111,24 @@ impl PyScenario {
         let v = &c.vehicle;
         let m = &v.mass;
         let pa = m.principal_axes();
-        let g = v.spec.shape;
         let d = PyDict::new(py);
-        d.set_item("name", &v.spec.name)?;
+        d.set_item("name", &v.name)?;
         d.set_item("mass", m.mass())?;
         d.set_item("cg_b", m.cg_b().to_vec())?;
         d.set_item("inertia_cg_b", m.inertia_cg_b().iter().map(|r| r.to_vec()).collect::<Vec<_>>())?;
         d.set_item("principal_moments", pa.moments.to_vec())?;
         d.set_item("q_bp", pa.q_bp.to_array().to_vec())?;
         d.set_item("principal_axis_tilt", principal_axis_tilt(m))?;
-        d.set_item("half_angle", g.half_angle)?;
-        d.set_item("base_radius", g.base_radius)?;
-        d.set_item("nose_radius", g.nose_radius)?;
-        d.set_item("length", g.length())?;
-        d.set_item("reference_area", g.reference_area())?;
-        d.set_item("reference_length", g.reference_length())?;
+        // a rigid vehicle has no geometry: NaN, as the Python dataclass documents
+        let g = v.geometry();
+        let geo = |f: fn(&quatdyn_sim::aero::SphereCone) -> f64| g.map_or(f64::NAN, f);
+        d.set_item("half_angle", geo(|g| g.half_angle))?;
+        d.set_item("base_radius", geo(|g| g.base_radius))?;
+        d.set_item("nose_radius", geo(|g| g.nose_radius))?;
+        d.set_item("length", geo(|g| g.length()))?;
+        let (s_ref, l_ref) = c.reference();
+        d.set_item("reference_area", s_ref)?;
+        d.set_item("reference_length", l_ref)?;
         let parts = PyList::empty(py);
         for (name, p) in &v.parts {
             parts.append((name, p.mass(), p.cg_b().to_vec()))?;

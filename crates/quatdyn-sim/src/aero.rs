@@ -20,6 +20,7 @@ use quatdyn_dyn::oracle::gauss_legendre;
 use quatdyn_rot::vector::{cross, norm, scale, sub, Vec3};
 
 use crate::atmosphere::GAMMA_AIR;
+use crate::coefficients::{CoefficientAero, Reference};
 use crate::error::{bad, SimError};
 
 /// The outer mold line: a cone of half-angle θ_c with a spherical nose of radius r_n (0 = sharp) tangent to it,
@@ -174,6 +175,11 @@ pub enum Aerodynamics {
         drag_coefficient: f64,
         reference_area: f64,
     },
+    /// Tabulated or constant coefficients about the CG (see [`crate::coefficients`]).
+    Coefficients {
+        coefficients: CoefficientAero,
+        reference: Reference,
+    },
 }
 
 impl Aerodynamics {
@@ -193,6 +199,10 @@ impl Aerodynamics {
                 cp_max: 1.0,
             },
             Aerodynamics::Newtonian(n) => n.loads(v_b, omega_b, cg_b, q, v / a),
+            Aerodynamics::Coefficients { coefficients, reference } => {
+                let (force_b, moment_b) = coefficients.loads(reference, v_b, omega_b, rho, a);
+                AeroLoads { force_b, moment_b, cp_max: f64::NAN }
+            }
         }
     }
 }

@@ -1,12 +1,11 @@
-//! One 6-DOF atmospheric entry: vehicle, aerodynamics, atmosphere and Earth plugged into quatdyn-dyn's 6-DOF
-//! equations and integrators, with terminal events at impact, a time limit or a Mach floor.
+//! One 6-DOF flight through the atmosphere: vehicle, aerodynamics, atmosphere, wind and Earth plugged into
+//! quatdyn-dyn's 6-DOF equations and integrators, with terminal events at impact, a time limit or a Mach floor.
+//! A run starts either from entry conditions relative to the air ([`Start::Entry`], the re-entry study's) or
+//! from a state relative to the Earth in local NED ([`Start::Initial`], any vehicle's).
 //!
-//! Frames. Round Earth: the inertial frame i is ECEF frozen at t = 0 (the launch-epoch frame of quatdyn-frames);
-//! at time t, ECEF = R_z(−ω_E t)·i. Flat Earth: i is east-north-up with its origin on the ground below the entry
-//! point, altitude = z_i. The air moves with the Earth: v_air = v_i − ω_E ẑ × r_i. The state is quatdyn-dyn's
-//! [r_i, v_i, q_ib, ω_b] for the CG; body axes as in [`crate::aero`] (x_b forward, origin at the nose tip).
-//! Local frames: NED at the sub-vehicle point (geodetic), the velocity frame w (x_w along v_air, z_w toward the
-//! local down in the vertical plane, y_w = z_w × x_w).
+//! Frames: see [`crate::environment`]. The state is quatdyn-dyn's [r_i, v_i, q_ib, ω_b] for the CG; body axes
+//! as in [`crate::aero`] (x_b forward) for a sphere-cone, the user's for a rigid vehicle. The velocity frame w:
+//! x_w along v_air, z_w toward the local down in the vertical plane, y_w = z_w × x_w.
 
 use core::f64::consts::PI;
 
@@ -14,14 +13,12 @@ use quatdyn_dyn::attitude::RigidBody;
 use quatdyn_dyn::error::DynError;
 use quatdyn_dyn::ode::{solve, Event, Method, Options};
 use quatdyn_dyn::sixdof::{LoadModel, Loads, RigidState, SixDofOde};
-use quatdyn_frames::earth::{ecef_to_geodetic, geodetic_to_ecef, q_ecef_ned};
-use quatdyn_frames::eci::OMEGA_EARTH_WGS84;
-use quatdyn_frames::gravity::ZonalGravity;
 use quatdyn_rot::vector::{cross, dot, norm, normalize, scale, sub, Vec3};
 use quatdyn_rot::UnitQuaternion;
 
 use crate::aero::{total_angle_of_attack, AeroLoads, Aerodynamics};
 use crate::atmosphere::{AirState, Atmosphere};
+pub use crate::environment::{Earth, Wind};
 use crate::error::{bad, SimError};
 use crate::vehicle::Vehicle;
 
@@ -33,84 +30,6 @@ pub const MAX_SAMPLES: usize = 20_000_000;
 
 /// Standard gravity for load factors (m/s², CGPM 1901).
 pub const G0: f64 = 9.806_65;
-
-/// The Earth model.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Earth {
-    /// WGS-84 ellipsoid; `gravity` None = no gravity; `rotation_rate` 0 = non-rotating (rad/s).
-    Ellipsoid { gravity: Option<ZonalGravity>, rotation_rate: f64 },
-    /// Flat, non-rotating, uniform gravity g (m/s², 0 allowed).
-    Flat { g: f64 },
-}
-
-impl Default for Earth {
-    fn default() -> Self {
-        Earth::Ellipsoid { gravity: Some(ZonalGravity::j2()), rotation_rate: OMEGA_EARTH_WGS84 }
-    }
-}
-
-impl Earth {
-    fn omega(&self) -> f64 {
-        match self {
-            Earth::Ellipsoid { rotation_rate, .. } => *rotation_rate,
-            Earth::Flat { .. } => 0.0,
-        }
-    }
-
-    /// ECEF position at time t of the inertial position r_i (flat: r_i itself).
-    fn fixed_from_inertial(&self, t: f64, r_i: &[f64; 3]) -> Vec3<f64> {
-        let th = self.omega() * t;
-        if th == 0.0 {
-            return quatdyn_rot::Vec3(*r_i);
-        }
-        let (s, c) = th.sin_cos();
-        quatdyn_rot::Vec3([c * r_i[0] + s * r_i[1], -s * r_i[0] + c * r_i[1], r_i[2]])
-    }
-
-    fn inertial_from_fixed(&self, t: f64, v_e: &[f64; 3]) -> Vec3<f64> {
-        let th = self.omega() * t;
-        if th == 0.0 {
-            return quatdyn_rot::Vec3(*v_e);
-        }
-        let (s, c) = th.sin_cos();
-        quatdyn_rot::Vec3([c * v_e[0] - s * v_e[1], s * v_e[0] + c * v_e[1], v_e[2]])
-    }
-
-    /// Geodetic (lat, lon, h) of the inertial position at t. Flat: (0, 0, z) — see [`Geo`] for the ground point.
-    fn geodetic(&self, t: f64, r_i: &[f64; 3]) -> Result<Vec3<f64>, SimError> {
-        match self {
-            Earth::Ellipsoid { .. } => Ok(ecef_to_geodetic(&self.fixed_from_inertial(t, r_i))?),
-            Earth::Flat { .. } => Ok(quatdyn_rot::Vec3([0.0, 0.0, r_i[2]])),
-        }
-    }
-
-    fn gravity_i(&self, t: f64, r_i: &[f64; 3]) -> Result<Vec3<f64>, SimError> {
-        match self {
-            Earth::Ellipsoid { gravity: None, .. } => Ok(quatdyn_rot::Vec3([0.0; 3])),
-            Earth::Ellipsoid { gravity: Some(g), .. } => {
-                let a_e = g.acceleration(&self.fixed_from_inertial(t, r_i))?;
-                Ok(self.inertial_from_fixed(t, &a_e))
-            }
-            Earth::Flat { g } => Ok(quatdyn_rot::Vec3([0.0, 0.0, -g])),
-        }
-    }
-
-    /// Air-relative velocity in i.
-    fn v_air(&self, r_i: &[f64; 3], v_i: &[f64; 3]) -> Vec3<f64> {
-        let w = self.omega();
-        quatdyn_rot::Vec3([v_i[0] + w * r_i[1], v_i[1] - w * r_i[0], v_i[2]])
-    }
-
-    /// Local NED → i at the sub-vehicle point (flat: ENU axes of i give NED = (y, x, −z)).
-    fn q_i_ned(&self, t: f64, lat: f64, lon: f64) -> UnitQuaternion<f64> {
-        match self {
-            Earth::Ellipsoid { .. } => UnitQuaternion::about_axis(2, self.omega() * t) * q_ecef_ned(lat, lon),
-            Earth::Flat { .. } => {
-                UnitQuaternion::from_matrix_unchecked(&[[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
-            }
-        }
-    }
-}
 
 /// Entry conditions relative to the rotating Earth (angles in rad, SI).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -138,6 +57,42 @@ pub struct InitialAttitude {
     pub rotation_error_b: Vec3<f64>,
     /// Body rates relative to inertial space (rad/s): p (spin, about x_b), q, r.
     pub omega_b: Vec3<f64>,
+}
+
+/// A start relative to the Earth (the NESC check cases' form): position, velocity relative to the Earth in
+/// local NED, body attitude relative to local NED as 3-2-1 yaw, pitch, roll, and body rates (rad, m, m/s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InitialState {
+    pub latitude: f64,
+    pub longitude: f64,
+    pub altitude: f64,
+    pub velocity_ned: Vec3<f64>,
+    pub yaw: f64,
+    pub pitch: f64,
+    pub roll: f64,
+    /// Body rates p, q, r (rad/s), relative to the inertial frame, or to the Earth when `rates_relative_to_earth`.
+    pub body_rates: Vec3<f64>,
+    pub rates_relative_to_earth: bool,
+}
+
+/// How a run starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    /// The re-entry study's `[entry]` + `[attitude]`.
+    Entry { entry: EntryState, attitude: InitialAttitude },
+    /// `[initial]`.
+    Initial(InitialState),
+}
+
+impl Start {
+    /// Altitude, latitude and longitude at t = 0.
+    #[must_use]
+    pub fn position(&self) -> (f64, f64, f64) {
+        match self {
+            Start::Entry { entry: e, .. } => (e.altitude, e.latitude, e.longitude),
+            Start::Initial(s) => (s.altitude, s.latitude, s.longitude),
+        }
+    }
 }
 
 /// The fastest entry a scenario may start with (m/s) and the largest initial body rate (rad/s): 100 km/s and
@@ -184,8 +139,8 @@ pub struct EntryCase {
     pub aero: Aerodynamics,
     pub atmosphere: Atmosphere,
     pub earth: Earth,
-    pub entry: EntryState,
-    pub attitude: InitialAttitude,
+    pub wind: Wind,
+    pub start: Start,
     pub stop: Stop,
     pub integrator: Integrator,
     /// Output interval (s); None = every integrator step.
@@ -203,19 +158,27 @@ pub struct Flight {
     pub aero: AeroLoads,
     pub gravity_i: Vec3<f64>,
     pub q_ib: UnitQuaternion<f64>,
+    /// The wind at the vehicle, local NED (m/s).
+    pub wind_ned: Vec3<f64>,
 }
 
 impl EntryCase {
-    /// Geodetic position, the air there and the air-relative velocity in i at (t, state).
-    fn air_relative(&self, t: f64, s: &RigidState) -> Result<(Vec3<f64>, AirState, Vec3<f64>), SimError> {
+    /// Geodetic position, the air there, the air-relative velocity in i and the wind (NED) at (t, state).
+    fn air_relative(&self, t: f64, s: &RigidState) -> Result<(Vec3<f64>, AirState, Vec3<f64>, Vec3<f64>), SimError> {
         let geodetic = self.earth.geodetic(t, &s.r_i)?;
         let air = self.atmosphere.at(geodetic[2])?;
-        Ok((geodetic, air, self.earth.v_air(&s.r_i, &s.v_i)))
+        let v_e = self.earth.v_earth_relative(&s.r_i, &s.v_i);
+        if self.wind.is_calm() {
+            return Ok((geodetic, air, v_e, Vec3::zero()));
+        }
+        let wind_ned = self.wind.ned_at(geodetic[2]);
+        let wind_i = self.earth.q_i_ned(t, geodetic[0], geodetic[1]).rotate_vector(wind_ned);
+        Ok((geodetic, air, v_e - wind_i, wind_ned))
     }
 
     /// The quantities at (t, state).
     pub fn flight(&self, t: f64, s: &RigidState) -> Result<Flight, SimError> {
-        let (geodetic, air, v_air_i) = self.air_relative(t, s)?;
+        let (geodetic, air, v_air_i, wind_ned) = self.air_relative(t, s)?;
         let q_ib = s.attitude();
         let v_air_b = q_ib.transform_frame(v_air_i);
         let cg = self.vehicle.mass.cg_b();
@@ -230,6 +193,7 @@ impl EntryCase {
             aero,
             gravity_i,
             q_ib,
+            wind_ned,
         })
     }
 
@@ -237,53 +201,15 @@ impl EntryCase {
     /// integrator settings and the output grid. Messages name the scenario keys (docs/reentry.md).
     pub fn validate(&self) -> Result<(), SimError> {
         self.atmosphere.validate()?;
-        let e = &self.entry;
-        for (n, v) in [
-            ("entry.altitude", e.altitude),
-            ("entry.speed", e.speed),
-            ("entry.flight_path_angle", e.flight_path_angle),
-            ("entry.heading", e.heading),
-            ("entry.latitude", e.latitude),
-            ("entry.longitude", e.longitude),
-        ] {
-            if !v.is_finite() {
-                return Err(bad(format!("{n} must be finite")));
+        self.wind.validate()?;
+        if let Earth::Sphere { radius, .. } = self.earth {
+            if !(radius.is_finite() && radius > 0.0) {
+                return Err(bad("earth.radius must be positive"));
             }
         }
-        if e.speed <= 0.0 {
-            return Err(bad("entry.speed must be positive"));
-        }
-        // meteors, the fastest natural entries, arrive below 72 km/s
-        if e.speed > MAX_ENTRY_SPEED {
-            return Err(bad(format!("entry.speed = {} m/s is beyond {MAX_ENTRY_SPEED} m/s", e.speed)));
-        }
-        let a = &self.attitude;
-        for (n, v) in [
-            ("attitude.total_angle_of_attack", a.alpha_total),
-            ("attitude.plane", a.alpha_plane),
-            ("attitude.roll", a.roll),
-            ("attitude.spin_rate", a.omega_b[0]),
-            ("attitude.pitch_rate", a.omega_b[1]),
-            ("attitude.yaw_rate", a.omega_b[2]),
-        ] {
-            if !v.is_finite() {
-                return Err(bad(format!("{n} must be finite")));
-            }
-        }
-        // spin-stabilized entry vehicles turn a few rev/s; 100 rev/s would need ~10⁵ steps per minute of flight
-        if let Some(w) = a.omega_b.iter().find(|w| w.abs() > MAX_BODY_RATE) {
-            return Err(bad(format!(
-                "attitude: a body rate of {:.4} rev/s is beyond {:.0} rev/s",
-                w / core::f64::consts::TAU,
-                MAX_BODY_RATE / core::f64::consts::TAU
-            )));
-        }
-        if e.latitude.abs() > PI / 2.0 {
-            return Err(bad("entry.latitude must be within ±90 deg"));
-        }
-        // beyond ±90° the angle would describe a flight backwards along `heading`
-        if e.flight_path_angle.abs() > PI / 2.0 {
-            return Err(bad("entry.flight_path_angle must be within ±90 deg (negative: descending)"));
+        match &self.start {
+            Start::Entry { entry, attitude } => Self::validate_entry(entry, attitude)?,
+            Start::Initial(s) => Self::validate_initial(s)?,
         }
         let st = &self.stop;
         if let Some(m) = st.mach {
@@ -291,18 +217,27 @@ impl EntryCase {
                 return Err(bad("stop.mach must be positive"));
             }
             // the run stops once Mach ≤ stop.mach: at or above the entry Mach it would stop before it starts
-            let entry_mach = e.speed / self.atmosphere.at(e.altitude)?.speed_of_sound;
-            if m >= entry_mach {
-                return Err(bad(format!(
-                    "stop.mach = {m} is not below the entry Mach number {entry_mach:.2}: the run would end at once"
-                )));
+            if let Start::Entry { entry: e, .. } = &self.start {
+                let entry_mach = e.speed / self.atmosphere.at(e.altitude)?.speed_of_sound;
+                if m >= entry_mach {
+                    return Err(bad(format!(
+                        "stop.mach = {m} is not below the entry Mach number {entry_mach:.2}: the run would end at once"
+                    )));
+                }
             }
         }
         if !(st.time.is_finite() && st.time > 0.0) {
             return Err(bad("stop.time must be positive"));
         }
-        if st.altitude >= e.altitude {
-            return Err(bad("stop.altitude must be below entry.altitude"));
+        match &self.start {
+            Start::Entry { entry: e, .. } if st.altitude >= e.altitude => {
+                return Err(bad("stop.altitude must be below entry.altitude"));
+            }
+            // a start on the ground (stop.altitude = initial.altitude) flies until it comes back down to it
+            Start::Initial(s) if st.altitude > s.altitude => {
+                return Err(bad("stop.altitude must not be above initial.altitude"));
+            }
+            _ => {}
         }
         let i = &self.integrator;
         if !i.method.is_adaptive() && i.dt.is_none() {
@@ -348,25 +283,99 @@ impl EntryCase {
         Ok(())
     }
 
+    fn validate_entry(e: &EntryState, a: &InitialAttitude) -> Result<(), SimError> {
+        for (n, v) in [
+            ("entry.altitude", e.altitude),
+            ("entry.speed", e.speed),
+            ("entry.flight_path_angle", e.flight_path_angle),
+            ("entry.heading", e.heading),
+            ("entry.latitude", e.latitude),
+            ("entry.longitude", e.longitude),
+        ] {
+            if !v.is_finite() {
+                return Err(bad(format!("{n} must be finite")));
+            }
+        }
+        if e.speed <= 0.0 {
+            return Err(bad("entry.speed must be positive"));
+        }
+        // meteors, the fastest natural entries, arrive below 72 km/s
+        if e.speed > MAX_ENTRY_SPEED {
+            return Err(bad(format!("entry.speed = {} m/s is beyond {MAX_ENTRY_SPEED} m/s", e.speed)));
+        }
+        for (n, v) in [
+            ("attitude.total_angle_of_attack", a.alpha_total),
+            ("attitude.plane", a.alpha_plane),
+            ("attitude.roll", a.roll),
+            ("attitude.spin_rate", a.omega_b[0]),
+            ("attitude.pitch_rate", a.omega_b[1]),
+            ("attitude.yaw_rate", a.omega_b[2]),
+        ] {
+            if !v.is_finite() {
+                return Err(bad(format!("{n} must be finite")));
+            }
+        }
+        check_rates("attitude", &a.omega_b)?;
+        if e.latitude.abs() > PI / 2.0 {
+            return Err(bad("entry.latitude must be within ±90 deg"));
+        }
+        // beyond ±90° the angle would describe a flight backwards along `heading`
+        if e.flight_path_angle.abs() > PI / 2.0 {
+            return Err(bad("entry.flight_path_angle must be within ±90 deg (negative: descending)"));
+        }
+        Ok(())
+    }
+
+    fn validate_initial(s: &InitialState) -> Result<(), SimError> {
+        let v = &s.velocity_ned;
+        let w = &s.body_rates;
+        for (n, x) in [
+            ("initial.latitude", s.latitude),
+            ("initial.longitude", s.longitude),
+            ("initial.altitude", s.altitude),
+            ("initial.velocity_ned[0]", v[0]),
+            ("initial.velocity_ned[1]", v[1]),
+            ("initial.velocity_ned[2]", v[2]),
+            ("initial.yaw", s.yaw),
+            ("initial.pitch", s.pitch),
+            ("initial.roll", s.roll),
+            ("initial.body_rates[0]", w[0]),
+            ("initial.body_rates[1]", w[1]),
+            ("initial.body_rates[2]", w[2]),
+        ] {
+            if !x.is_finite() {
+                return Err(bad(format!("{n} must be finite")));
+            }
+        }
+        if s.latitude.abs() > PI / 2.0 {
+            return Err(bad("initial.latitude must be within ±90 deg"));
+        }
+        let speed = norm(v);
+        if speed > MAX_ENTRY_SPEED {
+            return Err(bad(format!("initial.velocity_ned: {speed} m/s is beyond {MAX_ENTRY_SPEED} m/s")));
+        }
+        check_rates("initial.body_rates", w)
+    }
+
     /// Initial 6-DOF state [r_i, v_i, q_ib, ω_b] (after [`validate`](Self::validate)).
     pub fn initial_state(&self) -> Result<[f64; 13], SimError> {
         self.validate()?;
-        let e = &self.entry;
+        match &self.start {
+            Start::Entry { entry, attitude } => self.entry_state(entry, attitude),
+            Start::Initial(s) => self.state_from_initial(s),
+        }
+    }
+
+    fn entry_state(&self, e: &EntryState, a: &InitialAttitude) -> Result<[f64; 13], SimError> {
         let (sg, cg) = e.flight_path_angle.sin_cos();
         let (sh, ch) = e.heading.sin_cos();
         let v_ned = [e.speed * cg * ch, e.speed * cg * sh, -e.speed * sg];
-        let (r_i, q_i_ned) = match self.earth {
-            Earth::Ellipsoid { .. } => (
-                geodetic_to_ecef(e.latitude, e.longitude, e.altitude)?,
-                self.earth.q_i_ned(0.0, e.latitude, e.longitude),
-            ),
-            Earth::Flat { .. } => (Vec3([0.0, 0.0, e.altitude]), self.earth.q_i_ned(0.0, 0.0, 0.0)),
-        };
+        let r_i = self.earth.position(e.latitude, e.longitude, e.altitude)?;
+        let q_i_ned = self.earth.q_i_ned(0.0, e.latitude, e.longitude);
         let v_air_i = q_i_ned.rotate_vector(v_ned);
         let w = self.earth.omega();
         let v_i = [v_air_i[0] - w * r_i[1], v_air_i[1] + w * r_i[0], v_air_i[2]];
         let q_iw = velocity_frame(&v_air_i, &q_i_ned.rotate_vector([0.0, 0.0, 1.0]))?;
-        let a = &self.attitude;
         // q_wb = R_x(φ_α)·R_y(α_t)·R_x(roll): R_y(α) turns the nose up (toward −z_w) by α
         let q_wb = UnitQuaternion::about_axis(0, a.alpha_plane)
             * UnitQuaternion::about_axis(1, a.alpha_total)
@@ -375,6 +384,25 @@ impl EntryCase {
             .map_err(|_| bad("attitude.rotation_error must be finite"))?;
         let q_ib = (q_iw * q_wb * q_err).quaternion();
         Ok(RigidState { r_i, v_i: quatdyn_rot::Vec3(v_i), q_ib, omega_b: a.omega_b }.to_array())
+    }
+
+    /// r_i = r_ecef(φ, λ, h) at t = 0; v_i = C_i,ned·v_ned + ω_E ẑ × r_i; q_ib = q_i,ned ⊗ q_ned,b with
+    /// q_ned,b = R_z(ψ)·R_y(θ)·R_x(φ) (3-2-1); Earth-relative rates get ω_E added: ω_b = ω_b,e + C_bi·ω_E ẑ.
+    fn state_from_initial(&self, s: &InitialState) -> Result<[f64; 13], SimError> {
+        let r_i = self.earth.position(s.latitude, s.longitude, s.altitude)?;
+        let q_i_ned = self.earth.q_i_ned(0.0, s.latitude, s.longitude);
+        let v_e_i = q_i_ned.rotate_vector(s.velocity_ned);
+        let w = self.earth.omega();
+        let v_i = Vec3([v_e_i[0] - w * r_i[1], v_e_i[1] + w * r_i[0], v_e_i[2]]);
+        let q_ned_b = UnitQuaternion::about_axis(2, s.yaw)
+            * UnitQuaternion::about_axis(1, s.pitch)
+            * UnitQuaternion::about_axis(0, s.roll);
+        let q_ib = q_i_ned * q_ned_b;
+        let mut omega_b = s.body_rates;
+        if s.rates_relative_to_earth {
+            omega_b += q_ib.transform_frame([0.0, 0.0, w]);
+        }
+        Ok(RigidState { r_i, v_i, q_ib: q_ib.quaternion(), omega_b }.to_array())
     }
 
     fn altitude(&self, t: f64, y: &[f64; 13]) -> Result<f64, DynError> {
@@ -411,7 +439,7 @@ impl EntryCase {
             ..Options::default()
         };
         let stop_alt = self.stop.altitude;
-        let h0 = self.entry.altitude;
+        let h0 = self.start.position().0;
         let span = (h0 - stop_alt).max(1.0);
         let mut next_report = 0.0;
         let mut calls = 0usize;
@@ -438,7 +466,7 @@ impl EntryCase {
         if let Some(m) = self.stop.mach {
             events.push(Event::new(
                 move |t, y| {
-                    let (_, air, v_air_i) = self.air_relative(t, &RigidState::from_array(y))?;
+                    let (_, air, v_air_i, _) = self.air_relative(t, &RigidState::from_array(y))?;
                     Ok(norm(&v_air_i) / air.speed_of_sound - m)
                 },
                 -1,
@@ -474,6 +502,19 @@ impl EntryCase {
             n_rejected: sol.n_rejected,
             n_rhs: sol.n_rhs,
         })
+    }
+}
+
+/// Refuses body rates beyond [`MAX_BODY_RATE`]; spin-stabilized entry vehicles turn a few rev/s, and 100 rev/s
+/// would need ~10⁵ steps per minute of flight.
+fn check_rates(key: &str, omega_b: &[f64; 3]) -> Result<(), SimError> {
+    match omega_b.iter().find(|w| w.abs() > MAX_BODY_RATE) {
+        Some(w) => Err(bad(format!(
+            "{key}: a body rate of {:.4} rev/s is beyond {:.0} rev/s",
+            w / core::f64::consts::TAU,
+            MAX_BODY_RATE / core::f64::consts::TAU
+        ))),
+        None => Ok(()),
     }
 }
 
@@ -563,8 +604,9 @@ impl EntryCase {
         let cg = self.vehicle.mass.cg_b();
         let cma_unit = match &self.aero {
             Aerodynamics::Newtonian(n) => n.slopes(&cg, 20.0).1 / n.cp_max_at(20.0),
-            Aerodynamics::ConstantDrag { .. } => f64::NAN,
+            Aerodynamics::ConstantDrag { .. } | Aerodynamics::Coefficients { .. } => f64::NAN,
         };
+        let (_, lat0, lon0) = self.start.position();
         let pa = self.vehicle.mass.principal_axes().moments;
         let i_t = 0.5 * (pa[1] + pa[2]);
         let mut rows = Vec::with_capacity(ts.len());
@@ -576,16 +618,27 @@ impl EntryCase {
             let (alpha, plane) = total_angle_of_attack(&f.v_air_b);
             let (lat, lon, h) = (f.geodetic[0], f.geodetic[1], f.geodetic[2]);
             let (lat_o, lon_o) = match self.earth {
-                Earth::Flat { .. } => (self.entry.latitude, self.entry.longitude),
+                Earth::Flat { .. } => (lat0, lon0),
                 _ => (lat, lon),
             };
             let q_i_ned = self.earth.q_i_ned(*t, lat, lon);
             let v_ned = q_i_ned.transform_frame(f.v_air_i);
             let gamma = (-v_ned[2]).atan2(v_ned[0].hypot(v_ned[1]));
             let heading = v_ned[1].atan2(v_ned[0]);
+            let v_e_ned = q_i_ned.transform_frame(self.earth.v_earth_relative(&s.r_i, &s.v_i));
             let q_ned_b = q_i_ned.inverse() * f.q_ib;
             let ypr = q_ned_b.to_yaw_pitch_roll().angles;
             let fb = f.aero.force_b;
+            let mb = f.aero.moment_b;
+            let (_, alpha_b, beta_b) = crate::coefficients::air_data(&f.v_air_b);
+            let pitch_frequency = match &self.aero {
+                Aerodynamics::Coefficients { coefficients: c, reference: r } => {
+                    (-c.c_m_alpha.at(v / f.air.speed_of_sound, alpha_b) * q_dyn * r.area * r.chord / i_t)
+                        .max(0.0)
+                        .sqrt()
+                }
+                _ => (-cma_unit * f.aero.cp_max * q_dyn * s_ref * d_ref / i_t).max(0.0).sqrt(),
+            } / core::f64::consts::TAU;
             let qs = if q_dyn > 0.0 { q_dyn * s_ref } else { f64::NAN };
             let qi = s.q_ib;
             let qn = (qi.w * qi.w + qi.x * qi.x + qi.y * qi.y + qi.z * qi.z).sqrt();
@@ -629,8 +682,24 @@ impl EntryCase {
                 z_ecef: f.r_fixed[2],
                 qnorm_error: qn - 1.0,
                 energy_specific: 0.5 * dot(&s.v_i, &s.v_i) + G0 * h,
-                pitch_frequency: (-cma_unit * f.aero.cp_max * q_dyn * s_ref * d_ref / i_t).max(0.0).sqrt()
-                    / core::f64::consts::TAU,
+                pitch_frequency,
+                v_north: v_e_ned[0],
+                v_east: v_e_ned[1],
+                v_down: v_e_ned[2],
+                wind_north: f.wind_ned[0],
+                wind_east: f.wind_ned[1],
+                wind_down: f.wind_ned[2],
+                alpha: alpha_b.to_degrees(),
+                beta: beta_b.to_degrees(),
+                force_x: fb[0],
+                force_y: fb[1],
+                force_z: fb[2],
+                moment_x: mb[0],
+                moment_y: mb[1],
+                moment_z: mb[2],
+                speed_of_sound: f.air.speed_of_sound,
+                pressure: f.air.pressure,
+                temperature: f.air.temperature,
             });
         }
         Ok(rows)
@@ -642,6 +711,7 @@ impl EntryCase {
         match &self.aero {
             Aerodynamics::Newtonian(n) => (n.geometry.reference_area(), n.geometry.reference_length()),
             Aerodynamics::ConstantDrag { reference_area, .. } => (*reference_area, (4.0 * reference_area / PI).sqrt()),
+            Aerodynamics::Coefficients { reference, .. } => (reference.area, reference.chord),
         }
     }
 }

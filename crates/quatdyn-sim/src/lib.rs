@@ -2,7 +2,10 @@
 //!
 //! - [`atmosphere`]: U.S. Standard Atmosphere 1976 to 1000 km, exponential atmosphere;
 //! - [`aero`]: modified-Newtonian sphere-cone aerodynamics with shadowing, rotation (pitch damping) and base;
-//! - [`vehicle`]: vehicles from geometry (tapered heat shield, base, radar-fuze window, components), presets;
+//! - [`coefficients`]: any rigid vehicle's aerodynamics from constant or tabulated coefficients;
+//! - [`vehicle`]: vehicles from geometry (tapered heat shield, base, radar-fuze window, components), presets,
+//!   or a rigid body given by its mass properties;
+//! - [`environment`]: the Earth models (WGS-84, sphere, flat) and the wind;
 //! - [`entry`]: the 6-DOF entry run on quatdyn-dyn's integrators, with impact/time/Mach stops and output table;
 //! - [`summary`]: the study's figures of merit (peak deceleration, α envelope, pitch frequency, trim);
 //! - [`scenario`]: TOML scenarios with explicit units;
@@ -23,7 +26,9 @@
 
 pub mod aero;
 pub mod atmosphere;
+pub mod coefficients;
 pub mod entry;
+pub mod environment;
 pub mod error;
 pub mod montecarlo;
 pub mod scenario;

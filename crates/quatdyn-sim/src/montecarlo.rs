@@ -15,7 +15,7 @@
 //! let gamma = p.iter().find(|p| p.key == "entry.flight_path_angle").unwrap();
 //! assert!((gamma.value - (-25f64).to_radians()).abs() < 1e-15 && gamma.unit == "rad");
 //! let s = t.with_values(&[("entry.flight_path_angle".into(), -0.5)]).unwrap();
-//! assert_eq!(s.entry.flight_path_angle.0, -0.5);
+//! assert_eq!(s.entry.unwrap().flight_path_angle.0, -0.5);
 //! ```
 
 use core::f64::consts::TAU;
@@ -162,7 +162,8 @@ impl ImpactFrame {
         // ENU: downrange (sin az, cos az, 0), right of track (cos az, −sin az, 0)
         let (d_enu, x_enu) = ([s_az, c_az, 0.0], [c_az, -s_az, 0.0]);
         let (d, x) = match case.earth {
-            Earth::Ellipsoid { .. } => {
+            // on the sphere the latitude is geocentric, which is what the ENU formula then takes
+            Earth::Ellipsoid { .. } | Earth::Sphere { .. } => {
                 let q = q_ecef_enu(last.latitude.to_radians(), last.longitude.to_radians());
                 (q.rotate_vector(d_enu), q.rotate_vector(x_enu))
             }

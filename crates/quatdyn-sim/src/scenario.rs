@@ -11,13 +11,23 @@ use quatdyn_frames::gravity::ZonalGravity;
 
 use crate::aero::{Aerodynamics, CpMax, NewtonianAero, PitchDamping};
 use crate::atmosphere::Atmosphere;
-use crate::entry::{Earth, EntryCase, EntryState, InitialAttitude, Integrator, Stop};
+use crate::coefficients::{Coefficient, CoefficientAero, Reference};
+use crate::entry::{Earth, EntryCase, EntryState, InitialAttitude, InitialState, Integrator, Start, Stop, Wind};
 use crate::error::SimError;
 use crate::units::*;
-use crate::vehicle::{preset, Component, Layer, Shape, VehicleSpec, Window};
+use crate::vehicle::{preset, Component, Layer, Shape, Vehicle, VehicleSpec, Window};
+use quatdyn_dyn::mass::MassProperties;
 
 fn sc(msg: impl Into<String>) -> SimError {
     SimError::Scenario(msg.into())
+}
+
+/// A model's parameter error as a scenario error: its message already names the scenario key.
+fn rekey(e: SimError) -> SimError {
+    match e {
+        SimError::BadParameter(m) => sc(m),
+        other => other,
+    }
 }
 
 #[derive(Clone, Debug, Default, Deserialize, Serialize)]
@@ -27,10 +37,14 @@ pub struct Scenario {
     pub title: Option<String>,
     #[serde(default)]
     pub vehicle: VehicleSection,
-    #[serde(default)]
-    pub entry: EntrySection,
-    #[serde(default)]
-    pub attitude: AttitudeSection,
+    /// The re-entry study's start, relative to the air (default when there is no `[initial]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub entry: Option<EntrySection>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attitude: Option<AttitudeSection>,
+    /// Any vehicle's start, relative to the Earth in local NED; replaces `[entry]` and `[attitude]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initial: Option<InitialSection>,
     #[serde(default)]
     pub atmosphere: AtmosphereSection,
     #[serde(default)]
@@ -51,10 +65,14 @@ pub struct Scenario {
     pub dispersion: Option<toml::Table>,
 }
 
-/// A preset (`empty`, `window`, `warhead`) and/or explicit geometry; explicit sections replace the preset's.
+/// A sphere-cone (the default `model`): a preset (`empty`, `window`, `warhead`) and/or explicit geometry, explicit
+/// sections replacing the preset's. Or `model = "rigid"`: mass properties and reference lengths, no geometry.
 #[derive(Clone, Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSection {
+    /// "sphere-cone" (default) or "rigid".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub preset: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -71,6 +89,80 @@ pub struct VehicleSection {
     pub component: Vec<ComponentSection>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cg_offset: Option<CgOffsetSection>,
+    /// Rigid vehicle: mass, CG in body axes, inertia about the CG, aerodynamic reference area and lengths.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<Mass>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cg: Option<[Length; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<InertiaSection>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_area: Option<Area>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_span: Option<Length>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_chord: Option<Length>,
+}
+
+/// Moments and products of inertia about the CG in body axes. Products as I_xy = ∫ x y dm: the tensor's
+/// off-diagonal entries are −I_xy, −I_yz, −I_xz (CONVENTIONS.md).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct InertiaSection {
+    pub xx: Inertia,
+    pub yy: Inertia,
+    pub zz: Inertia,
+    #[serde(default = "zero_inertia")]
+    pub xy: Inertia,
+    #[serde(default = "zero_inertia")]
+    pub yz: Inertia,
+    #[serde(default = "zero_inertia")]
+    pub xz: Inertia,
+}
+
+fn zero_inertia() -> Inertia {
+    Inertia(0.0)
+}
+
+impl InertiaSection {
+    /// The inertia tensor J (kg·m²).
+    #[must_use]
+    pub fn tensor(&self) -> [[f64; 3]; 3] {
+        let (xy, yz, xz) = (self.xy.0, self.yz.0, self.xz.0);
+        [[self.xx.0, -xy, -xz], [-xy, self.yy.0, -yz], [-xz, -yz, self.zz.0]]
+    }
+}
+
+/// `[initial]`: a start relative to the Earth (see [`InitialState`]).
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InitialSection {
+    pub latitude: Angle,
+    pub longitude: Angle,
+    pub altitude: Length,
+    pub velocity_ned: [Speed; 3],
+    pub yaw: Angle,
+    pub pitch: Angle,
+    pub roll: Angle,
+    pub body_rates: [AngularRate; 3],
+    /// "inertial" or "earth".
+    pub body_rates_relative_to: String,
+}
+
+impl Default for InitialSection {
+    fn default() -> Self {
+        Self {
+            latitude: Angle(0.0),
+            longitude: Angle(0.0),
+            altitude: Length(0.0),
+            velocity_ned: [Speed(0.0); 3],
+            yaw: Angle(0.0),
+            pitch: Angle(0.0),
+            roll: Angle(0.0),
+            body_rates: [AngularRate(0.0); 3],
+            body_rates_relative_to: "inertial".into(),
+        }
+    }
 }
 
 /// A lateral shift of the built vehicle's CG in the body y–z plane, inertia about the CG unchanged: the
@@ -223,6 +315,12 @@ pub struct AtmosphereSection {
     pub rho0: Density,
     pub scale_height: Length,
     pub temperature: Temperature,
+    /// A steady wind (air velocity relative to the Earth), local NED.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wind_ned: Option<[Speed; 3]>,
+    /// A wind varying with altitude, linear between the points and clamped outside them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wind_profile: Option<WindProfileSection>,
 }
 
 impl Default for AtmosphereSection {
@@ -233,24 +331,51 @@ impl Default for AtmosphereSection {
             rho0: Density(1.225),
             scale_height: Length(7200.0),
             temperature: Temperature(288.15),
+            wind_ned: None,
+            wind_profile: None,
         }
     }
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindProfileSection {
+    pub altitude: Vec<Length>,
+    pub north: Vec<Speed>,
+    pub east: Vec<Speed>,
+    pub down: Vec<Speed>,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct EarthSection {
-    /// "wgs84" or "flat".
+    /// "wgs84", "sphere" (with `radius`) or "flat".
     pub model: String,
     pub rotating: bool,
-    /// "j2", "j4", "point" or "none" (WGS-84); the flat Earth uses `g`.
+    /// "j2", "j4", "point" or "none" (round Earths); the flat Earth uses `g`.
     pub gravity: String,
     pub g: Acceleration,
+    /// The sphere's radius.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub radius: Option<Length>,
+    /// Overrides of the gravity model's μ and J2 (EGM96's by default).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mu: Option<GravitationalParameter>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub j2: Option<f64>,
 }
 
 impl Default for EarthSection {
     fn default() -> Self {
-        Self { model: "wgs84".into(), rotating: true, gravity: "j2".into(), g: Acceleration(9.806_65) }
+        Self {
+            model: "wgs84".into(),
+            rotating: true,
+            gravity: "j2".into(),
+            g: Acceleration(9.806_65),
+            radius: None,
+            mu: None,
+            j2: None,
+        }
     }
 }
 
@@ -262,10 +387,77 @@ pub enum NumberOr {
     Keyword(String),
 }
 
+/// A coefficient in a scenario: a number, or a table in Mach (and angle of attack).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum CoefficientValue {
+    Constant(f64),
+    Table(CoefficientTable),
+}
+
+// by hand rather than untagged, so a bad table says what is wrong in it instead of "did not match any variant"
+impl<'de> Deserialize<'de> for CoefficientValue {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        match toml::Value::deserialize(d)? {
+            toml::Value::Float(x) => Ok(CoefficientValue::Constant(x)),
+            toml::Value::Integer(i) => Ok(CoefficientValue::Constant(i as f64)),
+            v @ toml::Value::Table(_) => CoefficientTable::deserialize(v)
+                .map(CoefficientValue::Table)
+                .map_err(|e| D::Error::custom(format!("in the coefficient table: {}", e.to_string().trim_end()))),
+            other => Err(D::Error::custom(format!(
+                "expected a number or a table {{ mach = [...], values = [...] }} (optionally with alpha), got {}",
+                other.type_str()
+            ))),
+        }
+    }
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CoefficientTable {
+    pub mach: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha: Option<Vec<Angle>>,
+    pub values: TableValues,
+}
+
+/// One value per Mach number, or one row (per angle of attack) per Mach number.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum TableValues {
+    One(Vec<f64>),
+    Two(Vec<Vec<f64>>),
+}
+
+impl CoefficientValue {
+    fn to_coefficient(&self, key: &str) -> Result<Coefficient, SimError> {
+        let c = match self {
+            CoefficientValue::Constant(c) => Coefficient::Constant(*c),
+            CoefficientValue::Table(t) => match (&t.alpha, &t.values) {
+                (None, TableValues::One(v)) => Coefficient::Mach { mach: t.mach.clone(), values: v.clone() },
+                (Some(a), TableValues::Two(v)) => Coefficient::MachAlpha {
+                    mach: t.mach.clone(),
+                    alpha: a.iter().map(|a| a.0).collect(),
+                    values: v.clone(),
+                },
+                (None, TableValues::Two(_)) => {
+                    return Err(sc(format!("{key}: rows of values need an `alpha` axis")));
+                }
+                (Some(_), TableValues::One(_)) => {
+                    return Err(sc(format!("{key}: with an `alpha` axis, values are one row per Mach number")));
+                }
+            },
+        };
+        c.validate(key).map_err(rekey)?;
+        Ok(c)
+    }
+}
+
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AeroSection {
-    /// "newtonian" or "constant-drag".
+    /// "newtonian", "constant-drag", "coefficients" or "none".
     pub model: String,
     /// "stagnation" (at the flight Mach number) or a number (2 = Newton).
     pub cp_max: NumberOr,
@@ -276,6 +468,76 @@ pub struct AeroSection {
     /// For "constant-drag".
     #[serde(skip_serializing_if = "Option::is_none")]
     pub drag_coefficient: Option<f64>,
+    // `model = "coefficients"` (see [`crate::coefficients`]); absent ones are zero.
+    #[serde(rename = "C_D", default, skip_serializing_if = "Option::is_none")]
+    pub c_d: Option<CoefficientValue>,
+    #[serde(rename = "C_Y", default, skip_serializing_if = "Option::is_none")]
+    pub c_y: Option<CoefficientValue>,
+    #[serde(rename = "C_L", default, skip_serializing_if = "Option::is_none")]
+    pub c_lift: Option<CoefficientValue>,
+    #[serde(rename = "C_l", default, skip_serializing_if = "Option::is_none")]
+    pub c_roll: Option<CoefficientValue>,
+    #[serde(rename = "C_m", default, skip_serializing_if = "Option::is_none")]
+    pub c_m: Option<CoefficientValue>,
+    #[serde(rename = "C_n", default, skip_serializing_if = "Option::is_none")]
+    pub c_n: Option<CoefficientValue>,
+    #[serde(rename = "C_L_alpha", default, skip_serializing_if = "Option::is_none")]
+    pub c_lift_alpha: Option<CoefficientValue>,
+    #[serde(rename = "C_Y_beta", default, skip_serializing_if = "Option::is_none")]
+    pub c_y_beta: Option<CoefficientValue>,
+    #[serde(rename = "C_m_alpha", default, skip_serializing_if = "Option::is_none")]
+    pub c_m_alpha: Option<CoefficientValue>,
+    #[serde(rename = "C_n_beta", default, skip_serializing_if = "Option::is_none")]
+    pub c_n_beta: Option<CoefficientValue>,
+    #[serde(rename = "C_lp", default, skip_serializing_if = "Option::is_none")]
+    pub c_lp: Option<CoefficientValue>,
+    #[serde(rename = "C_mq", default, skip_serializing_if = "Option::is_none")]
+    pub c_mq: Option<CoefficientValue>,
+    #[serde(rename = "C_nr", default, skip_serializing_if = "Option::is_none")]
+    pub c_nr: Option<CoefficientValue>,
+}
+
+impl AeroSection {
+    fn any(&self) -> bool {
+        [
+            &self.c_d,
+            &self.c_y,
+            &self.c_lift,
+            &self.c_roll,
+            &self.c_m,
+            &self.c_n,
+            &self.c_lift_alpha,
+            &self.c_y_beta,
+            &self.c_m_alpha,
+            &self.c_n_beta,
+            &self.c_lp,
+            &self.c_mq,
+            &self.c_nr,
+        ]
+        .iter()
+        .any(|c| c.is_some())
+    }
+
+    fn to_aero(&self) -> Result<CoefficientAero, SimError> {
+        let c = |v: &Option<CoefficientValue>, k: &str| {
+            v.as_ref().map_or(Ok(Coefficient::Constant(0.0)), |v| v.to_coefficient(&format!("aerodynamics.{k}")))
+        };
+        Ok(CoefficientAero {
+            c_d: c(&self.c_d, "C_D")?,
+            c_y: c(&self.c_y, "C_Y")?,
+            c_lift: c(&self.c_lift, "C_L")?,
+            c_roll: c(&self.c_roll, "C_l")?,
+            c_m: c(&self.c_m, "C_m")?,
+            c_n: c(&self.c_n, "C_n")?,
+            c_lift_alpha: c(&self.c_lift_alpha, "C_L_alpha")?,
+            c_y_beta: c(&self.c_y_beta, "C_Y_beta")?,
+            c_m_alpha: c(&self.c_m_alpha, "C_m_alpha")?,
+            c_n_beta: c(&self.c_n_beta, "C_n_beta")?,
+            c_lp: c(&self.c_lp, "C_lp")?,
+            c_mq: c(&self.c_mq, "C_mq")?,
+            c_nr: c(&self.c_nr, "C_nr")?,
+        })
+    }
 }
 
 impl Default for AeroSection {
@@ -286,6 +548,19 @@ impl Default for AeroSection {
             pitch_damping: NumberOr::Keyword("newtonian".into()),
             roll_damping: 0.0,
             drag_coefficient: None,
+            c_d: None,
+            c_y: None,
+            c_lift: None,
+            c_roll: None,
+            c_m: None,
+            c_n: None,
+            c_lift_alpha: None,
+            c_y_beta: None,
+            c_m_alpha: None,
+            c_n_beta: None,
+            c_lp: None,
+            c_mq: None,
+            c_nr: None,
         }
     }
 }
@@ -459,46 +734,189 @@ impl Scenario {
         Ok(spec)
     }
 
+    /// Whether the vehicle is `model = "rigid"` (after checking the model name).
+    pub fn is_rigid(&self) -> Result<bool, SimError> {
+        match self.vehicle.model.as_deref() {
+            None | Some("sphere-cone") => Ok(false),
+            Some("rigid") => Ok(true),
+            Some(m) => Err(sc(format!("vehicle.model = \"{m}\" is not one of sphere-cone, rigid"))),
+        }
+    }
+
+    /// The vehicle's name (the preset `case` when given).
+    pub fn vehicle_name(&self, case: Option<&str>) -> Result<String, SimError> {
+        if case.is_none() && self.is_rigid()? {
+            return Ok(self.vehicle.name.clone().unwrap_or_else(|| "rigid".into()));
+        }
+        Ok(self.vehicle_spec(case)?.name)
+    }
+
+    /// The start altitude (m): `[initial]`'s or `[entry]`'s.
+    #[must_use]
+    pub fn start_altitude(&self) -> f64 {
+        match (&self.initial, &self.entry) {
+            (Some(i), _) => i.altitude.0,
+            (None, Some(e)) => e.altitude.0,
+            (None, None) => EntrySection::default().altitude.0,
+        }
+    }
+
+    /// The rigid vehicle of `model = "rigid"`, with its reference lengths when given.
+    fn rigid_vehicle(&self) -> Result<(Vehicle, Option<Reference>), SimError> {
+        let v = &self.vehicle;
+        let geometric = [
+            ("preset", v.preset.is_some()),
+            ("geometry", v.geometry.is_some()),
+            ("shell", v.shell.is_some()),
+            ("base", v.base.is_some()),
+            ("window", v.window.is_some()),
+            ("component", !v.component.is_empty()),
+            ("cg_offset", v.cg_offset.is_some()),
+        ];
+        if let Some((k, _)) = geometric.iter().find(|(_, given)| *given) {
+            return Err(sc(format!(
+                "vehicle.{k}: a rigid vehicle (model = \"rigid\") has no geometry; give mass, cg and inertia"
+            )));
+        }
+        let mass = v.mass.ok_or_else(|| sc("vehicle.mass is missing: model = \"rigid\" needs it"))?.0;
+        let inertia = v.inertia.ok_or_else(|| {
+            sc("vehicle.inertia is missing: model = \"rigid\" needs it (xx, yy, zz; products xy, yz, xz)")
+        })?;
+        if !(mass.is_finite() && mass > 0.0) {
+            return Err(sc(format!("vehicle.mass must be positive, got {mass} kg")));
+        }
+        let cg = v.cg.map_or([0.0; 3], |c| [c[0].0, c[1].0, c[2].0]);
+        let mp = MassProperties::new(mass, cg, inertia.tensor())
+            .map_err(|e| sc(format!("vehicle.inertia is not a valid inertia tensor: {e}")))?;
+        let name = v.name.clone().unwrap_or_else(|| "rigid".into());
+        let vehicle = Vehicle::rigid(&name, mp).map_err(|e| sc(format!("vehicle.inertia: {e}")))?;
+        let reference = match (v.reference_area, v.reference_span, v.reference_chord) {
+            (None, None, None) => None,
+            (Some(a), b, c) => {
+                // one length given stands for both (a body of revolution has b = c = d)
+                let (b, c) = match (b, c) {
+                    (Some(b), Some(c)) => (b.0, c.0),
+                    (Some(x), None) | (None, Some(x)) => (x.0, x.0),
+                    (None, None) => {
+                        let d = (4.0 * a.0 / core::f64::consts::PI).sqrt();
+                        (d, d)
+                    }
+                };
+                let r = Reference { area: a.0, span: b, chord: c };
+                r.validate().map_err(rekey)?;
+                Some(r)
+            }
+            (None, _, _) => return Err(sc("vehicle: reference_span and reference_chord need `reference_area`")),
+        };
+        Ok((vehicle, reference))
+    }
+
+    fn vehicle_keys_for_rigid_only(&self) -> Result<(), SimError> {
+        let v = &self.vehicle;
+        let rigid_only = [
+            ("mass", v.mass.is_some()),
+            ("cg", v.cg.is_some()),
+            ("inertia", v.inertia.is_some()),
+            ("reference_area", v.reference_area.is_some()),
+            ("reference_span", v.reference_span.is_some()),
+            ("reference_chord", v.reference_chord.is_some()),
+        ];
+        match rigid_only.iter().find(|(_, given)| *given) {
+            Some((k, _)) => Err(sc(format!(
+                "vehicle.{k} belongs to model = \"rigid\"; a sphere-cone's mass properties come from its geometry"
+            ))),
+            None => Ok(()),
+        }
+    }
+
     /// The runnable case (vehicle built, models chosen); `case` overrides the vehicle with a preset.
     pub fn to_case(&self, case: Option<&str>) -> Result<EntryCase, SimError> {
-        let spec = self.vehicle_spec(case)?;
-        let mut vehicle = spec.build().map_err(|e| sc(format!("vehicle '{}': {e}", spec.name)))?;
-        if let Some(o) = self.vehicle.cg_offset {
-            if !(o.y.0.is_finite() && o.z.0.is_finite()) {
-                return Err(sc("vehicle.cg_offset must be finite"));
-            }
-            vehicle.mass = vehicle.mass.translated([0.0, o.y.0, o.z.0]);
-        }
-        let a = &self.aerodynamics;
-        one_of("aerodynamics.model", &a.model, &["newtonian", "constant-drag"])?;
-        let aero = if a.model == "newtonian" {
-            let cp = match &a.cp_max {
-                NumberOr::Number(x) => CpMax::Fixed(*x),
-                NumberOr::Keyword(k) if k == "stagnation" => CpMax::Stagnation,
-                NumberOr::Keyword(k) => {
-                    return Err(sc(format!("aerodynamics.cp_max = \"{k}\": expected \"stagnation\" or a number")))
-                }
-            };
-            let pd = match &a.pitch_damping {
-                NumberOr::Number(x) => PitchDamping::Coefficient(*x),
-                NumberOr::Keyword(k) if k == "newtonian" => PitchDamping::Newtonian,
-                NumberOr::Keyword(k) => {
-                    return Err(sc(format!(
-                        "aerodynamics.pitch_damping = \"{k}\": expected \"newtonian\" or a number"
-                    )));
-                }
-            };
-            Aerodynamics::Newtonian(
-                NewtonianAero::new(spec.shape, cp, pd, a.roll_damping).map_err(|e| sc(format!("aerodynamics: {e}")))?,
-            )
+        let rigid = case.is_none() && self.is_rigid()?;
+        let (vehicle, spec, rigid_reference) = if rigid {
+            let (v, r) = self.rigid_vehicle()?;
+            (v, None, r)
         } else {
-            let cd = a
-                .drag_coefficient
-                .ok_or_else(|| sc("aerodynamics: model \"constant-drag\" needs `drag_coefficient`"))?;
-            if !(cd.is_finite() && cd > 0.0) {
-                return Err(sc("aerodynamics.drag_coefficient must be positive"));
+            if case.is_none() {
+                self.vehicle_keys_for_rigid_only()?;
             }
-            Aerodynamics::ConstantDrag { drag_coefficient: cd, reference_area: spec.shape.reference_area() }
+            let spec = self.vehicle_spec(case)?;
+            let mut vehicle = spec.build().map_err(|e| sc(format!("vehicle '{}': {e}", spec.name)))?;
+            if let Some(o) = self.vehicle.cg_offset {
+                if !(o.y.0.is_finite() && o.z.0.is_finite()) {
+                    return Err(sc("vehicle.cg_offset must be finite"));
+                }
+                vehicle.mass = vehicle.mass.translated([0.0, o.y.0, o.z.0]);
+            }
+            (vehicle, Some(spec), None)
+        };
+        // a sphere-cone's reference: base area and diameter for span and chord alike
+        let reference = match (&spec, rigid_reference) {
+            (Some(sp), _) => Some(Reference {
+                area: sp.shape.reference_area(),
+                span: sp.shape.reference_length(),
+                chord: sp.shape.reference_length(),
+            }),
+            (None, r) => r,
+        };
+        let a = &self.aerodynamics;
+        one_of("aerodynamics.model", &a.model, &["newtonian", "constant-drag", "coefficients", "none"])?;
+        if a.model != "coefficients" && a.any() {
+            return Err(sc(format!(
+                "aerodynamics: coefficients such as C_D belong to model = \"coefficients\", not \"{}\"",
+                a.model
+            )));
+        }
+        let need_reference = || {
+            reference.ok_or_else(|| {
+                sc(format!(
+                    "aerodynamics.model = \"{}\" needs the vehicle's reference_area (and reference_span, \
+                     reference_chord)",
+                    a.model
+                ))
+            })
+        };
+        let aero = match a.model.as_str() {
+            "newtonian" => {
+                let Some(spec) = &spec else {
+                    return Err(sc("aerodynamics.model = \"newtonian\" needs a sphere-cone; a rigid vehicle takes \
+                         \"coefficients\", \"constant-drag\" or \"none\" in [aerodynamics]"));
+                };
+                let cp = match &a.cp_max {
+                    NumberOr::Number(x) => CpMax::Fixed(*x),
+                    NumberOr::Keyword(k) if k == "stagnation" => CpMax::Stagnation,
+                    NumberOr::Keyword(k) => {
+                        return Err(sc(format!("aerodynamics.cp_max = \"{k}\": expected \"stagnation\" or a number")))
+                    }
+                };
+                let pd = match &a.pitch_damping {
+                    NumberOr::Number(x) => PitchDamping::Coefficient(*x),
+                    NumberOr::Keyword(k) if k == "newtonian" => PitchDamping::Newtonian,
+                    NumberOr::Keyword(k) => {
+                        return Err(sc(format!(
+                            "aerodynamics.pitch_damping = \"{k}\": expected \"newtonian\" or a number"
+                        )));
+                    }
+                };
+                Aerodynamics::Newtonian(
+                    NewtonianAero::new(spec.shape, cp, pd, a.roll_damping)
+                        .map_err(|e| sc(format!("aerodynamics: {e}")))?,
+                )
+            }
+            "constant-drag" => {
+                let cd = a
+                    .drag_coefficient
+                    .ok_or_else(|| sc("aerodynamics: model \"constant-drag\" needs `drag_coefficient`"))?;
+                if !(cd.is_finite() && cd > 0.0) {
+                    return Err(sc("aerodynamics.drag_coefficient must be positive"));
+                }
+                Aerodynamics::ConstantDrag { drag_coefficient: cd, reference_area: need_reference()?.area }
+            }
+            "coefficients" => Aerodynamics::Coefficients { coefficients: a.to_aero()?, reference: need_reference()? },
+            // no aerodynamics: an all-zero coefficient set, so every load and column stays defined
+            _ => Aerodynamics::Coefficients {
+                coefficients: CoefficientAero::default(),
+                reference: reference.unwrap_or(Reference { area: 1.0, span: 1.0, chord: 1.0 }),
+            },
         };
         let at = &self.atmosphere;
         one_of("atmosphere.model", &at.model, &["ussa76", "exponential"])?;
@@ -512,42 +930,129 @@ impl Scenario {
                 density_scale: at.density_scale,
             }
         };
+        let wind = match (&at.wind_ned, &at.wind_profile) {
+            (None, None) => Wind::Calm,
+            (Some(w), None) => Wind::Steady(quatdyn_rot::Vec3([w[0].0, w[1].0, w[2].0])),
+            (None, Some(p)) => {
+                let n = p.altitude.len();
+                if [p.north.len(), p.east.len(), p.down.len()] != [n; 3] {
+                    return Err(sc(format!(
+                        "atmosphere.wind_profile: {n} altitudes but {} north, {} east and {} down values",
+                        p.north.len(),
+                        p.east.len(),
+                        p.down.len()
+                    )));
+                }
+                Wind::Profile {
+                    altitude: p.altitude.iter().map(|h| h.0).collect(),
+                    ned: (0..n).map(|k| quatdyn_rot::Vec3([p.north[k].0, p.east[k].0, p.down[k].0])).collect(),
+                }
+            }
+            (Some(_), Some(_)) => {
+                return Err(sc("atmosphere: give either wind_ned or [atmosphere.wind_profile], not both"));
+            }
+        };
         let e = &self.earth;
-        one_of("earth.model", &e.model, &["wgs84", "flat"])?;
-        let earth = if e.model == "wgs84" {
-            one_of("earth.gravity", &e.gravity, &["j2", "j4", "point", "none"])?;
-            let gravity = match e.gravity.as_str() {
-                "j2" => Some(ZonalGravity::j2()),
-                "j4" => Some(ZonalGravity::j4()),
-                "point" => Some(ZonalGravity::point_mass()),
-                _ => None,
-            };
-            Earth::Ellipsoid { gravity, rotation_rate: if e.rotating { OMEGA_EARTH_WGS84 } else { 0.0 } }
-        } else {
+        one_of("earth.model", &e.model, &["wgs84", "sphere", "flat"])?;
+        if e.model != "sphere" && e.radius.is_some() {
+            return Err(sc(format!("earth.radius belongs to model = \"sphere\", not \"{}\"", e.model)));
+        }
+        let earth = if e.model == "flat" {
             if e.rotating {
                 return Err(sc("earth: the flat Earth does not rotate; set rotating = false"));
             }
             if !(e.g.0.is_finite() && e.g.0 >= 0.0) {
                 return Err(sc("earth.g must be >= 0"));
             }
+            if e.mu.is_some() || e.j2.is_some() {
+                return Err(sc("earth: mu and j2 belong to a round Earth; the flat Earth uses `g`"));
+            }
             Earth::Flat { g: e.g.0 }
+        } else {
+            one_of("earth.gravity", &e.gravity, &["j2", "j4", "point", "none"])?;
+            let radius = match (e.model.as_str(), e.radius) {
+                ("sphere", Some(r)) if r.0.is_finite() && r.0 > 0.0 => Some(r.0),
+                ("sphere", Some(r)) => return Err(sc(format!("earth.radius must be positive, got {} m", r.0))),
+                ("sphere", None) => return Err(sc("earth.radius is missing: model = \"sphere\" needs it")),
+                _ => None,
+            };
+            let mut gravity = match e.gravity.as_str() {
+                "j2" => Some(ZonalGravity::j2()),
+                "j4" => Some(ZonalGravity::j4()),
+                "point" => Some(ZonalGravity::point_mass()),
+                _ => None,
+            };
+            if let Some(g) = gravity.as_mut() {
+                if let Some(mu) = e.mu {
+                    if !(mu.0.is_finite() && mu.0 > 0.0) {
+                        return Err(sc("earth.mu must be positive"));
+                    }
+                    g.mu = mu.0;
+                }
+                if let Some(j2) = e.j2 {
+                    if !j2.is_finite() {
+                        return Err(sc("earth.j2 must be finite"));
+                    }
+                    g.j[0] = j2;
+                }
+                // the sphere's harmonics are referred to its own radius
+                if let Some(r) = radius {
+                    g.radius = r;
+                }
+            } else if e.mu.is_some() || e.j2.is_some() {
+                return Err(sc("earth: mu and j2 need a gravity model (gravity = \"none\")"));
+            }
+            let rotation_rate = if e.rotating { OMEGA_EARTH_WGS84 } else { 0.0 };
+            match radius {
+                Some(radius) => Earth::Sphere { radius, gravity, rotation_rate },
+                None => Earth::Ellipsoid { gravity, rotation_rate },
+            }
         };
-        let en = &self.entry;
-        let entry = EntryState {
-            altitude: en.altitude.0,
-            speed: en.speed.0,
-            flight_path_angle: en.flight_path_angle.0,
-            heading: en.heading.0,
-            latitude: en.latitude.0,
-            longitude: en.longitude.0,
-        };
-        let t = &self.attitude;
-        let attitude = InitialAttitude {
-            alpha_total: t.total_angle_of_attack.0,
-            alpha_plane: t.plane.0,
-            roll: t.roll.0,
-            rotation_error_b: quatdyn_rot::Vec3([t.rotation_error.x.0, t.rotation_error.y.0, t.rotation_error.z.0]),
-            omega_b: quatdyn_rot::Vec3([t.spin_rate.0, t.pitch_rate.0, t.yaw_rate.0]),
+        let start = match (&self.initial, &self.entry, &self.attitude) {
+            (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
+                return Err(sc("[initial] replaces [entry] and [attitude]: give one or the other"));
+            }
+            (Some(i), None, None) => {
+                one_of("initial.body_rates_relative_to", &i.body_rates_relative_to, &["inertial", "earth"])?;
+                let v = &i.velocity_ned;
+                let w = &i.body_rates;
+                Start::Initial(InitialState {
+                    latitude: i.latitude.0,
+                    longitude: i.longitude.0,
+                    altitude: i.altitude.0,
+                    velocity_ned: quatdyn_rot::Vec3([v[0].0, v[1].0, v[2].0]),
+                    yaw: i.yaw.0,
+                    pitch: i.pitch.0,
+                    roll: i.roll.0,
+                    body_rates: quatdyn_rot::Vec3([w[0].0, w[1].0, w[2].0]),
+                    rates_relative_to_earth: i.body_rates_relative_to == "earth",
+                })
+            }
+            (None, en, t) => {
+                let en = en.clone().unwrap_or_default();
+                let t = t.clone().unwrap_or_default();
+                Start::Entry {
+                    entry: EntryState {
+                        altitude: en.altitude.0,
+                        speed: en.speed.0,
+                        flight_path_angle: en.flight_path_angle.0,
+                        heading: en.heading.0,
+                        latitude: en.latitude.0,
+                        longitude: en.longitude.0,
+                    },
+                    attitude: InitialAttitude {
+                        alpha_total: t.total_angle_of_attack.0,
+                        alpha_plane: t.plane.0,
+                        roll: t.roll.0,
+                        rotation_error_b: quatdyn_rot::Vec3([
+                            t.rotation_error.x.0,
+                            t.rotation_error.y.0,
+                            t.rotation_error.z.0,
+                        ]),
+                        omega_b: quatdyn_rot::Vec3([t.spin_rate.0, t.pitch_rate.0, t.yaw_rate.0]),
+                    },
+                }
+            }
         };
         let st = &self.stop;
         let stop = Stop { altitude: st.altitude.0, time: st.time.0, mach: st.mach };
@@ -568,20 +1073,35 @@ impl Scenario {
             one_of("output.formats", f, &["parquet", "csv"])?;
         }
         let output_dt = if o.every_step { None } else { Some(o.interval.0) };
-        let case = EntryCase { vehicle, aero, atmosphere, earth, entry, attitude, stop, integrator, output_dt };
+        let case = EntryCase { vehicle, aero, atmosphere, earth, wind, start, stop, integrator, output_dt };
         case.validate().map_err(|e| match e {
             SimError::BadParameter(m) => sc(m),
             other => sc(other.to_string()),
         })?;
+        if let Aerodynamics::Coefficients { coefficients, .. } = &case.aero {
+            coefficients.validate().map_err(rekey)?;
+        }
         Ok(case)
     }
 
     /// This scenario with the vehicle expanded to its geometry (for `case`, when given) and every default
     /// written out, in SI units.
     pub fn to_toml(&self, case: Option<&str>) -> Result<String, SimError> {
-        let spec = self.vehicle_spec(case)?;
         let mut s = self.clone();
+        if s.initial.is_none() {
+            s.entry.get_or_insert_with(EntrySection::default);
+            s.attitude.get_or_insert_with(AttitudeSection::default);
+        }
+        if case.is_none() && self.is_rigid()? {
+            let v = &mut s.vehicle;
+            v.model = Some("rigid".into());
+            v.name.get_or_insert_with(|| "rigid".into());
+            v.cg.get_or_insert([Length(0.0); 3]);
+            return toml::to_string(&s).map_err(|e| sc(format!("cannot write the scenario: {e}")));
+        }
+        let spec = self.vehicle_spec(case)?;
         s.vehicle = VehicleSection {
+            model: None,
             preset: None,
             name: Some(spec.name.clone()),
             geometry: Some(GeometrySection {
@@ -640,6 +1160,7 @@ impl Scenario {
                 })
                 .collect(),
             cg_offset: Some(self.vehicle.cg_offset.unwrap_or_default()),
+            ..VehicleSection::default()
         };
         toml::to_string(&s).map_err(|e| sc(format!("cannot write the scenario: {e}")))
     }

@@ -146,17 +146,17 @@ impl Summary {
         let mach_q = if rows.is_empty() { 20.0 } else { rows[i_q].mach };
         let derivatives = match &case.aero {
             Aerodynamics::Newtonian(n) => Some(derivatives(n, &cg, m.mass(), mach_q)),
-            Aerodynamics::ConstantDrag { .. } => None,
+            Aerodynamics::ConstantDrag { .. } | Aerodynamics::Coefficients { .. } => None,
         };
         let at = |i: usize| rows.get(i).copied().unwrap_or(Row::NAN);
         Summary {
-            case: case.vehicle.spec.name.clone(),
+            case: case.vehicle.name.clone(),
             mass: m.mass(),
             cg_station: -cg[0],
             cg_offset: cg[1].hypot(cg[2]),
             principal_moments: m.principal_axes().moments,
             principal_axis_tilt: principal_axis_tilt(m),
-            length: case.vehicle.spec.shape.length(),
+            length: case.vehicle.geometry().map_or(f64::NAN, |g| g.length()),
             peak_axial_load_g: al,
             peak_axial_load_altitude: at(i_al).altitude,
             peak_axial_load_time: at(i_al).t,

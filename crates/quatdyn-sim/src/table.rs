@@ -86,4 +86,21 @@ run_table! {
     qnorm_error: "1", "|q| - 1 of the integrated quaternion";
     energy_specific: "J/kg", "V_i^2/2 + g0 h (approximate specific energy)";
     pitch_frequency: "Hz", "non-spinning pitch natural frequency sqrt(-C_m_alpha q S d / I_t) / 2 pi";
+    v_north: "m/s", "CG velocity relative to the Earth, local north";
+    v_east: "m/s", "CG velocity relative to the Earth, local east";
+    v_down: "m/s", "CG velocity relative to the Earth, local down";
+    wind_north: "m/s", "wind (air velocity relative to the Earth) at the CG, local north";
+    wind_east: "m/s", "wind at the CG, local east";
+    wind_down: "m/s", "wind at the CG, local down";
+    alpha: "deg", "angle of attack atan2(w, u) of the air-relative velocity in body axes";
+    beta: "deg", "sideslip asin(v / V) of the air-relative velocity in body axes";
+    force_x: "N", "aerodynamic force along x_b";
+    force_y: "N", "aerodynamic force along y_b";
+    force_z: "N", "aerodynamic force along z_b";
+    moment_x: "N*m", "aerodynamic moment about the CG, about x_b (rolling)";
+    moment_y: "N*m", "aerodynamic moment about the CG, about y_b (pitching)";
+    moment_z: "N*m", "aerodynamic moment about the CG, about z_b (yawing)";
+    speed_of_sound: "m/s", "speed of sound of the air at the CG";
+    pressure: "Pa", "static pressure of the air at the CG";
+    temperature: "K", "kinetic temperature of the air at the CG";
 }

@@ -21,6 +21,9 @@ pub enum Dim {
     Temperature,
     Inertia,
     Rate,
+    Area,
+    Force,
+    GravitationalParameter,
 }
 
 impl Dim {
@@ -38,6 +41,9 @@ impl Dim {
             Dim::Temperature => "a temperature",
             Dim::Inertia => "a moment of inertia",
             Dim::Rate => "a rate",
+            Dim::Area => "an area",
+            Dim::Force => "a force",
+            Dim::GravitationalParameter => "a gravitational parameter",
         }
     }
 
@@ -55,6 +61,9 @@ impl Dim {
             Dim::Temperature => "K",
             Dim::Inertia => "kg*m^2",
             Dim::Rate => "1/s",
+            Dim::Area => "m^2",
+            Dim::Force => "N",
+            Dim::GravitationalParameter => "m^3/s^2",
         }
     }
 }
@@ -63,6 +72,10 @@ const DEG: f64 = core::f64::consts::PI / 180.0;
 const TAU: f64 = core::f64::consts::TAU;
 /// International foot, nautical mile, statute mile, pound (NIST SP 811, Appendix B).
 const FT: f64 = 0.3048;
+/// Pound-force = 1 lb × standard gravity, and the slug = 1 lbf·s²/ft (NIST SP 811, Appendix B.8).
+const LB: f64 = 0.453_592_37;
+const LBF: f64 = LB * 9.806_65;
+const SLUG: f64 = LBF / FT;
 
 /// (symbol, dimension, factor to SI).
 const UNITS: &[(&str, Dim, f64)] = &[
@@ -92,20 +105,37 @@ const UNITS: &[(&str, Dim, f64)] = &[
     ("h", Dim::Time, 3600.0),
     ("kg", Dim::Mass, 1.0),
     ("g", Dim::Mass, 1e-3),
-    ("lb", Dim::Mass, 0.453_592_37),
+    ("lb", Dim::Mass, LB),
+    ("slug", Dim::Mass, SLUG),
     ("kg/m^3", Dim::Density, 1.0),
     ("kg/m3", Dim::Density, 1.0),
     ("g/cm^3", Dim::Density, 1e3),
     ("g/cm3", Dim::Density, 1e3),
-    ("lb/ft^3", Dim::Density, 0.453_592_37 / (FT * FT * FT)),
+    ("lb/ft^3", Dim::Density, LB / (FT * FT * FT)),
+    ("slug/ft^3", Dim::Density, SLUG / (FT * FT * FT)),
     ("m/s^2", Dim::Acceleration, 1.0),
     ("ft/s^2", Dim::Acceleration, FT),
     ("g0", Dim::Acceleration, 9.806_65),
     ("K", Dim::Temperature, 1.0),
+    // degrees Rankine, absolute: T/°R = 1.8·T/K
+    ("degR", Dim::Temperature, 1.0 / 1.8),
+    ("°R", Dim::Temperature, 1.0 / 1.8),
     ("kg*m^2", Dim::Inertia, 1.0),
     ("kg m^2", Dim::Inertia, 1.0),
+    ("slug*ft^2", Dim::Inertia, SLUG * FT * FT),
+    ("lb*ft^2", Dim::Inertia, LB * FT * FT),
     ("1/s", Dim::Rate, 1.0),
     ("Hz", Dim::Rate, 1.0),
+    ("m^2", Dim::Area, 1.0),
+    ("cm^2", Dim::Area, 1e-4),
+    ("ft^2", Dim::Area, FT * FT),
+    ("in^2", Dim::Area, 0.0254 * 0.0254),
+    ("N", Dim::Force, 1.0),
+    ("kN", Dim::Force, 1e3),
+    ("lbf", Dim::Force, LBF),
+    ("m^3/s^2", Dim::GravitationalParameter, 1.0),
+    ("km^3/s^2", Dim::GravitationalParameter, 1e9),
+    ("ft^3/s^2", Dim::GravitationalParameter, FT * FT * FT),
 ];
 
 fn units_of(dim: Dim) -> String {
@@ -152,7 +182,7 @@ pub fn dim_of_si(si: &str) -> Option<Dim> {
 
 impl Dim {
     /// Every dimension a scenario quantity can have.
-    pub const ALL: [Dim; 11] = [
+    pub const ALL: [Dim; 14] = [
         Dim::Length,
         Dim::Speed,
         Dim::Angle,
@@ -164,6 +194,9 @@ impl Dim {
         Dim::Temperature,
         Dim::Inertia,
         Dim::Rate,
+        Dim::Area,
+        Dim::Force,
+        Dim::GravitationalParameter,
     ];
 }
 
@@ -180,6 +213,9 @@ fn example(dim: Dim) -> &'static str {
         Dim::Temperature => "288.15 K",
         Dim::Inertia => "2.5 kg*m^2",
         Dim::Rate => "1 1/s",
+        Dim::Area => "0.2 m^2",
+        Dim::Force => "10 N",
+        Dim::GravitationalParameter => "3.986004418e14 m^3/s^2",
     }
 }
 
@@ -276,3 +312,6 @@ quantity!(Acceleration, Dim::Acceleration);
 quantity!(Temperature, Dim::Temperature);
 quantity!(Inertia, Dim::Inertia);
 quantity!(Rate, Dim::Rate);
+quantity!(Area, Dim::Area);
+quantity!(Force, Dim::Force);
+quantity!(GravitationalParameter, Dim::GravitationalParameter);

@@ -67,12 +67,32 @@ pub struct VehicleSpec {
     pub components: Vec<Component>,
 }
 
-/// A built vehicle: the spec, the total mass properties in body axes and each part's.
+/// A built vehicle: its name, the geometry it was built from (None for a rigid body given by its mass
+/// properties), the total mass properties in body axes and each part's.
 #[derive(Clone, Debug)]
 pub struct Vehicle {
-    pub spec: VehicleSpec,
+    pub name: String,
+    pub spec: Option<VehicleSpec>,
     pub mass: MassProperties,
     pub parts: Vec<(String, MassProperties)>,
+}
+
+impl Vehicle {
+    /// A rigid body known only by its mass properties (`model = "rigid"`): the inertia must be a physical
+    /// tensor (positive definite, principal moments obeying the triangle inequality), which
+    /// [`MassProperties::new`] checks.
+    pub fn rigid(name: &str, mass: MassProperties) -> Result<Self, SimError> {
+        if mass.principal_axes().moments[0] <= 0.0 {
+            return Err(bad("the inertia tensor is singular (a principal moment is zero)"));
+        }
+        Ok(Vehicle { name: name.to_string(), spec: None, mass, parts: vec![(name.to_string(), mass)] })
+    }
+
+    /// The sphere-cone geometry, if the vehicle was built from one.
+    #[must_use]
+    pub fn geometry(&self) -> Option<&SphereCone> {
+        self.spec.as_ref().map(|s| &s.shape)
+    }
 }
 
 /// Local primitive frame (symmetry axis +z) → body with +z_local = −x_b (apex forward), +x_local = +y_b.
@@ -207,7 +227,7 @@ impl VehicleSpec {
         }
         let all: Vec<MassProperties> = parts.iter().map(|(_, m)| *m).collect();
         let mass = MassProperties::sum(&all)?;
-        Ok(Vehicle { spec: self.clone(), mass, parts })
+        Ok(Vehicle { name: self.name.clone(), spec: Some(self.clone()), mass, parts })
     }
 }
 

@@ -37,7 +37,7 @@ fn every_dimensional_key_is_listed_in_si_and_replaced_exactly() {
         let s = t
             .with_values(&[("entry.flight_path_angle".into(), v), ("atmosphere.density_scale".into(), v.abs())])
             .unwrap();
-        assert_eq!(s.entry.flight_path_angle.0.to_bits(), v.to_bits());
+        assert_eq!(s.entry.unwrap().flight_path_angle.0.to_bits(), v.to_bits());
         assert_eq!(s.atmosphere.density_scale.to_bits(), v.abs().to_bits());
     }
     let s = t.with_values(&[("vehicle.component.warhead.mass".into(), 100.0)]).unwrap();
@@ -111,7 +111,7 @@ fn chunk_equals_its_runs_alone_and_failures_are_recorded() {
     let h = out[2].history.as_ref().unwrap();
     assert!(h.windows(2).all(|w| w[1].t - w[0].t >= 0.5 - 1e-9 || w[1] == *h.last().unwrap()));
     // the nominal's own impact is the footprint's origin; a steeper entry lands short (downrange < 0)
-    let same = run_values(&t, &spec, &[nominal.entry.flight_path_angle, 0.03], None);
+    let same = run_values(&t, &spec, &[entry_fpa(&nominal), 0.03], None);
     let i_down = FIGURES.iter().position(|f| f.0 == "downrange").unwrap();
     assert!(same.figures[i_down].abs() < 1e-6, "{}", same.figures[i_down]);
     assert!(out[2].figures[i_down] < -100.0, "{}", out[2].figures[i_down]);
@@ -126,4 +126,11 @@ fn decimation_keeps_first_last_and_spacing() {
     assert_eq!(t[0], 0.0);
     assert_eq!(*t.last().unwrap(), 1.0);
     assert_eq!(decimate(&rows, 1e-12).len(), rows.len());
+}
+
+fn entry_fpa(case: &quatdyn_sim::entry::EntryCase) -> f64 {
+    match case.start {
+        quatdyn_sim::entry::Start::Entry { entry, .. } => entry.flight_path_angle,
+        quatdyn_sim::entry::Start::Initial(_) => panic!("the study's nominal starts from [entry]"),
+    }
 }

@@ -48,7 +48,7 @@ fn allen_eggers_ballistic_entry() {
     let text = include_str!("data/allen_eggers.toml");
     let (case, rows, _) = run(text, None);
     let (rho0, h_s, sg) = (1.225, 7200.0, 25f64.to_radians().sin());
-    let beta = case.vehicle.mass.mass() / (0.05 * case.vehicle.spec.shape.reference_area());
+    let beta = case.vehicle.mass.mass() / (0.05 * case.vehicle.geometry().unwrap().reference_area());
     let k = rho0 * h_s / (2.0 * beta * sg);
     let v_e = 7000.0 * (k * (-120e3 / h_s).exp()).exp();
     let (ih, iv) = (col("altitude"), col("speed"));
@@ -250,7 +250,7 @@ fn the_three_cases_of_seed_001() {
     assert!(dh.static_margin > dw.static_margin + 0.1);
     let case_w = Scenario::from_toml("").unwrap().to_case(Some("window")).unwrap();
     let freq = |case: &quatdyn_sim::entry::EntryCase, d: &quatdyn_sim::summary::Derivatives| {
-        let g = case.vehicle.spec.shape;
+        let g = *case.vehicle.geometry().unwrap();
         (-d.c_m_alpha * g.reference_area() * g.reference_length() / case.vehicle.mass.principal_axes().moments[1])
             .sqrt()
     };
@@ -300,11 +300,11 @@ fn scenario_errors_name_the_key() {
 fn scenario_round_trip_and_units() {
     let sc = Scenario::from_toml("[entry]\naltitude = \"394000 ft\"\nspeed = \"22966 ft/s\"\nlatitude = \"0.5 rad\"")
         .unwrap();
-    assert!((sc.entry.altitude.0 - 120_091.2).abs() < 1e-6);
-    assert!((sc.entry.speed.0 - 7000.0).abs() < 0.05);
+    assert!((sc.entry.as_ref().unwrap().altitude.0 - 120_091.2).abs() < 1e-6);
+    assert!((sc.entry.as_ref().unwrap().speed.0 - 7000.0).abs() < 0.05);
     let out = sc.to_toml(Some("warhead")).unwrap();
     let back = Scenario::from_toml(&out).unwrap();
-    assert_eq!(back.entry.altitude, sc.entry.altitude);
+    assert_eq!(back.entry.as_ref().unwrap().altitude, sc.entry.as_ref().unwrap().altitude);
     let a = back.to_case(None).unwrap().vehicle.mass;
     let b = sc.to_case(Some("warhead")).unwrap().vehicle.mass;
     assert!((a.mass() - b.mass()).abs() < 1e-12 && (a.cg_b()[0] - b.cg_b()[0]).abs() < 1e-12);
