@@ -57,7 +57,6 @@ def _reentry(args: argparse.Namespace) -> int:
     with needs("study", "the quatdyn command line"):
         from rich.console import Console
         from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn
-        from rich.table import Table
 
     from . import reentry as rt
 
@@ -105,7 +104,18 @@ def _reentry(args: argparse.Namespace) -> int:
             wall = time.perf_counter() - t0
             bar.update(task, completed=h0 - h1, alt=f"{wall * 1e3:5.0f} ms")
             results.append(res)
-    table = Table(title="re-entry cone study (seed 001)", show_lines=False)
+    _finish(results, out, formats, args, console, "re-entry cone study (seed 001)")
+    return 0
+
+
+def _finish(results: list[Any], out: pathlib.Path, formats: tuple[str, ...], args: argparse.Namespace,
+            console: Any, title: str) -> None:
+    """The summary table, the result files and (with --report) the views of finished runs."""
+    from rich.table import Table
+
+    from . import reentry as rt
+
+    table = Table(title=title, show_lines=False)
     table.add_column("quantity")
     table.add_column("unit")
     for r in results:
@@ -119,6 +129,49 @@ def _reentry(args: argparse.Namespace) -> int:
             console.print(f"  wrote {p}")
     if args.report:
         _views(results, out, args, console)
+
+
+def _fly(args: argparse.Namespace) -> int:
+    import time
+
+    with needs("study", "the quatdyn command line"):
+        from rich.console import Console
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from . import flight
+    from . import reentry as rt
+    from ._files import refuse_existing, writable_dir
+
+    if args.report:
+        from .report import check_view_options
+
+        check_view_options(args.video, args.frames, args.exaggerate)
+    scenario = rt.Scenario.from_file(args.scenario)
+    if args.show_scenario:
+        print(scenario.resolved(), end="")
+        return 0
+    info = scenario.info()
+    stem = rt.file_stem(str(info["name"]))
+    out = writable_dir(args.out or pathlib.Path("out") / "flight" / stem)
+    if args.format is None:
+        formats = tuple(info["formats"])
+    else:
+        formats = ("parquet", "csv") if args.format == "all" else (args.format,)
+    refuse_existing([out / f"{stem}{ext}" for ext in [f".{f}" for f in formats] + [".scenario.toml", ".summary.json"]]
+                    + ([out / "report.html"] if args.report else []), args.force)
+    console = Console()
+    t_stop = float(info["stop_time"])
+    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[now]:>10}"),
+                  TimeElapsedColumn(), console=console, transient=False) as bar:
+        task = bar.add_task(str(info["name"]), total=t_stop, now="")
+
+        def progress(t: float, h: float) -> None:
+            bar.update(task, completed=t, now=f"t = {t:6.1f} s")
+
+        t0 = time.perf_counter()
+        res = flight.run(scenario, progress=progress)
+        bar.update(task, completed=t_stop, now=f"{(time.perf_counter() - t0) * 1e3:6.1f} ms")
+    _finish([res], out, formats, args, console, str(info.get("title") or "flight"))
     return 0
 
 
@@ -315,6 +368,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     _add_view_options(r)
     _add_force(r)
     r.set_defaults(run=_reentry)
+    f = sub.add_parser("fly", help="any vehicle's 6-DOF flight from a scenario (rigid or sphere-cone; "
+                       "docs/flight.md): summary, Parquet/CSV outputs, report")
+    f.add_argument("scenario", help="TOML scenario file (units explicit; see docs/flight.md)")
+    f.add_argument("--out", default=None, help="output directory (default: out/flight/<vehicle name>)")
+    f.add_argument("--format", choices=["all", "parquet", "csv"], default=None,
+                   help="time-series file format (default: the scenario's output.formats, parquet and csv)")
+    f.add_argument("--show-scenario", action="store_true",
+                   help="print the scenario with every default filled in and exit")
+    f.add_argument("--report", action="store_true",
+                   help="also write PNG plots, animations and one self-contained report.html into --out")
+    _add_view_options(f)
+    _add_force(f)
+    f.set_defaults(run=_fly)
     m = sub.add_parser("montecarlo", help="dispersion study of a scenario on Dask: runs table, footprint, statistics")
     m.add_argument("scenario", help="study TOML: a scenario with [montecarlo] and [dispersion.NAME] tables")
     m.add_argument("--runs", type=int, default=None, help="number of runs (default: montecarlo.runs)")

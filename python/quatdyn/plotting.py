@@ -338,3 +338,51 @@ def plot_reentry(results: Sequence[Any], out_dir: str | pathlib.Path, dashboards
             fig.suptitle(f"re-entry: {r.case} (ended by {r.stop_description})", fontsize=14)
             paths.append(_save(fig, out / f"{r.file_stem}_dashboard.png", dpi=80))
     return paths
+
+
+#: (column group, unit label, panel title) of the flight overview of a vehicle without geometry
+FLIGHT_PANELS: tuple[tuple[tuple[str, ...], str, str], ...] = (
+    (("altitude",), "m", "altitude"),
+    (("v_north", "v_east", "v_down"), "m/s", "velocity relative to the Earth (NED)"),
+    (("yaw", "pitch", "roll"), "deg", "attitude relative to local NED (3-2-1)"),
+    (("p", "q", "r"), "rad/s", "body rates relative to the inertial frame"),
+    (("mach",), "1", "Mach number"),
+    (("dynamic_pressure",), "Pa", "dynamic pressure"),
+    (("force_x", "force_y", "force_z"), "N", "aerodynamic force, body axes"),
+    (("moment_x", "moment_y", "moment_z"), "N m", "aerodynamic moment about the CG, body axes"),
+    (("alpha", "beta"), "deg", "angle of attack and sideslip"),
+)
+
+
+def plot_flight(results: Sequence[Any], out_dir: str | pathlib.Path) -> list[pathlib.Path]:
+    """One ``<case>_flight.png`` per result (:class:`quatdyn.reentry.EntryResult` of any vehicle): altitude,
+    NED velocity, Euler angles, body rates, Mach, dynamic pressure, aerodynamic loads, α and β against time,
+    and the ground track. Returns the paths."""
+    plt = _pyplot()
+    rs = list(results)
+    if not rs:
+        raise InputError("no results to plot")
+    out = pathlib.Path(out_dir)
+    paths = []
+    for r in rs:
+        fig, axs = plt.subplots(2, 5, figsize=(26, 9), constrained_layout=True)
+        flat = list(axs.flat)
+        for ax, (cols, unit, title) in zip(flat, FLIGHT_PANELS):
+            for c in cols:
+                ax.plot(r["t"], r[c], lw=1.1, label=c)
+            ax.set_title(title, fontsize=10)
+            ax.set_xlabel("t [s]")
+            ax.set_ylabel(unit)
+            _finish(ax)
+        ax = flat[len(FLIGHT_PANELS)]
+        ax.plot(r["longitude"], r["latitude"], lw=1.2)
+        ax.plot(r["longitude"][:1], r["latitude"][:1], "go", label="start")
+        ax.plot(r["longitude"][-1:], r["latitude"][-1:], "rs", label="end")
+        ax.set_title("ground track", fontsize=10)
+        ax.set_xlabel("longitude [deg]")
+        ax.set_ylabel("latitude [deg]")
+        ax.ticklabel_format(useOffset=False)
+        _finish(ax)
+        fig.suptitle(f"flight: {r.case} (ended by {r.stop_description})", fontsize=14)
+        paths.append(_save(fig, out / f"{r.file_stem}_flight.png", dpi=80))
+    return paths

@@ -420,8 +420,14 @@ SUMMARY_ROWS: tuple[tuple[str, str | None, str, float], ...] = (
     ("flight time", "flight_time", "s", 1.0),
     ("end latitude", "final_latitude", "deg", 1.0),
     ("end longitude", "final_longitude", "deg", 1.0),
+    ("end altitude", "final_altitude", "m", 1.0),
     ("integrator steps", "n_steps", "", 1.0),
 )
+#: rows that describe a sphere-cone's geometry or its entry, left out when every result is a rigid vehicle
+_CONE_ROWS = frozenset({"cg_station", "cg_offset", "static_margin", "ballistic_coefficient", "trim_angle",
+                        "peak_axial_load", "peak_axial_load_altitude", "roll_resonance_altitude",
+                        "alpha_envelope_60km", "alpha_envelope_30km", "alpha_envelope_10km",
+                        "pitch_frequency_at_peak_q", "spin_at_peak_q"})
 
 
 def format_value(v: float) -> str:
@@ -437,8 +443,11 @@ def format_value(v: float) -> str:
 def summary_rows(results: "Iterable[EntryResult]") -> list[tuple[str, str, list[str]]]:
     """(label, unit, one formatted cell per result) for each row of :data:`SUMMARY_ROWS`."""
     rs = list(results)
+    rigid = bool(rs) and all(not math.isfinite(r.summary.get("length", math.nan)) for r in rs)
     rows = []
     for label, key, unit, scale in SUMMARY_ROWS:
+        if rigid and key in _CONE_ROWS:
+            continue
         if key is None:
             cells = ["/".join(f"{r.summary[f'principal_moment_{i}']:.3g}" for i in (1, 2, 3)) for r in rs]
         else:

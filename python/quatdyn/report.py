@@ -10,6 +10,7 @@ from __future__ import annotations
 import base64
 import datetime
 import html
+import math
 import pathlib
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
@@ -84,7 +85,23 @@ def _figure_div(fig: Any, div_id: str) -> str:
     return f'<div class="fig3d">{div}</div>'
 
 
+def is_rigid(result: "EntryResult") -> bool:
+    """Whether a result's vehicle was given by its mass properties (no geometry: its length is NaN)."""
+    return not math.isfinite(result.summary.get("length", math.nan))
+
+
 def _mass_properties(v: "VehicleProperties") -> str:
+    if not math.isfinite(v.length):
+        rows = [
+            ("mass", "kg", f"{v.mass:.6g}"),
+            ("CG x_b / y_b / z_b", "m", " / ".join(f"{c:.5g}" for c in v.cg_b)),
+            ("principal moments I1 / I2 / I3", "kg m²", " / ".join(f"{c:.5g}" for c in v.principal_moments)),
+            ("reference area S / length", "m², m", f"{v.reference_area:.5g} / {v.reference_length:.4g}"),
+        ]
+        inertia = _table(["", "x_b", "y_b", "z_b"], [[axis] + [f"{c:.6g}" for c in row]
+                                                    for axis, row in zip(("x_b", "y_b", "z_b"), v.inertia_cg_b)])
+        return (_table(["quantity", "unit", "value"], rows, numeric_from=2)
+                + f"<p>Inertia tensor about the CG, body axes (kg m²):</p>{inertia}")
     rows = [
         ("mass", "kg", f"{v.mass:.4f}"),
         ("CG x_b / y_b / z_b (nose-tip origin)", "m", " / ".join(f"{c:.5f}" for c in v.cg_b)),
@@ -126,11 +143,14 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
     mass = "".join(f"<h3>{html.escape(r.case)}</h3>{_mass_properties(v)}" for r, v in zip(rs, vehicles))
     overlay = [p for p in pngs if p.name.startswith("reentry_")]
     dash = [p for p in pngs if not p.name.startswith("reentry_")]
-    plots = "".join(_png(p, p.stem) for p in overlay)
+    flights = [p for p in dash if p.stem.endswith("_flight")]
+    dash = [p for p in dash if p not in flights]
+    plots = "".join(_png(p, p.stem) for p in overlay + flights)
     plots += "".join(f"<details><summary>{html.escape(p.stem)}</summary>{_png(p, p.stem)}</details>" for p in dash)
-    anim = ("<p>The cone in the velocity frame w (x_w along the air-relative velocity, z_w toward local down): "
+    anim = ("<p>A cone is drawn in its velocity frame w (x_w along the air-relative velocity, z_w toward local "
+            "down); a vehicle given by its mass properties as its equivalent uniform box in local NED. "
             "▶ play, ❚❚ pause, drag the slider to scrub, drag the scene to rotate, scroll to zoom. The orange "
-            "line is the nose's path since the previous frame.</p>")
+            "line is the nose's (the box's x_b tip's) path since the previous frame.</p>")
     for k, (r, v) in enumerate(zip(rs, vehicles)):
         anim += f"<h3>{html.escape(r.case)}</h3>" + _figure_div(plotly_animation(reentry_scene(r, v, n_frames, exaggerate)),
                                                                 f"anim-{k}")
@@ -158,7 +178,7 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     """PNG plots, per-case GIF/MP4 (``video`` in :data:`VIDEO_CHOICES`) and ``report.html`` into ``out_dir``;
     ``exaggerate`` multiplies the drawn tilt from the velocity in the animations. ``log(message)`` is told what
     is being written. Returns every path written."""
-    from .plotting import plot_reentry
+    from .plotting import plot_flight, plot_reentry
     from .viz import reentry_scene, write_animation
 
     check_view_options(video, n_frames, exaggerate, report)
@@ -168,7 +188,8 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     if not rs:
         raise InputError("no results to plot")
     say("writing plots")
-    pngs = plot_reentry(rs, out)
+    cones = [r for r in rs if not is_rigid(r)]
+    pngs = (plot_reentry(cones, out) if cones else []) + plot_flight([r for r in rs if is_rigid(r)], out)
     written: list[pathlib.Path] = list(pngs)
     want_gif, want_mp4 = _video_targets(video, say)
     for r in rs:

@@ -221,6 +221,8 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
     if len(result) < 2:
         raise InputError("the result has fewer than two samples; nothing to animate")
     v = vehicle if vehicle is not None else _vehicle_of(result)
+    if not math.isfinite(v.length):
+        return flight_scene(result, v, n_frames)
     verts, tris = sphere_cone_mesh(math.radians(v.half_angle_deg), v.base_radius, v.nose_radius, v.length)
     verts = verts - v.cg_b
     r_true = velocity_frame_attitude(result)
@@ -241,6 +243,43 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
                  captions=captions, extent=0.8 * v.length, rosette_deg=nose_rosette_deg(r_true))
 
 
+def equivalent_box(mass: float, inertia: Any) -> tuple[F64, F64]:
+    """Half extents and axes (columns, body axes) of the uniform box with the same mass and principal moments:
+    a box 2a × 2b × 2c has I1 = m(b² + c²)/3 and cyclic, so a² = 3(I2 + I3 − I1)/(2m)."""
+    j, r_bp = np.linalg.eigh(np.asarray(inertia, dtype=np.float64))
+    if np.linalg.det(r_bp) < 0:
+        r_bp[:, 2] = -r_bp[:, 2]
+    sq = np.maximum(np.array([j[1] + j[2] - j[0], j[0] + j[2] - j[1], j[0] + j[1] - j[2]]), 1e-12 * j.max())
+    return np.sqrt(1.5 * sq / mass), r_bp
+
+
+def flight_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = None, n_frames: int = 150) -> Scene:
+    """A rigid vehicle (no geometry) drawn as its equivalent uniform box (:func:`equivalent_box`) turned by its
+    attitude relative to local NED (the yaw/pitch/roll columns); the arrow is the air-relative velocity."""
+    if len(result) < 2:
+        raise InputError("the result has fewer than two samples; nothing to animate")
+    v = vehicle if vehicle is not None else _vehicle_of(result)
+    half, r_bp = equivalent_box(v.mass, v.inertia_cg_b)
+    box, tris = box_mesh(half)
+    verts = box @ r_bp.T
+    ypr = np.column_stack([result["yaw"], result["pitch"], result["roll"]])
+    r_nb = Rotation.from_euler("ZYX", ypr, degrees=True)
+    t = result["t"]
+    frames = _frame_indices(t, n_frames)
+    v_ned = np.column_stack([result["v_north"] - result["wind_north"], result["v_east"] - result["wind_east"],
+                             result["v_down"] - result["wind_down"]])
+    vn = np.linalg.norm(v_ned, axis=1, keepdims=True)
+    arrow = np.where(vn > 0, v_ned / np.where(vn > 0, vn, 1.0), np.array([0.0, 0.0, 1.0]))[frames]
+    reach = float(np.max(np.linalg.norm(verts, axis=1)))
+    tip = np.asarray(r_nb.apply([reach, 0.0, 0.0]))
+    h, speed = result["altitude"], result["speed"]
+    captions = [f"t = {t[i]:6.2f} s   h = {h[i]:8.1f} m   V_air = {speed[i]:6.1f} m/s" for i in frames]
+    return Scene(title=f"{result.case}: attitude relative to local NED (x north, y east, z down)",
+                 frame_name="NED", t=t, frames=frames, r_db=r_nb, vertices_b=verts, triangles=tris,
+                 axis_lengths=(1.4 * reach, 1.4 * reach, 1.4 * reach), arrow_d=arrow, arrow_label="v_air",
+                 trail_d=tip, captions=captions, extent=1.5 * reach)
+
+
 def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int = 150,
                    title: str = "attitude") -> Scene:
     """A box with the inertia's proportions (the uniform box with the same principal moments, along the
@@ -254,12 +293,8 @@ def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int 
     if inertia is None:
         half = np.array([0.5, 0.35, 0.2])
     else:
-        # uniform box 2a × 2b × 2c: I1 = m(b² + c²)/3 and cyclic, so a² ∝ I2 + I3 − I1
-        j, r_bp = np.linalg.eigh(_inertia(inertia))
-        if np.linalg.det(r_bp) < 0:
-            r_bp[:, 2] = -r_bp[:, 2]
-        sq = np.maximum(np.array([j[1] + j[2] - j[0], j[0] + j[2] - j[1], j[0] + j[1] - j[2]]), 1e-12 * j.max())
-        half = np.sqrt(sq) / np.sqrt(sq).max() * 0.5
+        half, r_bp = equivalent_box(1.0, _inertia(inertia))
+        half = half / half.max() * 0.5
     box, tris = box_mesh(half)
     verts = box @ r_bp.T
     t = np.asarray(result.t)

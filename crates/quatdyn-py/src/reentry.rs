@@ -98,6 +98,7 @@ impl PyScenario {
         d.set_item("name", name)?;
         d.set_item("entry_altitude", s.start_altitude())?;
         d.set_item("stop_time", s.stop.time.0)?;
+        d.set_item("title", s.title.clone())?;
         d.set_item("rigid", case.is_none() && caught("the scenario", || s.is_rigid())?)?;
         d.set_item("stop_altitude", s.stop.altitude.0)?;
         d.set_item("formats", s.output.formats.clone())?;

@@ -177,7 +177,7 @@ pub enum Aerodynamics {
     },
     /// Tabulated or constant coefficients about the CG (see [`crate::coefficients`]).
     Coefficients {
-        coefficients: CoefficientAero,
+        coefficients: Box<CoefficientAero>,
         reference: Reference,
     },
 }

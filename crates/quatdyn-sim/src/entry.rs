@@ -147,6 +147,14 @@ pub struct EntryCase {
     pub output_dt: Option<f64>,
 }
 
+/// Where the vehicle is and how it moves through the air there.
+struct AirRelative {
+    geodetic: Vec3<f64>,
+    air: AirState,
+    v_air_i: Vec3<f64>,
+    wind_ned: Vec3<f64>,
+}
+
 /// Physical quantities at one instant, shared by the equations of motion and the outputs.
 #[derive(Clone, Copy, Debug)]
 pub struct Flight {
@@ -164,21 +172,21 @@ pub struct Flight {
 
 impl EntryCase {
     /// Geodetic position, the air there, the air-relative velocity in i and the wind (NED) at (t, state).
-    fn air_relative(&self, t: f64, s: &RigidState) -> Result<(Vec3<f64>, AirState, Vec3<f64>, Vec3<f64>), SimError> {
+    fn air_relative(&self, t: f64, s: &RigidState) -> Result<AirRelative, SimError> {
         let geodetic = self.earth.geodetic(t, &s.r_i)?;
         let air = self.atmosphere.at(geodetic[2])?;
         let v_e = self.earth.v_earth_relative(&s.r_i, &s.v_i);
         if self.wind.is_calm() {
-            return Ok((geodetic, air, v_e, Vec3::zero()));
+            return Ok(AirRelative { geodetic, air, v_air_i: v_e, wind_ned: Vec3::zero() });
         }
         let wind_ned = self.wind.ned_at(geodetic[2]);
         let wind_i = self.earth.q_i_ned(t, geodetic[0], geodetic[1]).rotate_vector(wind_ned);
-        Ok((geodetic, air, v_e - wind_i, wind_ned))
+        Ok(AirRelative { geodetic, air, v_air_i: v_e - wind_i, wind_ned })
     }
 
     /// The quantities at (t, state).
     pub fn flight(&self, t: f64, s: &RigidState) -> Result<Flight, SimError> {
-        let (geodetic, air, v_air_i, wind_ned) = self.air_relative(t, s)?;
+        let AirRelative { geodetic, air, v_air_i, wind_ned } = self.air_relative(t, s)?;
         let q_ib = s.attitude();
         let v_air_b = q_ib.transform_frame(v_air_i);
         let cg = self.vehicle.mass.cg_b();
@@ -466,8 +474,8 @@ impl EntryCase {
         if let Some(m) = self.stop.mach {
             events.push(Event::new(
                 move |t, y| {
-                    let (_, air, v_air_i, _) = self.air_relative(t, &RigidState::from_array(y))?;
-                    Ok(norm(&v_air_i) / air.speed_of_sound - m)
+                    let a = self.air_relative(t, &RigidState::from_array(y))?;
+                    Ok(norm(&a.v_air_i) / a.air.speed_of_sound - m)
                 },
                 -1,
                 true,

@@ -911,10 +911,12 @@ impl Scenario {
                 }
                 Aerodynamics::ConstantDrag { drag_coefficient: cd, reference_area: need_reference()?.area }
             }
-            "coefficients" => Aerodynamics::Coefficients { coefficients: a.to_aero()?, reference: need_reference()? },
+            "coefficients" => {
+                Aerodynamics::Coefficients { coefficients: Box::new(a.to_aero()?), reference: need_reference()? }
+            }
             // no aerodynamics: an all-zero coefficient set, so every load and column stays defined
             _ => Aerodynamics::Coefficients {
-                coefficients: CoefficientAero::default(),
+                coefficients: Box::default(),
                 reference: reference.unwrap_or(Reference { area: 1.0, span: 1.0, chord: 1.0 }),
             },
         };
