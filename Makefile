@@ -8,7 +8,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 
 .PHONY: demo test test-rust test-python develop browser nostd soak bench bench-python bench-montecarlo montecarlo \
-	lint fmt reference clean fuzz
+	lint fmt reference clean fuzz nesc
 
 MC_DEMO := out/montecarlo/warhead
 MC_LARGE := out/montecarlo/warhead-10k
@@ -28,6 +28,11 @@ montecarlo: develop
 		$$(test -f $(MC_LARGE)/manifest.json && echo --resume)
 
 test: test-rust nostd test-python
+
+# NASA's NESC 6-DOF check cases (examples/nesc): the worst excursion per variable from the reference tools' band
+# and a picture per case, our run over their curves, in out/nesc
+nesc: develop
+	$(PY) -m quatdyn._nesc --out out/nesc
 
 # the pyo3 crate has no Rust tests of its own; pytest drives it through the built package
 test-rust:
@@ -85,6 +90,8 @@ bench-python: develop
 	OPENBLAS_NUM_THREADS=1 $(PY) bench/python_tracking.py
 	$(PY) bench/python_reentry.py
 	$(PY) bench/python_views.py
+	$(PY) -m pip install --quiet "jsbsim==1.3.*"
+	$(PY) bench/python_nesc.py
 
 bench-montecarlo: develop
 	$(PY) bench/python_montecarlo.py --large

@@ -171,7 +171,9 @@ def _scenario(s: Scenario | str | pathlib.Path | None) -> Scenario:
 
 @dataclass(frozen=True)
 class VehicleProperties:
-    """Mass properties (body axes, about the CG) and geometry of a vehicle, with hypersonic derivatives."""
+    """Mass properties (body axes, about the CG) and geometry of a vehicle, with hypersonic derivatives. A rigid
+    vehicle (``model = "rigid"``, docs/flight.md) has no geometry: its half angle, radii and length are NaN and
+    its reference area and length are those of its coefficients."""
 
     name: str
     mass: float
@@ -467,6 +469,9 @@ def newtonian_coefficients(alpha: ArrayLike, case: str | None = None, scenario: 
     """Modified-Newtonian C_A, C_N and C_m (about the CG, per base diameter) of a vehicle at total angles of
     attack ``alpha`` (degrees unless ``deg=False``); ``cp_max`` None uses the stagnation value at ``mach``."""
     v = vehicle(case, scenario)
+    if not math.isfinite(v.length):
+        raise InputError(f"vehicle {v.name!r} is a rigid body without geometry: Newtonian coefficients need a "
+                         "sphere-cone", argument="scenario")
     a = np.asarray(alpha, dtype=np.float64)
     if deg:
         a = np.radians(a)

@@ -200,3 +200,9 @@ sigma = "1 deg"
     assert rho < -0.9, rho
     one = mc.rerun(tmp_path / "mc", 3)
     assert one[2] is True
+
+
+def test_module_example_runs() -> None:
+    import doctest
+
+    assert doctest.testmod(flight).failed == 0
