@@ -189,7 +189,8 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
         raise InputError("no results to plot")
     say("writing plots")
     cones = [r for r in rs if not is_rigid(r)]
-    pngs = (plot_reentry(cones, out) if cones else []) + plot_flight([r for r in rs if is_rigid(r)], out)
+    rigid = [r for r in rs if is_rigid(r)]
+    pngs = (plot_reentry(cones, out) if cones else []) + (plot_flight(rigid, out) if rigid else [])
     written: list[pathlib.Path] = list(pngs)
     want_gif, want_mp4 = _video_targets(video, say)
     for r in rs:
