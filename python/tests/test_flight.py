@@ -206,3 +206,12 @@ def test_module_example_runs() -> None:
     import doctest
 
     assert doctest.testmod(flight).failed == 0
+
+
+def test_the_interface_example_runs_as_written() -> None:
+    # examples/flight_brick.toml is the key reference of docs/flight.md, every key as the interface spells it
+    r = flight.run(pathlib.Path(__file__).parents[2] / "examples" / "flight_brick.toml")
+    assert r.stopped_by == "time" and r["wind_east"][0] == pytest.approx(20 * 0.3048)
+    # damped tumbling: the rotation rates fall as the brick speeds up through denser air
+    w = np.hypot(np.hypot(r["p"], r["q"]), r["r"])
+    assert w[-1] < 0.2 * w[0]

@@ -956,9 +956,7 @@ impl Scenario {
         };
         let e = &self.earth;
         one_of("earth.model", &e.model, &["wgs84", "sphere", "flat"])?;
-        if e.model != "sphere" && e.radius.is_some() {
-            return Err(sc(format!("earth.radius belongs to model = \"sphere\", not \"{}\"", e.model)));
-        }
+        // `radius` is read by the sphere only; a file that switches `model` keeps it (the issue's own example)
         let earth = if e.model == "flat" {
             if e.rotating {
                 return Err(sc("earth: the flat Earth does not rotate; set rotating = false"));
