@@ -323,6 +323,18 @@ def _add_view_options(p: argparse.ArgumentParser) -> None:
                    help="draw the cone's tilt from the velocity K times larger in the animations (1-100; default 1)")
 
 
+def _add_run_outputs(p: argparse.ArgumentParser) -> None:
+    """The options of a command that runs scenarios and writes their results (reentry, fly)."""
+    p.add_argument("--format", choices=["all", "parquet", "csv"], default=None,
+                   help="time-series file format (default: the scenario's output.formats, parquet and csv)")
+    p.add_argument("--show-scenario", action="store_true",
+                   help="print the scenario with every default filled in (a starting point for your own) and exit")
+    p.add_argument("--report", action="store_true",
+                   help="also write PNG plots, animations and one self-contained report.html into --out")
+    _add_view_options(p)
+    _add_force(p)
+
+
 def _add_force(p: argparse.ArgumentParser) -> None:
     p.add_argument("--force", action="store_true",
                    help="replace result files that already exist in --out (without it the command refuses)")
@@ -359,27 +371,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="preset vehicle(s) to fly (default: all three, or the scenario's vehicle with --scenario)")
     r.add_argument("--scenario", default=None, help="TOML scenario file (units explicit; see docs/reentry.md)")
     r.add_argument("--out", default="out/reentry", help="output directory")
-    r.add_argument("--format", choices=["all", "parquet", "csv"], default=None,
-                   help="time-series file format (default: the scenario's output.formats, parquet and csv)")
-    r.add_argument("--show-scenario", action="store_true",
-                   help="print the scenario with every default filled in (a starting point for your own) and exit")
-    r.add_argument("--report", action="store_true",
-                   help="also write PNG plots, animations and one self-contained report.html into --out")
-    _add_view_options(r)
-    _add_force(r)
+    _add_run_outputs(r)
     r.set_defaults(run=_reentry)
     f = sub.add_parser("fly", help="any vehicle's 6-DOF flight from a scenario (rigid or sphere-cone; "
                        "docs/flight.md): summary, Parquet/CSV outputs, report")
     f.add_argument("scenario", help="TOML scenario file (units explicit; see docs/flight.md)")
     f.add_argument("--out", default=None, help="output directory (default: out/flight/<vehicle name>)")
-    f.add_argument("--format", choices=["all", "parquet", "csv"], default=None,
-                   help="time-series file format (default: the scenario's output.formats, parquet and csv)")
-    f.add_argument("--show-scenario", action="store_true",
-                   help="print the scenario with every default filled in and exit")
-    f.add_argument("--report", action="store_true",
-                   help="also write PNG plots, animations and one self-contained report.html into --out")
-    _add_view_options(f)
-    _add_force(f)
+    _add_run_outputs(f)
     f.set_defaults(run=_fly)
     m = sub.add_parser("montecarlo", help="dispersion study of a scenario on Dask: runs table, footprint, statistics")
     m.add_argument("scenario", help="study TOML: a scenario with [montecarlo] and [dispersion.NAME] tables")
