@@ -20,6 +20,10 @@ pub enum RotError {
     BadAxes,
     /// A representation is singular at this rotation (e.g. Gibbs vector at 180°).
     Singular,
+    /// A 4×4 matrix is not a rigid transform: its last row is not [0, 0, 0, 1].
+    NotRigid,
+    /// A dual quaternion (or quaternion) that must be unit is not, within the tolerance asked for.
+    NotUnit,
     /// The input is too degenerate to define an answer (e.g. no vectors, all weights zero, lengths differ).
     Degenerate,
 }
@@ -36,6 +40,8 @@ impl fmt::Display for RotError {
             }
             RotError::BadAxes => "Davenport axes must be unit vectors with axis 1 ⟂ axis 2 and axis 2 ⟂ axis 3",
             RotError::Singular => "representation is singular at this rotation",
+            RotError::NotRigid => "the last row of a rigid transform matrix must be [0, 0, 0, 1]",
+            RotError::NotUnit => "not a unit dual quaternion (|real| = 1 and real ⟂ dual)",
             RotError::Degenerate => "input is degenerate",
         })
     }

@@ -64,13 +64,18 @@ impl<T: Real + RealField> UnitQuaternion<T> {
     /// signs of the qᵢ. `weights` = None means equal weights. Errors: no rotations, lengths differ, a negative or
     /// non-finite weight, all weights zero.
     pub fn mean(rotations: &[Self], weights: Option<&[T]>) -> Result<Self, RotError> {
-        if rotations.is_empty() || weights.is_some_and(|w| w.len() != rotations.len()) {
+        if weights.is_some_and(|w| w.len() != rotations.len()) {
             return Err(RotError::Degenerate);
         }
+        Self::mean_of(rotations.iter().enumerate().map(|(i, q)| (*q, weights.map_or(T::one(), |w| w[i]))))
+    }
+
+    /// As [`mean`](Self::mean) over (rotation, weight) pairs from any iterator (no allocation).
+    pub fn mean_of(items: impl IntoIterator<Item = (Self, T)>) -> Result<Self, RotError> {
         let mut m = [[T::zero(); 4]; 4];
         let mut total = T::zero();
-        for (i, q) in rotations.iter().enumerate() {
-            let w = weights.map_or(T::one(), |w| w[i]);
+        let mut n = 0usize;
+        for (q, w) in items {
             if !Float::is_finite(w) {
                 return Err(RotError::NonFinite);
             }
@@ -84,8 +89,9 @@ impl<T: Real + RealField> UnitQuaternion<T> {
                 }
             }
             total += w;
+            n += 1;
         }
-        if total <= T::zero() {
+        if n == 0 || total <= T::zero() {
             return Err(RotError::Degenerate);
         }
         Self::mean_from_moment(&m)

@@ -21,6 +21,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 
+pub mod dual;
 mod error;
 mod estimate;
 mod euler;
@@ -35,6 +36,7 @@ mod rotation;
 pub mod seed;
 pub mod vector;
 
+pub use dual::{DualNumber, DualQuaternion, Line, RigidTransform, Screw, Twist};
 pub use error::RotError;
 pub use estimate::Alignment;
 pub use euler::{EulerAngles, EulerSequence};
