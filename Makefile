@@ -47,8 +47,11 @@ $(VENV)/.installed: requirements-dev.txt
 develop: $(VENV)/.installed
 	VIRTUAL_ENV=$(CURDIR)/$(VENV) $(VENV)/bin/maturin develop --release --quiet
 
+# our suite, then scipy's own tests of scipy.spatial.transform against quatdyn (docs/scipy-compat.md)
 test-python: develop browser
 	$(PY) -m pytest -rs python/tests
+	PYTHONPATH=python/tests/scipy_suite $(PY) -m pytest -p quatdyn_scipy_plugin -p no:cacheprovider -q -rs \
+		--pyargs scipy.spatial.transform.tests
 
 # Debian's Chromium for the report's browser test; installs it when it can, else the test skips and says why
 browser:

@@ -1,17 +1,18 @@
 """quatdyn: characterize rotating and spinning bodies with quaternions.
 
-``Rotation``, ``Slerp`` and ``RotationSpline`` are drop-ins for ``scipy.spatial.transform`` (scipy's conventions:
+``Rotation``, ``Slerp``, ``RotationSpline`` and ``RigidTransform`` are drop-ins for ``scipy.spatial.transform`` (scipy's conventions:
 scalar-last quaternions by default). ``Quaternion`` is the seeds' algebra on numpy arrays, scalar first
-(w, x, y, z), Hamilton product. Conventions: CONVENTIONS.md. Every error quatdyn raises on purpose is a
+(w, x, y, z), Hamilton product; ``DualQuaternion`` likewise for rigid motions. Conventions: CONVENTIONS.md. Every error quatdyn raises on purpose is a
 ``QuatdynError`` (a ``ValueError``): see ``quatdyn.errors``.
 """
 
 from ._quatdyn import __version__
 from ._quaternion import Quaternion
+from ._rigid import DualQuaternion, RigidTransform
 from ._rotation import Rotation, Slerp
 from ._spline import RotationSpline
 from .errors import (InputError, IntegrationError, InternalError, MissingExtraError, QuatdynError, ResultFileError,
                      ScenarioError, ZeroNormError)
 
-__all__ = ["InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError", "Quaternion",
-           "ResultFileError", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "ZeroNormError", "__version__"]
+__all__ = ["DualQuaternion", "InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError",
+           "Quaternion", "ResultFileError", "RigidTransform", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "ZeroNormError", "__version__"]

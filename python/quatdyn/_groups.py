@@ -69,6 +69,8 @@ def create_group(group: object, axis: str = "Z") -> F64:
                     v = [base[0], base[1] * signs[0], base[2] * signs[1], base[3] * signs[2]]
                     rows.append(tuple(v[p[k]] for k in range(4)))
         return _unique_mod_sign(rows)
+    if group[:1] in ("C", "D") and group[1:].isdigit() and int(group[1:]) < 1:
+        raise InputError("Group order must be positive")
     if group[:1] in ("C", "D") and group[1:].isdigit() and int(group[1:]) >= 1:
         n = int(group[1:])
         ax = "xyz".index(axis.lower())

@@ -98,6 +98,8 @@ def _shape(num: int | None, shape: int | tuple[int, ...] | None) -> tuple[int, .
         return ()
     if isinstance(shape, (int, np.integer)):
         return (int(shape),)
+    if not isinstance(shape, tuple):
+        raise InputError("`shape` must be an int or a tuple of ints or None.")
     return tuple(int(s) for s in shape)
 
 
@@ -158,7 +160,14 @@ class Rotation:
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
         axes_t, intrinsic = _parse_seq(seq, exact3=False)
         if len(axes_t) == 3:
-            return Rotation._raw(_k.from_euler(axes_t, intrinsic, angles, _DEG if degrees else 1.0))
+            try:
+                return Rotation._raw(_k.from_euler(axes_t, intrinsic, angles, _DEG if degrees else 1.0))
+            except InputError:
+                a = f64(angles)
+                if a.ndim == 0 or a.shape[-1] != 3:
+                    raise InputError("Expected last dimension of `angles` to match number of sequence axes "
+                                     f"specified, got {a.shape[-1] if a.ndim else 1}.") from None
+                raise
         axes = list(axes_t)
         a = f64(angles)
         if a.ndim == 0:
@@ -272,6 +281,15 @@ class Rotation:
                 "respectively."
             )
         n = a2.shape[0]
+        if weights is not None:
+            w_in = f64(weights)
+            if w_in.ndim != 1:
+                raise InputError(f"Expected `weights` to be 1 dimensional, got shape {w_in.shape}.")
+            if n > 1 and w_in.shape[0] != n:
+                raise InputError(
+                    "Expected `weights` to have number of values equal to number of input vectors, "
+                    f"got {w_in.shape[0]} values and {n} vectors."
+                )
         if n > 1 and not return_sensitivity and (weights is None or np.all(np.isfinite(f64(weights)))):
             w0 = np.ones(n) if weights is None else np.broadcast_to(f64(weights), (n,))
             if np.all(np.isfinite(a2)) and np.all(np.isfinite(b2)) and np.all(w0 >= 0) and \
@@ -380,9 +398,26 @@ class Rotation:
             raise InputError(f"Expected 3 axes, got {ax.shape}.")
         if ax.shape[-1] != 3:
             raise InputError("Axes must be vectors of length 3.")
+        scale = 1.0 / _DEG if degrees else 1.0
         if ax.shape != (3, 3):
-            raise InputError("as_davenport takes one set of axes of shape (3, 3)")
-        angles, locked = _k.as_davenport(self._quat, ax, intrinsic, 1.0 / _DEG if degrees else 1.0)
+            # a set of axes per rotation (broadcast): one kernel call per set
+            shape = self._quat.shape[:-1]
+            try:
+                shape = np.broadcast_shapes(shape, ax.shape[:-2])
+            except ValueError:
+                raise InputError(f"Expected `axes` of shape (..., 3, 3) broadcastable to the rotations' "
+                                 f"{shape}, got {ax.shape}.") from None
+            q = np.broadcast_to(self._quat, shape + (4,))
+            axs = np.broadcast_to(ax, shape + (3, 3))
+            angles = np.empty(shape + (3,))
+            locked = False
+            for i in np.ndindex(*shape):
+                a, lk = _k.as_davenport(np.ascontiguousarray(q[i]), np.ascontiguousarray(axs[i]), intrinsic, scale)
+                angles[i] = a
+                locked = locked or bool(lk)
+        else:
+            angles, lk = _k.as_davenport(self._quat, ax, intrinsic, scale)
+            locked = bool(lk)
         if locked and not suppress_warnings:
             warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
         return angles
@@ -443,6 +478,11 @@ class Rotation:
             atol = 1e-8
         elif degrees:
             atol = atol * _DEG
+        sa, sb = self._quat.shape[:-1], other._quat.shape[:-1]
+        try:
+            np.broadcast_shapes(sa, sb)
+        except ValueError:
+            raise InputError(f"Expected broadcastable shapes in both rotations, got {sa} and {sb}.") from None
         d = _compose(other._quat, _k.inv(self._quat))
         out = _k.magnitude(d) < atol
         return out[()] if out.ndim == 0 else out

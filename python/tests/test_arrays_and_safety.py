@@ -140,7 +140,7 @@ def test_gil_is_released_during_batch_work():
         (lambda: Rotation.from_quat(np.ones((2, 3))), "shape"),
         (lambda: Rotation.from_matrix(np.diag([1.0, -1.0, 1.0])), "determinant"),
         (lambda: Rotation.from_matrix(np.ones((4, 3, 2))), "shape"),
-        (lambda: Rotation.from_rotvec([np.nan, 0, 0]), "rotvec"),
+        (lambda: Rotation.from_rotvec([np.nan, 0, 0]), "rot_vec"),
         (lambda: Rotation.from_euler("xyq", [1, 2, 3]), "seq"),
         (lambda: Rotation.from_euler("xyz", [np.nan, 0, 0]), "angles"),
         (lambda: Rotation.from_quat(np.array(["a", "b", "c", "d"])), "convert string to float"),

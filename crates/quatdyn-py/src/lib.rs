@@ -18,6 +18,7 @@ mod ffi;
 mod frames;
 mod montecarlo;
 mod reentry;
+mod rigid;
 mod rotation;
 mod tracking;
 
@@ -44,6 +45,7 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     reentry::register(m)?;
     montecarlo::register(m)?;
     rotation::register(m)?;
+    rigid::register(m)?;
     m.add_function(wrap_pyfunction!(num_threads, m)?)?;
     Ok(())
 }

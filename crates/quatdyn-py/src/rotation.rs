@@ -23,6 +23,19 @@ fn xyzw(q: UnitQuaternion<f64>) -> [f64; 4] {
     [x, y, z, w]
 }
 
+/// (x, y, z, w) with scipy's sign for a quaternion found from a matrix (Markley's branch choice in
+/// `Rotation.from_matrix`): the component of largest magnitude positive, ties to the first of x, y, z, w.
+#[inline(always)]
+fn xyzw_markley(q: UnitQuaternion<f64>) -> [f64; 4] {
+    let v = xyzw(q);
+    let k = (1..4).fold(0, |k, i| if v[i].abs() > v[k].abs() { i } else { k });
+    if v[k] < 0.0 {
+        v.map(|c| -c)
+    } else {
+        v
+    }
+}
+
 /// (x, y, z, w) → rotation, trusting the Python layer that it is unit.
 #[inline(always)]
 fn uq4([x, y, z, w]: [f64; 4]) -> UnitQuaternion<f64> {
@@ -73,13 +86,13 @@ fn from_matrix<'py>(py: Python<'py>, matrix: &Bound<'py, PyAny>, assume_valid: b
         |v| {
             let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
             if assume_valid {
-                return Ok(xyzw(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
+                return Ok(xyzw_markley(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
             }
             match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
                 Err(RotError::NotOrthogonal) => nearest_rotation(&m),
                 other => other,
             }
-            .map(xyzw)
+            .map(xyzw_markley)
         },
     )
 }
@@ -96,7 +109,7 @@ fn from_rotvec<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, scale: f64) -> 
     map1::<3, 4, _>(
         py,
         rotvec,
-        "rotvec",
+        "rot_vec",
         &[3],
         &[4],
         #[inline(always)]
@@ -398,7 +411,10 @@ fn align_vectors<'py>(
     let (va, vb) = (sa.as_chunks::<3>().0, sb.as_chunks::<3>().0);
     let out = guarded(py, "a", || UnitQuaternion::align_vectors(va, vb, Some(w)))?
         .map_err(|e| errors::input(format!("align_vectors: {e}")))?;
-    Ok((to_py(py, xyzw(out.rotation).to_vec(), &[4])?, out.rssd))
+    // the SVD branch ends in a matrix, whose quaternion takes scipy's from_matrix sign
+    let q =
+        if w.iter().all(|x| x.is_finite()) && va.len() > 1 { xyzw_markley(out.rotation) } else { xyzw(out.rotation) };
+    Ok((to_py(py, q.to_vec(), &[4])?, out.rssd))
 }
 
 /// Hamilton products of (w, x, y, z) quaternions, either operand may have one item.

@@ -1,7 +1,8 @@
 //! Rotations estimated from data: the weighted mean of rotations, Wahba's problem (align vectors), and the
-//! nearest rotation to an arbitrary matrix. Linear algebra by nalgebra (symmetric eigen, SVD).
+//! nearest rotation to an arbitrary matrix. The 4×4 symmetric eigenproblem by nalgebra; the 3×3 SVD by one-sided
+//! Jacobi here (nalgebra's loses the small singular values' relative accuracy that Wahba's problem needs).
 
-use nalgebra::{Matrix3, Matrix4, RealField, SymmetricEigen};
+use nalgebra::{Matrix4, RealField, SymmetricEigen};
 use num_traits::Float;
 
 use core::borrow::Borrow;
@@ -9,28 +10,104 @@ use core::borrow::Borrow;
 use crate::vector::{self, cross, dot, Mat3};
 use crate::{Quaternion, Real, RotError, UnitQuaternion};
 
-fn to_na<T: Real + RealField>(m: &[[T; 3]; 3]) -> Matrix3<T> {
-    Matrix3::new(m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2])
-}
-
-fn from_na<T: Real + RealField>(m: &Matrix3<T>) -> Mat3<T> {
-    Mat3(core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)])))
-}
-
 /// The rotation nearest to B in the Frobenius norm, maximizing tr(Rᵀ·B): R = U·diag(1, 1, d)·Vᵀ with
 /// d = det(U·Vᵀ) (Markley 1988, "Attitude determination using vector observations and the SVD", JAS 36(3)).
 /// Also returns the singular values in descending order.
 fn nearest_rotation_svd<T: Real + RealField>(b: &[[T; 3]; 3]) -> Option<(Mat3<T>, [T; 3])> {
-    let svd = to_na(b).svd(true, true);
-    let (u, vt) = (svd.u?, svd.v_t?);
-    let s = svd.singular_values;
+    let (u, sv, v) = svd3(b)?;
+    // R = U·diag(1, 1, d)·Vᵀ with d = det(U)·det(V), so det R = +1
+    let d = det3(&u) * det3(&v);
+    let r = Mat3(core::array::from_fn(|i| {
+        core::array::from_fn(|j| u[i][0] * v[j][0] + u[i][1] * v[j][1] + d * u[i][2] * v[j][2])
+    }));
+    Some((r, sv))
+}
+
+fn det3<T: Real>(m: &[[T; 3]; 3]) -> T {
+    vector::dot(&m[0], &vector::cross(&m[1], &m[2]))
+}
+
+/// B = U·diag(σ)·Vᵀ by one-sided Jacobi rotations on the columns of B (Hestenes 1958; Demmel & Veselić 1992,
+/// "Jacobi's method is more accurate than QR", SIAM J. Matrix Anal. Appl. 13(4)): every singular value to high
+/// relative accuracy, which Wahba's problem needs when the weights span many orders of magnitude (a pair
+/// weighted 10¹⁰ beside pairs weighted 1). σ descending and ≥ 0; U and V orthogonal, returned with their
+/// columns as the singular vectors (u = m[·][k]). The third left vector is u₁ × u₂ when σ₃ is negligible, so U
+/// stays orthogonal for rank-deficient B.
+fn svd3<T: Real>(b: &[[T; 3]; 3]) -> Option<([[T; 3]; 3], [T; 3], [[T; 3]; 3])> {
+    if !b.iter().all(|r| r.iter().all(|x| Float::is_finite(*x))) {
+        return None;
+    }
+    // columns of A (= B, then B·V) and of V
+    let mut a: [[T; 3]; 3] = core::array::from_fn(|k| [b[0][k], b[1][k], b[2][k]]);
+    let mut v: [[T; 3]; 3] =
+        core::array::from_fn(|k| core::array::from_fn(|i| if i == k { T::one() } else { T::zero() }));
+    let eps = T::epsilon();
+    for _sweep in 0..60 {
+        let mut rotated = false;
+        for (p, q) in [(0usize, 1usize), (0, 2), (1, 2)] {
+            let alpha = vector::dot(&a[p], &a[p]);
+            let beta = vector::dot(&a[q], &a[q]);
+            let gamma = vector::dot(&a[p], &a[q]);
+            if gamma == T::zero() || Float::abs(gamma) <= eps * Float::sqrt(alpha * beta) {
+                continue;
+            }
+            rotated = true;
+            let zeta = (beta - alpha) / (T::c(2.0) * gamma);
+            let t = Float::signum(zeta) / (Float::abs(zeta) + Float::sqrt(T::one() + zeta * zeta));
+            let c = T::one() / Float::sqrt(T::one() + t * t);
+            let s = c * t;
+            for m in [&mut a, &mut v] {
+                let (cp, cq) = (m[p], m[q]);
+                m[p] = core::array::from_fn(|i| c * cp[i] - s * cq[i]);
+                m[q] = core::array::from_fn(|i| s * cp[i] + c * cq[i]);
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    let norms = [vector::norm(&a[0]), vector::norm(&a[1]), vector::norm(&a[2])];
     let mut idx = [0usize, 1, 2];
-    idx.sort_unstable_by(|&i, &j| s[j].partial_cmp(&s[i]).unwrap_or(core::cmp::Ordering::Equal));
-    let d = (u * vt).determinant();
-    let mut diag = Matrix3::<T>::identity();
-    diag[(idx[2], idx[2])] = if d < T::zero() { -T::one() } else { T::one() };
-    let r = u * diag * vt;
-    Some((from_na(&r), [s[idx[0]], s[idx[1]], s[idx[2]]]))
+    idx.sort_unstable_by(|&i, &j| norms[j].partial_cmp(&norms[i]).unwrap_or(core::cmp::Ordering::Equal));
+    let sv = [norms[idx[0]], norms[idx[1]], norms[idx[2]]];
+    if sv[0] == T::zero() {
+        return None;
+    }
+    let unit = |k: usize| -> Option<[T; 3]> {
+        let n = norms[idx[k]];
+        (n > T::zero()).then(|| a[idx[k]].map(|x| x / n))
+    };
+    let u0 = unit(0)?;
+    // a second direction even for rank 1: any unit vector orthogonal to the first
+    let u1 = match unit(1) {
+        Some(u) if sv[1] > eps * sv[0] => u,
+        _ => *vector::normalize(&vector::any_perpendicular(&u0)).ok()?,
+    };
+    let u2c = *vector::cross(&u0, &u1);
+    // the third column: from the data when σ₃ is resolved, else completing a right-handed frame; in both cases
+    // oriented as B's own third column so that B = U diag(σ) Vᵀ holds
+    let u2 = if sv[2] > T::c(1e3) * eps * sv[0] {
+        let u = unit(2)?;
+        if vector::dot(&u, &u2c) < T::zero() {
+            u2c.map(|x| -x)
+        } else {
+            u2c
+        }
+    } else {
+        let s3 = vector::dot(&u2c, &a[idx[2]]);
+        if s3 < T::zero() {
+            u2c.map(|x| -x)
+        } else {
+            u2c
+        }
+    };
+    let u = [[u0[0], u1[0], u2[0]], [u0[1], u1[1], u2[1]], [u0[2], u1[2], u2[2]]];
+    let vv = [
+        [v[idx[0]][0], v[idx[1]][0], v[idx[2]][0]],
+        [v[idx[0]][1], v[idx[1]][1], v[idx[2]][1]],
+        [v[idx[0]][2], v[idx[1]][2], v[idx[2]][2]],
+    ];
+    Some((u, sv, vv))
 }
 
 /// The answer of [`UnitQuaternion::align_vectors`].

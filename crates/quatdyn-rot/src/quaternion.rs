@@ -349,13 +349,15 @@ impl<T: Real> Neg for Quaternion<T> {
 impl<T: Real> Mul for Quaternion<T> {
     type Output = Self;
     #[inline(always)]
+    /// (q_w s_w − q_v·s_v, q_w s_v + s_w q_v + q_v × s_v), grouped as the scalar–vector and the cross terms
+    /// so that q* ⊗ q cancels exactly (its vector part is exactly zero, as scipy's).
     fn mul(self, s: Self) -> Self {
         let q = self;
         Quaternion::new(
-            q.w * s.w - q.x * s.x - q.y * s.y - q.z * s.z,
-            q.w * s.x + q.x * s.w + q.y * s.z - q.z * s.y,
-            q.w * s.y - q.x * s.z + q.y * s.w + q.z * s.x,
-            q.w * s.z + q.x * s.y - q.y * s.x + q.z * s.w,
+            q.w * s.w - (q.x * s.x + q.y * s.y + q.z * s.z),
+            (q.w * s.x + q.x * s.w) + (q.y * s.z - q.z * s.y),
+            (q.w * s.y + q.y * s.w) + (q.z * s.x - q.x * s.z),
+            (q.w * s.z + q.z * s.w) + (q.x * s.y - q.y * s.x),
         )
     }
 }

@@ -192,18 +192,18 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     /// Rotation matrix R with R·v = q ⊗ v ⊗ q* (seed 001 "Why are Quaternions Simpler?", A_Rot with |q| = 1):
-    /// R = (w² − |v|²)I + 2(w·S(v) + v·vᵀ).
+    /// R = (w² − |v|²)I + 2(w·S(v) + v·vᵀ). The diagonal is written in that homogeneous form, w² + x² − y² − z²,
+    /// not as 1 − 2(y² + z²): exact inputs such as 90° about an axis then give exact zeros, as scipy's do.
     pub fn to_matrix(&self) -> Mat3<T> {
         let Quaternion { w, x, y, z } = self.0;
         let two = T::c(2.0);
-        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
         let (xy, xz, yz) = (x * y, x * z, y * z);
         let (wx, wy, wz) = (w * x, w * y, w * z);
-        let o = T::one();
         Mat3([
-            [o - two * (yy + zz), two * (xy - wz), two * (xz + wy)],
-            [two * (xy + wz), o - two * (xx + zz), two * (yz - wx)],
-            [two * (xz - wy), two * (yz + wx), o - two * (xx + yy)],
+            [ww + xx - yy - zz, two * (xy - wz), two * (xz + wy)],
+            [two * (xy + wz), ww - xx + yy - zz, two * (yz - wx)],
+            [two * (xz - wy), two * (yz + wx), ww - xx - yy + zz],
         ])
     }
 
@@ -337,8 +337,10 @@ impl<T: Real> UnitQuaternion<T> {
             let axis = vector::any_perpendicular(&a);
             return Ok(UnitQuaternion(Quaternion::from_parts(T::zero(), axis)));
         }
-        // q ∝ (1 + a·b, a × b): the half-way construction, |q|² = 2(1 + c)
-        Self::new_normalize(Quaternion::from_parts(T::one() + c, cross(&a, &b)))
+        // q ∝ (1 + a·b, a × b): the half-way construction, |q|² = 2(1 + c); 1 + c as |a + b|²/2, which keeps its
+        // relative accuracy near antiparallel vectors where 1 + c cancels
+        let s = a + b;
+        Self::new_normalize(Quaternion::from_parts(T::c(0.5) * dot(&s, &s), cross(&a, &b)))
     }
 }
 

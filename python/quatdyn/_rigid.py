@@ -1,0 +1,436 @@
+"""A drop-in for ``scipy.spatial.transform.RigidTransform`` (scipy 1.17) and the dual-quaternion algebra, on
+quatdyn's native kernels (``quatdyn_rot::RigidTransform`` in Rust).
+
+Conventions are scipy's (CONVENTIONS.md): a transform ``tf_A_B`` maps points of frame B to frame A,
+``p_A = tf_A_B.apply(p_B) = R p_B + t``; ``tf_A_B * tf_B_C`` applies the right factor first; stored as
+(..., 4, 4) homogeneous matrices; exponential coordinates are ``[rotation vector, translation part]``; dual
+quaternions are ``[real, dual]`` with each part scalar-last unless ``scalar_first=True``. ``DualQuaternion``
+is scalar first, (w, x, y, z) per part, like ``Quaternion``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Iterator
+from typing import Any
+
+import numpy as np
+
+from . import _quatdyn as _k
+from ._arrays import F64, f64
+from ._rotation import Rotation
+from .errors import InputError
+
+_new = object.__new__
+_EYE4 = np.eye(4)
+
+
+def _flat(m: F64) -> F64:
+    return m.reshape(m.shape[:-2] + (16,))
+
+
+def _square(m: F64) -> F64:
+    return m.reshape(m.shape[:-1] + (4, 4))
+
+
+def _as_rotation(rotation: Any) -> Rotation:
+    """A quatdyn ``Rotation`` from quatdyn's or scipy's."""
+    if isinstance(rotation, Rotation):
+        return rotation
+    if type(rotation).__name__ == "Rotation" and hasattr(rotation, "as_quat"):
+        return Rotation.from_scipy(rotation)
+    raise TypeError(f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}.")
+
+
+def _check_last_row(m: F64) -> None:
+    ok = np.all(m[..., 3, :] == np.array([0.0, 0.0, 0.0, 1.0]), axis=-1)
+    if not np.all(ok):
+        idx: tuple[int, ...] = () if ok.shape == () else tuple(int(i[0]) for i in np.nonzero(~ok))
+        row = m[idx][3] if idx else m[3]
+        raise InputError(f"Expected last row of transformation matrix {idx} to be exactly [0, 0, 0, 1], got {row}")
+
+
+class RigidTransform:
+    """Rigid transforms (rotation and translation) in 3 dimensions, with scipy's interface
+    (``scipy.spatial.transform.RigidTransform``, scipy 1.17).
+
+    >>> import numpy as np
+    >>> from quatdyn import RigidTransform, Rotation
+    >>> tf = RigidTransform.from_components([1.0, 0.0, 0.0], Rotation.from_euler("z", 90, degrees=True))
+    >>> np.round(tf.apply([1.0, 0.0, 0.0]), 12)  # rotate, then translate
+    array([1., 1., 0.])
+    """
+
+    __slots__ = ("_matrix",)
+    _matrix: F64
+
+    def __init__(self, matrix: Any, normalize: bool = True, copy: bool = True) -> None:
+        m = f64(matrix, "matrix")
+        if m.ndim < 2 or m.shape[-2:] != (4, 4):
+            raise InputError(f"Expected `matrix` to have shape (..., 4, 4), got {m.shape}.")
+        if normalize or copy or not (m.flags.c_contiguous and m.flags.aligned):
+            m = np.array(m, dtype=np.float64, order="C", copy=True)
+        _check_last_row(m)
+        if normalize and m.size:
+            q = _k.from_matrix(np.ascontiguousarray(m[..., :3, :3]), False)
+            m[..., :3, :3] = _k.as_matrix(q)
+        self._matrix = m
+
+    @classmethod
+    def _raw(cls, matrix: F64) -> RigidTransform:
+        tf = _new(cls)
+        tf._matrix = matrix
+        return tf
+
+    # ------------------------------------------------------------------ construction
+    @staticmethod
+    def from_matrix(matrix: Any) -> RigidTransform:
+        """From (..., 4, 4) homogeneous matrices; the rotation block is orthonormalized, the last row must be
+        exactly [0, 0, 0, 1]."""
+        return RigidTransform(matrix, normalize=True, copy=True)
+
+    @staticmethod
+    def from_rotation(rotation: Any) -> RigidTransform:
+        r = _as_rotation(rotation)
+        rot = r.as_matrix()
+        m = np.zeros(rot.shape[:-2] + (4, 4))
+        m[..., :3, :3] = rot
+        m[..., 3, 3] = 1.0
+        return RigidTransform._raw(m)
+
+    @staticmethod
+    def from_translation(translation: Any) -> RigidTransform:
+        t = f64(translation, "translation")
+        if t.ndim == 0 or t.shape[-1] != 3:
+            raise InputError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
+        m = np.zeros(t.shape[:-1] + (4, 4))
+        m[...] = _EYE4
+        m[..., :3, 3] = t
+        return RigidTransform._raw(m)
+
+    @staticmethod
+    def from_components(translation: Any, rotation: Any) -> RigidTransform:
+        """Rotate, then translate: x ↦ R x + t."""
+        return RigidTransform.from_translation(translation) * RigidTransform.from_rotation(rotation)
+
+    @staticmethod
+    def from_exp_coords(exp_coords: Any) -> RigidTransform:
+        """From exponential coordinates [φ, ρ]: R = Exp(φ), t = J_l(φ)·ρ."""
+        x = f64(exp_coords, "exp_coords")
+        if x.ndim == 0 or x.shape[-1] != 6:
+            raise InputError(f"Expected `exp_coords` to have shape (..., 6), got {x.shape}.")
+        return RigidTransform._raw(_square(_k.rt_from_exp_coords(x)))
+
+    @staticmethod
+    def from_dual_quat(dual_quat: Any, *, scalar_first: bool = False) -> RigidTransform:
+        """From dual quaternions (..., 8) = [real, dual]; any with a non-zero real part is normalized."""
+        d = f64(dual_quat, "dual_quat")
+        if d.ndim == 0 or d.shape[-1] != 8:
+            raise InputError(f"Expected `dual_quat` to have shape (..., 8), got {d.shape}.")
+        return RigidTransform._raw(_square(_k.rt_from_dual_quat(d, bool(scalar_first))))
+
+    @staticmethod
+    def identity(num: int | None = None, *, shape: int | tuple[int, ...] | None = None) -> RigidTransform:
+        if num is not None and shape is not None:
+            raise InputError("Only one of `num` and `shape` can be specified.")
+        if num is None and shape is None:
+            dims: tuple[int, ...] = ()
+        elif num is not None:
+            dims = (int(num),)
+        elif isinstance(shape, (int, np.integer)):
+            dims = (int(shape),)
+        elif isinstance(shape, tuple):
+            dims = tuple(int(s) for s in shape)
+        else:
+            raise InputError("`shape` must be an int or a tuple of ints or None.")
+        return RigidTransform._raw(np.tile(_EYE4, dims + (1, 1)))
+
+    @staticmethod
+    def concatenate(transforms: RigidTransform | Iterable[RigidTransform]) -> RigidTransform:
+        if isinstance(transforms, RigidTransform):
+            return RigidTransform._raw(transforms._matrix.copy())
+        items = list(transforms)
+        if not all(isinstance(x, RigidTransform) for x in items):
+            raise TypeError("input must contain RigidTransform objects only")
+        return RigidTransform._raw(np.concatenate([x._matrix[None] if x.single else x._matrix for x in items]))
+
+    @staticmethod
+    def from_scipy(transform: Any) -> RigidTransform:
+        """From a ``scipy.spatial.transform.RigidTransform``."""
+        return RigidTransform(np.asarray(transform.as_matrix(), dtype=np.float64), normalize=False)
+
+    def to_scipy(self) -> Any:
+        """As a ``scipy.spatial.transform.RigidTransform`` (requires scipy)."""
+        from ._extras import needs
+
+        with needs(None, "RigidTransform.to_scipy"):
+            from scipy.spatial.transform import RigidTransform as ScipyRigidTransform  # type: ignore[import-untyped]
+
+        return ScipyRigidTransform.from_matrix(self._matrix)
+
+    # ------------------------------------------------------------------ representations
+    def as_matrix(self) -> F64:
+        return self._matrix.copy()
+
+    def as_components(self) -> tuple[F64, Rotation]:
+        return self.translation, self.rotation
+
+    def as_exp_coords(self) -> F64:
+        return _k.rt_as_exp_coords(_flat(self._matrix))
+
+    def as_dual_quat(self, *, scalar_first: bool = False) -> F64:
+        return _k.rt_as_dual_quat(_flat(self._matrix), bool(scalar_first))
+
+    @property
+    def rotation(self) -> Rotation:
+        return Rotation.from_matrix(self._matrix[..., :3, :3])
+
+    @property
+    def translation(self) -> F64:
+        return self._matrix[..., :3, 3].copy()
+
+    # ------------------------------------------------------------------ operations
+    def apply(self, vector: Any, inverse: bool = False) -> F64:
+        """p ↦ R p + t for each transform and vector (either may be one; otherwise numpy broadcasting)."""
+        v = f64(vector, "vector")
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise InputError(f"Expected vector to have shape (..., 3), got {v.shape}.")
+        m = _flat(self._matrix)
+        sm, sv = m.shape[:-1], v.shape[:-1]
+        if sm == sv or not sm or not sv or math.prod(sm) == 1 and len(sm) <= len(sv) or (
+                math.prod(sv) == 1 and len(sv) <= len(sm)):
+            out = _k.rt_apply(m, v, bool(inverse))
+            shape = np.broadcast_shapes(sm, sv)
+            return out.reshape(shape + (3,)) if out.shape[:-1] != shape else out
+        try:
+            shape = np.broadcast_shapes(sm, sv)
+        except ValueError:
+            raise InputError("operands could not be broadcast together") from None
+        m = np.ascontiguousarray(np.broadcast_to(m, shape + (16,)))
+        v = np.ascontiguousarray(np.broadcast_to(v, shape + (3,)))
+        return _k.rt_apply(m, v, bool(inverse))
+
+    def __mul__(self, other: RigidTransform) -> RigidTransform:
+        if not isinstance(other, RigidTransform):
+            return NotImplemented
+        a, b = _flat(self._matrix), _flat(other._matrix)
+        sa, sb = a.shape[:-1], b.shape[:-1]
+        try:
+            shape = np.broadcast_shapes(sa, sb)
+        except ValueError:
+            raise InputError(f"Cannot broadcast {sa} transforms in first to {sb} transforms in second object.") \
+                from None
+        if not (sa == sb or not sa or not sb):
+            if not (sa == shape or math.prod(sa) == 1) or not (sb == shape or math.prod(sb) == 1):
+                a = np.ascontiguousarray(np.broadcast_to(a, shape + (16,)))
+                b = np.ascontiguousarray(np.broadcast_to(b, shape + (16,)))
+        out = _k.rt_compose(a, b)
+        return RigidTransform._raw(_square(out.reshape(shape + (16,)) if out.shape[:-1] != shape else out))
+
+    def __pow__(self, n: Any, modulus: None = None) -> RigidTransform:
+        if isinstance(n, np.ndarray):
+            if n.shape == (1,):
+                n = n[0]
+            elif n.ndim != 0:
+                raise InputError("Array exponent must be a scalar")
+        n = float(n)
+        if n == 0:
+            return RigidTransform.identity(shape=self.shape)
+        if n == -1:
+            return self.inv()
+        if n == 1:
+            return RigidTransform._raw(self._matrix.copy())
+        return RigidTransform.from_exp_coords(self.as_exp_coords() * n)
+
+    def inv(self) -> RigidTransform:
+        return RigidTransform._raw(_square(_k.rt_inv(_flat(self._matrix))))
+
+    def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> RigidTransform:
+        """The mean rotation (:meth:`Rotation.mean`) and the (weighted) mean translation, as scipy's."""
+        m = self._matrix[None] if self.single else self._matrix
+        if m.shape[0] == 0:
+            raise InputError("Mean of an empty rotation set is undefined.")
+        nd = m.ndim - 2
+        axes = tuple(range(nd)) if axis is None else (axis,) if isinstance(axis, (int, np.integer)) else axis
+        if not isinstance(axes, tuple):
+            raise InputError("`axis` must be None, int, or tuple of ints.")
+        if axes and (min(axes) < -nd or max(axes) > nd - 1):
+            raise InputError(f"axis {axis} is out of bounds for transform with shape {m.shape[:-2]}.")
+        axes = tuple(sorted({int(a) % nd for a in axes}))
+        w = None
+        if weights is not None:
+            w = f64(weights, "weights")
+            if np.any(w < 0):
+                raise InputError("`weights` must be non-negative.")
+            if w.shape != m.shape[:-2]:
+                raise InputError(f"Expected `weights` to match transform shape, got shape {w.shape} for "
+                                 f"{m.shape[:-2]} transformations.")
+        r = self.rotation.mean(weights=w, axis=axes)
+        t = m[..., :3, 3]
+        if w is None:
+            t_mean = t.mean(axis=axes)
+        else:
+            t_mean = (t * w[..., None]).sum(axis=axes) / w[..., None].sum(axis=axes)
+        out = np.zeros(t_mean.shape[:-1] + (4, 4))
+        out[..., :3, :3] = r.as_matrix()
+        out[..., :3, 3] = t_mean
+        out[..., 3, 3] = 1.0
+        return RigidTransform._raw(out)
+
+    # ------------------------------------------------------------------ container protocol
+    @property
+    def single(self) -> bool:
+        return self._matrix.ndim == 2
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(self._matrix.shape[:-2])
+
+    def __len__(self) -> int:
+        if self.single:
+            raise TypeError("Single transform has no len")
+        return int(self._matrix.shape[0])
+
+    def __getitem__(self, indexer: Any) -> RigidTransform:
+        if self.single:
+            raise TypeError("Single transform is not subscriptable.")
+        if isinstance(indexer, np.ndarray) and indexer.dtype.kind in "iu" and self._matrix.shape[0] == 0:
+            raise IndexError("cannot take from an empty array")
+        if indexer is Ellipsis or (isinstance(indexer, tuple) and Ellipsis in indexer):
+            m = self._matrix[indexer]
+        else:
+            m = self._matrix[indexer, ...]
+        return RigidTransform._raw(np.ascontiguousarray(m))
+
+    def __setitem__(self, indexer: Any, value: RigidTransform) -> None:
+        if self.single:
+            raise TypeError("Single transform is not subscriptable.")
+        if not isinstance(value, RigidTransform):
+            raise TypeError("value must be a RigidTransform object")
+        m = self._matrix.copy()
+        if indexer is Ellipsis:
+            m[indexer] = value._matrix
+        else:
+            m[indexer, ...] = value._matrix
+        self._matrix = m
+
+    def __iter__(self) -> Iterator[RigidTransform]:
+        if self.single:
+            raise TypeError("Single transform is not iterable.")
+        for i in range(self._matrix.shape[0]):
+            yield RigidTransform._raw(self._matrix[i])
+
+    def __reduce__(self) -> tuple[Any, tuple[F64]]:
+        return (RigidTransform.from_matrix, (self._matrix,))
+
+    def __repr__(self) -> str:
+        m = f"{self.as_matrix()!r}".splitlines()
+        m[1:] = [" " * 27 + line for line in m[1:]]
+        return "RigidTransform.from_matrix(" + "\n".join(m) + ")"
+
+
+class DualQuaternion:
+    """Dual quaternions σ = r + εd on numpy arrays of shape (..., 8): the real part r then the dual part d, each
+    scalar first (w, x, y, z), Hamilton product — as :class:`quatdyn.Quaternion` is for quaternions.
+
+    >>> import numpy as np
+    >>> from quatdyn import DualQuaternion
+    >>> s = DualQuaternion.from_rigid(np.eye(4) + np.array([[0, 0, 0, 1.0], [0] * 4, [0] * 4, [0] * 4]))
+    >>> s.transform_point([0.0, 0.0, 0.0])  # a pure translation by x̂
+    array([1., 0., 0.])
+    """
+
+    __slots__ = ("array",)
+    array: F64
+
+    def __init__(self, array: Any) -> None:
+        a = f64(array, "dual_quat")
+        if a.ndim == 0 or a.shape[-1] != 8:
+            raise InputError(f"Expected a dual quaternion array of shape (..., 8), got {a.shape}.")
+        self.array = np.array(a, dtype=np.float64, order="C", copy=True)
+
+    @classmethod
+    def _raw(cls, a: F64) -> DualQuaternion:
+        d = _new(cls)
+        d.array = a
+        return d
+
+    @staticmethod
+    def from_parts(real: Any, dual: Any) -> DualQuaternion:
+        """From real and dual parts (..., 4), scalar first."""
+        r, d = np.broadcast_arrays(f64(real, "real"), f64(dual, "dual"))
+        return DualQuaternion(np.concatenate([r, d], axis=-1))
+
+    @staticmethod
+    def from_rigid(transform: RigidTransform | Any) -> DualQuaternion:
+        """The unit dual quaternion of a :class:`RigidTransform` (or of (..., 4, 4) matrices)."""
+        tf = transform if isinstance(transform, RigidTransform) else RigidTransform.from_matrix(transform)
+        return DualQuaternion._raw(tf.as_dual_quat(scalar_first=True))
+
+    def to_rigid(self) -> RigidTransform:
+        """The rigid transform of (the normalized) self."""
+        return RigidTransform.from_dual_quat(self.array, scalar_first=True)
+
+    @property
+    def real(self) -> F64:
+        return self.array[..., :4].copy()
+
+    @property
+    def dual(self) -> F64:
+        return self.array[..., 4:].copy()
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(self.array.shape[:-1])
+
+    def __mul__(self, other: DualQuaternion | float) -> DualQuaternion:
+        if isinstance(other, DualQuaternion):
+            return DualQuaternion._raw(_k.dq_mul(self.array, other.array))
+        return DualQuaternion._raw(self.array * float(other))
+
+    def __rmul__(self, other: float) -> DualQuaternion:
+        return DualQuaternion._raw(self.array * float(other))
+
+    def __add__(self, other: DualQuaternion) -> DualQuaternion:
+        return DualQuaternion._raw(self.array + other.array)
+
+    def __sub__(self, other: DualQuaternion) -> DualQuaternion:
+        return DualQuaternion._raw(self.array - other.array)
+
+    def __neg__(self) -> DualQuaternion:
+        return DualQuaternion._raw(-self.array)
+
+    def conj(self) -> DualQuaternion:
+        """Quaternion conjugate r* + εd*."""
+        return DualQuaternion._raw(_k.dq_unary(self.array, "conj"))
+
+    def dual_conj(self) -> DualQuaternion:
+        """Dual conjugate r − εd."""
+        return DualQuaternion._raw(_k.dq_unary(self.array, "dual_conj"))
+
+    def full_conj(self) -> DualQuaternion:
+        """Both conjugates r* − εd* (the one that moves points: σ(1 + εp)σ̄*)."""
+        return DualQuaternion._raw(_k.dq_unary(self.array, "full_conj"))
+
+    def inverse(self) -> DualQuaternion:
+        """σ⁻¹ = r⁻¹ − ε r⁻¹ d r⁻¹; a zero real part is a ZeroNormError."""
+        return DualQuaternion._raw(_k.dq_unary(self.array, "inverse"))
+
+    def normalize(self) -> DualQuaternion:
+        """The nearest unit dual quaternion (|r| = 1, r ⟂ d)."""
+        return DualQuaternion._raw(_k.dq_unary(self.array, "normalize"))
+
+    def norm(self) -> F64:
+        """The dual-number norm, (..., 2): |r| and ⟨r, d⟩/|r|."""
+        return _k.dq_norm(self.array)
+
+    def transform_point(self, points: Any) -> F64:
+        """Points moved by unit dual quaternions: σ(1 + εp)σ̄*."""
+        return _k.dq_transform_point(self.array, f64(points, "points"))
+
+    def sclerp(self, other: DualQuaternion, s: float) -> DualQuaternion:
+        """Screw linear interpolation from self (s = 0) to other (s = 1) of unit dual quaternions."""
+        return DualQuaternion._raw(_k.dq_sclerp(self.array, other.array, float(s)))
+
+    def __repr__(self) -> str:
+        return f"DualQuaternion({self.array!r})"
