@@ -27,13 +27,16 @@ fn det3<T: Real>(m: &[[T; 3]; 3]) -> T {
     vector::dot(&m[0], &vector::cross(&m[1], &m[2]))
 }
 
+/// (U, σ, V) of a 3×3 SVD.
+type Svd3<T> = ([[T; 3]; 3], [T; 3], [[T; 3]; 3]);
+
 /// B = U·diag(σ)·Vᵀ by one-sided Jacobi rotations on the columns of B (Hestenes 1958; Demmel & Veselić 1992,
 /// "Jacobi's method is more accurate than QR", SIAM J. Matrix Anal. Appl. 13(4)): every singular value to high
 /// relative accuracy, which Wahba's problem needs when the weights span many orders of magnitude (a pair
 /// weighted 10¹⁰ beside pairs weighted 1). σ descending and ≥ 0; U and V orthogonal, returned with their
 /// columns as the singular vectors (u = m[·][k]). The third left vector is u₁ × u₂ when σ₃ is negligible, so U
 /// stays orthogonal for rank-deficient B.
-fn svd3<T: Real>(b: &[[T; 3]; 3]) -> Option<([[T; 3]; 3], [T; 3], [[T; 3]; 3])> {
+fn svd3<T: Real>(b: &[[T; 3]; 3]) -> Option<Svd3<T>> {
     if !b.iter().all(|r| r.iter().all(|x| Float::is_finite(*x))) {
         return None;
     }
