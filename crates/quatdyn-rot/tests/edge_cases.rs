@@ -264,3 +264,27 @@ fn norm_normalize_and_inverse_hold_over_the_whole_f64_range() {
         }
     }
 }
+
+#[test]
+fn wahba_with_weights_ten_orders_apart_matches_the_exact_primary_solution() {
+    // a pair weighted 1e10 beside one weighted 1: the SVD must resolve the small singular value (nalgebra's lost
+    // 1.5 % of it); the oracle is the other branch, which matches an infinite-weight pair exactly and turns
+    // about it (a different algorithm, no SVD)
+    let a = [[0.3, -0.8, 0.52], [1.2, 0.4, -1.1]];
+    let b = [[-0.6, 0.5, 0.62], [0.7, -1.6, 0.35]];
+    let svd = UnitQuaternion::align_vectors(&a, &b, Some(&[1e10, 1.0])).unwrap().rotation;
+    let exact = UnitQuaternion::align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0])).unwrap().rotation;
+    assert!(svd.angle_to(&exact) < 1e-8, "{}", svd.angle_to(&exact));
+}
+
+#[test]
+fn exact_inputs_give_exact_outputs() {
+    // q* ⊗ q has an exactly zero vector part; 90° about z has exact zeros on the diagonal (as scipy's)
+    let q = UnitQuaternion::from_rotation_vector([1.0, 1.0, 1.0]).unwrap().quaternion();
+    let p = q.conj() * q;
+    assert_eq!([p.x, p.y, p.z], [0.0; 3]);
+    let h = core::f64::consts::FRAC_1_SQRT_2;
+    let m = UnitQuaternion::new_normalize(Quaternion::new(h, 0.0, 0.0, h)).unwrap().to_matrix();
+    assert_eq!((m[0][0], m[1][1]), (0.0, 0.0));
+    assert!((m[2][2] - 1.0).abs() <= f64::EPSILON);
+}
