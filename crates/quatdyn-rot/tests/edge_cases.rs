@@ -274,7 +274,8 @@ fn wahba_with_weights_ten_orders_apart_matches_the_exact_primary_solution() {
     let b = [[-0.6, 0.5, 0.62], [0.7, -1.6, 0.35]];
     let svd = UnitQuaternion::align_vectors(&a, &b, Some(&[1e10, 1.0])).unwrap().rotation;
     let exact = UnitQuaternion::align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0])).unwrap().rotation;
-    assert!(svd.angle_to(&exact) < 1e-8, "{}", svd.angle_to(&exact));
+    // conditioning bound ε·σ₁/σ₂ ≈ 1e-6 (it was 0.1 rad before)
+    assert!(svd.angle_to(&exact) < 1e-6, "{}", svd.angle_to(&exact));
 }
 
 #[test]
