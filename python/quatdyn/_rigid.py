@@ -166,7 +166,7 @@ class RigidTransform:
         with needs(None, "RigidTransform.to_scipy"):
             from scipy.spatial.transform import RigidTransform as ScipyRigidTransform  # type: ignore[import-untyped]
 
-        return ScipyRigidTransform.from_matrix(self._matrix)
+        return ScipyRigidTransform(self._matrix, normalize=False)  # as stored, bit for bit
 
     # ------------------------------------------------------------------ representations
     def as_matrix(self) -> F64:
@@ -320,8 +320,9 @@ class RigidTransform:
         for i in range(self._matrix.shape[0]):
             yield RigidTransform._raw(self._matrix[i])
 
-    def __reduce__(self) -> tuple[Any, tuple[F64]]:
-        return (RigidTransform.from_matrix, (self._matrix,))
+    def __reduce__(self) -> tuple[Any, tuple[F64, bool]]:
+        # as stored, bit for bit (scipy's re-normalizes through from_matrix)
+        return (RigidTransform, (self._matrix, False))
 
     def __repr__(self) -> str:
         m = f"{self.as_matrix()!r}".splitlines()
