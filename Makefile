@@ -88,6 +88,7 @@ bench:
 
 bench-python: develop
 	$(PY) bench/python_peers.py
+	$(PY) bench/python_rigid.py
 	$(PY) bench/python_dynamics.py
 	$(PY) bench/python_frames.py
 	OPENBLAS_NUM_THREADS=1 $(PY) bench/python_tracking.py

@@ -65,16 +65,20 @@ class RigidTransform:
     _matrix: F64
 
     def __init__(self, matrix: Any, normalize: bool = True, copy: bool = True) -> None:
-        m = f64(matrix, "matrix")
+        m = matrix if type(matrix) is np.ndarray and matrix.dtype == np.float64 else f64(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (4, 4):
             raise InputError(f"Expected `matrix` to have shape (..., 4, 4), got {m.shape}.")
-        if normalize or copy or not (m.flags.c_contiguous and m.flags.aligned):
-            m = np.array(m, dtype=np.float64, order="C", copy=True)
-        _check_last_row(m)
-        if normalize and m.size:
-            q = _k.from_matrix(np.ascontiguousarray(m[..., :3, :3]), False)
-            m[..., :3, :3] = _k.as_matrix(q)
-        self._matrix = m
+        if not normalize and not copy and m.flags.c_contiguous and m.flags.aligned:
+            _check_last_row(m)
+            self._matrix = m
+            return
+        try:
+            # checks the last rows and orthonormalizes in one native pass, into a new array
+            self._matrix = _square(_k.rt_from_matrix(np.ascontiguousarray(m).reshape(m.shape[:-2] + (16,)),
+                                                     bool(normalize)))
+        except InputError:
+            _check_last_row(m)  # scipy's message, naming the first offending matrix and its row
+            raise
 
     @classmethod
     def _raw(cls, matrix: F64) -> RigidTransform:
@@ -111,7 +115,23 @@ class RigidTransform:
     @staticmethod
     def from_components(translation: Any, rotation: Any) -> RigidTransform:
         """Rotate, then translate: x ↦ R x + t."""
-        return RigidTransform.from_translation(translation) * RigidTransform.from_rotation(rotation)
+        t = f64(translation, "translation")
+        if t.ndim == 0 or t.shape[-1] != 3:
+            raise InputError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
+        rot = _as_rotation(rotation).as_matrix()
+        st, sr = t.shape[:-1], rot.shape[:-2]
+        if st == sr:
+            shape = st
+        else:
+            try:
+                shape = np.broadcast_shapes(st, sr)
+            except ValueError:
+                raise InputError(f"Cannot broadcast {st} translations to {sr} rotations.") from None
+        m = np.zeros(shape + (4, 4))
+        m[..., :3, :3] = rot
+        m[..., :3, 3] = t
+        m[..., 3, 3] = 1.0
+        return RigidTransform._raw(m)
 
     @staticmethod
     def from_exp_coords(exp_coords: Any) -> RigidTransform:
@@ -192,16 +212,15 @@ class RigidTransform:
     # ------------------------------------------------------------------ operations
     def apply(self, vector: Any, inverse: bool = False) -> F64:
         """p ↦ R p + t for each transform and vector (either may be one; otherwise numpy broadcasting)."""
-        v = f64(vector, "vector")
+        v = vector if type(vector) is np.ndarray and vector.dtype == np.float64 else f64(vector, "vector")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise InputError(f"Expected vector to have shape (..., 3), got {v.shape}.")
-        m = _flat(self._matrix)
+        mm = self._matrix
+        m = mm.reshape(mm.shape[:-2] + (16,))
         sm, sv = m.shape[:-1], v.shape[:-1]
-        if sm == sv or not sm or not sv or math.prod(sm) == 1 and len(sm) <= len(sv) or (
-                math.prod(sv) == 1 and len(sv) <= len(sm)):
-            out = _k.rt_apply(m, v, bool(inverse))
-            shape = np.broadcast_shapes(sm, sv)
-            return out.reshape(shape + (3,)) if out.shape[:-1] != shape else out
+        if sm == sv or not sm or not sv:
+            # the kernel pairs n items with n or one: its output shape is already numpy's
+            return _k.rt_apply(m, v, bool(inverse))
         try:
             shape = np.broadcast_shapes(sm, sv)
         except ValueError:
@@ -243,7 +262,10 @@ class RigidTransform:
         return RigidTransform.from_exp_coords(self.as_exp_coords() * n)
 
     def inv(self) -> RigidTransform:
-        return RigidTransform._raw(_square(_k.rt_inv(_flat(self._matrix))))
+        m = self._matrix
+        tf = _new(RigidTransform)
+        tf._matrix = _k.rt_inv(m.reshape(m.shape[:-2] + (16,))).reshape(m.shape)
+        return tf
 
     def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> RigidTransform:
         """The mean rotation (:meth:`Rotation.mean`) and the (weighted) mean translation, as scipy's."""

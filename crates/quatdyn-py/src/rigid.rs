@@ -97,6 +97,27 @@ fn rt_inv<'py>(py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
     })
 }
 
+/// Rigid matrices checked (last row exactly [0, 0, 0, 1]: else an error naming the first bad item) and, with
+/// `normalize`, their rotation block replaced by that of its quaternion (scipy's orthonormalization: the
+/// polar factor when the Gram matrix is off by more than 1e-12).
+#[pyfunction]
+fn rt_from_matrix<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, normalize: bool) -> PyResult<Out<'py>> {
+    map1::<16, 16, _>(py, m, "matrix", &[16], &[16], |m| {
+        if m[12] != 0.0 || m[13] != 0.0 || m[14] != 0.0 || m[15] != 1.0 {
+            return Err(RotError::NotRigid);
+        }
+        if !normalize {
+            return Ok(m);
+        }
+        let r = [[m[0], m[1], m[2]], [m[4], m[5], m[6]], [m[8], m[9], m[10]]];
+        let q = match UnitQuaternion::from_matrix_tol(&r, 1e-12) {
+            Err(RotError::NotOrthogonal) => UnitQuaternion::from_matrix_nearest(&r)?,
+            other => other?,
+        };
+        Ok(m16(&q.to_matrix(), &[m[3], m[7], m[11]]))
+    })
+}
+
 /// Exponential coordinates [φ, ρ] (scipy's order) of rigid matrices.
 #[pyfunction]
 fn rt_as_exp_coords<'py>(py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
@@ -191,6 +212,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rt_compose, m)?)?;
     m.add_function(wrap_pyfunction!(rt_apply, m)?)?;
     m.add_function(wrap_pyfunction!(rt_inv, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_from_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(rt_as_exp_coords, m)?)?;
     m.add_function(wrap_pyfunction!(rt_from_exp_coords, m)?)?;
     m.add_function(wrap_pyfunction!(rt_as_dual_quat, m)?)?;
