@@ -290,12 +290,7 @@ class Rotation:
                     "Expected `weights` to have number of values equal to number of input vectors, "
                     f"got {w_in.shape[0]} values and {n} vectors."
                 )
-        if n > 1 and not return_sensitivity and (weights is None or np.all(np.isfinite(f64(weights)))):
-            w0 = np.ones(n) if weights is None else np.broadcast_to(f64(weights), (n,))
-            if np.all(np.isfinite(a2)) and np.all(np.isfinite(b2)) and np.all(w0 >= 0) and \
-                    not np.any((w0[:, None] * a2).T @ b2):
-                # B = Σ w a bᵀ = 0 (zero vectors): every rotation is as good; scipy returns the identity
-                return Rotation.identity(), np.float64(np.sqrt(np.sum(w0 * np.sum((a2 - b2) ** 2, axis=1))))
+        # B = Σ w a bᵀ = 0 (zero vectors): every rotation is as good; the kernel returns the identity, as scipy
         if weights is None and n > 1 and not return_sensitivity:
             # the common case in one native call (it rejects NaN/inf vectors itself)
             q, rssd = _k.align_vectors(a2, b2, np.ones(n))

@@ -256,6 +256,14 @@ impl<T: Real + RealField> UnitQuaternion<T> {
                     }
                 }
             }
+            if bm.iter().all(|r| r.iter().all(|x| *x == T::zero())) {
+                // B = 0 (zero vectors or zero weights): every rotation does equally well; the identity, as scipy
+                let ss: T = (0..n).filter(|&i| Float::is_finite(wt(i))).fold(T::zero(), |acc, i| {
+                    let d = vector::sub(&a(i), &b(i));
+                    acc + wt(i) * dot(&d, &d)
+                });
+                return Ok(Alignment { rotation: Self::identity(), rssd: Float::sqrt(ss), unique: false });
+            }
             let (r, s) = nearest_rotation_svd(&bm).ok_or(RotError::Degenerate)?;
             if s[0] <= T::zero() {
                 return Err(RotError::Degenerate);

@@ -289,3 +289,13 @@ fn exact_inputs_give_exact_outputs() {
     assert_eq!((m[0][0], m[1][1]), (0.0, 0.0));
     assert!((m[2][2] - 1.0).abs() <= f64::EPSILON);
 }
+
+#[test]
+fn wahba_with_zero_vectors_is_the_identity() {
+    // B = Σ w a bᵀ = 0: every rotation fits equally well; the identity, as scipy returns, and not unique
+    let a = [[0.0; 3], [0.0; 3]];
+    let b = [[1.0, 2.0, 2.0], [0.0, 3.0, 4.0]];
+    let out = UnitQuaternion::align_vectors(&a, &b, None).unwrap();
+    assert_eq!(out.rotation, UnitQuaternion::identity());
+    assert!(!out.unique && (out.rssd - (9.0f64 + 25.0).sqrt()).abs() < 1e-15);
+}
