@@ -14,29 +14,14 @@ import numpy as np
 from scipy.spatial.transform import RigidTransform as SR
 from scipy.spatial.transform import Rotation as SRot
 
+from python_peers import best_ns
 from quatdyn import RigidTransform as QR
 from quatdyn import Rotation as QRot
 
 
 def best(fn, min_time: float) -> float:
-    """Best-of-5 seconds per call; each repeat runs `fn` enough times to last ≥ min_time/5."""
-    fn()
-    n = 1
-    while True:
-        t0 = time.perf_counter()
-        for _ in range(n):
-            fn()
-        dt = time.perf_counter() - t0
-        if dt > min_time / 5 or n > 1_000_000:
-            break
-        n *= 4
-    b = dt / n
-    for _ in range(4):
-        t0 = time.perf_counter()
-        for _ in range(n):
-            fn()
-        b = min(b, (time.perf_counter() - t0) / n)
-    return b
+    """Best-of-5 seconds per call (python_peers.best_ns, the one timing loop of the Python benchmarks)."""
+    return best_ns(fn, 1, min_time) * 1e-9
 
 
 def cases(n: int) -> dict[str, tuple]:

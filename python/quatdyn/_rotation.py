@@ -298,14 +298,7 @@ class Rotation:
         if weights is None:
             w = np.ones(n)
         else:
-            w = f64(weights)
-            if w.ndim != 1:
-                raise InputError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
-            if n > 1 and w.shape[0] != n:
-                raise InputError(
-                    "Expected `weights` to have number of values equal to number of input vectors, "
-                    f"got {w.shape[0]} values and {n} vectors."
-                )
+            w = w_in
             if np.any(w < 0):
                 raise InputError("`weights` may not contain negative values")
             if np.any(np.isnan(w)):
