@@ -11,7 +11,7 @@
 
 use nalgebra::{DMatrix, DVector};
 use quatdyn_est::filter::{KalmanFilter, Method};
-use quatdyn_rot::{EulerSequence, Quaternion, UnitQuaternion};
+use quatdyn_rot::{DualQuaternion, EulerSequence, Quaternion, RigidTransform, Twist, UnitQuaternion};
 use quatdyn_sim::scenario::Scenario;
 use quatdyn_sim::units::{parse_quantity, Dim};
 
@@ -98,6 +98,39 @@ pub fn conversions(data: &[u8]) {
             assert!((r.quaternion().norm() - 1.0).abs() < 1e-12, "from_euler({angles:?}) not unit");
         }
     }
+    rigid(u, &mut b);
+}
+
+/// Rigid transforms and dual quaternions from the same bytes: any input is an error or a sound transform (unit,
+/// finite); moderate ones survive the matrix, Exp/Log and screw round trips.
+fn rigid(u: UnitQuaternion<f64>, b: &mut Bytes<'_>) {
+    let (t, xi, d) = (b.f64s::<3>(), b.f64s::<6>(), b.f64s::<8>());
+    let moderate = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() < 1e6);
+    if let Ok(n) = DualQuaternion::from_array(d).normalize() {
+        let s = n.dual_quaternion().norm_squared();
+        // the dual part is orthogonalized at its scaled size |d|/|r|: ⟨r, d⟩ vanishes to rounding of that size
+        let big = d[..4].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let size = |v: &[f64]| v.iter().map(|x| (x / big) * (x / big)).sum::<f64>().sqrt();
+        let scale = 1.0 + size(&d[4..]) / size(&d[..4]);
+        assert!((s.re - 1.0).abs() < 1e-12 && s.du.abs() <= 1e-13 * scale, "{d:?}: {s:?}");
+    }
+    let _ = DualQuaternion::from_array(d).inverse();
+    if let Ok(e) = RigidTransform::exp(&Twist::from_array(xi)) {
+        assert!(e.to_matrix().iter().flatten().all(|v| v.is_finite()), "Exp({xi:?}) not finite");
+    }
+    if !moderate(&t) {
+        return;
+    }
+    let tf = RigidTransform::from_rotation_translation(u, t);
+    let back = RigidTransform::from_matrix(&tf.to_matrix()).expect("a rigid matrix converts back");
+    let scale = 1.0 + tf.translation().norm();
+    assert!(back.approx_eq(&tf, 1e-7, 1e-9 * scale), "matrix round trip of {t:?}");
+    if tf.rotation().angle() < core::f64::consts::PI - 1e-3 {
+        let again = RigidTransform::exp(&tf.log()).expect("Log gives a finite twist");
+        assert!(again.approx_eq(&tf, 1e-9, 1e-8 * scale), "Exp/Log round trip of {t:?}");
+    }
+    let screw = RigidTransform::from_screw(&tf.to_screw()).expect("a screw rebuilds its transform");
+    assert!(screw.approx_eq(&tf, 1e-7, 1e-6 * scale), "screw round trip of {t:?}");
 }
 
 /// One Kalman predict and update in each of the four forms on arbitrary small matrices.

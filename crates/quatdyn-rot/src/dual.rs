@@ -124,12 +124,19 @@ impl<T: Real> DualQuaternion<T> {
         if !self.is_finite() {
             return Err(RotError::NonFinite);
         }
-        let n = self.real.norm();
-        if n == T::zero() {
+        // scale by the largest real component first, element by element: a subnormal |r| has no finite reciprocal
+        let r0 = self.real;
+        let big = r0.w.abs().max(r0.x.abs()).max(r0.y.abs()).max(r0.z.abs());
+        if big == T::zero() {
             return Err(RotError::ZeroNorm);
         }
-        let r = self.real / n;
-        let d = self.dual / n;
+        let each = |q: Quaternion<T>, s: T| Quaternion::new(q.w / s, q.x / s, q.y / s, q.z / s);
+        let (r, d) = (each(self.real, big), each(self.dual, big));
+        let n = r.norm();
+        let (r, d) = (each(r, n), each(d, n));
+        if !(r.is_finite() && d.is_finite()) {
+            return Err(RotError::NonFinite);
+        }
         let d = d - r * r.dot(&d);
         Ok(RigidTransform { dq: Self::new(r, d) })
     }
@@ -395,18 +402,21 @@ impl<T: Real> RigidTransform<T> {
     }
 
     /// The screw (Chasles' theorem): axis u and angle θ of the rotation, translation d = t·u along the axis, and
-    /// the axis line through p = ½(t⊥ + cot(θ/2)·u × t) with moment m = p × u. Pure translation (θ = 0): the
-    /// axis along t through the origin (m = 0), d = |t|; the identity: axis x̂, d = 0.
+    /// the axis line through p = ½(t⊥ + cot(θ/2)·u × t) with moment m = p × u. Pure translation (θ below √ε,
+    /// where the axis line would lie beyond |t|/√ε): angle 0, the axis along t through the origin (m = 0),
+    /// d = |t|; the identity: axis x̂, d = 0.
     #[must_use]
     pub fn to_screw(&self) -> Screw<T> {
         let q = self.canonical().rotation().quaternion();
         let t = self.translation();
         let s = norm(&q.vector());
         let angle = T::c(2.0) * s.atan2(q.w);
-        if s <= T::epsilon() * T::c(8.0) {
+        // below √ε the axis line lies beyond |t|/√ε and rebuilding from it would cost more digits than dropping the
+        // rotation (< √ε rad) does: the screw of a pure translation
+        if angle < T::sqrt_eps() {
             let n = norm(&t);
             let axis = if n > T::zero() { t / n } else { Vec3([T::one(), T::zero(), T::zero()]) };
-            return Screw { axis, moment: Vec3::zero(), angle, translation: n };
+            return Screw { axis, moment: Vec3::zero(), angle: T::zero(), translation: n };
         }
         let u = q.vector() / s;
         let d = dot(&t, &u);
