@@ -258,31 +258,29 @@ impl<T: Real + RealField> UnitQuaternion<T> {
             }
             if bm.iter().all(|r| r.iter().all(|x| *x == T::zero())) {
                 // B = 0 (zero vectors or zero weights): every rotation does equally well; the identity, as scipy
-                let ss: T = (0..n).filter(|&i| Float::is_finite(wt(i))).fold(T::zero(), |acc, i| {
-                    let d = vector::sub(&a(i), &b(i));
-                    acc + wt(i) * dot(&d, &d)
-                });
-                return Ok(Alignment { rotation: Self::identity(), rssd: Float::sqrt(ss), unique: false });
-            }
-            let (r, s) = nearest_rotation_svd(&bm).ok_or(RotError::Degenerate)?;
-            if s[0] <= T::zero() {
-                return Err(RotError::Degenerate);
-            }
-            // rank 1: every pair is parallel, the rotation about that direction is free
-            unique = s[1] > T::c(1e3) * T::epsilon() * s[0];
-            rotation = if unique {
-                Self::from_matrix_unchecked(&r)
+                unique = false;
+                rotation = Self::identity();
             } else {
-                let k = (0..n).max_by(|&i, &j| {
-                    let (ni, nj) = (
-                        wt(i) * vector::norm(&a(i)) * vector::norm(&b(i)),
-                        wt(j) * vector::norm(&a(j)) * vector::norm(&b(j)),
-                    );
-                    ni.partial_cmp(&nj).unwrap_or(core::cmp::Ordering::Equal)
-                });
-                let k = k.ok_or(RotError::Degenerate)?;
-                Self::from_two_vectors(b(k), a(k))?
-            };
+                let (r, s) = nearest_rotation_svd(&bm).ok_or(RotError::Degenerate)?;
+                if s[0] <= T::zero() {
+                    return Err(RotError::Degenerate);
+                }
+                // rank 1: every pair is parallel, the rotation about that direction is free
+                unique = s[1] > T::c(1e3) * T::epsilon() * s[0];
+                rotation = if unique {
+                    Self::from_matrix_unchecked(&r)
+                } else {
+                    let k = (0..n).max_by(|&i, &j| {
+                        let (ni, nj) = (
+                            wt(i) * vector::norm(&a(i)) * vector::norm(&b(i)),
+                            wt(j) * vector::norm(&a(j)) * vector::norm(&b(j)),
+                        );
+                        ni.partial_cmp(&nj).unwrap_or(core::cmp::Ordering::Equal)
+                    });
+                    let k = k.ok_or(RotError::Degenerate)?;
+                    Self::from_two_vectors(b(k), a(k))?
+                };
+            }
         }
         let mut ss = T::zero();
         for i in 0..n {
