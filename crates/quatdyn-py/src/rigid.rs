@@ -15,11 +15,8 @@ type M16 = [f64; 16];
 #[inline(always)]
 fn rt_of(m: &M16) -> (UnitQuaternion<f64>, [f64; 3]) {
     let r = [[m[0], m[1], m[2]], [m[4], m[5], m[6]], [m[8], m[9], m[10]]];
-    let q = UnitQuaternion::from_matrix_unchecked(&r).renormalized().quaternion();
-    let xyzw = [q.x, q.y, q.z, q.w];
-    let k = (1..4).fold(0, |k, i| if xyzw[i].abs() > xyzw[k].abs() { i } else { k });
-    let q = if xyzw[k] < 0.0 { -q } else { q };
-    (UnitQuaternion::new_unchecked(q), [m[3], m[7], m[11]])
+    let q = crate::rotation::markley_sign(UnitQuaternion::from_matrix_unchecked(&r).renormalized());
+    (q, [m[3], m[7], m[11]])
 }
 
 #[inline(always)]

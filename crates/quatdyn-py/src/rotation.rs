@@ -27,12 +27,18 @@ fn xyzw(q: UnitQuaternion<f64>) -> [f64; 4] {
 /// `Rotation.from_matrix`): the component of largest magnitude positive, ties to the first of x, y, z, w.
 #[inline(always)]
 fn xyzw_markley(q: UnitQuaternion<f64>) -> [f64; 4] {
+    xyzw(markley_sign(q))
+}
+
+/// q or −q, whichever has the component of largest magnitude positive (ties to the first of x, y, z, w).
+#[inline(always)]
+pub(crate) fn markley_sign(q: UnitQuaternion<f64>) -> UnitQuaternion<f64> {
     let v = xyzw(q);
     let k = (1..4).fold(0, |k, i| if v[i].abs() > v[k].abs() { i } else { k });
     if v[k] < 0.0 {
-        v.map(|c| -c)
+        UnitQuaternion::new_unchecked(-q.quaternion())
     } else {
-        v
+        q
     }
 }
 
