@@ -10,7 +10,6 @@ is scalar first, (w, x, y, z) per part, like ``Quaternion``.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Iterator
 from typing import Any
 
@@ -18,7 +17,7 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._arrays import F64, f64
-from ._rotation import Rotation
+from ._rotation import Rotation, _broadcast
 from .errors import InputError
 
 _new = object.__new__
@@ -74,8 +73,7 @@ class RigidTransform:
             return
         try:
             # checks the last rows and orthonormalizes in one native pass, into a new array
-            self._matrix = _square(_k.rt_from_matrix(np.ascontiguousarray(m).reshape(m.shape[:-2] + (16,)),
-                                                     bool(normalize)))
+            self._matrix = _square(_k.rt_from_matrix(_flat(np.ascontiguousarray(m)), bool(normalize)))
         except InputError:
             _check_last_row(m)  # scipy's message, naming the first offending matrix and its row
             raise
@@ -215,36 +213,18 @@ class RigidTransform:
         v = vector if type(vector) is np.ndarray and vector.dtype == np.float64 else f64(vector, "vector")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise InputError(f"Expected vector to have shape (..., 3), got {v.shape}.")
-        mm = self._matrix
-        m = mm.reshape(mm.shape[:-2] + (16,))
-        sm, sv = m.shape[:-1], v.shape[:-1]
-        if sm == sv or not sm or not sv:
-            # the kernel pairs n items with n or one: its output shape is already numpy's
-            return _k.rt_apply(m, v, bool(inverse))
-        try:
-            shape = np.broadcast_shapes(sm, sv)
-        except ValueError:
-            raise InputError("operands could not be broadcast together") from None
-        m = np.ascontiguousarray(np.broadcast_to(m, shape + (16,)))
-        v = np.ascontiguousarray(np.broadcast_to(v, shape + (3,)))
-        return _k.rt_apply(m, v, bool(inverse))
+        m = _flat(self._matrix)
+        m, v, shape = _broadcast(m, v, "operands could not be broadcast together")
+        out = _k.rt_apply(m, v, bool(inverse))
+        return out if shape is None else out.reshape(shape + (3,))
 
     def __mul__(self, other: RigidTransform) -> RigidTransform:
         if not isinstance(other, RigidTransform):
             return NotImplemented
-        a, b = _flat(self._matrix), _flat(other._matrix)
-        sa, sb = a.shape[:-1], b.shape[:-1]
-        try:
-            shape = np.broadcast_shapes(sa, sb)
-        except ValueError:
-            raise InputError(f"Cannot broadcast {sa} transforms in first to {sb} transforms in second object.") \
-                from None
-        if not (sa == sb or not sa or not sb):
-            if not (sa == shape or math.prod(sa) == 1) or not (sb == shape or math.prod(sb) == 1):
-                a = np.ascontiguousarray(np.broadcast_to(a, shape + (16,)))
-                b = np.ascontiguousarray(np.broadcast_to(b, shape + (16,)))
+        a, b, shape = _broadcast(_flat(self._matrix), _flat(other._matrix),
+                                 "Cannot broadcast {sa} transforms in first to {sb} transforms in second object.")
         out = _k.rt_compose(a, b)
-        return RigidTransform._raw(_square(out.reshape(shape + (16,)) if out.shape[:-1] != shape else out))
+        return RigidTransform._raw(_square(out if shape is None else out.reshape(shape + (16,))))
 
     def __pow__(self, n: Any, modulus: None = None) -> RigidTransform:
         if isinstance(n, np.ndarray):
@@ -262,10 +242,7 @@ class RigidTransform:
         return RigidTransform.from_exp_coords(self.as_exp_coords() * n)
 
     def inv(self) -> RigidTransform:
-        m = self._matrix
-        tf = _new(RigidTransform)
-        tf._matrix = _k.rt_inv(m.reshape(m.shape[:-2] + (16,))).reshape(m.shape)
-        return tf
+        return RigidTransform._raw(_square(_k.rt_inv(_flat(self._matrix))))
 
     def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> RigidTransform:
         """The mean rotation (:meth:`Rotation.mean`) and the (weighted) mean translation, as scipy's."""
