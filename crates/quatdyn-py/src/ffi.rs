@@ -12,7 +12,10 @@ use rayon::prelude::*;
 
 use crate::errors;
 
-pub const PAR_MIN: usize = 100_000;
+/// Items from which a kernel splits into parallel chunks: four chunks of [`CHUNK`] for two threads. Measured
+/// (bench/python_peers.py): below it waking the pool costs about what the second thread saves for the lightest
+/// kernels (apply, compose); above it every kernel gains.
+pub const PAR_MIN: usize = 4 * CHUNK;
 
 pub type Arr<'py> = PyReadonlyArrayDyn<'py, f64>;
 pub type Out<'py> = Bound<'py, PyArrayDyn<f64>>;
@@ -106,7 +109,32 @@ where
     E: ItemReason,
     F: Fn(usize) -> Result<[f64; O], ItemError<E>> + Sync + Send,
 {
-    let arr = PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false);
+    run_chunks::<O, E, _>(
+        py,
+        shape,
+        n,
+        what,
+        #[inline(always)]
+        |start, chunk| fill(start, chunk, &f),
+    )
+}
+
+/// [`run`] for a kernel that fills a chunk at a time: `fill_chunk(first item, its slice of the output)`.
+#[inline(always)]
+pub fn run_chunks<'py, const O: usize, E, F>(
+    py: Python<'py>,
+    shape: &[usize],
+    n: usize,
+    what: &str,
+    fill_chunk: F,
+) -> PyResult<Out<'py>>
+where
+    E: ItemReason,
+    F: Fn(usize, &mut [f64]) -> Result<(), ItemError<E>> + Sync + Send,
+{
+    // SAFETY: uninitialized f64 is read by no one: `fill_chunk` writes every element before the array is
+    // returned, and on an error or panic the array is dropped unseen (zeroing first cost a memset per call)
+    let arr = unsafe { PyArrayDyn::<f64>::new(py, IxDyn(shape), false) };
     {
         let mut rw = arr.readwrite();
         let out = rw.as_slice_mut().map_err(|_| errors::internal("internal: output not contiguous"))?;
@@ -119,10 +147,10 @@ where
                 if n >= PAR_MIN {
                     // every chunk reports its first failure; chunks are in index order
                     let per_chunk: Vec<Result<(), ItemError<E>>> =
-                        out.par_chunks_mut(O * CHUNK).enumerate().map(|(c, ch)| fill(c * CHUNK, ch, &f)).collect();
+                        out.par_chunks_mut(O * CHUNK).enumerate().map(|(c, ch)| fill_chunk(c * CHUNK, ch)).collect();
                     per_chunk.into_iter().find(Result::is_err).unwrap_or(Ok(()))
                 } else {
-                    fill(0, out, &f)
+                    fill_chunk(0, out)
                 }
             }))
         };
@@ -142,8 +170,8 @@ where
 /// Batches smaller than this keep the GIL (a release/re-acquire pair costs ~0.1 µs).
 const DETACH_MIN: usize = 256;
 
-/// Items per parallel task.
-const CHUNK: usize = 8192;
+/// Items per parallel task (a multiple of the SIMD block).
+pub const CHUNK: usize = 8192;
 
 /// The per-item loop, inlined into each kernel so the item function inlines into it (a call per item costs
 /// more than the quaternion arithmetic).

@@ -20,6 +20,7 @@ mod montecarlo;
 mod reentry;
 mod rigid;
 mod rotation;
+mod simd;
 mod tracking;
 
 /// Panics inside the boundary on purpose: the test that a caught panic arrives as `quatdyn.InternalError`.

@@ -10,6 +10,7 @@ use rayon::prelude::*;
 
 use crate::errors;
 use crate::ffi::*;
+use crate::simd::{self, Width};
 
 /// Item i of a flat (x, y, z, w) slice as a rotation.
 #[inline(always)]
@@ -51,31 +52,101 @@ fn uq4([x, y, z, w]: [f64; 4]) -> UnitQuaternion<f64> {
 /// Normalizes (..., 4) quaternions; zero norm or non-finite is an error.
 #[pyfunction]
 fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<4, 4, _>(
+    map_vectorized::<4, 4, _, _>(
         py,
         quat,
         "quat",
         &[4],
         &[4],
+        Width::Avx2,
         #[inline(always)]
+        |q| {
+            // `Quaternion::normalize`'s fast branch: q · (1/|q|)
+            let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+            let r = 1.0 / n2.sqrt();
+            (q.map(|x| x * r), simd::unit_range(n2))
+        },
         |q| Ok(Quaternion::from_array(q).normalize()?.to_array()),
+    )
+}
+
+/// [`map1`] through a vectorized loop: `f` gives an item's result and whether it is valid, `g` is the scalar
+/// path for a chunk with an invalid item (which reports the first one's error).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn map_vectorized<'py, const K: usize, const O: usize, F, G>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    tail: &[usize],
+    out_tail: &[usize],
+    width: Width,
+    f: F,
+    g: G,
+) -> PyResult<Out<'py>>
+where
+    F: Fn(&[f64; K]) -> ([f64; O], bool) + Copy + Sync + Send,
+    G: Fn([f64; K]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    let arr = ro(obj)?;
+    let s = slice(&arr, name, tail)?;
+    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
+    run_chunks::<O, RotError, _>(
+        py,
+        &shape,
+        s.len() / K,
+        name,
+        #[inline(always)]
+        |start, chunk| simd::map_chunk(width, s, start, chunk, f, &g),
+    )
+}
+
+/// [`map2`] through a vectorized loop, as [`map_vectorized`].
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn map2_vectorized<'py, const KA: usize, const KB: usize, const O: usize, F, G>(
+    py: Python<'py>,
+    (a, b): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
+    names: [&str; 2],
+    items: [&str; 2],
+    out_tail: &[usize],
+    width: Width,
+    f: F,
+    g: G,
+) -> PyResult<Out<'py>>
+where
+    F: Fn(&[f64; KA], &[f64; KB]) -> ([f64; O], bool) + Copy + Sync + Send,
+    G: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    let (aa, bb) = (ro(a)?, ro(b)?);
+    let (sa, sb) = (slice(&aa, names[0], &[KA])?, slice(&bb, names[1], &[KB])?);
+    let (na, nb) = (sa.len() / KA, sb.len() / KB);
+    let n = paired(na, nb, items[0], items[1])?;
+    let shape = with_last(&broadcast_lead(&shape_of(&aa), &shape_of(&bb), na, nb), 0, out_tail);
+    if n == 0 {
+        return run_chunks::<O, RotError, _>(py, &shape, 0, names[1], |_, _| Ok(()));
+    }
+    run_chunks::<O, RotError, _>(
+        py,
+        &shape,
+        n,
+        names[1],
+        #[inline(always)]
+        |start, chunk| simd::map2_chunk(width, sa, sb, start, chunk, f, &g),
     )
 }
 
 #[pyfunction]
 fn as_matrix<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map1::<4, 9, _>(
-        py,
-        quat,
-        "quat",
-        &[4],
-        &[3, 3],
-        #[inline(always)]
-        |q| {
-            let [r0, r1, r2] = uq4(q).to_matrix().0;
-            Ok([r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]])
-        },
-    )
+    let arr = ro(quat)?;
+    let s = slice(&arr, "quat", &[4])?;
+    let items = s.as_chunks::<4>().0;
+    let shape = with_last(&shape_of(&arr), 1, &[3, 3]);
+    run_chunks::<9, RotError, _>(py, &shape, items.len(), "quat", |start, chunk| {
+        let out = chunk.as_chunks_mut::<9>().0;
+        simd::matrix_chunk(&items[start..start + out.len()], out);
+        Ok(())
+    })
 }
 
 /// Matrices (..., 3, 3) → quaternions. det ≤ 0 is an error unless `assume_valid`; a matrix whose Gram matrix is
@@ -186,7 +257,8 @@ fn from_euler<'py>(
     )
 }
 
-/// Returns (angles, number of rotations at gimbal lock).
+/// Returns (angles, number of rotations at gimbal lock). The 24 sequences are each compiled as constants
+/// (`euler_item`), so the per-item loop has no index arithmetic and vectorizes.
 #[pyfunction]
 fn as_euler<'py>(
     py: Python<'py>,
@@ -195,14 +267,120 @@ fn as_euler<'py>(
     intrinsic: bool,
     scale: f64,
 ) -> PyResult<(Out<'py>, usize)> {
-    let seq = sequence(axes, intrinsic)?;
-    angles_with_locks(
-        py,
-        quat,
-        scale,
-        #[inline(always)]
-        |q| Ok(q.to_euler(seq)),
+    sequence(axes, intrinsic)?;
+    macro_rules! arms {
+        ($(($a:literal, $b:literal, $c:literal)),*) => {
+            match (axes, intrinsic) {
+                $(
+                    ([$a, $b, $c], false) => euler_batch::<$a, $b, $c, false>(py, quat, scale),
+                    ([$a, $b, $c], true) => euler_batch::<$a, $b, $c, true>(py, quat, scale),
+                )*
+                _ => Err(errors::input("seq: not an Euler sequence")),
+            }
+        };
+    }
+    arms!(
+        (0, 1, 2),
+        (0, 2, 1),
+        (1, 0, 2),
+        (1, 2, 0),
+        (2, 0, 1),
+        (2, 1, 0),
+        (0, 1, 0),
+        (0, 2, 0),
+        (1, 0, 1),
+        (1, 2, 1),
+        (2, 0, 2),
+        (2, 1, 2)
     )
+}
+
+fn euler_batch<'py, const A0: usize, const A1: usize, const A2: usize, const INTRINSIC: bool>(
+    py: Python<'py>,
+    quat: &Bound<'py, PyAny>,
+    scale: f64,
+) -> PyResult<(Out<'py>, usize)> {
+    let arr = ro(quat)?;
+    let s = slice(&arr, "quat", &[4])?;
+    let shape = with_last(&shape_of(&arr), 1, &[3]);
+    let locks = AtomicUsize::new(0);
+    let out = run_chunks::<3, RotError, _>(
+        py,
+        &shape,
+        s.len() / 4,
+        "quat",
+        #[inline(always)]
+        |start, chunk| {
+            let n = simd::count_chunk(
+                Width::Avx512,
+                s,
+                start,
+                chunk,
+                #[inline(always)]
+                move |q| euler_item::<A0, A1, A2, INTRINSIC>(q, scale),
+            );
+            locks.fetch_add(n, Ordering::Relaxed);
+            Ok(())
+        },
+    )?;
+    Ok((out, locks.into_inner()))
+}
+
+/// Euler angles of one (x, y, z, w) rotation (scaled) and whether it is at gimbal lock: quatdyn-rot's
+/// `to_euler` (Bernardes & Viollet 2022, "Quaternion to Euler angles conversion: a direct, general and
+/// computationally efficient method") step for step, with the sequence as constants and the branch-free atan2
+/// (within 1 ulp of libm's), so results agree with the scalar path to a few ulp.
+#[inline(always)]
+fn euler_item<const A0: usize, const A1: usize, const A2: usize, const INTRINSIC: bool>(
+    q: &[f64; 4],
+    scale: f64,
+) -> ([f64; 3], bool) {
+    use quatdyn_rot::branchless::atan2;
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let mut ax = [A0, A1, A2];
+    if INTRINSIC {
+        ax.reverse(); // intrinsic "ABC" = extrinsic "cba" with the angles reversed
+    }
+    let (i, j) = (ax[0], ax[1]);
+    let proper = ax[0] == ax[2];
+    let k = if proper { 3 - i - j } else { ax[2] };
+    let sign = if (i + 1) % 3 == j { 1.0 } else { -1.0 }; // Levi-Civita sign of (i, j, k)
+    let extrinsic = !INTRINSIC;
+    let [x, y, z, w] = *q;
+    let e = [x, y, z];
+    let [a, b, c, d] = if proper {
+        [w, e[i], e[j], e[k] * sign]
+    } else {
+        [w - e[j], e[i] + e[k] * sign, e[j] + w, e[k] * sign - e[i]]
+    };
+    let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
+    let mut ang = [0.0; 3];
+    ang[1] = 2.0 * atan2((c * c + d * d).sqrt(), (a * a + b * b).sqrt());
+    let eps = 1e-7; // scipy's threshold for f64
+    let zero = ang[1].abs() <= eps;
+    let flat = (ang[1] - PI).abs() <= eps;
+    let locked = zero | flat;
+    let half_sum = atan2(b, a);
+    let half_diff = atan2(d, c);
+    ang[first] = half_sum - half_diff;
+    ang[third] = half_sum + half_diff;
+    let lock0 = if zero { 2.0 * half_sum } else { 2.0 * half_diff * if extrinsic { -1.0 } else { 1.0 } };
+    ang[0] = if locked { lock0 } else { ang[0] };
+    ang[2] = if locked { 0.0 } else { ang[2] };
+    if !proper {
+        ang[third] *= sign;
+        ang[1] -= FRAC_PI_2;
+    }
+    for a in ang.iter_mut() {
+        *a = if *a < -PI {
+            *a + 2.0 * PI
+        } else if *a > PI {
+            *a - 2.0 * PI
+        } else {
+            *a
+        };
+    }
+    (ang.map(|a| a * scale), locked)
 }
 
 /// Angles of each rotation (scaled) and how many were at gimbal lock.
@@ -260,10 +438,32 @@ fn as_davenport<'py>(
 /// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does.
 #[pyfunction]
 fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map2::<4, 4, 4, _>(py, (p, q), ["p", "q"], ["rotations", "rotations"], &[4], |a, b| {
-        let r = (uq4(a) * uq4(b)).quaternion();
-        Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
+    let (pp, qq) = (ro(p)?, ro(q)?);
+    let (sp, sq) = (slice(&pp, "p", &[4])?, slice(&qq, "q", &[4])?);
+    let (ip, iq) = (sp.as_chunks::<4>().0, sq.as_chunks::<4>().0);
+    let n = paired(ip.len(), iq.len(), "rotations", "rotations")?;
+    let shape = with_last(&broadcast_lead(&shape_of(&pp), &shape_of(&qq), ip.len(), iq.len()), 0, &[4]);
+    run_chunks::<4, RotError, _>(py, &shape, n, "q", |start, chunk| {
+        let out = chunk.as_chunks_mut::<4>().0;
+        let (a, b) = (items_of(ip, start, out.len()), items_of(iq, start, out.len()));
+        if simd::compose_chunk(a, b, out) {
+            return Ok(());
+        }
+        // a product outside the fast range: the scalar path, which rescales or reports the item
+        fill(start, chunk, &|i| {
+            let r = (uq4(a[bi(a.len(), i - start)]) * uq4(b[bi(b.len(), i - start)])).quaternion();
+            Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
+        })
     })
+}
+
+/// The items start … start + len of an operand, or its one item (broadcast).
+fn items_of<const K: usize>(s: &[[f64; K]], start: usize, len: usize) -> &[[f64; K]] {
+    if s.len() == 1 {
+        s
+    } else {
+        &s[start..start + len]
+    }
 }
 
 /// Rotates vectors (..., 3) by rotations (..., 4) where either may hold one item (broadcast).
@@ -276,9 +476,20 @@ fn apply<'py>(
 ) -> PyResult<Out<'py>> {
     // the inverse rotation is the conjugate: one code path, no branch per item
     let s = if inverse { -1.0 } else { 1.0 };
-    map2::<4, 3, 3, _>(py, (quat, vectors), ["quat", "vectors"], ["rotations", "vectors"], &[3], |[x, y, z, w], v| {
-        Ok(*UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z)).rotate_vector(v))
-    })
+    let rotate = move |[x, y, z, w]: [f64; 4], v: [f64; 3]| {
+        *UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z)).rotate_vector(v)
+    };
+    map2_vectorized::<4, 3, 3, _, _>(
+        py,
+        (quat, vectors),
+        ["quat", "vectors"],
+        ["rotations", "vectors"],
+        &[3],
+        Width::Avx512,
+        #[inline(always)]
+        move |&q, &v| (rotate(q, v), true),
+        |q, v| Ok(rotate(q, v)),
+    )
 }
 
 #[pyfunction]

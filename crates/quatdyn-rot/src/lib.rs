@@ -21,6 +21,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 
+pub mod branchless;
 pub mod dual;
 mod error;
 mod estimate;

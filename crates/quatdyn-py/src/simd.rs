@@ -1,0 +1,341 @@
+//! Across-item SIMD for the hot `Rotation` kernels: each kernel is a loop over items whose body has no branch
+//! and no early return (a failing item only clears a flag), compiled inside [`vectorized`] for AVX2 or
+//! AVX-512 when the CPU has them, so the compiler computes 4 or 8 items per instruction. The operations are the
+//! scalar formulas', in the same order and without fused multiply-adds, so results do not depend on the
+//! instruction set. A chunk whose flag is cleared is recomputed by the per-item scalar path, which reports the
+//! first failing item.
+
+use quatdyn_rot::RotError;
+
+use crate::ffi::{fill, ItemError};
+
+/// Which vector width a kernel prefers: AVX-512 pays where the loop is arithmetic (atan2, the rotation of a
+/// vector); where it is bound by division and square root it is slower than AVX2 here (bench/python_peers.py).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Width {
+    Avx2,
+    Avx512,
+}
+
+/// Runs `f` compiled for the widest instruction set the CPU offers up to `width` (std's cached check); elsewhere
+/// as built (SSE2 on x86-64). `f` must be `#[inline(always)]` down to its arithmetic, so that it is generated
+/// inside the target-feature function.
+#[inline(always)]
+pub fn vectorized<R>(width: Width, f: impl FnOnce() -> R) -> R {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx512f")]
+        fn with_avx512<R>(f: impl FnOnce() -> R) -> R {
+            f()
+        }
+        #[target_feature(enable = "avx2")]
+        fn with_avx2<R>(f: impl FnOnce() -> R) -> R {
+            f()
+        }
+        if width == Width::Avx512 && std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU has just been found to support AVX-512F
+            return unsafe { with_avx512(f) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has just been found to support AVX2
+            return unsafe { with_avx2(f) };
+        }
+    }
+    let _ = width;
+    f()
+}
+
+/// Fills `chunk` (items from `start`, O numbers each) from the items of `a` (K numbers each, the whole input)
+/// with `f`, which returns the item's result and whether it is valid; if any is not, the chunk is recomputed
+/// by `g` item by item, which gives the first failing item's error. `f` is taken by value (a `Copy` closure
+/// whose captures are copies): captured through a reference, its values could alias the output as far as the
+/// compiler can tell, and the loop would reload them each item instead of vectorizing.
+#[inline(always)]
+pub fn map_chunk<const K: usize, const O: usize, F, G>(
+    width: Width,
+    a: &[f64],
+    start: usize,
+    chunk: &mut [f64],
+    f: F,
+    g: G,
+) -> Result<(), ItemError>
+where
+    F: Fn(&[f64; K]) -> ([f64; O], bool) + Copy,
+    G: Fn([f64; K]) -> Result<[f64; O], RotError>,
+{
+    let (out, _) = chunk.as_chunks_mut::<O>();
+    let (inp, _) = a[start * K..(start + out.len()) * K].as_chunks::<K>();
+    let ok = vectorized(
+        width,
+        #[inline(always)]
+        move || {
+            let mut ok = true;
+            for (o, q) in out.iter_mut().zip(inp) {
+                let (r, good) = f(q);
+                *o = r;
+                ok &= good;
+            }
+            ok
+        },
+    );
+    if ok {
+        return Ok(());
+    }
+    fallback(start, chunk, &|i| g(inp[i - start]).map_err(|e| ItemError(i, e)))
+}
+
+/// [`map_chunk`] for a kernel that cannot fail but flags items (gimbal lock): returns how many it flagged.
+#[inline(always)]
+pub fn count_chunk<const K: usize, const O: usize, F>(
+    width: Width,
+    a: &[f64],
+    start: usize,
+    chunk: &mut [f64],
+    f: F,
+) -> usize
+where
+    F: Fn(&[f64; K]) -> ([f64; O], bool) + Copy,
+{
+    let (out, _) = chunk.as_chunks_mut::<O>();
+    let (inp, _) = a[start * K..(start + out.len()) * K].as_chunks::<K>();
+    vectorized(
+        width,
+        #[inline(always)]
+        move || {
+            let mut flagged = 0;
+            for (o, q) in out.iter_mut().zip(inp) {
+                let (r, flag) = f(q);
+                *o = r;
+                flagged += flag as usize;
+            }
+            flagged
+        },
+    )
+}
+
+/// The paired form of [`map_chunk`]: item i of `a` (KA numbers) with item i of `b` (KB numbers), where a side
+/// holding one item pairs it with all (a separate loop each, so the loop body has no branch).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn map2_chunk<const KA: usize, const KB: usize, const O: usize, F, G>(
+    width: Width,
+    a: &[f64],
+    b: &[f64],
+    start: usize,
+    chunk: &mut [f64],
+    f: F,
+    g: G,
+) -> Result<(), ItemError>
+where
+    F: Fn(&[f64; KA], &[f64; KB]) -> ([f64; O], bool) + Copy,
+    G: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError>,
+{
+    let (out, _) = chunk.as_chunks_mut::<O>();
+    let n = out.len();
+    let items = |s: &'_ [f64], k: usize| -> (usize, usize) {
+        if s.len() == k {
+            (0, k)
+        } else {
+            (start * k, (start + n) * k)
+        }
+    };
+    let (ra, rb) = (items(a, KA), items(b, KB));
+    let (ia, _) = a[ra.0..ra.1].as_chunks::<KA>();
+    let (ib, _) = b[rb.0..rb.1].as_chunks::<KB>();
+    let ok = vectorized(
+        width,
+        #[inline(always)]
+        move || {
+            let mut ok = true;
+            if ia.len() == n && ib.len() == n {
+                for ((o, p), q) in out.iter_mut().zip(ia).zip(ib) {
+                    let (r, good) = f(p, q);
+                    *o = r;
+                    ok &= good;
+                }
+            } else if ia.len() == n {
+                let q = &ib[0];
+                for (o, p) in out.iter_mut().zip(ia) {
+                    let (r, good) = f(p, q);
+                    *o = r;
+                    ok &= good;
+                }
+            } else {
+                let p = &ia[0];
+                for (o, q) in out.iter_mut().zip(ib) {
+                    let (r, good) = f(p, q);
+                    *o = r;
+                    ok &= good;
+                }
+            }
+            ok
+        },
+    );
+    if ok {
+        return Ok(());
+    }
+    fallback(start, chunk, &|i| {
+        let (p, q) = (ia[if ia.len() == n { i - start } else { 0 }], ib[if ib.len() == n { i - start } else { 0 }]);
+        g(p, q).map_err(|e| ItemError(i, e))
+    })
+}
+
+/// The per-item scalar pass over a chunk that the vector loop flagged (rare: zero, tiny, huge or non-finite
+/// items), kept out of line so it does not bloat the loop.
+#[cold]
+#[inline(never)]
+fn fallback<const O: usize, G>(start: usize, chunk: &mut [f64], g: &G) -> Result<(), ItemError>
+where
+    G: Fn(usize) -> Result<[f64; O], ItemError>,
+{
+    fill(start, chunk, g)
+}
+
+/// n² inside the range where squaring neither under- nor overflowed: the condition of the scalar norm's fast
+/// branch (`Quaternion::norm`), as a value. It also fails for a non-finite component (n² is then ∞ or NaN).
+#[inline(always)]
+#[allow(clippy::manual_range_contains)] // `&`, not `contains`'s `&&`: no branch in the loop
+pub fn unit_range(n2: f64) -> bool {
+    (n2 >= f64::MIN_POSITIVE / f64::EPSILON) & (n2 <= f64::MAX * f64::EPSILON)
+}
+
+/// The Hamilton product p ⊗ q of (x, y, z, w) items, renormalized, with `Quaternion::mul`'s grouping (so
+/// exact inputs give exact products), and whether |p ⊗ q|² is in the fast range.
+#[inline(always)]
+pub fn compose_item(p: &[f64; 4], q: &[f64; 4]) -> ([f64; 4], bool) {
+    let [px, py, pz, pw] = *p;
+    let [qx, qy, qz, qw] = *q;
+    let w = pw * qw - (px * qx + py * qy + pz * qz);
+    let x = (pw * qx + px * qw) + (py * qz - pz * qy);
+    let y = (pw * qy + py * qw) + (pz * qx - px * qz);
+    let z = (pw * qz + pz * qw) + (px * qy - py * qx);
+    let n2 = w * w + x * x + y * y + z * z;
+    let r = 1.0 / n2.sqrt();
+    ([x * r, y * r, z * r, w * r], unit_range(n2))
+}
+
+/// [`compose_item`] over a chunk (`p`, `q` hold the chunk's items or one item each); the compiler does not
+/// vectorize this loop by itself (it packs the components of one item instead), so with AVX2 four items are
+/// transposed into registers by hand. Returns false when an item needs the scalar path.
+pub fn compose_chunk(p: &[[f64; 4]], q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has just been found to support AVX2
+        return unsafe { avx2::compose(p, q, out) };
+    }
+    compose_scalar(p, q, out, 0)
+}
+
+/// Items from `from` on, one at a time.
+#[inline(always)]
+fn compose_scalar(p: &[[f64; 4]], q: &[[f64; 4]], out: &mut [[f64; 4]], from: usize) -> bool {
+    let mut ok = true;
+    let (one_p, one_q) = (p.len() == 1, q.len() == 1);
+    for (i, o) in out.iter_mut().enumerate().skip(from) {
+        let (r, good) = compose_item(&p[if one_p { 0 } else { i }], &q[if one_q { 0 } else { i }]);
+        *o = r;
+        ok &= good;
+    }
+    ok
+}
+
+/// `UnitQuaternion::to_matrix` of an (x, y, z, w) item, row-major.
+#[inline(always)]
+pub fn matrix_item(q: &[f64; 4]) -> [f64; 9] {
+    let [x, y, z, w] = *q;
+    let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
+    let (xy, xz, yz) = (x * y, x * z, y * z);
+    let (wx, wy, wz) = (w * x, w * y, w * z);
+    [
+        ww + xx - yy - zz,
+        2.0 * (xy - wz),
+        2.0 * (xz + wy),
+        2.0 * (xy + wz),
+        ww - xx + yy - zz,
+        2.0 * (yz - wx),
+        2.0 * (xz - wy),
+        2.0 * (yz + wx),
+        ww - xx - yy + zz,
+    ]
+}
+
+/// [`matrix_item`] over a chunk. It is bound by writing 72 bytes per item, not by arithmetic: four items
+/// transposed in AVX2 registers measured the same, so the compiler's own loop stays.
+pub fn matrix_chunk(q: &[[f64; 4]], out: &mut [[f64; 9]]) {
+    for (o, q) in out.iter_mut().zip(q) {
+        *o = matrix_item(q);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use std::arch::x86_64::*;
+
+    /// Rows ↔ columns of a 4×4 block (four items of four numbers ↔ four components of four items).
+    #[inline(always)]
+    fn transpose([r0, r1, r2, r3]: [__m256d; 4]) -> [__m256d; 4] {
+        // SAFETY: register shuffles only; the caller is compiled with AVX2
+        unsafe {
+            let t0 = _mm256_unpacklo_pd(r0, r1);
+            let t1 = _mm256_unpackhi_pd(r0, r1);
+            let t2 = _mm256_unpacklo_pd(r2, r3);
+            let t3 = _mm256_unpackhi_pd(r2, r3);
+            [
+                _mm256_permute2f128_pd(t0, t2, 0x20),
+                _mm256_permute2f128_pd(t1, t3, 0x20),
+                _mm256_permute2f128_pd(t0, t2, 0x31),
+                _mm256_permute2f128_pd(t1, t3, 0x31),
+            ]
+        }
+    }
+
+    /// Items i … i + 3 of `s` as component registers (x, y, z, w), or one item broadcast.
+    #[inline(always)]
+    fn load(s: &[[f64; 4]], i: usize) -> [__m256d; 4] {
+        // SAFETY: the four rows are in bounds (checked by the slice index)
+        unsafe {
+            if s.len() == 1 {
+                let c = &s[0];
+                return [_mm256_set1_pd(c[0]), _mm256_set1_pd(c[1]), _mm256_set1_pd(c[2]), _mm256_set1_pd(c[3])];
+            }
+            let b = &s[i..i + 4];
+            transpose([
+                _mm256_loadu_pd(b[0].as_ptr()),
+                _mm256_loadu_pd(b[1].as_ptr()),
+                _mm256_loadu_pd(b[2].as_ptr()),
+                _mm256_loadu_pd(b[3].as_ptr()),
+            ])
+        }
+    }
+
+    #[target_feature(enable = "avx2")]
+    pub fn compose(p: &[[f64; 4]], q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
+        let n = out.len();
+        let blocks = n / 4;
+        let (lo, hi) = (_mm256_set1_pd(f64::MIN_POSITIVE / f64::EPSILON), _mm256_set1_pd(f64::MAX * f64::EPSILON));
+        let mut bad = _mm256_setzero_pd();
+        for b in 0..blocks {
+            let [px, py, pz, pw] = load(p, 4 * b);
+            let [qx, qy, qz, qw] = load(q, 4 * b);
+            let (mul, add, sub) = (_mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd);
+            // compose_item's operations in its order (no fused multiply-add)
+            let w = sub(mul(pw, qw), add(add(mul(px, qx), mul(py, qy)), mul(pz, qz)));
+            let x = add(add(mul(pw, qx), mul(px, qw)), sub(mul(py, qz), mul(pz, qy)));
+            let y = add(add(mul(pw, qy), mul(py, qw)), sub(mul(pz, qx), mul(px, qz)));
+            let z = add(add(mul(pw, qz), mul(pz, qw)), sub(mul(px, qy), mul(py, qx)));
+            let n2 = add(add(add(mul(w, w), mul(x, x)), mul(y, y)), mul(z, z));
+            let r = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(n2));
+            // not (lo ≤ n² ≤ hi), NaN included
+            let out_of_range = _mm256_or_pd(_mm256_cmp_pd::<_CMP_NLE_UQ>(lo, n2), _mm256_cmp_pd::<_CMP_NLE_UQ>(n2, hi));
+            bad = _mm256_or_pd(bad, out_of_range);
+            let rows = transpose([mul(x, r), mul(y, r), mul(z, r), mul(w, r)]);
+            let o = &mut out[4 * b..4 * b + 4];
+            for (row, v) in o.iter_mut().zip(rows) {
+                // SAFETY: row is 4 f64 in bounds
+                unsafe { _mm256_storeu_pd(row.as_mut_ptr(), v) };
+            }
+        }
+        let ok = _mm256_movemask_pd(bad) == 0;
+        super::compose_scalar(p, q, out, 4 * blocks) & ok
+    }
+}
