@@ -22,6 +22,7 @@ from .errors import InputError
 
 _new = object.__new__
 _EYE4 = np.eye(4)
+_F64_DTYPE = np.dtype(np.float64)
 
 
 def _flat(m: F64) -> F64:
@@ -210,6 +211,14 @@ class RigidTransform:
     # ------------------------------------------------------------------ operations
     def apply(self, vector: Any, inverse: bool = False) -> F64:
         """p ↦ R p + t for each transform and vector (either may be one; otherwise numpy broadcasting)."""
+        m = self._matrix
+        if m.ndim == 2 and type(vector) is np.ndarray and vector.dtype is _F64_DTYPE:
+            # one transform and float64 vectors: the kernel reads the (4, 4) matrix and checks the shape itself;
+            # its error falls through to the checks below for scipy's message
+            try:
+                return _k.rt_apply(m, vector, bool(inverse))
+            except InputError:
+                pass
         v = vector if type(vector) is np.ndarray and vector.dtype == np.float64 else f64(vector, "vector")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise InputError(f"Expected vector to have shape (..., 3), got {v.shape}.")

@@ -22,6 +22,7 @@ from .errors import InputError
 from ._extras import needs
 
 _DEG = np.pi / 180.0
+_F64_DTYPE = np.dtype(np.float64)
 _new = object.__new__
 _LOCK_MSG = (
     "Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely determine all angles."
@@ -161,7 +162,7 @@ class Rotation:
         axes_t, intrinsic = _parse_seq(seq, exact3=False)
         if len(axes_t) == 3:
             try:
-                return Rotation._raw(_k.from_euler(axes_t, intrinsic, angles, _DEG if degrees else 1.0))
+                return Rotation._raw(_k.from_euler(seq, angles, _DEG if degrees else 1.0))
             except InputError:
                 a = f64(angles)
                 if a.ndim == 0 or a.shape[-1] != 3:
@@ -181,7 +182,8 @@ class Rotation:
         while len(axes) < 3:
             axes.append(next(c for c in range(3) if c != axes[-1]))
         a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - a.shape[-1],))], axis=-1)
-        return Rotation._raw(_k.from_euler(axes, intrinsic, a, _DEG if degrees else 1.0))
+        padded = "".join("xyz"[c] for c in axes)
+        return Rotation._raw(_k.from_euler(padded.upper() if intrinsic else padded, a, _DEG if degrees else 1.0))
 
     @staticmethod
     def from_davenport(axes: Any, order: str, angles: Any, degrees: bool = False) -> Rotation:
@@ -371,8 +373,8 @@ class Rotation:
         return _k.as_mrp(self._quat)
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> F64:
-        axes, intrinsic = _parse_seq(seq, exact3=True)
-        angles, locked = _k.as_euler(self._quat, axes, intrinsic, 1.0 / _DEG if degrees else 1.0)
+        _parse_seq(seq, exact3=True)  # scipy's messages for a bad sequence
+        angles, locked = _k.as_euler(self._quat, seq, 1.0 / _DEG if degrees else 1.0)
         if locked and not suppress_warnings:
             warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
         return angles
@@ -412,10 +414,17 @@ class Rotation:
 
     # ------------------------------------------------------------------ algebra
     def apply(self, vectors: Any, inverse: bool = False) -> F64:
+        q = self._quat
+        if q.ndim == 1 and type(vectors) is np.ndarray and vectors.dtype is _F64_DTYPE:
+            # one rotation and float64 vectors: the kernel checks the shape itself; its error falls through to
+            # the checks below for scipy's message
+            try:
+                return _k.apply(q, vectors, inverse)
+            except InputError:
+                pass
         v = vectors if type(vectors) is np.ndarray else f64(vectors)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise InputError(f"Expected input of shape (..., 3), got {v.shape}.")
-        q = self._quat
         if q.ndim == 1 or v.ndim == 1 or q.shape[:-1] == v.shape[:-1]:
             return _k.apply(q, v, inverse)
         q, v, shape = _broadcast(q, v, "Cannot broadcast {sa} rotations to {sb} vectors.")

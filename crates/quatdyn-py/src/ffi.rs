@@ -17,7 +17,49 @@ use crate::errors;
 /// kernels (apply, compose); above it every kernel gains.
 pub const PAR_MIN: usize = 4 * CHUNK;
 
-pub type Arr<'py> = PyReadonlyArrayDyn<'py, f64>;
+/// A C-contiguous, aligned float64 input (from [`ro`]). rust-numpy's shared borrow — a registry update that
+/// costs about 50 ns per array, a fifth of a single-item call — is taken only for arrays of [`DETACH_MIN`]
+/// elements or more, the only ones a kernel reads with the GIL released. A smaller one is read while this
+/// thread holds the GIL throughout, so no other thread can write to it meanwhile.
+pub struct Arr<'py> {
+    arr: Bound<'py, PyArrayDyn<f64>>,
+    _borrow: Option<PyReadonlyArrayDyn<'py, f64>>,
+}
+
+impl<'py> std::ops::Deref for Arr<'py> {
+    type Target = Bound<'py, PyArrayDyn<f64>>;
+    fn deref(&self) -> &Self::Target {
+        &self.arr
+    }
+}
+
+impl Arr<'_> {
+    /// Takes rust-numpy's shared borrow if not yet held, for a small array read by a kernel that releases the
+    /// GIL (one paired with a large array).
+    pub fn hold(&mut self) -> PyResult<()> {
+        if self._borrow.is_none() {
+            self._borrow =
+                Some(self.arr.try_readonly().map_err(|e| errors::input(format!("array is not readable: {e}")))?);
+        }
+        Ok(())
+    }
+
+    /// Holds both operands' borrows when a paired kernel over `n` items will release the GIL.
+    pub fn hold_pair(a: &mut Self, b: &mut Self, n: usize) -> PyResult<()> {
+        if n >= DETACH_MIN {
+            a.hold()?;
+            b.hold()?;
+        }
+        Ok(())
+    }
+
+    /// The elements in memory order; an error for a non-contiguous array (which [`ro`] never returns).
+    pub fn as_slice(&self) -> Result<&[f64], numpy::AsSliceError> {
+        // SAFETY: either the shared borrow is held, or the array is small enough that no kernel releases the
+        // GIL while reading it (see the type's docs); quatdyn never writes to an input
+        unsafe { self.arr.as_slice() }
+    }
+}
 pub type Out<'py> = Bound<'py, PyArrayDyn<f64>>;
 
 /// A failed item: its index and why.
@@ -80,7 +122,12 @@ pub fn ro<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Arr<'py>> {
             .map_err(|e| not_numbers(py, e))?
             .cast_into()?,
     };
-    arr.try_readonly().map_err(|e| errors::input(format!("array is not readable: {e}")))
+    let borrow = if arr.len() >= DETACH_MIN {
+        Some(arr.try_readonly().map_err(|e| errors::input(format!("array is not readable: {e}")))?)
+    } else {
+        None
+    };
+    Ok(Arr { arr, _borrow: borrow })
 }
 
 /// numpy's ValueError for what it cannot read as numbers (a string, a ragged list) as an `InputError` (still a
@@ -136,8 +183,8 @@ where
     // returned, and on an error or panic the array is dropped unseen (zeroing first cost a memset per call)
     let arr = unsafe { PyArrayDyn::<f64>::new(py, IxDyn(shape), false) };
     {
-        let mut rw = arr.readwrite();
-        let out = rw.as_slice_mut().map_err(|_| errors::internal("internal: output not contiguous"))?;
+        // SAFETY: the array was just created here and is not yet visible to Python or any other thread
+        let out = unsafe { arr.as_slice_mut() }.map_err(|_| errors::internal("internal: output not contiguous"))?;
         if out.len() != n * O {
             return Err(errors::internal(format!("internal: output shape {shape:?} for {n} items")));
         }
@@ -168,7 +215,7 @@ where
 }
 
 /// Batches smaller than this keep the GIL (a release/re-acquire pair costs ~0.1 µs).
-const DETACH_MIN: usize = 256;
+pub const DETACH_MIN: usize = 256;
 
 /// Items per parallel task (a multiple of the SIMD block).
 pub const CHUNK: usize = 8192;
@@ -184,6 +231,16 @@ where
         o.copy_from_slice(&f(start + k)?);
     }
     Ok(())
+}
+
+/// [`guarded`] for a kernel reading arrays from [`ro`]: the GIL is released only for `items` ≥ [`DETACH_MIN`]
+/// (smaller inputs are not borrowed, and the release would cost more than the work).
+pub fn guarded_items<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, items: usize, what: &str, f: F) -> PyResult<T> {
+    if items >= DETACH_MIN {
+        return guarded(py, what, f);
+    }
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f))
+        .map_err(|_| errors::internal(format!("internal error in the kernel for `{what}` (please report)")))
 }
 
 /// Runs `f` without the GIL; a panic becomes an `InternalError` instead of crossing into Python.
@@ -308,10 +365,11 @@ pub fn map2<'py, const KA: usize, const KB: usize, const O: usize, F>(
 where
     F: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
 {
-    let (aa, bb) = (ro(a)?, ro(b)?);
-    let (sa, sb) = (slice(&aa, names[0], &[KA])?, slice(&bb, names[1], &[KB])?);
-    let (na, nb) = (sa.len() / KA, sb.len() / KB);
+    let (mut aa, mut bb) = (ro(a)?, ro(b)?);
+    let (na, nb) = (slice(&aa, names[0], &[KA])?.len() / KA, slice(&bb, names[1], &[KB])?.len() / KB);
     let n = paired(na, nb, items[0], items[1])?;
+    Arr::hold_pair(&mut aa, &mut bb, n)?;
+    let (sa, sb) = (slice(&aa, names[0], &[KA])?, slice(&bb, names[1], &[KB])?);
     let shape = with_last(&broadcast_lead(&shape_of(&aa), &shape_of(&bb), na, nb), 0, out_tail);
     run::<O, RotError, _>(
         py,

@@ -2,10 +2,12 @@
 //! and `quatdyn.DualQuaternion` ((..., 8): real then dual part, each (w, x, y, z)), on the machinery of
 //! [`crate::ffi`]. The rigid-transform math is `quatdyn_rot::RigidTransform`'s.
 
+use numpy::{PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use quatdyn_rot::{DualQuaternion, Quaternion, RigidTransform, RotError, Twist, UnitQuaternion};
 
 use crate::ffi::*;
+use crate::simd;
 
 type M16 = [f64; 16];
 
@@ -58,26 +60,57 @@ fn rt_compose<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>
     })
 }
 
-/// R v + t (or Rᵀ(v − t) with `inverse`) for matrices and vectors where either may hold one item.
+/// R v + t (or Rᵀ(v − t) with `inverse`) for matrices, flat (..., 16) or (..., 4, 4), and vectors, where
+/// either may hold one item; a vectorized loop (the matrices are trusted rigid, as stored).
 #[pyfunction]
 fn rt_apply<'py>(py: Python<'py>, m: &Bound<'py, PyAny>, v: &Bound<'py, PyAny>, inverse: bool) -> PyResult<Out<'py>> {
+    let square = m.cast::<PyUntypedArray>().is_ok_and(|a| a.ndim() >= 2 && a.shape()[a.ndim() - 1] == 4);
+    let tail: &[usize] = if square { &[4, 4] } else { &[16] };
     if inverse {
-        return map2::<16, 3, 3, _>(py, (m, v), ["matrix", "vector"], ["transforms", "vectors"], &[3], |m, v| {
+        let f = |m: &[f64; 16], v: &[f64; 3]| {
             let d = [v[0] - m[3], v[1] - m[7], v[2] - m[11]];
-            Ok([
+            [
                 m[0] * d[0] + m[4] * d[1] + m[8] * d[2],
                 m[1] * d[0] + m[5] * d[1] + m[9] * d[2],
                 m[2] * d[0] + m[6] * d[1] + m[10] * d[2],
-            ])
-        });
+            ]
+        };
+        return apply_with(py, m, v, tail, f);
     }
-    map2::<16, 3, 3, _>(py, (m, v), ["matrix", "vector"], ["transforms", "vectors"], &[3], |m, v| {
-        Ok([
+    let f = |m: &[f64; 16], v: &[f64; 3]| {
+        [
             m[0] * v[0] + m[1] * v[1] + m[2] * v[2] + m[3],
             m[4] * v[0] + m[5] * v[1] + m[6] * v[2] + m[7],
             m[8] * v[0] + m[9] * v[1] + m[10] * v[2] + m[11],
-        ])
-    })
+        ]
+    };
+    apply_with(py, m, v, tail, f)
+}
+
+/// `rt_apply`'s loop for one direction.
+#[inline(always)]
+fn apply_with<'py, F>(
+    py: Python<'py>,
+    m: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    tail: &[usize],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    F: Fn(&[f64; 16], &[f64; 3]) -> [f64; 3] + Copy + Sync + Send,
+{
+    simd::map2_vectorized::<16, 3, 3, _, _>(
+        py,
+        (m, v),
+        ["matrix", "vector"],
+        ["transforms", "vectors"],
+        [tail, &[3]],
+        &[3],
+        simd::Width::Avx2,
+        #[inline(always)]
+        move |m, v| (f(m, v), true),
+        move |m, v| Ok(f(&m, &v)),
+    )
 }
 
 /// [Rᵀ, −Rᵀt; 0, 1].

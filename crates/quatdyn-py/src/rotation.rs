@@ -52,7 +52,7 @@ fn uq4([x, y, z, w]: [f64; 4]) -> UnitQuaternion<f64> {
 /// Normalizes (..., 4) quaternions; zero norm or non-finite is an error.
 #[pyfunction]
 fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map_vectorized::<4, 4, _, _>(
+    simd::map_vectorized::<4, 4, _, _>(
         py,
         quat,
         "quat",
@@ -67,72 +67,6 @@ fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Ou
             (q.map(|x| x * r), simd::unit_range(n2))
         },
         |q| Ok(Quaternion::from_array(q).normalize()?.to_array()),
-    )
-}
-
-/// [`map1`] through a vectorized loop: `f` gives an item's result and whether it is valid, `g` is the scalar
-/// path for a chunk with an invalid item (which reports the first one's error).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn map_vectorized<'py, const K: usize, const O: usize, F, G>(
-    py: Python<'py>,
-    obj: &Bound<'py, PyAny>,
-    name: &str,
-    tail: &[usize],
-    out_tail: &[usize],
-    width: Width,
-    f: F,
-    g: G,
-) -> PyResult<Out<'py>>
-where
-    F: Fn(&[f64; K]) -> ([f64; O], bool) + Copy + Sync + Send,
-    G: Fn([f64; K]) -> Result<[f64; O], RotError> + Sync + Send,
-{
-    let arr = ro(obj)?;
-    let s = slice(&arr, name, tail)?;
-    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
-    run_chunks::<O, RotError, _>(
-        py,
-        &shape,
-        s.len() / K,
-        name,
-        #[inline(always)]
-        |start, chunk| simd::map_chunk(width, s, start, chunk, f, &g),
-    )
-}
-
-/// [`map2`] through a vectorized loop, as [`map_vectorized`].
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn map2_vectorized<'py, const KA: usize, const KB: usize, const O: usize, F, G>(
-    py: Python<'py>,
-    (a, b): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
-    names: [&str; 2],
-    items: [&str; 2],
-    out_tail: &[usize],
-    width: Width,
-    f: F,
-    g: G,
-) -> PyResult<Out<'py>>
-where
-    F: Fn(&[f64; KA], &[f64; KB]) -> ([f64; O], bool) + Copy + Sync + Send,
-    G: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
-{
-    let (aa, bb) = (ro(a)?, ro(b)?);
-    let (sa, sb) = (slice(&aa, names[0], &[KA])?, slice(&bb, names[1], &[KB])?);
-    let (na, nb) = (sa.len() / KA, sb.len() / KB);
-    let n = paired(na, nb, items[0], items[1])?;
-    let shape = with_last(&broadcast_lead(&shape_of(&aa), &shape_of(&bb), na, nb), 0, out_tail);
-    if n == 0 {
-        return run_chunks::<O, RotError, _>(py, &shape, 0, names[1], |_, _| Ok(()));
-    }
-    run_chunks::<O, RotError, _>(
-        py,
-        &shape,
-        n,
-        names[1],
-        #[inline(always)]
-        |start, chunk| simd::map2_chunk(width, sa, sb, start, chunk, f, &g),
     )
 }
 
@@ -233,19 +167,16 @@ fn as_mrp<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> 
     )
 }
 
-fn sequence(axes: [u8; 3], intrinsic: bool) -> PyResult<EulerSequence> {
-    EulerSequence::new(axes, intrinsic).map_err(|e| errors::input(format!("seq: {e}")))
+/// Axes and intrinsic flag of a 3-letter sequence ("ZYX" intrinsic, "zyx" extrinsic), validated. A string is
+/// passed rather than a list of axes: reading a Python str costs a fraction of reading a 3-item sequence.
+fn axes_of(seq: &str) -> PyResult<([u8; 3], bool)> {
+    let s = EulerSequence::parse(seq).map_err(|e| errors::input(format!("seq: {e}")))?;
+    Ok((s.axes(), s.is_intrinsic()))
 }
 
 #[pyfunction]
-fn from_euler<'py>(
-    py: Python<'py>,
-    axes: [u8; 3],
-    intrinsic: bool,
-    angles: &Bound<'py, PyAny>,
-    scale: f64,
-) -> PyResult<Out<'py>> {
-    let seq = sequence(axes, intrinsic)?;
+fn from_euler<'py>(py: Python<'py>, seq: &str, angles: &Bound<'py, PyAny>, scale: f64) -> PyResult<Out<'py>> {
+    let seq = EulerSequence::parse(seq).map_err(|e| errors::input(format!("seq: {e}")))?;
     map1::<3, 4, _>(
         py,
         angles,
@@ -260,14 +191,8 @@ fn from_euler<'py>(
 /// Returns (angles, number of rotations at gimbal lock). The 24 sequences are each compiled as constants
 /// (`euler_item`), so the per-item loop has no index arithmetic and vectorizes.
 #[pyfunction]
-fn as_euler<'py>(
-    py: Python<'py>,
-    quat: &Bound<'py, PyAny>,
-    axes: [u8; 3],
-    intrinsic: bool,
-    scale: f64,
-) -> PyResult<(Out<'py>, usize)> {
-    sequence(axes, intrinsic)?;
+fn as_euler<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, seq: &str, scale: f64) -> PyResult<(Out<'py>, usize)> {
+    let (axes, intrinsic) = axes_of(seq)?;
     macro_rules! arms {
         ($(($a:literal, $b:literal, $c:literal)),*) => {
             match (axes, intrinsic) {
@@ -417,7 +342,8 @@ fn as_davenport<'py>(
     intrinsic: bool,
     scale: f64,
 ) -> PyResult<(Out<'py>, usize)> {
-    let axes = ro(axes)?;
+    let mut axes = ro(axes)?;
+    axes.hold()?; // read by every item, also with the GIL released
     let a = slice(&axes, "axes", &[3, 3])?;
     if a.len() != 9 {
         return Err(errors::input("`axes` must be one set of 3 axes, shape (3, 3)"));
@@ -438,10 +364,12 @@ fn as_davenport<'py>(
 /// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does.
 #[pyfunction]
 fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let (pp, qq) = (ro(p)?, ro(q)?);
+    let (mut pp, mut qq) = (ro(p)?, ro(q)?);
+    let (np_, nq) = (slice(&pp, "p", &[4])?.len() / 4, slice(&qq, "q", &[4])?.len() / 4);
+    let n = paired(np_, nq, "rotations", "rotations")?;
+    Arr::hold_pair(&mut pp, &mut qq, n)?;
     let (sp, sq) = (slice(&pp, "p", &[4])?, slice(&qq, "q", &[4])?);
     let (ip, iq) = (sp.as_chunks::<4>().0, sq.as_chunks::<4>().0);
-    let n = paired(ip.len(), iq.len(), "rotations", "rotations")?;
     let shape = with_last(&broadcast_lead(&shape_of(&pp), &shape_of(&qq), ip.len(), iq.len()), 0, &[4]);
     run_chunks::<4, RotError, _>(py, &shape, n, "q", |start, chunk| {
         let out = chunk.as_chunks_mut::<4>().0;
@@ -479,11 +407,12 @@ fn apply<'py>(
     let rotate = move |[x, y, z, w]: [f64; 4], v: [f64; 3]| {
         *UnitQuaternion::new_unchecked(Quaternion::new(w, s * x, s * y, s * z)).rotate_vector(v)
     };
-    map2_vectorized::<4, 3, 3, _, _>(
+    simd::map2_vectorized::<4, 3, 3, _, _>(
         py,
         (quat, vectors),
         ["quat", "vectors"],
         ["rotations", "vectors"],
+        [&[4], &[3]],
         &[3],
         Width::Avx512,
         #[inline(always)]
@@ -528,7 +457,9 @@ fn slerp<'py>(
     times: &Bound<'py, PyAny>,
     t: &Bound<'py, PyAny>,
 ) -> PyResult<Out<'py>> {
-    let (keys, times, t) = (ro(keys)?, ro(times)?, ro(t)?);
+    let (mut keys, mut times, t) = (ro(keys)?, ro(times)?, ro(t)?);
+    keys.hold()?; // read by every item, also with the GIL released
+    times.hold()?;
     let k = slice(&keys, "keys", &[4])?;
     let tk = slice(&times, "times", &[])?;
     let ts = t.as_slice().map_err(|_| errors::input("`times` must be C-contiguous"))?;
@@ -590,7 +521,7 @@ fn mean<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>, weights: Option<&Bound<'
         }
         m
     };
-    let m = guarded(py, "quat", || {
+    let m = guarded_items(py, n, "quat", || {
         let parts: Vec<[[f64; 4]; 4]> = if n >= PAR_MIN {
             let chunk = n.div_ceil(rayon::current_num_threads() * 4);
             (0..n.div_ceil(chunk)).into_par_iter().map(|c| moment(c * chunk, ((c + 1) * chunk).min(n))).collect()
@@ -626,7 +557,7 @@ fn align_vectors<'py>(
     let weights = ro(weights)?;
     let (sa, sb, w) = (slice(&a, "a", &[3])?, slice(&b, "b", &[3])?, slice(&weights, "weights", &[])?);
     let (va, vb) = (sa.as_chunks::<3>().0, sb.as_chunks::<3>().0);
-    let out = guarded(py, "a", || UnitQuaternion::align_vectors(va, vb, Some(w)))?
+    let out = guarded_items(py, va.len(), "a", || UnitQuaternion::align_vectors(va, vb, Some(w)))?
         .map_err(|e| errors::input(format!("align_vectors: {e}")))?;
     // the SVD branch ends in a matrix, whose quaternion takes scipy's from_matrix sign
     let q =

@@ -5,9 +5,10 @@
 //! instruction set. A chunk whose flag is cleared is recomputed by the per-item scalar path, which reports the
 //! first failing item.
 
+use pyo3::prelude::*;
 use quatdyn_rot::RotError;
 
-use crate::ffi::{fill, ItemError};
+use crate::ffi::*;
 
 /// Which vector width a kernel prefers: AVX-512 pays where the loop is arithmetic (atan2, the rotation of a
 /// vector); where it is bound by division and square root it is slower than AVX2 here (bench/python_peers.py).
@@ -82,6 +83,76 @@ where
         return Ok(());
     }
     fallback(start, chunk, &|i| g(inp[i - start]).map_err(|e| ItemError(i, e)))
+}
+
+/// `ffi::map1` through a vectorized loop: `f` gives an item's result and whether it is valid, `g` is the scalar
+/// path for a chunk with an invalid item (which reports the first one's error).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn map_vectorized<'py, const K: usize, const O: usize, F, G>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    tail: &[usize],
+    out_tail: &[usize],
+    width: Width,
+    f: F,
+    g: G,
+) -> PyResult<Out<'py>>
+where
+    F: Fn(&[f64; K]) -> ([f64; O], bool) + Copy + Sync + Send,
+    G: Fn([f64; K]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    let arr = ro(obj)?;
+    let s = slice(&arr, name, tail)?;
+    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
+    run_chunks::<O, RotError, _>(
+        py,
+        &shape,
+        s.len() / K,
+        name,
+        #[inline(always)]
+        |start, chunk| map_chunk(width, s, start, chunk, f, &g),
+    )
+}
+
+/// `ffi::map2` through a vectorized loop, as [`map_vectorized`]; `tails` are the operands' item shapes
+/// (KA and KB numbers).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn map2_vectorized<'py, const KA: usize, const KB: usize, const O: usize, F, G>(
+    py: Python<'py>,
+    (a, b): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
+    names: [&str; 2],
+    items: [&str; 2],
+    tails: [&[usize]; 2],
+    out_tail: &[usize],
+    width: Width,
+    f: F,
+    g: G,
+) -> PyResult<Out<'py>>
+where
+    F: Fn(&[f64; KA], &[f64; KB]) -> ([f64; O], bool) + Copy + Sync + Send,
+    G: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
+{
+    let (mut aa, mut bb) = (ro(a)?, ro(b)?);
+    let (na, nb) = (slice(&aa, names[0], tails[0])?.len() / KA, slice(&bb, names[1], tails[1])?.len() / KB);
+    let n = paired(na, nb, items[0], items[1])?;
+    Arr::hold_pair(&mut aa, &mut bb, n)?;
+    let (sa, sb) = (slice(&aa, names[0], tails[0])?, slice(&bb, names[1], tails[1])?);
+    let lead = |a: &Arr<'_>, t: &[usize]| with_last(&shape_of(a), t.len(), &[1]);
+    let shape = with_last(&broadcast_lead(&lead(&aa, tails[0]), &lead(&bb, tails[1]), na, nb), 0, out_tail);
+    if n == 0 {
+        return run_chunks::<O, RotError, _>(py, &shape, 0, names[1], |_, _| Ok(()));
+    }
+    run_chunks::<O, RotError, _>(
+        py,
+        &shape,
+        n,
+        names[1],
+        #[inline(always)]
+        |start, chunk| map2_chunk(width, sa, sb, start, chunk, f, &g),
+    )
 }
 
 /// [`map_chunk`] for a kernel that cannot fail but flags items (gimbal lock): returns how many it flagged.
