@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """quatdyn vs scipy (and numpy-quaternion where it has the operation), measured in the same run.
 
-Prints ns per item (N = 1e6) and ns per call (N = 1), and the speed-up over scipy. Not a test: nothing here
-asserts a time. Run: make bench-python  (or .venv/bin/python bench/python_peers.py [--quick]).
-Goals (issue 3): at N = 1e6 compose and apply within 2x of the memory-bandwidth bound (≈ 4 ns/item here) and
-≥ 10x scipy for every operation; at N = 1 ≥ 15x scipy per call.
+Prints ns per item (N = 1e6) and ns per call (N = 1), and the speed-up over scipy, then the hot kernels over
+N = 1e3 … 1e7 (1e7 with --large). Not a test: nothing here asserts a time.
+Run: make bench-python  (or .venv/bin/python bench/python_peers.py [--quick] [--large]).
+Goals (issues 3 and 18): ≥ 10x scipy for apply, compose, from_quat, as_matrix, from_euler at every N, ≤ 2 ns/item
+for apply and compose at N = 1e4, as_euler ≥ 8x at 1e6; ≥ 15x scipy per single call.
 """
 
 from __future__ import annotations
@@ -88,9 +89,27 @@ def cases(n: int):
     return out, n
 
 
+SWEEP = ("apply", "compose", "from_quat", "as_matrix", "from_euler", "as_euler")
+
+
+def sweep(sizes: list[int], min_time: float) -> None:
+    """ns/item and the ratio to scipy for the vectorized kernels at each N (one table: rows N, columns op)."""
+    print("\nover N: quatdyn ns/item (ratio to scipy, same run)")
+    print(f"{'N':>8} " + " ".join(f"{name:>17}" for name in SWEEP))
+    for n in sizes:
+        ops, items = cases(n)
+        cells = []
+        for name in SWEEP:
+            fq, fs, _ = ops[name]
+            tq, ts = best_ns(fq, items, min_time), best_ns(fs, items, min_time)
+            cells.append(f"{tq:7.2f} ({ts / tq:5.1f}x)")
+        print(f"{n:>8.0e} " + " ".join(f"{c:>17}" for c in cells), flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter timing windows")
+    ap.add_argument("--large", action="store_true", help="also N = 1e7 in the sweep (about 2 GB of memory)")
     args = ap.parse_args()
     min_time = 0.2 if args.quick else 1.0
     print(f"quatdyn {quatdyn.__version__}, numpy {np.__version__}, threads {quatdyn._quatdyn.num_threads()}")
@@ -104,6 +123,7 @@ def main() -> None:
             tn = best_ns(fn, items, min_time) if fn is not None else float("nan")
             tn_s = f"{tn:10.1f}" if tn == tn else f"{'-':>10}"
             print(f"{name:<14} {tq:10.1f} {ts:10.1f} {tn_s} {ts / tq:8.1f}x")
+    sweep([1000, 10_000, 100_000, 1_000_000] + ([10_000_000] if args.large else []), min_time)
 
 
 if __name__ == "__main__":

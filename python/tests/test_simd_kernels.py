@@ -122,3 +122,26 @@ def test_gimbal_lock_counts_only_real_items():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         np.testing.assert_allclose(e, want.as_euler("ZYX"), atol=1e-12)
+
+
+def test_atan2_constants_are_the_fitting_scripts():
+    # the committed polynomial and two-part constants equal what tools/fit_atan_poly.py computes (mpmath)
+    import importlib.util
+    import pathlib
+    import re
+
+    root = pathlib.Path(__file__).resolve().parents[2]
+    spec = importlib.util.spec_from_file_location("fit_atan_poly", root / "tools" / "fit_atan_poly.py")
+    fit = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fit)
+    src = (root / "crates" / "quatdyn-rot" / "src" / "branchless.rs").read_text()
+
+    def array(name: str) -> list[float]:
+        body = re.search(rf"const {name}: [^=]*= \[(.*?)\];", src, re.S).group(1)
+        env = {"FRAC_PI_2": np.pi / 2, "FRAC_PI_4": np.pi / 4, "PI": np.pi}
+        return [float(eval(x, env)) for x in (t.strip() for t in re.split(r"[,\[\]]", body)) if x]
+
+    assert array("ATAN_R") == fit.coefficients()
+    consts = fit.constants()
+    assert array("C_HI") == [x for _, hi, _ in consts for x in hi]
+    assert array("C_LO") == [x for _, _, lo in consts for x in lo]

@@ -99,6 +99,27 @@ pub fn conversions(data: &[u8]) {
         }
     }
     rigid(u, &mut b);
+    branchless_atan2(&mut b);
+}
+
+/// The branch-free atan2 (the batch `as_euler`'s) against libm's for any two doubles: within 1 ulp, and NaN
+/// exactly where libm gives NaN.
+fn branchless_atan2(b: &mut Bytes<'_>) {
+    let [y, x] = b.f64s::<2>();
+    let (got, want) = (quatdyn_rot::branchless::atan2(y, x), y.atan2(x));
+    if want.is_nan() {
+        assert!(got.is_nan(), "atan2({y:e}, {x:e}) = {got:e}, libm NaN");
+        return;
+    }
+    let key = |v: f64| {
+        let i = v.to_bits() as i64;
+        if i < 0 {
+            i64::MIN - i
+        } else {
+            i
+        }
+    };
+    assert!(key(got).abs_diff(key(want)) <= 1, "atan2({y:e}, {x:e}) = {got:e}, libm {want:e}");
 }
 
 /// Rigid transforms and dual quaternions from the same bytes: any input is an error or a sound transform (unit,

@@ -26,7 +26,7 @@ fn copysign(x: f64, s: f64) -> f64 {
 }
 
 /// R(v) with atan(u) = u + u·v·R(v), v = u², |u| ≤ 1.001·7/16: Chebyshev interpolant of degree 12 in v,
-/// truncation below 0.04·2⁻⁵³ relative (tools/gen_atan_poly.py computed it, in 60-digit arithmetic).
+/// truncation below 0.04·2⁻⁵³ relative (tools/fit_atan_poly.py computed it, in 60-digit arithmetic).
 const ATAN_R: [f64; 13] = [
     -0.3333333333333333,
     0.1999999999999997,
@@ -45,7 +45,7 @@ const ATAN_R: [f64; 13] = [
 
 /// The constant C of θ = C ± atan(u) for the reduction heads h = 0, atan(½), π/4 (columns) folded into the
 /// four cases h, π/2 − h, π − h, π/2 + h (rows): a rounded head and the remainder, so their sum keeps the bits
-/// the head lost (tools/gen_atan_poly.py).
+/// the head lost (tools/fit_atan_poly.py).
 const C_HI: [[f64; 3]; 4] = [
     [0.0, 0.4636476090008061, FRAC_PI_4],
     [FRAC_PI_2, 1.1071487177940904, FRAC_PI_4],
