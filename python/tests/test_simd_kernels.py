@@ -145,3 +145,19 @@ def test_atan2_constants_are_the_fitting_scripts():
     consts = fit.constants()
     assert array("C_HI") == [x for _, hi, _ in consts for x in hi]
     assert array("C_LO") == [x for _, _, lo in consts for x in lo]
+
+
+def test_near_unit_quaternions_normalize_to_within_an_ulp():
+    # the Newton step that replaces 1/√n² near 1 (simd::inv_norm): oracle 50-digit arithmetic (mpmath)
+    import mpmath as mp
+
+    mp.mp.dps = 50
+    rng = np.random.default_rng(31)
+    q = rng.normal(size=(203, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q[::3] *= 1 + rng.uniform(-1e-10, 1e-10, size=(68, 1))  # still within 2⁻³⁰ of unit
+    got = Rotation.from_quat(q).as_quat()
+    for g, x in zip(got, q):
+        n = mp.sqrt(sum(mp.mpf(float(c)) ** 2 for c in x))
+        want = np.array([float(mp.mpf(float(c)) / n) for c in x])
+        assert np.all(np.abs(g - want) <= np.spacing(np.abs(want)))

@@ -52,22 +52,22 @@ fn uq4([x, y, z, w]: [f64; 4]) -> UnitQuaternion<f64> {
 /// Normalizes (..., 4) quaternions; zero norm or non-finite is an error.
 #[pyfunction]
 fn normalize_quat<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    simd::map_vectorized::<4, 4, _, _>(
-        py,
-        quat,
-        "quat",
-        &[4],
-        &[4],
-        Width::Avx2,
-        #[inline(always)]
-        |q| {
-            // `Quaternion::normalize`'s fast branch: q · (1/|q|)
-            let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-            let r = 1.0 / n2.sqrt();
-            (q.map(|x| x * r), simd::unit_range(n2))
-        },
-        |q| Ok(Quaternion::from_array(q).normalize()?.to_array()),
-    )
+    let arr = ro(quat)?;
+    let s = slice(&arr, "quat", &[4])?;
+    let items = s.as_chunks::<4>().0;
+    run_chunks::<4, RotError, _>(py, &shape_of(&arr), items.len(), "quat", |start, chunk| {
+        let out = chunk.as_chunks_mut::<4>().0;
+        let q = &items[start..start + out.len()];
+        if simd::normalize_chunk(q, out) {
+            return Ok(());
+        }
+        // an item outside the fast range: the same rule for the others, `Quaternion::normalize` (which rescales
+        // tiny and huge ones and names a zero or non-finite one) for it
+        fill(start, chunk, &|i| match simd::normalize_item(&q[i - start]) {
+            (r, true) => Ok(r),
+            _ => Quaternion::from_array(q[i - start]).normalize().map(|q| q.to_array()).map_err(|e| ItemError(i, e)),
+        })
+    })
 }
 
 #[pyfunction]
@@ -377,10 +377,16 @@ fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -
         if simd::compose_chunk(a, b, out) {
             return Ok(());
         }
-        // a product outside the fast range: the scalar path, which rescales or reports the item
+        // a product outside the fast range: the same rule for the others, the rescaling norm for it
         fill(start, chunk, &|i| {
-            let r = (uq4(a[bi(a.len(), i - start)]) * uq4(b[bi(b.len(), i - start)])).quaternion();
-            Ok(xyzw(UnitQuaternion::new_unchecked(r / r.norm())))
+            let (p, q) = (&a[bi(a.len(), i - start)], &b[bi(b.len(), i - start)]);
+            Ok(match simd::compose_item(p, q) {
+                (r, true) => r,
+                _ => {
+                    let r = (uq4(*p) * uq4(*q)).quaternion();
+                    xyzw(UnitQuaternion::new_unchecked(r / r.norm()))
+                }
+            })
         })
     })
 }

@@ -46,76 +46,6 @@ pub fn vectorized<R>(width: Width, f: impl FnOnce() -> R) -> R {
     f()
 }
 
-/// Fills `chunk` (items from `start`, O numbers each) from the items of `a` (K numbers each, the whole input)
-/// with `f`, which returns the item's result and whether it is valid; if any is not, the chunk is recomputed
-/// by `g` item by item, which gives the first failing item's error. `f` is taken by value (a `Copy` closure
-/// whose captures are copies): captured through a reference, its values could alias the output as far as the
-/// compiler can tell, and the loop would reload them each item instead of vectorizing.
-#[inline(always)]
-pub fn map_chunk<const K: usize, const O: usize, F, G>(
-    width: Width,
-    a: &[f64],
-    start: usize,
-    chunk: &mut [f64],
-    f: F,
-    g: G,
-) -> Result<(), ItemError>
-where
-    F: Fn(&[f64; K]) -> ([f64; O], bool) + Copy,
-    G: Fn([f64; K]) -> Result<[f64; O], RotError>,
-{
-    let (out, _) = chunk.as_chunks_mut::<O>();
-    let (inp, _) = a[start * K..(start + out.len()) * K].as_chunks::<K>();
-    let ok = vectorized(
-        width,
-        #[inline(always)]
-        move || {
-            let mut ok = true;
-            for (o, q) in out.iter_mut().zip(inp) {
-                let (r, good) = f(q);
-                *o = r;
-                ok &= good;
-            }
-            ok
-        },
-    );
-    if ok {
-        return Ok(());
-    }
-    fallback(start, chunk, &|i| g(inp[i - start]).map_err(|e| ItemError(i, e)))
-}
-
-/// `ffi::map1` through a vectorized loop: `f` gives an item's result and whether it is valid, `g` is the scalar
-/// path for a chunk with an invalid item (which reports the first one's error).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub fn map_vectorized<'py, const K: usize, const O: usize, F, G>(
-    py: Python<'py>,
-    obj: &Bound<'py, PyAny>,
-    name: &str,
-    tail: &[usize],
-    out_tail: &[usize],
-    width: Width,
-    f: F,
-    g: G,
-) -> PyResult<Out<'py>>
-where
-    F: Fn(&[f64; K]) -> ([f64; O], bool) + Copy + Sync + Send,
-    G: Fn([f64; K]) -> Result<[f64; O], RotError> + Sync + Send,
-{
-    let arr = ro(obj)?;
-    let s = slice(&arr, name, tail)?;
-    let shape = with_last(&shape_of(&arr), tail.len(), out_tail);
-    run_chunks::<O, RotError, _>(
-        py,
-        &shape,
-        s.len() / K,
-        name,
-        #[inline(always)]
-        |start, chunk| map_chunk(width, s, start, chunk, f, &g),
-    )
-}
-
 /// `ffi::map2` through a vectorized loop, as [`map_vectorized`]; `tails` are the operands' item shapes
 /// (KA and KB numbers).
 #[inline(always)]
@@ -155,7 +85,10 @@ where
     )
 }
 
-/// [`map_chunk`] for a kernel that cannot fail but flags items (gimbal lock): returns how many it flagged.
+/// Fills `chunk` (items from `start`, O numbers each) from the items of `a` (K numbers each, the whole input)
+/// with `f`, a kernel that cannot fail but flags items (gimbal lock): returns how many it flagged. `f` is taken
+/// by value (a `Copy` closure whose captures are copies): captured through a reference, its values could alias
+/// the output as far as the compiler can tell, and the loop would reload them each item instead of vectorizing.
 #[inline(always)]
 pub fn count_chunk<const K: usize, const O: usize, F>(
     width: Width,
@@ -184,8 +117,10 @@ where
     )
 }
 
-/// The paired form of [`map_chunk`]: item i of `a` (KA numbers) with item i of `b` (KB numbers), where a side
-/// holding one item pairs it with all (a separate loop each, so the loop body has no branch).
+/// The paired form of [`count_chunk`] for a kernel whose items may fail: item i of `a` (KA numbers) with item i
+/// of `b` (KB numbers), where a side holding one item pairs it with all (a separate loop each, so the loop body
+/// has no branch). `f` gives an item's result and whether it is valid; if one is not, the chunk is recomputed
+/// by `g` item by item, which gives the first failing item's error.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub fn map2_chunk<const KA: usize, const KB: usize, const O: usize, F, G>(
@@ -270,6 +205,48 @@ pub fn unit_range(n2: f64) -> bool {
     (n2 >= f64::MIN_POSITIVE / f64::EPSILON) & (n2 <= f64::MAX * f64::EPSILON)
 }
 
+/// |n² − 1| up to which [`inv_norm`] takes the Newton step instead of the square root.
+const NEAR_ONE: f64 = 1.0 / (1u64 << 30) as f64;
+
+/// 1/|q| from n² = |q|². Within 2⁻³⁰ of 1 (a quaternion already unit to rounding, as a product of two unit
+/// quaternions is) it is 1 − e/2 with e = n² − 1, the first Newton step from 1: 0.5·n² is exact and 1.5 − 0.5·n²
+/// exact by Sterbenz's lemma, and the truncation 3e²/8 < 4e-19 is below rounding, so this is as accurate as
+/// 1/√n² (which rounds twice) without a square root or a division. Else 1/√n².
+#[inline(always)]
+pub fn inv_norm(n2: f64) -> f64 {
+    if (n2 - 1.0).abs() <= NEAR_ONE {
+        1.5 - 0.5 * n2
+    } else {
+        1.0 / n2.sqrt()
+    }
+}
+
+/// q/|q| for an (x, y, z, w) item whose n² is in the fast range (`Quaternion::normalize`'s fast branch, with
+/// [`inv_norm`]), and whether it was.
+#[inline(always)]
+pub fn normalize_item(q: &[f64; 4]) -> ([f64; 4], bool) {
+    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    let r = inv_norm(n2);
+    (q.map(|x| x * r), unit_range(n2))
+}
+
+/// [`normalize_item`] over a chunk, four items at a time with AVX2 (a block whose four n² are all near 1 skips
+/// the square root); false when an item needs the scalar path (zero, tiny, huge or non-finite).
+pub fn normalize_chunk(q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has just been found to support AVX2
+        return unsafe { avx2::normalize(q, out) };
+    }
+    let mut ok = true;
+    for (o, q) in out.iter_mut().zip(q) {
+        let (r, good) = normalize_item(q);
+        *o = r;
+        ok &= good;
+    }
+    ok
+}
+
 /// The Hamilton product p ⊗ q of (x, y, z, w) items, renormalized, with `Quaternion::mul`'s grouping (so
 /// exact inputs give exact products), and whether |p ⊗ q|² is in the fast range.
 #[inline(always)]
@@ -281,7 +258,7 @@ pub fn compose_item(p: &[f64; 4], q: &[f64; 4]) -> ([f64; 4], bool) {
     let y = (pw * qy + py * qw) + (pz * qx - px * qz);
     let z = (pw * qz + pz * qw) + (px * qy - py * qx);
     let n2 = w * w + x * x + y * y + z * z;
-    let r = 1.0 / n2.sqrt();
+    let r = inv_norm(n2);
     ([x * r, y * r, z * r, w * r], unit_range(n2))
 }
 
@@ -379,11 +356,66 @@ mod avx2 {
         }
     }
 
+    /// [`super::inv_norm`] per lane; the square root only when a lane is not near 1.
+    #[inline(always)]
+    fn inv_norm(n2: __m256d) -> __m256d {
+        // SAFETY: register arithmetic only; the caller is compiled with AVX2
+        unsafe {
+            let sign = _mm256_set1_pd(-0.0);
+            let e = _mm256_andnot_pd(sign, _mm256_sub_pd(n2, _mm256_set1_pd(1.0)));
+            let near = _mm256_cmp_pd::<_CMP_LE_OQ>(e, _mm256_set1_pd(super::NEAR_ONE));
+            let newton = _mm256_sub_pd(_mm256_set1_pd(1.5), _mm256_mul_pd(_mm256_set1_pd(0.5), n2));
+            if _mm256_movemask_pd(near) == 0xF {
+                return newton;
+            }
+            let root = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(n2));
+            _mm256_blendv_pd(root, newton, near)
+        }
+    }
+
+    /// Lanes where n² is outside [min/ε, max·ε] (NaN included), as a mask.
+    #[inline(always)]
+    fn out_of_range(n2: __m256d) -> __m256d {
+        // SAFETY: register arithmetic only; the caller is compiled with AVX2
+        unsafe {
+            let (lo, hi) = (_mm256_set1_pd(f64::MIN_POSITIVE / f64::EPSILON), _mm256_set1_pd(f64::MAX * f64::EPSILON));
+            _mm256_or_pd(_mm256_cmp_pd::<_CMP_NLE_UQ>(lo, n2), _mm256_cmp_pd::<_CMP_NLE_UQ>(n2, hi))
+        }
+    }
+
+    fn store(out: &mut [[f64; 4]], rows: [__m256d; 4]) {
+        for (row, v) in out.iter_mut().zip(rows) {
+            // SAFETY: row is 4 f64 in bounds
+            unsafe { _mm256_storeu_pd(row.as_mut_ptr(), v) };
+        }
+    }
+
+    #[target_feature(enable = "avx2")]
+    pub fn normalize(q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
+        let blocks = out.len() / 4;
+        let mut bad = _mm256_setzero_pd();
+        for b in 0..blocks {
+            let [a, c, d, e] = load(q, 4 * b);
+            let mul = _mm256_mul_pd;
+            // normalize_item's operations in its order
+            let n2 = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(mul(a, a), mul(c, c)), mul(d, d)), mul(e, e));
+            let r = inv_norm(n2);
+            bad = _mm256_or_pd(bad, out_of_range(n2));
+            store(&mut out[4 * b..4 * b + 4], transpose([mul(a, r), mul(c, r), mul(d, r), mul(e, r)]));
+        }
+        let mut ok = _mm256_movemask_pd(bad) == 0;
+        for (o, q) in out.iter_mut().zip(q).skip(4 * blocks) {
+            let (r, good) = super::normalize_item(q);
+            *o = r;
+            ok &= good;
+        }
+        ok
+    }
+
     #[target_feature(enable = "avx2")]
     pub fn compose(p: &[[f64; 4]], q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
         let n = out.len();
         let blocks = n / 4;
-        let (lo, hi) = (_mm256_set1_pd(f64::MIN_POSITIVE / f64::EPSILON), _mm256_set1_pd(f64::MAX * f64::EPSILON));
         let mut bad = _mm256_setzero_pd();
         for b in 0..blocks {
             let [px, py, pz, pw] = load(p, 4 * b);
@@ -395,16 +427,9 @@ mod avx2 {
             let y = add(add(mul(pw, qy), mul(py, qw)), sub(mul(pz, qx), mul(px, qz)));
             let z = add(add(mul(pw, qz), mul(pz, qw)), sub(mul(px, qy), mul(py, qx)));
             let n2 = add(add(add(mul(w, w), mul(x, x)), mul(y, y)), mul(z, z));
-            let r = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(n2));
-            // not (lo ≤ n² ≤ hi), NaN included
-            let out_of_range = _mm256_or_pd(_mm256_cmp_pd::<_CMP_NLE_UQ>(lo, n2), _mm256_cmp_pd::<_CMP_NLE_UQ>(n2, hi));
-            bad = _mm256_or_pd(bad, out_of_range);
-            let rows = transpose([mul(x, r), mul(y, r), mul(z, r), mul(w, r)]);
-            let o = &mut out[4 * b..4 * b + 4];
-            for (row, v) in o.iter_mut().zip(rows) {
-                // SAFETY: row is 4 f64 in bounds
-                unsafe { _mm256_storeu_pd(row.as_mut_ptr(), v) };
-            }
+            let r = inv_norm(n2);
+            bad = _mm256_or_pd(bad, out_of_range(n2));
+            store(&mut out[4 * b..4 * b + 4], transpose([mul(x, r), mul(y, r), mul(z, r), mul(w, r)]));
         }
         let ok = _mm256_movemask_pd(bad) == 0;
         super::compose_scalar(p, q, out, 4 * blocks) & ok
