@@ -1,9 +1,10 @@
-//! Across-item SIMD for the hot `Rotation` kernels: each kernel is a loop over items whose body has no branch
-//! and no early return (a failing item only clears a flag), compiled inside [`vectorized`] for AVX2 or
-//! AVX-512 when the CPU has them, so the compiler computes 4 or 8 items per instruction. The operations are the
-//! scalar formulas', in the same order and without fused multiply-adds, so results do not depend on the
-//! instruction set. A chunk whose flag is cleared is recomputed by the per-item scalar path, which reports the
-//! first failing item.
+//! Across-item SIMD for the hot `Rotation` and `RigidTransform` kernels. Most are a loop over items whose body
+//! has no branch and no early return (a failing item only clears a flag), compiled inside [`vectorized`] for
+//! AVX2 or AVX-512 when the CPU has them, so the compiler computes 4 or 8 items per instruction; `compose` and
+//! `normalize` transpose four quaternions into AVX2 registers by hand (module `avx2`), because the compiler packs
+//! one item's components instead. The operations are the scalar formulas', in the same order and without fused
+//! multiply-adds, so results do not depend on the instruction set. A chunk whose flag is cleared is recomputed by
+//! the per-item scalar path, which reports the first failing item.
 
 use pyo3::prelude::*;
 use quatdyn_rot::RotError;
@@ -46,8 +47,9 @@ pub fn vectorized<R>(width: Width, f: impl FnOnce() -> R) -> R {
     f()
 }
 
-/// `ffi::map2` through a vectorized loop, as [`map_vectorized`]; `tails` are the operands' item shapes
-/// (KA and KB numbers).
+/// `ffi::map2` through a vectorized loop: `f` gives an item's result and whether it is valid, `g` is the scalar
+/// path for a chunk with an invalid item (it reports the first one's error); `tails` are the operands' item
+/// shapes (KA and KB numbers).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub fn map2_vectorized<'py, const KA: usize, const KB: usize, const O: usize, F, G>(

@@ -59,9 +59,9 @@ const C_LO: [[f64; 3]; 4] = [
     [6.123233995736766e-17, 2.841996617907152e-17, 9.184850993605148e-17],
 ];
 
-/// atan2(y, x) without a branch, within 2 ulp of a correctly rounded result over the whole range (1 ulp
-/// in the tests against libm in `tests/lanes.rs`), with IEEE's special values (±0, ±∞, NaN) as libm gives
-/// them.
+/// atan2(y, x) without a branch: within 2 ulp of libm's over the whole range (1 ulp measured against glibc's,
+/// which is correctly rounded, in `tests/branchless.rs`), with IEEE's special values (±0, ±∞, NaN) as libm
+/// gives them.
 ///
 /// The reduction is fdlibm's (Sun, s_atan.c, after Cody & Waite) on t = lo/hi, the smaller of |x|, |y| over
 /// the larger: atan t = atan(t) for t < 7/16, atan(½) + atan(u) with u = (2t − 1)/(2 + t) = (2lo − hi)/(2hi + lo)
