@@ -110,10 +110,11 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter timing windows")
     ap.add_argument("--large", action="store_true", help="also N = 1e7 in the sweep (about 2 GB of memory)")
+    ap.add_argument("--sweep", action="store_true", help="only the table over N")
     args = ap.parse_args()
     min_time = 0.2 if args.quick else 1.0
     print(f"quatdyn {quatdyn.__version__}, numpy {np.__version__}, threads {quatdyn._quatdyn.num_threads()}")
-    for n, unit in [(1_000_000, "ns/item"), (1, "ns/call")]:
+    for n, unit in [] if args.sweep else [(1_000_000, "ns/item"), (1, "ns/call")]:
         ops, items = cases(n)
         print(f"\nN = {n:g} ({unit})")
         print(f"{'operation':<14} {'quatdyn':>10} {'scipy':>10} {'npquat':>10} {'vs scipy':>9}")

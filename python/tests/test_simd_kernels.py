@@ -161,3 +161,42 @@ def test_near_unit_quaternions_normalize_to_within_an_ulp():
         n = mp.sqrt(sum(mp.mpf(float(c)) ** 2 for c in x))
         want = np.array([float(mp.mpf(float(c)) / n) for c in x])
         assert np.all(np.abs(g - want) <= np.spacing(np.abs(want)))
+
+
+_EVERY_KERNEL = """
+import sys, warnings
+import numpy as np
+from quatdyn import Rotation, RigidTransform
+rng = np.random.default_rng(41)
+n = 4103
+q = rng.normal(size=(n, 4))
+q[7] *= 1e-200  # a chunk through the scalar path
+r, p = Rotation.from_quat(q), Rotation.from_quat(rng.normal(size=(n, 4)))
+v = rng.normal(size=(n, 3))
+t = RigidTransform.from_components(rng.normal(size=(n, 3)), p)
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    parts = [r.as_quat(), (p * r).as_quat(), (p[0] * r).as_quat(), (r * p[3]).as_quat(), r.as_matrix(),
+             r.apply(v), r.apply(v, inverse=True), r[0].apply(v), r.as_euler("ZYX"), r.as_euler("xzx"),
+             t.apply(v), t.apply(v, inverse=True), Rotation.from_euler("XYZ", v).as_quat()]
+np.save(sys.argv[1], np.concatenate([a.ravel() for a in parts]))
+"""
+
+
+def test_every_instruction_set_gives_the_same_bits(tmp_path):
+    # QUATDYN_SIMD caps the instruction set (read once per process): AVX-512 where the CPU has it, AVX2, and the
+    # plain build, each in a fresh interpreter, must agree bit for bit
+    import os
+    import subprocess
+    import sys
+
+    script = tmp_path / "kernels.py"
+    script.write_text(_EVERY_KERNEL)
+    out = {}
+    for level in ("", "avx2", "none"):
+        env = dict(os.environ, QUATDYN_SIMD=level)
+        path = tmp_path / f"out-{level or 'cpu'}.npy"
+        subprocess.run([sys.executable, str(script), str(path)], check=True, env=env, timeout=120)
+        out[level] = np.load(path)
+    assert out[""].tobytes() == out["avx2"].tobytes()
+    assert out[""].tobytes() == out["none"].tobytes()

@@ -19,7 +19,39 @@ pub enum Width {
     Avx512,
 }
 
-/// Runs `f` compiled for the widest instruction set the CPU offers up to `width` (std's cached check); elsewhere
+/// The widest instruction set in use: the CPU's (std's cached check), capped by the environment variable
+/// `QUATDYN_SIMD` = `avx2` or `none` when set (read once), so that every path can be tested on one machine.
+#[cfg(target_arch = "x86_64")]
+fn level() -> u8 {
+    static LEVEL: std::sync::OnceLock<u8> = std::sync::OnceLock::new();
+    *LEVEL.get_or_init(|| {
+        let cpu = if std::arch::is_x86_feature_detected!("avx512f") {
+            2
+        } else if std::arch::is_x86_feature_detected!("avx2") {
+            1
+        } else {
+            0
+        };
+        let cap = match std::env::var("QUATDYN_SIMD").as_deref() {
+            Ok("none") => 0,
+            Ok("avx2") => 1,
+            _ => 2,
+        };
+        cpu.min(cap)
+    })
+}
+
+#[cfg(target_arch = "x86_64")]
+fn has_avx512() -> bool {
+    level() >= 2
+}
+
+#[cfg(target_arch = "x86_64")]
+fn has_avx2() -> bool {
+    level() >= 1
+}
+
+/// Runs `f` compiled for the widest instruction set in use ([`level`]) up to `width`; elsewhere
 /// as built (SSE2 on x86-64). `f` must be `#[inline(always)]` down to its arithmetic, so that it is generated
 /// inside the target-feature function.
 #[inline(always)]
@@ -34,12 +66,12 @@ pub fn vectorized<R>(width: Width, f: impl FnOnce() -> R) -> R {
         fn with_avx2<R>(f: impl FnOnce() -> R) -> R {
             f()
         }
-        if width == Width::Avx512 && std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU has just been found to support AVX-512F
+        if width == Width::Avx512 && has_avx512() {
+            // SAFETY: the CPU has been found to support AVX-512F
             return unsafe { with_avx512(f) };
         }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has just been found to support AVX2
+        if has_avx2() {
+            // SAFETY: the CPU has been found to support AVX2
             return unsafe { with_avx2(f) };
         }
     }
@@ -236,8 +268,13 @@ pub fn normalize_item(q: &[f64; 4]) -> ([f64; 4], bool) {
 /// the square root); false when an item needs the scalar path (zero, tiny, huge or non-finite).
 pub fn normalize_chunk(q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has just been found to support AVX2
+    if has_avx512() {
+        // SAFETY: the CPU has been found to support AVX-512F
+        return unsafe { avx512::normalize(q, out) };
+    }
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: the CPU has been found to support AVX2
         return unsafe { avx2::normalize(q, out) };
     }
     let mut ok = true;
@@ -269,8 +306,13 @@ pub fn compose_item(p: &[f64; 4], q: &[f64; 4]) -> ([f64; 4], bool) {
 /// transposed into registers by hand. Returns false when an item needs the scalar path.
 pub fn compose_chunk(p: &[[f64; 4]], q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has just been found to support AVX2
+    if has_avx512() {
+        // SAFETY: the CPU has been found to support AVX-512F
+        return unsafe { avx512::compose(p, q, out) };
+    }
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: the CPU has been found to support AVX2
         return unsafe { avx2::compose(p, q, out) };
     }
     compose_scalar(p, q, out, 0)
@@ -435,5 +477,135 @@ mod avx2 {
         }
         let ok = _mm256_movemask_pd(bad) == 0;
         super::compose_scalar(p, q, out, 4 * blocks) & ok
+    }
+}
+
+/// Eight items at a time: the transposes are two-source permutes (one per item each way, where AVX2 needs two),
+/// which is what bounds `compose` and `normalize` in AVX2.
+/// Eight items at a time: the transposes are two-source permutes (one per item each way, where AVX2 needs two),
+/// which is what bounds `compose` and `normalize` in AVX2. Every helper carries the target feature: one without
+/// it could not inline the intrinsics, which would stay calls (and a closure would lose it too).
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use std::arch::x86_64::*;
+
+    /// Lane indices of the two-source permute that takes (x, y) and (z, w) of four items out of two registers
+    /// of two items each, and puts them back.
+    const XY: [i64; 8] = [0, 4, 8, 12, 1, 5, 9, 13];
+    const ZW: [i64; 8] = [2, 6, 10, 14, 3, 7, 11, 15];
+    const LOW: [i64; 8] = [0, 1, 2, 3, 8, 9, 10, 11];
+    const HIGH: [i64; 8] = [4, 5, 6, 7, 12, 13, 14, 15];
+
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn idx(i: &[i64; 8]) -> __m512i {
+        // SAFETY: reads 8 i64
+        unsafe { _mm512_loadu_si512(i.as_ptr().cast()) }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn perm(a: __m512d, i: &[i64; 8], b: __m512d) -> __m512d {
+        _mm512_permutex2var_pd(a, idx(i), b)
+    }
+
+    /// Items i … i + 7 of `s` as component registers (x, y, z, w), or one item broadcast.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn load(s: &[[f64; 4]], i: usize) -> [__m512d; 4] {
+        // SAFETY: the eight rows are in bounds (checked by the slice index)
+        unsafe {
+            if s.len() == 1 {
+                let c = &s[0];
+                return [_mm512_set1_pd(c[0]), _mm512_set1_pd(c[1]), _mm512_set1_pd(c[2]), _mm512_set1_pd(c[3])];
+            }
+            let b = &s[i..i + 8];
+            let r = [
+                _mm512_loadu_pd(b[0].as_ptr()),
+                _mm512_loadu_pd(b[2].as_ptr()),
+                _mm512_loadu_pd(b[4].as_ptr()),
+                _mm512_loadu_pd(b[6].as_ptr()),
+            ];
+            let (t0, t1) = (perm(r[0], &XY, r[1]), perm(r[0], &ZW, r[1]));
+            let (t2, t3) = (perm(r[2], &XY, r[3]), perm(r[2], &ZW, r[3]));
+            [perm(t0, &LOW, t2), perm(t0, &HIGH, t2), perm(t1, &LOW, t3), perm(t1, &HIGH, t3)]
+        }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn store(out: &mut [[f64; 4]], [x, y, z, w]: [__m512d; 4]) {
+        let (t0, t2) = (perm(x, &LOW, y), perm(x, &HIGH, y));
+        let (t1, t3) = (perm(z, &LOW, w), perm(z, &HIGH, w));
+        let rows = [perm(t0, &XY, t1), perm(t0, &ZW, t1), perm(t2, &XY, t3), perm(t2, &ZW, t3)];
+        for (k, v) in rows.into_iter().enumerate() {
+            // SAFETY: rows 2k and 2k + 1 are 8 contiguous f64 in bounds
+            unsafe { _mm512_storeu_pd(out[2 * k..2 * k + 2].as_mut_ptr().cast(), v) };
+        }
+    }
+
+    /// `super::inv_norm` per lane; the square root only when a lane is not near 1.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn inv_norm(n2: __m512d) -> __m512d {
+        let e = _mm512_abs_pd(_mm512_sub_pd(n2, _mm512_set1_pd(1.0)));
+        let near = _mm512_cmp_pd_mask::<_CMP_LE_OQ>(e, _mm512_set1_pd(super::NEAR_ONE));
+        let newton = _mm512_sub_pd(_mm512_set1_pd(1.5), _mm512_mul_pd(_mm512_set1_pd(0.5), n2));
+        if near == 0xFF {
+            return newton;
+        }
+        let root = _mm512_div_pd(_mm512_set1_pd(1.0), _mm512_sqrt_pd(n2));
+        _mm512_mask_blend_pd(near, root, newton)
+    }
+
+    /// Lanes where n² is outside [min/ε, max·ε] (NaN included).
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn out_of_range(n2: __m512d) -> __mmask8 {
+        let (lo, hi) = (_mm512_set1_pd(f64::MIN_POSITIVE / f64::EPSILON), _mm512_set1_pd(f64::MAX * f64::EPSILON));
+        _mm512_cmp_pd_mask::<_CMP_NLE_UQ>(lo, n2) | _mm512_cmp_pd_mask::<_CMP_NLE_UQ>(n2, hi)
+    }
+
+    #[target_feature(enable = "avx512f")]
+    pub fn normalize(q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
+        let blocks = out.len() / 8;
+        let mut bad: __mmask8 = 0;
+        for b in 0..blocks {
+            let [a, c, d, e] = load(q, 8 * b);
+            let mul = _mm512_mul_pd;
+            // normalize_item's operations in its order
+            let n2 = _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(mul(a, a), mul(c, c)), mul(d, d)), mul(e, e));
+            let r = inv_norm(n2);
+            bad |= out_of_range(n2);
+            store(&mut out[8 * b..8 * b + 8], [mul(a, r), mul(c, r), mul(d, r), mul(e, r)]);
+        }
+        let mut ok = bad == 0;
+        for (o, q) in out.iter_mut().zip(q).skip(8 * blocks) {
+            let (r, good) = super::normalize_item(q);
+            *o = r;
+            ok &= good;
+        }
+        ok
+    }
+
+    #[target_feature(enable = "avx512f")]
+    pub fn compose(p: &[[f64; 4]], q: &[[f64; 4]], out: &mut [[f64; 4]]) -> bool {
+        let blocks = out.len() / 8;
+        let mut bad: __mmask8 = 0;
+        for b in 0..blocks {
+            let [px, py, pz, pw] = load(p, 8 * b);
+            let [qx, qy, qz, qw] = load(q, 8 * b);
+            let (mul, add, sub) = (_mm512_mul_pd, _mm512_add_pd, _mm512_sub_pd);
+            // compose_item's operations in its order (no fused multiply-add)
+            let w = sub(mul(pw, qw), add(add(mul(px, qx), mul(py, qy)), mul(pz, qz)));
+            let x = add(add(mul(pw, qx), mul(px, qw)), sub(mul(py, qz), mul(pz, qy)));
+            let y = add(add(mul(pw, qy), mul(py, qw)), sub(mul(pz, qx), mul(px, qz)));
+            let z = add(add(mul(pw, qz), mul(pz, qw)), sub(mul(px, qy), mul(py, qx)));
+            let n2 = add(add(add(mul(w, w), mul(x, x)), mul(y, y)), mul(z, z));
+            let r = inv_norm(n2);
+            bad |= out_of_range(n2);
+            store(&mut out[8 * b..8 * b + 8], [mul(x, r), mul(y, r), mul(z, r), mul(w, r)]);
+        }
+        super::compose_scalar(p, q, out, 8 * blocks) & (bad == 0)
     }
 }
