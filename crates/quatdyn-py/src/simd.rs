@@ -359,6 +359,20 @@ pub fn matrix_chunk(q: &[[f64; 4]], out: &mut [[f64; 9]]) {
     }
 }
 
+/// p ⊗ q and |p ⊗ q|² on registers of any width, with [`compose_item`]'s operations in its order (no fused
+/// multiply-add): `[x, y, z, w, n²]`.
+#[cfg(target_arch = "x86_64")]
+macro_rules! hamilton {
+    ($mul:ident, $add:ident, $sub:ident, [$px:ident, $py:ident, $pz:ident, $pw:ident], [$qx:ident, $qy:ident, $qz:ident, $qw:ident]) => {{
+        let (mul, add, sub) = ($mul, $add, $sub);
+        let w = sub(mul($pw, $qw), add(add(mul($px, $qx), mul($py, $qy)), mul($pz, $qz)));
+        let x = add(add(mul($pw, $qx), mul($px, $qw)), sub(mul($py, $qz), mul($pz, $qy)));
+        let y = add(add(mul($pw, $qy), mul($py, $qw)), sub(mul($pz, $qx), mul($px, $qz)));
+        let z = add(add(mul($pw, $qz), mul($pz, $qw)), sub(mul($px, $qy), mul($py, $qx)));
+        [x, y, z, w, add(add(add(mul(w, w), mul(x, x)), mul(y, y)), mul(z, z))]
+    }};
+}
+
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use std::arch::x86_64::*;
@@ -464,16 +478,14 @@ mod avx2 {
         for b in 0..blocks {
             let [px, py, pz, pw] = load(p, 4 * b);
             let [qx, qy, qz, qw] = load(q, 4 * b);
-            let (mul, add, sub) = (_mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd);
-            // compose_item's operations in its order (no fused multiply-add)
-            let w = sub(mul(pw, qw), add(add(mul(px, qx), mul(py, qy)), mul(pz, qz)));
-            let x = add(add(mul(pw, qx), mul(px, qw)), sub(mul(py, qz), mul(pz, qy)));
-            let y = add(add(mul(pw, qy), mul(py, qw)), sub(mul(pz, qx), mul(px, qz)));
-            let z = add(add(mul(pw, qz), mul(pz, qw)), sub(mul(px, qy), mul(py, qx)));
-            let n2 = add(add(add(mul(w, w), mul(x, x)), mul(y, y)), mul(z, z));
+            let [x, y, z, w, n2] =
+                hamilton!(_mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd, [px, py, pz, pw], [qx, qy, qz, qw]);
             let r = inv_norm(n2);
             bad = _mm256_or_pd(bad, out_of_range(n2));
-            store(&mut out[4 * b..4 * b + 4], transpose([mul(x, r), mul(y, r), mul(z, r), mul(w, r)]));
+            store(
+                &mut out[4 * b..4 * b + 4],
+                transpose([_mm256_mul_pd(x, r), _mm256_mul_pd(y, r), _mm256_mul_pd(z, r), _mm256_mul_pd(w, r)]),
+            );
         }
         let ok = _mm256_movemask_pd(bad) == 0;
         super::compose_scalar(p, q, out, 4 * blocks) & ok
@@ -595,16 +607,14 @@ mod avx512 {
         for b in 0..blocks {
             let [px, py, pz, pw] = load(p, 8 * b);
             let [qx, qy, qz, qw] = load(q, 8 * b);
-            let (mul, add, sub) = (_mm512_mul_pd, _mm512_add_pd, _mm512_sub_pd);
-            // compose_item's operations in its order (no fused multiply-add)
-            let w = sub(mul(pw, qw), add(add(mul(px, qx), mul(py, qy)), mul(pz, qz)));
-            let x = add(add(mul(pw, qx), mul(px, qw)), sub(mul(py, qz), mul(pz, qy)));
-            let y = add(add(mul(pw, qy), mul(py, qw)), sub(mul(pz, qx), mul(px, qz)));
-            let z = add(add(mul(pw, qz), mul(pz, qw)), sub(mul(px, qy), mul(py, qx)));
-            let n2 = add(add(add(mul(w, w), mul(x, x)), mul(y, y)), mul(z, z));
+            let [x, y, z, w, n2] =
+                hamilton!(_mm512_mul_pd, _mm512_add_pd, _mm512_sub_pd, [px, py, pz, pw], [qx, qy, qz, qw]);
             let r = inv_norm(n2);
             bad |= out_of_range(n2);
-            store(&mut out[8 * b..8 * b + 8], [mul(x, r), mul(y, r), mul(z, r), mul(w, r)]);
+            store(
+                &mut out[8 * b..8 * b + 8],
+                [_mm512_mul_pd(x, r), _mm512_mul_pd(y, r), _mm512_mul_pd(z, r), _mm512_mul_pd(w, r)],
+            );
         }
         super::compose_scalar(p, q, out, 8 * blocks) & (bad == 0)
     }
