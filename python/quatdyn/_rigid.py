@@ -17,7 +17,7 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._arrays import F64, f64
-from ._rotation import Rotation, _broadcast
+from ._rotation import Rotation, _broadcast, _take
 from .errors import InputError
 
 _new = object.__new__
@@ -302,13 +302,7 @@ class RigidTransform:
     def __getitem__(self, indexer: Any) -> RigidTransform:
         if self.single:
             raise TypeError("Single transform is not subscriptable.")
-        if isinstance(indexer, np.ndarray) and indexer.dtype.kind in "iu" and self._matrix.shape[0] == 0:
-            raise IndexError("cannot take from an empty array")
-        if indexer is Ellipsis or (isinstance(indexer, tuple) and Ellipsis in indexer):
-            m = self._matrix[indexer]
-        else:
-            m = self._matrix[indexer, ...]
-        return RigidTransform._raw(np.ascontiguousarray(m))
+        return RigidTransform._raw(_take(self._matrix, indexer, "cannot take from an empty array"))
 
     def __setitem__(self, indexer: Any, value: RigidTransform) -> None:
         if self.single:

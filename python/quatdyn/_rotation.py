@@ -104,6 +104,16 @@ def _shape(num: int | None, shape: int | tuple[int, ...] | None) -> tuple[int, .
     return tuple(int(s) for s in shape)
 
 
+def _take(a: F64, indexer: Any, empty: str) -> F64:
+    """Items of a stack (…, k) or (…, 4, 4) picked by a scipy indexer, contiguous; `empty` is scipy's IndexError
+    message for an integer array indexing an empty stack."""
+    if isinstance(indexer, np.ndarray) and indexer.dtype.kind in "iu" and a.shape[0] == 0:
+        raise IndexError(empty)
+    if indexer is Ellipsis or (isinstance(indexer, tuple) and Ellipsis in indexer):
+        return np.ascontiguousarray(a[indexer])
+    return np.ascontiguousarray(a[indexer, ...])
+
+
 def _canonical(q: F64) -> F64:
     x, y, z, w = (q[..., i] for i in range(4))
     flip = (w < 0) | ((w == 0) & ((x < 0) | ((x == 0) & ((y < 0) | ((y == 0) & (z < 0))))))
@@ -568,13 +578,7 @@ class Rotation:
     def __getitem__(self, indexer: Any) -> Rotation:
         if self.single:
             raise TypeError("Single rotation is not subscriptable.")
-        if isinstance(indexer, np.ndarray) and indexer.dtype.kind in "iu" and self._quat.shape[0] == 0:
-            raise IndexError("cannot do a non-empty take from an empty axes.")
-        if indexer is Ellipsis or (isinstance(indexer, tuple) and Ellipsis in indexer):
-            q = self._quat[indexer]
-        else:
-            q = self._quat[indexer, ...]
-        return Rotation._raw(np.ascontiguousarray(q))
+        return Rotation._raw(_take(self._quat, indexer, "cannot do a non-empty take from an empty axes."))
 
     def __setitem__(self, indexer: Any, value: Rotation) -> None:
         if self.single:
