@@ -558,9 +558,13 @@ fn align_vectors<'py>(
     b: &Bound<'py, PyAny>,
     weights: &Bound<'py, PyAny>,
 ) -> PyResult<(Out<'py>, f64)> {
-    let a = ro(a)?;
-    let b = ro(b)?;
-    let weights = ro(weights)?;
+    let (mut a, mut b, mut weights) = (ro(a)?, ro(b)?, ro(weights)?);
+    if a.len() / 3 >= DETACH_MIN {
+        // read with the GIL released: every operand borrowed, also a small one
+        a.hold()?;
+        b.hold()?;
+        weights.hold()?;
+    }
     let (sa, sb, w) = (slice(&a, "a", &[3])?, slice(&b, "b", &[3])?, slice(&weights, "weights", &[])?);
     let (va, vb) = (sa.as_chunks::<3>().0, sb.as_chunks::<3>().0);
     let out = guarded_items(py, va.len(), "a", || UnitQuaternion::align_vectors(va, vb, Some(w)))?
