@@ -17,7 +17,7 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._arrays import F64, f64
-from ._rotation import Rotation, _broadcast, _take
+from ._rotation import Rotation, _broadcast, _exponent, _take
 from .errors import InputError
 
 _new = object.__new__
@@ -236,12 +236,7 @@ class RigidTransform:
         return RigidTransform._raw(_square(out if shape is None else out.reshape(shape + (16,))))
 
     def __pow__(self, n: Any, modulus: None = None) -> RigidTransform:
-        if isinstance(n, np.ndarray):
-            if n.shape == (1,):
-                n = n[0]
-            elif n.ndim != 0:
-                raise InputError("Array exponent must be a scalar")
-        n = float(n)
+        n = _exponent(n)
         if n == 0:
             return RigidTransform.identity(shape=self.shape)
         if n == -1:

@@ -114,6 +114,16 @@ def _take(a: F64, indexer: Any, empty: str) -> F64:
     return np.ascontiguousarray(a[indexer, ...])
 
 
+def _exponent(n: Any) -> float:
+    """A power's exponent as scipy takes it: a number, a 0-d array or an array of one item."""
+    if isinstance(n, np.ndarray):
+        if n.shape == (1,):
+            n = n[0]
+        elif n.ndim != 0:
+            raise InputError("Array exponent must be a scalar")
+    return float(n)
+
+
 def _canonical(q: F64) -> F64:
     x, y, z, w = (q[..., i] for i in range(4))
     flip = (w < 0) | ((w == 0) & ((x < 0) | ((x == 0) & ((y < 0) | ((y == 0) & (z < 0))))))
@@ -455,12 +465,7 @@ class Rotation:
     def __pow__(self, n: Any, modulus: None = None) -> Rotation:
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
-        if isinstance(n, np.ndarray):
-            if n.shape == (1,):
-                n = n[0]
-            elif n.ndim != 0:
-                raise InputError("Array exponent must be a scalar")
-        n = float(n)
+        n = _exponent(n)
         if n == 0:
             return Rotation.identity(shape=self.shape)
         if n == -1:

@@ -106,9 +106,6 @@ where
     let (sa, sb) = (slice(&aa, names[0], tails[0])?, slice(&bb, names[1], tails[1])?);
     let lead = |a: &Arr<'_>, t: &[usize]| with_last(&shape_of(a), t.len(), &[1]);
     let shape = with_last(&broadcast_lead(&lead(&aa, tails[0]), &lead(&bb, tails[1]), na, nb), 0, out_tail);
-    if n == 0 {
-        return run_chunks::<O, RotError, _>(py, &shape, 0, names[1], |_, _| Ok(()));
-    }
     run_chunks::<O, RotError, _>(
         py,
         &shape,
@@ -172,6 +169,9 @@ where
 {
     let (out, _) = chunk.as_chunks_mut::<O>();
     let n = out.len();
+    if n == 0 {
+        return Ok(()); // no items: a broadcast side's one item has nothing to pair with
+    }
     let items = |s: &'_ [f64], k: usize| -> (usize, usize) {
         if s.len() == k {
             (0, k)
