@@ -44,15 +44,6 @@ impl Arr<'_> {
         Ok(())
     }
 
-    /// Holds both operands' borrows when a paired kernel over `n` items will release the GIL.
-    pub fn hold_pair(a: &mut Self, b: &mut Self, n: usize) -> PyResult<()> {
-        if n >= DETACH_MIN {
-            a.hold()?;
-            b.hold()?;
-        }
-        Ok(())
-    }
-
     /// The elements in memory order; an error for a non-contiguous array (which [`ro`] never returns).
     pub fn as_slice(&self) -> Result<&[f64], numpy::AsSliceError> {
         // SAFETY: either the shared borrow is held, or the array is small enough that no kernel releases the
@@ -351,6 +342,43 @@ where
     )
 }
 
+/// The two operands of a paired kernel, checked: item shapes `tails` (the last axes), n items on each side or one
+/// on a side, both borrowed when the kernel will release the GIL (n ≥ [`DETACH_MIN`]), and the result's leading
+/// shape (numpy's broadcast for those cases).
+pub struct Paired<'py> {
+    pub a: Arr<'py>,
+    pub b: Arr<'py>,
+    pub n: usize,
+    pub lead: Vec<usize>,
+}
+
+impl<'py> Paired<'py> {
+    pub fn new(
+        (a, b): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
+        names: [&str; 2],
+        items: [&str; 2],
+        tails: [&[usize]; 2],
+    ) -> PyResult<Self> {
+        let (mut a, mut b) = (ro(a)?, ro(b)?);
+        let (ka, kb) = (tails[0].iter().product::<usize>(), tails[1].iter().product::<usize>());
+        let (na, nb) = (slice(&a, names[0], tails[0])?.len() / ka, slice(&b, names[1], tails[1])?.len() / kb);
+        let n = paired(na, nb, items[0], items[1])?;
+        if n >= DETACH_MIN {
+            a.hold()?;
+            b.hold()?;
+        }
+        let lead_of = |x: &Arr<'_>, t: &[usize]| with_last(&shape_of(x), t.len(), &[1]);
+        let lead = broadcast_lead(&lead_of(&a, tails[0]), &lead_of(&b, tails[1]), na, nb);
+        Ok(Paired { a, b, n, lead })
+    }
+
+    /// Both operands' numbers (contiguous, as [`ro`] made them).
+    pub fn slices(&self) -> PyResult<(&[f64], &[f64])> {
+        let err = |_| errors::internal("internal: operand not contiguous");
+        Ok((self.a.as_slice().map_err(err)?, self.b.as_slice().map_err(err)?))
+    }
+}
+
 /// The shape of every paired kernel: item i of `a` (KA numbers) with item i of `b` (KB numbers), where either
 /// operand may hold a single item that pairs with all; the result has numpy's broadcast leading shape.
 #[inline(always)]
@@ -365,12 +393,10 @@ pub fn map2<'py, const KA: usize, const KB: usize, const O: usize, F>(
 where
     F: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
 {
-    let (mut aa, mut bb) = (ro(a)?, ro(b)?);
-    let (na, nb) = (slice(&aa, names[0], &[KA])?.len() / KA, slice(&bb, names[1], &[KB])?.len() / KB);
-    let n = paired(na, nb, items[0], items[1])?;
-    Arr::hold_pair(&mut aa, &mut bb, n)?;
-    let (sa, sb) = (slice(&aa, names[0], &[KA])?, slice(&bb, names[1], &[KB])?);
-    let shape = with_last(&broadcast_lead(&shape_of(&aa), &shape_of(&bb), na, nb), 0, out_tail);
+    let p = Paired::new((a, b), names, items, [&[KA], &[KB]])?;
+    let (sa, sb) = p.slices()?;
+    let (na, nb, n) = (sa.len() / KA, sb.len() / KB, p.n);
+    let shape = with_last(&p.lead, 0, out_tail);
     run::<O, RotError, _>(
         py,
         &shape,

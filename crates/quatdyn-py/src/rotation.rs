@@ -364,14 +364,11 @@ fn as_davenport<'py>(
 /// p ⊗ q where either operand may hold one rotation (broadcast); renormalized as scipy does.
 #[pyfunction]
 fn compose<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    let (mut pp, mut qq) = (ro(p)?, ro(q)?);
-    let (np_, nq) = (slice(&pp, "p", &[4])?.len() / 4, slice(&qq, "q", &[4])?.len() / 4);
-    let n = paired(np_, nq, "rotations", "rotations")?;
-    Arr::hold_pair(&mut pp, &mut qq, n)?;
-    let (sp, sq) = (slice(&pp, "p", &[4])?, slice(&qq, "q", &[4])?);
+    let ops = Paired::new((p, q), ["p", "q"], ["rotations", "rotations"], [&[4], &[4]])?;
+    let (sp, sq) = ops.slices()?;
     let (ip, iq) = (sp.as_chunks::<4>().0, sq.as_chunks::<4>().0);
-    let shape = with_last(&broadcast_lead(&shape_of(&pp), &shape_of(&qq), ip.len(), iq.len()), 0, &[4]);
-    run_chunks::<4, RotError, _>(py, &shape, n, "q", |start, chunk| {
+    let shape = with_last(&ops.lead, 0, &[4]);
+    run_chunks::<4, RotError, _>(py, &shape, ops.n, "q", |start, chunk| {
         let out = chunk.as_chunks_mut::<4>().0;
         let (a, b) = (items_of(ip, start, out.len()), items_of(iq, start, out.len()));
         if simd::compose_chunk(a, b, out) {

@@ -99,13 +99,9 @@ where
     F: Fn(&[f64; KA], &[f64; KB]) -> ([f64; O], bool) + Copy + Sync + Send,
     G: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
 {
-    let (mut aa, mut bb) = (ro(a)?, ro(b)?);
-    let (na, nb) = (slice(&aa, names[0], tails[0])?.len() / KA, slice(&bb, names[1], tails[1])?.len() / KB);
-    let n = paired(na, nb, items[0], items[1])?;
-    Arr::hold_pair(&mut aa, &mut bb, n)?;
-    let (sa, sb) = (slice(&aa, names[0], tails[0])?, slice(&bb, names[1], tails[1])?);
-    let lead = |a: &Arr<'_>, t: &[usize]| with_last(&shape_of(a), t.len(), &[1]);
-    let shape = with_last(&broadcast_lead(&lead(&aa, tails[0]), &lead(&bb, tails[1]), na, nb), 0, out_tail);
+    let p = Paired::new((a, b), names, items, tails)?;
+    let (sa, sb) = p.slices()?;
+    let (n, shape) = (p.n, with_last(&p.lead, 0, out_tail));
     run_chunks::<O, RotError, _>(
         py,
         &shape,
