@@ -90,20 +90,30 @@ def cases(n: int):
 
 
 SWEEP = ("apply", "compose", "from_quat", "as_matrix", "from_euler", "as_euler")
+OUT_SHAPE = {"apply": (3,), "compose": (4,), "from_quat": (4,), "as_matrix": (3, 3), "from_euler": (4,), "as_euler": (3,)}
 
 
 def sweep(sizes: list[int], min_time: float) -> None:
-    """ns/item and the ratio to scipy for the vectorized kernels at each N (one table: rows N, columns op)."""
+    """ns/item and the ratio to scipy for the vectorized kernels at each N (one table: rows N, columns op), then
+    the floor: numpy filling a fresh array of the result's shape, which any implementation returning a new array
+    pays (reads not counted, so a lower bound), and the ratio to scipy it would give."""
     print("\nover N: quatdyn ns/item (ratio to scipy, same run)")
     print(f"{'N':>8} " + " ".join(f"{name:>17}" for name in SWEEP))
+    floors = []
     for n in sizes:
         ops, items = cases(n)
-        cells = []
+        cells, fcells = [], []
         for name in SWEEP:
             fq, fs, _ = ops[name]
             tq, ts = best_ns(fq, items, min_time), best_ns(fs, items, min_time)
+            tf = best_ns(lambda: np.empty((n,) + OUT_SHAPE[name]).fill(0.0), items, min_time)
             cells.append(f"{tq:7.2f} ({ts / tq:5.1f}x)")
+            fcells.append(f"{tf:7.2f} ({ts / tf:5.1f}x)")
+        floors.append((n, fcells))
         print(f"{n:>8.0e} " + " ".join(f"{c:>17}" for c in cells), flush=True)
+    print("\nfloor: numpy filling a fresh result array, ns/item (the ratio to scipy it would reach)")
+    for n, fcells in floors:
+        print(f"{n:>8.0e} " + " ".join(f"{c:>17}" for c in fcells), flush=True)
 
 
 def main() -> None:

@@ -212,9 +212,10 @@ class RigidTransform:
     def apply(self, vector: Any, inverse: bool = False) -> F64:
         """p ↦ R p + t for each transform and vector (either may be one; otherwise numpy broadcasting)."""
         m = self._matrix
-        if m.ndim == 2 and type(vector) is np.ndarray and vector.dtype is _F64_DTYPE:
-            # one transform and float64 vectors: the kernel reads the (4, 4) matrix and checks the shape itself;
-            # its error falls through to the checks below for scipy's message
+        if type(vector) is np.ndarray and vector.dtype is _F64_DTYPE:
+            # float64 vectors: the kernel reads the (…, 4, 4) matrices as they are, checks the shapes and pairs
+            # them where numpy's broadcast is one to one or one-to-all; its error falls through to the checks
+            # below, for scipy's message or the general broadcast
             try:
                 return _k.rt_apply(m, vector, bool(inverse))
             except InputError:

@@ -393,8 +393,11 @@ class Rotation:
         return _k.as_mrp(self._quat)
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> F64:
-        _parse_seq(seq, exact3=True)  # scipy's messages for a bad sequence
-        angles, locked = _k.as_euler(self._quat, seq, 1.0 / _DEG if degrees else 1.0)
+        try:
+            angles, locked = _k.as_euler(self._quat, seq, 1.0 / _DEG if degrees else 1.0)
+        except (InputError, TypeError):
+            _parse_seq(seq, exact3=True)  # scipy's messages for a bad sequence
+            raise
         if locked and not suppress_warnings:
             warnings.warn(_LOCK_MSG, UserWarning, stacklevel=2)
         return angles
@@ -435,9 +438,9 @@ class Rotation:
     # ------------------------------------------------------------------ algebra
     def apply(self, vectors: Any, inverse: bool = False) -> F64:
         q = self._quat
-        if q.ndim == 1 and type(vectors) is np.ndarray and vectors.dtype is _F64_DTYPE:
-            # one rotation and float64 vectors: the kernel checks the shape itself; its error falls through to
-            # the checks below for scipy's message
+        if type(vectors) is np.ndarray and vectors.dtype is _F64_DTYPE:
+            # the kernel checks the shapes and pairs them where numpy's broadcast is one to one or one-to-all; its
+            # error falls through to the checks below, for scipy's message or the general broadcast
             try:
                 return _k.apply(q, vectors, inverse)
             except InputError:

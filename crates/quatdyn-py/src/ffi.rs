@@ -271,21 +271,27 @@ pub fn paired(na: usize, nb: usize, what_a: &str, what_b: &str) -> PyResult<usiz
     }
 }
 
-/// Leading shape of a kernel result pairing n_a items of shape `a` (last axis included) with n_b of `b`, where
-/// one side is a single item or both have equal shapes: numpy's broadcast for those cases.
-pub fn broadcast_lead(a: &[usize], b: &[usize], na: usize, nb: usize) -> Vec<usize> {
+/// Leading shape of a kernel result pairing the items of shape `a` (last axis included) with those of `b`, n pairs
+/// as [`paired`] counted them: numpy's broadcast of the two leading shapes, accepted only where it has n items
+/// (one to one, or one side a single item: what the kernels compute); anything else is an InputError, for the caller to broadcast itself.
+pub fn broadcast_lead(a: &[usize], b: &[usize], n: usize) -> PyResult<Vec<usize>> {
     let (la, lb) = (&a[..a.len() - 1], &b[..b.len() - 1]);
-    if na == nb {
-        if lb.len() > la.len() {
-            lb.to_vec()
-        } else {
-            la.to_vec()
-        }
-    } else if na == 1 {
-        lb.to_vec()
-    } else {
-        la.to_vec()
+    let len = la.len().max(lb.len());
+    let dim = |s: &[usize], k: usize| if k + s.len() < len { 1 } else { s[k + s.len() - len] };
+    let mut lead = Vec::with_capacity(len);
+    for k in 0..len {
+        let (x, y) = (dim(la, k), dim(lb, k));
+        lead.push(match (x, y) {
+            _ if x == y => x,
+            (1, _) => y,
+            (_, 1) => x,
+            _ => return Err(errors::input(format!("Cannot broadcast shapes {la:?} and {lb:?}."))),
+        });
     }
+    if lead.iter().product::<usize>() != n {
+        return Err(errors::input(format!("Shapes {la:?} and {lb:?} do not pair items one to one.")));
+    }
+    Ok(lead)
 }
 
 pub fn shape_of(a: &Arr<'_>) -> Vec<usize> {
@@ -368,7 +374,7 @@ impl<'py> Paired<'py> {
             b.hold()?;
         }
         let lead_of = |x: &Arr<'_>, t: &[usize]| with_last(&shape_of(x), t.len(), &[1]);
-        let lead = broadcast_lead(&lead_of(&a, tails[0]), &lead_of(&b, tails[1]), na, nb);
+        let lead = broadcast_lead(&lead_of(&a, tails[0]), &lead_of(&b, tails[1]), n)?;
         Ok(Paired { a, b, n, lead })
     }
 
