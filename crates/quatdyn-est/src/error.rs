@@ -16,6 +16,8 @@ pub enum EstError {
     Unobservable,
     /// A parameter is out of range (explains which).
     BadParameter(&'static str),
+    /// The data do not determine the answer (explains why: parallel vectors, a single vector).
+    Degenerate(&'static str),
     /// A step's result overflowed f64 (names the step); the filter was left as it was.
     Overflow(&'static str),
 }
@@ -30,7 +32,7 @@ impl fmt::Display for EstError {
             EstError::Unobservable => {
                 f.write_str("the information matrix is singular: some state components are not determined yet")
             }
-            EstError::BadParameter(w) => write!(f, "{w}"),
+            EstError::BadParameter(w) | EstError::Degenerate(w) => write!(f, "{w}"),
             EstError::Overflow(w) => {
                 write!(f, "{w} overflowed f64 (inputs of extreme magnitude); the filter is unchanged")
             }

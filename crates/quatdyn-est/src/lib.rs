@@ -1,5 +1,6 @@
 //! quatdyn-est: Kalman filtering in four numerical forms, the EKF on the same forms, the RTS smoother, motion
-//! models with exact discretization, consistency statistics, and seed 001's radar tracker.
+//! models with exact discretization, consistency statistics, seed 001's radar tracker, and attitude
+//! determination and estimation (Wahba's problem with covariance, the multiplicative EKF).
 //!
 //! ```
 //! use nalgebra::{dmatrix, dvector};
@@ -13,6 +14,7 @@
 
 #![warn(clippy::must_use_candidate)]
 
+pub mod attitude;
 pub mod batch;
 pub mod consistency;
 pub mod ekf;
