@@ -71,6 +71,7 @@ fn coefficients(w: f64, dt: f64) -> [f64; 5] {
 ///     Q₁₁ = (σ_v²Δt + σ_u²Δt³/3) I + σ_u² c4 W²,   Q₁₂ = −σ_u² (Δt²/2 I − c2 W + c3 W²),   Q₂₂ = σ_u²Δt I
 ///
 /// At ω̂ = 0 these are Farrenkopf's Q₁₁ = σ_v²Δt + σ_u²Δt³/3, Q₁₂ = −σ_u²Δt²/2.
+#[must_use]
 pub fn transition(omega_b: &Vector3<f64>, dt: f64, gyro: &GyroNoise) -> (Matrix6<f64>, Matrix6<f64>) {
     let w = skew(omega_b);
     let w2 = w * w;
