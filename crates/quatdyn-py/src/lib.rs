@@ -12,6 +12,7 @@
 
 use pyo3::prelude::*;
 
+mod attitude;
 mod dynamics;
 mod errors;
 mod ffi;
@@ -43,6 +44,7 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     dynamics::register(m)?;
     frames::register(m)?;
     tracking::register(m)?;
+    attitude::register(m)?;
     reentry::register(m)?;
     montecarlo::register(m)?;
     rotation::register(m)?;

@@ -1,0 +1,364 @@
+"""Attitude determination and estimation: Wahba's problem with covariance, the multiplicative EKF with gyro bias,
+and the sensor models to drive it.
+
+Conventions (CONVENTIONS.md, "Attitude estimation"): the attitude is ``q_nb``, body → reference frame n, scalar
+first ``(w, x, y, z)`` (``v_n = q_nb ⊗ v_b ⊗ q_nb*``); ``.rotation`` is the same attitude as a
+:class:`quatdyn.Rotation`, so ``rotation.apply(body) ≈ reference``. The attitude error is the body-axes rotation
+vector ``δθ_b = Log(q_nb,est* ⊗ q_nb,true)``; covariances are of δθ_b in rad². Weights are inverse variances
+``1/σ²`` (rad⁻²) of the noise per axis perpendicular to each measured unit vector; give ``sigma`` (rad) instead
+to say σ directly.
+
+>>> import numpy as np
+>>> from quatdyn import attitude
+>>> reference = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+>>> body = np.array([[0.0, -1.0, 0.0], [0.0, 0.0, 1.0]])       # 90° about z: reference x seen along body −y
+>>> s = attitude.quest(body, reference, sigma=[1e-3, 1e-3])
+>>> np.round(s.q_nb, 12).tolist()
+[0.707106781187, 0.0, 0.0, 0.707106781187]
+>>> np.allclose(s.rotation.apply(body), reference)
+True
+>>> bool(np.all(np.diag(s.covariance) > 0))
+True
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import _quatdyn as _k
+from ._rotation import Rotation
+from .errors import InputError
+
+__all__ = ["AttitudeSolution", "MEKF", "MEKFRun", "Update", "davenport", "foam", "quest", "simulate_gyro",
+           "simulate_star_tracker", "simulate_vectors", "solve", "svd", "triad"]
+
+F64 = NDArray[np.float64]
+METHODS = ("triad", "davenport", "quest", "foam", "svd")
+
+
+def _rotation_of(q_nb: F64) -> Rotation:
+    q = np.asarray(q_nb, dtype=np.float64)
+    return Rotation.from_quat(q, scalar_first=True)
+
+
+@dataclass(frozen=True)
+class AttitudeSolution:
+    """A solution of Wahba's problem: ``q_nb`` (w, x, y, z), the 3×3 ``covariance`` of δθ_b (rad²), the ``loss``
+    L = ½ Σ wᵢ |bᵢ − R_bn rᵢ|² (with wᵢ = 1/σᵢ², 2L is χ² with 2n − 3 degrees of freedom for the optimal
+    solvers), and the ``method``."""
+
+    q_nb: F64
+    covariance: F64
+    loss: float
+    method: str
+    rotation: Rotation = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "rotation", _rotation_of(self.q_nb))
+
+    @property
+    def sigma(self) -> F64:
+        """1σ of the attitude error about each body axis (rad)."""
+        return np.sqrt(np.diag(self.covariance))
+
+
+def _weights(n: int, weights: Any, sigma: Any) -> F64:
+    if weights is not None and sigma is not None:
+        raise InputError("give `weights` (1/σ², rad⁻²) or `sigma` (rad), not both", argument="sigma")
+    if sigma is not None:
+        s = np.asarray(sigma, dtype=np.float64)
+        s = np.full(n, float(s)) if s.ndim == 0 else s
+        if s.shape != (n,):
+            raise InputError(f"Expected {n} values of `sigma`, got shape {s.shape}.", argument="sigma")
+        if not np.all(np.isfinite(s) & (s > 0)):
+            raise InputError("`sigma` must be positive and finite (rad)", argument="sigma")
+        return np.ascontiguousarray(1.0 / (s * s))
+    if weights is None:
+        return np.ones(n)
+    w = np.asarray(weights, dtype=np.float64)
+    w = np.full(n, float(w)) if w.ndim == 0 else w
+    if w.shape != (n,):
+        raise InputError(f"Expected {n} values of `weights`, got shape {w.shape}.", argument="weights")
+    return np.ascontiguousarray(w)
+
+
+def _vectors(v: Any, name: str) -> F64:
+    a = np.ascontiguousarray(v, dtype=np.float64)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise InputError(f"Expected `{name}` of shape (n, 3), got {a.shape}.", argument=name)
+    return a
+
+
+def solve(method: str, body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
+    """Wahba's problem by ``method`` ('triad', 'davenport', 'quest', 'foam' or 'svd'): the attitude q_nb with
+    ``reference ≈ R_nb·body``. ``body`` and ``reference`` are (n, 3) unit vectors; ``weights`` 1/σ² or ``sigma``
+    per pair (default: weights of 1, so the covariance is per unit variance). Errors (:class:`InputError`): fewer
+    than two pairs, parallel vectors (the rotation about them is free), non-unit or non-finite vectors, weights
+    ≤ 0, counts that differ; TRIAD takes exactly two pairs, the more accurate (larger weight) as primary.
+
+    >>> import numpy as np
+    >>> from quatdyn import attitude
+    >>> r = np.eye(3)[:2]
+    >>> s = attitude.solve("triad", r, r, sigma=[1e-4, 1e-2])
+    >>> np.round(s.sigma, 6).tolist()    # about b₁ set by the less accurate vector, tilt by the primary
+    [0.01, 0.0001, 0.0001]
+    """
+    if method not in METHODS:
+        raise InputError(f"unknown method `{method}`; use one of {', '.join(METHODS)}", argument="method")
+    b, r = _vectors(body, "body"), _vectors(reference, "reference")
+    w = _weights(b.shape[0], weights, sigma)
+    q, cov, loss = _k.wahba(method, b, r, w)
+    return AttitudeSolution(q, cov, float(loss), method)
+
+
+def triad(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
+    """TRIAD (Black 1964) on two pairs, the more accurate as primary; Shuster & Oh's covariance. See :func:`solve`."""
+    return solve("triad", body, reference, weights, sigma=sigma)
+
+
+def davenport(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
+    """Davenport's q-method (the eigenvector of K's largest eigenvalue). See :func:`solve`."""
+    return solve("davenport", body, reference, weights, sigma=sigma)
+
+
+def quest(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
+    """QUEST (Shuster & Oh 1981) with sequential rotations near 180°. See :func:`solve`."""
+    return solve("quest", body, reference, weights, sigma=sigma)
+
+
+def foam(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
+    """FOAM (Markley 1993). See :func:`solve`."""
+    return solve("foam", body, reference, weights, sigma=sigma)
+
+
+def svd(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
+    """The SVD solution (Markley 1988). See :func:`solve`."""
+    return solve("svd", body, reference, weights, sigma=sigma)
+
+
+class Update(NamedTuple):
+    """One measurement update: ``residual`` (body axes, rad), ``nis`` = νᵀS⁻¹ν and its χ² ``dof``."""
+
+    residual: F64
+    nis: float
+    dof: int
+
+
+@dataclass(frozen=True)
+class MEKFRun:
+    """A whole run: posterior at each sample time ``t`` (s): ``q_nb`` (N, 4) scalar first, ``bias_b`` (N, 3)
+    rad/s, ``covariance`` (N, 6, 6) of (δθ_b, δβ_b), NIS of each vector sensor ``nis_vectors`` (N, M; χ² with 2
+    degrees of freedom each) and of the star tracker ``nis_star_tracker`` (N,; 3), NaN where none."""
+
+    t: F64
+    q_nb: F64
+    bias_b: F64
+    covariance: F64
+    nis_vectors: F64
+    nis_star_tracker: F64
+
+    @property
+    def sigma_attitude(self) -> F64:
+        """(N, 3) 1σ of δθ_b (rad)."""
+        return np.sqrt(np.diagonal(self.covariance, axis1=1, axis2=2)[:, :3])
+
+    @property
+    def sigma_bias(self) -> F64:
+        """(N, 3) 1σ of the bias (rad/s)."""
+        return np.sqrt(np.diagonal(self.covariance, axis1=1, axis2=2)[:, 3:])
+
+    def attitude_error(self, q_true_nb: Any) -> F64:
+        """δθ_b = Log(q_est* ⊗ q_true) at each sample (N, 3), rad."""
+        est = _rotation_of(self.q_nb)
+        return (est.inv() * _rotation_of(np.asarray(q_true_nb))).as_rotvec()
+
+
+def _p0(p0: Any, sigma_attitude0: float | None, sigma_bias0: float | None) -> F64:
+    if p0 is not None:
+        if sigma_attitude0 is not None or sigma_bias0 is not None:
+            raise InputError("give `p0` or the initial sigmas, not both", argument="p0")
+        p = np.ascontiguousarray(p0, dtype=np.float64)
+        if p.shape != (6, 6):
+            raise InputError(f"Expected `p0` of shape (6, 6), got {p.shape}.", argument="p0")
+        return p
+    if sigma_attitude0 is None or sigma_bias0 is None:
+        raise InputError("give `p0` (6, 6) or both `sigma_attitude0` (rad) and `sigma_bias0` (rad/s)",
+                         argument="p0")
+    return np.ascontiguousarray(np.diag([sigma_attitude0**2] * 3 + [sigma_bias0**2] * 3))
+
+
+class MEKF:
+    """The multiplicative EKF (Lefferts, Markley & Shuster 1982) with gyro bias: global ``q_nb``, 6 error states
+    (δθ_b, δβ_b), exact discrete Φ and Q of the angle/rate random-walk gyro model (``sigma_v`` rad/√s,
+    ``sigma_u`` rad/s^1.5), Joseph-form updates from unit vectors and from a measured attitude, the error reset
+    into the quaternion after each update.
+
+    The initial covariance is ``p0`` (6×6) or ``sigma_attitude0`` (rad) and ``sigma_bias0`` (rad/s) per axis.
+    Linearization needs a start within a few tens of degrees: :meth:`from_vectors` starts from a static solution
+    with its covariance (for a large initial error, e.g. 180°).
+
+    >>> import numpy as np
+    >>> from quatdyn.attitude import MEKF
+    >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+    >>> f.propagate([0.0, 0.0, 0.1], dt=1.0)     # 0.1 rad/s about z for a second
+    >>> round(float(f.rotation.magnitude()), 12)
+    0.1
+    >>> u = f.update_vector([1.0, 0.0, 0.0], f.rotation.apply([1.0, 0.0, 0.0]), sigma=1e-3)
+    >>> u.dof, round(u.nis, 12)
+    (2, 0.0)
+    """
+
+    def __init__(self, q0_nb: Any, bias0_b: Any = (0.0, 0.0, 0.0), p0: Any = None, *, sigma_v: float,
+                 sigma_u: float, sigma_attitude0: float | None = None, sigma_bias0: float | None = None) -> None:
+        q = np.ascontiguousarray(q0_nb, dtype=np.float64)
+        b = np.ascontiguousarray(bias0_b, dtype=np.float64)
+        self._core = _k.MekfCore(q, b, _p0(p0, sigma_attitude0, sigma_bias0), float(sigma_v), float(sigma_u))
+
+    @classmethod
+    def from_vectors(cls, body: Any, reference: Any, *, sigma: Any, sigma_v: float, sigma_u: float,
+                     sigma_bias0: float, bias0_b: Any = (0.0, 0.0, 0.0), method: str = "quest") -> MEKF:
+        """Starts from the static solution of simultaneous vector measurements and its covariance: no initial
+        guess needed."""
+        s = solve(method, body, reference, sigma=sigma)
+        p0 = np.zeros((6, 6))
+        p0[:3, :3] = s.covariance
+        p0[3:, 3:] = np.eye(3) * sigma_bias0**2
+        return cls(s.q_nb, bias0_b, p0, sigma_v=sigma_v, sigma_u=sigma_u)
+
+    @property
+    def q_nb(self) -> F64:
+        return self._core.q_nb()
+
+    @property
+    def rotation(self) -> Rotation:
+        return _rotation_of(self.q_nb)
+
+    @property
+    def bias_b(self) -> F64:
+        return self._core.bias_b()
+
+    @property
+    def covariance(self) -> F64:
+        return self._core.covariance()
+
+    def copy(self) -> MEKF:
+        new = MEKF.__new__(MEKF)
+        new._core = self._core.copy()
+        return new
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        sv, su = self._core.noise()
+        return (_rebuild, (self.q_nb, self.bias_b, self.covariance, sv, su))
+
+    def __repr__(self) -> str:
+        return f"MEKF(q_nb={np.round(self.q_nb, 6).tolist()}, bias_b={self.bias_b.tolist()})"
+
+    def propagate(self, omega_meas_b: Any, dt: float) -> None:
+        """Over ``dt`` (s) with the gyro sample ``omega_meas_b`` (rad/s, body axes) held constant."""
+        self._core.propagate(np.ascontiguousarray(omega_meas_b, dtype=np.float64), float(dt))
+
+    def update_vector(self, body: Any, reference: Any, sigma: float) -> Update:
+        """A unit vector measured in body axes of the known unit direction ``reference`` (frame n), σ in rad."""
+        r, nis, dof = self._core.update_vector(np.ascontiguousarray(body, dtype=np.float64),
+                                               np.ascontiguousarray(reference, dtype=np.float64), float(sigma))
+        return Update(r, nis, dof)
+
+    def update_quaternion(self, q_meas_nb: Any, cov: Any) -> Update:
+        """A measured attitude q̃_nb = q_nb ⊗ Exp(v) (w, x, y, z), v ~ N(0, ``cov``) in body axes (rad²; a scalar
+        is σ² on every axis)."""
+        c = np.asarray(cov, dtype=np.float64)
+        c = np.eye(3) * float(c) if c.ndim == 0 else np.ascontiguousarray(c)
+        r, nis, dof = self._core.update_quaternion(np.ascontiguousarray(q_meas_nb, dtype=np.float64), c)
+        return Update(r, nis, dof)
+
+    def run(self, gyro: Any, dt: float, *, vectors: tuple[Any, Any, Any] | None = None,
+            star_tracker: tuple[Any, Any] | None = None, t0: float = 0.0) -> MEKFRun:
+        """A whole run in one call (Rust, without the GIL). Sample k at t_k = t0 + k·dt: the measurements at
+        t_k, the posterior recorded, then propagation with ``gyro[k]`` (N, 3) over dt. ``vectors`` =
+        (body (N, M, 3), reference (N, M, 3) or (M, 3), sigma (M,)); ``star_tracker`` = (q_nb (N, 4), cov
+        (3, 3)); a row starting with NaN is a missing measurement. The filter ends at t0 + N·dt; on an error it
+        is left as it was."""
+        g = np.ascontiguousarray(gyro, dtype=np.float64)
+        if g.ndim != 2 or g.shape[1] != 3:
+            raise InputError(f"Expected `gyro` of shape (N, 3), got {g.shape}.", argument="gyro")
+        n = g.shape[0]
+        kw: dict[str, Any] = {}
+        if vectors is not None:
+            vb = np.ascontiguousarray(vectors[0], dtype=np.float64)
+            vr = np.asarray(vectors[1], dtype=np.float64)
+            if vr.ndim == 2 and vb.ndim == 3:
+                vr = np.broadcast_to(vr, vb.shape)
+            kw.update(vec_body=vb, vec_reference=np.ascontiguousarray(vr),
+                      vec_sigma=np.ascontiguousarray(np.atleast_1d(np.asarray(vectors[2], dtype=np.float64))))
+        if star_tracker is not None:
+            c = np.asarray(star_tracker[1], dtype=np.float64)
+            c = np.eye(3) * float(c) if c.ndim == 0 else c
+            kw.update(st_q=np.ascontiguousarray(star_tracker[0], dtype=np.float64), st_cov=np.ascontiguousarray(c))
+        q, b, p, nv, ns = self._core.run(g, float(dt), **kw)
+        return MEKFRun(t0 + dt * np.arange(n), q, b, p, nv, ns)
+
+
+def _rebuild(q: F64, b: F64, p: F64, sv: float, su: float) -> MEKF:
+    return MEKF(q, b, p, sigma_v=sv, sigma_u=su)
+
+
+def _rng(seed: Any) -> np.random.Generator:
+    return seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+
+
+def simulate_gyro(omega_b: Any, dt: float, *, sigma_v: float, sigma_u: float, bias0_b: Any = (0.0, 0.0, 0.0),
+                  seed: Any = None) -> tuple[F64, F64]:
+    """Gyro samples for true body rates ``omega_b`` (N, 3) at interval ``dt``: the gyro's mean rate over each interval under the ARW/RRW
+    model (the mean of a Wiener bias over [t_k, t_k+1] is its endpoints' midpoint plus a Brownian-bridge term of
+    variance σ_u² dt/12; white noise averages to variance σ_v²/dt): β_{k+1} = β_k + σ_u √dt·N, ω̃_k = ω_k + ½(β_{k+1} + β_k) + √(σ_v²/dt + σ_u² dt/12)·N.
+    Returns (ω̃ (N, 3), the true bias β_k (N, 3)). ``seed``: an int or a numpy Generator."""
+    w = np.asarray(omega_b, dtype=np.float64)
+    if w.ndim != 2 or w.shape[1] != 3:
+        raise InputError(f"Expected `omega_b` of shape (N, 3), got {w.shape}.", argument="omega_b")
+    if not (dt > 0 and np.isfinite(dt)):
+        raise InputError("`dt` must be positive and finite (s)", argument="dt")
+    if not (sigma_v >= 0 and sigma_u >= 0):
+        raise InputError("`sigma_v` and `sigma_u` must be ≥ 0", argument="sigma_v")
+    rng = _rng(seed)
+    n = w.shape[0]
+    steps = sigma_u * np.sqrt(dt) * rng.standard_normal((n, 3))
+    bias = np.asarray(bias0_b, dtype=np.float64) + np.vstack([np.zeros(3), np.cumsum(steps, axis=0)])
+    white = np.sqrt(sigma_v**2 / dt + sigma_u**2 * dt / 12.0) * rng.standard_normal((n, 3))
+    return w + 0.5 * (bias[1:] + bias[:-1]) + white, bias[:-1]
+
+
+def simulate_star_tracker(q_nb: Any, *, sigma_cross: float, sigma_boresight: float, q_bs: Any = (1.0, 0, 0, 0),
+                          seed: Any = None) -> tuple[F64, F64]:
+    """Measured attitudes q̃_nb = q_nb ⊗ Exp(v) for true ``q_nb`` (N, 4) (w, x, y, z): v is noise of σ
+    ``sigma_cross`` about the sensor's x and y axes and ``sigma_boresight`` about its boresight z (rad), the
+    sensor frame s mounted by ``q_bs``. Returns (q̃ (N, 4), its covariance in body axes (3, 3))."""
+    q = np.asarray(q_nb, dtype=np.float64)
+    rng = _rng(seed)
+    cov_s = np.diag([sigma_cross**2, sigma_cross**2, sigma_boresight**2])
+    m_bs = _rotation_of(np.asarray(q_bs, dtype=np.float64)).as_matrix()
+    cov_b = m_bs @ cov_s @ m_bs.T
+    v_s = rng.standard_normal(q.shape[:-1] + (3,)) * np.sqrt(np.diag(cov_s))
+    v_b = v_s @ m_bs.T
+    meas = _rotation_of(q) * Rotation.from_rotvec(v_b)
+    return meas.as_quat(scalar_first=True), cov_b
+
+
+def simulate_vectors(q_nb: Any, reference: Any, sigma: Any, *, seed: Any = None) -> F64:
+    """Body measurements of unit ``reference`` directions (M, 3) or (N, M, 3) for true ``q_nb`` (N, 4): the
+    QUEST model, noise of σ (rad, per sensor (M,)) per axis perpendicular to the true direction, renormalized.
+    Returns (N, M, 3)."""
+    q = np.asarray(q_nb, dtype=np.float64)
+    r = np.asarray(reference, dtype=np.float64)
+    n = q.shape[0]
+    r = np.broadcast_to(r, (n,) + r.shape[-2:])
+    s = np.atleast_1d(np.asarray(sigma, dtype=np.float64))
+    rot = _rotation_of(q)
+    b = np.stack([rot.apply(r[:, j], inverse=True) for j in range(r.shape[1])], axis=1)
+    noise = _rng(seed).standard_normal(b.shape) * s[None, :, None]
+    noise -= np.sum(noise * b, axis=-1, keepdims=True) * b
+    out = b + noise
+    return out / np.linalg.norm(out, axis=-1, keepdims=True)
