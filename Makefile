@@ -85,6 +85,7 @@ bench:
 	$(CARGO) bench -p $(CORE) --bench rotations
 	$(CARGO) bench -p quatdyn-dyn --bench dynamics
 	$(CARGO) bench -p quatdyn-sim --bench reentry
+	$(CARGO) bench -p quatdyn-est --bench attitude
 
 bench-python: develop
 	$(PY) bench/python_peers.py
@@ -92,6 +93,7 @@ bench-python: develop
 	$(PY) bench/python_dynamics.py
 	$(PY) bench/python_frames.py
 	OPENBLAS_NUM_THREADS=1 $(PY) bench/python_tracking.py
+	$(PY) bench/python_attitude.py
 	$(PY) bench/python_reentry.py
 	$(PY) bench/python_views.py
 	$(PY) -m pip install --quiet "jsbsim==1.3.*"

@@ -23,7 +23,8 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -55,10 +56,11 @@ class AttitudeSolution:
     covariance: F64
     loss: float
     method: str
-    rotation: Rotation = field(init=False, repr=False, compare=False)
 
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "rotation", _rotation_of(self.q_nb))
+    @cached_property
+    def rotation(self) -> Rotation:
+        """The attitude as a :class:`quatdyn.Rotation` (body → reference: ``rotation.apply(body) ≈ reference``)."""
+        return _rotation_of(self.q_nb)
 
     @property
     def sigma(self) -> F64:
@@ -70,13 +72,15 @@ def _weights(n: int, weights: Any, sigma: Any) -> F64:
     if weights is not None and sigma is not None:
         raise InputError("give `weights` (1/σ², rad⁻²) or `sigma` (rad), not both", argument="sigma")
     if sigma is not None:
-        s = np.asarray(sigma, dtype=np.float64)
-        s = np.full(n, float(s)) if s.ndim == 0 else s
+        s = np.array(sigma, dtype=np.float64, ndmin=1)
         if s.shape != (n,):
-            raise InputError(f"Expected {n} values of `sigma`, got shape {s.shape}.", argument="sigma")
-        if not np.all(np.isfinite(s) & (s > 0)):
+            if s.shape != (1,):
+                raise InputError(f"Expected {n} values of `sigma`, got shape {s.shape}.", argument="sigma")
+            s = np.repeat(s, n)
+        w = 1.0 / (s * s)
+        if not ((s > 0) & (w < np.inf) & (s < np.inf)).all():
             raise InputError("`sigma` must be positive and finite (rad)", argument="sigma")
-        return np.ascontiguousarray(1.0 / (s * s))
+        return w
     if weights is None:
         return np.ones(n)
     w = np.asarray(weights, dtype=np.float64)
@@ -87,7 +91,7 @@ def _weights(n: int, weights: Any, sigma: Any) -> F64:
 
 
 def _vectors(v: Any, name: str) -> F64:
-    a = np.ascontiguousarray(v, dtype=np.float64)
+    a = v if type(v) is np.ndarray and v.dtype == np.float64 else np.asarray(v, dtype=np.float64)
     if a.ndim != 2 or a.shape[1] != 3:
         raise InputError(f"Expected `{name}` of shape (n, 3), got {a.shape}.", argument=name)
     return a
@@ -299,7 +303,7 @@ class MEKF:
             c = np.eye(3) * float(c) if c.ndim == 0 else c
             kw.update(st_q=np.ascontiguousarray(star_tracker[0], dtype=np.float64), st_cov=np.ascontiguousarray(c))
         q, b, p, nv, ns = self._core.run(g, float(dt), **kw)
-        return MEKFRun(t0 + dt * np.arange(n), q, b, p, nv, ns)
+        return MEKFRun(np.asarray(t0 + dt * np.arange(n), dtype=np.float64), q, b, p, nv, ns)
 
 
 def _rebuild(q: F64, b: F64, p: F64, sv: float, su: float) -> MEKF:
