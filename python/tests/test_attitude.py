@@ -192,3 +192,94 @@ def test_the_filter_pickles_and_copies() -> None:
     g = f.copy()
     g.propagate([0.0, 0.0, 0.0], 1.0)
     assert not np.array_equal(g.covariance, f.covariance)
+
+
+def quadrature_bingham(z: np.ndarray, weight: int | None = None, nodes: int = 96) -> float:
+    """∫_{S³} qᵢ² exp(Σ zⱼ qⱼ²) dS (or without qᵢ²) by a tensor Gauss–Legendre rule (numpy's nodes) in
+    hyperspherical coordinates: a three-dimensional quadrature that shares nothing with quatdyn's Bessel
+    reduction (converged: 96 and 128 nodes per axis agree to 3e-14 for these z)."""
+    x, w = np.polynomial.legendre.leggauss(nodes)
+    a = 0.5 * np.pi * (x + 1)
+    c = np.pi * (x + 1)
+    wa, wc = 0.5 * np.pi * w, np.pi * w
+    A, B, C = np.meshgrid(a, a, c, indexing="ij")
+    W = wa[:, None, None] * wa[None, :, None] * wc[None, None, :]
+    q = np.stack([np.cos(A), np.sin(A) * np.cos(B), np.sin(A) * np.sin(B) * np.cos(C),
+                  np.sin(A) * np.sin(B) * np.sin(C)])
+    f = np.exp(np.tensordot(z, q * q, axes=1)) * np.sin(A) ** 2 * np.sin(B)
+    if weight is not None:
+        f = f * q[weight] ** 2
+    return float(np.sum(W * f))
+
+
+@pytest.mark.parametrize("z", [[0.0, 0.0, 0.0, 0.0], [-10.0, -5.0, -0.5, 0.0], [-20.0, -20.0, -1.0, 0.0]])
+def test_bingham_normalizer_and_moments_match_quadrature_over_s3(z: list[float]) -> None:
+    b = att.Bingham(np.eye(4), z)
+    assert b.normalizer == pytest.approx(quadrature_bingham(np.array(z)), rel=1e-13)
+    want = quadrature_bingham(np.array(z), weight=0) / quadrature_bingham(np.array(z))
+    assert b.scatter[0, 0] == pytest.approx(want, rel=1e-13)
+
+
+def test_bingham_normalizer_in_the_concentrated_limit() -> None:
+    # Laplace at the two modes ±e₄: F → 2π^{3/2}/√|z₁z₂z₃|, with a relative correction of order Σ 1/|zᵢ|
+    for z in ([-1e6, -1e5, -1e4, 0.0], [-1e4, -1e4, -1e4, 0.0], [-3e5, -2e5, -1e5, 0.0]):
+        b = att.Bingham(np.eye(4), z)
+        laplace = np.log(2 * np.pi**1.5 / np.sqrt(-z[0] * z[1] * z[2]))
+        assert abs(b.log_normalizer - laplace) < sum(1 / -v for v in z[:3])
+        np.testing.assert_allclose(np.diag(b.scatter)[:3], [-0.5 / v for v in z[:3]], rtol=1e-3)
+
+
+def test_bingham_sampling_moments_and_maximum_likelihood_fit() -> None:
+    rng = np.random.default_rng(190)
+    m, _ = np.linalg.qr(rng.normal(size=(4, 4)))
+    b = att.Bingham(m, [-20.0, -8.0, -2.0, 0.0])
+    x = b.sample(100_000, seed=1)
+    assert x.shape == (100_000, 4)
+    np.testing.assert_allclose(np.linalg.norm(x, axis=1), 1.0, atol=1e-15)
+    y2 = (x @ m) ** 2
+    se = y2.std(axis=0) / np.sqrt(len(x))
+    assert np.all(np.abs(y2.mean(axis=0) - np.diag(m.T @ b.scatter @ m)) < 5 * se)
+    fit = att.Bingham.fit(x)
+    np.testing.assert_allclose(np.sort(fit.z)[:3], [-20.0, -8.0, -2.0], rtol=0.03)
+    assert abs(fit.mode @ b.mode) > np.cos(1e-2)
+
+
+def test_bingham_and_the_tangent_normal_agree_in_the_concentrated_limit() -> None:
+    rng = np.random.default_rng(7)
+    cov = np.diag(np.radians([1.0, 2.0, 0.5]) ** 2)
+    r, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    d = att.TangentNormal(SR.random(rng=rng).as_quat(scalar_first=True), r @ cov @ r.T)
+    b = att.Bingham.from_tangent_normal(d)
+    e = d.errors(b.sample(100_000, seed=3))
+    np.testing.assert_allclose(np.cov(e.T), d.cov, atol=0.03 * cov.max())
+    back = b.to_tangent_normal()
+    np.testing.assert_allclose(back.cov, d.cov, rtol=1e-12, atol=1e-20)
+    fit = att.TangentNormal.fit(d.sample(100_000, seed=4))
+    # the mean to five standard errors of the largest axis
+    assert (fit.rotation.inv() * d.rotation).magnitude() < 5 * np.sqrt(np.linalg.eigvalsh(d.cov).max() / 100_000)
+    np.testing.assert_allclose(fit.cov, d.cov, atol=0.03 * cov.max())
+    fb = att.Bingham.fit(d.sample(100_000, seed=5))
+    np.testing.assert_allclose(np.sort(fb.z)[:3], np.sort(b.z)[:3], rtol=0.03)
+
+
+def test_tangent_normal_sigma_points_carry_the_mean_and_covariance() -> None:
+    cov = np.array([[4e-4, 1e-4, 0.0], [1e-4, 2e-4, -5e-5], [0.0, -5e-5, 1e-4]])
+    d = att.TangentNormal(SR.from_euler("ZYX", [30, 20, 10], degrees=True).as_quat(scalar_first=True), cov)
+    for alpha, kappa in ((1.0, 0.0), (0.5, 1.0)):
+        pts, wm, wc = d.sigma_points(alpha=alpha, kappa=kappa)
+        e = d.errors(pts)
+        np.testing.assert_allclose(wm @ e, 0.0, atol=1e-15)
+        np.testing.assert_allclose((e.T * wc) @ e, cov, rtol=1e-10, atol=1e-18)
+
+
+def test_distribution_bad_input() -> None:
+    with pytest.raises(InputError, match="orthogonal"):
+        att.Bingham(np.ones((4, 4)), [0, 0, 0, 0])
+    with pytest.raises(InputError, match="finite"):
+        att.Bingham(np.eye(4), [0, np.nan, 0, 0])
+    with pytest.raises(InputError, match="positive definite"):
+        att.TangentNormal([1.0, 0, 0, 0], -np.eye(3))
+    with pytest.raises(InputError, match="zero"):
+        att.TangentNormal([0.0, 0, 0, 0], np.eye(3))
+    with pytest.raises(InputError, match="at least 4"):
+        att.Bingham.fit(np.eye(4)[:2])

@@ -263,3 +263,46 @@ fn mekf_refuses_bad_input_and_keeps_its_state() {
     assert_eq!(f.covariance(), before);
     assert_eq!(f.q_nb().to_array(), [1.0, 0.0, 0.0, 0.0]);
 }
+
+#[test]
+#[allow(clippy::excessive_precision)] // the reference digits as mpmath printed them
+fn scaled_bessel_functions_match_mpmath_to_2e_15() {
+    use quatdyn_est::attitude::bingham::bessel_i01e;
+    // e^{−|x|}·I₀(x), e^{−|x|}·I₁(x) in 40-digit mpmath (besseli), on both sides of the series/asymptotic switch
+    let table = [
+        (0.0, 1.0, 0.0),
+        (0.001, 0.99900074958351556, 0.00049950031235422134),
+        (1.0, 0.46575960759364044, 0.20791041534970845),
+        (10.0, 0.12783333716342861, 0.12126268138445552),
+        (29.9, 0.073269219046001906, 0.072033374911868786),
+        (30.1, 0.073023294131060944, 0.071799854351014335),
+        (50.0, 0.056561626647454193, 0.0559931238928954),
+        (700.0, 0.015081295651531358, 0.015070519444716847),
+        (1e5, 0.0012615678379767768, 0.0012615615301218171),
+        (-3.0, 0.2430003541618254, -0.19682671329730085),
+    ];
+    for (x, i0, i1) in table {
+        let (a, b) = bessel_i01e(x);
+        assert!((a - i0).abs() <= 2e-15 * i0.abs(), "i0e({x}) = {a} vs {i0}");
+        assert!((b - i1).abs() <= 2e-15 * i1.abs(), "i1e({x}) = {b} vs {i1}");
+    }
+}
+
+#[test]
+fn gauss_kronrod_is_exact_to_degree_22_and_the_uniform_bingham_constant_is_the_area_of_s3() {
+    use quatdyn_est::attitude::bingham::{adaptive_gk, log_normalizer};
+    for d in 0..=22 {
+        let r = adaptive_gk(&|x: f64| [x.powi(d)], -1.0, 1.0, 1e-15, 0).unwrap()[0];
+        let exact = if d % 2 == 0 { 2.0 / (d as f64 + 1.0) } else { 0.0 };
+        assert!((r - exact).abs() < 1e-15, "degree {d}: {r} vs {exact}");
+    }
+    let (lf, m) = log_normalizer([0.0; 4]).unwrap();
+    assert!((lf - (2.0 * std::f64::consts::PI.powi(2)).ln()).abs() < 1e-15);
+    assert!(m.iter().all(|v| (v - 0.25).abs() < 1e-15));
+    // shifting every z by t multiplies F by eᵗ and leaves the moments
+    let (a, ma) = log_normalizer([-3.0, -1.0, -7.0, 0.0]).unwrap();
+    let (b, mb) = log_normalizer([2.0, 4.0, -2.0, 5.0]).unwrap();
+    assert!((b - a - 5.0).abs() < 1e-13);
+    assert!(ma.iter().zip(mb).all(|(x, y)| (x - y).abs() < 1e-14));
+    assert!(log_normalizer([f64::NAN, 0.0, 0.0, 0.0]).is_err());
+}

@@ -259,8 +259,22 @@ impl MekfCore {
     }
 }
 
+/// (log F(Z), E[qᵢ²]) of the Bingham distribution with parameters `z` (4,).
+#[pyfunction]
+fn bingham_log_normalizer(z: [f64; 4]) -> PyResult<(f64, [f64; 4])> {
+    guarded("bingham_log_normalizer", || quatdyn_est::attitude::bingham::log_normalizer(z))
+}
+
+/// The maximum-likelihood z for the scatter eigenvalues `s` (4,).
+#[pyfunction]
+fn bingham_fit_z(s: [f64; 4]) -> PyResult<[f64; 4]> {
+    guarded("bingham_fit_z", || quatdyn_est::attitude::bingham::fit_z(s))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<MekfCore>()?;
+    m.add_function(wrap_pyfunction!(bingham_log_normalizer, m)?)?;
+    m.add_function(wrap_pyfunction!(bingham_fit_z, m)?)?;
     m.add_function(wrap_pyfunction!(wahba, m)?)?;
     Ok(())
 }

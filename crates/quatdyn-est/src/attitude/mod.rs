@@ -13,6 +13,7 @@
 //! - [`wahba`]: TRIAD, Davenport's q-method, QUEST, FOAM and the SVD solution, each with its covariance and loss.
 //! - [`mekf`]: the multiplicative EKF of Lefferts, Markley & Shuster with gyro bias.
 
+pub mod bingham;
 pub mod mekf;
 pub mod wahba;
 
