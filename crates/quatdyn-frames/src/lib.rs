@@ -21,6 +21,7 @@ pub mod error;
 pub mod gravity;
 mod nut2000b;
 pub mod orbit;
+pub mod sensor;
 pub mod time;
 
 pub use error::FrameError;

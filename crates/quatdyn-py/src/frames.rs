@@ -6,6 +6,7 @@ use quatdyn_frames::earth::{self, RadarFace, RadarMeasurement, Site};
 use quatdyn_frames::eci;
 use quatdyn_frames::gravity::ZonalGravity;
 use quatdyn_frames::orbit::{self, Elements};
+use quatdyn_frames::sensor::{FieldOfView, Sensor, Spheroid};
 use quatdyn_frames::time::{self, Epoch, TimeOffsets};
 use quatdyn_frames::FrameError;
 
@@ -240,7 +241,56 @@ pub fn gravity_ecef<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, degree: usize
     map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| g.acceleration(&r).map(Into::into))
 }
 
+/// Lines of sight (N, 6) = (origin, direction) against the spheroid (a, b): (N, 5) = (point, range, incidence),
+/// NaN where the line misses or points away.
+#[pyfunction]
+pub fn spheroid_intersect<'py>(py: Python<'py>, rays: &Bound<'py, PyAny>, a: f64, b: f64) -> PyResult<Out<'py>> {
+    let sph = Spheroid::new(a, b).map_err(frame_err)?;
+    map_frames::<6, 5, _>(py, rays, "rays", &[6], &[5], move |r| {
+        Ok(match sph.intersect(&[r[0], r[1], r[2]], &[r[3], r[4], r[5]])? {
+            Some(i) => [i.point[0], i.point[1], i.point[2], i.range, i.incidence],
+            None => [f64::NAN; 5],
+        })
+    })
+}
+
+/// `n` limb points (n, 3) seen from `origin` (3,).
+#[pyfunction]
+pub fn spheroid_limb<'py>(py: Python<'py>, origin: [f64; 3], n: usize, a: f64, b: f64) -> PyResult<Out<'py>> {
+    let sph = Spheroid::new(a, b).map_err(frame_err)?;
+    let pts = sph.limb(&origin, n).map_err(frame_err)?;
+    crate::ffi::to_py(py, pts.iter().flat_map(|p| p.0).collect(), &[n, 3])
+}
+
+/// Body-axes directions (N, 3) seen by a sensor mounted by `q_bs` (w, x, y, z) with field of view `fov`
+/// ("cone", half-angle, unused) or ("rectangle", half_x, half_y): (N, 6) = (off-boresight, clock, direction in
+/// sensor axes, 1 inside the field of view else 0).
+#[pyfunction]
+pub fn sensor_look<'py>(
+    py: Python<'py>,
+    q_bs: [f64; 4],
+    fov: (String, f64, f64),
+    dirs_b: &Bound<'py, PyAny>,
+) -> PyResult<Out<'py>> {
+    let q = quatdyn_rot::UnitQuaternion::from_wxyz(q_bs[0], q_bs[1], q_bs[2], q_bs[3])
+        .map_err(|_| errors::input("`q_bs` must be a finite non-zero quaternion (w, x, y, z)"))?;
+    let f = match fov.0.as_str() {
+        "cone" => FieldOfView::Cone { half_angle: fov.1 },
+        "rectangle" => FieldOfView::Rectangle { half_x: fov.1, half_y: fov.2 },
+        other => return Err(errors::input(format!("unknown field of view `{other}`; use 'cone' or 'rectangle'"))),
+    };
+    let sensor = Sensor::new(q, f).map_err(frame_err)?;
+    map_frames::<3, 6, _>(py, dirs_b, "dirs_b", &[3], &[6], move |d| {
+        let l = sensor.look(&d)?;
+        let inside = if sensor.contains(&d)? { 1.0 } else { 0.0 };
+        Ok([l.off_boresight, l.clock, l.direction_s[0], l.direction_s[1], l.direction_s[2], inside])
+    })
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(spheroid_intersect, m)?)?;
+    m.add_function(wrap_pyfunction!(spheroid_limb, m)?)?;
+    m.add_function(wrap_pyfunction!(sensor_look, m)?)?;
     m.add_function(wrap_pyfunction!(geodetic_to_ecef, m)?)?;
     m.add_function(wrap_pyfunction!(ecef_to_geodetic, m)?)?;
     m.add_function(wrap_pyfunction!(ecef_to_local, m)?)?;

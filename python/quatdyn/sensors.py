@@ -1,0 +1,178 @@
+"""What a sensor sees: a sensor frame on the body, its field of view, the line of sight against the Earth (WGS-84
+or a sphere), the ground point, slant range and incidence angle, and the visible limb.
+
+Conventions: the sensor frame s is mounted by ``q_bs`` (sensor → body, scalar first, ``v_b = q_bs ⊗ v_s ⊗
+q_bs*``), the boresight is +z_s; body attitudes are ``q_eb`` (body → ECEF). A cone field of view holds the
+directions within ``half_angle`` of the boresight; a rectangle those with |atan2(x_s, z_s)| ≤ ``half_x`` and
+|atan2(y_s, z_s)| ≤ ``half_y``. Angles in degrees unless ``deg=False``; lengths in m.
+
+>>> import numpy as np
+>>> from quatdyn import sensors
+>>> s = sensors.Sensor(half_angle=10.0)                 # boresight along +z_b
+>>> s.in_view([[0.0, 0.0, 1.0], [0.0, 0.2, 1.0], [1.0, 0.0, 0.0]]).tolist()
+[True, False, False]
+>>> hit = sensors.intersect([0.0, 0.0, 7.0e6], [0.0, 0.0, -1.0])   # straight down over the pole
+>>> round(float(hit.range), 3), round(float(hit.incidence), 12)
+(643247.686, 0.0)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import _quatdyn as _k
+from ._rotation import Rotation
+from .errors import InputError
+from .frames import ecef_to_geodetic
+
+__all__ = ["Intercept", "Look", "Sensor", "WGS84", "intersect", "limb"]
+
+F64 = NDArray[np.float64]
+WGS84 = (6378137.0, 6378137.0 * (1 - 1 / 298.257223563))
+
+
+def _spheroid(earth: Any) -> tuple[float, float]:
+    if isinstance(earth, str):
+        if earth.lower() != "wgs84":
+            raise InputError(f"unknown earth `{earth}`; use 'wgs84', a radius (m) or (a, b)", argument="earth")
+        return WGS84
+    e = np.atleast_1d(np.asarray(earth, dtype=np.float64))
+    if e.shape == (1,):
+        return float(e[0]), float(e[0])
+    if e.shape == (2,):
+        return float(e[0]), float(e[1])
+    raise InputError("`earth` is 'wgs84', a sphere's radius (m) or the radii (a, b)", argument="earth")
+
+
+def _rows3(v: Any, name: str) -> F64:
+    a = np.asarray(v, dtype=np.float64)
+    if a.shape[-1:] != (3,):
+        raise InputError(f"Expected `{name}` of shape (..., 3), got {a.shape}.", argument=name)
+    return a
+
+
+@dataclass(frozen=True)
+class Intercept:
+    """Where lines of sight meet the surface (arrays over the rays; NaN where a ray misses): ``point_ecef``
+    (…, 3), geodetic ``latitude``/``longitude`` (deg; on a sphere: of the WGS-84 geodetic coordinates of the
+    point), ``range`` (m) and ``incidence`` — the angle between the reversed line of sight and the surface normal
+    (rad; 0 = looking straight down the normal)."""
+
+    point_ecef: F64
+    latitude: F64
+    longitude: F64
+    range: F64
+    incidence: F64
+
+
+@dataclass(frozen=True)
+class Look:
+    """Directions in the sensor frame: ``off_boresight`` and ``clock`` (from +x_s toward +y_s), in the unit
+    asked for, ``direction_s`` (…, 3) unit vectors, ``in_view``."""
+
+    off_boresight: F64
+    clock: F64
+    direction_s: F64
+    in_view: NDArray[np.bool_]
+
+
+def intersect(origin_ecef: Any, direction_ecef: Any, earth: Any = "wgs84") -> Intercept:
+    """The first point where each ray origin + t·direction (t > 0) meets the surface: the quadratic in
+    coordinates scaled to the unit sphere (`quatdyn_frames::sensor::Spheroid::intersect`). ``earth`` is
+    'wgs84', a sphere's radius or (a, b). A ray that starts on or inside the surface is an :class:`InputError`."""
+    a, b = _spheroid(earth)
+    o, d = np.broadcast_arrays(_rows3(origin_ecef, "origin_ecef"), _rows3(direction_ecef, "direction_ecef"))
+    shape = o.shape[:-1]
+    out = _k.spheroid_intersect(np.ascontiguousarray(np.concatenate([o, d], axis=-1).reshape(-1, 6)), a, b)
+    p = out[:, :3]
+    lla = np.full_like(p, np.nan)
+    hit = ~np.isnan(out[:, 3])
+    if hit.any():
+        lla[hit] = ecef_to_geodetic(p[hit])
+    return Intercept(p.reshape(shape + (3,)), lla[:, 0].reshape(shape), lla[:, 1].reshape(shape),
+                     out[:, 3].reshape(shape), out[:, 4].reshape(shape))
+
+
+def limb(origin_ecef: Any, n: int = 360, earth: Any = "wgs84") -> F64:
+    """``n`` points (n, 3) of the visible horizon seen from ``origin_ecef`` (outside the surface): exact for the
+    ellipsoid (the tangent circle of the unit sphere, scaled back)."""
+    a, b = _spheroid(earth)
+    o = _rows3(origin_ecef, "origin_ecef").reshape(3)
+    if n < 1:
+        raise InputError("`n` must be at least 1", argument="n")
+    return _k.spheroid_limb([float(x) for x in o], int(n), a, b)
+
+
+class Sensor:
+    """A sensor on a body: mounting ``q_bs`` (sensor → body, (w, x, y, z); default: sensor axes = body axes)
+    and a cone (``half_angle``) or rectangular (``half_x``, ``half_y``) field of view, in degrees unless
+    ``deg=False``."""
+
+    def __init__(self, q_bs: Any = (1.0, 0.0, 0.0, 0.0), *, half_angle: float | None = None,
+                 half_x: float | None = None, half_y: float | None = None, deg: bool = True) -> None:
+        k = np.pi / 180 if deg else 1.0
+        if half_angle is not None and half_x is None and half_y is None:
+            self._fov = ("cone", float(half_angle) * k, 0.0)
+        elif half_angle is None and half_x is not None and half_y is not None:
+            self._fov = ("rectangle", float(half_x) * k, float(half_y) * k)
+        else:
+            raise InputError("give `half_angle` (a cone) or both `half_x` and `half_y` (a rectangle)",
+                             argument="half_angle")
+        q = np.asarray(q_bs, dtype=np.float64)
+        if q.shape != (4,) or not np.all(np.isfinite(q)) or not np.linalg.norm(q) > 0:
+            raise InputError("`q_bs` must be one finite non-zero quaternion (w, x, y, z)", argument="q_bs")
+        self.q_bs = q / np.linalg.norm(q)
+        self._k = k
+        _k.sensor_look(self.q_bs.tolist(), self._fov, np.array([[0.0, 0.0, 1.0]]))  # validates the field of view
+
+    @classmethod
+    def along(cls, boresight_b: Any, **fov: Any) -> Sensor:
+        """A sensor whose boresight is the body direction ``boresight_b`` (the shortest rotation from +z)."""
+        b = _rows3(boresight_b, "boresight_b").reshape(3)
+        r = Rotation.align_vectors(b[None] / np.linalg.norm(b), [[0.0, 0.0, 1.0]])[0]
+        return cls(r.as_quat(scalar_first=True), **fov)
+
+    @property
+    def boresight_b(self) -> F64:
+        return Rotation.from_quat(self.q_bs, scalar_first=True).apply([0.0, 0.0, 1.0])
+
+    def __repr__(self) -> str:
+        kind, p1, p2 = self._fov
+        d = 180 / np.pi
+        fov = f"half_angle={p1 * d:g}°" if kind == "cone" else f"half_x={p1 * d:g}°, half_y={p2 * d:g}°"
+        return f"Sensor(q_bs={np.round(self.q_bs, 6).tolist()}, {fov})"
+
+    def look(self, dirs_b: Any, deg: bool = True) -> Look:
+        """Angles of body-axes directions (…, 3) in the sensor frame and whether each is in view."""
+        d = _rows3(dirs_b, "dirs_b")
+        out = _k.sensor_look(self.q_bs.tolist(), self._fov, np.ascontiguousarray(d.reshape(-1, 3)))
+        s = d.shape[:-1]
+        u = 180 / np.pi if deg else 1.0
+        return Look((out[:, 0] * u).reshape(s), (out[:, 1] * u).reshape(s), out[:, 2:5].reshape(s + (3,)),
+                    (out[:, 5] == 1.0).reshape(s))
+
+    def in_view(self, dirs_b: Any) -> NDArray[np.bool_]:
+        return self.look(dirs_b).in_view
+
+    def sees(self, target_ecef: Any, r_ecef: Any, q_eb: Any, earth: Any = "wgs84") -> NDArray[np.bool_]:
+        """Whether ECEF points are in view from a body at ``r_ecef`` with attitude ``q_eb`` (…, 4): inside the
+        field of view and not behind the Earth (the line of sight meets the surface no nearer than the point)."""
+        t = _rows3(target_ecef, "target_ecef")
+        r = _rows3(r_ecef, "r_ecef")
+        los = t - r
+        dist = np.linalg.norm(los, axis=-1)
+        rot = Rotation.from_quat(np.asarray(q_eb, dtype=np.float64), scalar_first=True)
+        in_fov = self.in_view(rot.apply(los.reshape(-1, 3) if los.ndim > 1 else los, inverse=True))
+        hit = intersect(r, los, earth)
+        clear = np.isnan(hit.range) | (hit.range >= dist * (1 - 1e-12))
+        return np.asarray(in_fov.reshape(clear.shape) & clear)
+
+    def boresight_intercept(self, r_ecef: Any, q_eb: Any, earth: Any = "wgs84") -> Intercept:
+        """Where the boresight meets the surface from bodies at ``r_ecef`` (…, 3) with attitudes ``q_eb``
+        (…, 4): ground point, slant range, incidence (NaN where it misses)."""
+        rot = Rotation.from_quat(np.asarray(q_eb, dtype=np.float64), scalar_first=True)
+        return intersect(r_ecef, rot.apply(self.boresight_b), earth)
