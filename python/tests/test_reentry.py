@@ -239,3 +239,58 @@ def test_cli_reentry(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[str])
     own = tmp_path / "own.toml"
     own.write_text(shown.replace('speed = "7000 m/s"', 'speed = "6.5 km/s"'))
     assert rt.Scenario.from_file(own).resolved().count('speed = "6500 m/s"') == 1
+
+
+FUZE_SCENARIO = """
+[vehicle]
+preset = "window"
+
+[vehicle.window]
+slant_start = "1.05 m"
+slant_end = "1.35 m"
+azimuth_start = "-30 deg"
+azimuth_end = "30 deg"
+density = "1900 kg/m^3"
+thickness = "0.02 m"
+fuze_range = "3 km"
+"""
+
+
+def test_radar_fuze_columns_match_pymap3d_line_of_sight() -> None:
+    # the window's outward normal at its middle azimuth (0°) on the 8° cone: (sin 8°, cos 8°, 0) in body axes;
+    # to ECEF by q_ib and R_z(−ω t), to ENU at the CG by pymap3d, then pymap3d's own line-of-sight intersection
+    import pymap3d
+    from pymap3d.los import lookAtSpheroid
+    from scipy.spatial.transform import Rotation as SR
+
+    omega_earth = 7.292115e-5  # WGS-84's defining rotation rate (NIMA TR8350.2), rad/s
+    r = rt.run(rt.Scenario(FUZE_SCENARIO))
+    c = r.columns
+    th = np.radians(8.0)
+    b = np.array([np.sin(th), np.cos(th), 0.0])
+    rows = np.where(np.isfinite(c["fuze_range"]))[0]
+    assert len(rows) > 1000
+    checked = 0
+    for k in rows[:: max(1, len(rows) // 200)]:
+        if c["altitude"][k] <= 1.0:
+            continue
+        q_ib = SR.from_quat([c["qx_ib"][k], c["qy_ib"][k], c["qz_ib"][k], c["qw_ib"][k]])
+        d_e = SR.from_rotvec([0.0, 0.0, -omega_earth * c["t"][k]]).apply(q_ib.apply(b))
+        lat, lon, h = c["latitude"][k], c["longitude"][k], c["altitude"][k]
+        e, n, u = pymap3d.uvw2enu(*d_e, lat, lon)
+        tilt = np.degrees(np.arccos(-u / np.linalg.norm(d_e)))
+        assert c["fuze_look"][k] == pytest.approx(tilt, abs=1e-9)
+        want_lat, want_lon, want_range = lookAtSpheroid(lat, lon, h, np.degrees(np.arctan2(e, n)), tilt)
+        assert c["fuze_range"][k] == pytest.approx(want_range, rel=1e-9, abs=1e-6)
+        assert c["fuze_latitude"][k] == pytest.approx(want_lat, abs=1e-9)
+        assert c["fuze_longitude"][k] == pytest.approx(want_lon, abs=1e-9)
+        checked += 1
+    assert checked > 100
+    # the fuze range reached: between the samples around the crossing, below the range itself
+    h_f, t_f = r.summary["fuze_altitude"], r.summary["fuze_time"]
+    assert 0 < h_f < 3000 and r.summary_units["fuze_altitude"] == "m"
+    i = int(np.argmax(c["fuze_range"] <= 3000.0))
+    assert c["t"][i - 1] <= t_f <= c["t"][i] and c["altitude"][i] <= h_f <= c["altitude"][i - 1]
+    # no window, no fuze
+    empty = rt.run(case="empty")
+    assert np.all(np.isnan(empty.columns["fuze_range"])) and math.isnan(empty.summary["fuze_altitude"])

@@ -417,6 +417,21 @@ impl EntryCase {
         Ok(self.earth.geodetic(t, &RigidState::from_array(y).r_i)?[2])
     }
 
+    /// The radar fuze's boresight in body axes, when the vehicle has a window.
+    #[must_use]
+    pub fn fuze_boresight_b(&self) -> Option<[f64; 3]> {
+        self.vehicle.spec.as_ref().and_then(|v| v.window.map(|w| w.boresight(v.shape.half_angle)))
+    }
+
+    /// Where the fuze boresight meets the ground from state `y` at `t` (None: no window, or it misses).
+    pub fn fuze_hit(&self, t: f64, y: &[f64; 13]) -> Result<Option<crate::environment::GroundHit>, SimError> {
+        let Some(b) = self.fuze_boresight_b() else { return Ok(None) };
+        let s = RigidState::from_array(y);
+        let g = self.earth.geodetic(t, &s.r_i)?;
+        let q_ib = UnitQuaternion::new_normalize(s.q_ib).map_err(|_| bad("the attitude quaternion is zero"))?;
+        self.earth.ground_hit(t, &s.r_i, &q_ib.rotate_vector(b).0, g[0], g[1])
+    }
+
     /// Integrates the entry to a stop condition.
     pub fn run(&self) -> Result<Trajectory, SimError> {
         self.run_with_progress(&mut |_, _| true)
@@ -481,6 +496,21 @@ impl EntryCase {
                 true,
             ));
         }
+        let fuze_range = self.vehicle.spec.as_ref().and_then(|v| v.window.and_then(|w| w.fuze_range));
+        let fuze_event = events.len();
+        if let Some(range) = fuze_range {
+            // the slant range falling through the fuze range, located on the dense output (the window spins
+            // with the body, so the range swings once a revolution: no sampling interval would do); a boresight
+            // that misses the ground counts as far
+            events.push(Event::new(
+                move |t, y| {
+                    let hit = self.fuze_hit(t, y).map_err(|e| DynError::Model(e.to_string()))?;
+                    Ok(hit.map_or(1e15, |h| h.range) - range)
+                },
+                -1,
+                false,
+            ));
+        }
         let sol = solve(&mut ode, (0.0, self.stop.time), y0, &opts, &mut events);
         drop(events);
         let sol = match sol {
@@ -500,9 +530,14 @@ impl EntryCase {
                 y.push(hit.y);
             }
         }
+        let fuze = match sol.events.iter().find(|e| fuze_range.is_some() && e.index == fuze_event) {
+            Some(e) => Some((e.t, self.altitude(e.t, &e.y)?)),
+            None => None,
+        };
         Ok(Trajectory {
             t,
             y,
+            fuze,
             step_t: sol.step_t,
             step_y: sol.step_y,
             stopped_by,
@@ -578,6 +613,8 @@ pub struct Trajectory {
     /// Output samples (the scenario's output interval, or every step), ending at the stop point.
     pub t: Vec<f64>,
     pub y: Vec<[f64; 13]>,
+    /// (time, altitude) where the fuze boresight's slant range first fell to the window's `fuze_range`.
+    pub fuze: Option<(f64, f64)>,
     /// Every integrator step, ending at the stop point; empty when the output is every step (`t`, `y` are then
     /// the steps).
     pub step_t: Vec<f64>,
@@ -617,6 +654,7 @@ impl EntryCase {
         let (_, lat0, lon0) = self.start.position();
         let pa = self.vehicle.mass.principal_axes().moments;
         let i_t = 0.5 * (pa[1] + pa[2]);
+        let fuze_b = self.fuze_boresight_b();
         let mut rows = Vec::with_capacity(ts.len());
         for (t, y) in ts.iter().zip(ys) {
             let s = RigidState::from_array(y);
@@ -650,6 +688,15 @@ impl EntryCase {
             let qs = if q_dyn > 0.0 { q_dyn * s_ref } else { f64::NAN };
             let qi = s.q_ib;
             let qn = (qi.w * qi.w + qi.x * qi.x + qi.y * qi.y + qi.z * qi.z).sqrt();
+            let nan = f64::NAN;
+            let (mut fuze_look, mut hit) = (nan, None);
+            if let Some(b) = fuze_b {
+                let d_i = f.q_ib.rotate_vector(b);
+                let down_i = q_i_ned.rotate_vector([0.0, 0.0, 1.0]);
+                fuze_look = dot(&d_i.0, &down_i.0).clamp(-1.0, 1.0).acos().to_degrees();
+                hit = self.earth.ground_hit(*t, &s.r_i.0, &d_i.0, lat, lon)?;
+            }
+            let fz = |g: fn(&crate::environment::GroundHit) -> f64| hit.as_ref().map_or(nan, g);
             rows.push(Row {
                 t: *t,
                 altitude: h,
@@ -708,6 +755,13 @@ impl EntryCase {
                 speed_of_sound: f.air.speed_of_sound,
                 pressure: f.air.pressure,
                 temperature: f.air.temperature,
+                fuze_range: fz(|h| h.range),
+                fuze_look,
+                fuze_incidence: fz(|h| h.incidence.to_degrees()),
+                fuze_latitude: fz(|h| h.lat_lon.0.to_degrees()),
+                fuze_longitude: fz(|h| h.lat_lon.1.to_degrees()),
+                fuze_east: fz(|h| h.north_east.1),
+                fuze_north: fz(|h| h.north_east.0),
             });
         }
         Ok(rows)

@@ -130,6 +130,69 @@ impl Earth {
     }
 }
 
+/// Where a line of sight from the vehicle meets the ground.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundHit {
+    /// Slant range (m).
+    pub range: f64,
+    /// Angle between the reversed line of sight and the ground's normal (rad).
+    pub incidence: f64,
+    /// (lat, lon) of the point (rad; geodetic on the ellipsoid, geocentric on the sphere; NaN on a flat Earth).
+    pub lat_lon: (f64, f64),
+    /// The point north and east of the point below the vehicle (m; local NED there, flat Earth: i's axes).
+    pub north_east: (f64, f64),
+}
+
+impl Earth {
+    /// The first point where the ray r_i + s·dir_i (s > 0, i axes at time t) meets the surface, or None:
+    /// `quatdyn_frames::sensor::Spheroid::intersect` on the ellipsoid or sphere in Earth-fixed axes, the plane
+    /// z_i = 0 on a flat Earth. `lat`, `lon` are the vehicle's (as from [`Earth::geodetic`]).
+    pub fn ground_hit(
+        &self,
+        t: f64,
+        r_i: &[f64; 3],
+        dir_i: &[f64; 3],
+        lat: f64,
+        lon: f64,
+    ) -> Result<Option<GroundHit>, SimError> {
+        use quatdyn_frames::sensor::{Spheroid, WGS84};
+        let sph = match self {
+            Earth::Ellipsoid { .. } => WGS84,
+            Earth::Sphere { radius, .. } => Spheroid::sphere(*radius)?,
+            Earth::Flat { .. } => {
+                let n = (dir_i[0] * dir_i[0] + dir_i[1] * dir_i[1] + dir_i[2] * dir_i[2]).sqrt();
+                if n.is_nan() || n == 0.0 || dir_i[2] >= 0.0 || r_i[2] <= 0.0 {
+                    return Ok(None);
+                }
+                let s = -r_i[2] / dir_i[2];
+                let p = [r_i[0] + s * dir_i[0], r_i[1] + s * dir_i[1]];
+                return Ok(Some(GroundHit {
+                    range: s * n,
+                    incidence: (-dir_i[2] / n).clamp(-1.0, 1.0).acos(),
+                    lat_lon: (f64::NAN, f64::NAN),
+                    north_east: (p[1] - r_i[1], p[0] - r_i[0]),
+                }));
+            }
+        };
+        let r_e = self.fixed_from_inertial(t, r_i);
+        let d_e = self.fixed_from_inertial(t, dir_i);
+        let Some(hit) = sph.intersect(&r_e.0, &d_e.0).ok().flatten() else {
+            return Ok(None);
+        };
+        let p = hit.point;
+        let lat_lon = match self {
+            Earth::Ellipsoid { .. } => {
+                let g = ecef_to_geodetic(&p.0)?;
+                (g[0], g[1])
+            }
+            _ => (p[2].atan2(p[0].hypot(p[1])), p[1].atan2(p[0])),
+        };
+        let below = self.position(lat, lon, 0.0)?;
+        let ned = q_ecef_ned(lat, lon).transform_frame([p[0] - below[0], p[1] - below[1], p[2] - below[2]]);
+        Ok(Some(GroundHit { range: hit.range, incidence: hit.incidence, lat_lon, north_east: (ned[0], ned[1]) }))
+    }
+}
+
 /// The wind: the air's velocity relative to the Earth in local NED (m/s).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub enum Wind {

@@ -233,6 +233,12 @@ pub struct WindowSection {
     pub azimuth_end: Angle,
     pub density: Density,
     pub thickness: Length,
+    /// The radar fuze's boresight in body axes (default: the window's outward normal at its middle azimuth).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub boresight: Option<[f64; 3]>,
+    /// A fuze range: the summary gives the altitude and time where the boresight's slant range first reaches it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fuze_range: Option<Length>,
 }
 
 /// An internal component: `shape` = "cylinder" (radius, length), "cone" (base_radius, length; apex forward) or
@@ -697,6 +703,8 @@ impl Scenario {
                 slant: (w.slant_start.0, w.slant_end.0),
                 azimuth: (w.azimuth_start.0, w.azimuth_end.0),
                 layer: Layer { density: w.density.0, thickness: w.thickness.0 },
+                boresight_b: w.boresight,
+                fuze_range: w.fuze_range.map(|r| r.0),
             });
         }
         if !v.component.is_empty() {
@@ -1123,6 +1131,8 @@ impl Scenario {
                 azimuth_end: Angle(w.azimuth.1),
                 density: Density(w.layer.density),
                 thickness: Length(w.layer.thickness),
+                boresight: w.boresight_b,
+                fuze_range: w.fuze_range.map(Length),
             }),
             component: spec
                 .components

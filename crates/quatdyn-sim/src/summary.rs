@@ -117,6 +117,10 @@ pub struct Summary {
     pub pitch_frequency_at_peak_q_hz: f64,
     /// Altitude where |p| crosses the pitch frequency (roll resonance), NaN if it does not.
     pub roll_resonance_altitude: f64,
+    /// Altitude and time where the fuze boresight's slant range first falls to the window's `fuze_range`
+    /// (the integrator's event on its dense output; NaN without one, or if never reached).
+    pub fuze_altitude: f64,
+    pub fuze_time: f64,
     pub final_speed: f64,
     pub flight_time: f64,
     pub final_latitude_deg: f64,
@@ -149,6 +153,7 @@ impl Summary {
             Aerodynamics::ConstantDrag { .. } | Aerodynamics::Coefficients { .. } => None,
         };
         let at = |i: usize| rows.get(i).copied().unwrap_or(Row::NAN);
+        let (fuze_time, fuze_altitude) = traj.fuze.unwrap_or((f64::NAN, f64::NAN));
         Summary {
             case: case.vehicle.name.clone(),
             mass: m.mass(),
@@ -165,6 +170,8 @@ impl Summary {
             spin_at_peak_q_hz: at(i_q).p / TAU,
             pitch_frequency_at_peak_q_hz: at(i_q).pitch_frequency,
             roll_resonance_altitude: resonance,
+            fuze_altitude,
+            fuze_time,
             final_speed: last.speed,
             flight_time: last.t,
             final_latitude_deg: last.latitude,
@@ -199,6 +206,8 @@ impl Summary {
             ("spin_at_peak_q".into(), self.spin_at_peak_q_hz, "Hz"),
             ("pitch_frequency_at_peak_q".into(), self.pitch_frequency_at_peak_q_hz, "Hz"),
             ("roll_resonance_altitude".into(), self.roll_resonance_altitude, "m"),
+            ("fuze_altitude".into(), self.fuze_altitude, "m"),
+            ("fuze_time".into(), self.fuze_time, "s"),
             ("final_speed".into(), self.final_speed, "m/s"),
             ("flight_time".into(), self.flight_time, "s"),
             ("final_latitude".into(), self.final_latitude_deg, "deg"),

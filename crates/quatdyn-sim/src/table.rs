@@ -103,4 +103,11 @@ run_table! {
     speed_of_sound: "m/s", "speed of sound of the air at the CG";
     pressure: "Pa", "static pressure of the air at the CG";
     temperature: "K", "kinetic temperature of the air at the CG";
+    fuze_range: "m", "slant range along the radar fuze's boresight to the ground (NaN: no window, or it misses)";
+    fuze_look: "deg", "angle of the fuze boresight from the local down (geodetic vertical) at the CG";
+    fuze_incidence: "deg", "angle between the reversed boresight and the ground's normal where it hits";
+    fuze_latitude: "deg", "geodetic latitude of the boresight's ground point (flat Earth: NaN)";
+    fuze_longitude: "deg", "longitude of the boresight's ground point (flat Earth: NaN)";
+    fuze_east: "m", "the ground point east of the point below the CG (local ENU there; flat Earth: in i)";
+    fuze_north: "m", "the ground point north of the point below the CG";
 }

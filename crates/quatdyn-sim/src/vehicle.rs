@@ -31,6 +31,27 @@ pub struct Window {
     pub slant: (f64, f64),
     pub azimuth: (f64, f64),
     pub layer: Layer,
+    /// The fuze's boresight in body axes; None: the window's outward normal at its middle azimuth.
+    pub boresight_b: Option<[f64; 3]>,
+    /// A fuze range (m): the summary gives the altitude and time where the boresight's slant range to the
+    /// ground first falls to it.
+    pub fuze_range: Option<f64>,
+}
+
+impl Window {
+    /// The fuze boresight (unit, body axes): as set, or the cone's outward normal at the window's middle azimuth
+    /// φ, n = (sin θ_c, cos θ_c cos φ, cos θ_c sin φ) for a cone of half-angle θ_c widening aft from a forward
+    /// apex (the generator (−cos θ_c, sin θ_c e_r(φ)) is perpendicular to it).
+    #[must_use]
+    pub fn boresight(&self, cone_half_angle: f64) -> [f64; 3] {
+        if let Some(b) = self.boresight_b {
+            let n = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+            return [b[0] / n, b[1] / n, b[2] / n];
+        }
+        let phi = 0.5 * (self.azimuth.0 + self.azimuth.1);
+        let (s, c) = cone_half_angle.sin_cos();
+        [s, c * phi.cos(), c * phi.sin()]
+    }
 }
 
 /// Shape of an internal component (its own axis along x_b).
@@ -156,6 +177,15 @@ impl VehicleSpec {
             if !(a1.is_finite() && a2.is_finite() && a2 > a1 && a2 - a1 <= 2.0 * PI) {
                 return Err(bad("window azimuth span must satisfy 0 < end - start <= 360°"));
             }
+            if let Some(b) = w.boresight_b {
+                let n = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+                if !(n.is_finite() && n > 0.0) {
+                    return Err(bad("window boresight must be a finite non-zero vector (body axes)"));
+                }
+            }
+            if w.fuze_range.is_some_and(|r| !(r.is_finite() && r > 0.0)) {
+                return Err(bad("window fuze_range must be positive"));
+            }
             // body azimuth about +x_b is minus the local azimuth about +z_local = −x_b
             let cut = MassProperties::conical_shell_patch_tapered(
                 sigma_at(s1),
@@ -253,6 +283,8 @@ pub fn preset(name: &str) -> Result<VehicleSpec, SimError> {
         slant: (1.05, 1.35),
         azimuth: (-30f64.to_radians(), 30f64.to_radians()),
         layer: Layer { density: 1900.0, thickness: 0.020 },
+        boresight_b: None,
+        fuze_range: None,
     };
     match name {
         "empty" => {}

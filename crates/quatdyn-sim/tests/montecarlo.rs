@@ -109,7 +109,7 @@ fn chunk_equals_its_runs_alone_and_failures_are_recorded() {
         assert!(alone.figures.iter().zip(&o.figures).all(|(a, b)| a.to_bits() == b.to_bits()));
     }
     let h = out[2].history.as_ref().unwrap();
-    assert!(h.windows(2).all(|w| w[1].t - w[0].t >= 0.5 - 1e-9 || w[1] == *h.last().unwrap()));
+    assert!(h.windows(2).all(|w| w[1].t - w[0].t >= 0.5 - 1e-9 || w[1].t == h.last().unwrap().t));
     // the nominal's own impact is the footprint's origin; a steeper entry lands short (downrange < 0)
     let same = run_values(&t, &spec, &[entry_fpa(&nominal), 0.03], None);
     let i_down = FIGURES.iter().position(|f| f.0 == "downrange").unwrap();

@@ -315,10 +315,17 @@ fn scenario_round_trip_and_units() {
 fn figures_of_merit_do_not_depend_on_the_output_interval() {
     // issue 16 (11): at a 1 s output interval the α envelope at 30 km read 1.09° against 1.38° at 2 ms, and the
     // peak load 52.32 against 52.57 g — the summary now comes from the integrator's own steps
-    let base = "[integrator]\nrtol = 1e-7\natol = 1e-7\n[output]\ninterval = ";
-    let (_, _, fine) = run(&format!("{base}\"2 ms\"\n"), Some("warhead"));
-    let (_, rows, coarse) = run(&format!("{base}\"1 s\"\n"), Some("warhead"));
+    // the fuze range too: an event on the dense output, whatever the output interval
+    let window =
+        "[vehicle]\npreset = \"warhead\"\n[vehicle.window]\nslant_start = \"1.05 m\"\nslant_end = \"1.35 m\"\n\
+                  azimuth_start = \"-30 deg\"\nazimuth_end = \"30 deg\"\ndensity = \"1900 kg/m^3\"\n\
+                  thickness = \"20 mm\"\nfuze_range = \"3 km\"\n";
+    let base = format!("{window}[integrator]\nrtol = 1e-7\natol = 1e-7\n[output]\ninterval = ");
+    let (_, _, fine) = run(&format!("{base}\"2 ms\"\n"), None);
+    let (_, rows, coarse) = run(&format!("{base}\"1 s\"\n"), None);
     assert!(rows.len() < 200, "{} output rows", rows.len());
-    assert_eq!(fine.items(), coarse.items());
+    let bits = |s: &Summary| s.items().into_iter().map(|(k, v, u)| (k, v.to_bits(), u)).collect::<Vec<_>>();
+    assert_eq!(bits(&fine), bits(&coarse));
+    assert!(coarse.fuze_altitude > 0.0 && coarse.fuze_altitude < 3000.0, "{}", coarse.fuze_altitude);
     assert!(coarse.peak_axial_load_g > 40.0 && coarse.alpha_envelope[1].1 > 0.0);
 }
