@@ -5,6 +5,7 @@ radar tracker), ``quatdyn reentry`` (the re-entry cone study, ``--report`` for p
 from __future__ import annotations
 
 import argparse
+import math
 import pathlib
 import sys
 from typing import Any, Sequence
@@ -44,6 +45,21 @@ def _track(args: argparse.Namespace) -> int:
     refuse_existing([pathlib.Path(args.out) / n for n in ("tracking_errors.png", "tracking_consistency.png")],
                     args.force)
     res = demo.simulate_tracks(runs=args.runs)
+    for line in demo.summary(res):
+        print(line)
+    for p in demo.plot(res, args.out):
+        print(f"wrote {p}")
+    return 0
+
+
+def _attitude(args: argparse.Namespace) -> int:
+    from . import _attitude_demo as demo
+
+    from ._files import refuse_existing
+
+    refuse_existing([pathlib.Path(args.out) / n for n in ("attitude_estimate.png", "attitude_consistency.png")],
+                    args.force)
+    res = demo.simulate(runs=args.runs, duration=args.duration)
     for line in demo.summary(res):
         print(line)
     for p in demo.plot(res, args.out):
@@ -350,6 +366,16 @@ def _positive_int(text: str) -> int:
     return v
 
 
+def _positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (v > 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be positive and finite, got {text}")
+    return v
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="quatdyn", description="quaternion rigid-body toolkit")
     p.add_argument("--debug", action="store_true", help="show the traceback of an error instead of one line")
@@ -366,6 +392,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     t.add_argument("--out", default="out", help="output directory")
     _add_force(t)
     t.set_defaults(run=_track)
+    e = sub.add_parser("attitude", help="the MEKF on a tumbling spacecraft (gyro, star tracker, sun sensor, "
+                       "magnetometer): estimate vs truth with ±3σ, NEES/NIS against χ² bands, PNG plots")
+    e.add_argument("--runs", type=_positive_int, default=20, help="Monte Carlo runs")
+    e.add_argument("--duration", type=_positive_float, default=1200.0, help="simulated time per run (s)")
+    e.add_argument("--out", default="out", help="output directory")
+    _add_force(e)
+    e.set_defaults(run=_attitude)
     r = sub.add_parser("reentry", help="seed 001's re-entry cone study: 6-DOF entries, summary, Parquet/CSV outputs")
     r.add_argument("--case", choices=["empty", "window", "warhead", "all"], default=None,
                    help="preset vehicle(s) to fly (default: all three, or the scenario's vehicle with --scenario)")

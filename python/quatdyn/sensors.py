@@ -29,10 +29,38 @@ from ._rotation import Rotation
 from .errors import InputError
 from .frames import ecef_to_geodetic
 
-__all__ = ["Intercept", "Look", "Sensor", "WGS84", "intersect", "limb"]
+__all__ = ["IGRF13_DIPOLE_2020", "Intercept", "Look", "Sensor", "WGS84", "dipole_field", "intersect", "limb"]
 
 F64 = NDArray[np.float64]
 WGS84 = (6378137.0, 6378137.0 * (1 - 1 / 298.257223563))
+
+
+# IGRF-13's degree-1 Gauss coefficients at 2020.0 (g₁⁰, g₁¹, h₁¹ in nT; Alken et al. 2021, Earth Planets Space
+# 73:49) and its reference radius (6371.2 km)
+IGRF13_DIPOLE_2020 = (-29404.8, -1450.9, 4652.5)
+IGRF_RADIUS = 6371.2e3
+
+
+def dipole_field(r_ecef: Any, coefficients: tuple[float, float, float] = IGRF13_DIPOLE_2020) -> F64:
+    """The tilted-dipole geomagnetic field (T, ECEF axes) at ECEF positions (…, 3): the degree-1 term of the
+    IGRF expansion, V = a³ (g·r)/r³ with g = (g₁¹, h₁¹, g₁⁰), so B = −∇V = (a/r)³ [3(g·r̂)r̂ − g]. About 30 µT at
+    the geomagnetic equator on the surface, twice that at the dipole poles; IGRF's higher degrees (up to ~20 %
+    of the field at the surface) are not included.
+
+    >>> import numpy as np
+    >>> from quatdyn.sensors import dipole_field
+    >>> b = dipole_field([0.0, 0.0, 6371.2e3])          # at the north geographic pole, surface radius
+    >>> round(float(b[2] * 1e9), 1)                     # nT: pointing down into the Earth
+    -58809.6
+    """
+    r = _rows3(r_ecef, "r_ecef")
+    g10, g11, h11 = coefficients
+    g = np.array([g11, h11, g10]) * 1e-9
+    rn = np.linalg.norm(r, axis=-1, keepdims=True)
+    if np.any(rn == 0) or not np.all(np.isfinite(rn)):
+        raise InputError("`r_ecef` must be finite and non-zero", argument="r_ecef")
+    u = r / rn
+    return np.asarray((IGRF_RADIUS / rn) ** 3 * (3 * np.sum(u * g, axis=-1, keepdims=True) * u - g))
 
 
 def _spheroid(earth: Any) -> tuple[float, float]:

@@ -283,3 +283,21 @@ def test_distribution_bad_input() -> None:
         att.TangentNormal([0.0, 0, 0, 0], np.eye(3))
     with pytest.raises(InputError, match="at least 4"):
         att.Bingham.fit(np.eye(4)[:2])
+
+
+def test_cli_attitude_writes_plots_and_is_consistent(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    import subprocess
+    import sys
+
+    import matplotlib.image as mpimg
+
+    cmd = [sys.executable, "-m", "quatdyn", "attitude", "--runs", "4", "--duration", "300", "--out", str(tmp_path)]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    assert "average NEES" in out.stdout and "magnetometer" in out.stdout
+    for name in ("attitude_estimate.png", "attitude_consistency.png"):
+        img = mpimg.imread(tmp_path / name)
+        assert img.shape[0] > 300 and float(np.std(img[..., :3])) > 0.05
+    again = subprocess.run(cmd, capture_output=True, text=True)
+    assert again.returncode != 0 and len(again.stderr.strip().splitlines()) == 1
+    bad = subprocess.run(cmd[:3] + ["--duration", "-1"], capture_output=True, text=True)
+    assert bad.returncode == 2

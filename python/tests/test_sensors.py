@@ -140,3 +140,32 @@ def test_sensor_bad_input() -> None:
         sensors.limb([1e6, 0.0, 0.0])
     with pytest.raises(InputError, match="earth"):
         sensors.intersect([7e6, 0, 0], [-1.0, 0, 0], earth="mars")
+
+
+def test_dipole_field_is_minus_the_gradient_of_the_igrf_degree_one_potential() -> None:
+    # V = a Σ (a/r)² [g₁⁰ cos θ + (g₁¹ cos φ + h₁¹ sin φ) sin θ] in spherical coordinates (IGRF's own form),
+    # differentiated numerically: an independent route to B = −∇V
+    a = 6371.2e3
+    g10, g11, h11 = (c * 1e-9 for c in sensors.IGRF13_DIPOLE_2020)
+
+    def potential(x: np.ndarray) -> float:
+        r = np.linalg.norm(x)
+        th, ph = np.arccos(x[2] / r), np.arctan2(x[1], x[0])
+        return a * (a / r) ** 2 * (g10 * np.cos(th) + (g11 * np.cos(ph) + h11 * np.sin(ph)) * np.sin(th))
+
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        x = rng.normal(size=3)
+        x *= rng.uniform(6.4e6, 4.2e7) / np.linalg.norm(x)
+        h = 1.0
+        grad = np.array([(potential(x + h * e) - potential(x - h * e)) / (2 * h) for e in np.eye(3)])
+        np.testing.assert_allclose(sensors.dipole_field(x), -grad, rtol=1e-7, atol=1e-15)
+    # on the dipole's equator at r = a the magnitude is |g|; at its poles twice that
+    m = np.array([g11, h11, g10])
+    pole = -m / np.linalg.norm(m)
+    eq = np.cross(pole, [1.0, 0.0, 0.0])
+    eq /= np.linalg.norm(eq)
+    assert np.linalg.norm(sensors.dipole_field(a * eq)) == pytest.approx(np.linalg.norm(m), rel=1e-12)
+    assert np.linalg.norm(sensors.dipole_field(a * pole)) == pytest.approx(2 * np.linalg.norm(m), rel=1e-12)
+    with pytest.raises(InputError, match="non-zero"):
+        sensors.dipole_field([0.0, 0.0, 0.0])
