@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _quatdyn as _k
+from ._rotation import Rotation
 from .errors import ScenarioError
 from ._extras import needs
 
@@ -86,7 +87,7 @@ class Dispersion:
 
     @property
     def n_uniforms(self) -> int:
-        return len(self.keys) if self.distribution != "cone" else 2
+        return {"cone": 2, "bingham": 1}.get(self.distribution, len(self.keys))
 
     def values(self, u: F64) -> F64:
         """(n, n_uniforms) uniforms in (0, 1) → (n, len(keys)) SI values."""
@@ -95,6 +96,10 @@ class Dispersion:
 
         p = self.params
         d = self.distribution
+        if d == "normal" and "correlation" in p:
+            # a vector normal with correlated components: δ = mean + σ ⊙ (L z), L Lᵀ = R
+            z = stats.norm.ppf(u) @ np.linalg.cholesky(np.asarray(p["correlation"])).T
+            return np.asarray(np.asarray(p["mean"]) + np.asarray(p["sigma"]) * z, dtype=np.float64)
         if d == "normal":
             mean, sigma = np.asarray(p["mean"]), np.asarray(p["sigma"])
             if "low" in p or "high" in p:
@@ -117,6 +122,19 @@ class Dispersion:
             c = 1.0 - u[:, 0] * (1.0 - math.cos(p["half_angle"]))
             th, ph = np.arccos(np.clip(c, -1.0, 1.0)), 2.0 * math.pi * u[:, 1]
             return np.column_stack([np.zeros_like(th), -th * np.sin(ph), th * np.cos(ph)])
+        if d == "bingham":
+            # the Bingham distribution of the error quaternion about the identity (quatdyn.attitude.Bingham, its
+            # concentrations zᵢ = −2/σᵢ² from the tangent-normal match); a rejection sampler needs a variable
+            # number of draws, so each run's one uniform seeds its own generator (reproducible per run id, but
+            # not stratified by LHS or Sobol)
+            from .attitude import Bingham
+
+            b = Bingham(np.eye(4)[:, [1, 2, 3, 0]], [-2.0 / s**2 for s in p["sigma"]] + [0.0])
+            out = np.empty((u.shape[0], 3))
+            for i, ui in enumerate(u[:, 0]):
+                q = b.sample(1, seed=int(ui * 2.0**53))[0]
+                out[i] = Rotation.from_quat(q, scalar_first=True).as_rotvec()
+            return out
         raise AssertionError(d)
 
     def describe(self) -> dict[str, Any]:
@@ -354,10 +372,11 @@ def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str,
     nominal = tuple(params[k][1] for k in keys)
     dist = t.get("distribution")
     cols = tuple(f"{name}_{c}" for c in comps)
-    allowed = ("normal", "cone") if key == "attitude.rotation_error" else ("normal",)
+    allowed = ("normal", "cone", "bingham") if key == "attitude.rotation_error" else ("normal",)
     if dist not in allowed:
         raise SpecError(f"{where}.distribution = {dist!r}: `{key}` takes {' or '.join(allowed)}")
-    extra = set(t) - {"key", "distribution"} - ({"sigma", "mean"} if dist == "normal" else {"half_angle"})
+    used = {"normal": {"sigma", "mean", "correlation"}, "cone": {"half_angle"}, "bingham": {"sigma"}}[str(dist)]
+    extra = set(t) - {"key", "distribution"} - used
     if extra:
         raise SpecError(f"{where}: {', '.join(sorted(extra))} not used by a {dist} {key} dispersion")
     if dist == "cone":
@@ -367,6 +386,8 @@ def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str,
         if th is None or not 0 < th <= math.pi:
             raise SpecError(f"{where}: a cone needs `half_angle` in (0, 180] deg")
         return Dispersion(name, key, unit, "cone", nominal, {"half_angle": th}, keys, cols)
+    if dist == "bingham" and any(nominal):
+        raise SpecError(f"{where}: a bingham dispersion needs a zero nominal {key}")
     if "sigma" not in t:
         raise SpecError(f"{where}: a normal {key} dispersion needs `sigma` (one value or one per axis)")
     raw = t["sigma"] if isinstance(t["sigma"], list) else [t["sigma"]] * len(comps)
@@ -380,7 +401,29 @@ def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str,
         if not isinstance(t["mean"], list) or len(t["mean"]) != len(comps):
             raise SpecError(f"{where}.mean: {len(comps)} values ({', '.join(comps)})")
         mean = [_qty(x, unit, f"{where}.mean") for x in t["mean"]]
-    return Dispersion(name, key, unit, "normal", nominal, {"mean": mean, "sigma": sig}, keys, cols)
+    if dist == "bingham":
+        return Dispersion(name, key, unit, "bingham", nominal, {"sigma": sig}, keys, cols)
+    normal: dict[str, Any] = {"mean": mean, "sigma": sig}
+    if "correlation" in t:
+        normal["correlation"] = _correlation(t["correlation"], len(comps), f"{where}.correlation")
+    return Dispersion(name, key, unit, "normal", nominal, normal, keys, cols)
+
+
+def _correlation(v: Any, k: int, where: str) -> list[list[float]]:
+    """A k×k correlation matrix: symmetric, unit diagonal, positive definite."""
+    try:
+        r = np.array(v, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise SpecError(f"{where}: expected a {k}×{k} matrix of numbers") from None
+    if r.shape != (k, k) or not np.all(np.isfinite(r)):
+        raise SpecError(f"{where}: expected a {k}×{k} matrix of numbers")
+    if not np.allclose(r, r.T, atol=0, rtol=0) or not np.all(np.diag(r) == 1.0):
+        raise SpecError(f"{where} must be symmetric with a unit diagonal")
+    try:
+        np.linalg.cholesky(r)
+    except np.linalg.LinAlgError:
+        raise SpecError(f"{where} must be positive definite") from None
+    return r.tolist()
 
 
 def _int(v: Any, where: str, low: int) -> int:

@@ -247,3 +247,43 @@ def test_mean_defaults_to_the_nominal_and_the_hash_tracks_the_spec() -> None:
     assert load(study("runs = 10", GAMMA)).spec_hash == s.spec_hash
     assert load(study("runs = 11", GAMMA)).spec_hash != s.spec_hash
     assert load(study("runs = 10", GAMMA.replace("0.1 deg", "0.2 deg"))).spec_hash != s.spec_hash
+
+
+def test_attitude_dispersions_from_quatdyn_attitude_bingham_and_correlated_normal() -> None:
+    from quatdyn import Rotation
+    from quatdyn.attitude import Bingham
+
+    # Bingham: concentrated, its rotation vectors have the tangent-normal covariance diag(σ²)
+    sig = np.radians([1.0, 2.0, 0.5])
+    text = study("runs = 3000", '[dispersion.a]\nkey = "attitude.rotation_error"\ndistribution = "bingham"\n'
+                                'sigma = ["1 deg", "2 deg", "0.5 deg"]\n')
+    v = load(text).inputs(0, 3000)
+    np.testing.assert_allclose(np.sqrt(np.diag(np.cov(v.T))), sig, rtol=0.06)
+    np.testing.assert_array_equal(v, load(text).inputs(0, 3000))  # each run's draw depends on its id only
+    # wide: the maximum-likelihood Bingham of the sampled error quaternions has the concentrations asked for
+    s = load(study("runs = 4000", '[dispersion.a]\nkey = "attitude.rotation_error"\ndistribution = "bingham"\n'
+                                  'sigma = ["40 deg", "60 deg", "30 deg"]\n'))
+    q = Rotation.from_rotvec(s.inputs(0, s.runs)).as_quat(scalar_first=True)
+    fit = Bingham.fit(q)
+    want = -2.0 / np.radians([40.0, 60.0, 30.0]) ** 2
+    # the concentration of the fitted column closest to each body axis (rows 1–3 of M are x, y, z)
+    got = [fit.z[int(np.argmax(np.abs(fit.m[k + 1])))] for k in range(3)]
+    np.testing.assert_allclose(got, want, rtol=0.1)
+    # a correlated tangent normal
+    s = load(study("runs = 4000", '[dispersion.a]\nkey = "attitude.rotation_error"\ndistribution = "normal"\n'
+                                  'sigma = "1 deg"\ncorrelation = [[1, 0.6, 0], [0.6, 1, -0.3], [0, -0.3, 1]]\n'))
+    r = np.corrcoef(s.inputs(0, s.runs).T)
+    np.testing.assert_allclose(r, [[1, 0.6, 0], [0.6, 1, -0.3], [0, -0.3, 1]], atol=0.05)
+
+
+@pytest.mark.parametrize("extra, phrase", [
+    ('distribution = "normal"\nsigma = "1 deg"\ncorrelation = [[1, 2, 0], [2, 1, 0], [0, 0, 1]]\n', "positive definite"),
+    ('distribution = "normal"\nsigma = "1 deg"\ncorrelation = [[1, 0], [0, 1]]\n', "3×3"),
+    ('distribution = "bingham"\n', "needs `sigma`"),
+    ('distribution = "bingham"\nsigma = "1 deg"\nhalf_angle = "2 deg"\n', "half_angle not used"),
+])
+def test_bad_attitude_dispersions_are_refused(extra: str, phrase: str) -> None:
+    from quatdyn._mcspec import SpecError
+
+    with pytest.raises(SpecError, match=phrase):
+        load(study("runs = 10", '[dispersion.a]\nkey = "attitude.rotation_error"\n' + extra))
