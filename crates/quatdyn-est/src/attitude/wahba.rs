@@ -252,6 +252,24 @@ fn davenport(p: &Problem) -> Result<UnitQuaternion<f64>, EstError> {
     q_nb_of(&Vector3::new(v[0], v[1], v[2]), v[3])
 }
 
+/// The largest root of a quartic by Newton's method from λ₀ = Σaᵢ = 1 (it lies within the loss of 1, so the
+/// start is above or close to it); `f` returns (value, derivative).
+fn newton_from_one(f: impl Fn(f64) -> (f64, f64)) -> f64 {
+    let mut lambda = 1.0_f64;
+    for _ in 0..50 {
+        let (v, dv) = f(lambda);
+        if dv == 0.0 {
+            break;
+        }
+        let step = v / dv;
+        lambda -= step;
+        if step.abs() <= 1e-15 * lambda.abs().max(1.0) {
+            break;
+        }
+    }
+    lambda
+}
+
 /// QUEST's unrotated solution (x, γ) for one profile matrix B (Shuster & Oh 1981, eqs. 66–72).
 fn quest_core(b: &Matrix3<f64>) -> (Vector3<f64>, f64) {
     let s = b + b.transpose();
@@ -267,19 +285,10 @@ fn quest_core(b: &Matrix3<f64>) -> (Vector3<f64>, f64) {
     let c = delta + z.dot(&(s * z));
     let d = z.dot(&(s * s * z));
     // Newton on λ⁴ − (a + b)λ² − cλ + (ab + cσ − d) = 0 from λ₀ = Σaᵢ = 1
-    let mut lambda = 1.0_f64;
-    for _ in 0..50 {
-        let f = ((lambda * lambda - (a + bb)) * lambda - c) * lambda + (a * bb + c * sigma - d);
-        let df = (4.0 * lambda * lambda - 2.0 * (a + bb)) * lambda - c;
-        if df == 0.0 {
-            break;
-        }
-        let step = f / df;
-        lambda -= step;
-        if step.abs() <= 1e-15 * lambda.abs().max(1.0) {
-            break;
-        }
-    }
+    let lambda = newton_from_one(|l| {
+        let f = ((l * l - (a + bb)) * l - c) * l + (a * bb + c * sigma - d);
+        (f, (4.0 * l * l - 2.0 * (a + bb)) * l - c)
+    });
     let alpha = lambda * lambda - sigma * sigma + kappa;
     let beta = lambda - sigma;
     let gamma = (lambda + sigma) * alpha - delta;
@@ -330,20 +339,10 @@ fn foam(p: &Problem) -> Result<UnitQuaternion<f64>, EstError> {
     let nb2 = b.norm_squared();
     let nadj2 = adj_t.norm_squared();
     // Newton on (λ² − ‖B‖²)² − 8λ det B − 4‖adj B‖² = 0 from λ₀ = 1 (Markley 1993, eq. 23)
-    let mut lambda = 1.0_f64;
-    for _ in 0..50 {
-        let u = lambda * lambda - nb2;
-        let f = u * u - 8.0 * lambda * det - 4.0 * nadj2;
-        let df = 4.0 * lambda * u - 8.0 * det;
-        if df == 0.0 {
-            break;
-        }
-        let step = f / df;
-        lambda -= step;
-        if step.abs() <= 1e-15 * lambda.abs().max(1.0) {
-            break;
-        }
-    }
+    let lambda = newton_from_one(|l| {
+        let u = l * l - nb2;
+        (u * u - 8.0 * l * det - 4.0 * nadj2, 4.0 * l * u - 8.0 * det)
+    });
     let kappa = 0.5 * (lambda * lambda - nb2);
     let zeta = kappa * lambda - det;
     if zeta == 0.0 || !zeta.is_finite() {
