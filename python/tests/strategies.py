@@ -63,3 +63,22 @@ def same_rotation(qa, qb, atol=1e-12):
         return len(qb) == 0
     d = np.abs(np.abs(np.sum(qa * qb, axis=1)) - 1.0)
     return bool(np.all(d < atol))
+
+
+PAIRING_SHAPES = [(), (1,), (6,), (1, 1), (2, 3), (3, 1), (1, 6)]
+
+
+def check_apply_pairs_as_scipy(ours, theirs, v: np.ndarray, atol: float) -> None:
+    """``ours.apply(v)`` against scipy's ``theirs.apply(v)``: scipy decides the result's shape and whether the
+    pairing raises (quatdyn's kernel is tried first and must refuse what it does not pair as numpy does)."""
+    import pytest
+
+    try:
+        want = theirs.apply(v)
+    except ValueError:
+        with pytest.raises(ValueError):
+            ours.apply(v)
+        return
+    got = ours.apply(v)
+    assert got.shape == want.shape
+    np.testing.assert_allclose(got, want, atol=atol)

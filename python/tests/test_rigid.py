@@ -13,6 +13,8 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import RigidTransform as SR
 from scipy.spatial.transform import Rotation as SRot
 
+from strategies import PAIRING_SHAPES, check_apply_pairs_as_scipy
+
 from quatdyn import DualQuaternion, InputError, RigidTransform, Rotation
 
 RNG = np.random.default_rng(20261215)
@@ -57,25 +59,11 @@ def test_compose_and_apply_broadcast_as_scipy(sa: tuple[int, ...], sb: tuple[int
         np.testing.assert_allclose(a.apply(v, inverse=inverse), a_s.apply(v, inverse=inverse), atol=1e-13)
 
 
-SHAPES = [(), (1,), (6,), (1, 1), (2, 3), (3, 1), (1, 6)]
-
-
-@pytest.mark.parametrize("sa", SHAPES)
-@pytest.mark.parametrize("sv", SHAPES)
+@pytest.mark.parametrize("sa", PAIRING_SHAPES)
+@pytest.mark.parametrize("sv", PAIRING_SHAPES)
 def test_apply_pairs_every_shape_as_scipy(sa: tuple[int, ...], sv: tuple[int, ...]) -> None:
-    # scipy decides the result's shape and whether a pairing raises: the kernel is tried first and must refuse
-    # what it does not pair as numpy does
     a, a_s = pair(sa)
-    v = RNG.normal(size=sv + (3,))
-    try:
-        want = a_s.apply(v)
-    except ValueError:
-        with pytest.raises(ValueError):
-            a.apply(v)
-        return
-    got = a.apply(v)
-    assert got.shape == want.shape
-    np.testing.assert_allclose(got, want, atol=1e-13)
+    check_apply_pairs_as_scipy(a, a_s, RNG.normal(size=sv + (3,)), 1e-13)
 
 
 def test_inverse_power_mean_indexing_and_pickling() -> None:

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import RotationSpline as SRS
 from scipy.spatial.transform import Slerp as SS
-from strategies import SEQS, quat_arrays, same_rotation, wrap
+from strategies import PAIRING_SHAPES, SEQS, check_apply_pairs_as_scipy, quat_arrays, same_rotation, wrap
 
 import quatdyn as qd
 from quatdyn import Rotation as QR
@@ -324,24 +324,9 @@ def test_nonorthogonal_matrix_is_projected_like_scipy():
         QR.from_matrix([[np.nan, 0, 0], [0, 1, 0], [0, 0, 1]])
 
 
-SHAPES = [(), (1,), (6,), (1, 1), (2, 3), (3, 1), (1, 6), (2, 1, 3)]
-
-
-@pytest.mark.parametrize("sr", SHAPES)
-@pytest.mark.parametrize("sv", SHAPES)
+@pytest.mark.parametrize("sr", PAIRING_SHAPES + [(2, 1, 3)])
+@pytest.mark.parametrize("sv", PAIRING_SHAPES + [(2, 1, 3)])
 def test_apply_pairs_shapes_as_scipy(sr: tuple[int, ...], sv: tuple[int, ...]) -> None:
-    # every pairing of rotation and vector shapes, scipy as the oracle for the result's shape, values and
-    # whether it raises: the kernel is called first and must refuse what it does not pair as numpy does
     rng = np.random.default_rng(len(sr) * 10 + len(sv))
     q = rng.normal(size=sr + (4,))
-    v = rng.normal(size=sv + (3,))
-    ours, theirs = QR.from_quat(q), SR.from_quat(q)
-    try:
-        want = theirs.apply(v)
-    except ValueError:
-        with pytest.raises(ValueError):
-            ours.apply(v)
-        return
-    got = ours.apply(v)
-    assert got.shape == want.shape
-    np.testing.assert_allclose(got, want, atol=1e-14)
+    check_apply_pairs_as_scipy(QR.from_quat(q), SR.from_quat(q), rng.normal(size=sv + (3,)), 1e-14)
