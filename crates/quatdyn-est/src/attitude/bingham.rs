@@ -6,8 +6,10 @@
 //! q = (cos φ cos α, cos φ sin α, sin φ cos β, sin φ sin β) of S³ (dS = sin φ cos φ dφ dα dβ) the α and β integrals
 //! are Bessel functions (∫₀^{2π} e^{a cos 2α} dα = 2π I₀(a)), and with u = sin²φ
 //!
-//!     F(Z) = 2π² ∫₀¹ e^{m₁ + m₂} I₀(a₁) I₀(a₂) du,   m₁ = (1−u)(z₁+z₂)/2, a₁ = (1−u)(z₁−z₂)/2,
-//!                                                  m₂ = u(z₃+z₄)/2,     a₂ = u(z₃−z₄)/2,
+//! ```text
+//! F(Z) = 2π² ∫₀¹ e^{m₁ + m₂} I₀(a₁) I₀(a₂) du,   m₁ = (1−u)(z₁+z₂)/2, a₁ = (1−u)(z₁−z₂)/2,
+//!                                              m₂ = u(z₃+z₄)/2,     a₂ = u(z₃−z₄)/2,
+//! ```
 //!
 //! with the moments ∂F/∂zᵢ = F·E[qᵢ²] from the same integrand (cos²α → (I₀ + I₁)/2, sin²α → (I₀ − I₁)/2).
 //! With the z sorted ascending the integrand is e^{(1−u)z₂} times bounded Bessel factors (scaled, I·e^{−|x|}),

@@ -67,8 +67,10 @@ fn coefficients(w: f64, dt: f64) -> [f64; 5] {
 /// rate ω̂_b. With W = [ω̂×] (Markley & Crassidis eqs. 6.83–6.84 for Φ; Q = ∫₀^Δt Φ(s) G Q_c Gᵀ Φ(s)ᵀ ds
 /// integrated here in closed form, W³ = −|ω|²W):
 ///
-///     Φ₁₁ = I − s1 W + c1 W²,  Φ₁₂ = −(Δt I − c1 W + c2 W²),  Φ₂₂ = I
-///     Q₁₁ = (σ_v²Δt + σ_u²Δt³/3) I + σ_u² c4 W²,   Q₁₂ = −σ_u² (Δt²/2 I − c2 W + c3 W²),   Q₂₂ = σ_u²Δt I
+/// ```text
+/// Φ₁₁ = I − s1 W + c1 W²,  Φ₁₂ = −(Δt I − c1 W + c2 W²),  Φ₂₂ = I
+/// Q₁₁ = (σ_v²Δt + σ_u²Δt³/3) I + σ_u² c4 W²,   Q₁₂ = −σ_u² (Δt²/2 I − c2 W + c3 W²),   Q₂₂ = σ_u²Δt I
+/// ```
 ///
 /// At ω̂ = 0 these are Farrenkopf's Q₁₁ = σ_v²Δt + σ_u²Δt³/3, Q₁₂ = −σ_u²Δt²/2.
 #[must_use]

@@ -4,7 +4,9 @@
 //! (v_n = q_nb ⊗ v_b ⊗ q_nb*, Hamilton product); a body measurement of a reference direction r_n is
 //! b = R_bn·r_n + noise. The attitude error is the body-axes rotation vector δθ_b of the right perturbation
 //!
-//!     q_nb,true = q_nb,est ⊗ Exp(δθ_b),   δθ_b = Log(q_nb,est* ⊗ q_nb,true),
+//! ```text
+//! q_nb,true = q_nb,est ⊗ Exp(δθ_b),   δθ_b = Log(q_nb,est* ⊗ q_nb,true),
+//! ```
 //!
 //! the same quantity as Markley & Crassidis's δϑ (A_true = A(δq)·A_est with A = R_bn). Covariances are of δθ_b
 //! (rad²); measurement weights are inverse variances wᵢ = 1/σᵢ² (rad⁻²), σᵢ the noise per axis perpendicular to
