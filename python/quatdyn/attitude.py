@@ -155,8 +155,9 @@ class Update(NamedTuple):
 @dataclass(frozen=True)
 class MEKFRun:
     """A whole run: posterior at each sample time ``t`` (s): ``q_nb`` (N, 4) scalar first, ``bias_b`` (N, 3)
-    rad/s, ``covariance`` (N, 6, 6) of (δθ_b, δβ_b), NIS of each vector sensor ``nis_vectors`` (N, M; χ² with 2
-    degrees of freedom each) and of the star tracker ``nis_star_tracker`` (N,; 3), NaN where none."""
+    rad/s, ``covariance`` (N, n, n) of (δθ_b, δβ_b[, δm]), NIS of each vector sensor ``nis_vectors`` (N, M; χ²
+    with 2 degrees of freedom each) and of the star tracker ``nis_star_tracker`` (N,; 3), NaN where none; with
+    gyro calibration, ``scale_misalignment`` (N, 3, 3) M."""
 
     t: F64
     q_nb: F64
@@ -164,6 +165,7 @@ class MEKFRun:
     covariance: F64
     nis_vectors: F64
     nis_star_tracker: F64
+    scale_misalignment: F64 | None = None
 
     @property
     def sigma_attitude(self) -> F64:
@@ -181,18 +183,28 @@ class MEKFRun:
         return (est.inv() * _rotation_of(np.asarray(q_true_nb))).as_rotvec()
 
 
-def _p0(p0: Any, sigma_attitude0: float | None, sigma_bias0: float | None) -> F64:
+def _p0(p0: Any, sigma_attitude0: float | None, sigma_bias0: float | None, calibrate: bool,
+        sigma_scale0: float | None, sigma_misalignment0: float | None) -> F64:
+    n = 15 if calibrate else 6
     if p0 is not None:
-        if sigma_attitude0 is not None or sigma_bias0 is not None:
+        if any(v is not None for v in (sigma_attitude0, sigma_bias0, sigma_scale0, sigma_misalignment0)):
             raise InputError("give `p0` or the initial sigmas, not both", argument="p0")
         p = np.ascontiguousarray(p0, dtype=np.float64)
-        if p.shape != (6, 6):
-            raise InputError(f"Expected `p0` of shape (6, 6), got {p.shape}.", argument="p0")
+        if p.shape != (n, n):
+            raise InputError(f"Expected `p0` of shape ({n}, {n}), got {p.shape}.", argument="p0")
         return p
     if sigma_attitude0 is None or sigma_bias0 is None:
-        raise InputError("give `p0` (6, 6) or both `sigma_attitude0` (rad) and `sigma_bias0` (rad/s)",
+        raise InputError(f"give `p0` ({n}, {n}) or both `sigma_attitude0` (rad) and `sigma_bias0` (rad/s)",
                          argument="p0")
-    return np.ascontiguousarray(np.diag([sigma_attitude0**2] * 3 + [sigma_bias0**2] * 3))
+    d = [sigma_attitude0**2] * 3 + [sigma_bias0**2] * 3
+    if calibrate:
+        if sigma_scale0 is None or sigma_misalignment0 is None:
+            raise InputError("gyro calibration needs `sigma_scale0` and `sigma_misalignment0` (or `p0`)",
+                             argument="sigma_scale0")
+        d += [sigma_scale0**2 if i % 4 == 0 else sigma_misalignment0**2 for i in range(9)]
+    elif sigma_scale0 is not None or sigma_misalignment0 is not None:
+        raise InputError("`sigma_scale0` and `sigma_misalignment0` need `calibrate=True`", argument="calibrate")
+    return np.ascontiguousarray(np.diag(d))
 
 
 class MEKF:
@@ -202,6 +214,9 @@ class MEKF:
     into the quaternion after each update.
 
     The initial covariance is ``p0`` (6×6) or ``sigma_attitude0`` (rad) and ``sigma_bias0`` (rad/s) per axis.
+    ``calibrate=True`` adds the gyro's scale factors and misalignments M (ω̃ = (I + M)ω + β + η_v; 15 error states,
+    M's entries row by row after the bias; ``m0`` the initial M, ``sigma_scale0`` and ``sigma_misalignment0``
+    their initial σ, or a 15×15 ``p0``).
     Linearization needs a start within a few tens of degrees: :meth:`from_vectors` starts from a static solution
     with its covariance (for a large initial error, e.g. 180°).
 
@@ -217,21 +232,28 @@ class MEKF:
     """
 
     def __init__(self, q0_nb: Any, bias0_b: Any = (0.0, 0.0, 0.0), p0: Any = None, *, sigma_v: float,
-                 sigma_u: float, sigma_attitude0: float | None = None, sigma_bias0: float | None = None) -> None:
+                 sigma_u: float, sigma_attitude0: float | None = None, sigma_bias0: float | None = None,
+                 calibrate: bool = False, m0: Any = None, sigma_scale0: float | None = None,
+                 sigma_misalignment0: float | None = None) -> None:
         q = np.ascontiguousarray(q0_nb, dtype=np.float64)
         b = np.ascontiguousarray(bias0_b, dtype=np.float64)
-        self._core = _k.MekfCore(q, b, _p0(p0, sigma_attitude0, sigma_bias0), float(sigma_v), float(sigma_u))
+        if m0 is not None and not calibrate:
+            raise InputError("`m0` needs `calibrate=True`", argument="m0")
+        p = _p0(p0, sigma_attitude0, sigma_bias0, calibrate, sigma_scale0, sigma_misalignment0)
+        m = None if m0 is None else np.ascontiguousarray(m0, dtype=np.float64)
+        self._core = _k.MekfCore(q, b, p, float(sigma_v), float(sigma_u), m)
 
     @classmethod
     def from_vectors(cls, body: Any, reference: Any, *, sigma: Any, sigma_v: float, sigma_u: float,
-                     sigma_bias0: float, bias0_b: Any = (0.0, 0.0, 0.0), method: str = "quest") -> MEKF:
+                     sigma_bias0: float, bias0_b: Any = (0.0, 0.0, 0.0), method: str = "quest",
+                     calibrate: bool = False, sigma_scale0: float | None = None,
+                     sigma_misalignment0: float | None = None) -> MEKF:
         """Starts from the static solution of simultaneous vector measurements and its covariance: no initial
         guess needed."""
         s = solve(method, body, reference, sigma=sigma)
-        p0 = np.zeros((6, 6))
+        p0 = _p0(None, 1.0, sigma_bias0, calibrate, sigma_scale0, sigma_misalignment0)
         p0[:3, :3] = s.covariance
-        p0[3:, 3:] = np.eye(3) * sigma_bias0**2
-        return cls(s.q_nb, bias0_b, p0, sigma_v=sigma_v, sigma_u=sigma_u)
+        return cls(s.q_nb, bias0_b, p0, sigma_v=sigma_v, sigma_u=sigma_u, calibrate=calibrate)
 
     @property
     def q_nb(self) -> F64:
@@ -247,7 +269,17 @@ class MEKF:
 
     @property
     def covariance(self) -> F64:
+        """(n, n) over (δθ_b, δβ_b[, δm]), n = 6 or 15."""
         return self._core.covariance()
+
+    @property
+    def calibrates(self) -> bool:
+        return bool(self._core.n_states() == 15)
+
+    @property
+    def scale_misalignment(self) -> F64:
+        """M (3, 3): scale factors on the diagonal, misalignments off it (zero without calibration)."""
+        return self._core.scale_misalignment()
 
     def copy(self) -> MEKF:
         new = MEKF.__new__(MEKF)
@@ -256,7 +288,8 @@ class MEKF:
 
     def __reduce__(self) -> tuple[Any, ...]:
         sv, su = self._core.noise()
-        return (_rebuild, (self.q_nb, self.bias_b, self.covariance, sv, su))
+        m = self.scale_misalignment if self.calibrates else None
+        return (_rebuild, (self.q_nb, self.bias_b, self.covariance, sv, su, m))
 
     def __repr__(self) -> str:
         return f"MEKF(q_nb={np.round(self.q_nb, 6).tolist()}, bias_b={self.bias_b.tolist()})"
@@ -302,12 +335,13 @@ class MEKF:
             c = np.asarray(star_tracker[1], dtype=np.float64)
             c = np.eye(3) * float(c) if c.ndim == 0 else c
             kw.update(st_q=np.ascontiguousarray(star_tracker[0], dtype=np.float64), st_cov=np.ascontiguousarray(c))
-        q, b, p, nv, ns = self._core.run(g, float(dt), **kw)
-        return MEKFRun(np.asarray(t0 + dt * np.arange(n), dtype=np.float64), q, b, p, nv, ns)
+        q, b, p, m, nv, ns = self._core.run(g, float(dt), **kw)
+        return MEKFRun(np.asarray(t0 + dt * np.arange(n), dtype=np.float64), q, b, p, nv, ns,
+                       m if self.calibrates else None)
 
 
-def _rebuild(q: F64, b: F64, p: F64, sv: float, su: float) -> MEKF:
-    return MEKF(q, b, p, sigma_v=sv, sigma_u=su)
+def _rebuild(q: F64, b: F64, p: F64, sv: float, su: float, m: F64 | None = None) -> MEKF:
+    return MEKF(q, b, p, sigma_v=sv, sigma_u=su, calibrate=m is not None, m0=m)
 
 
 def _rng(seed: Any) -> np.random.Generator:
@@ -315,11 +349,12 @@ def _rng(seed: Any) -> np.random.Generator:
 
 
 def simulate_gyro(omega_b: Any, dt: float, *, sigma_v: float, sigma_u: float, bias0_b: Any = (0.0, 0.0, 0.0),
-                  seed: Any = None) -> tuple[F64, F64]:
+                  scale_misalignment: Any = None, seed: Any = None) -> tuple[F64, F64]:
     """Gyro samples for true body rates ``omega_b`` (N, 3) at interval ``dt``: the gyro's mean rate over each interval under the ARW/RRW
     model (the mean of a Wiener bias over [t_k, t_k+1] is its endpoints' midpoint plus a Brownian-bridge term of
     variance σ_u² dt/12; white noise averages to variance σ_v²/dt): β_{k+1} = β_k + σ_u √dt·N, ω̃_k = ω_k + ½(β_{k+1} + β_k) + √(σ_v²/dt + σ_u² dt/12)·N.
-    Returns (ω̃ (N, 3), the true bias β_k (N, 3)). ``seed``: an int or a numpy Generator."""
+    With ``scale_misalignment`` M (3, 3) the rate is read as (I + M)ω. Returns (ω̃ (N, 3), the true bias β_k
+    (N, 3)). ``seed``: an int or a numpy Generator."""
     w = np.asarray(omega_b, dtype=np.float64)
     if w.ndim != 2 or w.shape[1] != 3:
         raise InputError(f"Expected `omega_b` of shape (N, 3), got {w.shape}.", argument="omega_b")
@@ -332,6 +367,11 @@ def simulate_gyro(omega_b: Any, dt: float, *, sigma_v: float, sigma_u: float, bi
     steps = sigma_u * np.sqrt(dt) * rng.standard_normal((n, 3))
     bias = np.asarray(bias0_b, dtype=np.float64) + np.vstack([np.zeros(3), np.cumsum(steps, axis=0)])
     white = np.sqrt(sigma_v**2 / dt + sigma_u**2 * dt / 12.0) * rng.standard_normal((n, 3))
+    if scale_misalignment is not None:
+        m = np.asarray(scale_misalignment, dtype=np.float64)
+        if m.shape != (3, 3) or not np.all(np.isfinite(m)):
+            raise InputError("`scale_misalignment` must be a finite (3, 3) matrix", argument="scale_misalignment")
+        w = w @ (np.eye(3) + m).T
     return w + 0.5 * (bias[1:] + bias[:-1]) + white, bias[:-1]
 
 

@@ -301,3 +301,48 @@ def test_cli_attitude_writes_plots_and_is_consistent(tmp_path) -> None:  # type:
     assert again.returncode != 0 and len(again.stderr.strip().splitlines()) == 1
     bad = subprocess.run(cmd[:3] + ["--duration", "-1"], capture_output=True, text=True)
     assert bad.returncode == 2
+
+
+def test_calibrating_mekf_is_consistent_and_finds_scale_factors_and_misalignments() -> None:
+    # a torque-free tumbling body (quatdyn.dynamics) seen by a gyro with M and a star tracker: 20 runs, the
+    # 15-state NEES against its χ² band, and M within 3σ
+    from quatdyn import dynamics as dyn
+
+    dt, n = 0.1, 18_000
+    t = dt * np.arange(n + 1)
+    res = dyn.simulate_attitude([90.0, 120.0, 70.0], [1.0, 0, 0, 0], [0.02, 0.06, -0.03], (0.0, t[-1]), t_eval=t,
+                                rtol=1e-12, atol=1e-14)
+    r = Rotation.from_quat(res.q_nb / np.linalg.norm(res.q_nb, axis=1, keepdims=True), scalar_first=True)
+    omega = (r[:-1].inv() * r[1:]).as_rotvec() / dt
+    q_true = r[:-1].as_quat(scalar_first=True)
+    m_true = np.array([[8e-4, 3e-4, -2e-4], [-4e-4, -6e-4, 1e-4], [2e-4, -3e-4, 5e-4]])
+    rng = np.random.default_rng(15)
+    runs, nees, inside = 20, [], 0
+    for _ in range(runs):
+        b0 = rng.normal(size=3) * 1e-4
+        gyro, bias = att.simulate_gyro(omega, dt, sigma_v=1e-6, sigma_u=1e-9, bias0_b=b0, scale_misalignment=m_true,
+                                       seed=rng)
+        st, cov = att.simulate_star_tracker(q_true, sigma_cross=5 * ARCSEC, sigma_boresight=30 * ARCSEC, seed=rng)
+        st[np.arange(n) % 10 != 0] = np.nan
+        f = att.MEKF(q_true[0], sigma_v=1e-6, sigma_u=1e-9, sigma_attitude0=1e-4, sigma_bias0=1e-4, calibrate=True,
+                     sigma_scale0=1e-3, sigma_misalignment0=1e-3)
+        run = f.run(gyro, dt, star_tracker=(st, cov))
+        assert run.scale_misalignment is not None and run.covariance.shape == (n, 15, 15)
+        e = np.hstack([run.attitude_error(q_true), bias - run.bias_b,
+                       (m_true - run.scale_misalignment).reshape(n, 9)])
+        nees.append(np.einsum("ki,kij,kj->k", e, np.linalg.inv(run.covariance), e))
+        sm = np.sqrt(np.diag(run.covariance[-1])[6:])
+        inside += int(np.sum(np.abs(e[-1, 6:]) < 3 * sm))
+        assert np.all(sm < 1e-3 / 5)
+    avg = np.mean(nees, axis=0)
+    lo, hi = chi2.ppf([0.025, 0.975], 15 * runs) / runs
+    assert np.mean((avg > lo) & (avg < hi)) > 0.85, np.mean((avg > lo) & (avg < hi))
+    assert inside >= 0.95 * 9 * runs
+    g = pickle.loads(pickle.dumps(f))
+    np.testing.assert_array_equal(g.scale_misalignment, f.scale_misalignment)
+    np.testing.assert_array_equal(g.covariance, f.covariance)
+    with pytest.raises(InputError, match="calibrate"):
+        att.MEKF([1.0, 0, 0, 0], sigma_v=1e-6, sigma_u=1e-9, sigma_attitude0=1e-4, sigma_bias0=1e-4,
+                 sigma_scale0=1e-3, sigma_misalignment0=1e-3)
+    with pytest.raises(InputError, match="sigma_scale0"):
+        att.MEKF([1.0, 0, 0, 0], sigma_v=1e-6, sigma_u=1e-9, sigma_attitude0=1e-4, sigma_bias0=1e-4, calibrate=True)

@@ -293,4 +293,4 @@ def test_radar_fuze_columns_match_pymap3d_line_of_sight() -> None:
     assert c["t"][i - 1] <= t_f <= c["t"][i] and c["altitude"][i] <= h_f <= c["altitude"][i - 1]
     # no window, no fuze
     empty = rt.run(case="empty")
-    assert np.all(np.isnan(empty.columns["fuze_range"])) and math.isnan(empty.summary["fuze_altitude"])
+    assert np.all(np.isnan(empty.columns["fuze_range"])) and "fuze_altitude" not in empty.summary

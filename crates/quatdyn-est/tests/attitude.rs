@@ -306,3 +306,65 @@ fn gauss_kronrod_is_exact_to_degree_22_and_the_uniform_bingham_constant_is_the_a
     assert!(ma.iter().zip(mb).all(|(x, y)| (x - y).abs() < 1e-14));
     assert!(log_normalizer([f64::NAN, 0.0, 0.0, 0.0]).is_err());
 }
+
+#[test]
+fn calibrated_mekf_recovers_scale_factors_and_misalignments_within_its_sigma() {
+    use quatdyn_est::attitude::mekf::CalibratedMekf;
+    // truth: a rate that sweeps every body axis, held over each step (the filter's own step model), gyro
+    // ω̃ = (I + M)ω + β + η_v; star tracker at 1 Hz
+    let mut rng = ChaCha8Rng::seed_from_u64(15);
+    let g = GyroNoise::new(1e-6, 1e-9).unwrap();
+    let dt: f64 = 0.1;
+    let st_sigma = 5.0 / 206_264.8;
+    let m_true = Matrix3::new(1e-3, 4e-4, -3e-4, -2e-4, -8e-4, 5e-4, 3e-4, -1e-4, 6e-4);
+    let bias = Vector3::new(2e-5, -1e-5, 3e-5);
+    let mut p0 = [[0.0; 15]; 15];
+    for (i, row) in p0.iter_mut().enumerate() {
+        row[i] = match i {
+            0..=2 => 1e-6,
+            3..=5 => 1e-8,
+            _ => 4e-6,
+        };
+    }
+    let mut q_true = random_q(&mut rng);
+    let mut f = CalibratedMekf::new(q_true, [0.0; 3], p0, g).unwrap();
+    let cov = [[st_sigma * st_sigma, 0.0, 0.0], [0.0, st_sigma * st_sigma, 0.0], [0.0, 0.0, st_sigma * st_sigma]];
+    for k in 0..36_000 {
+        let t = k as f64 * dt;
+        if k % 10 == 0 {
+            let v = [normal(&mut rng) * st_sigma, normal(&mut rng) * st_sigma, normal(&mut rng) * st_sigma];
+            f.update_quaternion(q_true * UnitQuaternion::exp_map(&v), cov).unwrap();
+        }
+        let w = Vector3::new(0.05 * (0.011 * t).sin(), 0.04 * (0.007 * t).cos(), 0.03 * (0.005 * t + 1.0).sin());
+        let noise = Vector3::new(normal(&mut rng), normal(&mut rng), normal(&mut rng)) * (g.sigma_v / dt.sqrt());
+        let meas = (Matrix3::identity() + m_true) * w + bias + noise;
+        f.propagate([meas[0], meas[1], meas[2]], dt).unwrap();
+        q_true = quatdyn_rot::kinematics::step_constant_rate(&q_true, &[w[0], w[1], w[2]], dt);
+    }
+    let m = f.scale_misalignment();
+    let p = f.covariance();
+    for i in 0..3 {
+        for j in 0..3 {
+            let s = p[6 + 3 * i + j][6 + 3 * i + j].sqrt();
+            assert!(s < 2e-3 / 10.0, "σ of M[{i}][{j}] only fell to {s:e}");
+            assert!(
+                (m[i][j] - m_true[(i, j)]).abs() < 4.0 * s,
+                "M[{i}][{j}] = {:e} vs {:e} (σ {s:e})",
+                m[i][j],
+                m_true[(i, j)]
+            );
+        }
+    }
+    assert!(CalibratedMekf::new(UnitQuaternion::identity(), [0.0; 3], p0, g)
+        .unwrap()
+        .with_calibration([[f64::NAN, 0.0, 0.0], [0.0; 3], [0.0; 3]])
+        .is_err());
+    assert!(Mekf::new(UnitQuaternion::identity(), [0.0; 3], p0_6(), g)
+        .unwrap()
+        .with_calibration([[0.0; 3]; 3])
+        .is_err());
+}
+
+fn p0_6() -> [[f64; 6]; 6] {
+    p0(0.1, 0.01)
+}

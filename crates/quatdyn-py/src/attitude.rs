@@ -3,7 +3,7 @@
 
 use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
-use quatdyn_est::attitude::mekf::{GyroNoise, Mekf};
+use quatdyn_est::attitude::mekf::{CalibratedMekf, GyroNoise, Mekf, MekfN};
 use quatdyn_est::attitude::wahba::{solve, Solver};
 use quatdyn_est::EstError;
 use quatdyn_rot::UnitQuaternion;
@@ -71,34 +71,136 @@ fn wahba<'py>(
     Ok((to_py(py, s.q_nb.to_array().to_vec(), &[4])?, to_py(py, cov, &[3, 3])?, s.loss))
 }
 
-/// The filter behind `quatdyn.attitude.MEKF`.
+/// The filter behind `quatdyn.attitude.MEKF`: 6 error states, or 15 with the gyro's scale factors and
+/// misalignments.
+#[derive(Clone)]
+enum Filter {
+    Plain(Mekf),
+    Calibrated(CalibratedMekf),
+}
+
+/// `$body` with `$f` bound to whichever filter is inside.
+macro_rules! each {
+    ($filter:expr, $f:ident => $body:expr) => {
+        match $filter {
+            Filter::Plain($f) => $body,
+            Filter::Calibrated($f) => $body,
+        }
+    };
+}
+
 #[pyclass(module = "quatdyn._quatdyn")]
 #[derive(Clone)]
 pub struct MekfCore {
-    f: Mekf,
+    f: Filter,
 }
 
-type RunOut<'py> = (Out<'py>, Out<'py>, Out<'py>, Out<'py>, Out<'py>);
+/// Per-sample outputs of a run: q_nb, bias, covariance (n×n), M, NIS of the vectors and of the star tracker.
+struct Recorded {
+    q: Vec<f64>,
+    b: Vec<f64>,
+    p: Vec<f64>,
+    m: Vec<f64>,
+    nis_v: Vec<f64>,
+    nis_s: Vec<f64>,
+}
+
+/// The inputs of a run, checked.
+struct RunData {
+    n: usize,
+    gyro: Vec<f64>,
+    dt: f64,
+    m: usize,
+    vb: Vec<f64>,
+    vr: Vec<f64>,
+    vs: Vec<f64>,
+    sq: Vec<f64>,
+    sc: [[f64; 3]; 3],
+}
+
+fn run_filter<const N: usize>(f: &mut MekfN<N>, d: &RunData) -> Result<Recorded, EstError> {
+    let (n, m) = (d.n, d.m);
+    let mut out = Recorded {
+        q: Vec::with_capacity(4 * n),
+        b: Vec::with_capacity(3 * n),
+        p: Vec::with_capacity(N * N * n),
+        m: Vec::with_capacity(9 * n),
+        nis_v: vec![f64::NAN; n * m],
+        nis_s: vec![f64::NAN; n],
+    };
+    let at = |k: usize, e: EstError| EstError::Shape(format!("sample {k}: {e}"));
+    for k in 0..n {
+        for j in 0..m {
+            let i = 3 * (k * m + j);
+            if d.vb[i].is_nan() {
+                continue;
+            }
+            let b = [d.vb[i], d.vb[i + 1], d.vb[i + 2]];
+            let r = [d.vr[i], d.vr[i + 1], d.vr[i + 2]];
+            out.nis_v[k * m + j] = f.update_vector(b, r, d.vs[j]).map_err(|e| at(k, e))?.nis;
+        }
+        if !d.sq.is_empty() && !d.sq[4 * k].is_nan() {
+            let s = &d.sq[4 * k..4 * k + 4];
+            let q =
+                UnitQuaternion::from_wxyz(s[0], s[1], s[2], s[3]).map_err(|_| at(k, EstError::NonFinite("st_q")))?;
+            out.nis_s[k] = f.update_quaternion(q, d.sc).map_err(|e| at(k, e))?.nis;
+        }
+        out.q.extend_from_slice(&f.q_nb().to_array());
+        out.b.extend_from_slice(&f.bias_b());
+        out.p.extend(f.covariance().iter().flatten());
+        out.m.extend(f.scale_misalignment().iter().flatten());
+        let g = &d.gyro[3 * k..3 * k + 3];
+        f.propagate([g[0], g[1], g[2]], d.dt).map_err(|e| at(k, e))?;
+    }
+    Ok(out)
+}
+
+type RunOut<'py> = (Out<'py>, Out<'py>, Out<'py>, Out<'py>, Out<'py>, Out<'py>);
 
 #[pymethods]
 impl MekfCore {
+    /// `p0` (6, 6), or (15, 15) for the filter with gyro calibration (then `m0`, the initial M, may be given).
     #[new]
+    #[pyo3(signature = (q0_nb, bias0_b, p0, sigma_v, sigma_u, m0=None))]
     fn new(
         q0_nb: &Bound<'_, PyAny>,
         bias0_b: &Bound<'_, PyAny>,
         p0: &Bound<'_, PyAny>,
         sigma_v: f64,
         sigma_u: f64,
+        m0: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let (q, _) = read(q0_nb, "q0_nb", &[4])?;
         let (b, _) = read(bias0_b, "bias0_b", &[3])?;
-        let (p, _) = read(p0, "p0", &[6, 6])?;
-        if q.len() != 4 || b.len() != 3 || p.len() != 36 {
-            return Err(errors::input("Expected one `q0_nb` (4,), one `bias0_b` (3,) and one `p0` (6, 6)."));
+        let (p, lead) = read(p0, "p0", &[])?;
+        if q.len() != 4 || b.len() != 3 {
+            return Err(errors::input("Expected one `q0_nb` (4,) and one `bias0_b` (3,)."));
         }
         let q = quat(&q, "q0_nb")?;
-        let p0: [[f64; 6]; 6] = core::array::from_fn(|i| core::array::from_fn(|j| p[6 * i + j]));
-        let f = guarded("MEKF", || Mekf::new(q, [b[0], b[1], b[2]], p0, GyroNoise::new(sigma_v, sigma_u)?))?;
+        let b = [b[0], b[1], b[2]];
+        let gyro = GyroNoise::new(sigma_v, sigma_u).map_err(est_err)?;
+        let f = match lead.as_slice() {
+            [6, 6] if m0.is_none() => {
+                let p0 = core::array::from_fn(|i| core::array::from_fn(|j| p[6 * i + j]));
+                Filter::Plain(guarded("MEKF", || Mekf::new(q, b, p0, gyro))?)
+            }
+            [15, 15] => {
+                let p0 = core::array::from_fn(|i| core::array::from_fn(|j| p[15 * i + j]));
+                let m = match m0 {
+                    Some(m) => {
+                        let (v, l) = read(m, "m0", &[])?;
+                        if l != [3, 3] {
+                            return Err(errors::input(format!("Expected `m0` of shape (3, 3), got {l:?}.")));
+                        }
+                        mat3(&v)
+                    }
+                    None => [[0.0; 3]; 3],
+                };
+                Filter::Calibrated(guarded("MEKF", || CalibratedMekf::new(q, b, p0, gyro)?.with_calibration(m))?)
+            }
+            [6, 6] => return Err(errors::input("`m0` needs the calibrating filter: a (15, 15) `p0`")),
+            _ => return Err(errors::input(format!("Expected `p0` of shape (6, 6) or (15, 15), got {lead:?}."))),
+        };
         Ok(Self { f })
     }
 
@@ -106,20 +208,32 @@ impl MekfCore {
         self.clone()
     }
 
+    fn n_states(&self) -> usize {
+        match self.f {
+            Filter::Plain(_) => 6,
+            Filter::Calibrated(_) => 15,
+        }
+    }
+
     fn q_nb<'py>(&self, py: Python<'py>) -> PyResult<Out<'py>> {
-        to_py(py, self.f.q_nb().to_array().to_vec(), &[4])
+        to_py(py, each!(&self.f, f => f.q_nb().to_array().to_vec()), &[4])
     }
 
     fn bias_b<'py>(&self, py: Python<'py>) -> PyResult<Out<'py>> {
-        to_py(py, self.f.bias_b().to_vec(), &[3])
+        to_py(py, each!(&self.f, f => f.bias_b().to_vec()), &[3])
+    }
+
+    fn scale_misalignment<'py>(&self, py: Python<'py>) -> PyResult<Out<'py>> {
+        to_py(py, each!(&self.f, f => f.scale_misalignment().iter().flatten().copied().collect()), &[3, 3])
     }
 
     fn covariance<'py>(&self, py: Python<'py>) -> PyResult<Out<'py>> {
-        to_py(py, self.f.covariance().iter().flatten().copied().collect(), &[6, 6])
+        let n = self.n_states();
+        to_py(py, each!(&self.f, f => f.covariance().iter().flatten().copied().collect()), &[n, n])
     }
 
     fn noise(&self) -> (f64, f64) {
-        let g = self.f.gyro();
+        let g = each!(&self.f, f => f.gyro());
         (g.sigma_v, g.sigma_u)
     }
 
@@ -128,7 +242,7 @@ impl MekfCore {
         if w.len() != 3 {
             return Err(errors::input("Expected one `omega_meas_b` of shape (3,)."));
         }
-        guarded("propagate", || self.f.propagate([w[0], w[1], w[2]], dt))
+        guarded("propagate", || each!(&mut self.f, f => f.propagate([w[0], w[1], w[2]], dt)))
     }
 
     /// (residual, NIS, degrees of freedom)
@@ -144,7 +258,8 @@ impl MekfCore {
         if b.len() != 3 || r.len() != 3 {
             return Err(errors::input("Expected one `body` and one `reference` vector of shape (3,)."));
         }
-        let u = guarded("update_vector", || self.f.update_vector([b[0], b[1], b[2]], [r[0], r[1], r[2]], sigma))?;
+        let (b, r) = ([b[0], b[1], b[2]], [r[0], r[1], r[2]]);
+        let u = guarded("update_vector", || each!(&mut self.f, f => f.update_vector(b, r, sigma)))?;
         Ok((to_py(py, u.residual.to_vec(), &[3])?, u.nis, u.dof))
     }
 
@@ -160,14 +275,15 @@ impl MekfCore {
             return Err(errors::input("Expected one `q_meas_nb` (4,) and one `cov` (3, 3)."));
         }
         let q = quat(&q, "q_meas_nb")?;
-        let u = guarded("update_quaternion", || self.f.update_quaternion(q, mat3(&c)))?;
+        let c = mat3(&c);
+        let u = guarded("update_quaternion", || each!(&mut self.f, f => f.update_quaternion(q, c)))?;
         Ok((to_py(py, u.residual.to_vec(), &[3])?, u.nis, u.dof))
     }
 
     /// A whole run. Sample k: the measurements at t_k (rows whose first number is NaN are absent), the posterior
-    /// recorded, then propagation over dt with gyro sample k. Returns (q_nb (N, 4), bias_b (N, 3), P (N, 6, 6),
-    /// NIS of the vectors (N, M), NIS of the star tracker (N,)), NaN where there was no measurement. The filter
-    /// ends at t_N; on an error it is left as it was and the message names the sample.
+    /// recorded, then propagation over dt with gyro sample k. Returns (q_nb (N, 4), bias_b (N, 3), P (N, n, n),
+    /// M (N, 3, 3), NIS of the vectors (N, M), NIS of the star tracker (N,)), NaN where there was no
+    /// measurement. The filter ends at t_N; on an error it is left as it was and the message names the sample.
     #[pyo3(signature = (gyro, dt, vec_body=None, vec_reference=None, vec_sigma=None, st_q=None, st_cov=None))]
     #[allow(clippy::too_many_arguments)]
     fn run<'py>(
@@ -216,45 +332,18 @@ impl MekfCore {
             (None, None) => (vec![], [[0.0; 3]; 3]),
             _ => return Err(errors::input("`st_q` and `st_cov` go together")),
         };
+        let data = RunData { n, gyro: g, dt, m, vb, vr, vs, sq, sc };
         let mut f = self.f.clone();
-        let out = py.detach(|| {
-            let mut q_out = Vec::with_capacity(4 * n);
-            let mut b_out = Vec::with_capacity(3 * n);
-            let mut p_out = Vec::with_capacity(36 * n);
-            let mut nis_v = vec![f64::NAN; n * m];
-            let mut nis_s = vec![f64::NAN; n];
-            let at = |k: usize, e: EstError| EstError::Shape(format!("sample {k}: {e}"));
-            for k in 0..n {
-                for j in 0..m {
-                    let i = 3 * (k * m + j);
-                    if vb[i].is_nan() {
-                        continue;
-                    }
-                    let b = [vb[i], vb[i + 1], vb[i + 2]];
-                    let r = [vr[i], vr[i + 1], vr[i + 2]];
-                    nis_v[k * m + j] = f.update_vector(b, r, vs[j]).map_err(|e| at(k, e))?.nis;
-                }
-                if !sq.is_empty() && !sq[4 * k].is_nan() {
-                    let s = &sq[4 * k..4 * k + 4];
-                    let q = UnitQuaternion::from_wxyz(s[0], s[1], s[2], s[3])
-                        .map_err(|_| at(k, EstError::NonFinite("st_q")))?;
-                    nis_s[k] = f.update_quaternion(q, sc).map_err(|e| at(k, e))?.nis;
-                }
-                q_out.extend_from_slice(&f.q_nb().to_array());
-                b_out.extend_from_slice(&f.bias_b());
-                p_out.extend(f.covariance().iter().flatten());
-                f.propagate([g[3 * k], g[3 * k + 1], g[3 * k + 2]], dt).map_err(|e| at(k, e))?;
-            }
-            Ok::<_, EstError>((q_out, b_out, p_out, nis_v, nis_s))
-        });
-        let (q_out, b_out, p_out, nis_v, nis_s) = out.map_err(est_err)?;
+        let out = py.detach(|| guarded("run", || each!(&mut f, f => run_filter(f, &data))))?;
         self.f = f;
+        let ns = self.n_states();
         Ok((
-            to_py(py, q_out, &[n, 4])?,
-            to_py(py, b_out, &[n, 3])?,
-            to_py(py, p_out, &[n, 6, 6])?,
-            to_py(py, nis_v, &[n, m])?,
-            to_py(py, nis_s, &[n])?,
+            to_py(py, out.q, &[n, 4])?,
+            to_py(py, out.b, &[n, 3])?,
+            to_py(py, out.p, &[n, ns, ns])?,
+            to_py(py, out.m, &[n, 3, 3])?,
+            to_py(py, out.nis_v, &[n, m])?,
+            to_py(py, out.nis_s, &[n])?,
         ))
     }
 }

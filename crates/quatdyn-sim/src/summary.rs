@@ -121,6 +121,8 @@ pub struct Summary {
     /// (the integrator's event on its dense output; NaN without one, or if never reached).
     pub fuze_altitude: f64,
     pub fuze_time: f64,
+    /// Whether the vehicle's window sets a fuze range (the two figures above are listed only then).
+    pub fuze_range_set: bool,
     pub final_speed: f64,
     pub flight_time: f64,
     pub final_latitude_deg: f64,
@@ -154,6 +156,7 @@ impl Summary {
         };
         let at = |i: usize| rows.get(i).copied().unwrap_or(Row::NAN);
         let (fuze_time, fuze_altitude) = traj.fuze.unwrap_or((f64::NAN, f64::NAN));
+        let fuze_range_set = case.vehicle.spec.as_ref().and_then(|v| v.window.and_then(|w| w.fuze_range)).is_some();
         Summary {
             case: case.vehicle.name.clone(),
             mass: m.mass(),
@@ -172,6 +175,7 @@ impl Summary {
             roll_resonance_altitude: resonance,
             fuze_altitude,
             fuze_time,
+            fuze_range_set,
             final_speed: last.speed,
             flight_time: last.t,
             final_latitude_deg: last.latitude,
@@ -206,14 +210,16 @@ impl Summary {
             ("spin_at_peak_q".into(), self.spin_at_peak_q_hz, "Hz"),
             ("pitch_frequency_at_peak_q".into(), self.pitch_frequency_at_peak_q_hz, "Hz"),
             ("roll_resonance_altitude".into(), self.roll_resonance_altitude, "m"),
-            ("fuze_altitude".into(), self.fuze_altitude, "m"),
-            ("fuze_time".into(), self.fuze_time, "s"),
             ("final_speed".into(), self.final_speed, "m/s"),
             ("flight_time".into(), self.flight_time, "s"),
             ("final_latitude".into(), self.final_latitude_deg, "deg"),
             ("final_longitude".into(), self.final_longitude_deg, "deg"),
             ("final_altitude".into(), self.final_altitude, "m"),
         ];
+        if self.fuze_range_set {
+            v.push(("fuze_altitude".into(), self.fuze_altitude, "m"));
+            v.push(("fuze_time".into(), self.fuze_time, "s"));
+        }
         for (h, a) in self.alpha_envelope {
             v.push((format!("alpha_envelope_{}km", (h / 1e3).round()), a.to_degrees(), "deg"));
         }

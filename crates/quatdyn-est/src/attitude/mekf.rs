@@ -8,12 +8,18 @@
 //! transition and process noise [`transition`] gives in closed form. The quaternion is propagated by the exact
 //! constant-rate step q ← q ⊗ Exp(ω̂ Δt).
 //!
+//! With gyro calibration ([`CalibratedMekf`], 15 error states) the gyro reads ω̃ = (I + M)ω + β + η_v with M
+//! the scale factors (diagonal) and misalignments (off-diagonal), constant and estimated: ω̂ = (I + M̂)⁻¹(ω̃ − β̂)
+//! and, to first order in M̂, δθ̇ = −[ω̂×]δθ − δβ − δM ω̂ − η_v (Markley & Crassidis §6.2.4's model): δM enters
+//! as δβ does, through Ω(ω̂) with δM ω̂ = Ω δm (δm = M's entries row by row), so Φ_θm = Φ_θβ·Ω exactly over a step
+//! at constant ω̂, and M adds no process noise.
+//!
 //! Updates use the Joseph form P⁺ = (I − KH)P(I − KH)ᵀ + KRKᵀ, then move the error into the global state
-//! (q ← q ⊗ Exp(δθ̂), β ← β + δβ̂) and zero it. A unit-vector measurement b̃ = R_bn r + v (v ⊥ b, σ per axis)
+//! (q ← q ⊗ Exp(δθ̂), β ← β + δβ̂, M ← M + δM̂) and zero it. A unit-vector measurement b̃ = R_bn r + v (v ⊥ b, σ per axis)
 //! has H = [[b̂×], 0] with b̂ = R_bn,est r; a quaternion measurement q̃_nb = q_nb ⊗ Exp(v) has ν = Log(q̂* ⊗ q̃)
 //! and H = [I, 0].
 
-use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
 use quatdyn_rot::UnitQuaternion;
 
 use super::skew;
@@ -104,14 +110,21 @@ pub struct Update {
     pub dof: usize,
 }
 
-/// The filter: global attitude and bias, error covariance.
+/// The filter with N error states: global attitude, bias and (N = 15) the gyro's scale factors and
+/// misalignments M; the error covariance over (δθ_b, δβ_b[, δm]).
 #[derive(Clone, Debug)]
-pub struct Mekf {
+pub struct MekfN<const N: usize> {
     q_nb: UnitQuaternion<f64>,
     bias_b: Vector3<f64>,
-    p: Matrix6<f64>,
+    m: Matrix3<f64>,
+    p: SMatrix<f64, N, N>,
     gyro: GyroNoise,
 }
+
+/// Attitude and gyro bias: 6 error states.
+pub type Mekf = MekfN<6>;
+/// Attitude, gyro bias, scale factors and misalignments: 15 error states.
+pub type CalibratedMekf = MekfN<15>;
 
 fn finite3(v: &[f64; 3], what: &'static str) -> Result<Vector3<f64>, EstError> {
     if v.iter().all(|x| x.is_finite()) {
@@ -130,7 +143,7 @@ fn unit3(v: &[f64; 3], what: &'static str) -> Result<Vector3<f64>, EstError> {
     Ok(v)
 }
 
-fn symmetric_pd(p: &Matrix6<f64>, what: &'static str) -> Result<Matrix6<f64>, EstError> {
+fn symmetric_pd<const N: usize>(p: &SMatrix<f64, N, N>, what: &'static str) -> Result<SMatrix<f64, N, N>, EstError> {
     if !p.iter().all(|x| x.is_finite()) {
         return Err(EstError::NonFinite(what));
     }
@@ -142,21 +155,44 @@ fn symmetric_pd(p: &Matrix6<f64>, what: &'static str) -> Result<Matrix6<f64>, Es
     Ok(s)
 }
 
-impl Mekf {
-    /// From the initial attitude, bias (rad/s, body axes) and 6×6 error covariance (δθ_b in rad², δβ in
-    /// (rad/s)²), symmetric positive definite.
+impl<const N: usize> MekfN<N> {
+    /// From the initial attitude, bias (rad/s, body axes) and N×N error covariance (δθ_b in rad², δβ in
+    /// (rad/s)², δm dimensionless), symmetric positive definite; M starts at 0 ([`MekfN::with_calibration`]
+    /// sets it). N is 6 or 15.
     pub fn new(
         q0_nb: UnitQuaternion<f64>,
         bias0_b: [f64; 3],
-        p0: [[f64; 6]; 6],
+        p0: [[f64; N]; N],
         gyro: GyroNoise,
     ) -> Result<Self, EstError> {
+        if N != 6 && N != 15 {
+            return Err(EstError::BadParameter("the MEKF has 6 error states, or 15 with gyro calibration"));
+        }
         let bias_b = finite3(&bias0_b, "bias0_b")?;
-        let p = symmetric_pd(&Matrix6::from_fn(|i, j| p0[i][j]), "p0")?;
+        let p = symmetric_pd(&SMatrix::<f64, N, N>::from_fn(|i, j| p0[i][j]), "p0")?;
         if !q0_nb.to_array().iter().all(|x| x.is_finite()) {
             return Err(EstError::NonFinite("q0_nb"));
         }
-        Ok(Mekf { q_nb: q0_nb, bias_b, p, gyro })
+        Ok(MekfN { q_nb: q0_nb, bias_b, m: Matrix3::zeros(), p, gyro })
+    }
+
+    /// The initial scale factors and misalignments M (row-major; ω̃ = (I + M)ω + β + η_v). Only for N = 15.
+    pub fn with_calibration(mut self, m0: [[f64; 3]; 3]) -> Result<Self, EstError> {
+        if N != 15 {
+            return Err(EstError::BadParameter("scale factors and misalignments need the 15-state filter"));
+        }
+        let m = Matrix3::from_fn(|i, j| m0[i][j]);
+        if !m.iter().all(|x| x.is_finite()) || (Matrix3::identity() + m).try_inverse().is_none() {
+            return Err(EstError::BadParameter("the gyro's I + M must be finite and invertible"));
+        }
+        self.m = m;
+        Ok(self)
+    }
+
+    /// Scale factors (diagonal) and misalignments (off-diagonal), row-major; zero for the 6-state filter.
+    #[must_use]
+    pub fn scale_misalignment(&self) -> [[f64; 3]; 3] {
+        core::array::from_fn(|i| core::array::from_fn(|j| self.m[(i, j)]))
     }
 
     #[must_use]
@@ -169,9 +205,9 @@ impl Mekf {
         [self.bias_b[0], self.bias_b[1], self.bias_b[2]]
     }
 
-    /// The error covariance, row-major (δθ_b, δβ_b).
+    /// The error covariance, row-major (δθ_b, δβ_b[, δm]).
     #[must_use]
-    pub fn covariance(&self) -> [[f64; 6]; 6] {
+    pub fn covariance(&self) -> [[f64; N]; N] {
         core::array::from_fn(|i| core::array::from_fn(|j| self.p[(i, j)]))
     }
 
@@ -186,8 +222,26 @@ impl Mekf {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(EstError::BadParameter("dt must be positive and finite (s)"));
         }
-        let omega = w - self.bias_b;
-        let (phi, q) = transition(&omega, dt, &self.gyro);
+        let omega = if N == 15 {
+            (Matrix3::identity() + self.m).try_inverse().ok_or(EstError::Singular("the gyro's I + M"))?
+                * (w - self.bias_b)
+        } else {
+            w - self.bias_b
+        };
+        let (phi6, q6) = transition(&omega, dt, &self.gyro);
+        let mut phi = SMatrix::<f64, N, N>::identity();
+        let mut q = SMatrix::<f64, N, N>::zeros();
+        phi.fixed_view_mut::<6, 6>(0, 0).copy_from(&phi6);
+        q.fixed_view_mut::<6, 6>(0, 0).copy_from(&q6);
+        if N == 15 {
+            // Ω(ω̂): δM ω̂ = Ω δm with δm = M's entries row by row
+            let mut big_omega = SMatrix::<f64, 3, 9>::zeros();
+            for i in 0..3 {
+                big_omega.fixed_view_mut::<1, 3>(i, 3 * i).copy_from(&omega.transpose());
+            }
+            let phi_tm = phi6.fixed_view::<3, 3>(0, 3) * big_omega;
+            phi.view_mut((0, 6), (3, 9)).copy_from(&phi_tm);
+        }
         let p = phi * self.p * phi.transpose() + q;
         if !p.iter().all(|x| x.is_finite()) {
             return Err(EstError::Overflow("the propagated covariance"));
@@ -206,7 +260,7 @@ impl Mekf {
             return Err(EstError::BadParameter("sigma must be positive and finite (rad)"));
         }
         let b_hat = Vector3::from(self.q_nb.transform_frame([r[0], r[1], r[2]]).0);
-        let mut h = SMatrix::<f64, 3, 6>::zeros();
+        let mut h = SMatrix::<f64, 3, N>::zeros();
         h.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(&b_hat));
         self.joseph(b - b_hat, &h, &(sigma * sigma * Matrix3::identity()), 2)
     }
@@ -229,7 +283,7 @@ impl Mekf {
         }
         r.cholesky().ok_or(EstError::NotPositiveDefinite("the quaternion measurement covariance"))?;
         let nu = Vector3::from(self.q_nb.rotation_to(&q_meas_nb).to_rotation_vector().0);
-        let mut h = SMatrix::<f64, 3, 6>::zeros();
+        let mut h = SMatrix::<f64, 3, N>::zeros();
         h.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
         self.joseph(nu, &h, &r, 3)
     }
@@ -237,24 +291,27 @@ impl Mekf {
     fn joseph(
         &mut self,
         nu: Vector3<f64>,
-        h: &SMatrix<f64, 3, 6>,
+        h: &SMatrix<f64, 3, N>,
         r: &Matrix3<f64>,
         dof: usize,
     ) -> Result<Update, EstError> {
         let ph = self.p * h.transpose();
         let s = h * ph + r;
         let chol = s.cholesky().ok_or(EstError::NotPositiveDefinite("the innovation covariance"))?;
-        let k: SMatrix<f64, 6, 3> = chol.solve(&ph.transpose()).transpose();
+        let k: SMatrix<f64, N, 3> = chol.solve(&ph.transpose()).transpose();
         let nis = nu.dot(&chol.solve(&nu));
-        let ikh = Matrix6::identity() - k * h;
+        let ikh = SMatrix::<f64, N, N>::identity() - k * h;
         let p = ikh * self.p * ikh.transpose() + k * r * k.transpose();
-        let dx: Vector6<f64> = k * nu;
+        let dx: SVector<f64, N> = k * nu;
         if !(p.iter().all(|x| x.is_finite()) && dx.iter().all(|x| x.is_finite())) {
             return Err(EstError::Overflow("the update"));
         }
         self.p = 0.5 * (p + p.transpose());
         self.q_nb = self.q_nb * UnitQuaternion::exp_map(&[dx[0], dx[1], dx[2]]);
         self.bias_b += Vector3::new(dx[3], dx[4], dx[5]);
+        if N == 15 {
+            self.m += Matrix3::from_fn(|i, j| dx[6 + 3 * i + j]);
+        }
         Ok(Update { residual: [nu[0], nu[1], nu[2]], nis, dof })
     }
 }
