@@ -76,7 +76,7 @@ fn wahba<'py>(
 #[derive(Clone)]
 enum Filter {
     Plain(Mekf),
-    Calibrated(CalibratedMekf),
+    Calibrated(Box<CalibratedMekf>),
 }
 
 /// `$body` with `$f` bound to whichever filter is inside.
@@ -196,7 +196,9 @@ impl MekfCore {
                     }
                     None => [[0.0; 3]; 3],
                 };
-                Filter::Calibrated(guarded("MEKF", || CalibratedMekf::new(q, b, p0, gyro)?.with_calibration(m))?)
+                Filter::Calibrated(Box::new(guarded("MEKF", || {
+                    CalibratedMekf::new(q, b, p0, gyro)?.with_calibration(m)
+                })?))
             }
             [6, 6] => return Err(errors::input("`m0` needs the calibrating filter: a (15, 15) `p0`")),
             _ => return Err(errors::input(format!("Expected `p0` of shape (6, 6) or (15, 15), got {lead:?}."))),
@@ -334,7 +336,12 @@ impl MekfCore {
         };
         let data = RunData { n, gyro: g, dt, m, vb, vr, vs, sq, sc };
         let mut f = self.f.clone();
-        let out = py.detach(|| guarded("run", || each!(&mut f, f => run_filter(f, &data))))?;
+        let out = py.detach(|| {
+            guarded("run", || match &mut f {
+                Filter::Plain(f) => run_filter(f, &data),
+                Filter::Calibrated(f) => run_filter(f.as_mut(), &data),
+            })
+        })?;
         self.f = f;
         let ns = self.n_states();
         Ok((
