@@ -75,7 +75,7 @@ fn wahba<'py>(
 /// misalignments.
 #[derive(Clone)]
 enum Filter {
-    Plain(Mekf),
+    Plain(Box<Mekf>),
     Calibrated(Box<CalibratedMekf>),
 }
 
@@ -182,7 +182,7 @@ impl MekfCore {
         let f = match lead.as_slice() {
             [6, 6] if m0.is_none() => {
                 let p0 = core::array::from_fn(|i| core::array::from_fn(|j| p[6 * i + j]));
-                Filter::Plain(guarded("MEKF", || Mekf::new(q, b, p0, gyro))?)
+                Filter::Plain(Box::new(guarded("MEKF", || Mekf::new(q, b, p0, gyro))?))
             }
             [15, 15] => {
                 let p0 = core::array::from_fn(|i| core::array::from_fn(|j| p[15 * i + j]));
@@ -338,7 +338,7 @@ impl MekfCore {
         let mut f = self.f.clone();
         let out = py.detach(|| {
             guarded("run", || match &mut f {
-                Filter::Plain(f) => run_filter(f, &data),
+                Filter::Plain(f) => run_filter(f.as_mut(), &data),
                 Filter::Calibrated(f) => run_filter(f.as_mut(), &data),
             })
         })?;
