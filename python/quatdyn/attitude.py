@@ -68,28 +68,6 @@ class AttitudeSolution:
         return np.sqrt(np.diag(self.covariance))
 
 
-def _weights(n: int, weights: Any, sigma: Any) -> F64:
-    if weights is not None and sigma is not None:
-        raise InputError("give `weights` (1/σ², rad⁻²) or `sigma` (rad), not both", argument="sigma")
-    if sigma is not None:
-        s = np.array(sigma, dtype=np.float64, ndmin=1)
-        if s.shape != (n,):
-            if s.shape != (1,):
-                raise InputError(f"Expected {n} values of `sigma`, got shape {s.shape}.", argument="sigma")
-            s = np.repeat(s, n)
-        w = 1.0 / (s * s)
-        if not ((s > 0) & (w < np.inf) & (s < np.inf)).all():
-            raise InputError("`sigma` must be positive and finite (rad)", argument="sigma")
-        return w
-    if weights is None:
-        return np.ones(n)
-    w = np.asarray(weights, dtype=np.float64)
-    w = np.full(n, float(w)) if w.ndim == 0 else w
-    if w.shape != (n,):
-        raise InputError(f"Expected {n} values of `weights`, got shape {w.shape}.", argument="weights")
-    return np.ascontiguousarray(w)
-
-
 def _vectors(v: Any, name: str) -> F64:
     a = v if type(v) is np.ndarray and v.dtype == np.float64 else np.asarray(v, dtype=np.float64)
     if a.ndim != 2 or a.shape[1] != 3:
@@ -114,8 +92,13 @@ def solve(method: str, body: Any, reference: Any, weights: Any = None, *, sigma:
     if method not in METHODS:
         raise InputError(f"unknown method `{method}`; use one of {', '.join(METHODS)}", argument="method")
     b, r = _vectors(body, "body"), _vectors(reference, "reference")
-    w = _weights(b.shape[0], weights, sigma)
-    q, cov, loss = _k.wahba(method, b, r, w)
+    if weights is not None and sigma is not None:
+        raise InputError("give `weights` (1/σ², rad⁻²) or `sigma` (rad), not both", argument="sigma")
+    # σ → 1/σ² and the checks in Rust: numpy's per-call cost on two numbers is several µs
+    if sigma is not None:
+        q, cov, loss = _k.wahba(method, b, r, sigma, True)
+    else:
+        q, cov, loss = _k.wahba(method, b, r, 1.0 if weights is None else weights)
     return AttitudeSolution(q, cov, float(loss), method)
 
 

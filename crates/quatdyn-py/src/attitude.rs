@@ -51,22 +51,42 @@ fn mat3(v: &[f64]) -> [[f64; 3]; 3] {
 
 type Solved<'py> = (Out<'py>, Out<'py>, f64);
 
-/// Wahba's problem: (q_nb as (w, x, y, z), 3×3 covariance of δθ_b, loss).
+/// Wahba's problem: (q_nb as (w, x, y, z), 3×3 covariance of δθ_b, loss). `values` are the weights 1/σ², or σ
+/// (rad) with `sigma`; one value stands for every pair.
 #[pyfunction]
+#[pyo3(signature = (method, body, reference, values, sigma=false))]
 fn wahba<'py>(
     py: Python<'py>,
     method: &str,
     body: &Bound<'py, PyAny>,
     reference: &Bound<'py, PyAny>,
-    weights: &Bound<'py, PyAny>,
+    values: &Bound<'py, PyAny>,
+    sigma: bool,
 ) -> PyResult<Solved<'py>> {
     let solver = Solver::parse(method).ok_or_else(|| {
         errors::input(format!("unknown method `{method}`; use 'triad', 'davenport', 'quest', 'foam' or 'svd'"))
     })?;
     let (b, _) = read(body, "body", &[3])?;
     let (r, _) = read(reference, "reference", &[3])?;
-    let (w, _) = read(weights, "weights", &[])?;
-    let s = guarded("wahba", || solve(solver, &vec3s(&b), &vec3s(&r), &w))?;
+    let name = if sigma { "sigma" } else { "weights" };
+    let (mut v, _) = read(values, name, &[])?;
+    let n = b.len() / 3;
+    if v.len() == 1 && n > 1 {
+        v = vec![v[0]; n];
+    }
+    if v.len() != n {
+        return Err(errors::input(format!("Expected {n} values of `{name}`, got {}.", v.len())));
+    }
+    if sigma {
+        for (i, x) in v.iter_mut().enumerate() {
+            let w = 1.0 / (*x * *x);
+            if !(x.is_finite() && *x > 0.0 && w.is_finite()) {
+                return Err(errors::input(format!("`sigma` item {i} is {x}; σ must be positive and finite (rad)")));
+            }
+            *x = w;
+        }
+    }
+    let s = guarded("wahba", || solve(solver, &vec3s(&b), &vec3s(&r), &v))?;
     let cov: Vec<f64> = s.covariance.iter().flatten().copied().collect();
     Ok((to_py(py, s.q_nb.to_array().to_vec(), &[4])?, to_py(py, cov, &[3, 3])?, s.loss))
 }
