@@ -323,8 +323,16 @@ def wahba(
 @final
 class MekfCore:
     def __new__(
-        cls, q0_nb: _F64, bias0_b: _F64, p0: _F64, sigma_v: float, sigma_u: float, m0: _F64 | None = None
+        cls,
+        q0_nb: _F64,
+        bias0_b: _F64,
+        p0: _F64,
+        sigma_v: float,
+        sigma_u: float,
+        m0: _F64 | None = None,
+        ud: bool = False,
     ) -> MekfCore: ...
+    def is_ud(self) -> bool: ...
     def copy(self) -> MekfCore: ...
     def n_states(self) -> int: ...
     def scale_misalignment(self) -> _F64: ...

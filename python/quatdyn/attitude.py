@@ -199,7 +199,8 @@ class MEKF:
     The initial covariance is ``p0`` (6×6) or ``sigma_attitude0`` (rad) and ``sigma_bias0`` (rad/s) per axis.
     ``calibrate=True`` adds the gyro's scale factors and misalignments M (ω̃ = (I + M)ω + β + η_v; 15 error states,
     M's entries row by row after the bias; ``m0`` the initial M, ``sigma_scale0`` and ``sigma_misalignment0``
-    their initial σ, or a 15×15 ``p0``).
+    their initial σ, or a 15×15 ``p0``). ``form="ud"`` carries the covariance as U D Uᵀ (Bierman's updates,
+    Thornton's time update) instead of the Joseph form: the same estimates to rounding.
     Linearization needs a start within a few tens of degrees: :meth:`from_vectors` starts from a static solution
     with its covariance (for a large initial error, e.g. 180°).
 
@@ -217,14 +218,16 @@ class MEKF:
     def __init__(self, q0_nb: Any, bias0_b: Any = (0.0, 0.0, 0.0), p0: Any = None, *, sigma_v: float,
                  sigma_u: float, sigma_attitude0: float | None = None, sigma_bias0: float | None = None,
                  calibrate: bool = False, m0: Any = None, sigma_scale0: float | None = None,
-                 sigma_misalignment0: float | None = None) -> None:
+                 sigma_misalignment0: float | None = None, form: str = "joseph") -> None:
         q = np.ascontiguousarray(q0_nb, dtype=np.float64)
         b = np.ascontiguousarray(bias0_b, dtype=np.float64)
         if m0 is not None and not calibrate:
             raise InputError("`m0` needs `calibrate=True`", argument="m0")
         p = _p0(p0, sigma_attitude0, sigma_bias0, calibrate, sigma_scale0, sigma_misalignment0)
         m = None if m0 is None else np.ascontiguousarray(m0, dtype=np.float64)
-        self._core = _k.MekfCore(q, b, p, float(sigma_v), float(sigma_u), m)
+        if form not in ("joseph", "ud"):
+            raise InputError(f"unknown covariance form `{form}`; use 'joseph' or 'ud'", argument="form")
+        self._core = _k.MekfCore(q, b, p, float(sigma_v), float(sigma_u), m, form == "ud")
 
     @classmethod
     def from_vectors(cls, body: Any, reference: Any, *, sigma: Any, sigma_v: float, sigma_u: float,
@@ -256,6 +259,11 @@ class MEKF:
         return self._core.covariance()
 
     @property
+    def form(self) -> str:
+        """'joseph' or 'ud': how the covariance is carried."""
+        return "ud" if self._core.is_ud() else "joseph"
+
+    @property
     def calibrates(self) -> bool:
         return bool(self._core.n_states() == 15)
 
@@ -272,7 +280,7 @@ class MEKF:
     def __reduce__(self) -> tuple[Any, ...]:
         sv, su = self._core.noise()
         m = self.scale_misalignment if self.calibrates else None
-        return (_rebuild, (self.q_nb, self.bias_b, self.covariance, sv, su, m))
+        return (_rebuild, (self.q_nb, self.bias_b, self.covariance, sv, su, m, self.form))
 
     def __repr__(self) -> str:
         return f"MEKF(q_nb={np.round(self.q_nb, 6).tolist()}, bias_b={self.bias_b.tolist()})"
@@ -323,8 +331,8 @@ class MEKF:
                        m if self.calibrates else None)
 
 
-def _rebuild(q: F64, b: F64, p: F64, sv: float, su: float, m: F64 | None = None) -> MEKF:
-    return MEKF(q, b, p, sigma_v=sv, sigma_u=su, calibrate=m is not None, m0=m)
+def _rebuild(q: F64, b: F64, p: F64, sv: float, su: float, m: F64 | None = None, form: str = "joseph") -> MEKF:
+    return MEKF(q, b, p, sigma_v=sv, sigma_u=su, calibrate=m is not None, m0=m, form=form)
 
 
 def _rng(seed: Any) -> np.random.Generator:

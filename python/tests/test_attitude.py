@@ -346,3 +346,22 @@ def test_calibrating_mekf_is_consistent_and_finds_scale_factors_and_misalignment
                  sigma_scale0=1e-3, sigma_misalignment0=1e-3)
     with pytest.raises(InputError, match="sigma_scale0"):
         att.MEKF([1.0, 0, 0, 0], sigma_v=1e-6, sigma_u=1e-9, sigma_attitude0=1e-4, sigma_bias0=1e-4, calibrate=True)
+
+
+def test_ud_form_matches_the_joseph_form_and_pickles() -> None:
+    # the same run through both covariance forms: algebraically identical, so the difference is rounding
+    rng = np.random.default_rng(3)
+    n = 3000
+    gyro = rng.normal(size=(n, 3)) * 1e-3
+    st = Rotation.from_rotvec(np.cumsum(gyro, axis=0) * 0.1).as_quat(scalar_first=True)
+    out = {}
+    for form in ("joseph", "ud"):
+        f = att.MEKF([1.0, 0, 0, 0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=1e-2, sigma_bias0=1e-3, form=form)
+        assert f.form == form and pickle.loads(pickle.dumps(f)).form == form
+        out[form] = f.run(gyro, 0.1, star_tracker=(st, np.diag([1e-8, 1e-8, 4e-8])))
+    a, b = out["joseph"], out["ud"]
+    np.testing.assert_allclose(a.attitude_error(b.q_nb), 0.0, atol=1e-12)
+    np.testing.assert_allclose(a.covariance, b.covariance, rtol=1e-8, atol=1e-22)
+    np.testing.assert_allclose(a.nis_star_tracker, b.nis_star_tracker, rtol=1e-8)
+    with pytest.raises(InputError, match="form"):
+        att.MEKF([1.0, 0, 0, 0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=1e-2, sigma_bias0=1e-3, form="srif")

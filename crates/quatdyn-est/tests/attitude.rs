@@ -368,3 +368,58 @@ fn calibrated_mekf_recovers_scale_factors_and_misalignments_within_its_sigma() {
 fn p0_6() -> [[f64; 6]; 6] {
     p0(0.1, 0.01)
 }
+
+#[test]
+fn ud_form_gives_the_joseph_estimates_to_rounding() {
+    // the same measurements through both covariance forms: algebraically identical, so any difference is rounding
+    use quatdyn_est::attitude::mekf::CalibratedMekf;
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let g = GyroNoise::new(1e-5, 1e-8).unwrap();
+    let q0 = random_q(&mut rng);
+    let mut p15 = [[0.0; 15]; 15];
+    for (i, row) in p15.iter_mut().enumerate() {
+        row[i] = if i < 3 {
+            1e-4
+        } else if i < 6 {
+            1e-8
+        } else {
+            1e-6
+        };
+    }
+    let mut joseph6 = Mekf::new(q0, [0.0; 3], p0(0.01, 1e-4), g).unwrap();
+    let mut ud6 = joseph6.clone().with_ud().unwrap();
+    let mut joseph15 = CalibratedMekf::new(q0, [0.0; 3], p15, g).unwrap();
+    let mut ud15 = joseph15.clone().with_ud().unwrap();
+    assert!(ud6.is_ud() && !joseph6.is_ud());
+    let r = [random_unit(&mut rng), random_unit(&mut rng)];
+    let sig = 1e-3;
+    let cov = [[4e-8, 1e-8, 0.0], [1e-8, 3e-8, 0.0], [0.0, 0.0, 9e-8]];
+    for k in 0..2000 {
+        let w = [0.02 * (k as f64 * 0.01).sin(), -0.01, 0.03];
+        let b = measure(&q0, &r[k % 2], sig, &mut rng);
+        let qm = q0 * UnitQuaternion::exp_map(&[normal(&mut rng) * 2e-4, normal(&mut rng) * 2e-4, 0.0]);
+        let (a, c) = (joseph6.update_vector(b, r[k % 2], sig).unwrap(), ud6.update_vector(b, r[k % 2], sig).unwrap());
+        assert!((a.nis - c.nis).abs() <= 1e-9 * a.nis.max(1.0), "NIS {} vs {}", a.nis, c.nis);
+        joseph15.update_vector(b, r[k % 2], sig).unwrap();
+        ud15.update_vector(b, r[k % 2], sig).unwrap();
+        if k % 10 == 0 {
+            joseph6.update_quaternion(qm, cov).unwrap();
+            ud6.update_quaternion(qm, cov).unwrap();
+            joseph15.update_quaternion(qm, cov).unwrap();
+            ud15.update_quaternion(qm, cov).unwrap();
+        }
+        for f in [&mut joseph6, &mut ud6] {
+            f.propagate(w, 0.1).unwrap();
+        }
+        for f in [&mut joseph15, &mut ud15] {
+            f.propagate(w, 0.1).unwrap();
+        }
+    }
+    assert!(joseph6.q_nb().angle_to(&ud6.q_nb()) < 1e-12);
+    assert!(joseph15.q_nb().angle_to(&ud15.q_nb()) < 1e-12);
+    let close =
+        |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-9 * y.abs().max(1e-300) + 1e-24);
+    assert!(close(joseph6.covariance().as_flattened(), ud6.covariance().as_flattened()));
+    assert!(close(joseph15.covariance().as_flattened(), ud15.covariance().as_flattened()));
+    assert!(close(&joseph6.bias_b(), &ud6.bias_b()));
+}

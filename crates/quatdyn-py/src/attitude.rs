@@ -179,9 +179,10 @@ type RunOut<'py> = (Out<'py>, Out<'py>, Out<'py>, Out<'py>, Out<'py>, Out<'py>);
 
 #[pymethods]
 impl MekfCore {
-    /// `p0` (6, 6), or (15, 15) for the filter with gyro calibration (then `m0`, the initial M, may be given).
+    /// `p0` (6, 6), or (15, 15) for the filter with gyro calibration (then `m0`, the initial M, may be given);
+    /// `ud` carries the covariance in U-D form.
     #[new]
-    #[pyo3(signature = (q0_nb, bias0_b, p0, sigma_v, sigma_u, m0=None))]
+    #[pyo3(signature = (q0_nb, bias0_b, p0, sigma_v, sigma_u, m0=None, ud=false))]
     fn new(
         q0_nb: &Bound<'_, PyAny>,
         bias0_b: &Bound<'_, PyAny>,
@@ -189,6 +190,7 @@ impl MekfCore {
         sigma_v: f64,
         sigma_u: f64,
         m0: Option<&Bound<'_, PyAny>>,
+        ud: bool,
     ) -> PyResult<Self> {
         let (q, _) = read(q0_nb, "q0_nb", &[4])?;
         let (b, _) = read(bias0_b, "bias0_b", &[3])?;
@@ -202,7 +204,14 @@ impl MekfCore {
         let f = match lead.as_slice() {
             [6, 6] if m0.is_none() => {
                 let p0 = core::array::from_fn(|i| core::array::from_fn(|j| p[6 * i + j]));
-                Filter::Plain(Box::new(guarded("MEKF", || Mekf::new(q, b, p0, gyro))?))
+                Filter::Plain(Box::new(guarded("MEKF", || {
+                    let f = Mekf::new(q, b, p0, gyro)?;
+                    if ud {
+                        f.with_ud()
+                    } else {
+                        Ok(f)
+                    }
+                })?))
             }
             [15, 15] => {
                 let p0 = core::array::from_fn(|i| core::array::from_fn(|j| p[15 * i + j]));
@@ -217,7 +226,12 @@ impl MekfCore {
                     None => [[0.0; 3]; 3],
                 };
                 Filter::Calibrated(Box::new(guarded("MEKF", || {
-                    CalibratedMekf::new(q, b, p0, gyro)?.with_calibration(m)
+                    let f = CalibratedMekf::new(q, b, p0, gyro)?.with_calibration(m)?;
+                    if ud {
+                        f.with_ud()
+                    } else {
+                        Ok(f)
+                    }
                 })?))
             }
             [6, 6] => return Err(errors::input("`m0` needs the calibrating filter: a (15, 15) `p0`")),
@@ -235,6 +249,10 @@ impl MekfCore {
             Filter::Plain(_) => 6,
             Filter::Calibrated(_) => 15,
         }
+    }
+
+    fn is_ud(&self) -> bool {
+        each!(&self.f, f => f.is_ud())
     }
 
     fn q_nb<'py>(&self, py: Python<'py>) -> PyResult<Out<'py>> {

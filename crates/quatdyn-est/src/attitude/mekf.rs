@@ -14,7 +14,9 @@
 //! as δβ does, through Ω(ω̂) with δM ω̂ = Ω δm (δm = M's entries row by row), so Φ_θm = Φ_θβ·Ω exactly over a step
 //! at constant ω̂, and M adds no process noise.
 //!
-//! Updates use the Joseph form P⁺ = (I − KH)P(I − KH)ᵀ + KRKᵀ, then move the error into the global state
+//! Updates use the Joseph form P⁺ = (I − KH)P(I − KH)ᵀ + KRKᵀ on fixed-size matrices, or (with
+//! [`MekfN::with_ud`]) the U-D factorization P = U D Uᵀ of quatdyn-est's [`KalmanFilter`] — Bierman's scalar
+//! updates and Thornton's time update (Bierman 1977) — then move the error into the global state
 //! (q ← q ⊗ Exp(δθ̂), β ← β + δβ̂, M ← M + δM̂) and zero it. A unit-vector measurement b̃ = R_bn r + v (v ⊥ b, σ per axis)
 //! has H = [[b̂×], 0] with b̂ = R_bn,est r; a quaternion measurement q̃_nb = q_nb ⊗ Exp(v) has ν = Log(q̂* ⊗ q̃)
 //! and H = [I, 0].
@@ -22,9 +24,12 @@
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
 use quatdyn_rot::UnitQuaternion;
 
+use nalgebra::{DMatrix, DVector};
+
 use super::skew;
 use super::wahba::UNIT_TOL;
 use crate::error::EstError;
+use crate::filter::{KalmanFilter, Method};
 
 /// Gyro noise densities: `sigma_v` (rad/√s, angle random walk), `sigma_u` (rad/s^(3/2), rate random walk).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,6 +124,8 @@ pub struct MekfN<const N: usize> {
     m: Matrix3<f64>,
     p: SMatrix<f64, N, N>,
     gyro: GyroNoise,
+    /// The U-D form, when chosen: it holds the covariance, and `p` is its U D Uᵀ after each step.
+    ud: Option<Box<KalmanFilter>>,
 }
 
 /// Attitude and gyro bias: 6 error states.
@@ -173,7 +180,30 @@ impl<const N: usize> MekfN<N> {
         if !q0_nb.to_array().iter().all(|x| x.is_finite()) {
             return Err(EstError::NonFinite("q0_nb"));
         }
-        Ok(MekfN { q_nb: q0_nb, bias_b, m: Matrix3::zeros(), p, gyro })
+        Ok(MekfN { q_nb: q0_nb, bias_b, m: Matrix3::zeros(), p, gyro, ud: None })
+    }
+
+    /// Carries the covariance as U D Uᵀ (quatdyn-est's U-D filter) instead of the Joseph form: the same
+    /// estimates to rounding, with the numerical safety of the factored form.
+    pub fn with_ud(mut self) -> Result<Self, EstError> {
+        let x0 = DVector::zeros(N);
+        let p0 = DMatrix::from_fn(N, N, |i, j| self.p[(i, j)]);
+        self.ud = Some(Box::new(KalmanFilter::new(x0, p0, Method::Ud)?));
+        Ok(self)
+    }
+
+    /// Whether the covariance is carried in U-D form.
+    #[must_use]
+    pub fn is_ud(&self) -> bool {
+        self.ud.is_some()
+    }
+
+    fn p_from_ud(&mut self) -> Result<(), EstError> {
+        if let Some(kf) = &self.ud {
+            let p = kf.p()?;
+            self.p = SMatrix::<f64, N, N>::from_fn(|i, j| p[(i, j)]);
+        }
+        Ok(())
     }
 
     /// The initial scale factors and misalignments M (row-major; ω̃ = (I + M)ω + β + η_v). Only for N = 15.
@@ -242,11 +272,17 @@ impl<const N: usize> MekfN<N> {
             let phi_tm = phi6.fixed_view::<3, 3>(0, 3) * big_omega;
             phi.view_mut((0, 6), (3, 9)).copy_from(&phi_tm);
         }
-        let p = phi * self.p * phi.transpose() + q;
-        if !p.iter().all(|x| x.is_finite()) {
-            return Err(EstError::Overflow("the propagated covariance"));
+        if let Some(kf) = &mut self.ud {
+            let d = |m: &SMatrix<f64, N, N>| DMatrix::from_fn(N, N, |i, j| m[(i, j)]);
+            kf.predict(&d(&phi), &d(&q))?;
+            self.p_from_ud()?;
+        } else {
+            let p = phi * self.p * phi.transpose() + q;
+            if !p.iter().all(|x| x.is_finite()) {
+                return Err(EstError::Overflow("the propagated covariance"));
+            }
+            self.p = 0.5 * (p + p.transpose());
         }
-        self.p = 0.5 * (p + p.transpose());
         self.q_nb = quatdyn_rot::kinematics::step_constant_rate(&self.q_nb, &[omega[0], omega[1], omega[2]], dt);
         Ok(())
     }
@@ -295,6 +331,17 @@ impl<const N: usize> MekfN<N> {
         r: &Matrix3<f64>,
         dof: usize,
     ) -> Result<Update, EstError> {
+        if let Some(kf) = &mut self.ud {
+            let hd = DMatrix::from_fn(3, N, |i, j| h[(i, j)]);
+            let rd = DMatrix::from_fn(3, 3, |i, j| r[(i, j)]);
+            let nis = kf.update(&DVector::from_column_slice(nu.as_slice()), &hd, &rd)?.nis;
+            let x = kf.x()?;
+            kf.set_x(&DVector::zeros(N))?;
+            let dx = SVector::<f64, N>::from_fn(|i, _| x[i]);
+            self.p_from_ud()?;
+            self.reset(&dx);
+            return Ok(Update { residual: [nu[0], nu[1], nu[2]], nis, dof });
+        }
         let ph = self.p * h.transpose();
         let s = h * ph + r;
         let chol = s.cholesky().ok_or(EstError::NotPositiveDefinite("the innovation covariance"))?;
@@ -307,11 +354,16 @@ impl<const N: usize> MekfN<N> {
             return Err(EstError::Overflow("the update"));
         }
         self.p = 0.5 * (p + p.transpose());
+        self.reset(&dx);
+        Ok(Update { residual: [nu[0], nu[1], nu[2]], nis, dof })
+    }
+
+    /// The estimated error into the global state.
+    fn reset(&mut self, dx: &SVector<f64, N>) {
         self.q_nb = self.q_nb * UnitQuaternion::exp_map(&[dx[0], dx[1], dx[2]]);
         self.bias_b += Vector3::new(dx[3], dx[4], dx[5]);
         if N == 15 {
             self.m += Matrix3::from_fn(|i, j| dx[6 + 3 * i + j]);
         }
-        Ok(Update { residual: [nu[0], nu[1], nu[2]], nis, dof })
     }
 }
