@@ -423,6 +423,12 @@ impl EntryCase {
         self.vehicle.spec.as_ref().and_then(|v| v.window.map(|w| w.boresight(v.shape.half_angle)))
     }
 
+    /// The window's fuze range (m), when one is set.
+    #[must_use]
+    pub fn fuze_range(&self) -> Option<f64> {
+        self.vehicle.spec.as_ref().and_then(|v| v.window.and_then(|w| w.fuze_range))
+    }
+
     /// Where the fuze boresight meets the ground from state `y` at `t` (None: no window, or it misses).
     pub fn fuze_hit(&self, t: f64, y: &[f64; 13]) -> Result<Option<crate::environment::GroundHit>, SimError> {
         let Some(b) = self.fuze_boresight_b() else { return Ok(None) };
@@ -496,7 +502,7 @@ impl EntryCase {
                 true,
             ));
         }
-        let fuze_range = self.vehicle.spec.as_ref().and_then(|v| v.window.and_then(|w| w.fuze_range));
+        let fuze_range = self.fuze_range();
         let fuze_event = events.len();
         if let Some(range) = fuze_range {
             // the slant range falling through the fuze range, located on the dense output (the window spins

@@ -156,7 +156,7 @@ impl Summary {
         };
         let at = |i: usize| rows.get(i).copied().unwrap_or(Row::NAN);
         let (fuze_time, fuze_altitude) = traj.fuze.unwrap_or((f64::NAN, f64::NAN));
-        let fuze_range_set = case.vehicle.spec.as_ref().and_then(|v| v.window.and_then(|w| w.fuze_range)).is_some();
+        let fuze_range_set = case.fuze_range().is_some();
         Summary {
             case: case.vehicle.name.clone(),
             mass: m.mass(),
