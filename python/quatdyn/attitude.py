@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _quatdyn as _k
+from ._arrays import f64
 from ._rotation import Rotation
 from .errors import InputError
 
@@ -69,7 +70,7 @@ class AttitudeSolution:
 
 
 def _vectors(v: Any, name: str) -> F64:
-    a = v if type(v) is np.ndarray and v.dtype == np.float64 else np.asarray(v, dtype=np.float64)
+    a = v if type(v) is np.ndarray and v.dtype == np.float64 else f64(v, name)
     if a.ndim != 2 or a.shape[1] != 3:
         raise InputError(f"Expected `{name}` of shape (n, 3), got {a.shape}.", argument=name)
     return a
@@ -400,7 +401,7 @@ def simulate_vectors(q_nb: Any, reference: Any, sigma: Any, *, seed: Any = None)
 
 
 def _quat_rows(q: Any, name: str) -> F64:
-    a = np.asarray(q, dtype=np.float64)
+    a = f64(q, name)
     if a.shape[-1:] != (4,):
         raise InputError(f"Expected `{name}` of shape (..., 4), scalar first (w, x, y, z); got {a.shape}.",
                          argument=name)

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _quatdyn as _k
+from ._arrays import f64
 from ._rotation import Rotation
 from .errors import InputError
 from .frames import ecef_to_geodetic
@@ -77,7 +78,7 @@ def _spheroid(earth: Any) -> tuple[float, float]:
 
 
 def _rows3(v: Any, name: str) -> F64:
-    a = np.asarray(v, dtype=np.float64)
+    a = f64(v, name)
     if a.shape[-1:] != (3,):
         raise InputError(f"Expected `{name}` of shape (..., 3), got {a.shape}.", argument=name)
     return a
