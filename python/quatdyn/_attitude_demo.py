@@ -13,6 +13,7 @@ import numpy as np
 
 from . import attitude as att
 from . import dynamics as dyn
+from .tracking import chi2_bounds
 from ._files import save_figure
 from ._rotation import Rotation
 from .sensors import dipole_field
@@ -86,13 +87,6 @@ def simulate(runs: int = 20, duration: float = 1200.0, seed: int = 19) -> dict[s
             "nis": {k: np.concatenate(v) for k, v in nis.items()}}
 
 
-def _chi2_band(dof: float, samples: int, conf: float = 0.95) -> tuple[float, float]:
-    from scipy import stats  # type: ignore[import-untyped]
-
-    lo, hi = stats.chi2.ppf([(1 - conf) / 2, (1 + conf) / 2], dof * samples)
-    return float(lo / samples), float(hi / samples)
-
-
 def plot(result: dict[str, Any], out_dir: str | pathlib.Path) -> list[pathlib.Path]:
     import matplotlib
 
@@ -133,7 +127,7 @@ def plot(result: dict[str, Any], out_dir: str | pathlib.Path) -> list[pathlib.Pa
 
     fig, ax = plt.subplots(1, 2, figsize=(11, 4))
     nees = result["nees"].mean(axis=0)
-    lo, hi = _chi2_band(6, result["runs"])
+    lo, hi = chi2_bounds(6, result["runs"])
     ax[0].plot(t, nees, lw=0.6)
     ax[0].axhline(lo, color="k", ls="--", lw=0.8)
     ax[0].axhline(hi, color="k", ls="--", lw=0.8, label="95 % band")
@@ -145,7 +139,7 @@ def plot(result: dict[str, Any], out_dir: str | pathlib.Path) -> list[pathlib.Pa
         v = v[np.isfinite(v)]
         names.append(f"{name}\n({dof} dof)")
         means.append(v.mean() / dof)
-        bands.append(np.array(_chi2_band(dof, len(v))) / dof)
+        bands.append(np.array(chi2_bounds(dof, len(v))) / dof)
     x = np.arange(len(names))
     ax[1].bar(x, means, color="C0")
     for i, (lo_b, hi_b) in enumerate(bands):
@@ -164,7 +158,7 @@ def summary(result: dict[str, Any]) -> list[str]:
     run: att.MEKFRun = result["run"]
     err = run.attitude_error(result["q_true"]) / ARCSEC
     half = len(err) // 2
-    lo, hi = _chi2_band(6, result["runs"])
+    lo, hi = chi2_bounds(6, result["runs"])
     nees = result["nees"].mean(axis=0)
     lines = [
         f"MEKF, {result['runs']} runs of {run.t[-1] / 60:.0f} min: gyro at {1 / DT:.0f} Hz, star tracker, sun sensor"
@@ -177,6 +171,6 @@ def summary(result: dict[str, Any]) -> list[str]:
     ]
     for (name, v), dof in zip(result["nis"].items(), (3, 2, 2)):
         v = v[np.isfinite(v)]
-        lo_n, hi_n = _chi2_band(dof, len(v))
+        lo_n, hi_n = chi2_bounds(dof, len(v))
         lines.append(f"{name}: average NIS {v.mean():.3f} ({dof} dof; band {lo_n:.3f}–{hi_n:.3f}, {len(v)} updates)")
     return lines
