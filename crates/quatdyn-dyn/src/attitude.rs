@@ -9,22 +9,20 @@
 //! Quaternion kinematics with the sign-corrected stabilizing term (E-9, E-10) in its square-root-free form
 //! q̇ = ½ q ⊗ (½k(1 − ‖q‖²), ω_b) (same linear rate k/2 as k(1 − ‖q‖); see `kinematics::qdot_stabilized_sq`).
 
+use quatdyn_rot::eom::Inertia;
 use quatdyn_rot::kinematics::{qdot_from_body_rate, qdot_stabilized_sq};
-use quatdyn_rot::vector::{cross, dot, mat_vec, Mat3, Vec3};
+use quatdyn_rot::vector::{dot, mat_vec, Mat3, Vec3};
 use quatdyn_rot::{Quaternion, UnitQuaternion};
 
 use crate::error::{check_finite, DynError};
 use crate::mass::MassProperties;
 use crate::ode::OdeSystem;
 
-/// A rigid body's inertia about its CG and the inverse Euler's equations need.
+/// A rigid body's inertia about its CG and the inverse Euler's equations need (the no_std core's
+/// [`Inertia`], whose principal-axis form makes Euler's equations six multiplications).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RigidBody {
-    inertia_b: Mat3<f64>,
-    inertia_inv_b: Mat3<f64>,
-    /// For a diagonal tensor (principal body axes, the common case): 1/J_ii and (J_jj − J_kk)/J_ii, so Euler's
-    /// equations cost six multiplications (Landau & Lifshitz §36, eq. 36.5).
-    diagonal: Option<([f64; 3], [f64; 3])>,
+    inertia: Inertia<f64>,
 }
 
 impl RigidBody {
@@ -44,50 +42,31 @@ impl RigidBody {
             return Err(DynError::SingularInertia);
         }
         let inv = m.try_inverse().ok_or(DynError::SingularInertia)?;
-        let off_diagonal = j[0][1] != 0.0 || j[0][2] != 0.0 || j[1][2] != 0.0;
-        let diagonal = (!off_diagonal).then(|| {
-            let d = [j[0][0], j[1][1], j[2][2]];
-            ([1.0 / d[0], 1.0 / d[1], 1.0 / d[2]], [(d[1] - d[2]) / d[0], (d[2] - d[0]) / d[1], (d[0] - d[1]) / d[2]])
-        });
-        Ok(Self {
-            inertia_b: j,
-            inertia_inv_b: quatdyn_rot::Mat3(core::array::from_fn(|i| core::array::from_fn(|k| inv[(i, k)]))),
-            diagonal,
-        })
+        Ok(Self { inertia: Inertia::from_parts(j.0, core::array::from_fn(|i| core::array::from_fn(|k| inv[(i, k)]))) })
     }
 
     #[must_use]
     pub fn inertia_b(&self) -> Mat3<f64> {
-        self.inertia_b
+        self.inertia.j_b()
     }
 
     /// ω̇_b = J⁻¹(τ_b − ω_b × J ω_b) (Euler's equations).
     #[inline(always)]
     #[must_use]
     pub fn omega_dot(&self, omega_b: &[f64; 3], torque_b: &[f64; 3]) -> Vec3<f64> {
-        if let Some((inv, c)) = &self.diagonal {
-            let [p, q, r] = *omega_b;
-            return quatdyn_rot::Vec3([
-                c[0] * q * r + inv[0] * torque_b[0],
-                c[1] * r * p + inv[1] * torque_b[1],
-                c[2] * p * q + inv[2] * torque_b[2],
-            ]);
-        }
-        let h = mat_vec(&self.inertia_b, omega_b);
-        let g = cross(omega_b, &h);
-        mat_vec(&self.inertia_inv_b, &[torque_b[0] - g[0], torque_b[1] - g[1], torque_b[2] - g[2]])
+        self.inertia.omega_dot(omega_b, torque_b)
     }
 
     /// Rotational kinetic energy ½ ω_bᵀ J ω_b (J).
     #[must_use]
     pub fn kinetic_energy(&self, omega_b: &[f64; 3]) -> f64 {
-        0.5 * dot(omega_b, &mat_vec(&self.inertia_b, omega_b))
+        0.5 * dot(omega_b, &mat_vec(&self.inertia.j_b(), omega_b))
     }
 
     /// Angular momentum J ω_b in body axes (kg·m²/s).
     #[must_use]
     pub fn momentum_b(&self, omega_b: &[f64; 3]) -> Vec3<f64> {
-        mat_vec(&self.inertia_b, omega_b)
+        mat_vec(&self.inertia.j_b(), omega_b)
     }
 }
 

@@ -24,6 +24,8 @@ pub enum RotError {
     NotRigid,
     /// A dual quaternion (or quaternion) that must be unit is not, within the tolerance asked for.
     NotUnit,
+    /// An inertia tensor is not symmetric positive definite (or its inverse overflows).
+    BadInertia,
     /// The input is too degenerate to define an answer (e.g. no vectors, all weights zero, lengths differ).
     Degenerate,
 }
@@ -42,6 +44,7 @@ impl fmt::Display for RotError {
             RotError::Singular => "representation is singular at this rotation",
             RotError::NotRigid => "the last row of a rigid transform matrix must be [0, 0, 0, 1]",
             RotError::NotUnit => "not a unit dual quaternion (|real| = 1 and real ⟂ dual)",
+            RotError::BadInertia => "inertia tensor must be symmetric positive definite",
             RotError::Degenerate => "input is degenerate",
         })
     }

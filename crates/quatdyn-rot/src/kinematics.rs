@@ -56,3 +56,31 @@ pub fn step_constant_rate<T: Real>(q_nb: &UnitQuaternion<T>, omega_b: &[T; 3], d
     let r = [omega_b[0] * dt, omega_b[1] * dt, omega_b[2] * dt];
     *q_nb * UnitQuaternion::exp_map(&r)
 }
+
+/// One classical RK4 step (Kutta 1901; Hairer, Nørsett & Wanner, *Solving ODEs I*, Table 1.2) of
+/// q̇ = ½·q ⊗ (½k·(1 − ‖q‖²), ω_b(t)) ([`qdot_stabilized_sq`]), with ω_b linear over the step from
+/// `omega_b_start` to `omega_b_end` (pass the same rate twice for a constant one). q is not renormalized: the
+/// gain `k` (1/s, 0 disables it) is what keeps ‖q‖ at 1, decaying ‖q‖ − 1 at the rate k/2.
+///
+/// ```
+/// use quatdyn_rot::{kinematics::rk4_step_stabilized, Quaternion};
+/// // 0.01 s at 1 rad/s about z from identity: (cos 0.005, 0, 0, sin 0.005) to RK4's local error 0.005⁵/120
+/// let q = rk4_step_stabilized(&Quaternion::one(), &[0.0, 0.0, 1.0], &[0.0, 0.0, 1.0], 0.01, 1.0);
+/// assert!((q.w - 0.005f64.cos()).abs() < 1e-13 && (q.z - 0.005f64.sin()).abs() < 1e-13);
+/// ```
+#[inline]
+pub fn rk4_step_stabilized<T: Real>(
+    q_nb: &Quaternion<T>,
+    omega_b_start: &[T; 3],
+    omega_b_end: &[T; 3],
+    dt: T,
+    gain: T,
+) -> Quaternion<T> {
+    let half = T::c(0.5);
+    let mid = core::array::from_fn(|i| (omega_b_start[i] + omega_b_end[i]) * half);
+    let k1 = qdot_stabilized_sq(q_nb, omega_b_start, gain);
+    let k2 = qdot_stabilized_sq(&(*q_nb + k1 * (dt * half)), &mid, gain);
+    let k3 = qdot_stabilized_sq(&(*q_nb + k2 * (dt * half)), &mid, gain);
+    let k4 = qdot_stabilized_sq(&(*q_nb + k3 * dt), omega_b_end, gain);
+    *q_nb + (k1 + (k2 + k3) * T::c(2.0) + k4) * (dt / T::c(6.0))
+}

@@ -23,6 +23,7 @@
 
 pub mod branchless;
 pub mod dual;
+pub mod eom;
 mod error;
 mod estimate;
 mod euler;

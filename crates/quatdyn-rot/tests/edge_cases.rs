@@ -299,3 +299,112 @@ fn wahba_with_zero_vectors_is_the_identity() {
     assert_eq!(out.rotation, UnitQuaternion::identity());
     assert!(!out.unique && (out.rssd - (9.0f64 + 25.0).sqrt()).abs() < 1e-15);
 }
+
+mod embedded_steps {
+    //! The no_std steps behind the C ABI (`kinematics::rk4_step_stabilized`, `eom::Inertia`) against analytic
+    //! solutions: the exact constant-rate rotation, the logistic law of the stabilizing term, and the closed-form
+    //! torque-free motion of an axisymmetric body (Landau & Lifshitz, Mechanics §33).
+    use quatdyn_rot::eom::Inertia;
+    use quatdyn_rot::kinematics::rk4_step_stabilized;
+    use quatdyn_rot::{Quaternion, RotError, UnitQuaternion};
+
+    #[test]
+    fn rk4_converges_at_fourth_order_to_the_exact_constant_rate_rotation() {
+        let w = [0.3, -0.7, 1.1];
+        let t_end = 2.0;
+        let exact = UnitQuaternion::exp_map(&w.map(|v| v * t_end)).quaternion();
+        let err = |steps: usize| {
+            let dt = t_end / steps as f64;
+            let mut q = Quaternion::one();
+            for _ in 0..steps {
+                q = rk4_step_stabilized(&q, &w, &w, dt, 0.0);
+            }
+            (q - exact).norm()
+        };
+        let (e1, e2) = (err(50), err(100));
+        let order = (e1 / e2).log2();
+        assert!((order - 4.0).abs() < 0.1, "observed order {order}");
+        assert!(e2 < 1e-8);
+    }
+
+    #[test]
+    fn linear_rates_are_integrated_to_fourth_order() {
+        // ω = (0, 0, a t): the rotation is about z by a t²/2, so q(2) = (cos(a), 0, 0, sin(a)) (half angle a t²/4)
+        let a = 0.8f64;
+        let err = |steps: usize| {
+            let dt = 2.0 / steps as f64;
+            let mut q = Quaternion::one();
+            for k in 0..steps {
+                let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+                q = rk4_step_stabilized(&q, &[0.0, 0.0, a * t0], &[0.0, 0.0, a * t1], dt, 0.0);
+            }
+            (q - Quaternion::new(a.cos(), 0.0, 0.0, a.sin())).norm()
+        };
+        let (e1, e2) = (err(100), err(200));
+        let order = (e1 / e2).log2();
+        assert!((order - 4.0).abs() < 0.15 && e2 < 1e-9, "order {order}, error {e2:e}");
+    }
+
+    #[test]
+    fn the_stabilizing_term_follows_the_logistic_law() {
+        // d‖q‖²/dt = ½k‖q‖²(1 − ‖q‖²) for any ω: ‖q‖²(t) = 1/(1 + (1/n₀ − 1)e^(−kt/2)) with n₀ = ‖q₀‖²
+        let (k, n0) = (2.0, 1.2f64 * 1.2);
+        let q0 = Quaternion::new(1.2, 0.0, 0.0, 0.0);
+        let mut q = q0;
+        let dt = 0.001;
+        for _ in 0..3000 {
+            q = rk4_step_stabilized(&q, &[1.0, 2.0, -0.5], &[1.0, 2.0, -0.5], dt, k);
+        }
+        let logistic = 1.0 / (1.0 + (1.0 / n0 - 1.0) * (-k * 3.0 / 2.0f64).exp());
+        assert!((q.norm_squared() - logistic).abs() < 1e-12, "{} vs {logistic}", q.norm_squared());
+    }
+
+    #[test]
+    fn torque_free_axisymmetric_body_cones_at_the_closed_form_rate() {
+        // J = diag(A, A, C): ω_z constant, (ω_x, ω_y) turning at λ = (C − A)/A · ω_z
+        let (a, c, wz) = (2.0f64, 3.0, 1.5);
+        let body = Inertia::new([[a, 0.0, 0.0], [0.0, a, 0.0], [0.0, 0.0, c]]).unwrap();
+        let lambda = (c - a) / a * wz;
+        let mut w = [0.2, 0.0, wz];
+        let dt = 0.001;
+        for _ in 0..5000 {
+            w = body.rk4_omega_step(&w, &[0.0; 3], dt).0;
+        }
+        let t = 5.0;
+        let want = [0.2 * (lambda * t).cos(), 0.2 * (lambda * t).sin(), wz];
+        for i in 0..3 {
+            assert!((w[i] - want[i]).abs() < 1e-12, "{i}: {} vs {}", w[i], want[i]);
+        }
+    }
+
+    #[test]
+    fn a_rotated_inertia_gives_the_rotated_motion() {
+        // J_b = R diag R^T with ω_b = R ω_p: the general path must reproduce the principal-axis one
+        let r = UnitQuaternion::from_axis_angle([1.0, 2.0, 3.0], 0.7).unwrap();
+        let m = r.to_matrix().0;
+        let diag = [1.0, 2.0, 3.0];
+        let j: [[f64; 3]; 3] =
+            core::array::from_fn(|i| core::array::from_fn(|k| (0..3).map(|l| m[i][l] * diag[l] * m[k][l]).sum()));
+        let principal = Inertia::new([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]).unwrap();
+        let general = Inertia::new(j).unwrap();
+        let (wp, tp) = ([0.4, -1.0, 0.3], [0.01, 0.02, -0.03]);
+        let wb = r.rotate_vector(wp).0;
+        let tb = r.rotate_vector(tp).0;
+        let a = r.rotate_vector(principal.rk4_omega_step(&wp, &tp, 0.01)).0;
+        let b = general.rk4_omega_step(&wb, &tb, 0.01).0;
+        for i in 0..3 {
+            assert!((a[i] - b[i]).abs() < 1e-14);
+        }
+        let product = quatdyn_rot::vector::mat_mul(&j, &general.j_inv_b().0);
+        assert!(quatdyn_rot::vector::mat_max_abs_diff(&product, &quatdyn_rot::vector::identity3()) < 1e-14);
+    }
+
+    #[test]
+    fn bad_inertia_is_refused() {
+        let e = |j| Inertia::<f64>::new(j).unwrap_err();
+        assert_eq!(e([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), RotError::BadInertia);
+        assert_eq!(e([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]), RotError::BadInertia);
+        assert_eq!(e([[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), RotError::BadInertia);
+        assert_eq!(e([[f64::NAN, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), RotError::NonFinite);
+    }
+}
