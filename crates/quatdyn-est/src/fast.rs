@@ -13,13 +13,14 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::error::EstError;
 use crate::filter::{ud_factor, Method};
+use crate::fixed::{self, cholesky, forward, mat_vec, mul, mul_t, thornton};
 
-pub const MAX_N: usize = 12;
+pub const MAX_N: usize = fixed::CAPACITY;
 pub const MAX_M: usize = 8;
 const ROWS: usize = 2 * MAX_N + MAX_M;
 const COLS: usize = 2 * MAX_N + 1;
 
-type Sq<const N: usize> = [[f64; N]; N];
+type Sq<const N: usize> = fixed::Sq<f64, N>;
 
 /// Flat per-step outputs, row-major: x (N·n), P (N·n·n), innovation (N·m), NIS (N).
 #[derive(Clone, Debug, Default)]
@@ -40,56 +41,6 @@ fn sq<const N: usize>(m: &DMatrix<f64>) -> Sq<N> {
     a
 }
 
-/// c = a·b (a: r×k, b: k×c) on the leading blocks.
-#[inline(always)]
-fn mul<const N: usize>(a: &Sq<N>, b: &Sq<N>, r: usize, k: usize, c: usize) -> Sq<N> {
-    let mut o = [[0.0; N]; N];
-    for i in 0..r {
-        for l in 0..k {
-            let ail = a[i][l];
-            if ail != 0.0 {
-                for j in 0..c {
-                    o[i][j] += ail * b[l][j];
-                }
-            }
-        }
-    }
-    o
-}
-
-/// c = a·bᵀ (a: r×k, b: c×k).
-#[inline(always)]
-fn mul_t<const N: usize>(a: &Sq<N>, b: &Sq<N>, r: usize, k: usize, c: usize) -> Sq<N> {
-    let mut o = [[0.0; N]; N];
-    for i in 0..r {
-        for j in 0..c {
-            let mut s = 0.0;
-            for l in 0..k {
-                s += a[i][l] * b[j][l];
-            }
-            o[i][j] = s;
-        }
-    }
-    o
-}
-
-/// c = a·bᵀ when the result is known to be symmetric (a·P·aᵀ forms): the upper triangle is computed and mirrored.
-#[inline(always)]
-fn mul_t_sym<const N: usize>(a: &Sq<N>, b: &Sq<N>, r: usize, k: usize) -> Sq<N> {
-    let mut o = [[0.0; N]; N];
-    for i in 0..r {
-        for j in i..r {
-            let mut s = 0.0;
-            for l in 0..k {
-                s += a[i][l] * b[j][l];
-            }
-            o[i][j] = s;
-            o[j][i] = s;
-        }
-    }
-    o
-}
-
 /// P = R⁻¹R⁻ᵀ for upper-triangular R⁻¹: Σ over l ≥ max(i, j) only.
 #[inline(always)]
 fn upper_gram<const N: usize>(u: &Sq<N>, n: usize) -> Sq<N> {
@@ -105,57 +56,6 @@ fn upper_gram<const N: usize>(u: &Sq<N>, n: usize) -> Sq<N> {
         }
     }
     o
-}
-
-/// In-place lower Cholesky of the leading m×m block; false if not positive definite.
-#[inline(always)]
-fn cholesky<const N: usize>(a: &mut Sq<N>, m: usize) -> bool {
-    for j in 0..m {
-        let mut d = a[j][j];
-        for k in 0..j {
-            d -= a[j][k] * a[j][k];
-        }
-        if d <= 0.0 || !d.is_finite() {
-            return false;
-        }
-        let d = d.sqrt();
-        a[j][j] = d;
-        for i in j + 1..m {
-            let mut s = a[i][j];
-            for k in 0..j {
-                s -= a[i][k] * a[j][k];
-            }
-            a[i][j] = s / d;
-        }
-        for k in j + 1..m {
-            a[j][k] = 0.0;
-        }
-    }
-    true
-}
-
-/// Solves L y = b in place (L lower, leading m×m).
-#[inline(always)]
-fn forward<const N: usize>(l: &Sq<N>, b: &mut [f64], m: usize) {
-    for i in 0..m {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[i][k] * b[k];
-        }
-        b[i] = s / l[i][i];
-    }
-}
-
-/// Solves Lᵀ y = b in place.
-#[inline(always)]
-fn backward_t<const N: usize>(l: &Sq<N>, b: &mut [f64], m: usize) {
-    for i in (0..m).rev() {
-        let mut s = b[i];
-        for k in i + 1..m {
-            s -= l[k][i] * b[k];
-        }
-        b[i] = s / l[i][i];
-    }
 }
 
 /// One Householder reflection zeroing column j below its diagonal: the active rows are j and `lower` (all other
@@ -319,22 +219,7 @@ fn run_n<const N: usize>(
         nis: Vec::with_capacity(steps),
     };
     let (f, qm, hm, rm) = (sq::<N>(phi), sq::<N>(q), sq::<N>(h), sq::<N>(r));
-    let mut lr = rm;
-    if !cholesky(&mut lr, m) {
-        return Err(EstError::NotPositiveDefinite("R"));
-    }
-    // whitened H: L⁻¹H, column by column
-    let mut hw = hm;
-    for c in 0..n {
-        let mut col = [0.0; N];
-        for i in 0..m {
-            col[i] = hm[i][c];
-        }
-        forward(&lr, &mut col, m);
-        for i in 0..m {
-            hw[i][c] = col[i];
-        }
-    }
+    let (lr, hw) = fixed::whiten(&hm, &rm, n, m).map_err(|_| EstError::NotPositiveDefinite("R"))?;
     let mut x = [0.0; N];
     x[..n].copy_from_slice(x0.as_slice());
     let push_p = |out: &mut FlatTrack, p: &Sq<N>| {
@@ -347,79 +232,34 @@ fn run_n<const N: usize>(
             let mut p = sq::<N>(p0);
             for k in 0..steps {
                 let z = &zs[k * m..(k + 1) * m];
-                x = mat_vec(&f, &x, n, n);
-                let fp = mul(&f, &p, n, n, n);
-                p = mul_t_sym(&fp, &f, n, n);
-                for i in 0..n {
-                    for j in 0..n {
-                        p[i][j] += 0.5 * (qm[i][j] + qm[j][i]);
-                    }
-                }
+                (x, p) = fixed::predict(&x, &p, &f, &qm, n).map_err(|_| EstError::Overflow("the time update"))?;
                 if z.iter().all(|v| v.is_nan()) {
                     out.innovation.extend(std::iter::repeat_n(f64::NAN, m));
                     out.nis.push(f64::NAN);
                 } else {
                     finite_z(z)?;
-                    let hx = mat_vec(&hm, &x, m, n);
-                    let mut nu = [0.0; N];
-                    for i in 0..m {
-                        nu[i] = z[i] - hx[i];
-                    }
-                    let pht = mul_t(&p, &hm, n, n, m); // n×m
-                    let mut s = mul(&hm, &pht, m, n, m);
-                    for i in 0..m {
-                        for j in 0..m {
-                            s[i][j] += rm[i][j];
-                        }
-                    }
-                    let mut l = s;
-                    if !cholesky(&mut l, m) {
-                        return Err(EstError::Singular("innovation covariance S"));
-                    }
-                    // K = PHᵀS⁻¹: each row kᵢ solves S kᵢᵀ = (PHᵀ)ᵢᵀ
-                    let mut kg = [[0.0; N]; N];
-                    for i in 0..n {
-                        let mut row = [0.0; N];
-                        row[..m].copy_from_slice(&pht[i][..m]);
-                        forward(&l, &mut row, m);
-                        backward_t(&l, &mut row, m);
-                        kg[i][..m].copy_from_slice(&row[..m]);
-                    }
-                    let mut w = nu;
-                    forward(&l, &mut w, m);
-                    let nis: f64 = w[..m].iter().map(|v| v * v).sum();
-                    for i in 0..n {
-                        for j in 0..m {
-                            x[i] += kg[i][j] * nu[j];
-                        }
-                    }
-                    if method == Method::Joseph {
-                        let mut a = [[0.0; N]; N];
-                        let kh = mul(&kg, &hm, n, m, n);
-                        for i in 0..n {
-                            for j in 0..n {
-                                a[i][j] = if i == j { 1.0 } else { 0.0 } - kh[i][j];
-                            }
-                        }
-                        let ap = mul(&a, &p, n, n, n);
-                        let mut pn = mul_t_sym(&ap, &a, n, n);
-                        let kr = mul(&kg, &rm, n, m, m);
-                        let krk = mul_t_sym(&kr, &kg, n, m);
-                        for i in 0..n {
-                            for j in 0..n {
-                                pn[i][j] += krk[i][j];
-                            }
-                        }
-                        p = pn;
+                    let mut zf = [0.0; N];
+                    zf[..m].copy_from_slice(z);
+                    let (nu, nis) = if method == Method::Joseph {
+                        let up = fixed::joseph_update(&x, &p, &zf, &hm, &rm, n, m).map_err(update_error)?;
+                        (x, p) = (up.x, up.p);
+                        (up.innovation, up.nis)
                     } else {
+                        let g = fixed::kalman_gain(&x, &p, z, &hm, &rm, n, m).map_err(update_error)?;
+                        for i in 0..n {
+                            for j in 0..m {
+                                x[i] += g.k[i][j] * g.innovation[j];
+                            }
+                        }
                         // P − K (PHᵀ)ᵀ
-                        let kp = mul_t(&kg, &pht, n, m, n);
+                        let kp = mul_t(&g.k, &g.pht, n, m, n);
                         for i in 0..n {
                             for j in 0..n {
                                 p[i][j] -= kp[i][j];
                             }
                         }
-                    }
+                        (g.innovation, g.nis)
+                    };
                     out.innovation.extend_from_slice(&nu[..m]);
                     out.nis.push(nis);
                 }
@@ -429,12 +269,10 @@ fn run_n<const N: usize>(
         }
         Method::Ud => {
             let (u0, d0) = ud_factor(p0)?;
-            let (uq, dq) = ud_factor(q)?;
-            let (mut u, uqs) = (sq::<N>(&u0), sq::<N>(&uq));
+            let (uqs, dqs) = fixed::ud_factor(&qm, n).map_err(|_| EstError::NotPositiveDefinite("Q"))?;
+            let mut u = sq::<N>(&u0);
             let mut d = [0.0; N];
             d[..n].copy_from_slice(d0.as_slice());
-            let mut dqs = [0.0; N];
-            dqs[..n].copy_from_slice(dq.as_slice());
             for k in 0..steps {
                 let z = &zs[k * m..(k + 1) * m];
                 x = mat_vec(&f, &x, n, n);
@@ -450,29 +288,10 @@ fn run_n<const N: usize>(
                     for i in 0..m {
                         out.innovation.push(z[i] - hx[i]);
                     }
-                    let mut zw = [0.0; N];
-                    zw[..m].copy_from_slice(z);
-                    forward(&lr, &mut zw, m);
-                    let mut nis = 0.0;
-                    for i in 0..m {
-                        let nui = zw[i] - (0..n).map(|c| hw[i][c] * x[c]).sum::<f64>();
-                        let (kg, alpha) = bierman(&mut u, &mut d, &hw[i], n);
-                        for c in 0..n {
-                            x[c] += kg[c] * nui;
-                        }
-                        nis += nui * nui / alpha;
-                    }
-                    out.nis.push(nis);
+                    out.nis.push(fixed::ud_update_whitened(&mut x, &mut u, &mut d, z, &lr, &hw, n, m));
                 }
                 out.x.extend_from_slice(&x[..n]);
-                let mut ud = [[0.0; N]; N];
-                for i in 0..n {
-                    for j in 0..n {
-                        ud[i][j] = u[i][j] * d[j];
-                    }
-                }
-                let p = mul_t_sym(&ud, &u, n, n);
-                push_p(&mut out, &p);
+                push_p(&mut out, &fixed::ud_covariance(&u, &d, n));
             }
         }
         Method::Srif => {
@@ -582,17 +401,13 @@ fn run_n<const N: usize>(
     Ok(Some(out))
 }
 
-#[inline(always)]
-fn mat_vec<const N: usize>(a: &Sq<N>, x: &[f64; N], r: usize, c: usize) -> [f64; N] {
-    let mut o = [0.0; N];
-    for i in 0..r {
-        let mut s = 0.0;
-        for j in 0..c {
-            s += a[i][j] * x[j];
-        }
-        o[i] = s;
+fn update_error(e: fixed::FixedError) -> EstError {
+    match e {
+        fixed::FixedError::Singular => EstError::Singular("innovation covariance S"),
+        fixed::FixedError::Overflow => EstError::Overflow("the measurement update"),
+        fixed::FixedError::NotPositiveDefinite => EstError::NotPositiveDefinite("R"),
+        _ => EstError::NonFinite("the measurement update's inputs"),
     }
-    o
 }
 
 fn finite_z(z: &[f64]) -> Result<(), EstError> {
@@ -600,86 +415,5 @@ fn finite_z(z: &[f64]) -> Result<(), EstError> {
         Ok(())
     } else {
         Err(EstError::NonFinite("z (a partly-NaN measurement row)"))
-    }
-}
-
-/// Bierman's scalar update (as in `filter.rs`) on arrays; returns the gain and α.
-fn bierman<const N: usize>(u: &mut Sq<N>, d: &mut [f64; N], h: &[f64; N], n: usize) -> ([f64; N], f64) {
-    let mut f = [0.0; N];
-    for j in 0..n {
-        let mut s = 0.0;
-        for i in 0..=j {
-            s += u[i][j] * h[i];
-        }
-        f[j] = s;
-    }
-    let mut v = [0.0; N];
-    for i in 0..n {
-        v[i] = d[i] * f[i];
-    }
-    let mut b = [0.0; N];
-    let mut alpha = 1.0 + v[0] * f[0];
-    d[0] /= alpha;
-    b[0] = v[0];
-    for j in 1..n {
-        let beta = alpha;
-        alpha += v[j] * f[j];
-        let lambda = -f[j] / beta;
-        d[j] *= beta / alpha;
-        b[j] = v[j];
-        for i in 0..j {
-            let uij = u[i][j];
-            u[i][j] = uij + b[i] * lambda;
-            b[i] += v[j] * uij;
-        }
-    }
-    for bi in b.iter_mut().take(n) {
-        *bi /= alpha;
-    }
-    (b, alpha)
-}
-
-/// Thornton's MWGS time update (as in `filter.rs`) on arrays: W = [ΦU, U_q], weights (D, D_q).
-fn thornton<const N: usize>(
-    fu: &Sq<N>,
-    d: &[f64; N],
-    uq: &Sq<N>,
-    dq: &[f64; N],
-    n: usize,
-    u: &mut Sq<N>,
-    dn: &mut [f64; N],
-) {
-    let mut w = [[0.0; 2 * MAX_N]; MAX_N];
-    for i in 0..n {
-        w[i][..n].copy_from_slice(&fu[i][..n]);
-        w[i][n..2 * n].copy_from_slice(&uq[i][..n]);
-    }
-    let mut dt = [0.0; 2 * MAX_N];
-    dt[..n].copy_from_slice(&d[..n]);
-    dt[n..2 * n].copy_from_slice(&dq[..n]);
-    *u = [[0.0; N]; N];
-    for k in (0..n).rev() {
-        u[k][k] = 1.0;
-        let mut c = [0.0; 2 * MAX_N];
-        let mut dk = 0.0;
-        for j in 0..2 * n {
-            c[j] = dt[j] * w[k][j];
-            dk += w[k][j] * c[j];
-        }
-        dn[k] = dk;
-        if dk <= 0.0 {
-            continue;
-        }
-        for i in 0..k {
-            let mut s = 0.0;
-            for j in 0..2 * n {
-                s += w[i][j] * c[j];
-            }
-            let uik = s / dk;
-            u[i][k] = uik;
-            for j in 0..2 * n {
-                w[i][j] -= uik * w[k][j];
-            }
-        }
     }
 }

@@ -13,16 +13,31 @@
 //! ```
 
 #![warn(clippy::must_use_candidate)]
+#![cfg_attr(not(feature = "std"), no_std)]
 
+// without `std` only the allocation-free `fixed` kernels are built (quatdyn's C ABI uses them)
+pub mod fixed;
+
+#[cfg(feature = "std")]
 pub mod attitude;
+#[cfg(feature = "std")]
 pub mod batch;
+#[cfg(feature = "std")]
 pub mod consistency;
+#[cfg(feature = "std")]
 pub mod ekf;
+#[cfg(feature = "std")]
 pub mod error;
+#[cfg(feature = "std")]
 pub mod fast;
+#[cfg(feature = "std")]
 pub mod filter;
+#[cfg(feature = "std")]
 pub mod models;
+#[cfg(feature = "std")]
 pub mod radar;
 
+#[cfg(feature = "std")]
 pub use error::EstError;
+#[cfg(feature = "std")]
 pub use filter::{KalmanFilter, Method};
