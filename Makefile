@@ -7,8 +7,8 @@ REF_VENV := .venv-ref
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: demo test test-rust test-python develop browser nostd soak bench bench-python bench-montecarlo montecarlo \
-	lint fmt reference clean fuzz nesc
+.PHONY: demo test test-rust test-python test-c c-lib c-header c-size develop browser nostd soak bench bench-python \
+	bench-montecarlo montecarlo lint fmt reference clean fuzz nesc
 
 MC_DEMO := out/montecarlo/warhead
 MC_LARGE := out/montecarlo/warhead-10k
@@ -27,7 +27,7 @@ montecarlo: develop
 	$(PY) -m quatdyn montecarlo examples/montecarlo_warhead.toml --out $(MC_LARGE) --report \
 		$$(test -f $(MC_LARGE)/manifest.json && echo --resume)
 
-test: test-rust nostd test-python
+test: test-rust nostd test-c test-python
 
 # NASA's NESC 6-DOF check cases (examples/nesc): the worst excursion per variable from the reference tools' band
 # and a picture per case, our run over their curves, in out/nesc
@@ -57,13 +57,58 @@ test-python: develop browser
 browser:
 	@tools/ensure_chromium.sh
 
-# The core must build without std: built alone with -p, since at the workspace root the py crate turns std back
-# on. The bare-metal target is checked only where rustup has it installed.
+# The core and the fixed-capacity filter must build without std: built alone with -p, since at the workspace root
+# the py crate turns std back on. Then the core, the filter and the C library for a Cortex-M4F, when rustup has
+# (or can add) the target; elsewhere the bare-metal build is skipped with a message.
 nostd:
 	$(CARGO) build -p $(CORE) --no-default-features
-	@if rustup target list --installed 2>/dev/null | grep -qx $(NOSTD_TARGET); then \
-		$(CARGO) build -p $(CORE) --no-default-features --target $(NOSTD_TARGET); \
-	else echo "nostd: $(NOSTD_TARGET) not installed; bare-metal build skipped (host no_std build passed)"; fi
+	$(CARGO) build -p quatdyn-est --no-default-features
+	@if rustup target list --installed 2>/dev/null | grep -qx $(NOSTD_TARGET) || \
+		timeout 300 rustup target add $(NOSTD_TARGET) >/dev/null 2>&1; then \
+		$(CARGO) build -p $(CORE) --no-default-features --target $(NOSTD_TARGET) && \
+		$(CARGO) build -p quatdyn-est --no-default-features --target $(NOSTD_TARGET) && \
+		$(CARGO) rustc --quiet --profile ffi $(C_MANIFEST) -p quatdyn-c --crate-type staticlib --target $(NOSTD_TARGET) && \
+		python3 tools/c_abi_size.py $(C_DIR)/target/$(NOSTD_TARGET)/ffi/libquatdyn_c.a; \
+	else echo "nostd: $(NOSTD_TARGET) not installed and rustup cannot add it; bare-metal build skipped (host no_std builds passed)"; fi
+
+# The C ABI (crates/quatdyn-c, its own workspace so the library is built with panic = "abort"): the static and
+# shared libraries with link-time optimization, header crates/quatdyn-c/include/quatdyn.h.
+C_DIR := crates/quatdyn-c
+C_MANIFEST := --manifest-path $(C_DIR)/Cargo.toml
+C_OUT := $(C_DIR)/target/ffi
+C_STRICT := -std=c11 -Wall -Wextra -Werror -pedantic
+c-lib:
+	$(CARGO) rustc --quiet --profile ffi $(C_MANIFEST) -p quatdyn-c --crate-type staticlib,cdylib
+
+# rewrites the committed header from src/lib.rs (the header test fails when it is stale)
+c-header:
+	QUATDYN_BLESS=1 $(CARGO) test --quiet --release $(C_MANIFEST) -p quatdyn-c-check --test header
+
+# Rust side: header staleness, bit identity with the wrapped core functions. C side: the golden-value test
+# against the static and the shared library, the header as C++, and the f32 example over an hour at 100 Hz.
+test-c:
+	$(CARGO) test --quiet --release $(C_MANIFEST) -p quatdyn-c-check
+	$(MAKE) --no-print-directory c-lib
+	$(CARGO) run --quiet --release $(C_MANIFEST) -p quatdyn-c-check -- $(C_OUT)/golden.h
+	$(CC) $(C_STRICT) -I $(C_DIR)/include -I $(C_OUT) $(C_DIR)/tests/c/test_quatdyn.c $(C_OUT)/libquatdyn_c.a -lm \
+		-o $(C_OUT)/test_quatdyn
+	$(C_OUT)/test_quatdyn
+	$(CC) $(C_STRICT) -I $(C_DIR)/include -I $(C_OUT) $(C_DIR)/tests/c/test_quatdyn.c -L $(C_OUT) -lquatdyn_c -lm \
+		-Wl,-rpath,$(abspath $(C_OUT)) -o $(C_OUT)/test_quatdyn_shared
+	$(C_OUT)/test_quatdyn_shared
+	$(CXX) -std=c++11 -Wall -Wextra -Werror -pedantic -I $(C_DIR)/include $(C_DIR)/tests/c/header.cpp \
+		$(C_OUT)/libquatdyn_c.a -o $(C_OUT)/header_cpp
+	$(C_OUT)/header_cpp
+	$(CC) $(C_STRICT) -O2 -I $(C_DIR)/include examples/c/attitude.c $(C_OUT)/libquatdyn_c.a -lm -o $(C_OUT)/attitude
+	$(C_OUT)/attitude
+
+# code size of the C library for the Cortex-M4F at opt-level 3 (what `make nostd` builds) and at "s"
+c-size:
+	$(CARGO) rustc --quiet --profile ffi $(C_MANIFEST) -p quatdyn-c --crate-type staticlib --target $(NOSTD_TARGET)
+	python3 tools/c_abi_size.py $(C_DIR)/target/$(NOSTD_TARGET)/ffi/libquatdyn_c.a
+	CARGO_PROFILE_RELEASE_OPT_LEVEL=s $(CARGO) rustc --quiet --profile ffi $(C_MANIFEST) -p quatdyn-c \
+		--crate-type staticlib --target $(NOSTD_TARGET) --target-dir $(C_DIR)/target/opt-s
+	python3 tools/c_abi_size.py $(C_DIR)/target/opt-s/$(NOSTD_TARGET)/ffi/libquatdyn_c.a
 
 # libFuzzer on each harness of crates/quatdyn-fuzz (nightly toolchain; cargo-fuzz installed from the registry when
 # missing), FUZZ_RUNS executions each, then the result readers under mutation. A crash stops the run: its input
@@ -86,6 +131,7 @@ bench:
 	$(CARGO) bench -p quatdyn-dyn --bench dynamics
 	$(CARGO) bench -p quatdyn-sim --bench reentry
 	$(CARGO) bench -p quatdyn-est --bench attitude
+	$(CARGO) bench $(C_MANIFEST) -p quatdyn-c-check --bench c_abi
 
 bench-python: develop
 	$(PY) bench/python_peers.py
@@ -105,11 +151,15 @@ bench-montecarlo: develop
 lint: develop
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-features --all-targets -- -D warnings
+	$(CARGO) fmt $(C_MANIFEST) --all -- --check
+	$(CARGO) clippy $(C_MANIFEST) -p quatdyn-c -- -D warnings
+	$(CARGO) clippy $(C_MANIFEST) --workspace --all-targets -- -D warnings
 	$(PY) -m mypy.stubtest quatdyn._quatdyn
 	$(PY) -m mypy -p quatdyn
 
 fmt:
 	$(CARGO) fmt --all
+	$(CARGO) fmt $(C_MANIFEST) --all
 
 # Regenerates the committed reference data and the generated ODE tableau (needs PyPI; not part of `make test`).
 reference:
@@ -126,3 +176,4 @@ reference:
 
 clean:
 	$(CARGO) clean
+	$(CARGO) clean $(C_MANIFEST)
