@@ -6,7 +6,7 @@ use core::ptr;
 
 use quatdyn_est::fixed::{self, FixedError, Sq, CAPACITY};
 use quatdyn_rot::eom::Inertia;
-use quatdyn_rot::kinematics::rk4_step_stabilized;
+use quatdyn_rot::kinematics::{rk4_step_stabilized, step_constant_rate};
 use quatdyn_rot::{EulerSequence, Quaternion, Real, RotError, UnitQuaternion};
 
 use crate::QdStatus;
@@ -230,9 +230,8 @@ pub unsafe fn quat_slerp<T: Real>(q0: *const T, q1: *const T, t: T, o: *mut T) -
 
 pub unsafe fn attitude_exact<T: Real>(q: *const T, w: *const T, dt: T, o: *mut T) -> R {
     let (q, w, o) = unsafe { (rd::<T, 4>(q)?, rd::<T, 3>(w)?, out(o)?) };
-    // q ⊗ exp(½ω dt) (kinematics::step_constant_rate), on q as given: the exact step keeps its norm
-    let r = (Quaternion::from_array(q) * UnitQuaternion::exp_map(&core::array::from_fn(|i| w[i] * dt)).quaternion())
-        .to_array();
+    // q ⊗ exp(½ω dt) on q as given (not normalized): the exact step keeps its norm to rounding
+    let r = step_constant_rate(&UnitQuaternion::new_unchecked(Quaternion::from_array(q)), &w, dt).to_array();
     result_ok(&r, &[&q, &w, &[dt]])?;
     unsafe { wr(o, &r) };
     Ok(())
