@@ -381,32 +381,39 @@ pub fn joseph_update<T: Real, const N: usize>(
     check_block(p, n, n)?;
     check_block(h, m, n)?;
     check_block(r, m, m)?;
-    let mut lr = *r;
-    if !cholesky(&mut lr, m) {
-        return Err(FixedError::NotPositiveDefinite);
+    // the temporaries live in blocks so their stack slots are reused (the C ABI runs this on small stacks)
+    {
+        let mut lr = *r;
+        if !cholesky(&mut lr, m) {
+            return Err(FixedError::NotPositiveDefinite);
+        }
     }
     let g = kalman_gain(x, p, z, h, r, n, m)?;
-    let (kg, nu, nis) = (g.k, g.innovation, g.nis);
+    let (kg, nu, nis) = (&g.k, g.innovation, g.nis);
     let mut xn = *x;
     for i in 0..n {
         for j in 0..m {
             xn[i] = xn[i] + kg[i][j] * nu[j];
         }
     }
-    let kh = mul(&kg, h, n, m, n);
-    let mut a = zeros::<T, N>();
-    for i in 0..n {
-        for j in 0..n {
-            a[i][j] = if i == j { T::one() } else { T::zero() } - kh[i][j];
+    let mut pn = {
+        // A = I − KH
+        let mut a = mul(kg, h, n, m, n);
+        for i in 0..n {
+            for j in 0..n {
+                a[i][j] = if i == j { T::one() } else { T::zero() } - a[i][j];
+            }
         }
-    }
-    let ap = mul(&a, p, n, n, n);
-    let mut pn = mul_t_sym(&ap, &a, n, n);
-    let kr = mul(&kg, r, n, m, m);
-    let krk = mul_t_sym(&kr, &kg, n, m);
-    for i in 0..n {
-        for j in 0..n {
-            pn[i][j] = pn[i][j] + krk[i][j];
+        let ap = mul(&a, p, n, n, n);
+        mul_t_sym(&ap, &a, n, n)
+    };
+    {
+        let kr = mul(kg, r, n, m, m);
+        let krk = mul_t_sym(&kr, kg, n, m);
+        for i in 0..n {
+            for j in 0..n {
+                pn[i][j] = pn[i][j] + krk[i][j];
+            }
         }
     }
     if !finite_block(&pn, n, n) || !xn[..n].iter().all(|v| v.is_finite()) || !nis.is_finite() {
@@ -442,13 +449,13 @@ pub fn kalman_gain<T: Real, const N: usize>(
         nu[i] = z[i] - hx[i];
     }
     let pht = mul_t(p, h, n, n, m);
-    let mut s = mul(h, &pht, m, n, m);
+    // S = HPHᵀ + R, factored in place
+    let mut l = mul(h, &pht, m, n, m);
     for i in 0..m {
         for j in 0..m {
-            s[i][j] = s[i][j] + r[i][j];
+            l[i][j] = l[i][j] + r[i][j];
         }
     }
-    let mut l = s;
     if !cholesky(&mut l, m) {
         return Err(FixedError::Singular);
     }
