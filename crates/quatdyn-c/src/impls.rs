@@ -80,10 +80,16 @@ fn finite<T: Real>(vals: &[T]) -> R {
 fn result_ok<T: Real>(result: &[T], inputs: &[&[T]]) -> R {
     if result.iter().all(|v| v.is_finite()) {
         Ok(())
-    } else if inputs.iter().all(|x| x.iter().all(|v| v.is_finite())) {
-        Err(QdStatus::Overflow)
     } else {
-        Err(QdStatus::NonFinite)
+        Err(classify(inputs))
+    }
+}
+
+fn classify<T: Real>(inputs: &[&[T]]) -> QdStatus {
+    if inputs.iter().all(|x| x.iter().all(|v| v.is_finite())) {
+        QdStatus::Overflow
+    } else {
+        QdStatus::NonFinite
     }
 }
 
@@ -229,10 +235,14 @@ pub unsafe fn quat_slerp<T: Real>(q0: *const T, q1: *const T, t: T, o: *mut T) -
 }
 
 pub unsafe fn attitude_exact<T: Real>(q: *const T, w: *const T, dt: T, o: *mut T) -> R {
-    let (q, w, o) = unsafe { (rd::<T, 4>(q)?, rd::<T, 3>(w)?, out(o)?) };
+    let (qv, wv, o) = unsafe { (rd::<T, 4>(q)?, rd::<T, 3>(w)?, out(o)?) };
     // q ⊗ exp(½ω dt) on q as given (not normalized): the exact step keeps its norm to rounding
-    let r = step_constant_rate(&UnitQuaternion::new_unchecked(Quaternion::from_array(q)), &w, dt).to_array();
-    result_ok(&r, &[&q, &w, &[dt]])?;
+    let r = step_constant_rate(&UnitQuaternion::new_unchecked(Quaternion::from_array(qv)), &wv, dt).to_array();
+    if !r.iter().all(|v| v.is_finite()) {
+        // classified from the buffers, unchanged so far: keeping the inputs live for this rare path would cost
+        // the step a spill on its critical path
+        return Err(unsafe { classify(&[&rd::<T, 4>(q)?, &rd::<T, 3>(w)?, &[dt]]) });
+    }
     unsafe { wr(o, &r) };
     Ok(())
 }
