@@ -5,10 +5,13 @@ section sizes with `size -A`.
     python3 tools/c_abi_size.py crates/quatdyn-c/target/thumbv7em-none-eabihf/release/libquatdyn_c.a
 
 Prints the library object's text, the exported functions by family and precision, the code they share (inlined
-core helpers, libm) and the compiler-builtins routines it calls (soft double on a single-precision FPU).
+core helpers, libm) and the compiler-builtins routines it calls (soft double on a single-precision FPU). With
+llvm-objdump on the PATH it also prints each exported function's stack frame: the sum of the `sub sp`
+immediates in its prologue (its own frame; out-of-line callees add theirs).
 """
 
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -61,6 +64,7 @@ def main() -> int:
                 if t == "FUNC" and ndx != "UND" and n in undefined:
                     builtins += s
                     undefined.remove(n)
+        frames = prologue_frames(obj)
     exported = {n: s for n, s in funcs.items() if n.startswith("qd_")}
     print(f"{archive.name}: library object .text {text} B, .rodata {rodata} B; {len(exported)} exported functions")
     print(f"{'family':<52} {'f32 (B)':>9} {'f64 (B)':>9}")
@@ -71,7 +75,35 @@ def main() -> int:
     shared = sum(s for n, s in funcs.items() if not n.startswith("qd_"))
     print(f"{'shared (core helpers and libm, not inlined)':<52} {shared:>19}")
     print(f"{'compiler-builtins routines called (soft double, mem*)':<52} {builtins:>19}")
+    if frames:
+        print("stack frame of the entry (B), largest first:")
+        names = sorted({n[:-2] for n in frames if n.startswith("qd_") and n[-2:] in ("_f", "_d")},
+                       key=lambda b: -max(frames.get(b + "_f", 0), frames.get(b + "_d", 0)))
+        for b in names[:10]:
+            print(f"  {b:<28} f32 {frames.get(b + '_f', 0):>6}   f64 {frames.get(b + '_d', 0):>6}")
     return 0
+
+
+def prologue_frames(obj: Path) -> dict[str, int]:
+    """The `sub sp` immediates in the first instructions of each function, summed (Thumb-2 disassembly)."""
+    tool = shutil.which("llvm-objdump")
+    if tool is None:
+        return {}
+    out = subprocess.run([tool, "-d", "--triple=thumbv7em-none-eabihf", str(obj)], capture_output=True,
+                         text=True).stdout
+    frames: dict[str, int] = {}
+    name, count = None, 0
+    for line in out.splitlines():
+        head = re.match(r"^[0-9a-f]+ <(.+)>:$", line)
+        if head:
+            name, count = head.group(1), 0
+            continue
+        count += 1
+        if name and count < 16:
+            m = re.search(r"\bsub(?:w|\.w)?\s+sp,\s*(?:sp,\s*)?#(\d+)", line)
+            if m:
+                frames[name] = frames.get(name, 0) + int(m.group(1))
+    return frames
 
 
 if __name__ == "__main__":

@@ -252,7 +252,8 @@ enum QdStatus qd_rigid_step_f(const struct QdInertiaF *body,
                               float *q_out,
                               float *omega_out);
 
-// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major). Wraps `fixed::predict`.
+// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be ⪰ 0. Wraps
+// `fixed::predict`.
 enum QdStatus qd_kf_predict_d(size_t n,
                               double *x,
                               double *p,

@@ -328,18 +328,22 @@ fn dims(n: usize, m: usize) -> R {
     }
 }
 
-/// A row-major rows×cols C matrix into the leading block of a fixed-capacity one.
-unsafe fn rd_mat<T: Real>(p: *const T, rows: usize, cols: usize) -> R<Sq<T, CAPACITY>> {
+fn zm<T: Real>() -> Sq<T, CAPACITY> {
+    [[T::zero(); CAPACITY]; CAPACITY]
+}
+
+/// A row-major rows×cols C matrix into the leading block of a fixed-capacity one. Written into `a` rather than
+/// returned: a 12×12 matrix returned through a Result is copied, and the Kalman functions run on small stacks.
+unsafe fn rd_mat<T: Real>(p: *const T, rows: usize, cols: usize, a: &mut Sq<T, CAPACITY>) -> R {
     if p.is_null() {
         return Err(QdStatus::NullPointer);
     }
-    let mut a = [[T::zero(); CAPACITY]; CAPACITY];
     for (i, row) in a.iter_mut().enumerate().take(rows) {
         for (j, v) in row.iter_mut().enumerate().take(cols) {
             *v = unsafe { ptr::read_unaligned(p.add(i * cols + j)) };
         }
     }
-    Ok(a)
+    Ok(())
 }
 
 unsafe fn rd_vec<T: Real>(p: *const T, n: usize) -> R<[T; CAPACITY]> {
@@ -361,12 +365,24 @@ unsafe fn wr_mat<T: Real>(p: *mut T, a: &Sq<T, CAPACITY>, n: usize) {
 
 pub unsafe fn kf_predict<T: Real>(n: usize, x: *mut T, p: *mut T, phi: *const T, q: *const T) -> R {
     dims(n, 1)?;
-    let (xv, pm) = unsafe { (rd_vec(x.cast_const(), n)?, rd_mat(p.cast_const(), n, n)?) };
-    let (f, qm) = unsafe { (rd_mat(phi, n, n)?, rd_mat(q, n, n)?) };
-    let (xn, pn) = fixed::predict(&xv, &pm, &f, &qm, n)?;
+    // in place on local copies: the caller's buffers change only on success
+    let mut xv = unsafe { rd_vec(x.cast_const(), n)? };
+    let (mut pm, mut f, mut qm) = (zm(), zm(), zm());
     unsafe {
-        wr(x, &xn[..n]);
-        wr_mat(p, &pn, n);
+        rd_mat(p.cast_const(), n, n, &mut pm)?;
+        rd_mat(phi, n, n, &mut f)?;
+        rd_mat(q, n, n, &mut qm)?;
+    }
+    // Q ⪰ 0, as the U-D prediction (which factors it) and quatdyn-est's filters require; fixed::predict leaves
+    // that check to callers that make it once for a constant Q
+    {
+        let (mut uq, mut dq) = (zm(), [T::zero(); CAPACITY]);
+        fixed::ud_factor_into(&qm, n, &mut uq, &mut dq)?;
+    }
+    fixed::predict_in_place(&mut xv, &mut pm, &f, &qm, n)?;
+    unsafe {
+        wr(x, &xv[..n]);
+        wr_mat(p, &pm, n);
     }
     Ok(())
 }
@@ -396,22 +412,29 @@ pub unsafe fn kf_update_joseph<T: Real>(
     nis: *mut T,
 ) -> R {
     dims(n, m)?;
-    let (xv, pm, zv) = unsafe { (rd_vec(x.cast_const(), n)?, rd_mat(p.cast_const(), n, n)?, rd_vec(z, m)?) };
-    let (hm, rm) = unsafe { (rd_mat(h, m, n)?, rd_mat(r, m, m)?) };
-    let up = fixed::joseph_update(&xv, &pm, &zv, &hm, &rm, n, m)?;
+    let (mut xv, zv) = unsafe { (rd_vec(x.cast_const(), n)?, rd_vec(z, m)?) };
+    let (mut pm, mut hm, mut rm) = (zm(), zm(), zm());
     unsafe {
-        wr(x, &up.x[..n]);
-        wr_mat(p, &up.p, n);
-        report(innovation, nis, &up.innovation[..m], up.nis);
+        rd_mat(p.cast_const(), n, n, &mut pm)?;
+        rd_mat(h, m, n, &mut hm)?;
+        rd_mat(r, m, m, &mut rm)?;
+    }
+    let (nu, s) = fixed::joseph_update_in_place(&mut xv, &mut pm, &zv, &hm, &rm, n, m)?;
+    unsafe {
+        wr(x, &xv[..n]);
+        wr_mat(p, &pm, n);
+        report(innovation, nis, &nu[..m], s);
     }
     Ok(())
 }
 
 pub unsafe fn ud_factor<T: Real>(n: usize, p: *const T, u: *mut T, d: *mut T) -> R {
     dims(n, 1)?;
-    let pm = unsafe { rd_mat(p, n, n)? };
+    let mut pm = zm();
+    unsafe { rd_mat(p, n, n, &mut pm)? };
     let (u, d) = (out(u)?, out(d)?);
-    let (uf, df) = fixed::ud_factor(&pm, n)?;
+    let (mut uf, mut df) = (zm(), [T::zero(); CAPACITY]);
+    fixed::ud_factor_into(&pm, n, &mut uf, &mut df)?;
     unsafe {
         wr_mat(u, &uf, n);
         wr(d, &df[..n]);
@@ -421,7 +444,9 @@ pub unsafe fn ud_factor<T: Real>(n: usize, p: *const T, u: *mut T, d: *mut T) ->
 
 pub unsafe fn ud_covariance<T: Real>(n: usize, u: *const T, d: *const T, p: *mut T) -> R {
     dims(n, 1)?;
-    let (um, dv, p) = unsafe { (rd_mat(u, n, n)?, rd_vec(d, n)?, out(p)?) };
+    let mut um = zm();
+    unsafe { rd_mat(u, n, n, &mut um)? };
+    let (dv, p) = unsafe { (rd_vec(d, n)?, out(p)?) };
     finite(&dv[..n])?;
     if !um[..n].iter().all(|r| r[..n].iter().all(|v| v.is_finite())) {
         return Err(QdStatus::NonFinite);
@@ -436,14 +461,18 @@ pub unsafe fn ud_covariance<T: Real>(n: usize, u: *const T, d: *const T, p: *mut
 
 pub unsafe fn kf_predict_ud<T: Real>(n: usize, x: *mut T, u: *mut T, d: *mut T, phi: *const T, q: *const T) -> R {
     dims(n, 1)?;
-    let (xv, um, dv) =
-        unsafe { (rd_vec(x.cast_const(), n)?, rd_mat(u.cast_const(), n, n)?, rd_vec(d.cast_const(), n)?) };
-    let (f, qm) = unsafe { (rd_mat(phi, n, n)?, rd_mat(q, n, n)?) };
-    let pr = fixed::ud_predict(&xv, &um, &dv, &f, &qm, n)?;
+    let (mut xv, mut dv) = unsafe { (rd_vec(x.cast_const(), n)?, rd_vec(d.cast_const(), n)?) };
+    let (mut um, mut f, mut qm) = (zm(), zm(), zm());
     unsafe {
-        wr(x, &pr.x[..n]);
-        wr_mat(u, &pr.u, n);
-        wr(d, &pr.d[..n]);
+        rd_mat(u.cast_const(), n, n, &mut um)?;
+        rd_mat(phi, n, n, &mut f)?;
+        rd_mat(q, n, n, &mut qm)?;
+    }
+    fixed::ud_predict_in_place(&mut xv, &mut um, &mut dv, &f, &qm, n)?;
+    unsafe {
+        wr(x, &xv[..n]);
+        wr_mat(u, &um, n);
+        wr(d, &dv[..n]);
     }
     Ok(())
 }
@@ -462,16 +491,19 @@ pub unsafe fn kf_update_ud<T: Real>(
     nis: *mut T,
 ) -> R {
     dims(n, m)?;
-    let (xv, um, dv, zv) = unsafe {
-        (rd_vec(x.cast_const(), n)?, rd_mat(u.cast_const(), n, n)?, rd_vec(d.cast_const(), n)?, rd_vec(z, m)?)
-    };
-    let (hm, rm) = unsafe { (rd_mat(h, m, n)?, rd_mat(r, m, m)?) };
-    let up = fixed::ud_update(&xv, &um, &dv, &zv, &hm, &rm, n, m)?;
+    let (mut xv, mut dv, zv) = unsafe { (rd_vec(x.cast_const(), n)?, rd_vec(d.cast_const(), n)?, rd_vec(z, m)?) };
+    let (mut um, mut hm, mut rm) = (zm(), zm(), zm());
     unsafe {
-        wr(x, &up.x[..n]);
-        wr_mat(u, &up.u, n);
-        wr(d, &up.d[..n]);
-        report(innovation, nis, &up.innovation[..m], up.nis);
+        rd_mat(u.cast_const(), n, n, &mut um)?;
+        rd_mat(h, m, n, &mut hm)?;
+        rd_mat(r, m, m, &mut rm)?;
+    }
+    let (nu, s) = fixed::ud_update_in_place(&mut xv, &mut um, &mut dv, &zv, &hm, &rm, n, m)?;
+    unsafe {
+        wr(x, &xv[..n]);
+        wr_mat(u, &um, n);
+        wr(d, &dv[..n]);
+        report(innovation, nis, &nu[..m], s);
     }
     Ok(())
 }

@@ -395,7 +395,8 @@ pub unsafe extern "C" fn qd_rigid_step_f(
     status(unsafe { impls::rigid_step(body.cast(), q_nb, omega_b, torque_b, dt, gain, q_out, omega_out) })
 }
 
-/// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major). Wraps `fixed::predict`.
+/// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be ⪰ 0. Wraps
+/// `fixed::predict`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_kf_predict_d(
     n: usize,

@@ -232,7 +232,8 @@ fn run_n<const N: usize>(
             let mut p = sq::<N>(p0);
             for k in 0..steps {
                 let z = &zs[k * m..(k + 1) * m];
-                (x, p) = fixed::predict(&x, &p, &f, &qm, n).map_err(|_| EstError::Overflow("the time update"))?;
+                fixed::predict_in_place(&mut x, &mut p, &f, &qm, n)
+                    .map_err(|_| EstError::Overflow("the time update"))?;
                 if z.iter().all(|v| v.is_nan()) {
                     out.innovation.extend(std::iter::repeat_n(f64::NAN, m));
                     out.nis.push(f64::NAN);
@@ -241,9 +242,7 @@ fn run_n<const N: usize>(
                     let mut zf = [0.0; N];
                     zf[..m].copy_from_slice(z);
                     let (nu, nis) = if method == Method::Joseph {
-                        let up = fixed::joseph_update(&x, &p, &zf, &hm, &rm, n, m).map_err(update_error)?;
-                        (x, p) = (up.x, up.p);
-                        (up.innovation, up.nis)
+                        fixed::joseph_update_in_place(&mut x, &mut p, &zf, &hm, &rm, n, m).map_err(update_error)?
                     } else {
                         let g = fixed::kalman_gain(&x, &p, z, &hm, &rm, n, m).map_err(update_error)?;
                         for i in 0..n {

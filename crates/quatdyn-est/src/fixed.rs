@@ -94,10 +94,12 @@ fn dims<const N: usize>(n: usize, m: usize) -> Result<(), FixedError> {
     }
 }
 
-/// c = a·b (a: r×k, b: k×c) on the leading blocks.
+/// o = a·b (a: r×k, b: k×c) on the leading blocks, written into `o` (its r×c block is overwritten).
 #[inline(always)]
-pub fn mul<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize, c: usize) -> Sq<T, N> {
-    let mut o = zeros();
+pub fn mul_into<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize, c: usize, o: &mut Sq<T, N>) {
+    for row in o.iter_mut().take(r) {
+        row[..c].fill(T::zero());
+    }
     for i in 0..r {
         for l in 0..k {
             let ail = a[i][l];
@@ -108,6 +110,13 @@ pub fn mul<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usi
             }
         }
     }
+}
+
+/// c = a·b (a: r×k, b: k×c) on the leading blocks.
+#[inline(always)]
+pub fn mul<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize, c: usize) -> Sq<T, N> {
+    let mut o = zeros();
+    mul_into(a, b, r, k, c, &mut o);
     o
 }
 
@@ -127,20 +136,35 @@ pub fn mul_t<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: u
     o
 }
 
-/// c = a·bᵀ when the result is known to be symmetric (a·P·aᵀ forms): the upper triangle is computed and mirrored.
+/// o (+)= a·bᵀ when the result is known to be symmetric (a·P·aᵀ forms): the upper triangle is computed and
+/// mirrored. With `add`, the product is added to o's r×r block instead of replacing it.
 #[inline(always)]
-pub fn mul_t_sym<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize) -> Sq<T, N> {
-    let mut o = zeros();
+pub fn mul_t_sym_into<T: Real, const N: usize>(
+    a: &Sq<T, N>,
+    b: &Sq<T, N>,
+    r: usize,
+    k: usize,
+    add: bool,
+    o: &mut Sq<T, N>,
+) {
     for i in 0..r {
         for j in i..r {
             let mut s = T::zero();
             for l in 0..k {
                 s = s + a[i][l] * b[j][l];
             }
-            o[i][j] = s;
-            o[j][i] = s;
+            let v = if add { o[i][j] + s } else { s };
+            o[i][j] = v;
+            o[j][i] = v;
         }
     }
+}
+
+/// c = a·bᵀ when the result is known to be symmetric.
+#[inline(always)]
+pub fn mul_t_sym<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize) -> Sq<T, N> {
+    let mut o = zeros();
+    mul_t_sym_into(a, b, r, k, false, &mut o);
     o
 }
 
@@ -293,10 +317,22 @@ pub fn thornton<T: Real, const N: usize>(
 /// U D Uᵀ factorization of a symmetric positive semi-definite P (Bierman 1977, Appendix V.A); a zero pivot
 /// leaves its column of U at the unit vector, and admits no coupling to it (|p_ij|² ≤ p_ii·p_jj).
 pub fn ud_factor<T: Real, const N: usize>(p: &Sq<T, N>, n: usize) -> Result<(Sq<T, N>, [T; N]), FixedError> {
+    let (mut u, mut d) = (zeros(), [T::zero(); N]);
+    ud_factor_into(p, n, &mut u, &mut d)?;
+    Ok((u, d))
+}
+
+/// [`ud_factor`] written into `u` and `d` (no 12×12 matrix returned by value).
+pub fn ud_factor_into<T: Real, const N: usize>(
+    p: &Sq<T, N>,
+    n: usize,
+    u: &mut Sq<T, N>,
+    d: &mut [T; N],
+) -> Result<(), FixedError> {
     dims::<N>(n, 1)?;
     check_block(p, n, n)?;
-    let mut u = zeros();
-    let mut d = [T::zero(); N];
+    *u = zeros();
+    *d = [T::zero(); N];
     let scale = p[..n].iter().flat_map(|r| r[..n].iter()).fold(T::min_positive_value(), |a, v| a.max(v.abs()));
     let (neg_tol, coupling_tol) =
         (T::c(1e-12).max(T::c(100.0) * T::epsilon()), T::c(1e-9).max(T::c(1e4) * T::epsilon()));
@@ -321,7 +357,7 @@ pub fn ud_factor<T: Real, const N: usize>(p: &Sq<T, N>, n: usize) -> Result<(Sq<
             u[i][j] = if d[j] > T::zero() { s / d[j] } else { T::zero() };
         }
     }
-    Ok((u, d))
+    Ok(())
 }
 
 /// P = U·diag(d)·Uᵀ.
@@ -336,7 +372,8 @@ pub fn ud_covariance<T: Real, const N: usize>(u: &Sq<T, N>, d: &[T; N], n: usize
     mul_t_sym(&ud, u, n, n)
 }
 
-/// Time update x⁻ = Φx, P⁻ = ΦPΦᵀ + (Q + Qᵀ)/2 (Gelb 1974, Table 4.2-1), P⁻ exactly symmetric.
+/// Time update x⁻ = Φx, P⁻ = ΦPΦᵀ + (Q + Qᵀ)/2 (Gelb 1974, Table 4.2-1), P⁻ exactly symmetric. Q ⪰ 0 is the
+/// caller's to check (once, with [`ud_factor`], for a constant Q).
 pub fn predict<T: Real, const N: usize>(
     x: &[T; N],
     p: &Sq<T, N>,
@@ -344,24 +381,39 @@ pub fn predict<T: Real, const N: usize>(
     q: &Sq<T, N>,
     n: usize,
 ) -> Result<([T; N], Sq<T, N>), FixedError> {
+    let (mut xn, mut pn) = (*x, *p);
+    predict_in_place(&mut xn, &mut pn, phi, q, n)?;
+    Ok((xn, pn))
+}
+
+/// [`predict`] on x and P in place, with one temporary matrix (the C ABI runs this on small stacks). On an
+/// error x and P are unchanged, except after [`FixedError::Overflow`], where they hold the overflowed step.
+pub fn predict_in_place<T: Real, const N: usize>(
+    x: &mut [T; N],
+    p: &mut Sq<T, N>,
+    phi: &Sq<T, N>,
+    q: &Sq<T, N>,
+    n: usize,
+) -> Result<(), FixedError> {
     dims::<N>(n, 1)?;
     finite(&[&x[..n]])?;
-    for a in [p, phi, q] {
+    for a in [&*p, phi, q] {
         check_block(a, n, n)?;
     }
-    let xn = mat_vec(phi, x, n, n);
-    let fp = mul(phi, p, n, n, n);
-    let mut pn = mul_t_sym(&fp, phi, n, n);
+    *x = mat_vec(phi, x, n, n);
+    let mut fp = zeros();
+    mul_into(phi, p, n, n, n, &mut fp);
+    mul_t_sym_into(&fp, phi, n, n, false, p);
     let half = T::c(0.5);
     for i in 0..n {
         for j in 0..n {
-            pn[i][j] = pn[i][j] + half * (q[i][j] + q[j][i]);
+            p[i][j] = p[i][j] + half * (q[i][j] + q[j][i]);
         }
     }
-    if !finite_block(&pn, n, n) || !xn[..n].iter().all(|v| v.is_finite()) {
+    if !finite_block(p, n, n) || !x[..n].iter().all(|v| v.is_finite()) {
         return Err(FixedError::Overflow);
     }
-    Ok((xn, pn))
+    Ok(())
 }
 
 /// Measurement update in Joseph's form (Bucy & Joseph 1968; Gelb 1974, eq. 4.2-22): K = PHᵀS⁻¹ with
@@ -376,50 +428,57 @@ pub fn joseph_update<T: Real, const N: usize>(
     n: usize,
     m: usize,
 ) -> Result<Update<T, N>, FixedError> {
+    let (mut xn, mut pn) = (*x, *p);
+    let (innovation, nis) = joseph_update_in_place(&mut xn, &mut pn, z, h, r, n, m)?;
+    Ok(Update { x: xn, p: pn, innovation, nis })
+}
+
+/// [`joseph_update`] on x and P in place; returns the innovation and the NIS. On an error x and P are unchanged,
+/// except after [`FixedError::Overflow`], where they hold the overflowed step.
+#[allow(clippy::too_many_arguments)]
+pub fn joseph_update_in_place<T: Real, const N: usize>(
+    x: &mut [T; N],
+    p: &mut Sq<T, N>,
+    z: &[T; N],
+    h: &Sq<T, N>,
+    r: &Sq<T, N>,
+    n: usize,
+    m: usize,
+) -> Result<([T; N], T), FixedError> {
     dims::<N>(n, m)?;
     finite(&[&x[..n], &z[..m]])?;
     check_block(p, n, n)?;
     check_block(h, m, n)?;
     check_block(r, m, m)?;
-    // the temporaries live in blocks so their stack slots are reused (the C ABI runs this on small stacks)
-    {
-        let mut lr = *r;
-        if !cholesky(&mut lr, m) {
-            return Err(FixedError::NotPositiveDefinite);
-        }
+    // one work matrix: R's Cholesky check, then A = I − KH
+    let mut work = *r;
+    if !cholesky(&mut work, m) {
+        return Err(FixedError::NotPositiveDefinite);
     }
-    let g = kalman_gain(x, p, z, h, r, n, m)?;
+    let mut g = Gain { k: zeros(), pht: zeros(), innovation: [T::zero(); N], nis: T::zero() };
+    kalman_gain_into(x, p, z, h, r, n, m, &mut g)?;
     let (kg, nu, nis) = (&g.k, g.innovation, g.nis);
-    let mut xn = *x;
     for i in 0..n {
         for j in 0..m {
-            xn[i] = xn[i] + kg[i][j] * nu[j];
+            x[i] = x[i] + kg[i][j] * nu[j];
         }
     }
-    let mut pn = {
-        // A = I − KH
-        let mut a = mul(kg, h, n, m, n);
-        for i in 0..n {
-            for j in 0..n {
-                a[i][j] = if i == j { T::one() } else { T::zero() } - a[i][j];
-            }
-        }
-        let ap = mul(&a, p, n, n, n);
-        mul_t_sym(&ap, &a, n, n)
-    };
-    {
-        let kr = mul(kg, r, n, m, m);
-        let krk = mul_t_sym(&kr, kg, n, m);
-        for i in 0..n {
-            for j in 0..n {
-                pn[i][j] = pn[i][j] + krk[i][j];
-            }
+    mul_into(kg, h, n, m, n, &mut work);
+    for i in 0..n {
+        for j in 0..n {
+            work[i][j] = if i == j { T::one() } else { T::zero() } - work[i][j];
         }
     }
-    if !finite_block(&pn, n, n) || !xn[..n].iter().all(|v| v.is_finite()) || !nis.is_finite() {
+    let mut ap = zeros();
+    mul_into(&work, p, n, n, n, &mut ap);
+    mul_t_sym_into(&ap, &work, n, n, false, p);
+    // + (KR)Kᵀ, KR in the AP buffer
+    mul_into(kg, r, n, m, m, &mut ap);
+    mul_t_sym_into(&ap, kg, n, m, true, p);
+    if !finite_block(p, n, n) || !x[..n].iter().all(|v| v.is_finite()) || !nis.is_finite() {
         return Err(FixedError::Overflow);
     }
-    Ok(Update { x: xn, p: pn, innovation: nu, nis })
+    Ok((nu, nis))
 }
 
 /// The gain of a measurement update: K = PHᵀS⁻¹ (n×m), S = HPHᵀ + R factored by Cholesky.
@@ -443,14 +502,40 @@ pub fn kalman_gain<T: Real, const N: usize>(
     n: usize,
     m: usize,
 ) -> Result<Gain<T, N>, FixedError> {
+    let mut g = Gain { k: zeros(), pht: zeros(), innovation: [T::zero(); N], nis: T::zero() };
+    kalman_gain_into(x, p, z, h, r, n, m, &mut g)?;
+    Ok(g)
+}
+
+/// [`kalman_gain`] written into `g` (no 12×12 matrix is returned by value).
+#[allow(clippy::too_many_arguments)]
+pub fn kalman_gain_into<T: Real, const N: usize>(
+    x: &[T; N],
+    p: &Sq<T, N>,
+    z: &[T],
+    h: &Sq<T, N>,
+    r: &Sq<T, N>,
+    n: usize,
+    m: usize,
+    g: &mut Gain<T, N>,
+) -> Result<(), FixedError> {
     let hx = mat_vec(h, x, m, n);
-    let mut nu = [T::zero(); N];
     for i in 0..m {
-        nu[i] = z[i] - hx[i];
+        g.innovation[i] = z[i] - hx[i];
     }
-    let pht = mul_t(p, h, n, n, m);
+    // PHᵀ (n×m)
+    for i in 0..n {
+        for j in 0..m {
+            let mut s = T::zero();
+            for l in 0..n {
+                s = s + p[i][l] * h[j][l];
+            }
+            g.pht[i][j] = s;
+        }
+    }
     // S = HPHᵀ + R, factored in place
-    let mut l = mul(h, &pht, m, n, m);
+    let mut l = zeros();
+    mul_into(h, &g.pht, m, n, m, &mut l);
     for i in 0..m {
         for j in 0..m {
             l[i][j] = l[i][j] + r[i][j];
@@ -460,18 +545,17 @@ pub fn kalman_gain<T: Real, const N: usize>(
         return Err(FixedError::Singular);
     }
     // each row kᵢ of K solves S kᵢᵀ = (PHᵀ)ᵢᵀ
-    let mut k = zeros::<T, N>();
     for i in 0..n {
         let mut row = [T::zero(); N];
-        row[..m].copy_from_slice(&pht[i][..m]);
+        row[..m].copy_from_slice(&g.pht[i][..m]);
         forward(&l, &mut row, m);
         backward_t(&l, &mut row, m);
-        k[i][..m].copy_from_slice(&row[..m]);
+        g.k[i][..m].copy_from_slice(&row[..m]);
     }
-    let mut w = nu;
+    let mut w = g.innovation;
     forward(&l, &mut w, m);
-    let nis = w[..m].iter().fold(T::zero(), |a, v| a + *v * *v);
-    Ok(Gain { k, pht, innovation: nu, nis })
+    g.nis = w[..m].iter().fold(T::zero(), |a, v| a + *v * *v);
+    Ok(())
 }
 
 /// U-D time update: x⁻ = Φx and Thornton's MWGS on [ΦU, U_q] with Q = U_q D_q U_qᵀ factored here.
@@ -483,22 +567,39 @@ pub fn ud_predict<T: Real, const N: usize>(
     q: &Sq<T, N>,
     n: usize,
 ) -> Result<UdPrediction<T, N>, FixedError> {
+    let (mut xn, mut un, mut dn) = (*x, *u, *d);
+    ud_predict_in_place(&mut xn, &mut un, &mut dn, phi, q, n)?;
+    Ok(UdPrediction { x: xn, u: un, d: dn })
+}
+
+/// [`ud_predict`] on x, U and d in place. On an error they are unchanged, except after
+/// [`FixedError::Overflow`], where they hold the overflowed step.
+pub fn ud_predict_in_place<T: Real, const N: usize>(
+    x: &mut [T; N],
+    u: &mut Sq<T, N>,
+    d: &mut [T; N],
+    phi: &Sq<T, N>,
+    q: &Sq<T, N>,
+    n: usize,
+) -> Result<(), FixedError> {
     dims::<N>(n, 1)?;
     finite(&[&x[..n], &d[..n]])?;
     check_block(u, n, n)?;
     check_block(phi, n, n)?;
-    let (uq, dq) = ud_factor(q, n)?;
+    let (mut uq, mut dq) = (zeros(), [T::zero(); N]);
+    ud_factor_into(q, n, &mut uq, &mut dq)?;
     if d[..n].iter().any(|v| *v < T::zero()) {
         return Err(FixedError::NotPositiveDefinite);
     }
-    let xn = mat_vec(phi, x, n, n);
-    let fu = mul(phi, u, n, n, n);
-    let (mut un, mut dn) = (zeros(), [T::zero(); N]);
-    thornton(&fu, d, &uq, &dq, n, &mut un, &mut dn);
-    if !finite_block(&un, n, n) || !dn[..n].iter().chain(&xn[..n]).all(|v| v.is_finite()) {
+    *x = mat_vec(phi, x, n, n);
+    let mut fu = zeros();
+    mul_into(phi, u, n, n, n, &mut fu);
+    let d_prior = *d;
+    thornton(&fu, &d_prior, &uq, &dq, n, u, d);
+    if !finite_block(u, n, n) || !d[..n].iter().chain(&x[..n]).all(|v| v.is_finite()) {
         return Err(FixedError::Overflow);
     }
-    Ok(UdPrediction { x: xn, u: un, d: dn })
+    Ok(())
 }
 
 /// R = L Lᵀ by Cholesky, then the whitened rows of L⁻¹H: the form [`bierman`] processes one scalar at a time.
@@ -508,22 +609,36 @@ pub fn whiten<T: Real, const N: usize>(
     n: usize,
     m: usize,
 ) -> Result<(Sq<T, N>, Sq<T, N>), FixedError> {
-    let mut lr = *r;
-    if !cholesky(&mut lr, m) {
+    let (mut lr, mut hw) = (zeros(), zeros());
+    whiten_into(h, r, n, m, &mut lr, &mut hw)?;
+    Ok((lr, hw))
+}
+
+/// [`whiten`] written into `lr` and `hw`.
+pub fn whiten_into<T: Real, const N: usize>(
+    h: &Sq<T, N>,
+    r: &Sq<T, N>,
+    n: usize,
+    m: usize,
+    lr: &mut Sq<T, N>,
+    hw: &mut Sq<T, N>,
+) -> Result<(), FixedError> {
+    *lr = *r;
+    if !cholesky(lr, m) {
         return Err(FixedError::NotPositiveDefinite);
     }
-    let mut hw = *h;
+    *hw = *h;
     for c in 0..n {
         let mut col = [T::zero(); N];
         for i in 0..m {
             col[i] = h[i][c];
         }
-        forward(&lr, &mut col, m);
+        forward(lr, &mut col, m);
         for i in 0..m {
             hw[i][c] = col[i];
         }
     }
-    Ok((lr, hw))
+    Ok(())
 }
 
 /// U-D measurement update with R already whitened ([`whiten`]): L⁻¹z processed as m scalar Bierman updates.
@@ -571,6 +686,24 @@ pub fn ud_update<T: Real, const N: usize>(
     n: usize,
     m: usize,
 ) -> Result<UdUpdate<T, N>, FixedError> {
+    let (mut xn, mut un, mut dn) = (*x, *u, *d);
+    let (innovation, nis) = ud_update_in_place(&mut xn, &mut un, &mut dn, z, h, r, n, m)?;
+    Ok(UdUpdate { x: xn, u: un, d: dn, innovation, nis })
+}
+
+/// [`ud_update`] on x, U and d in place; returns the innovation and the NIS. On an error they are unchanged,
+/// except after [`FixedError::Overflow`], where they hold the overflowed step.
+#[allow(clippy::too_many_arguments)]
+pub fn ud_update_in_place<T: Real, const N: usize>(
+    x: &mut [T; N],
+    u: &mut Sq<T, N>,
+    d: &mut [T; N],
+    z: &[T; N],
+    h: &Sq<T, N>,
+    r: &Sq<T, N>,
+    n: usize,
+    m: usize,
+) -> Result<([T; N], T), FixedError> {
     dims::<N>(n, m)?;
     finite(&[&x[..n], &d[..n], &z[..m]])?;
     check_block(u, n, n)?;
@@ -579,16 +712,16 @@ pub fn ud_update<T: Real, const N: usize>(
     if d[..n].iter().any(|v| *v < T::zero()) {
         return Err(FixedError::NotPositiveDefinite);
     }
-    let (lr, hw) = whiten(h, r, n, m)?;
+    let (mut lr, mut hw) = (zeros(), zeros());
+    whiten_into(h, r, n, m, &mut lr, &mut hw)?;
     let hx = mat_vec(h, x, m, n);
     let mut innovation = [T::zero(); N];
     for i in 0..m {
         innovation[i] = z[i] - hx[i];
     }
-    let (mut xn, mut un, mut dn) = (*x, *u, *d);
-    let nis = ud_update_whitened(&mut xn, &mut un, &mut dn, &z[..m], &lr, &hw, n, m);
-    if !finite_block(&un, n, n) || !dn[..n].iter().chain(&xn[..n]).all(|v| v.is_finite()) || !nis.is_finite() {
+    let nis = ud_update_whitened(x, u, d, &z[..m], &lr, &hw, n, m);
+    if !finite_block(u, n, n) || !d[..n].iter().chain(&x[..n]).all(|v| v.is_finite()) || !nis.is_finite() {
         return Err(FixedError::Overflow);
     }
-    Ok(UdUpdate { x: xn, u: un, d: dn, innovation, nis })
+    Ok((innovation, nis))
 }

@@ -128,3 +128,33 @@ fn refused_updates_name_the_problem() {
     huge[0][0] = 1e300;
     assert_eq!(fixed::predict(&x, &one, &huge, &one, 1).unwrap_err(), FixedError::Overflow);
 }
+
+#[test]
+fn in_place_steps_leave_the_state_alone_when_they_refuse() {
+    let mut p = [[0.0f64; CAPACITY]; CAPACITY];
+    p[0][0] = 2.0;
+    p[1][1] = 3.0;
+    let mut h = [[0.0f64; CAPACITY]; CAPACITY];
+    h[0][0] = 1.0;
+    let mut r = [[0.0f64; CAPACITY]; CAPACITY];
+    r[0][0] = -1.0;
+    let (mut x, mut pm) = ([1.0; CAPACITY], p);
+    let z = [0.5; CAPACITY];
+    let e = fixed::joseph_update_in_place(&mut x, &mut pm, &z, &h, &r, 2, 1).unwrap_err();
+    assert_eq!(e, FixedError::NotPositiveDefinite);
+    assert_eq!((x, pm), ([1.0; CAPACITY], p));
+    let (mut u, mut d) = fixed::ud_factor(&p, 2).unwrap();
+    let (u0, d0) = (u, d);
+    let e = fixed::ud_update_in_place(&mut x, &mut u, &mut d, &z, &h, &r, 2, 1).unwrap_err();
+    assert_eq!(e, FixedError::NotPositiveDefinite);
+    assert_eq!((x, u, d), ([1.0; CAPACITY], u0, d0));
+    let mut bad_q = p;
+    bad_q[0][1] = 9.0;
+    bad_q[1][0] = 9.0;
+    let e = fixed::predict_in_place(&mut x, &mut pm, &p, &bad_q, 2);
+    assert!(e.is_ok(), "predict does not factor Q; the U-D prediction does");
+    let (mut u, mut d) = (u0, d0);
+    let e = fixed::ud_predict_in_place(&mut x, &mut u, &mut d, &p, &bad_q, 2).unwrap_err();
+    assert_eq!(e, FixedError::NotPositiveDefinite);
+    assert_eq!((u, d), (u0, d0));
+}

@@ -289,6 +289,7 @@ static void S(errors)(void) {
     S(expect)("kf_update_joseph S singular", S(qd_kf_update_joseph)(1, 1, x1, pneg, z, h1, rr, NULL, NULL),
               QD_STATUS_SINGULAR, o, 0);
     S(expect)("ud_factor indefinite", S(qd_ud_factor)(2, qbad, u, d), QD_STATUS_NOT_POSITIVE_DEFINITE, o, 0);
+    S(expect)("kf_predict indefinite Q", S(qd_kf_predict)(2, x, p, phi, qbad), QD_STATUS_NOT_POSITIVE_DEFINITE, o, 0);
     S(expect)("kf_predict_ud indefinite Q", S(qd_kf_predict_ud)(2, x, u, d, phi, qbad),
               QD_STATUS_NOT_POSITIVE_DEFINITE, o, 0);
     S(expect)("kf_update_ud negative d", S(qd_kf_update_ud)(2, 1, x, u, dneg, z, h, rr, NULL, NULL),
