@@ -86,7 +86,8 @@ c-header:
 
 # Rust side: header staleness, bit identity with the wrapped core functions. C side: the golden-value test
 # against the static and the shared library, the header as C++, and the f32 example over an hour at 100 Hz,
-# then docs/embedded.md's f32 tables against the example at 1 h and 10⁷ steps.
+# then docs/embedded.md's f32 tables against the example at 1 h and 10⁷ steps, and the example built by CMake
+# (examples/c/CMakeLists.txt, the way docs/embedded.md shows).
 test-c:
 	$(CARGO) test --quiet --release $(C_MANIFEST) -p quatdyn-c-check
 	$(MAKE) --no-print-directory c-lib
@@ -103,6 +104,9 @@ test-c:
 	$(CC) $(C_STRICT) -O2 -I $(C_DIR)/include examples/c/attitude.c $(C_OUT)/libquatdyn_c.a -lm -o $(C_OUT)/attitude
 	$(C_OUT)/attitude
 	python3 tools/check_embedded_figures.py $(C_OUT)/attitude docs/embedded.md
+	cmake -S examples/c -B $(C_OUT)/cmake -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake --build $(C_OUT)/cmake >/dev/null
+	$(C_OUT)/cmake/attitude 36000 0.01 >/dev/null
 
 # code size of the C library for the Cortex-M4F at opt-level 3 (what `make nostd` builds) and at "s"
 c-size:
