@@ -4,7 +4,7 @@
 use core::ffi::c_char;
 use core::ptr;
 
-use quatdyn_est::fixed::{self, FixedError, Sq, CAPACITY};
+use quatdyn_est::fixed::{self, zeros, FixedError, Sq, CAPACITY};
 use quatdyn_rot::eom::Inertia;
 use quatdyn_rot::kinematics::{rk4_step_stabilized, step_constant_rate};
 use quatdyn_rot::{EulerSequence, Quaternion, Real, RotError, UnitQuaternion};
@@ -328,10 +328,6 @@ fn dims(n: usize, m: usize) -> R {
     }
 }
 
-fn zm<T: Real>() -> Sq<T, CAPACITY> {
-    [[T::zero(); CAPACITY]; CAPACITY]
-}
-
 /// A row-major rows×cols C matrix into the leading block of a fixed-capacity one. Written into `a` rather than
 /// returned: a 12×12 matrix returned through a Result is copied, and the Kalman functions run on small stacks.
 unsafe fn rd_mat<T: Real>(p: *const T, rows: usize, cols: usize, a: &mut Sq<T, CAPACITY>) -> R {
@@ -367,7 +363,7 @@ pub unsafe fn kf_predict<T: Real>(n: usize, x: *mut T, p: *mut T, phi: *const T,
     dims(n, 1)?;
     // in place on local copies: the caller's buffers change only on success
     let mut xv = unsafe { rd_vec(x.cast_const(), n)? };
-    let (mut pm, mut f, mut qm) = (zm(), zm(), zm());
+    let (mut pm, mut f, mut qm) = (zeros(), zeros(), zeros());
     unsafe {
         rd_mat(p.cast_const(), n, n, &mut pm)?;
         rd_mat(phi, n, n, &mut f)?;
@@ -376,7 +372,7 @@ pub unsafe fn kf_predict<T: Real>(n: usize, x: *mut T, p: *mut T, phi: *const T,
     // Q ⪰ 0, as the U-D prediction (which factors it) and quatdyn-est's filters require; fixed::predict leaves
     // that check to callers that make it once for a constant Q
     {
-        let (mut uq, mut dq) = (zm(), [T::zero(); CAPACITY]);
+        let (mut uq, mut dq) = (zeros(), [T::zero(); CAPACITY]);
         fixed::ud_factor_into(&qm, n, &mut uq, &mut dq)?;
     }
     fixed::predict_in_place(&mut xv, &mut pm, &f, &qm, n)?;
@@ -413,7 +409,7 @@ pub unsafe fn kf_update_joseph<T: Real>(
 ) -> R {
     dims(n, m)?;
     let (mut xv, zv) = unsafe { (rd_vec(x.cast_const(), n)?, rd_vec(z, m)?) };
-    let (mut pm, mut hm, mut rm) = (zm(), zm(), zm());
+    let (mut pm, mut hm, mut rm) = (zeros(), zeros(), zeros());
     unsafe {
         rd_mat(p.cast_const(), n, n, &mut pm)?;
         rd_mat(h, m, n, &mut hm)?;
@@ -430,10 +426,10 @@ pub unsafe fn kf_update_joseph<T: Real>(
 
 pub unsafe fn ud_factor<T: Real>(n: usize, p: *const T, u: *mut T, d: *mut T) -> R {
     dims(n, 1)?;
-    let mut pm = zm();
+    let mut pm = zeros();
     unsafe { rd_mat(p, n, n, &mut pm)? };
     let (u, d) = (out(u)?, out(d)?);
-    let (mut uf, mut df) = (zm(), [T::zero(); CAPACITY]);
+    let (mut uf, mut df) = (zeros(), [T::zero(); CAPACITY]);
     fixed::ud_factor_into(&pm, n, &mut uf, &mut df)?;
     unsafe {
         wr_mat(u, &uf, n);
@@ -444,7 +440,7 @@ pub unsafe fn ud_factor<T: Real>(n: usize, p: *const T, u: *mut T, d: *mut T) ->
 
 pub unsafe fn ud_covariance<T: Real>(n: usize, u: *const T, d: *const T, p: *mut T) -> R {
     dims(n, 1)?;
-    let mut um = zm();
+    let mut um = zeros();
     unsafe { rd_mat(u, n, n, &mut um)? };
     let (dv, p) = unsafe { (rd_vec(d, n)?, out(p)?) };
     finite(&dv[..n])?;
@@ -462,7 +458,7 @@ pub unsafe fn ud_covariance<T: Real>(n: usize, u: *const T, d: *const T, p: *mut
 pub unsafe fn kf_predict_ud<T: Real>(n: usize, x: *mut T, u: *mut T, d: *mut T, phi: *const T, q: *const T) -> R {
     dims(n, 1)?;
     let (mut xv, mut dv) = unsafe { (rd_vec(x.cast_const(), n)?, rd_vec(d.cast_const(), n)?) };
-    let (mut um, mut f, mut qm) = (zm(), zm(), zm());
+    let (mut um, mut f, mut qm) = (zeros(), zeros(), zeros());
     unsafe {
         rd_mat(u.cast_const(), n, n, &mut um)?;
         rd_mat(phi, n, n, &mut f)?;
@@ -492,7 +488,7 @@ pub unsafe fn kf_update_ud<T: Real>(
 ) -> R {
     dims(n, m)?;
     let (mut xv, mut dv, zv) = unsafe { (rd_vec(x.cast_const(), n)?, rd_vec(d.cast_const(), n)?, rd_vec(z, m)?) };
-    let (mut um, mut hm, mut rm) = (zm(), zm(), zm());
+    let (mut um, mut hm, mut rm) = (zeros(), zeros(), zeros());
     unsafe {
         rd_mat(u.cast_const(), n, n, &mut um)?;
         rd_mat(h, m, n, &mut hm)?;

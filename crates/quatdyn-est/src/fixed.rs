@@ -62,7 +62,9 @@ pub struct UdUpdate<T, const N: usize> {
     pub nis: T,
 }
 
-fn zeros<T: Real, const N: usize>() -> Sq<T, N> {
+/// The zero matrix of capacity N.
+#[must_use]
+pub fn zeros<T: Real, const N: usize>() -> Sq<T, N> {
     [[T::zero(); N]; N]
 }
 
@@ -120,10 +122,9 @@ pub fn mul<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usi
     o
 }
 
-/// c = a·bᵀ (a: r×k, b: c×k).
+/// o = a·bᵀ (a: r×k, b: c×k), written into o's r×c block.
 #[inline(always)]
-pub fn mul_t<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize, c: usize) -> Sq<T, N> {
-    let mut o = zeros();
+pub fn mul_t_into<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize, c: usize, o: &mut Sq<T, N>) {
     for i in 0..r {
         for j in 0..c {
             let mut s = T::zero();
@@ -133,6 +134,13 @@ pub fn mul_t<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: u
             o[i][j] = s;
         }
     }
+}
+
+/// c = a·bᵀ (a: r×k, b: c×k).
+#[inline(always)]
+pub fn mul_t<T: Real, const N: usize>(a: &Sq<T, N>, b: &Sq<T, N>, r: usize, k: usize, c: usize) -> Sq<T, N> {
+    let mut o = zeros();
+    mul_t_into(a, b, r, k, c, &mut o);
     o
 }
 
@@ -523,16 +531,7 @@ pub fn kalman_gain_into<T: Real, const N: usize>(
     for i in 0..m {
         g.innovation[i] = z[i] - hx[i];
     }
-    // PHᵀ (n×m)
-    for i in 0..n {
-        for j in 0..m {
-            let mut s = T::zero();
-            for l in 0..n {
-                s = s + p[i][l] * h[j][l];
-            }
-            g.pht[i][j] = s;
-        }
-    }
+    mul_t_into(p, h, n, n, m, &mut g.pht);
     // S = HPHᵀ + R, factored in place
     let mut l = zeros();
     mul_into(h, &g.pht, m, n, m, &mut l);
