@@ -52,17 +52,25 @@ typedef enum QdStatus {
   QD_STATUS_OVERFLOW = 12,
 } QdStatus;
 
-// An inertia tensor J_b about the CG in body axes (kg·m², row-major) with its inverse. Fill it with
-// `qd_inertia_init_d`, which checks J_b; the step functions trust it.
+// An inertia tensor J_b about the CG in body axes (kg·m², row-major), its inverse and, when J_b is diagonal
+// (`principal` = 1), the coefficients 1/J_ii and (J_jj − J_kk)/J_ii that make Euler's equations six
+// multiplications. Fill it with `qd_inertia_init_d`, which checks J_b; the step functions trust it and do no
+// division.
 typedef struct QdInertiaD {
   double j_b[9];
   double j_inv_b[9];
+  double principal_inv[3];
+  double principal_c[3];
+  int32_t principal;
 } QdInertiaD;
 
 // The single-precision `QdInertiaD`.
 typedef struct QdInertiaF {
   float j_b[9];
   float j_inv_b[9];
+  float principal_inv[3];
+  float principal_c[3];
+  int32_t principal;
 } QdInertiaF;
 
 #ifdef __cplusplus
@@ -211,7 +219,7 @@ enum QdStatus qd_attitude_rk4_f(const float *q_nb,
                                 float gain,
                                 float *out);
 
-// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite) and fills *out with it and its inverse. Wraps `eom::Inertia::new`.
+// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite) and fills *out with it, its inverse and the principal-axis coefficients. Wraps `eom::Inertia::new`.
 enum QdStatus qd_inertia_init_d(const double *j_b,
                                 struct QdInertiaD *out);
 

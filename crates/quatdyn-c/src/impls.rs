@@ -270,21 +270,29 @@ pub unsafe fn attitude_rk4<T: Real>(q: *const T, w0: *const T, w1: *const T, dt:
     Ok(())
 }
 
+/// The C struct `QdInertia{D,F}` as 24 reals (J_b, J_b⁻¹, 1/J_ii, (J_jj − J_kk)/J_ii) and the i32 `principal`
+/// flag after them (lib.rs asserts the offsets).
 pub unsafe fn inertia_init<T: Real>(j: *const T, o: *mut T) -> R {
     let (j, o) = unsafe { (rd::<T, 9>(j)?, out(o)?) };
     let body = Inertia::new(mat(j))?;
+    let (inv, c) = body.principal().unwrap_or(([T::zero(); 3], [T::zero(); 3]));
     unsafe {
         wr(o, &flat(&body.j_b().0));
         wr(o.add(9), &flat(&body.j_inv_b().0));
+        wr(o.add(18), &inv);
+        wr(o.add(21), &c);
+        ptr::write_unaligned(o.add(24).cast::<i32>(), i32::from(body.principal().is_some()));
     }
     Ok(())
 }
 
 unsafe fn inertia<T: Real>(p: *const T) -> R<([T; 18], Inertia<T>)> {
-    let raw = unsafe { rd::<T, 18>(p)? };
-    let j: [T; 9] = core::array::from_fn(|i| raw[i]);
-    let inv: [T; 9] = core::array::from_fn(|i| raw[9 + i]);
-    Ok((raw, Inertia::from_parts(mat(j), mat(inv))))
+    let raw = unsafe { rd::<T, 24>(p)? };
+    let principal = unsafe { ptr::read_unaligned(p.add(24).cast::<i32>()) } != 0;
+    let part = |k: usize| -> [T; 9] { core::array::from_fn(|i| raw[9 * k + i]) };
+    let three = |k: usize| -> [T; 3] { core::array::from_fn(|i| raw[18 + 3 * k + i]) };
+    let body = Inertia::from_stored(mat(part(0)), mat(part(1)), principal.then(|| (three(0), three(1))));
+    Ok((core::array::from_fn(|i| raw[i]), body))
 }
 
 pub unsafe fn euler_step<T: Real>(body: *const T, w: *const T, tau: *const T, dt: T, o: *mut T) -> R {

@@ -57,13 +57,18 @@ pub enum QdStatus {
 pub const QD_KF_CAPACITY: usize = 12;
 const _: () = assert!(QD_KF_CAPACITY == quatdyn_est::fixed::CAPACITY);
 
-/// An inertia tensor J_b about the CG in body axes (kg·m², row-major) with its inverse. Fill it with
-/// `qd_inertia_init_d`, which checks J_b; the step functions trust it.
+/// An inertia tensor J_b about the CG in body axes (kg·m², row-major), its inverse and, when J_b is diagonal
+/// (`principal` = 1), the coefficients 1/J_ii and (J_jj − J_kk)/J_ii that make Euler's equations six
+/// multiplications. Fill it with `qd_inertia_init_d`, which checks J_b; the step functions trust it and do no
+/// division.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QdInertiaD {
     pub j_b: [f64; 9],
     pub j_inv_b: [f64; 9],
+    pub principal_inv: [f64; 3],
+    pub principal_c: [f64; 3],
+    pub principal: i32,
 }
 
 /// The single-precision `QdInertiaD`.
@@ -72,7 +77,14 @@ pub struct QdInertiaD {
 pub struct QdInertiaF {
     pub j_b: [f32; 9],
     pub j_inv_b: [f32; 9],
+    pub principal_inv: [f32; 3],
+    pub principal_c: [f32; 3],
+    pub principal: i32,
 }
+
+// the step functions read the structs as 24 reals and an i32 (impls::inertia)
+const _: () = assert!(core::mem::offset_of!(QdInertiaD, principal) == 24 * 8);
+const _: () = assert!(core::mem::offset_of!(QdInertiaF, principal) == 24 * 4);
 
 /// A static, NUL-terminated English description of a status value (any int; unknown values get "unknown
 /// status").
@@ -329,7 +341,7 @@ pub unsafe extern "C" fn qd_attitude_rk4_f(
     status(unsafe { impls::attitude_rk4(q_nb, omega_b_start, omega_b_end, dt, gain, out) })
 }
 
-/// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite) and fills *out with it and its inverse. Wraps `eom::Inertia::new`.
+/// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite) and fills *out with it, its inverse and the principal-axis coefficients. Wraps `eom::Inertia::new`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_inertia_init_d(j_b: *const f64, out: *mut QdInertiaD) -> QdStatus {
     status(unsafe { impls::inertia_init(j_b, out.cast()) })

@@ -72,6 +72,19 @@ impl<T: Real> Inertia<T> {
         Self { j_b: Mat3(j_b), j_inv_b: Mat3(j_inv_b), principal }
     }
 
+    /// The parts [`Inertia::new`] derived, stored by a caller (the C ABI's `QdInertia`) and handed back: no check
+    /// and no arithmetic, so a step costs no divisions.
+    #[must_use]
+    pub fn from_stored(j_b: [[T; 3]; 3], j_inv_b: [[T; 3]; 3], principal: Option<([T; 3], [T; 3])>) -> Self {
+        Self { j_b: Mat3(j_b), j_inv_b: Mat3(j_inv_b), principal }
+    }
+
+    /// For a diagonal tensor, 1/J_ii and (J_jj − J_kk)/J_ii (i, j, k cyclic).
+    #[must_use]
+    pub fn principal(&self) -> Option<([T; 3], [T; 3])> {
+        self.principal
+    }
+
     #[must_use]
     pub fn j_b(&self) -> Mat3<T> {
         self.j_b

@@ -103,15 +103,19 @@ proptest! {
     }
 
     #[test]
-    fn rigid_body_steps(j in prop::array::uniform3(0.5f64..5.0), c in vec3(0.2), q in quat(), w in vec3(3.0), tau in vec3(0.5), dt in 0.0f64..0.05, gain in 0.0f64..5.0) {
+    fn rigid_body_steps(j in prop::array::uniform3(0.5f64..5.0), c in vec3(0.2), principal in any::<bool>(), q in quat(), w in vec3(3.0), tau in vec3(0.5), dt in 0.0f64..0.05, gain in 0.0f64..5.0) {
+        // principal axes take Euler's equations' six-multiplication path
+        let c = if principal { [0.0; 3] } else { c };
         let jm = [[j[0] + 1.0, c[0], c[1]], [c[0], j[1] + 1.0, c[2]], [c[1], c[2], j[2] + 1.0]];
         let flat = jm.concat();
-        let mut body = QdInertiaD { j_b: [0.0; 9], j_inv_b: [0.0; 9] };
+        let mut body =
+            QdInertiaD { j_b: [0.0; 9], j_inv_b: [0.0; 9], principal_inv: [0.0; 3], principal_c: [0.0; 3], principal: -1 };
         let (mut wo, mut qo) = ([0.0f64; 3], [0.0f64; 4]);
         let rust = Inertia::new(jm).unwrap();
         unsafe {
             assert_eq!(qd_inertia_init_d(flat.as_ptr(), &mut body), QdStatus::Ok);
             prop_assert_eq!(bits64(&body.j_inv_b), bits64(&rust.j_inv_b().0.concat()));
+            prop_assert_eq!(body.principal, i32::from(principal));
             assert_eq!(qd_euler_step_d(&body, w.as_ptr(), tau.as_ptr(), dt, wo.as_mut_ptr()), QdStatus::Ok);
             prop_assert_eq!(bits64(&wo), bits64(&rust.rk4_omega_step(&w, &tau, dt).0));
             assert_eq!(qd_rigid_step_d(&body, q.as_ptr(), w.as_ptr(), tau.as_ptr(), dt, gain, qo.as_mut_ptr(), wo.as_mut_ptr()), QdStatus::Ok);
