@@ -104,9 +104,11 @@ test-c:
 	$(CC) $(C_STRICT) -O2 -I $(C_DIR)/include examples/c/attitude.c $(C_OUT)/libquatdyn_c.a -lm -o $(C_OUT)/attitude
 	$(C_OUT)/attitude
 	python3 tools/check_embedded_figures.py $(C_OUT)/attitude docs/embedded.md
-	cmake -S examples/c -B $(C_OUT)/cmake -DCMAKE_BUILD_TYPE=Release >/dev/null
-	cmake --build $(C_OUT)/cmake >/dev/null
-	$(C_OUT)/cmake/attitude 36000 0.01 >/dev/null
+	@if command -v cmake >/dev/null 2>&1; then \
+		cmake -S examples/c -B $(C_OUT)/cmake -DCMAKE_BUILD_TYPE=Release >/dev/null && \
+		cmake --build $(C_OUT)/cmake >/dev/null && $(C_OUT)/cmake/attitude 36000 0.01 >/dev/null && \
+		echo "test-c: examples/c/CMakeLists.txt built and ran"; \
+	else echo "test-c: cmake not installed; the CMake build of the example skipped"; fi
 
 # code size of the C library for the Cortex-M4F at opt-level 3 (what `make nostd` builds) and at "s"
 c-size:
