@@ -13,6 +13,7 @@ local NED frame; SI units except columns suffixed or labelled in degrees.
 from __future__ import annotations
 
 import datetime
+import html
 import json
 import math
 import pathlib
@@ -24,6 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
+from ._extras import needs
 from .errors import InputError, ResultFileError, ScenarioError
 
 __all__ = [
@@ -113,6 +115,15 @@ class Scenario:
 
     def __repr__(self) -> str:
         return f"Scenario({len(self.text)} characters)"
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the resolved scenario (every default filled in, in SI) as TOML."""
+        return f"<div><b>Scenario</b> (resolved)<pre>{html.escape(self.resolved())}</pre></div>"
+
+
+def _html_num(v: float) -> str:
+    """A summary value for the HTML table: 6 significant digits, NaN as an empty cell's dash."""
+    return "–" if v != v else f"{v:.6g}"
 
 
 def _line_of(key: str, text: str) -> int | None:
@@ -247,6 +258,47 @@ class EntryResult:
 
     def __len__(self) -> int:
         return len(self.columns["t"])
+
+    def to_pandas(self) -> Any:
+        """The time series as a pandas DataFrame: one column per series, a copy of ``columns`` in its order, with
+        the units in ``.attrs['units']`` and the descriptions in ``.attrs['descriptions']`` (as
+        ``MonteCarloResult.runs``). Needs pandas (``pip install 'quatdyn[pandas]'``).
+
+        >>> from quatdyn import reentry as rt
+        >>> df = rt.run(case="empty").to_pandas()
+        >>> df.attrs["units"]["altitude"], round(df["altitude"].iloc[0])
+        ('m', 120000)
+        """
+        with needs("pandas", "EntryResult.to_pandas"):
+            import pandas as pd  # type: ignore[import-untyped]
+        df = pd.DataFrame({n: np.array(v, dtype=np.float64, copy=True) for n, v in self.columns.items()})
+        df.attrs.update(units=dict(self.units), descriptions=dict(self.descriptions), case=self.case)
+        return df
+
+    def summary_frame(self) -> Any:
+        """The summary as a one-row pandas DataFrame indexed by the case, SI values, units in ``.attrs['units']``.
+
+        >>> from quatdyn import reentry as rt
+        >>> s = rt.run(case="empty").summary_frame()
+        >>> s.index[0], s.attrs["units"]["peak_axial_load"]
+        ('empty', 'g')
+        """
+        with needs("pandas", "EntryResult.summary_frame"):
+            import pandas as pd  # type: ignore[import-untyped]
+        df = pd.DataFrame([dict(self.summary)], index=pd.Index([self.case], name="case"))
+        df.attrs["units"] = dict(self.summary_units)
+        return df
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the case, how it ended, and the summary table (value and unit per row)."""
+        rows = "".join(
+            f"<tr><th style='text-align:left'>{html.escape(k)}</th><td>{_html_num(v)}</td>"
+            f"<td>{html.escape(self.summary_units.get(k, ''))}</td></tr>"
+            for k, v in self.summary.items()
+        )
+        head = (f"<b>EntryResult</b> {html.escape(self.case)}: {len(self)} samples over "
+                f"{_html_num(float(self.columns['t'][-1]))} s, ended by {html.escape(self.stop_description)}")
+        return f"<div>{head}<table><tr><th>summary</th><th>value</th><th>unit</th></tr>{rows}</table></div>"
 
     @property
     def stop_description(self) -> str:
