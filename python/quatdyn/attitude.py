@@ -68,6 +68,21 @@ class AttitudeSolution:
         """1σ of the attitude error about each body axis (rad)."""
         return np.sqrt(np.diag(self.covariance))
 
+    def to_pandas(self) -> Any:
+        """One row: ``q_nb_w…z``, ``covariance_<i>_<j>`` (rad²), ``loss``, and the method in ``.attrs``.
+        Needs pandas."""
+        from ._pandas import WXYZ, frame
+
+        return frame([("q_nb", self.q_nb[None, :], "1", WXYZ), ("covariance", self.covariance[None], "rad²", None),
+                      ("loss", np.array([self.loss]), "1", None)], "AttitudeSolution.to_pandas", method=self.method)
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the attitude, its 1σ per body axis and the loss."""
+        from ._pandas import html_table
+
+        rows = [("q_nb", self.q_nb, "1"), ("1σ (body x, y, z)", self.sigma, "rad"), ("loss", self.loss, "1")]
+        return html_table(f"<b>AttitudeSolution</b> ({self.method})", rows)
+
 
 def _vectors(v: Any, name: str) -> F64:
     a = v if type(v) is np.ndarray and v.dtype == np.float64 else f64(v, name)
@@ -160,6 +175,28 @@ class MEKFRun:
     def sigma_bias(self) -> F64:
         """(N, 3) 1σ of the bias (rad/s)."""
         return np.sqrt(np.diagonal(self.covariance, axis1=1, axis2=2)[:, 3:])
+
+    def to_pandas(self) -> Any:
+        """One row per sample: ``t`` (s), ``q_nb_w…z``, ``bias_b_x…z`` (rad/s), ``covariance_<i>_<j>`` (rad², rad²/s,
+        rad²/s² by block; the calibration states are dimensionless), ``nis_vectors_<k>``, ``nis_star_tracker`` and,
+        with calibration, ``scale_misalignment_<i>_<j>``; units in ``.attrs['units']``. Needs pandas."""
+        from ._pandas import WXYZ, XYZ, frame, product_units
+
+        states = ["rad"] * 3 + ["rad/s"] * 3 + ["1"] * (self.covariance.shape[1] - 6)
+        return frame([("t", self.t, "s", None), ("q_nb", self.q_nb, "1", WXYZ), ("bias_b", self.bias_b, "rad/s", XYZ),
+                      ("covariance", self.covariance, product_units(states), None),
+                      ("nis_vectors", self.nis_vectors, "1", None), ("nis_star_tracker", self.nis_star_tracker, "1", None),
+                      ("scale_misalignment", self.scale_misalignment, "1", None)], "MEKFRun.to_pandas",
+                     frames="q_nb: body → reference n; bias_b: gyro bias in body axes")
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the span, the final estimate and its 1σ."""
+        from ._pandas import html_table
+
+        rows = [("samples", float(len(self.t)), ""), ("t", self.t[[0, -1]], "s"), ("final q_nb", self.q_nb[-1], "1"),
+                ("final bias_b", self.bias_b[-1], "rad/s"), ("final 1σ attitude", self.sigma_attitude[-1], "rad"),
+                ("final 1σ bias", self.sigma_bias[-1], "rad/s")]
+        return html_table("<b>MEKFRun</b>", rows)
 
     def attitude_error(self, q_true_nb: Any) -> F64:
         """δθ_b = Log(q_est* ⊗ q_true) at each sample (N, 3), rad."""

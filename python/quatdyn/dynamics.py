@@ -27,6 +27,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
 from ._arrays import floats
+from ._pandas import WXYZ, XYZ, frame, html_table
 from ._quaternion import Quaternion
 from ._rotation import Rotation
 from .errors import InputError, ResultFileError
@@ -358,6 +359,22 @@ class AttitudeResult:
     n_steps: int = 0
     n_rejected: int = 0
 
+    def to_pandas(self) -> Any:
+        """One row per sample: ``t`` (s), ``q_nb_w…z``, ``omega_b_x…z`` (rad/s), ``energy`` (J),
+        ``momentum_ref_x…z`` (kg·m²/s); units in ``.attrs['units']``. Needs pandas."""
+        return frame([("t", self.t, "s", None), ("q_nb", self.q_nb, "1", WXYZ), ("omega_b", self.omega_b, "rad/s", XYZ),
+                      ("energy", self.energy, "J", None), ("momentum_ref", self.momentum_ref, "kg·m²/s", XYZ)],
+                     "AttitudeResult.to_pandas", frames="q_nb: body → reference n; omega_b: body rate relative to n, "
+                     "in body axes; momentum_ref: in n")
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the span, the final state and the drifts the integrator left (‖q‖ − 1, energy)."""
+        norm = np.linalg.norm(self.q_nb, axis=1)
+        rows = [("samples", float(len(self.t)), ""), ("t", self.t[[0, -1]], "s"), ("final q_nb", self.q_nb[-1], "1"),
+                ("final omega_b", self.omega_b[-1], "rad/s"), ("max |‖q‖ − 1|", float(np.max(np.abs(norm - 1))), "1"),
+                ("energy drift", float(self.energy[-1] - self.energy[0]), "J"), ("steps", float(self.n_steps), "")]
+        return html_table(f"<b>AttitudeResult</b>: {len(self.events)} events", rows)
+
     q = _deprecated_alias("q_nb")
 
     @property
@@ -506,6 +523,21 @@ class SixDofResult:
     nfev: int = 0
     n_steps: int = 0
     n_rejected: int = 0
+
+    def to_pandas(self) -> Any:
+        """One row per sample: ``t`` (s), ``r_i_x…z`` (m), ``v_i_x…z`` (m/s), ``q_ib_w…z``, ``omega_b_x…z``
+        (rad/s); units in ``.attrs['units']``. Needs pandas."""
+        return frame([("t", self.t, "s", None), ("r_i", self.r_i, "m", XYZ), ("v_i", self.v_i, "m/s", XYZ),
+                      ("q_ib", self.q_ib, "1", WXYZ), ("omega_b", self.omega_b, "rad/s", XYZ)],
+                     "SixDofResult.to_pandas", frames="r_i, v_i: inertial frame i; q_ib: body → i; omega_b: body "
+                     "rate relative to i, in body axes")
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the span and the final state."""
+        rows = [("samples", float(len(self.t)), ""), ("t", self.t[[0, -1]], "s"), ("final r_i", self.r_i[-1], "m"),
+                ("final v_i", self.v_i[-1], "m/s"), ("final q_ib", self.q_ib[-1], "1"),
+                ("final omega_b", self.omega_b[-1], "rad/s"), ("steps", float(self.n_steps), "")]
+        return html_table(f"<b>SixDofResult</b>: {len(self.events)} events", rows)
 
     q = _deprecated_alias("q_ib")
 

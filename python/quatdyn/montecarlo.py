@@ -468,6 +468,23 @@ class MonteCarloResult:
     def units(self) -> dict[str, str]:
         return {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in self.table.schema}
 
+    def to_pandas(self) -> Any:
+        """The runs table as a pandas DataFrame (:attr:`runs`, units in ``.attrs['units']``)."""
+        return self.runs
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: runs and failures, then mean and σ of each figure of merit."""
+        import html
+
+        from ._pandas import html_num
+
+        s = self.summary()
+        rows = "".join(f"<tr><th style='text-align:left'>{html.escape(n)}</th><td>{html_num(d['mean'])}</td>"
+                       f"<td>{html_num(d['std'])}</td><td>{html.escape(s['units'].get(n, ''))}</td></tr>"
+                       for n, d in s["figures"].items())
+        return (f"<div><b>MonteCarloResult</b> {html.escape(str(self.path))}: {s['runs']} runs, {s['failed']} failed"
+                f"<table><tr><th>figure</th><th>mean</th><th>σ</th><th>unit</th></tr>{rows}</table></div>")
+
     @property
     def figures(self) -> list[str]:
         return [f[0] for f in self.manifest["figures"]]

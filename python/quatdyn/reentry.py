@@ -26,6 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
 from ._extras import needs
+from ._pandas import html_num, html_table
 from .errors import InputError, ResultFileError, ScenarioError
 
 __all__ = [
@@ -119,11 +120,6 @@ class Scenario:
     def _repr_html_(self) -> str:
         """Jupyter's view: the resolved scenario (every default filled in, in SI) as TOML."""
         return f"<div><b>Scenario</b> (resolved)<pre>{html.escape(self.resolved())}</pre></div>"
-
-
-def _html_num(v: float) -> str:
-    """A summary value for the HTML table: 6 significant digits, NaN as an empty cell's dash."""
-    return "–" if v != v else f"{v:.6g}"
 
 
 def _line_of(key: str, text: str) -> int | None:
@@ -291,14 +287,10 @@ class EntryResult:
 
     def _repr_html_(self) -> str:
         """Jupyter's view: the case, how it ended, and the summary table (value and unit per row)."""
-        rows = "".join(
-            f"<tr><th style='text-align:left'>{html.escape(k)}</th><td>{_html_num(v)}</td>"
-            f"<td>{html.escape(self.summary_units.get(k, ''))}</td></tr>"
-            for k, v in self.summary.items()
-        )
         head = (f"<b>EntryResult</b> {html.escape(self.case)}: {len(self)} samples over "
-                f"{_html_num(float(self.columns['t'][-1]))} s, ended by {html.escape(self.stop_description)}")
-        return f"<div>{head}<table><tr><th>summary</th><th>value</th><th>unit</th></tr>{rows}</table></div>"
+                f"{html_num(float(self.columns['t'][-1]))} s, ended by {html.escape(self.stop_description)}")
+        rows = [(k, v, self.summary_units.get(k, "")) for k, v in self.summary.items()]
+        return html_table(head, rows, ("summary", "value", "unit"))
 
     @property
     def stop_description(self) -> str:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -138,6 +138,26 @@ class TrackResult:
     nis: F64
     x_smooth: F64 | None = None
     P_smooth: F64 | None = None
+
+    def to_pandas(self) -> Any:
+        """One row per step: ``x_<i>``, ``P_<i>_<j>``, ``innovation_<j>``, ``nis`` and, when smoothed,
+        ``x_smooth_<i>``, ``P_smooth_<i>_<j>``. The state's units are the model's (``.attrs['units']`` leaves
+        them empty); the NIS is dimensionless. Needs pandas."""
+        from ._pandas import frame
+
+        return frame([("x", self.x, "", None), ("P", self.P, "", None), ("innovation", self.innovation, "", None),
+                      ("nis", self.nis, "1", None), ("x_smooth", self.x_smooth, "", None),
+                      ("P_smooth", self.P_smooth, "", None)], "TrackResult.to_pandas")
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: steps, final estimate and its 1σ, the mean NIS against its degrees of freedom."""
+        from ._pandas import html_table
+
+        nis = self.nis[np.isfinite(self.nis)]
+        rows = [("steps", float(len(self.x)), ""), ("final x", self.x[-1], ""),
+                ("final 1σ", np.sqrt(np.diagonal(self.P[-1])), ""),
+                ("mean NIS", float(nis.mean()) if nis.size else math.nan, f"χ² with {self.innovation.shape[1]} dof")]
+        return html_table(f"<b>TrackResult</b>{' (smoothed)' if self.x_smooth is not None else ''}", rows)
 
 
 def run(x0: ArrayLike, P0: ArrayLike, F: ArrayLike, Q: ArrayLike, H: ArrayLike, R: ArrayLike, zs: ArrayLike, *,

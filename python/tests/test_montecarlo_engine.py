@@ -355,3 +355,15 @@ def test_report_has_the_monte_carlo_section(reference, tmp_path) -> None:
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     assert 'id="montecarlo"' in page and "CEP50" in page and "99 % ellipse" in page
     assert page.count("<img alt=") == 4 and "mc-footprint" in page and "Nominal run" in page
+
+
+def test_pandas_and_html_views_of_a_study(reference: mc.MonteCarloResult) -> None:
+    df = reference.to_pandas()
+    assert df is reference.runs and df.attrs["units"] == reference.units
+    view = reference._repr_html_()
+    s = reference.summary()
+    assert f"{s['runs']} runs, {s['failed']} failed" in view
+    for name, d in s["figures"].items():
+        assert f">{name}<" in view
+        if d["mean"] == d["mean"]:
+            assert f"<td>{d['mean']:.6g}</td>" in view
