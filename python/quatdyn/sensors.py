@@ -97,6 +97,17 @@ class Intercept:
     range: F64
     incidence: F64
 
+    def to_pandas(self) -> Any:
+        """One row per ray (leading dimensions flattened in C order): ``point_ecef_x…z`` (m), ``latitude``,
+        ``longitude`` (deg), ``range`` (m), ``incidence`` (rad); units in ``.attrs['units']``. Needs pandas."""
+        from ._pandas import XYZ, frame
+
+        return frame([("point_ecef", self.point_ecef.reshape(-1, 3), "m", XYZ),
+                      ("latitude", self.latitude.reshape(-1), "deg", None),
+                      ("longitude", self.longitude.reshape(-1), "deg", None),
+                      ("range", self.range.reshape(-1), "m", None),
+                      ("incidence", self.incidence.reshape(-1), "rad", None)], "Intercept.to_pandas")
+
 
 @dataclass(frozen=True)
 class Look:
@@ -107,6 +118,19 @@ class Look:
     clock: F64
     direction_s: F64
     in_view: NDArray[np.bool_]
+    #: the unit of ``off_boresight`` and ``clock``: "deg" or "rad", as asked for
+    angle_unit: str = "deg"
+
+    def to_pandas(self) -> Any:
+        """One row per direction (leading dimensions flattened in C order): ``off_boresight``, ``clock`` (in
+        :attr:`angle_unit`), ``direction_s_x…z`` and ``in_view`` (1.0 or 0.0); units in ``.attrs['units']``.
+        Needs pandas."""
+        from ._pandas import XYZ, frame
+
+        return frame([("off_boresight", self.off_boresight.reshape(-1), self.angle_unit, None),
+                      ("clock", self.clock.reshape(-1), self.angle_unit, None),
+                      ("direction_s", self.direction_s.reshape(-1, 3), "1", XYZ),
+                      ("in_view", self.in_view.reshape(-1).astype(np.float64), "1", None)], "Look.to_pandas")
 
 
 def intersect(origin_ecef: Any, direction_ecef: Any, earth: Any = "wgs84") -> Intercept:
@@ -182,7 +206,7 @@ class Sensor:
         s = d.shape[:-1]
         u = 180 / np.pi if deg else 1.0
         return Look((out[:, 0] * u).reshape(s), (out[:, 1] * u).reshape(s), out[:, 2:5].reshape(s + (3,)),
-                    (out[:, 5] == 1.0).reshape(s))
+                    (out[:, 5] == 1.0).reshape(s), "deg" if deg else "rad")
 
     def in_view(self, dirs_b: Any) -> NDArray[np.bool_]:
         return self.look(dirs_b).in_view

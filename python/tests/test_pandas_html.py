@@ -181,3 +181,20 @@ def test_html_views_of_the_other_results() -> None:
         assert f"<b>{title}</b>" in view
         for m in must:
             assert html.escape(m) in view, (title, m)
+
+
+def test_sensor_results() -> None:
+    from quatdyn import sensors
+
+    origin = np.array([[7.0e6, 0.0, 0.0], [0.0, 7.2e6, 1.0e5]])
+    hit = sensors.intersect(origin, -origin)
+    df = hit.to_pandas()
+    np.testing.assert_array_equal(_columns(df, "point_ecef", (2, 3)), hit.point_ecef)
+    for name in ("latitude", "longitude", "range", "incidence"):
+        np.testing.assert_array_equal(df[name].to_numpy(), getattr(hit, name))
+    assert df.attrs["units"]["range"] == "m" and df.attrs["units"]["latitude"] == "deg"
+    look = sensors.Sensor(half_angle=10.0).look([[0.0, 0.1, 1.0], [1.0, 0.0, 0.0]], deg=False)
+    lf = look.to_pandas()
+    np.testing.assert_array_equal(lf["off_boresight"].to_numpy(), look.off_boresight)
+    np.testing.assert_array_equal(lf["in_view"].to_numpy() == 1.0, look.in_view)
+    assert lf.attrs["units"]["clock"] == "rad" and look.angle_unit == "rad"
