@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _quatdyn as _k
 from ._extras import needs
-from ._pandas import html_num, html_table
+from ._pandas import frame, html_num, html_table
 from .errors import InputError, ResultFileError, ScenarioError
 
 __all__ = [
@@ -265,11 +265,8 @@ class EntryResult:
         >>> df.attrs["units"]["altitude"], round(df["altitude"].iloc[0])
         ('m', 120000)
         """
-        with needs("pandas", "EntryResult.to_pandas"):
-            import pandas as pd  # type: ignore[import-untyped]
-        df = pd.DataFrame({n: np.array(v, dtype=np.float64, copy=True) for n, v in self.columns.items()})
-        df.attrs.update(units=dict(self.units), descriptions=dict(self.descriptions), case=self.case)
-        return df
+        return frame([(n, v, self.units[n], None) for n, v in self.columns.items()], "EntryResult.to_pandas",
+                     descriptions=dict(self.descriptions), case=self.case)
 
     def summary_frame(self) -> Any:
         """The summary as a one-row pandas DataFrame indexed by the case, SI values, units in ``.attrs['units']``.
