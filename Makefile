@@ -47,9 +47,11 @@ $(VENV)/.installed: requirements-dev.txt
 develop: $(VENV)/.installed
 	VIRTUAL_ENV=$(CURDIR)/$(VENV) $(VENV)/bin/maturin develop --release --quiet
 
-# our suite, then scipy's own tests of scipy.spatial.transform against quatdyn (docs/scipy-compat.md)
+# our suite, the examples in the package's docstrings as doctests, then scipy's own tests of
+# scipy.spatial.transform against quatdyn (docs/scipy-compat.md)
 test-python: develop browser
 	$(PY) -m pytest -rs python/tests
+	$(PY) -m pytest -p no:cacheprovider --doctest-modules python/quatdyn
 	PYTHONPATH=python/tests/scipy_suite $(PY) -m pytest -p quatdyn_scipy_plugin -p no:cacheprovider -q -rs \
 		--pyargs scipy.spatial.transform.tests
 
