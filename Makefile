@@ -8,7 +8,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 
 .PHONY: demo test test-rust test-python test-c c-lib c-header c-size develop browser nostd soak bench bench-python \
-	bench-montecarlo montecarlo lint fmt reference clean fuzz nesc
+	bench-montecarlo montecarlo lint fmt reference clean fuzz nesc docs
 
 MC_DEMO := out/montecarlo/warhead
 MC_LARGE := out/montecarlo/warhead-10k
@@ -47,11 +47,25 @@ $(VENV)/.installed: requirements-dev.txt
 develop: $(VENV)/.installed
 	VIRTUAL_ENV=$(CURDIR)/$(VENV) $(VENV)/bin/maturin develop --release --quiet
 
-# our suite, the examples in the package's docstrings as doctests, then scipy's own tests of
+# The documentation site in docs/_build/html, from scratch each time so no figure or API page is stale: Sphinx
+# with warnings as errors (the gallery's examples and the notebooks run during the build), then the Rust crates'
+# cargo doc (rustdoc warnings are errors too) under rust/. No network: intersphinx only with
+# QUATDYN_DOCS_INTERSPHINX=1.
+DOCS_HTML := docs/_build/html
+docs: develop
+	rm -rf docs/_build docs/api/generated docs/auto_examples docs/jupyter_execute
+	$(VENV)/bin/sphinx-build -W --keep-going -q -b html docs $(DOCS_HTML)
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --quiet --workspace --no-deps --exclude quatdyn-py --exclude quatdyn-fuzz
+	cp -r target/doc $(DOCS_HTML)/rust
+	@echo "docs: $(DOCS_HTML)/index.html"
+
+# our suite (with the built site: its pages in headless Chromium, the API reference against dir()), the examples
+# in the package's docstrings and in the getting-started page as doctests, then scipy's own tests of
 # scipy.spatial.transform against quatdyn (docs/scipy-compat.md)
-test-python: develop browser
-	$(PY) -m pytest -rs python/tests
+test-python: develop browser docs
+	QUATDYN_DOCS_HTML=$(DOCS_HTML) $(PY) -m pytest -rs python/tests
 	$(PY) -m pytest -p no:cacheprovider --doctest-modules python/quatdyn
+	$(PY) -m pytest -p no:cacheprovider --doctest-glob='*.md' docs/getting-started.md
 	PYTHONPATH=python/tests/scipy_suite $(PY) -m pytest -p quatdyn_scipy_plugin -p no:cacheprovider -q -rs \
 		--pyargs scipy.spatial.transform.tests
 

@@ -35,10 +35,11 @@ from ._arrays import f64
 from ._rotation import Rotation
 from .errors import InputError
 
-__all__ = ["AttitudeSolution", "Bingham", "MEKF", "MEKFRun", "TangentNormal", "Update", "davenport", "foam", "quest", "simulate_gyro",
+__all__ = ["METHODS", "AttitudeSolution", "Bingham", "MEKF", "MEKFRun", "TangentNormal", "Update", "davenport", "foam", "quest", "simulate_gyro",
            "simulate_star_tracker", "simulate_vectors", "solve", "svd", "triad"]
 
 F64 = NDArray[np.float64]
+#: the solvers of Wahba's problem :func:`solve` takes as ``method``
 METHODS = ("triad", "davenport", "quest", "foam", "svd")
 
 
@@ -50,7 +51,7 @@ def _rotation_of(q_nb: F64) -> Rotation:
 @dataclass(frozen=True)
 class AttitudeSolution:
     """A solution of Wahba's problem: ``q_nb`` (w, x, y, z), the 3×3 ``covariance`` of δθ_b (rad²), the ``loss``
-    L = ½ Σ wᵢ |bᵢ − R_bn rᵢ|² (with wᵢ = 1/σᵢ², 2L is χ² with 2n − 3 degrees of freedom for the optimal
+    L = ½ Σ wᵢ ‖bᵢ − R_bn rᵢ‖² (with wᵢ = 1/σᵢ², 2L is χ² with 2n − 3 degrees of freedom for the optimal
     solvers), and the ``method``."""
 
     q_nb: F64
@@ -531,7 +532,7 @@ class TangentNormal:
 
 class Bingham:
     """The Bingham distribution on unit quaternions (Bingham 1974; seed 001's Kunze & Schaeben 2004):
-    p(q) = exp(qᵀ M diag(z) Mᵀ q) / F(z) with respect to the surface measure of S³ (|S³| = 2π²), q and −q alike.
+    p(q) = exp(qᵀ M diag(z) Mᵀ q) / F(z) with respect to the surface measure of S³ (its area is 2π²), q and −q alike.
     ``m`` (4, 4) orthogonal, its columns scalar-first quaternions; ``z`` (4,), shifted so that max z = 0 (the mode
     is the column of M with z = 0).
 

@@ -4,6 +4,8 @@ radar tracker), ``quatdyn reentry`` (the re-entry cone study, ``--report`` for p
 
 from __future__ import annotations
 
+__all__ = ["main"]
+
 import argparse
 import math
 import pathlib

@@ -32,7 +32,7 @@ from ._quaternion import Quaternion
 from ._rotation import Rotation
 from .errors import InputError, ResultFileError
 
-__all__ = [
+__all__ = ["EventRecord", 
     "ATTITUDE_COLUMNS",
     "AttitudeResult",
     "MassProperties",
@@ -311,7 +311,7 @@ def _events(events: Sequence[Callable[..., float]]) -> list[tuple[Callable[..., 
 
 
 #: the largest kinematics-accuracy comparison (steps)
-ACCURACY_MAX_STEPS = 10_000_000
+_ACCURACY_MAX_STEPS = 10_000_000
 
 
 def _options(options: Any, t_eval: ArrayLike | None, **kw: Any) -> Any:
@@ -543,7 +543,7 @@ class SixDofResult:
 
 
 def stop_below_radius(radius: float) -> Callable[[float, F64], float]:
-    """A terminal event for :func:`simulate`: |r_i| falls to ``radius`` (m) — e.g. impact on a spherical Earth."""
+    """A terminal event for :func:`simulate`: ‖r_i‖ falls to ``radius`` (m) — e.g. impact on a spherical Earth."""
 
     def g(t: float, y: F64) -> float:
         return float(math.sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) - radius)
@@ -595,7 +595,7 @@ def torque_free_axisymmetric(i_t: float, i_a: float, omega0_b: ArrayLike, q0_nb:
     """Closed-form torque-free motion of an axisymmetric body (symmetry axis = body z).
 
     Returns ``q_nb`` (N, 4; also under the old key ``q``) and ``omega_b`` (N, 3) at times ``t``, the body-frame precession rate
-    λ = (I_a − I_t)n/I_t, the inertial coning rate |h|/I_t and the nutation (space-cone half-) angle, rad.
+    λ = (I_a − I_t)n/I_t, the inertial coning rate ‖h‖/I_t and the nutation (space-cone half-) angle, rad.
     """
     q, w, lam, rate, nut = _k.torque_free_axisymmetric(float(i_t), float(i_a), _vec(omega0_b, 3, "omega0_b").tolist(),
                                                        _quat_wxyz(q0_nb, "q0_nb").tolist(),
@@ -638,9 +638,9 @@ def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 
     """
     if not (math.isfinite(dt) and dt > 0 and math.isfinite(t_end) and t_end > dt):
         raise InputError(f"need 0 < dt < t_end, got dt = {dt}, t_end = {t_end}")
-    if t_end / dt > ACCURACY_MAX_STEPS:
+    if t_end / dt > _ACCURACY_MAX_STEPS:
         # five methods keep several arrays of n samples each: 10⁷ steps is already ≈ 3 GB
-        raise InputError(f"t_end/dt = {t_end / dt:.3g} steps; at most {ACCURACY_MAX_STEPS:.0e} (shorten t_end or "
+        raise InputError(f"t_end/dt = {t_end / dt:.3g} steps; at most {_ACCURACY_MAX_STEPS:.0e} (shorten t_end or "
                          "lengthen dt)")
     j = np.diag([i_t, i_t, i_a])
     w0 = _vec(omega0_b, 3, "omega0_b")

@@ -23,7 +23,7 @@ from ._arrays import floats
 from ._quaternion import Quaternion
 from .errors import InputError
 
-__all__ = [
+__all__ = ["gcrs_to_itrs_matrix", 
     "MU_EARTH",
     "OMEGA_EARTH",
     "Epoch",
@@ -56,7 +56,9 @@ __all__ = [
 ]
 
 F64 = NDArray[np.float64]
+#: the Earth's gravitational parameter GM (m³/s², WGS-84 / EGM2008)
 MU_EARTH: float = _k.MU_EARTH
+#: the Earth's rotation rate relative to the stars (rad/s, WGS-84)
 OMEGA_EARTH: float = _k.OMEGA_EARTH_WGS84
 _OMEGA_ERA: float = _k.OMEGA_EARTH_ERA
 _D2R = math.pi / 180.0

@@ -41,8 +41,9 @@ from ._mcspec import SpecError, Study, jsonable, load
 from .errors import QuatdynError
 from ._extras import needs
 
-__all__ = ["MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
+__all__ = ["scenario_of", "MAIN_FIGURES", "FORMAT", "MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
 
+#: the study directory's format, written into its manifest.json
 FORMAT = "quatdyn-montecarlo/1"
 #: figures of merit given a summary row (and a footprint) by default
 MAIN_FIGURES = ("downrange", "crossrange", "impact_speed", "impact_time", "peak_axial_load",

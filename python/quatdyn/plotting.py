@@ -9,6 +9,8 @@ from typing import Any, Sequence
 from .errors import InputError
 from ._extras import needs
 
+__all__ = ["REENTRY_FIGURES", "plot_attitude", "plot_flight", "plot_kinematics_accuracy", "plot_reentry"]
+
 
 def _pyplot() -> Any:
     with needs("plot", "plots"):
@@ -341,7 +343,7 @@ def plot_reentry(results: Sequence[Any], out_dir: str | pathlib.Path, dashboards
 
 
 #: (column group, unit label, panel title) of the flight overview of a vehicle without geometry
-FLIGHT_PANELS: tuple[tuple[tuple[str, ...], str, str], ...] = (
+_FLIGHT_PANELS: tuple[tuple[tuple[str, ...], str, str], ...] = (
     (("altitude",), "m", "altitude"),
     (("v_north", "v_east", "v_down"), "m/s", "velocity relative to the Earth (NED)"),
     (("yaw", "pitch", "roll"), "deg", "attitude relative to local NED (3-2-1)"),
@@ -367,14 +369,14 @@ def plot_flight(results: Sequence[Any], out_dir: str | pathlib.Path) -> list[pat
     for r in rs:
         fig, axs = plt.subplots(2, 5, figsize=(26, 9), constrained_layout=True)
         flat = list(axs.flat)
-        for ax, (cols, unit, title) in zip(flat, FLIGHT_PANELS):
+        for ax, (cols, unit, title) in zip(flat, _FLIGHT_PANELS):
             for c in cols:
                 ax.plot(r["t"], r[c], lw=1.1, label=c)
             ax.set_title(title, fontsize=10)
             ax.set_xlabel("t [s]")
             ax.set_ylabel(unit)
             _finish(ax)
-        ax = flat[len(FLIGHT_PANELS)]
+        ax = flat[len(_FLIGHT_PANELS)]
         ax.plot(r["longitude"], r["latitude"], lw=1.2)
         ax.plot(r["longitude"][:1], r["latitude"][:1], "go", label="start")
         ax.plot(r["longitude"][-1:], r["latitude"][-1:], "rs", label="end")

@@ -29,7 +29,7 @@ from ._extras import needs
 from ._pandas import frame, html_num, html_table
 from .errors import InputError, ResultFileError, ScenarioError
 
-__all__ = [
+__all__ = ["file_stem", "CONVENTIONS", 
     "PRESETS",
     "COLUMNS",
     "EntryResult",
@@ -45,6 +45,7 @@ __all__ = [
 ]
 
 F64 = NDArray[np.float64]
+#: the built-in cases: the names :func:`run` takes as ``case`` and ``[vehicle] preset`` takes
 PRESETS: tuple[str, ...] = tuple(_k.reentry_presets())
 #: (name, unit, description) of every column of a run's time series.
 COLUMNS: tuple[tuple[str, str, str], ...] = tuple(_k.reentry_columns())
@@ -473,7 +474,7 @@ _CONE_ROWS = frozenset({"cg_station", "cg_offset", "static_margin", "ballistic_c
                         "pitch_frequency_at_peak_q", "spin_at_peak_q"})
 
 
-def format_value(v: float) -> str:
+def _format_value(v: float) -> str:
     """A summary number with 4–5 significant digits ('-' for NaN)."""
     if v != v:
         return "-"
@@ -494,7 +495,7 @@ def summary_rows(results: "Iterable[EntryResult]") -> list[tuple[str, str, list[
         if key is None:
             cells = ["/".join(f"{r.summary[f'principal_moment_{i}']:.3g}" for i in (1, 2, 3)) for r in rs]
         else:
-            cells = [format_value(r.summary.get(key, float("nan")) * scale) for r in rs]
+            cells = [_format_value(r.summary.get(key, float("nan")) * scale) for r in rs]
         rows.append((label, unit, cells))
     return rows
 

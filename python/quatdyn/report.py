@@ -85,7 +85,7 @@ def _figure_div(fig: Any, div_id: str) -> str:
     return f'<div class="fig3d">{div}</div>'
 
 
-def is_rigid(result: "EntryResult") -> bool:
+def _is_rigid(result: "EntryResult") -> bool:
     """Whether a result's vehicle was given by its mass properties (no geometry: its length is NaN)."""
     return not math.isfinite(result.summary.get("length", math.nan))
 
@@ -188,8 +188,8 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     if not rs:
         raise InputError("no results to plot")
     say("writing plots")
-    cones = [r for r in rs if not is_rigid(r)]
-    rigid = [r for r in rs if is_rigid(r)]
+    cones = [r for r in rs if not _is_rigid(r)]
+    rigid = [r for r in rs if _is_rigid(r)]
     pngs = (plot_reentry(cones, out) if cones else []) + (plot_flight(rigid, out) if rigid else [])
     written: list[pathlib.Path] = list(pngs)
     want_gif, want_mp4 = _video_targets(video, say)

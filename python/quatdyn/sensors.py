@@ -3,8 +3,8 @@ or a sphere), the ground point, slant range and incidence angle, and the visible
 
 Conventions: the sensor frame s is mounted by ``q_bs`` (sensor → body, scalar first, ``v_b = q_bs ⊗ v_s ⊗
 q_bs*``), the boresight is +z_s; body attitudes are ``q_eb`` (body → ECEF). A cone field of view holds the
-directions within ``half_angle`` of the boresight; a rectangle those with |atan2(x_s, z_s)| ≤ ``half_x`` and
-|atan2(y_s, z_s)| ≤ ``half_y``. Angles in degrees unless ``deg=False``; lengths in m.
+directions within ``half_angle`` of the boresight; a rectangle those with abs(atan2(x_s, z_s)) ≤ ``half_x`` and
+abs(atan2(y_s, z_s)) ≤ ``half_y``. Angles in degrees unless ``deg=False``; lengths in m.
 
 >>> import numpy as np
 >>> from quatdyn import sensors
@@ -30,15 +30,17 @@ from ._rotation import Rotation
 from .errors import InputError
 from .frames import ecef_to_geodetic
 
-__all__ = ["IGRF13_DIPOLE_2020", "Intercept", "Look", "Sensor", "WGS84", "dipole_field", "intersect", "limb"]
+__all__ = ["IGRF_RADIUS", "IGRF13_DIPOLE_2020", "Intercept", "Look", "Sensor", "WGS84", "dipole_field", "intersect", "limb"]
 
 F64 = NDArray[np.float64]
+#: the WGS-84 ellipsoid's equatorial and polar radii (m)
 WGS84 = (6378137.0, 6378137.0 * (1 - 1 / 298.257223563))
 
 
-# IGRF-13's degree-1 Gauss coefficients at 2020.0 (g₁⁰, g₁¹, h₁¹ in nT; Alken et al. 2021, Earth Planets Space
-# 73:49) and its reference radius (6371.2 km)
+#: IGRF-13's degree-1 Gauss coefficients at 2020.0: (g₁⁰, g₁¹, h₁¹) in nT (Alken et al. 2021, Earth Planets
+#: Space 73:49)
 IGRF13_DIPOLE_2020 = (-29404.8, -1450.9, 4652.5)
+#: the IGRF reference radius (m) that :data:`IGRF13_DIPOLE_2020`'s coefficients refer to
 IGRF_RADIUS = 6371.2e3
 
 

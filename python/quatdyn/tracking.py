@@ -21,7 +21,7 @@ from . import _quatdyn as _k
 from ._arrays import floats
 from .errors import InputError
 
-__all__ = [
+__all__ = ["METHODS", 
     "ExtendedKalmanFilter",
     "KalmanFilter",
     "RadarTracker",
@@ -36,6 +36,7 @@ __all__ = [
 ]
 
 F64 = NDArray[np.float64]
+#: the numerical forms of the Kalman filter (``method`` of :class:`KalmanFilter` and :func:`run`)
 METHODS = ("conventional", "joseph", "ud", "srif")
 
 

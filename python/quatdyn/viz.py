@@ -28,7 +28,7 @@ if TYPE_CHECKING:
     from .dynamics import AttitudeResult
     from .reentry import EntryResult, VehicleProperties
 
-__all__ = [
+__all__ = ["flight_scene", "equivalent_box", 
     "Scene",
     "attitude_scene",
     "box_mesh",

@@ -4,7 +4,7 @@
 //! Jacobians from Solà, Deray & Atchuthan (2018), "A micro Lie theory for state estimation in robotics",
 //! arXiv:1812.01537, eqs. (143)–(146):
 //! J_r(φ) = I − A·S + B·S², J_l(φ) = I + A·S + B·S², J_r⁻¹ = I + ½S + C·S², J_l⁻¹ = I − ½S + C·S²,
-//! with S = [φ]×, θ = |φ|, A = (1 − cos θ)/θ², B = (θ − sin θ)/θ³, C = 1/θ² − (1 + cos θ)/(2θ sin θ).
+//! with S = \[φ\]×, θ = |φ|, A = (1 − cos θ)/θ², B = (θ − sin θ)/θ³, C = 1/θ² − (1 + cos θ)/(2θ sin θ).
 
 use crate::quaternion::sinc;
 use crate::vector::{self, identity3, mat_add, mat_mul, mat_scale, skew, Mat3, Vec3};

@@ -142,7 +142,7 @@ fn units_of(dim: Dim) -> String {
     UNITS.iter().filter(|u| u.1 == dim).map(|u| u.0).collect::<Vec<_>>().join(", ")
 }
 
-/// Parses "<number> <unit>" (the space is optional) into SI for `dim`.
+/// Parses `"<number> <unit>"` (the space is optional) into SI for `dim`.
 pub fn parse_quantity(text: &str, dim: Dim) -> Result<f64, String> {
     let s = text.trim();
     // the number ends at the first character that cannot belong to it (no unit here starts with e or E)
@@ -164,7 +164,7 @@ pub fn parse_quantity(text: &str, dim: Dim) -> Result<f64, String> {
     }
 }
 
-/// The SI value and dimension of "<number> <unit>" for any known unit (None when it is not a quantity).
+/// The SI value and dimension of `"<number> <unit>"` for any known unit (None when it is not a quantity).
 #[must_use]
 pub fn parse_any(text: &str) -> Option<(f64, Dim)> {
     let s = text.trim();

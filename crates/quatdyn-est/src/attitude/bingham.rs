@@ -11,7 +11,7 @@
 //!                                              m₂ = u(z₃+z₄)/2,     a₂ = u(z₃−z₄)/2,
 //! ```
 //!
-//! with the moments ∂F/∂zᵢ = F·E[qᵢ²] from the same integrand (cos²α → (I₀ + I₁)/2, sin²α → (I₀ − I₁)/2).
+//! with the moments ∂F/∂zᵢ = F·E\[qᵢ²\] from the same integrand (cos²α → (I₀ + I₁)/2, sin²α → (I₀ − I₁)/2).
 //! With the z sorted ascending the integrand is e^{(1−u)z₂} times bounded Bessel factors (scaled, I·e^{−|x|}),
 //! concentrated at u = 1 on a width 1/|z₂|; the substitution 1 − u = w² makes it smooth there even when z₁ ≪ z₂,
 //! and adaptive Gauss–Kronrod (7–15) integrates it to 1e-14 relative.
@@ -62,7 +62,7 @@ pub fn bessel_i01e(x: f64) -> (f64, f64) {
     (i0, if x < 0.0 { -i1 } else { i1 })
 }
 
-/// log F(Z) and E[qᵢ²] (i = 1…4, in the order given) for any real zᵢ.
+/// log F(Z) and E\[qᵢ²\] (i = 1…4, in the order given) for any real zᵢ.
 pub fn log_normalizer(z: [f64; 4]) -> Result<(f64, [f64; 4]), EstError> {
     if !z.iter().all(|v| v.is_finite()) {
         return Err(EstError::NonFinite("the Bingham parameters z"));
@@ -182,7 +182,7 @@ pub fn adaptive_gk<const N: usize>(
 }
 
 /// The maximum-likelihood z (sorted as the eigenvalues `s` of the scatter matrix E[q qᵀ], with z = 0 for the
-/// largest) solving E_z[qᵢ²] = sᵢ (Bingham 1974), by Newton in log(−zᵢ) from the concentrated limit zᵢ ≈ −1/(2sᵢ),
+/// largest) solving E_z\[qᵢ²\] = sᵢ (Bingham 1974), by Newton in log(−zᵢ) from the concentrated limit zᵢ ≈ −1/(2sᵢ),
 /// the Jacobian by central differences of the exact moments. `s` must be positive and sum to 1.
 pub fn fit_z(s: [f64; 4]) -> Result<[f64; 4], EstError> {
     if !s.iter().all(|v| v.is_finite() && *v > 0.0) || (s.iter().sum::<f64>() - 1.0).abs() > 1e-9 {
