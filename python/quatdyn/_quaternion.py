@@ -69,7 +69,14 @@ class Quaternion:
 
     @classmethod
     def from_parts(cls, scalar: Any, vector: Any) -> Quaternion:
-        """From a scalar part and a vector part (..., 3): ⟨q₀, q⟩."""
+        """From a scalar part and a vector part (..., 3): ⟨q₀, q⟩.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> Quaternion.from_parts(1.0, [2.0, 3.0, 4.0])
+        Quaternion(1.0, 2.0, 3.0, 4.0)
+        """
         v = f64(vector)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise InputError(f"`vector` must have shape (..., 3), got {v.shape}")
@@ -82,16 +89,39 @@ class Quaternion:
 
     @classmethod
     def pure(cls, vector: Any) -> Quaternion:
-        """The pure quaternion ⟨0, v⟩ of a vector (seed 000)."""
+        """The pure quaternion ⟨0, v⟩ of a vector (seed 000).
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> Quaternion.pure([1.0, 0.0, 0.0])
+        Quaternion(0.0, 1.0, 0.0, 0.0)
+        """
         return cls.from_parts(0.0, vector)
 
     @classmethod
     def from_rotation(cls, rotation: Any) -> Quaternion:
-        """From a ``quatdyn.Rotation`` (or scipy's): the unit quaternion, scalar first."""
+        """From a ``quatdyn.Rotation`` (or scipy's): the unit quaternion, scalar first.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion, Rotation
+        >>> Quaternion.from_rotation(Rotation.from_euler("z", 180, degrees=True))
+        Quaternion(6.123233995736766e-17, 0.0, 0.0, 1.0)
+        """
         return cls._raw(np.ascontiguousarray(rotation.as_quat(scalar_first=True)))
 
     def to_rotation(self) -> Any:
-        """As a ``quatdyn.Rotation`` (normalizing; zero quaternions raise ValueError)."""
+        """As a ``quatdyn.Rotation`` (normalizing; zero quaternions raise ValueError).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Quaternion
+        >>> r = Quaternion(2.0, 0.0, 0.0, 2.0).to_rotation()      # normalized: 90° about z
+        >>> np.round(r.as_rotvec(), 12)
+        array([0.        , 0.        , 1.57079633])
+        """
         from ._rotation import Rotation
 
         return Rotation.from_quat(self._q, scalar_first=True)
@@ -99,34 +129,42 @@ class Quaternion:
     # ------------------------------------------------------------------ parts and shape
     @property
     def w(self) -> F64:
+        """The scalar part w (q₀), shape ``self.shape``; the same as :attr:`scalar`."""
         return self._q[..., 0]
 
     @property
     def x(self) -> F64:
+        """The i component x (q₁), shape ``self.shape``."""
         return self._q[..., 1]
 
     @property
     def y(self) -> F64:
+        """The j component y (q₂), shape ``self.shape``."""
         return self._q[..., 2]
 
     @property
     def z(self) -> F64:
+        """The k component z (q₃), shape ``self.shape``."""
         return self._q[..., 3]
 
     @property
     def scalar(self) -> F64:
+        """The scalar part q₀ of ⟨q₀, q⟩, shape ``self.shape``."""
         return self._q[..., 0]
 
     @property
     def vector(self) -> F64:
+        """The vector part q of ⟨q₀, q⟩, shape ``self.shape + (3,)``."""
         return self._q[..., 1:]
 
     @property
     def shape(self) -> tuple[int, ...]:
+        """The batch shape: ``()`` for one quaternion, ``(n,)`` for n of them (the components are not counted)."""
         return tuple(self._q.shape[:-1])
 
     @property
     def ndim(self) -> int:
+        """The number of batch dimensions, ``len(self.shape)``."""
         return self._q.ndim - 1
 
     def __len__(self) -> int:
@@ -219,11 +257,27 @@ class Quaternion:
         return self.inverse() * o
 
     def div_right(self, p: Quaternion) -> Quaternion:
-        """q ⊗ p⁻¹."""
+        """q ⊗ p⁻¹.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> i, j = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0)
+        >>> (i * j).div_right(j)                        # (i ⊗ j) ⊗ j⁻¹ = i
+        Quaternion(0.0, 1.0, 0.0, 0.0)
+        """
         return self * p.inverse()
 
     def div_left(self, p: Quaternion) -> Quaternion:
-        """p⁻¹ ⊗ q."""
+        """p⁻¹ ⊗ q.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> i, j = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0)
+        >>> (i * j).div_left(i)                         # i⁻¹ ⊗ (i ⊗ j) = j
+        Quaternion(0.0, 0.0, 1.0, 0.0)
+        """
         return p.inverse() * self
 
     def __eq__(self, o: object) -> Any:  # type: ignore[override]
@@ -239,34 +293,83 @@ class Quaternion:
         return not eq if isinstance(eq, bool) else ~eq
 
     def allclose(self, o: Quaternion, rtol: float = 1e-12, atol: float = 1e-12) -> bool:
+        """Whether every component is within ``atol + rtol·|other|`` of the other's (q and −q are *not* close here).
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> q = Quaternion(1.0, 2.0, 3.0, 4.0)
+        >>> q.allclose(q.inverse().inverse()), q.allclose(-q)
+        (True, False)
+        """
         return bool(np.allclose(self._q, o._q, rtol=rtol, atol=atol))
 
     def conj(self) -> Quaternion:
-        """Q* = q₀ − q (seed 000)."""
+        """Q* = q₀ − q (seed 000).
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> Quaternion(1.0, 2.0, 3.0, 4.0).conj()
+        Quaternion(1.0, -2.0, -3.0, -4.0)
+        """
         return Quaternion._raw(self._q * np.array([1.0, -1.0, -1.0, -1.0]))
 
     conjugate = conj
 
     def norm(self) -> F64:
         """Length |Q| = √(q₀² + q₁² + q₂² + q₃²), scaled by the largest component first so that tiny (1e-200) and
-        huge (1e200) quaternions neither underflow to 0 nor overflow to ∞."""
+        huge (1e200) quaternions neither underflow to 0 nor overflow to ∞.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> Quaternion(1.0, 2.0, 2.0, 4.0).norm()
+        array(5.)
+        >>> Quaternion(1e-200, 0.0, 0.0, 0.0).norm()    # no underflow
+        array(1.e-200)
+        """
         m = np.max(np.abs(self._q), axis=-1)
         with np.errstate(invalid="ignore", divide="ignore"):
             s = self._q / np.where(m > 0, m, 1.0)[..., None]
         return np.asarray(m * np.sqrt(np.einsum("...i,...i->...", s, s)), dtype=np.float64)
 
     def norm2(self) -> F64:
-        """The seeds' N(Q) = Q Q* = q₀² + q₁² + q₂² + q₃² — the *squared* length."""
+        """The seeds' N(Q) = Q Q* = q₀² + q₁² + q₂² + q₃² — the *squared* length.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> float(Quaternion(1.0, 2.0, 2.0, 4.0).norm2())
+        25.0
+        """
         return np.einsum("...i,...i->...", self._q, self._q)
 
     norm_squared = norm2
 
     def dot(self, o: Quaternion) -> F64:
-        """Euclidean dot product of the 4-vectors."""
+        """Euclidean dot product of the 4-vectors.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> float(Quaternion(1.0, 2.0, 3.0, 4.0).dot(Quaternion(1.0, 0.0, 0.0, 1.0)))
+        5.0
+        """
         return np.einsum("...i,...i->...", self._q, o._q)
 
     def inverse(self) -> Quaternion:
-        """Q⁻¹ = Q*/N(Q). Raises :class:`quatdyn.ZeroNormError` (a ZeroDivisionError) for a zero quaternion."""
+        """Q⁻¹ = Q*/N(Q). Raises :class:`quatdyn.ZeroNormError` (a ZeroDivisionError) for a zero quaternion.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> q = Quaternion(1.0, 1.0, 1.0, 1.0)
+        >>> q.inverse()
+        Quaternion(0.25, -0.25, -0.25, -0.25)
+        >>> q * q.inverse()
+        Quaternion(1.0, 0.0, 0.0, 0.0)
+        """
         n = self.norm()
         if np.any(n == 0):
             raise ZeroNormError("inverse of a zero quaternion")
@@ -274,7 +377,14 @@ class Quaternion:
         return Quaternion._raw(self.conj()._q / n[..., None] / n[..., None])
 
     def normalized(self) -> Quaternion:
-        """Q/|Q|. Raises ValueError for zero or non-finite quaternions."""
+        """Q/|Q|. Raises ValueError for zero or non-finite quaternions.
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> Quaternion(2.0, 0.0, 0.0, 0.0).normalized()
+        Quaternion(1.0, 0.0, 0.0, 0.0)
+        """
         if not np.all(np.isfinite(self._q)):
             raise InputError("cannot normalize a quaternion containing NaN or infinity")
         n = self.norm()
@@ -286,15 +396,40 @@ class Quaternion:
         return Quaternion._raw(_k.q_unary(self._q, op, float(t)))
 
     def exp(self) -> Quaternion:
-        """e^q = e^w (cos|v| + v̂ sin|v|)."""
+        """e^q = e^w (cos|v| + v̂ sin|v|).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Quaternion
+        >>> q = Quaternion(0.0, 0.0, 0.0, np.pi / 4).exp()         # e^(kπ/4) = cos 45° + k sin 45°
+        >>> np.round(np.asarray(q), 12)
+        array([0.70710678, 0.        , 0.        , 0.70710678])
+        """
         return self._unary("exp")
 
     def log(self) -> Quaternion:
-        """Principal logarithm ln|q| + v̂·atan2(|v|, w); ValueError for zero (negative reals take the i axis)."""
+        """Principal logarithm ln|q| + v̂·atan2(|v|, w); ValueError for zero (negative reals take the i axis).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Quaternion
+        >>> np.round(np.asarray(Quaternion(0.0, 0.0, 0.0, 1.0).log()), 12)   # ln k = kπ/2
+        array([0.        , 0.        , 0.        , 1.57079633])
+        """
         return self._unary("log")
 
     def sqrt(self) -> Quaternion:
-        """Principal square root (w ≥ 0)."""
+        """Principal square root (w ≥ 0).
+
+        Examples
+        --------
+        >>> from quatdyn import Quaternion
+        >>> r = Quaternion(-1.0, 0.0, 0.0, 0.0).sqrt()          # a root of −1: the i axis by convention
+        >>> r, (r * r).allclose(Quaternion(-1.0, 0.0, 0.0, 0.0))
+        (Quaternion(0.0, 1.0, 0.0, 0.0), True)
+        """
         return self._unary("sqrt")
 
     def __pow__(self, t: Any) -> Quaternion:
@@ -304,23 +439,59 @@ class Quaternion:
         return self._unary("pow", float(t))
 
     def left_matrix(self) -> F64:
-        """4×4 L(q) with q ⊗ p = L(q) p on (w, x, y, z) (seed 001)."""
+        """4×4 L(q) with q ⊗ p = L(q) p on (w, x, y, z) (seed 001).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Quaternion
+        >>> q, p = Quaternion(1.0, 2.0, 3.0, 4.0), Quaternion(0.5, -1.0, 0.0, 2.0)
+        >>> bool(np.allclose(q.left_matrix() @ np.asarray(p), np.asarray(q * p)))
+        True
+        """
         w, x, y, z = (self._q[..., i] for i in range(4))
         rows = [[w, -x, -y, -z], [x, w, -z, y], [y, z, w, -x], [z, -y, x, w]]
         return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
 
     def right_matrix(self) -> F64:
-        """4×4 R(p) with q ⊗ p = R(p) q."""
+        """4×4 R(p) with q ⊗ p = R(p) q.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Quaternion
+        >>> q, p = Quaternion(1.0, 2.0, 3.0, 4.0), Quaternion(0.5, -1.0, 0.0, 2.0)
+        >>> bool(np.allclose(p.right_matrix() @ np.asarray(q), np.asarray(q * p)))
+        True
+        """
         w, x, y, z = (self._q[..., i] for i in range(4))
         rows = [[w, -x, -y, -z], [x, w, z, -y], [y, -z, w, x], [z, y, -x, w]]
         return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
 
     def rotate(self, v: Any) -> F64:
-        """L_Q(v) = q v q⁻¹: the point rotation of seed 000 (q need not be unit; zero raises ValueError)."""
+        """L_Q(v) = q v q⁻¹: the point rotation of seed 000 (q need not be unit; zero raises ValueError).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Quaternion
+        >>> q = Quaternion(np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4))   # 90° about z
+        >>> np.round(q.rotate([1.0, 0.0, 0.0]), 12)                         # the point turns to +y
+        array([0., 1., 0.])
+        """
         return self._rot(v, frame=False)
 
     def rotate_frame(self, v: Any) -> F64:
-        """L_Q*(v) = q⁻¹ v q: the coordinates of a fixed vector in the frame rotated by q (seed 000)."""
+        """L_Q*(v) = q⁻¹ v q: the coordinates of a fixed vector in the frame rotated by q (seed 000).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Quaternion
+        >>> q = Quaternion(np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4))   # axes turned 90° about z
+        >>> np.round(q.rotate_frame([1.0, 0.0, 0.0]), 12)                   # x seen from the turned axes
+        array([ 0., -1.,  0.])
+        """
         return self._rot(v, frame=True)
 
     def _rot(self, v: Any, frame: bool) -> F64:

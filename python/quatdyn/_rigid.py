@@ -89,11 +89,31 @@ class RigidTransform:
     @staticmethod
     def from_matrix(matrix: Any) -> RigidTransform:
         """From (..., 4, 4) homogeneous matrices; the rotation block is orthonormalized, the last row must be
-        exactly [0, 0, 0, 1]."""
+        exactly [0, 0, 0, 1].
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform
+        >>> m = np.eye(4)
+        >>> m[:3, 3] = [1.0, 2.0, 3.0]
+        >>> RigidTransform.from_matrix(m).translation
+        array([1., 2., 3.])
+        """
         return RigidTransform(matrix, normalize=True, copy=True)
 
     @staticmethod
     def from_rotation(rotation: Any) -> RigidTransform:
+        """A pure rotation (zero translation) from a :class:`quatdyn.Rotation` (or scipy's).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform, Rotation
+        >>> tf = RigidTransform.from_rotation(Rotation.from_euler("z", 90, degrees=True))
+        >>> np.round(tf.apply([1.0, 0.0, 0.0]), 12)
+        array([0., 1., 0.])
+        """
         r = _as_rotation(rotation)
         rot = r.as_matrix()
         m = np.zeros(rot.shape[:-2] + (4, 4))
@@ -103,6 +123,14 @@ class RigidTransform:
 
     @staticmethod
     def from_translation(translation: Any) -> RigidTransform:
+        """A pure translation (..., 3): x ↦ x + t.
+
+        Examples
+        --------
+        >>> from quatdyn import RigidTransform
+        >>> RigidTransform.from_translation([1.0, 2.0, 3.0]).apply([1.0, 1.0, 1.0])
+        array([2., 3., 4.])
+        """
         t = f64(translation, "translation")
         if t.ndim == 0 or t.shape[-1] != 3:
             raise InputError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
@@ -113,7 +141,16 @@ class RigidTransform:
 
     @staticmethod
     def from_components(translation: Any, rotation: Any) -> RigidTransform:
-        """Rotate, then translate: x ↦ R x + t."""
+        """Rotate, then translate: x ↦ R x + t.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1.0, 2.0, 3.0], Rotation.from_euler("z", 90, degrees=True))
+        >>> np.round(tf.apply([1.0, 0.0, 0.0]), 12)            # R x̂ = ŷ, then + t
+        array([1., 3., 3.])
+        """
         t = f64(translation, "translation")
         if t.ndim == 0 or t.shape[-1] != 3:
             raise InputError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
@@ -134,7 +171,16 @@ class RigidTransform:
 
     @staticmethod
     def from_exp_coords(exp_coords: Any) -> RigidTransform:
-        """From exponential coordinates [φ, ρ]: R = Exp(φ), t = J_l(φ)·ρ."""
+        """From exponential coordinates [φ, ρ]: R = Exp(φ), t = J_l(φ)·ρ.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform
+        >>> tf = RigidTransform.from_exp_coords([0.0, 0.0, np.pi / 2, 1.0, 0.0, 0.0])   # a quarter screw about z
+        >>> np.round(tf.translation, 6)
+        array([0.63662, 0.63662, 0.     ])
+        """
         x = f64(exp_coords, "exp_coords")
         if x.ndim == 0 or x.shape[-1] != 6:
             raise InputError(f"Expected `exp_coords` to have shape (..., 6), got {x.shape}.")
@@ -142,7 +188,16 @@ class RigidTransform:
 
     @staticmethod
     def from_dual_quat(dual_quat: Any, *, scalar_first: bool = False) -> RigidTransform:
-        """From dual quaternions (..., 8) = [real, dual]; any with a non-zero real part is normalized."""
+        """From dual quaternions (..., 8) = [real, dual]; any with a non-zero real part is normalized.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform
+        >>> dq = [1.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0]              # real (w, x, y, z), then dual
+        >>> RigidTransform.from_dual_quat(dq, scalar_first=True).translation
+        array([1., 0., 0.])
+        """
         d = f64(dual_quat, "dual_quat")
         if d.ndim == 0 or d.shape[-1] != 8:
             raise InputError(f"Expected `dual_quat` to have shape (..., 8), got {d.shape}.")
@@ -150,6 +205,14 @@ class RigidTransform:
 
     @staticmethod
     def identity(num: int | None = None, *, shape: int | tuple[int, ...] | None = None) -> RigidTransform:
+        """The identity transform: one (``num`` and ``shape`` None), ``num`` of them, or an array of ``shape``.
+
+        Examples
+        --------
+        >>> from quatdyn import RigidTransform
+        >>> RigidTransform.identity().single, RigidTransform.identity(3).shape
+        (True, (3,))
+        """
         if num is not None and shape is not None:
             raise InputError("Only one of `num` and `shape` can be specified.")
         if num is None and shape is None:
@@ -166,6 +229,16 @@ class RigidTransform:
 
     @staticmethod
     def concatenate(transforms: RigidTransform | Iterable[RigidTransform]) -> RigidTransform:
+        """One stack of transforms from several single or stacked ones, in order.
+
+        Examples
+        --------
+        >>> from quatdyn import RigidTransform
+        >>> a = RigidTransform.from_translation([1.0, 0.0, 0.0])
+        >>> both = RigidTransform.concatenate([a, RigidTransform.identity(2)])
+        >>> both.shape, both.translation[:, 0]
+        ((3,), array([1., 0., 0.]))
+        """
         if isinstance(transforms, RigidTransform):
             return RigidTransform._raw(transforms._matrix.copy())
         items = list(transforms)
@@ -175,11 +248,27 @@ class RigidTransform:
 
     @staticmethod
     def from_scipy(transform: Any) -> RigidTransform:
-        """From a ``scipy.spatial.transform.RigidTransform``."""
+        """From a ``scipy.spatial.transform.RigidTransform``.
+
+        Examples
+        --------
+        >>> from scipy.spatial.transform import RigidTransform as ScipyRigidTransform
+        >>> from quatdyn import RigidTransform
+        >>> RigidTransform.from_scipy(ScipyRigidTransform.from_translation([1.0, 2.0, 3.0])).translation
+        array([1., 2., 3.])
+        """
         return RigidTransform(np.asarray(transform.as_matrix(), dtype=np.float64), normalize=False)
 
     def to_scipy(self) -> Any:
-        """As a ``scipy.spatial.transform.RigidTransform`` (requires scipy)."""
+        """As a ``scipy.spatial.transform.RigidTransform`` (requires scipy).
+
+        Examples
+        --------
+        >>> from quatdyn import RigidTransform
+        >>> tf = RigidTransform.from_translation([1.0, 2.0, 3.0]).to_scipy()
+        >>> type(tf).__module__.startswith("scipy"), tf.translation
+        (True, array([1., 2., 3.]))
+        """
         from ._extras import needs
 
         with needs(None, "RigidTransform.to_scipy"):
@@ -189,28 +278,82 @@ class RigidTransform:
 
     # ------------------------------------------------------------------ representations
     def as_matrix(self) -> F64:
+        """The (..., 4, 4) homogeneous matrices [[R, t], [0, 1]] (a copy).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1.0, 2.0, 3.0], Rotation.from_euler("z", 90, degrees=True))
+        >>> np.round(tf.as_matrix(), 12)
+        array([[ 0., -1.,  0.,  1.],
+               [ 1.,  0.,  0.,  2.],
+               [ 0.,  0.,  1.,  3.],
+               [ 0.,  0.,  0.,  1.]])
+        """
         return self._matrix.copy()
 
     def as_components(self) -> tuple[F64, Rotation]:
+        """``(translation, rotation)``: x ↦ rotation.apply(x) + translation.
+
+        Examples
+        --------
+        >>> from quatdyn import RigidTransform
+        >>> t, r = RigidTransform.from_translation([1.0, 2.0, 3.0]).as_components()
+        >>> t, r.magnitude()
+        (array([1., 2., 3.]), np.float64(0.0))
+        """
         return self.translation, self.rotation
 
     def as_exp_coords(self) -> F64:
+        """The exponential coordinates (..., 6): [φ, ρ] with R = Exp(φ) and t = J_l(φ)·ρ (the inverse of :meth:`from_exp_coords`).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1.0, 2.0, 3.0], Rotation.from_euler("z", 90, degrees=True))
+        >>> np.round(tf.as_exp_coords(), 6)
+        array([0.      , 0.      , 1.570796, 2.356194, 0.785398, 3.      ])
+        """
         return _k.rt_as_exp_coords(_flat(self._matrix))
 
     def as_dual_quat(self, *, scalar_first: bool = False) -> F64:
+        """The unit dual quaternions (..., 8): real part r then dual part d = ½ t ⊗ r, each scalar last unless ``scalar_first``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform
+        >>> np.round(RigidTransform.from_translation([2.0, 0.0, 0.0]).as_dual_quat(scalar_first=True), 12)
+        array([1., 0., 0., 0., 0., 1., 0., 0.])
+        """
         return _k.rt_as_dual_quat(_flat(self._matrix), bool(scalar_first))
 
     @property
     def rotation(self) -> Rotation:
+        """The rotation part R as a :class:`quatdyn.Rotation`."""
         return Rotation.from_matrix(self._matrix[..., :3, :3])
 
     @property
     def translation(self) -> F64:
+        """The translation part t (..., 3), a copy."""
         return self._matrix[..., :3, 3].copy()
 
     # ------------------------------------------------------------------ operations
     def apply(self, vector: Any, inverse: bool = False) -> F64:
-        """p ↦ R p + t for each transform and vector (either may be one; otherwise numpy broadcasting)."""
+        """p ↦ R p + t for each transform and vector (either may be one; otherwise numpy broadcasting).
+
+        Examples
+        --------
+        >>> from quatdyn import RigidTransform
+        >>> tf = RigidTransform.from_translation([1.0, 0.0, 0.0])
+        >>> tf.apply([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
+        array([[1., 0., 0.],
+               [2., 1., 1.]])
+        >>> tf.apply([1.0, 0.0, 0.0], inverse=True)
+        array([0., 0., 0.])
+        """
         m = self._matrix
         if type(vector) is np.ndarray and vector.dtype is _F64_DTYPE:
             # float64 vectors: the kernel reads the (…, 4, 4) matrices as they are, checks the shapes and pairs
@@ -247,10 +390,27 @@ class RigidTransform:
         return RigidTransform.from_exp_coords(self.as_exp_coords() * n)
 
     def inv(self) -> RigidTransform:
+        """The inverse transforms: x ↦ Rᵀ(x − t).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1.0, 2.0, 3.0], Rotation.from_euler("x", 30, degrees=True))
+        >>> np.round(tf.inv().apply(tf.apply([1.0, 2.0, 3.0])), 12)
+        array([1., 2., 3.])
+        """
         return RigidTransform._raw(_square(_k.rt_inv(_flat(self._matrix))))
 
     def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> RigidTransform:
-        """The mean rotation (:meth:`Rotation.mean`) and the (weighted) mean translation, as scipy's."""
+        """The mean rotation (:meth:`Rotation.mean`) and the (weighted) mean translation, as scipy's.
+
+        Examples
+        --------
+        >>> from quatdyn import RigidTransform
+        >>> RigidTransform.from_translation([[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]]).mean().translation
+        array([1., 0., 0.])
+        """
         m = self._matrix[None] if self.single else self._matrix
         if m.shape[0] == 0:
             raise InputError("Mean of an empty rotation set is undefined.")
@@ -284,10 +444,12 @@ class RigidTransform:
     # ------------------------------------------------------------------ container protocol
     @property
     def single(self) -> bool:
+        """Whether this is one transform rather than an array of them."""
         return self._matrix.ndim == 2
 
     @property
     def shape(self) -> tuple[int, ...]:
+        """The batch shape: ``()`` for one transform."""
         return tuple(self._matrix.shape[:-2])
 
     def __len__(self) -> int:
@@ -356,30 +518,57 @@ class DualQuaternion:
 
     @staticmethod
     def from_parts(real: Any, dual: Any) -> DualQuaternion:
-        """From real and dual parts (..., 4), scalar first."""
+        """From real and dual parts (..., 4), scalar first.
+
+        Examples
+        --------
+        >>> from quatdyn import DualQuaternion
+        >>> DualQuaternion.from_parts([1.0, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0]).transform_point([0.0, 0.0, 0.0])
+        array([1., 0., 0.])
+        """
         r, d = np.broadcast_arrays(f64(real, "real"), f64(dual, "dual"))
         return DualQuaternion(np.concatenate([r, d], axis=-1))
 
     @staticmethod
     def from_rigid(transform: RigidTransform | Any) -> DualQuaternion:
-        """The unit dual quaternion of a :class:`RigidTransform` (or of (..., 4, 4) matrices)."""
+        """The unit dual quaternion of a :class:`RigidTransform` (or of (..., 4, 4) matrices).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1.0, 2.0, 3.0], Rotation.from_euler("z", 90, degrees=True))
+        >>> d = DualQuaternion.from_rigid(tf)
+        >>> np.round(d.real, 6), np.round(d.dual, 6)          # d = ½ t ⊗ r
+        (array([0.707107, 0.      , 0.      , 0.707107]), array([-1.06066 ,  1.06066 ,  0.353553,  1.06066 ]))
+        """
         tf = transform if isinstance(transform, RigidTransform) else RigidTransform.from_matrix(transform)
         return DualQuaternion._raw(tf.as_dual_quat(scalar_first=True))
 
     def to_rigid(self) -> RigidTransform:
-        """The rigid transform of (the normalized) self."""
+        """The rigid transform of (the normalized) self.
+
+        Examples
+        --------
+        >>> from quatdyn import DualQuaternion
+        >>> DualQuaternion.from_parts([2.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]).to_rigid().translation   # normalized first
+        array([1., 0., 0.])
+        """
         return RigidTransform.from_dual_quat(self.array, scalar_first=True)
 
     @property
     def real(self) -> F64:
+        """The real part r (..., 4), scalar first: the rotation."""
         return self.array[..., :4].copy()
 
     @property
     def dual(self) -> F64:
+        """The dual part d (..., 4), scalar first: ½ t ⊗ r for a unit dual quaternion."""
         return self.array[..., 4:].copy()
 
     @property
     def shape(self) -> tuple[int, ...]:
+        """The batch shape: ``()`` for one dual quaternion."""
         return tuple(self.array.shape[:-1])
 
     def __mul__(self, other: DualQuaternion | float) -> DualQuaternion:
@@ -400,35 +589,98 @@ class DualQuaternion:
         return DualQuaternion._raw(-self.array)
 
     def conj(self) -> DualQuaternion:
-        """Quaternion conjugate r* + εd*."""
+        """Quaternion conjugate r* + εd*.
+
+        Examples
+        --------
+        >>> from quatdyn import DualQuaternion
+        >>> DualQuaternion.from_parts([1.0, 2.0, 0.0, 0.0], [3.0, 4.0, 0.0, 0.0]).conj().array
+        array([ 1., -2., -0., -0.,  3., -4., -0., -0.])
+        """
         return DualQuaternion._raw(_k.dq_unary(self.array, "conj"))
 
     def dual_conj(self) -> DualQuaternion:
-        """Dual conjugate r − εd."""
+        """Dual conjugate r − εd.
+
+        Examples
+        --------
+        >>> from quatdyn import DualQuaternion
+        >>> DualQuaternion.from_parts([1.0, 2.0, 0.0, 0.0], [3.0, 4.0, 0.0, 0.0]).dual_conj().array
+        array([ 1.,  2.,  0.,  0., -3., -4., -0., -0.])
+        """
         return DualQuaternion._raw(_k.dq_unary(self.array, "dual_conj"))
 
     def full_conj(self) -> DualQuaternion:
-        """Both conjugates r* − εd* (the one that moves points: σ(1 + εp)σ̄*)."""
+        """Both conjugates r* − εd* (the one that moves points: σ(1 + εp)σ̄*).
+
+        Examples
+        --------
+        >>> from quatdyn import DualQuaternion
+        >>> DualQuaternion.from_parts([1.0, 2.0, 0.0, 0.0], [3.0, 4.0, 0.0, 0.0]).full_conj().array
+        array([ 1., -2., -0., -0., -3.,  4.,  0.,  0.])
+        """
         return DualQuaternion._raw(_k.dq_unary(self.array, "full_conj"))
 
     def inverse(self) -> DualQuaternion:
-        """σ⁻¹ = r⁻¹ − ε r⁻¹ d r⁻¹; a zero real part is a ZeroNormError."""
+        """σ⁻¹ = r⁻¹ − ε r⁻¹ d r⁻¹; a zero real part is a ZeroNormError.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import DualQuaternion
+        >>> s = DualQuaternion.from_parts([1.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0])
+        >>> np.round((s * s.inverse()).array, 12)
+        array([1., 0., 0., 0., 0., 0., 0., 0.])
+        """
         return DualQuaternion._raw(_k.dq_unary(self.array, "inverse"))
 
     def normalize(self) -> DualQuaternion:
-        """The nearest unit dual quaternion (|r| = 1, r ⟂ d)."""
+        """The nearest unit dual quaternion (|r| = 1, r ⟂ d).
+
+        Examples
+        --------
+        >>> from quatdyn import DualQuaternion
+        >>> DualQuaternion.from_parts([2.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]).normalize().array
+        array([1. , 0. , 0. , 0. , 0. , 0.5, 0. , 0. ])
+        """
         return DualQuaternion._raw(_k.dq_unary(self.array, "normalize"))
 
     def norm(self) -> F64:
-        """The dual-number norm, (..., 2): |r| and ⟨r, d⟩/|r|."""
+        """The dual-number norm, (..., 2): |r| and ⟨r, d⟩/|r|.
+
+        Examples
+        --------
+        >>> from quatdyn import DualQuaternion
+        >>> DualQuaternion.from_parts([2.0, 0.0, 0.0, 0.0], [1.0, 1.0, 0.0, 0.0]).norm()
+        array([2., 1.])
+        """
         return _k.dq_norm(self.array)
 
     def transform_point(self, points: Any) -> F64:
-        """Points moved by unit dual quaternions: σ(1 + εp)σ̄*."""
+        """Points moved by unit dual quaternions: σ(1 + εp)σ̄*.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1.0, 2.0, 3.0], Rotation.from_euler("z", 90, degrees=True))
+        >>> np.round(DualQuaternion.from_rigid(tf).transform_point([1.0, 0.0, 0.0]), 12)   # = tf.apply
+        array([1., 3., 3.])
+        """
         return _k.dq_transform_point(self.array, f64(points, "points"))
 
     def sclerp(self, other: DualQuaternion, s: float) -> DualQuaternion:
-        """Screw linear interpolation from self (s = 0) to other (s = 1) of unit dual quaternions."""
+        """Screw linear interpolation from self (s = 0) to other (s = 1) of unit dual quaternions.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import DualQuaternion, RigidTransform
+        >>> a = DualQuaternion.from_rigid(RigidTransform.identity())
+        >>> b = DualQuaternion.from_rigid(RigidTransform.from_translation([2.0, 0.0, 0.0]))
+        >>> np.round(a.sclerp(b, 0.25).transform_point([0.0, 0.0, 0.0]), 12)
+        array([0.5, 0. , 0. ])
+        """
         return DualQuaternion._raw(_k.dq_sclerp(self.array, other.array, float(s)))
 
     def __repr__(self) -> str:

@@ -131,7 +131,18 @@ def _canonical(q: F64) -> F64:
 
 
 class Rotation:
-    """Rotations in 3 dimensions, with scipy's interface (``scipy.spatial.transform.Rotation``, scipy 1.17)."""
+    """Rotations in 3 dimensions, with scipy's interface (``scipy.spatial.transform.Rotation``, scipy 1.17).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation
+    >>> r = Rotation.from_euler("ZYX", [90, 0, 0], degrees=True)
+    >>> np.round(r.apply([1.0, 0.0, 0.0]), 12)
+    array([0., 1., 0.])
+    >>> r.as_quat()                          # scipy's order: scalar last
+    array([0.        , 0.        , 0.70710678, 0.70710678])
+    """
 
     __slots__ = ("_quat",)
     _quat: F64
@@ -159,6 +170,18 @@ class Rotation:
     # ------------------------------------------------------------------ construction
     @staticmethod
     def from_quat(quat: Any, *, scalar_first: bool = False) -> Rotation:
+        """From quaternions (..., 4), scalar last (x, y, z, w) unless ``scalar_first``; each is normalized, and a zero one raises :class:`quatdyn.InputError` naming its index.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_quat([0.0, 0.0, 1.0, 1.0])           # normalized: 90° about z
+        >>> np.round(r.as_rotvec(degrees=True), 12)
+        array([ 0.,  0., 90.])
+        >>> Rotation.from_quat([1.0, 0.0, 0.0, 0.0], scalar_first=True).magnitude()
+        np.float64(0.0)
+        """
         if scalar_first:
             return Rotation(quat, normalize=True, scalar_first=True)
         r = _new(Rotation)
@@ -167,18 +190,56 @@ class Rotation:
 
     @staticmethod
     def from_matrix(matrix: Any, *, assume_valid: bool = False) -> Rotation:
+        """From (..., 3, 3) rotation matrices; a matrix that is not orthogonal is projected onto the nearest rotation (the polar factor), a reflection is refused.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_matrix([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+        >>> np.round(r.as_euler("zyx", degrees=True), 12)
+        array([90.,  0., -0.])
+        """
         return Rotation._raw(_k.from_matrix(matrix, bool(assume_valid)))
 
     @staticmethod
     def from_rotvec(rotvec: Any, degrees: bool = False) -> Rotation:
+        """From rotation vectors (..., 3): axis times angle, in radians unless ``degrees``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> np.round(Rotation.from_rotvec([0.0, 0.0, 90.0], degrees=True).apply([1.0, 0.0, 0.0]), 12)
+        array([0., 1., 0.])
+        """
         return Rotation._raw(_k.from_rotvec(rotvec, _DEG if degrees else 1.0))
 
     @staticmethod
     def from_mrp(mrp: Any) -> Rotation:
+        """From modified Rodrigues parameters (..., 3): axis times tan(angle/4).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> np.round(Rotation.from_mrp([0.0, 0.0, 1.0]).as_rotvec(degrees=True), 12)   # tan(180°/4) = 1
+        array([  0.,   0., 180.])
+        """
         return Rotation._raw(_k.from_mrp(mrp))
 
     @staticmethod
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
+        """From Euler angles: ``seq`` of up to three axes, upper case for intrinsic (about the rotating axes: "ZYX" is seed 001's yaw-pitch-roll), lower case for extrinsic (about fixed axes); radians unless ``degrees``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> yaw_pitch_roll = Rotation.from_euler("ZYX", [30.0, 20.0, 10.0], degrees=True)
+        >>> np.round(yaw_pitch_roll.as_euler("xyz", degrees=True), 12)               # the same as extrinsic x-y-z
+        array([10., 20., 30.])
+        """
         axes_t, intrinsic = _parse_seq(seq, exact3=False)
         if len(axes_t) == 3:
             try:
@@ -207,6 +268,16 @@ class Rotation:
 
     @staticmethod
     def from_davenport(axes: Any, order: str, angles: Any, degrees: bool = False) -> Rotation:
+        """From Davenport angles: rotations about three arbitrary unit axes ``axes`` (3, 3), each perpendicular to the next, in ``order`` "extrinsic" or "intrinsic".
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_davenport(np.eye(3)[[2, 1, 0]], "intrinsic", [30.0, 20.0, 10.0], degrees=True)
+        >>> np.round(r.as_euler("ZYX", degrees=True), 12)                           # z-y-x axes: the Euler sequence
+        array([30., 20., 10.])
+        """
         intrinsic = _order(order)
         ax = f64(axes)
         if ax.shape[-1] != 3:
@@ -241,6 +312,14 @@ class Rotation:
 
     @staticmethod
     def identity(num: int | None = None, *, shape: int | tuple[int, ...] | None = None) -> Rotation:
+        """The identity rotation: one (``num`` and ``shape`` None), ``num`` of them, or an array of ``shape``.
+
+        Examples
+        --------
+        >>> from quatdyn import Rotation
+        >>> Rotation.identity().as_quat(), Rotation.identity(3).shape
+        (array([0., 0., 0., 1.]), (3,))
+        """
         if num is not None and shape is not None:
             raise InputError("Only one of `num` or `shape` can be specified.")
         shp = _shape(num, shape)
@@ -257,7 +336,16 @@ class Rotation:
         random_state: Any = None,
     ) -> Rotation:
         """Uniform random rotations: normalized 4-d standard normal samples, as scipy draws them, so the same
-        generator state gives the same rotations."""
+        generator state gives the same rotations.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.random(1000, rng=1)
+        >>> r.shape, bool(abs(r.magnitude().mean() - (np.pi / 2 + 2 / np.pi)) < 0.05)   # uniform: E[angle] = π/2 + 2/π
+        ((1000,), True)
+        """
         if num is not None and shape is not None:
             raise InputError("Only one of `num` or `shape` can be specified.")
         if random_state is not None:
@@ -275,6 +363,15 @@ class Rotation:
 
     @staticmethod
     def concatenate(rotations: Rotation | Iterable[Rotation]) -> Rotation:
+        """One stack of rotations from several single or stacked ones, in order.
+
+        Examples
+        --------
+        >>> from quatdyn import Rotation
+        >>> both = Rotation.concatenate([Rotation.identity(), Rotation.from_rotvec([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]])])
+        >>> both.shape, both.magnitude()
+        ((3,), array([0., 1., 1.]))
+        """
         if isinstance(rotations, Rotation):
             return Rotation(rotations.as_quat(), normalize=False, copy=True)
         rots = list(rotations)
@@ -286,7 +383,18 @@ class Rotation:
     def align_vectors(
         a: Any, b: Any, weights: Any = None, return_sensitivity: bool = False
     ) -> tuple[Rotation, float] | tuple[Rotation, float, F64]:
-        """Rotation C minimizing Σ wᵢ |aᵢ − C bᵢ|² (Wahba's problem; SVD per Markley 1988)."""
+        """Rotation C minimizing Σ wᵢ |aᵢ − C bᵢ|² (Wahba's problem; SVD per Markley 1988).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> truth = Rotation.from_euler("zyx", [40.0, 10.0, -5.0], degrees=True)
+        >>> b = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+        >>> r, rssd = Rotation.align_vectors(truth.apply(b), b)     # C maps b onto a
+        >>> np.round(r.as_euler("zyx", degrees=True), 9), round(float(rssd), 12)
+        (array([40., 10., -5.]), 0.0)
+        """
         a0, b0 = f64(a), f64(b)
         a2, b2 = np.atleast_2d(a0), np.atleast_2d(b0)
         if a2.shape[-1] != 3:
@@ -359,18 +467,42 @@ class Rotation:
 
     @classmethod
     def create_group(cls, group: str, axis: str = "Z") -> Rotation:
+        """The rotations of a finite symmetry group: "I" (icosahedral, 60), "O" (octahedral, 24), "T" (tetrahedral, 12), "Dn" (dihedral, 2n) or "Cn" (cyclic, n) with its main axis along ``axis``.
+
+        Examples
+        --------
+        >>> from quatdyn import Rotation
+        >>> len(Rotation.create_group("O")), len(Rotation.create_group("D3"))
+        (24, 6)
+        """
         from ._groups import create_group
 
         return Rotation._raw(create_group(group, axis))
 
     @staticmethod
     def from_scipy(rotation: Any) -> Rotation:
-        """From a ``scipy.spatial.transform.Rotation`` (scipy need not be installed otherwise)."""
+        """From a ``scipy.spatial.transform.Rotation`` (scipy need not be installed otherwise).
+
+        Examples
+        --------
+        >>> from scipy.spatial.transform import Rotation as ScipyRotation
+        >>> from quatdyn import Rotation
+        >>> Rotation.from_scipy(ScipyRotation.from_quat([0.0, 0.0, 1.0, 1.0])).as_quat()
+        array([0.        , 0.        , 0.70710678, 0.70710678])
+        """
         q = np.asarray(rotation.as_quat(), dtype=np.float64)
         return Rotation(q, normalize=False, copy=True)
 
     def to_scipy(self) -> Any:
-        """As a ``scipy.spatial.transform.Rotation`` (requires scipy)."""
+        """As a ``scipy.spatial.transform.Rotation`` (requires scipy).
+
+        Examples
+        --------
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_quat([0.0, 0.0, 1.0, 1.0]).to_scipy()
+        >>> type(r).__module__.startswith("scipy"), r.as_quat()
+        (True, array([0.        , 0.        , 0.70710678, 0.70710678]))
+        """
         with needs(None, "Rotation.to_scipy"):
             from scipy.spatial.transform import Rotation as ScipyRotation  # type: ignore[import-untyped]
 
@@ -378,21 +510,71 @@ class Rotation:
 
     # ------------------------------------------------------------------ representations
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> F64:
+        """The unit quaternions (..., 4), scalar last (x, y, z, w) unless ``scalar_first``; ``canonical`` picks the one of ±q with w ≥ 0.
+
+        Examples
+        --------
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_quat([0.0, 0.0, -1.0, -1.0])
+        >>> r.as_quat(), r.as_quat(canonical=True, scalar_first=True)
+        (array([ 0.        ,  0.        , -0.70710678, -0.70710678]), array([ 0.70710678, -0.        , -0.        ,  0.70710678]))
+        """
         q = _canonical(self._quat) if canonical else self._quat.copy()
         if scalar_first:
             q = np.roll(q, 1, axis=-1)
         return q
 
     def as_matrix(self) -> F64:
+        """The rotation matrices (..., 3, 3): ``r.as_matrix() @ v == r.apply(v)``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> np.round(Rotation.from_euler("z", 90, degrees=True).as_matrix(), 12)
+        array([[ 0., -1.,  0.],
+               [ 1.,  0.,  0.],
+               [ 0.,  0.,  1.]])
+        """
         return _k.as_matrix(self._quat)
 
     def as_rotvec(self, degrees: bool = False) -> F64:
+        """The rotation vectors (..., 3), angle in [0, π] (radians unless ``degrees``) times the axis.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> np.round(Rotation.from_euler("x", 270, degrees=True).as_rotvec(degrees=True), 12)   # the short way
+        array([-90.,  -0.,  -0.])
+        """
         return _k.as_rotvec(self._quat, 1.0 / _DEG if degrees else 1.0)
 
     def as_mrp(self) -> F64:
+        """The modified Rodrigues parameters (..., 3), of norm ≤ 1 (the shadow set is used past 180°).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> np.round(Rotation.from_rotvec([0.0, 0.0, np.pi / 2]).as_mrp(), 12)   # tan(90°/4) ẑ
+        array([0.        , 0.        , 0.41421356])
+        """
         return _k.as_mrp(self._quat)
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False) -> F64:
+        """The Euler angles of ``seq`` (see :meth:`from_euler`), radians unless ``degrees``. At gimbal lock (the middle angle at 0 or ±90°, by sequence) the third angle is set to zero with a UserWarning, as scipy does, unless ``suppress_warnings``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_euler("ZYX", [30.0, 20.0, 10.0], degrees=True)
+        >>> np.round(r.as_euler("ZYX", degrees=True), 12)
+        array([30., 20., 10.])
+        >>> np.round(r.as_euler("ZXZ", degrees=True), 6)                   # seed 001's orbital 3-1-3
+        array([ 92.72683 ,  22.268744, -64.49445 ])
+        """
         try:
             angles, locked = _k.as_euler(self._quat, seq, 1.0 / _DEG if degrees else 1.0)
         except (InputError, TypeError):
@@ -405,6 +587,16 @@ class Rotation:
     def as_davenport(
         self, axes: Any, order: str, degrees: bool = False, *, suppress_warnings: bool = False
     ) -> F64:
+        """The Davenport angles about the three unit axes ``axes`` (each perpendicular to the next) in ``order`` "extrinsic" or "intrinsic".
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_euler("ZYX", [30.0, 20.0, 10.0], degrees=True)
+        >>> np.round(r.as_davenport(np.eye(3)[[2, 1, 0]], "intrinsic", degrees=True), 12)
+        array([30., 20., 10.])
+        """
         intrinsic = _order(order)
         ax = f64(axes)
         if ax.ndim < 2 or ax.shape[-2] != 3:
@@ -437,6 +629,19 @@ class Rotation:
 
     # ------------------------------------------------------------------ algebra
     def apply(self, vectors: Any, inverse: bool = False) -> F64:
+        """The rotated vectors R v (or Rᵀ v with ``inverse``), one rotation or vector broadcast against many.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_euler("z", 90, degrees=True)
+        >>> np.round(r.apply([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]), 12)
+        array([[ 0.,  1.,  0.],
+               [-1.,  0.,  0.]])
+        >>> np.round(r.apply([0.0, 1.0, 0.0], inverse=True), 12)
+        array([1., 0., 0.])
+        """
         q = self._quat
         if type(vectors) is np.ndarray and vectors.dtype is _F64_DTYPE:
             # the kernel checks the shapes and pairs them where numpy's broadcast is one to one or one-to-all; its
@@ -478,13 +683,42 @@ class Rotation:
         return Rotation._raw(_k.from_rotvec(_k.as_rotvec(self._quat, n), 1.0))
 
     def inv(self) -> Rotation:
+        """The inverse rotations.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_euler("xyz", [10.0, 20.0, 30.0], degrees=True)
+        >>> np.round((r * r.inv()).magnitude(), 12)
+        np.float64(0.0)
+        """
         return Rotation._raw(_k.inv(self._quat))
 
     def magnitude(self) -> Any:
+        """The rotation angles in [0, π] (rad).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> round(float(np.degrees(Rotation.from_euler("x", 270, degrees=True).magnitude())), 9)
+        90.0
+        """
         m = _k.magnitude(self._quat)
         return m[()] if m.ndim == 0 else m
 
     def approx_equal(self, other: Rotation, atol: float | None = None, degrees: bool = False) -> Any:
+        """Whether the rotations differ by less than ``atol`` (rad unless ``degrees``; 1e-8 rad by default), element-wise; q and −q are equal.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> a = Rotation.from_quat([0.0, 0.0, 1.0, 1.0])
+        >>> bool(a.approx_equal(Rotation.from_quat([0.0, 0.0, -1.0, -1.0]))), bool(a.approx_equal(Rotation.identity()))
+        (True, False)
+        """
         if atol is None:
             if degrees:
                 warnings.warn(
@@ -503,7 +737,16 @@ class Rotation:
         return out[()] if out.ndim == 0 else out
 
     def mean(self, weights: Any = None, axis: None | int | tuple[int, ...] = None) -> Rotation:
-        """Weighted mean rotation (Markley et al. 2007): the dominant eigenvector of Σ wᵢ qᵢ qᵢᵀ."""
+        """Weighted mean rotation (Markley et al. 2007): the dominant eigenvector of Σ wᵢ qᵢ qᵢᵀ.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> r = Rotation.from_euler("z", [[-10.0], [10.0], [30.0]], degrees=True)
+        >>> np.round(r.mean().as_euler("zyx", degrees=True), 9)
+        array([10.,  0.,  0.])
+        """
         if weights is None and axis is None:
             if self._quat.size == 0:
                 raise InputError("Mean of an empty rotation set is undefined.")
@@ -547,7 +790,17 @@ class Rotation:
     def reduce(
         self, left: Rotation | None = None, right: Rotation | None = None, return_indices: bool = False
     ) -> Rotation | tuple[Rotation, Any, Any]:
-        """Reduce to the smallest-magnitude rotation l ⊗ p ⊗ r over l in ``left``, r in ``right``."""
+        """Reduce to the smallest-magnitude rotation l ⊗ p ⊗ r over l in ``left``, r in ``right``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> quarter_turns = Rotation.create_group("C4")                  # symmetry about z
+        >>> r = Rotation.from_euler("z", 100, degrees=True).reduce(left=quarter_turns)
+        >>> np.round(np.degrees(r.magnitude()), 9)
+        np.float64(10.0)
+        """
         if left is None and right is None:
             reduced: Rotation = Rotation._raw(self._quat.copy())
             return (reduced, None, None) if return_indices else reduced
@@ -569,10 +822,12 @@ class Rotation:
     # ------------------------------------------------------------------ container protocol
     @property
     def single(self) -> bool:
+        """Whether this is one rotation rather than an array of them."""
         return self._quat.ndim == 1
 
     @property
     def shape(self) -> tuple[int, ...]:
+        """The batch shape: ``()`` for one rotation."""
         return tuple(self._quat.shape[:-1])
 
     def __len__(self) -> int:
@@ -620,7 +875,16 @@ class Rotation:
 
 
 class Slerp:
-    """Spherical linear interpolation of rotations at given times (scipy's ``Slerp``)."""
+    """Spherical linear interpolation of rotations at given times (scipy's ``Slerp``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation, Slerp
+    >>> s = Slerp([0.0, 1.0], Rotation.from_euler("z", [[0.0], [90.0]], degrees=True))
+    >>> np.round(np.degrees(s([0.25, 0.5]).magnitude()), 9)
+    array([22.5, 45. ])
+    """
 
     def __init__(self, times: Any, rotations: Rotation) -> None:
         if not isinstance(rotations, Rotation):

@@ -87,7 +87,19 @@ def _block_thomas(lower: F64, diag: F64, upper: F64, rhs: F64) -> F64:
 
 
 class RotationSpline:
-    """Interpolate rotations with continuous angular rate and acceleration (scipy's ``RotationSpline``)."""
+    """Interpolate rotations with continuous angular rate and acceleration (scipy's ``RotationSpline``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation, RotationSpline
+    >>> times = [0.0, 1.0, 2.0, 3.0]
+    >>> spline = RotationSpline(times, Rotation.from_rotvec(np.outer(times, [0.0, 0.0, 0.5])))   # 0.5 rad/s about z
+    >>> np.round(spline(1.5).as_rotvec(), 9)
+    array([0.  , 0.  , 0.75])
+    >>> np.round(spline(1.5, 1), 9)                        # the angular rate (rad/s)
+    array([0. , 0. , 0.5])
+    """
 
     MAX_ITER = 50
     TOL = 1e-12

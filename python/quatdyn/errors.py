@@ -28,12 +28,33 @@ __all__ = ["InputError", "IntegrationError", "InternalError", "MissingExtraError
 
 
 class QuatdynError(ValueError):
-    """Base of every error quatdyn raises on purpose."""
+    """Base of every error quatdyn raises on purpose.
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> try:
+    ...     quatdyn.Rotation.from_quat([0.0, 0.0, 0.0, 0.0])
+    ... except quatdyn.QuatdynError as e:           # catches every refusal, and is a ValueError
+    ...     print(type(e).__name__, isinstance(e, ValueError))
+    InputError True
+    """
 
 
 class ScenarioError(QuatdynError):
     """An invalid scenario: the message names the key; ``key``, ``line``, ``column`` (1-based) and ``file`` are
-    set when known."""
+    set when known.
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> from quatdyn.flight import Scenario
+    >>> try:
+    ...     Scenario('[entry]\\nspeed = "fast"')
+    ... except quatdyn.ScenarioError as e:
+    ...     print(e.key, e.line, e.column)
+    entry.speed 2 9
+    """
 
     def __init__(self, message: str, *, key: str | None = None, line: int | None = None, column: int | None = None,
                  file: str | None = None) -> None:
@@ -49,7 +70,17 @@ class ScenarioError(QuatdynError):
 
 
 class InputError(QuatdynError):
-    """An invalid argument: ``argument`` (its name, when known) and ``index`` (the first bad item of an array)."""
+    """An invalid argument: ``argument`` (its name, when known) and ``index`` (the first bad item of an array).
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> try:
+    ...     quatdyn.Rotation.from_quat([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]])
+    ... except quatdyn.InputError as e:
+    ...     print(e.argument, e.index)
+    quat 1
+    """
 
     def __init__(self, message: str, *, argument: str | None = None, index: int | None = None) -> None:
         if argument is None:
@@ -63,7 +94,18 @@ class InputError(QuatdynError):
 
 
 class IntegrationError(QuatdynError):
-    """An integration stopped short: ``t`` (s) where it stopped, ``step`` count, ``reason`` in words."""
+    """An integration stopped short: ``t`` (s) where it stopped, ``step`` count, ``reason`` in words.
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> import quatdyn.dynamics as dyn
+    >>> try:
+    ...     dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.0, 0.0, 1.0], (0.0, 10.0), max_steps=3)
+    ... except quatdyn.IntegrationError as e:
+    ...     print(e.step, "-", e.reason)
+    3 - more than max_steps = 3 steps needed
+    """
 
     def __init__(self, message: str, *, t: float | None = None, step: int | None = None,
                  reason: str | None = None) -> None:
@@ -72,7 +114,18 @@ class IntegrationError(QuatdynError):
 
 
 class ResultFileError(QuatdynError):
-    """A result file or study directory that cannot be read as one (``path``)."""
+    """A result file or study directory that cannot be read as one (``path``).
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> import quatdyn.reentry as reentry
+    >>> try:
+    ...     reentry.read_result("no-such-run.parquet")
+    ... except quatdyn.ResultFileError as e:
+    ...     print(e.path)
+    no-such-run.parquet
+    """
 
     def __init__(self, message: str, *, path: str | None = None) -> None:
         self.path = path
@@ -80,13 +133,28 @@ class ResultFileError(QuatdynError):
 
 
 class InternalError(QuatdynError):
-    """A bug: a panic caught at the Rust boundary (the message says where). Please report it."""
+    """A bug: a panic caught at the Rust boundary (the message says where). Please report it.
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> issubclass(quatdyn.InternalError, quatdyn.QuatdynError)   # what a caught Rust panic becomes
+    True
+    """
 
 
 class MissingExtraError(ImportError, QuatdynError):
     """A feature needs a package that sits behind an extra: ``pip install 'quatdyn[extra]'`` (``extra`` names
     it; for scipy interoperability it is the package itself). Also an ImportError, so ``except ImportError`` keeps
-    working."""
+    working.
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> err = quatdyn.MissingExtraError("plots need matplotlib: pip install 'quatdyn[plot]'", extra="plot")
+    >>> err.extra, isinstance(err, ImportError)
+    ('plot', True)
+    """
 
     def __init__(self, message: str, *, extra: str, module: str | None = None) -> None:
         super().__init__(message, name=module)
@@ -95,4 +163,14 @@ class MissingExtraError(ImportError, QuatdynError):
 
 class ZeroNormError(InputError, ZeroDivisionError):
     """Division by a zero quaternion (its inverse, a quotient): an :class:`InputError` that is also the
-    ``ZeroDivisionError`` Python raises for ``1 / 0``."""
+    ``ZeroDivisionError`` Python raises for ``1 / 0``.
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> try:
+    ...     quatdyn.Quaternion([0.0, 0.0, 0.0, 0.0]).inverse()
+    ... except ZeroDivisionError as e:                 # also a quatdyn.InputError
+    ...     print(type(e).__name__, e)
+    ZeroNormError inverse of a zero quaternion
+    """
