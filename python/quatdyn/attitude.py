@@ -52,7 +52,17 @@ def _rotation_of(q_nb: F64) -> Rotation:
 class AttitudeSolution:
     """A solution of Wahba's problem: ``q_nb`` (w, x, y, z), the 3×3 ``covariance`` of δθ_b (rad²), the ``loss``
     L = ½ Σ wᵢ ‖bᵢ − R_bn rᵢ‖² (with wᵢ = 1/σᵢ², 2L is χ² with 2n − 3 degrees of freedom for the optimal
-    solvers), and the ``method``."""
+    solvers), and the ``method``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import attitude
+    >>> body = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    >>> s = attitude.quest(body, body, sigma=[1e-3, 1e-3])
+    >>> s.q_nb, s.method, np.round(s.sigma, 6)
+    (array([1., 0., 0., 0.]), 'quest', array([0.001   , 0.001   , 0.000707]))
+    """
 
     q_nb: F64
     covariance: F64
@@ -71,7 +81,17 @@ class AttitudeSolution:
 
     def to_pandas(self) -> Any:
         """One row: ``q_nb_w…z``, ``covariance_<i>_<j>`` (rad²), ``loss``, and the method in ``.attrs``.
-        Needs pandas."""
+        Needs pandas.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import attitude
+        >>> s = attitude.svd(np.eye(3)[:2], np.eye(3)[:2])
+        >>> df = s.to_pandas()
+        >>> list(df.columns[:4]), df.attrs["units"]["covariance_0_0"]
+        (['q_nb_w', 'q_nb_x', 'q_nb_y', 'q_nb_z'], 'rad²')
+        """
         from ._pandas import WXYZ, frame
 
         return frame([("q_nb", self.q_nb[None, :], "1", WXYZ), ("covariance", self.covariance[None], "rad²", None),
@@ -120,32 +140,96 @@ def solve(method: str, body: Any, reference: Any, weights: Any = None, *, sigma:
 
 
 def triad(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
-    """TRIAD (Black 1964) on two pairs, the more accurate as primary; Shuster & Oh's covariance. See :func:`solve`."""
+    """TRIAD (Black 1964) on two pairs, the more accurate as primary; Shuster & Oh's covariance. See :func:`solve`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation, attitude
+    >>> truth = Rotation.from_euler("zyx", [30.0, 10.0, 5.0], degrees=True)   # body → reference
+    >>> body = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    >>> s = attitude.triad(body, truth.apply(body))
+    >>> np.round(s.rotation.as_euler("zyx", degrees=True), 9)
+    array([30., 10.,  5.])
+    """
     return solve("triad", body, reference, weights, sigma=sigma)
 
 
 def davenport(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
-    """Davenport's q-method (the eigenvector of K's largest eigenvalue). See :func:`solve`."""
+    """Davenport's q-method (the eigenvector of K's largest eigenvalue). See :func:`solve`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation, attitude
+    >>> truth = Rotation.from_euler("zyx", [30.0, 10.0, 5.0], degrees=True)
+    >>> body = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8]])
+    >>> s = attitude.davenport(body, truth.apply(body), sigma=[1e-3, 1e-3, 2e-3])
+    >>> np.round(s.rotation.as_euler("zyx", degrees=True), 9), round(s.loss, 12)
+    (array([30., 10.,  5.]), 0.0)
+    """
     return solve("davenport", body, reference, weights, sigma=sigma)
 
 
 def quest(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
-    """QUEST (Shuster & Oh 1981) with sequential rotations near 180°. See :func:`solve`."""
+    """QUEST (Shuster & Oh 1981) with sequential rotations near 180°. See :func:`solve`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation, attitude
+    >>> truth = Rotation.from_euler("zyx", [30.0, 10.0, 5.0], degrees=True)
+    >>> body = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8]])
+    >>> s = attitude.quest(body, truth.apply(body), sigma=[1e-3, 1e-3, 2e-3])
+    >>> np.round(s.rotation.as_euler("zyx", degrees=True), 9)
+    array([30., 10.,  5.])
+    """
     return solve("quest", body, reference, weights, sigma=sigma)
 
 
 def foam(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
-    """FOAM (Markley 1993). See :func:`solve`."""
+    """FOAM (Markley 1993). See :func:`solve`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation, attitude
+    >>> truth = Rotation.from_euler("zyx", [30.0, 10.0, 5.0], degrees=True)
+    >>> body = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8]])
+    >>> s = attitude.foam(body, truth.apply(body), sigma=[1e-3, 1e-3, 2e-3])
+    >>> np.round(s.rotation.as_euler("zyx", degrees=True), 9)
+    array([30., 10.,  5.])
+    """
     return solve("foam", body, reference, weights, sigma=sigma)
 
 
 def svd(body: Any, reference: Any, weights: Any = None, *, sigma: Any = None) -> AttitudeSolution:
-    """The SVD solution (Markley 1988). See :func:`solve`."""
+    """The SVD solution (Markley 1988). See :func:`solve`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation, attitude
+    >>> truth = Rotation.from_euler("zyx", [30.0, 10.0, 5.0], degrees=True)
+    >>> body = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8]])
+    >>> s = attitude.svd(body, truth.apply(body), sigma=[1e-3, 1e-3, 2e-3])
+    >>> np.round(s.rotation.as_euler("zyx", degrees=True), 9), s.covariance.shape
+    (array([30., 10.,  5.]), (3, 3))
+    """
     return solve("svd", body, reference, weights, sigma=sigma)
 
 
 class Update(NamedTuple):
-    """One measurement update: ``residual`` (body axes, rad), ``nis`` = νᵀS⁻¹ν and its χ² ``dof``."""
+    """One measurement update: ``residual`` (body axes, rad), ``nis`` = νᵀS⁻¹ν and its χ² ``dof``.
+
+    Examples
+    --------
+    >>> from quatdyn.attitude import MEKF
+    >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+    >>> u = f.update_vector([1.0, 0.0, 0.0], [1.0, 0.0, 0.0], sigma=1e-3)
+    >>> u.dof, u.nis, u.residual
+    (2, 0.0, array([0., 0., 0.]))
+    """
 
     residual: F64
     nis: float
@@ -157,7 +241,17 @@ class MEKFRun:
     """A whole run: posterior at each sample time ``t`` (s): ``q_nb`` (N, 4) scalar first, ``bias_b`` (N, 3)
     rad/s, ``covariance`` (N, n, n) of (δθ_b, δβ_b[, δm]), NIS of each vector sensor ``nis_vectors`` (N, M; χ²
     with 2 degrees of freedom each) and of the star tracker ``nis_star_tracker`` (N,; 3), NaN where none; with
-    gyro calibration, ``scale_misalignment`` (N, 3, 3) M."""
+    gyro calibration, ``scale_misalignment`` (N, 3, 3) M.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn.attitude import MEKF
+    >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+    >>> run = f.run(np.tile([0.0, 0.0, 0.01], (100, 1)), 0.1, star_tracker=(np.tile([1.0, 0, 0, 0], (100, 1)), 1e-8))
+    >>> run.q_nb.shape, run.covariance.shape, bool(run.sigma_attitude[-1, 0] < run.sigma_attitude[0, 0])
+    ((100, 4), (100, 6, 6), True)
+    """
 
     t: F64
     q_nb: F64
@@ -180,7 +274,17 @@ class MEKFRun:
     def to_pandas(self) -> Any:
         """One row per sample: ``t`` (s), ``q_nb_w…z``, ``bias_b_x…z`` (rad/s), ``covariance_<i>_<j>`` (rad², rad²/s,
         rad²/s² by block; the calibration states are dimensionless), ``nis_vectors_<k>``, ``nis_star_tracker`` and,
-        with calibration, ``scale_misalignment_<i>_<j>``; units in ``.attrs['units']``. Needs pandas."""
+        with calibration, ``scale_misalignment_<i>_<j>``; units in ``.attrs['units']``. Needs pandas.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import MEKF
+        >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+        >>> df = f.run(np.zeros((10, 3)), 0.1).to_pandas()
+        >>> df.shape, df.attrs["units"]["bias_b_x"]
+        ((10, 45), 'rad/s')
+        """
         from ._pandas import WXYZ, XYZ, frame, product_units
 
         states = ["rad"] * 3 + ["rad/s"] * 3 + ["1"] * (self.covariance.shape[1] - 6)
@@ -200,7 +304,18 @@ class MEKFRun:
         return html_table("<b>MEKFRun</b>", rows)
 
     def attitude_error(self, q_true_nb: Any) -> F64:
-        """δθ_b = Log(q_est* ⊗ q_true) at each sample (N, 3), rad."""
+        """δθ_b = Log(q_est* ⊗ q_true) at each sample (N, 3), rad.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import MEKF
+        >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+        >>> run = f.run(np.zeros((10, 3)), 0.1)
+        >>> truth = np.tile([np.cos(0.0005), 0.0, 0.0, np.sin(0.0005)], (10, 1))     # 1 mrad about z
+        >>> np.round(run.attitude_error(truth)[-1], 9)
+        array([0.   , 0.   , 0.001])
+        """
         est = _rotation_of(self.q_nb)
         return (est.inv() * _rotation_of(np.asarray(q_true_nb))).as_rotvec()
 
@@ -274,7 +389,20 @@ class MEKF:
                      calibrate: bool = False, sigma_scale0: float | None = None,
                      sigma_misalignment0: float | None = None) -> MEKF:
         """Starts from the static solution of simultaneous vector measurements and its covariance: no initial
-        guess needed."""
+        guess needed.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn import Rotation
+        >>> from quatdyn.attitude import MEKF
+        >>> truth = Rotation.from_euler("z", 180, degrees=True)                      # far from any initial guess
+        >>> body = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+        >>> f = MEKF.from_vectors(body, truth.apply(body), sigma=[1e-3, 1e-3], sigma_v=1e-5, sigma_u=1e-8,
+        ...                       sigma_bias0=1e-4)
+        >>> np.round(np.degrees(f.rotation.magnitude()), 6)
+        np.float64(180.0)
+        """
         s = solve(method, body, reference, sigma=sigma)
         p0 = _p0(None, 1.0, sigma_bias0, calibrate, sigma_scale0, sigma_misalignment0)
         p0[:3, :3] = s.covariance
@@ -282,14 +410,17 @@ class MEKF:
 
     @property
     def q_nb(self) -> F64:
+        """The estimated attitude q_nb (w, x, y, z): body → reference frame n."""
         return self._core.q_nb()
 
     @property
     def rotation(self) -> Rotation:
+        """The estimated attitude as a :class:`quatdyn.Rotation` (``rotation.apply(v_b)`` gives v_n)."""
         return _rotation_of(self.q_nb)
 
     @property
     def bias_b(self) -> F64:
+        """The estimated gyro bias β_b (rad/s, body axes)."""
         return self._core.bias_b()
 
     @property
@@ -304,6 +435,7 @@ class MEKF:
 
     @property
     def calibrates(self) -> bool:
+        """Whether the filter estimates the gyro's scale factors and misalignments (15 error states instead of 6)."""
         return bool(self._core.n_states() == 15)
 
     @property
@@ -312,6 +444,17 @@ class MEKF:
         return self._core.scale_misalignment()
 
     def copy(self) -> MEKF:
+        """An independent copy of the filter's state (estimate, covariance, noise model), e.g. to try an update.
+
+        Examples
+        --------
+        >>> from quatdyn.attitude import MEKF
+        >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+        >>> g = f.copy()
+        >>> g.propagate([0.0, 0.0, 0.1], 1.0)
+        >>> f.q_nb, bool(g.q_nb[3] > 0)
+        (array([1., 0., 0., 0.]), True)
+        """
         new = MEKF.__new__(MEKF)
         new._core = self._core.copy()
         return new
@@ -325,18 +468,48 @@ class MEKF:
         return f"MEKF(q_nb={np.round(self.q_nb, 6).tolist()}, bias_b={self.bias_b.tolist()})"
 
     def propagate(self, omega_meas_b: Any, dt: float) -> None:
-        """Over ``dt`` (s) with the gyro sample ``omega_meas_b`` (rad/s, body axes) held constant."""
+        """Over ``dt`` (s) with the gyro sample ``omega_meas_b`` (rad/s, body axes) held constant.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import MEKF
+        >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+        >>> f.propagate([0.0, 0.0, 0.1], dt=1.0)
+        >>> np.round(f.rotation.as_rotvec(), 12), bool(f.covariance[0, 0] > 1e-4)
+        (array([0. , 0. , 0.1]), True)
+        """
         self._core.propagate(np.ascontiguousarray(omega_meas_b, dtype=np.float64), float(dt))
 
     def update_vector(self, body: Any, reference: Any, sigma: float) -> Update:
-        """A unit vector measured in body axes of the known unit direction ``reference`` (frame n), σ in rad."""
+        """A unit vector measured in body axes of the known unit direction ``reference`` (frame n), σ in rad.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import MEKF
+        >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+        >>> u = f.update_vector([1.0, 0.0, 0.0], [np.cos(0.001), np.sin(0.001), 0.0], sigma=1e-3)   # 1 mrad off
+        >>> np.round(u.residual, 6), u.dof
+        (array([ 0.   , -0.001,  0.   ]), 2)
+        """
         r, nis, dof = self._core.update_vector(np.ascontiguousarray(body, dtype=np.float64),
                                                np.ascontiguousarray(reference, dtype=np.float64), float(sigma))
         return Update(r, nis, dof)
 
     def update_quaternion(self, q_meas_nb: Any, cov: Any) -> Update:
         """A measured attitude q̃_nb = q_nb ⊗ Exp(v) (w, x, y, z), v ~ N(0, ``cov``) in body axes (rad²; a scalar
-        is σ² on every axis)."""
+        is σ² on every axis).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import MEKF
+        >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-4)
+        >>> u = f.update_quaternion([np.cos(0.0005), 0.0, 0.0, np.sin(0.0005)], np.eye(3) * 1e-8)
+        >>> u.dof, np.round(f.rotation.as_rotvec(), 6)
+        (3, array([0.   , 0.   , 0.001]))
+        """
         c = np.asarray(cov, dtype=np.float64)
         c = np.eye(3) * float(c) if c.ndim == 0 else np.ascontiguousarray(c)
         r, nis, dof = self._core.update_quaternion(np.ascontiguousarray(q_meas_nb, dtype=np.float64), c)
@@ -348,7 +521,20 @@ class MEKF:
         t_k, the posterior recorded, then propagation with ``gyro[k]`` (N, 3) over dt. ``vectors`` =
         (body (N, M, 3), reference (N, M, 3) or (M, 3), sigma (M,)); ``star_tracker`` = (q_nb (N, 4), cov
         (3, 3)); a row starting with NaN is a missing measurement. The filter ends at t0 + N·dt; on an error it
-        is left as it was."""
+        is left as it was.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import MEKF, simulate_gyro
+        >>> gyro, bias = simulate_gyro(np.tile([0.0, 0.0, 0.01], (600, 1)), 0.1, sigma_v=1e-5, sigma_u=1e-8,
+        ...                            bias0_b=[1e-4, 0.0, 0.0], seed=3)
+        >>> f = MEKF([1.0, 0.0, 0.0, 0.0], sigma_v=1e-5, sigma_u=1e-8, sigma_attitude0=0.01, sigma_bias0=1e-3)
+        >>> q_true = np.column_stack([np.cos(0.0005 * np.arange(600)), np.zeros((600, 2)), np.sin(0.0005 * np.arange(600))])
+        >>> run = f.run(gyro, 0.1, star_tracker=(q_true, 1e-8))
+        >>> bool(abs(run.bias_b[-1, 0] - 1e-4) < 3 * run.sigma_bias[-1, 0])        # the bias found within 3σ
+        True
+        """
         g = np.ascontiguousarray(gyro, dtype=np.float64)
         if g.ndim != 2 or g.shape[1] != 3:
             raise InputError(f"Expected `gyro` of shape (N, 3), got {g.shape}.", argument="gyro")
@@ -384,7 +570,16 @@ def simulate_gyro(omega_b: Any, dt: float, *, sigma_v: float, sigma_u: float, bi
     model (the mean of a Wiener bias over [t_k, t_k+1] is its endpoints' midpoint plus a Brownian-bridge term of
     variance σ_u² dt/12; white noise averages to variance σ_v²/dt): β_{k+1} = β_k + σ_u √dt·N, ω̃_k = ω_k + ½(β_{k+1} + β_k) + √(σ_v²/dt + σ_u² dt/12)·N.
     With ``scale_misalignment`` M (3, 3) the rate is read as (I + M)ω. Returns (ω̃ (N, 3), the true bias β_k
-    (N, 3)). ``seed``: an int or a numpy Generator."""
+    (N, 3)). ``seed``: an int or a numpy Generator.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn.attitude import simulate_gyro
+    >>> gyro, bias = simulate_gyro(np.zeros((1000, 3)), 0.1, sigma_v=1e-4, sigma_u=0.0, bias0_b=[1e-3, 0, 0], seed=1)
+    >>> gyro.shape, bool(abs(gyro[:, 0].mean() - 1e-3) < 1e-4), float(bias[0, 0])
+    ((1000, 3), True, 0.001)
+    """
     w = np.asarray(omega_b, dtype=np.float64)
     if w.ndim != 2 or w.shape[1] != 3:
         raise InputError(f"Expected `omega_b` of shape (N, 3), got {w.shape}.", argument="omega_b")
@@ -409,7 +604,16 @@ def simulate_star_tracker(q_nb: Any, *, sigma_cross: float, sigma_boresight: flo
                           seed: Any = None) -> tuple[F64, F64]:
     """Measured attitudes q̃_nb = q_nb ⊗ Exp(v) for true ``q_nb`` (N, 4) (w, x, y, z): v is noise of σ
     ``sigma_cross`` about the sensor's x and y axes and ``sigma_boresight`` about its boresight z (rad), the
-    sensor frame s mounted by ``q_bs``. Returns (q̃ (N, 4), its covariance in body axes (3, 3))."""
+    sensor frame s mounted by ``q_bs``. Returns (q̃ (N, 4), its covariance in body axes (3, 3)).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn.attitude import simulate_star_tracker
+    >>> q, cov = simulate_star_tracker(np.tile([1.0, 0, 0, 0], (500, 1)), sigma_cross=1e-5, sigma_boresight=1e-4, seed=2)
+    >>> q.shape, np.sqrt(np.diag(cov))                                           # boresight +z in body axes here
+    ((500, 4), array([1.e-05, 1.e-05, 1.e-04]))
+    """
     q = np.asarray(q_nb, dtype=np.float64)
     rng = _rng(seed)
     cov_s = np.diag([sigma_cross**2, sigma_cross**2, sigma_boresight**2])
@@ -424,7 +628,16 @@ def simulate_star_tracker(q_nb: Any, *, sigma_cross: float, sigma_boresight: flo
 def simulate_vectors(q_nb: Any, reference: Any, sigma: Any, *, seed: Any = None) -> F64:
     """Body measurements of unit ``reference`` directions (M, 3) or (N, M, 3) for true ``q_nb`` (N, 4): the
     QUEST model, noise of σ (rad, per sensor (M,)) per axis perpendicular to the true direction, renormalized.
-    Returns (N, M, 3)."""
+    Returns (N, M, 3).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn.attitude import simulate_vectors
+    >>> b = simulate_vectors(np.tile([1.0, 0, 0, 0], (5, 1)), [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]], [1e-3, 1e-3], seed=4)
+    >>> b.shape, np.round(np.linalg.norm(b, axis=-1), 12)[0]
+    ((5, 2, 3), array([1., 1.]))
+    """
     q = np.asarray(q_nb, dtype=np.float64)
     r = np.asarray(reference, dtype=np.float64)
     n = q.shape[0]
@@ -482,6 +695,7 @@ class TangentNormal:
 
     @property
     def rotation(self) -> Rotation:
+        """The mean attitude as a :class:`quatdyn.Rotation`."""
         return _rotation_of(self.mean_nb)
 
     def __repr__(self) -> str:
@@ -492,13 +706,33 @@ class TangentNormal:
         return _hamilton(np.broadcast_to(self.mean_nb, d.shape), d)
 
     def sample(self, n: int, *, seed: Any = None) -> F64:
-        """(n, 4) quaternions q_nb (w, x, y, z)."""
+        """(n, 4) quaternions q_nb (w, x, y, z).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import TangentNormal
+        >>> d = TangentNormal([1.0, 0, 0, 0], np.diag([1e-4, 4e-4, 1e-6]))
+        >>> q = d.sample(20000, seed=5)
+        >>> np.round(np.std(d.errors(q), axis=0), 3)                       # σ of δθ_b per axis (rad)
+        array([0.01 , 0.02 , 0.001])
+        """
         return self._at(_rng(seed).standard_normal((int(n), 3)) @ self._chol.T)
 
     def sigma_points(self, alpha: float = 1.0, beta: float = 0.0, kappa: float = 0.0) -> tuple[F64, F64, F64]:
         """The 2·3 + 1 unscented sigma points mean ⊗ Exp(±√(3 + λ)·Lᵢ), λ = α²(3 + κ) − 3, L the Cholesky factor
         of ``cov`` (Julier & Uhlmann 1997; weights as Wan & van der Merwe 2000): (points (7, 4), mean weights,
-        covariance weights)."""
+        covariance weights).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import TangentNormal
+        >>> pts, wm, wc = TangentNormal([1.0, 0, 0, 0], np.eye(3) * 1e-4).sigma_points()
+        >>> pts.shape, np.round(wm, 6)
+        ((7, 4), array([0.      , 0.166667, 0.166667, 0.166667, 0.166667, 0.166667,
+               0.166667]))
+        """
         lam = alpha**2 * (3 + kappa) - 3
         cols = np.sqrt(3 + lam) * self._chol.T
         d = np.vstack([np.zeros(3), cols, -cols])
@@ -509,14 +743,33 @@ class TangentNormal:
         return self._at(d), wm, wc
 
     def errors(self, q_nb: Any) -> F64:
-        """δθ_b = Log(mean* ⊗ q) of attitudes (…, 4), rad."""
+        """δθ_b = Log(mean* ⊗ q) of attitudes (…, 4), rad.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import TangentNormal
+        >>> d = TangentNormal([1.0, 0, 0, 0], np.eye(3) * 1e-4)
+        >>> np.round(d.errors([[np.cos(0.005), 0.0, np.sin(0.005), 0.0]]), 9)          # 10 mrad about y
+        array([[0.  , 0.01, 0.  ]])
+        """
         q = _quat_rows(q_nb, "q_nb")
         return (self.rotation.inv() * _rotation_of(q)).as_rotvec()
 
     @classmethod
     def fit(cls, q_nb: Any, iterations: int = 10) -> TangentNormal:
         """The intrinsic mean (Gauss–Newton on Σ Log(mean* ⊗ qᵢ) = 0 from the chordal mean) and the sample
-        covariance of the errors there."""
+        covariance of the errors there.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import TangentNormal
+        >>> d = TangentNormal([0.6, 0.8, 0.0, 0.0], np.diag([1e-4, 4e-4, 9e-4]))
+        >>> e = TangentNormal.fit(d.sample(20000, seed=6))
+        >>> np.round(e.mean_nb, 3), np.round(np.sqrt(np.diag(e.cov)), 3)
+        (array([ 0.6,  0.8, -0. ,  0. ]), array([0.01, 0.02, 0.03]))
+        """
         q = _quat_rows(q_nb, "q_nb")
         if q.ndim != 2 or q.shape[0] < 4:
             raise InputError("fit needs at least 4 quaternions (n, 4)", argument="q_nb")
@@ -563,6 +816,7 @@ class Bingham:
 
     @property
     def normalizer(self) -> float:
+        """F(z), the normalizing constant (with respect to the surface measure of S³)."""
         return float(np.exp(self.log_normalizer))
 
     @property
@@ -579,16 +833,47 @@ class Bingham:
         return f"Bingham(z={self.z.tolist()}, mode={np.round(self.mode, 6).tolist()})"
 
     def log_pdf(self, q: Any) -> F64:
+        """log p(q) for quaternions (..., 4), normalized first; q and −q alike.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import Bingham
+        >>> b = Bingham(np.eye(4), [0.0, -10.0, -10.0, -10.0])              # concentrated about the identity
+        >>> bool(b.log_pdf([1.0, 0, 0, 0]) > b.log_pdf([0.0, 1.0, 0, 0])), bool(b.log_pdf([-1.0, 0, 0, 0]) == b.log_pdf([1.0, 0, 0, 0]))
+        (True, True)
+        """
         x = _quat_rows(q, "q") @ self.m
         return np.asarray(np.sum(self.z * x * x, axis=-1) - self.log_normalizer)
 
     def pdf(self, q: Any) -> F64:
+        """p(q) for quaternions (..., 4), normalized first.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import Bingham
+        >>> round(float(Bingham(np.eye(4), [0.0, 0.0, 0.0, 0.0]).pdf([0.5, 0.5, 0.5, 0.5]) * 2 * np.pi**2), 12)   # uniform: 1/(2π²)
+        1.0
+        """
         return np.exp(self.log_pdf(q))
 
     def sample(self, n: int, *, seed: Any = None) -> F64:
         """(n, 4) quaternions: ACG-envelope rejection (Kent, Ganeiber & Mardia 2018, §3): with A = −M diag(z) Mᵀ
         (eigenvalues λᵢ = −zᵢ ≥ 0) and b solving Σ 1/(b + 2λᵢ) = 1, draw x = y/|y|, y ~ N(0, Ω⁻¹), Ω = I + 2A/b,
-        and accept with probability exp(−xᵀAx)·(xᵀΩx)²·e^{(4 − b)/2}·(b/4)²."""
+        and accept with probability exp(−xᵀAx)·(xᵀΩx)²·e^{(4 − b)/2}·(b/4)².
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import Bingham
+        >>> b = Bingham(np.eye(4), [0.0, -50.0, -50.0, -200.0])
+        >>> q = b.sample(20000, seed=7)
+        >>> np.round(np.mean(q**2, axis=0), 3)                        # E[qᵢ²] ≈ the distribution's own moments
+        array([0.977, 0.01 , 0.01 , 0.003])
+        >>> np.round(np.diag(b.scatter), 3)
+        array([0.977, 0.01 , 0.01 , 0.003])
+        """
         rng = _rng(seed)
         lam = -self.z
         lo, hi = 1e-12, 4.0
@@ -615,7 +900,17 @@ class Bingham:
 
     @classmethod
     def fit(cls, q: Any) -> Bingham:
-        """Maximum likelihood from samples (n, 4)."""
+        """Maximum likelihood from samples (n, 4).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import Bingham
+        >>> b = Bingham(np.eye(4), [0.0, -50.0, -100.0, -200.0])
+        >>> e = Bingham.fit(b.sample(50000, seed=8))
+        >>> np.round(np.sort(e.z)[::-1] / 10) * 10                      # z recovered (to sampling error)
+        array([   0.,  -50., -100., -200.])
+        """
         x = _quat_rows(q, "q")
         if x.ndim != 2 or x.shape[0] < 4:
             raise InputError("fit needs at least 4 quaternions (n, 4)", argument="q")
@@ -627,7 +922,16 @@ class Bingham:
     def from_tangent_normal(cls, d: TangentNormal) -> Bingham:
         """The concentrated-limit match: q = mean ⊗ Exp(δθ) ≈ mean + mean ⊗ (0, δθ/2), so along the tangent
         directions mean ⊗ (0, vᵢ) (vᵢ, λᵢ the eigenpairs of cov) the exponent −(δθ·vᵢ)²/(2λᵢ) is zᵢ(qᵀtᵢ)² with
-        zᵢ = −2/λᵢ."""
+        zᵢ = −2/λᵢ.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import Bingham, TangentNormal
+        >>> b = Bingham.from_tangent_normal(TangentNormal([1.0, 0, 0, 0], np.diag([1e-4, 4e-4, 1e-6])))
+        >>> b.mode, np.round(np.sort(b.z), 1)                     # zᵢ = −2/λᵢ
+        (array([1., 0., 0., 0.]), array([-2000000.,   -20000.,    -5000.,        0.]))
+        """
         lam, v = np.linalg.eigh(d.cov)
         pure = np.hstack([np.zeros((3, 1)), v.T])
         cols = _hamilton(np.broadcast_to(d.mean_nb, (3, 4)), pure)
@@ -635,7 +939,18 @@ class Bingham:
         return cls(m, np.concatenate([-2.0 / lam, [0.0]]))
 
     def to_tangent_normal(self) -> TangentNormal:
-        """The inverse of :meth:`from_tangent_normal` (meaningful when the distribution is concentrated)."""
+        """The inverse of :meth:`from_tangent_normal` (meaningful when the distribution is concentrated).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatdyn.attitude import Bingham, TangentNormal
+        >>> d = TangentNormal([1.0, 0, 0, 0], np.diag([1e-4, 4e-4, 1e-6]))
+        >>> np.round(Bingham.from_tangent_normal(d).to_tangent_normal().cov / 1e-4, 9)
+        array([[1.  , 0.  , 0.  ],
+               [0.  , 4.  , 0.  ],
+               [0.  , 0.  , 0.01]])
+        """
         k = int(np.argmax(self.z))
         mean = self.m[:, k]
         others = [i for i in range(4) if i != k]

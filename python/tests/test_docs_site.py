@@ -115,7 +115,7 @@ def _members(cls: type) -> list[tuple[str, Any, Any]]:
 
 
 def _is_data(raw: Any) -> bool:
-    return isinstance(raw, (int, float, str, tuple, frozenset))
+    return raw is None or isinstance(raw, (int, float, str, tuple, frozenset))
 
 
 def _api_objects() -> list[tuple[str, Any]]:
