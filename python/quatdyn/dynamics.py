@@ -54,6 +54,8 @@ _METHODS = ("rk4", "rkmk4", "rk45", "dop853")
 #: Propagation options, validated once in Rust (method, rtol, atol, dt, max_step, max_steps, stabilization, t_eval,
 #: max_output); keyword-only, picklable.
 PropagationOptions = _k.PropagationOptions
+# doctest does not look inside the native module: its class's example runs with this module's
+__test__ = {"PropagationOptions": _k.PropagationOptions.__doc__ or ""}
 
 _F = TypeVar("_F", bound=Callable[..., Any])
 
@@ -113,6 +115,16 @@ class PrincipalAxes:
     """Principal moments (ascending, kg·m²) and the rotation q_bp from principal to body axes.
 
     ``axes_b[:, k]`` is principal axis k in body axes; J_b = axes_b @ diag(moments) @ axes_b.T.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.dynamics as dyn
+    >>> pa = dyn.MassProperties(1.0, inertia_cg_b=np.diag([3.0, 1.0, 2.0])).principal_axes()
+    >>> pa.moments, np.round(np.abs(pa.axes_b), 12)
+    (array([1., 2., 3.]), array([[0., 0., 1.],
+           [1., 0., 0.],
+           [0., 1., 0.]]))
     """
 
     moments: F64
@@ -126,9 +138,19 @@ class MassProperties:
     ``a + b`` combines parts (parallel-axis theorem), ``a - b`` removes a cut-out, ``placed`` moves/rotates a part
     into another frame. Primitives are built in a local frame with the symmetry axis +z. Every constructor validates
     the result (positive mass; symmetric, positive semi-definite inertia obeying the triangle inequality).
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> body = dyn.MassProperties.solid_cylinder(10.0, 0.5, 2.0)
+    >>> tip = dyn.MassProperties.point_mass(1.0, [0.0, 0.0, 1.0])
+    >>> both = body + tip
+    >>> both.mass, both.cg_b
+    (11.0, array([0.        , 0.        , 0.09090909]))
     """
 
-    __slots__ = ("_core", "_cg", "_j", "frame")
+    __slots__ = {"_core": None, "_cg": None, "_j": None,
+                 "frame": "The name of the frame the part is expressed in; parts combine only in the same frame."}
 
     def __init__(self, mass: float, cg_b: ArrayLike = (0.0, 0.0, 0.0), inertia_cg_b: ArrayLike | None = None, *,
                  frame: str = "body") -> None:
@@ -164,14 +186,17 @@ class MassProperties:
 
     @property
     def mass(self) -> float:
+        """The mass (kg)."""
         return float(self._core.mass)
 
     @property
     def cg_b(self) -> F64:
+        """The centre of gravity in the part's frame (m), read-only."""
         return self._cg
 
     @property
     def inertia_cg_b(self) -> F64:
+        """The inertia tensor about the CG in the part's frame axes (kg·m²), read-only."""
         return self._j
 
     def __repr__(self) -> str:
@@ -195,6 +220,16 @@ class MassProperties:
 
     @staticmethod
     def sum(parts: Sequence[MassProperties]) -> MassProperties:
+        """All the parts combined (parallel-axis theorem); they must be in the same frame.
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> parts = [dyn.MassProperties.point_mass(1.0, [x, 0.0, 0.0]) for x in (-1.0, 1.0)]
+        >>> total = dyn.MassProperties.sum(parts)
+        >>> total.mass, total.inertia_cg_b.diagonal()
+        (2.0, array([0., 2., 2.]))
+        """
         if not parts:
             raise InputError("no parts to combine")
         for p in parts[1:]:
@@ -204,20 +239,56 @@ class MassProperties:
     def placed(self, q_ab: Any = (1.0, 0.0, 0.0, 0.0), origin_a: ArrayLike = (0.0, 0.0, 0.0), *,
                frame: str = "body") -> MassProperties:
         """This part expressed in frame ``frame`` (a): q_ab rotates this part's axes into a (scalar-first or a
-        ``Quaternion``), ``origin_a`` is where this part's origin sits in a (m)."""
+        ``Quaternion``), ``origin_a`` is where this part's origin sits in a (m).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> rod = dyn.MassProperties.solid_cylinder(1.0, 0.01, 1.0, frame="rod")        # axis along the rod's z
+        >>> q = [np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0]                       # rod z → body x
+        >>> on_body = rod.placed(q, [0.0, 0.0, 2.0])
+        >>> on_body.frame, on_body.cg_b, np.round(on_body.inertia_cg_b.diagonal(), 6)
+        ('body', array([0., 0., 2.]), array([5.0000e-05, 8.3358e-02, 8.3358e-02]))
+        """
         q = _quat_wxyz(q_ab, "q_ab")
         return MassProperties._wrap(self._core.placed(q.tolist(), _vec(origin_a, 3, "origin_a").tolist()), frame)
 
     def translated(self, offset: ArrayLike) -> MassProperties:
+        """The same part moved by ``offset`` (m) in its own frame.
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> dyn.MassProperties.solid_sphere(1.0, 0.1).translated([1.0, 0.0, 0.0]).cg_b
+        array([1., 0., 0.])
+        """
         return self.placed((1.0, 0.0, 0.0, 0.0), offset, frame=self.frame)
 
     def inertia_about(self, point_b: ArrayLike) -> F64:
-        """Inertia tensor about a point of the body frame (parallel-axis theorem), kg·m²."""
+        """Inertia tensor about a point of the body frame (parallel-axis theorem), kg·m².
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> ball = dyn.MassProperties.solid_sphere(2.0, 0.5)
+        >>> ball.inertia_about([0.0, 0.0, 1.0]).diagonal()             # 2/5 m r² + m d² about x and y
+        array([2.2, 2.2, 0.2])
+        """
         return np.array(self._core.inertia_about(_vec(point_b, 3, "point_b").tolist()))
 
     def principal_axes(self, rel_tol: float = 1e-9) -> PrincipalAxes:
         """Principal moments ascending and axes as a right-handed rotation; moments within ``rel_tol`` of each
-        other are treated as equal and their axes chosen deterministically (see the Rust docs)."""
+        other are treated as equal and their axes chosen deterministically (see the Rust docs).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> j = np.array([[2.0, 0.5, 0.0], [0.5, 2.0, 0.0], [0.0, 0.0, 1.0]])
+        >>> dyn.MassProperties(1.0, inertia_cg_b=j).principal_axes().moments
+        array([1. , 1.5, 2.5])
+        """
         moments, q = _k.mp_principal(self._j.tolist(), float(rel_tol))
         quat = Quaternion(np.array(q))
         return PrincipalAxes(np.array(moments), quat, Rotation.from_quat(q, scalar_first=True).as_matrix())
@@ -229,62 +300,160 @@ class MassProperties:
 
     @classmethod
     def point_mass(cls, mass: float, position: ArrayLike = (0.0, 0.0, 0.0), *, frame: str = "body") -> MassProperties:
+        """A point mass at ``position`` (m): no inertia about its own CG.
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> p = dyn.MassProperties.point_mass(2.0, [1.0, 0.0, 0.0])
+        >>> p.cg_b, p.inertia_about([0.0, 0.0, 0.0]).diagonal()
+        (array([1., 0., 0.]), array([0., 2., 2.]))
+        """
         return cls._prim("point_mass", [mass, *_vec(position, 3, "position")], frame)
 
     @classmethod
     def solid_sphere(cls, mass: float, radius: float, *, frame: str = "body") -> MassProperties:
-        """I = 2/5 m r² (Meriam & Kraige, Dynamics, Table D/4)."""
+        """I = 2/5 m r² (Meriam & Kraige, Dynamics, Table D/4).
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> dyn.MassProperties.solid_sphere(5.0, 0.2).inertia_cg_b.diagonal()
+        array([0.08, 0.08, 0.08])
+        """
         return cls._prim("solid_sphere", [mass, radius], frame)
 
     @classmethod
     def spherical_shell(cls, mass: float, radius: float, *, frame: str = "body") -> MassProperties:
-        """Thin shell, I = 2/3 m r²."""
+        """Thin shell, I = 2/3 m r².
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> np.round(dyn.MassProperties.spherical_shell(3.0, 1.0).inertia_cg_b.diagonal(), 12)
+        array([2., 2., 2.])
+        """
         return cls._prim("spherical_shell", [mass, radius], frame)
 
     @classmethod
     def solid_cylinder(cls, mass: float, radius: float, length: float, *, frame: str = "body") -> MassProperties:
-        """Centred at the origin, axis z: I_zz = m r²/2, I_xx = m(3r² + L²)/12."""
+        """Centred at the origin, axis z: I_zz = m r²/2, I_xx = m(3r² + L²)/12.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> np.round(dyn.MassProperties.solid_cylinder(12.0, 1.0, 2.0).inertia_cg_b.diagonal(), 12)
+        array([7., 7., 6.])
+        """
         return cls._prim("solid_cylinder", [mass, radius, length], frame)
 
     @classmethod
     def thin_disk(cls, mass: float, radius: float, *, frame: str = "body") -> MassProperties:
+        """A thin disk centred at the origin in the x-y plane: I_zz = m r²/2, I_xx = I_yy = m r²/4.
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> dyn.MassProperties.thin_disk(4.0, 1.0).inertia_cg_b.diagonal()
+        array([1., 1., 2.])
+        """
         return cls._prim("thin_disk", [mass, radius], frame)
 
     @classmethod
     def solid_cone(cls, mass: float, base_radius: float, height: float, *, frame: str = "body") -> MassProperties:
-        """Apex at the origin, base at z = h."""
+        """Apex at the origin, base at z = h.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> cone = dyn.MassProperties.solid_cone(10.0, 1.0, 4.0)
+        >>> cone.cg_b, np.round(cone.inertia_cg_b.diagonal(), 12)      # CG at ¾ h; I_xx = 3/80 m (4r² + h²), I_zz = 3/10 m r²
+        (array([0., 0., 3.]), array([7.5, 7.5, 3. ]))
+        """
         return cls._prim("solid_cone", [mass, base_radius, height], frame)
 
     @classmethod
     def conical_shell(cls, mass: float, base_radius: float, height: float, *, frame: str = "body") -> MassProperties:
-        """Thin lateral surface without base, apex at the origin, rim at z = h."""
+        """Thin lateral surface without base, apex at the origin, rim at z = h.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> shell = dyn.MassProperties.conical_shell(6.0, 1.0, 3.0)
+        >>> shell.cg_b, np.round(shell.inertia_cg_b[2, 2], 12)          # CG at ⅔ h; I_zz = ½ m r²
+        (array([0., 0., 2.]), np.float64(3.0))
+        """
         return cls._prim("conical_shell", [mass, base_radius, height], frame)
 
     @classmethod
     def conical_frustum_shell(cls, mass: float, half_angle: float, s1: float, s2: float, *, deg: bool = False,
                               frame: str = "body") -> MassProperties:
-        """Conical surface between slant distances s1 < s2 from the (virtual) apex at the origin."""
+        """Conical surface between slant distances s1 < s2 from the (virtual) apex at the origin.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> whole = dyn.MassProperties.conical_shell(1.0, 1.0, np.sqrt(3.0))         # half-angle 30°, slant 2
+        >>> same = dyn.MassProperties.conical_frustum_shell(1.0, 30.0, 0.0, 2.0, deg=True)
+        >>> bool(np.allclose(whole.inertia_cg_b, same.inertia_cg_b)), bool(np.allclose(whole.cg_b, same.cg_b))
+        (True, True)
+        """
         return cls._prim("conical_frustum_shell", [mass, _rad(half_angle, deg), s1, s2], frame)
 
     @classmethod
     def conical_shell_patch(cls, areal_density: float, half_angle: float, s1: float, s2: float, phi1: float,
                             phi2: float, *, deg: bool = False, frame: str = "body") -> MassProperties:
         """A window cut from a conical shell: slant s ∈ [s1, s2], azimuth φ ∈ [φ1, φ2] from +x towards +y;
-        ``areal_density`` in kg/m²; ``deg`` applies to the half-angle and the azimuths."""
+        ``areal_density`` in kg/m²; ``deg`` applies to the half-angle and the azimuths.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> full = dyn.MassProperties.conical_frustum_shell(1.0, 30.0, 1.0, 2.0, deg=True)
+        >>> density = 1.0 / (np.pi * np.sin(np.radians(30.0)) * (2.0**2 - 1.0**2))     # kg/m² of that frustum
+        >>> half = dyn.MassProperties.conical_shell_patch(density, 30.0, 1.0, 2.0, -90.0, 90.0, deg=True)
+        >>> round(half.mass, 12), bool(half.cg_b[0] > 0)                           # the +x half: CG off the axis
+        (0.5, True)
+        """
         return cls._prim("conical_shell_patch",
                          [areal_density, _rad(half_angle, deg), s1, s2, _rad(phi1, deg), _rad(phi2, deg)], frame)
 
     @classmethod
     def spherical_shell_zone(cls, areal_density: float, radius: float, theta1: float, theta2: float, *,
                              deg: bool = False, frame: str = "body") -> MassProperties:
-        """Zone of a thin spherical shell between polar angles θ1 < θ2 from +z (a nose cap for θ1 = 0)."""
+        """Zone of a thin spherical shell between polar angles θ1 < θ2 from +z (a nose cap for θ1 = 0).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> cap = dyn.MassProperties.spherical_shell_zone(1.0, 1.0, 0.0, 90.0, deg=True)     # a hemisphere, 1 kg/m²
+        >>> round(cap.mass / (2 * np.pi), 12), np.round(cap.cg_b, 12)                    # CG at r/2
+        (1.0, array([0. , 0. , 0.5]))
+        """
         return cls._prim("spherical_shell_zone", [areal_density, radius, _rad(theta1, deg), _rad(theta2, deg)],
                          frame)
 
     @classmethod
     def from_mass_elements(cls, masses: ArrayLike, points: ArrayLike, *, frame: str = "body") -> MassProperties:
         """Seed 001's inertia integral M = Σ((xᵀx)I − xxᵀ)mᵢ over mass elements (mᵢ, xᵢ), x from the CG: use it
-        with quadrature or Monte Carlo samples of any density to check a closed form."""
+        with quadrature or Monte Carlo samples of any density to check a closed form.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> pts = np.random.default_rng(0).uniform(-0.5, 0.5, (200000, 3))                 # a 1 m cube by Monte Carlo
+        >>> mc = dyn.MassProperties.from_mass_elements(np.full(len(pts), 1.0 / len(pts)), pts)
+        >>> np.round(mc.inertia_cg_b.diagonal(), 2)                                    # closed form m a²/6 = 0.1667
+        array([0.17, 0.17, 0.17])
+        """
         return cls._wrap(_k.MassPropertiesCore.from_elements(np.asarray(masses, dtype=np.float64),
                                                               np.asarray(points, dtype=np.float64)), frame)
 
@@ -335,7 +504,20 @@ def _span(t_span: Sequence[float]) -> tuple[float, float]:
 
 @dataclass
 class EventRecord:
-    """A located event: which event (index into ``events``), when, and the state there."""
+    """A located event: which event (index into ``events``), when, and the state there.
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> def spin_past_half_turn(t, y):
+    ...     return t - 2.0
+    >>> spin_past_half_turn.terminal = True
+    >>> res = dyn.simulate_attitude([1.0, 1.0, 1.0], [1, 0, 0, 0], [0.0, 0.0, 1.0], (0.0, 10.0),
+    ...                             events=[spin_past_half_turn])
+    >>> ev = res.events[0]
+    >>> ev.index, round(ev.t, 9), res.terminated_by
+    (0, 2.0, 0)
+    """
 
     index: int
     t: float
@@ -346,7 +528,16 @@ class EventRecord:
 class AttitudeResult:
     """Output of :func:`simulate_attitude`: ``t`` (N,), ``q_nb`` (N, 4) scalar-first body → inertial reference
     frame n as integrated (its norm shows the integrator's drift), ``omega_b`` (N, 3) the body rate relative to n
-    in body axes, ``energy`` (N,) J, ``momentum_ref`` (N, 3) kg·m²/s in n, and the located ``events``."""
+    in body axes, ``energy`` (N,) J, ``momentum_ref`` (N, 3) kg·m²/s in n, and the located ``events``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.dynamics as dyn
+    >>> res = dyn.simulate_attitude([1.0, 1.0, 1.0], [1, 0, 0, 0], [0.0, 0.0, 0.5], (0.0, 2.0), t_eval=[0.0, 1.0, 2.0])
+    >>> res.t, np.round(res.q_nb[-1], 9)                            # 1 rad about z after 2 s
+    (array([0., 1., 2.]), array([0.87758256, 0.        , 0.        , 0.47942554]))
+    """
 
     t: F64
     q_nb: F64
@@ -361,7 +552,15 @@ class AttitudeResult:
 
     def to_pandas(self) -> Any:
         """One row per sample: ``t`` (s), ``q_nb_w…z``, ``omega_b_x…z`` (rad/s), ``energy`` (J),
-        ``momentum_ref_x…z`` (kg·m²/s); units in ``.attrs['units']``. Needs pandas."""
+        ``momentum_ref_x…z`` (kg·m²/s); units in ``.attrs['units']``. Needs pandas.
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> df = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 0.0, 0.0], (0.0, 1.0), t_eval=[0.0, 1.0]).to_pandas()
+        >>> list(df.columns[:5]), df.attrs["units"]["energy"]
+        (['t', 'q_nb_w', 'q_nb_x', 'q_nb_y', 'q_nb_z'], 'J')
+        """
         return frame([("t", self.t, "s", None), ("q_nb", self.q_nb, "1", WXYZ), ("omega_b", self.omega_b, "rad/s", XYZ),
                       ("energy", self.energy, "J", None), ("momentum_ref", self.momentum_ref, "kg·m²/s", XYZ)],
                      "AttitudeResult.to_pandas", frames="q_nb: body → reference n; omega_b: body rate relative to n, "
@@ -379,15 +578,29 @@ class AttitudeResult:
 
     @property
     def quaternion(self) -> Quaternion:
+        """``q_nb`` as a :class:`quatdyn.Quaternion` array (scalar first), for the quaternion algebra."""
         return Quaternion(self.q_nb)
 
     @property
     def q_norm_error(self) -> F64:
+        """‖q_nb‖ − 1 at each sample: the integrator's drift off the unit sphere."""
         return np.linalg.norm(self.q_nb, axis=1) - 1.0
 
     def to_parquet(self, path: Any, inertia: Any = None, name: str = "attitude") -> pathlib.Path:
         """Writes the run as Parquet (columns in :data:`ATTITUDE_COLUMNS`, units and conventions in the
-        metadata, the inertia tensor when given) for ``quatdyn view``; returns the path."""
+        metadata, the inertia tensor when given) for ``quatdyn view``; returns the path.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> import quatdyn.dynamics as dyn
+        >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 0.0, 0.0], (0.0, 1.0), t_eval=[0.0, 1.0])
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     path = res.to_parquet(pathlib.Path(d) / "spin.parquet", inertia=[1.0, 2.0, 3.0])
+        ...     back, inertia = dyn.read_attitude_result(path)
+        >>> bool((back.q_nb == res.q_nb).all()), inertia.diagonal()
+        (True, array([1., 2., 3.]))
+        """
         import json
 
         from ._files import write_parquet
@@ -422,7 +635,18 @@ ATTITUDE_COLUMNS: tuple[tuple[str, str, str], ...] = (
 
 
 def read_attitude_result(path: Any) -> tuple[AttitudeResult, F64 | None]:
-    """Reads :meth:`AttitudeResult.to_parquet` back: the result and the inertia tensor (None if not saved)."""
+    """Reads :meth:`AttitudeResult.to_parquet` back: the result and the inertia tensor (None if not saved).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import quatdyn.dynamics as dyn
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 0.0, 0.0], (0.0, 1.0), t_eval=[0.0, 1.0])
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     back, inertia = dyn.read_attitude_result(res.to_parquet(pathlib.Path(d) / "spin.parquet"))
+    >>> back.t, inertia is None
+    (array([0., 1.]), True)
+    """
     import json
 
     from ._files import read_parquet
@@ -486,6 +710,16 @@ def simulate_attitude(inertia: Any, q0_nb: Any, omega0_b: ArrayLike, t_span: Seq
     y = [q_nb, ω_b] with optional ``terminal`` and ``direction`` attributes, as in scipy. ``options``: a
     :class:`PropagationOptions` instead of the separate keywords. Ctrl-C stops a long run (KeyboardInterrupt);
     a run that would keep more than ``max_output`` samples stops with an IntegrationError.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.dynamics as dyn
+    >>> res = dyn.simulate_attitude([2.0, 3.0, 4.0], [1, 0, 0, 0], [0.3, 0.2, 1.5], (0.0, 100.0), rtol=1e-12)
+    >>> np.round(res.omega_b[-1], 6)                                # body rates at 100 s (rad/s)
+    array([ 0.145917, -0.362782,  1.488505])
+    >>> bool(abs(res.energy[-1] - res.energy[0]) < 1e-11)           # energy kept (J)
+    True
     """
     j = _inertia(inertia)
     span = _span(t_span)
@@ -510,7 +744,16 @@ def simulate_attitude(inertia: Any, q0_nb: Any, omega0_b: ArrayLike, t_span: Seq
 class SixDofResult:
     """Output of :func:`simulate`: ``t`` (N,), ``r_i`` and ``v_i`` (N, 3) in the inertial frame (m, m/s),
     ``q_ib`` (N, 4) scalar-first body → inertial, ``omega_b`` (N, 3) the body rate relative to the inertial frame
-    in body axes, ``y`` the raw (N, 13) state, ``events``."""
+    in body axes, ``y`` the raw (N, 13) state, ``events``.
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> res = dyn.simulate(1.0, [1.0, 1.0, 1.0], [0, 0, 100.0], [10.0, 0, 0], [1, 0, 0, 0], [0, 0, 0], (0.0, 2.0),
+    ...                    gravity=[0.0, 0.0, -9.80665], t_eval=[0.0, 2.0])
+    >>> res.r_i[-1]                                                 # 20 m downrange, ½ g t² lower
+    array([20.    ,  0.    , 80.3867])
+    """
 
     t: F64
     r_i: F64
@@ -526,7 +769,17 @@ class SixDofResult:
 
     def to_pandas(self) -> Any:
         """One row per sample: ``t`` (s), ``r_i_x…z`` (m), ``v_i_x…z`` (m/s), ``q_ib_w…z``, ``omega_b_x…z``
-        (rad/s); units in ``.attrs['units']``. Needs pandas."""
+        (rad/s); units in ``.attrs['units']``. Needs pandas.
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> res = dyn.simulate(1.0, [1.0, 1.0, 1.0], [0, 0, 100.0], [10.0, 0, 0], [1, 0, 0, 0], [0, 0, 0], (0.0, 2.0),
+        ...                    gravity=[0.0, 0.0, -9.80665], t_eval=[0.0, 1.0, 2.0])
+        >>> df = res.to_pandas()
+        >>> df.shape, df.attrs["units"]["v_i_z"]
+        ((3, 14), 'm/s')
+        """
         return frame([("t", self.t, "s", None), ("r_i", self.r_i, "m", XYZ), ("v_i", self.v_i, "m/s", XYZ),
                       ("q_ib", self.q_ib, "1", WXYZ), ("omega_b", self.omega_b, "rad/s", XYZ)],
                      "SixDofResult.to_pandas", frames="r_i, v_i: inertial frame i; q_ib: body → i; omega_b: body "
@@ -543,7 +796,19 @@ class SixDofResult:
 
 
 def stop_below_radius(radius: float) -> Callable[[float, F64], float]:
-    """A terminal event for :func:`simulate`: ‖r_i‖ falls to ``radius`` (m) — e.g. impact on a spherical Earth."""
+    """A terminal event for :func:`simulate`: ‖r_i‖ falls to ``radius`` (m) — e.g. impact on a spherical Earth.
+
+    Events are found from a sign change of g between accepted steps, as in scipy's ``solve_ivp``: an adaptive
+    step on a smooth trajectory can be long enough to cross the radius and come back, so bound ``max_step``.
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> res = dyn.simulate(1.0, [1.0, 1.0, 1.0], [0, 0, 100.0], [0, 0, 0], [1, 0, 0, 0], [0, 0, 0], (0.0, 100.0),
+    ...                    gravity=[0.0, 0.0, -9.80665], events=[dyn.stop_below_radius(50.0)], max_step=1.0)
+    >>> round(float(res.t[-1]), 4), res.terminated_by                # √(2·50 m/g) = 3.1933 s to fall 50 m
+    (3.1933, 0)
+    """
 
     def g(t: float, y: F64) -> float:
         return float(math.sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) - radius)
@@ -569,6 +834,17 @@ def simulate(mass: float, inertia: Any, r0_i: ArrayLike, v0_i: ArrayLike, q0_ib:
     constant ``force_b`` (body axes), ``force_i`` (inertial axes) and ``torque_b`` (about the CG, body axes), and
     an optional callable ``loads(t, y) -> (force_i, torque_b)`` (slow path). Events as in
     :func:`simulate_attitude`, on the 13-state; :func:`stop_below_radius` makes an impact event.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.dynamics as dyn
+    >>> r0 = [6778137.0, 0.0, 0.0]                                  # a circular orbit at 400 km
+    >>> v0 = [0.0, float(np.sqrt(3.986004418e14 / 6778137.0)), 0.0]
+    >>> res = dyn.simulate(500.0, [100.0, 120.0, 80.0], r0, v0, [1, 0, 0, 0], [0.0, 0.0, 0.01], (0.0, 5400.0),
+    ...                    mu=3.986004418e14, rtol=1e-11, atol=1e-6)
+    >>> bool(abs(np.linalg.norm(res.r_i, axis=1) - 6778137.0).max() < 1e-3)   # the radius kept to 1 mm
+    True
     """
     j = _inertia(inertia)
     span = _span(t_span)
@@ -596,6 +872,18 @@ def torque_free_axisymmetric(i_t: float, i_a: float, omega0_b: ArrayLike, q0_nb:
 
     Returns ``q_nb`` (N, 4; also under the old key ``q``) and ``omega_b`` (N, 3) at times ``t``, the body-frame precession rate
     λ = (I_a − I_t)n/I_t, the inertial coning rate ‖h‖/I_t and the nutation (space-cone half-) angle, rad.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.dynamics as dyn
+    >>> sol = dyn.torque_free_axisymmetric(2.0, 1.0, [0.1, 0.0, 1.0], [1, 0, 0, 0], [0.0, 1.0])
+    >>> round(sol["body_precession_rate"], 12)                        # λ = (I_a − I_t) n / I_t
+    -0.5
+    >>> num = dyn.simulate_attitude([2.0, 2.0, 1.0], [1, 0, 0, 0], [0.1, 0.0, 1.0], (0.0, 1.0), t_eval=[0.0, 1.0],
+    ...                             rtol=1e-12)
+    >>> bool(np.allclose(num.q_nb, sol["q_nb"], atol=1e-9))
+    True
     """
     q, w, lam, rate, nut = _k.torque_free_axisymmetric(float(i_t), float(i_a), _vec(omega0_b, 3, "omega0_b").tolist(),
                                                        _quat_wxyz(q0_nb, "q0_nb").tolist(),
@@ -613,6 +901,18 @@ def torque_free_jacobi(moments: ArrayLike, omega0_b: ArrayLike, t: ArrayLike,
     ``moments``: the three distinct principal moments along body x, y, z; ``q0_nb`` the initial attitude
     (scalar-first, body → inertial reference). Returns ``omega_b`` (N, 3), ``q_nb`` (N, 4; also as ``q``), the period 4K(k)/r of ω (the
     intermediate-axis component changes sign twice per period) and the parameter m = k².
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.dynamics as dyn
+    >>> t = np.linspace(0.0, 20.0, 5)
+    >>> sol = dyn.torque_free_jacobi([1.0, 2.0, 3.0], [0.1, 2.0, 0.1], t)
+    >>> num = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 20.0), t_eval=t, rtol=1e-12)
+    >>> bool(np.allclose(num.omega_b, sol["omega_b"], atol=1e-8))
+    True
+    >>> bool(np.allclose(np.abs(np.sum(num.q_nb * sol["q_nb"], axis=1)), 1.0))   # the same rotations (q or −q)
+    True
     """
     w, q, period, m = _k.torque_free_jacobi(_vec(moments, 3, "moments").tolist(),
                                             _vec(omega0_b, 3, "omega0_b").tolist(), np.asarray(t, dtype=np.float64),
@@ -635,6 +935,14 @@ def kinematics_accuracy(t_end: float = 600.0, dt: float = 0.02, *, i_t: float = 
 
     Returns ``t`` and, per method, ``attitude_error`` (rad) and ``constraint_error`` (‖q‖ − 1 for quaternions,
     ‖AᵀA − I‖_F for the DCM; the Euler angles have none), plus ``pitch`` (rad) of the exact solution.
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> res = dyn.kinematics_accuracy(t_end=60.0, dt=0.02)
+    >>> worst = {k: float(res[k]["attitude_error"].max()) for k in ("quaternion_stabilized", "dcm", "euler")}
+    >>> worst["quaternion_stabilized"] < worst["dcm"] < worst["euler"]
+    True
     """
     if not (math.isfinite(dt) and dt > 0 and math.isfinite(t_end) and t_end > dt):
         raise InputError(f"need 0 < dt < t_end, got dt = {dt}, t_end = {t_end}")

@@ -255,6 +255,16 @@ fn ctrl_c_pending() -> bool {
 }
 
 /// Propagation options, validated once: the one place a new option is added (plus its stub). Pickles.
+///
+/// Examples
+/// --------
+/// >>> import quatdyn.dynamics as dyn
+/// >>> opts = dyn.PropagationOptions(method="rk4", dt=0.01, stabilization=1.0)
+/// >>> opts.method, opts.dt
+/// ('rk4', 0.01)
+/// >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 0.0, 0.0], (0.0, 1.0), options=opts)
+/// >>> len(res.t)
+/// 101
 #[pyclass(name = "PropagationOptions", module = "quatdyn._quatdyn", frozen)]
 #[derive(Clone)]
 pub struct PyOptions {
@@ -369,34 +379,42 @@ impl PyOptions {
         )
     }
 
+    /// The integrator: "rk4", "rkmk4" (fixed step `dt`), "rk45" or "dop853" (adaptive).
     #[getter]
     fn method(&self) -> &str {
         &self.method_name
     }
+    /// Relative tolerance of the adaptive integrators (at least 100 ε).
     #[getter]
     fn rtol(&self) -> f64 {
         self.opts.rtol
     }
+    /// Absolute tolerance of the adaptive integrators.
     #[getter]
     fn atol(&self) -> f64 {
         self.opts.atol
     }
+    /// The fixed step (s) of "rk4" and "rkmk4"; None for the adaptive ones.
     #[getter]
     fn dt(&self) -> Option<f64> {
         self.opts.dt
     }
+    /// The longest step an adaptive integrator may take (s).
     #[getter]
     fn max_step(&self) -> f64 {
         self.opts.max_step
     }
+    /// The most steps a run may take before it stops with an IntegrationError.
     #[getter]
     fn max_steps(&self) -> usize {
         self.opts.max_steps
     }
+    /// The most samples a run may keep before it stops with an IntegrationError.
     #[getter]
     fn max_output(&self) -> usize {
         self.opts.max_output
     }
+    /// The gain k (1/s) of the norm-stabilizing term in q̇ = ½ q ⊗ (½k(1 − ‖q‖²), ω_b); 0 disables it.
     #[getter]
     fn stabilization(&self) -> f64 {
         self.stabilization
