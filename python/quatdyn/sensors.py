@@ -91,7 +91,15 @@ class Intercept:
     """Where lines of sight meet the surface (arrays over the rays; NaN where a ray misses): ``point_ecef``
     (…, 3), geodetic ``latitude``/``longitude`` (deg; on a sphere: of the WGS-84 geodetic coordinates of the
     point), ``range`` (m) and ``incidence`` — the angle between the reversed line of sight and the surface normal
-    (rad; 0 = looking straight down the normal)."""
+    (rad; 0 = looking straight down the normal).
+
+    Examples
+    --------
+    >>> import quatdyn.sensors as se
+    >>> hit = se.intersect([7e6, 0.0, 0.0], [-1.0, 0.0, 0.0], earth=6378137.0)     # straight down onto a sphere
+    >>> hit.point_ecef, round(float(hit.range), 3), float(hit.incidence)
+    (array([6378137.,       0.,       0.]), 621863.0, 0.0)
+    """
 
     point_ecef: F64
     latitude: F64
@@ -101,7 +109,16 @@ class Intercept:
 
     def to_pandas(self) -> Any:
         """One row per ray (leading dimensions flattened in C order): ``point_ecef_x…z`` (m), ``latitude``,
-        ``longitude`` (deg), ``range`` (m), ``incidence`` (rad); units in ``.attrs['units']``. Needs pandas."""
+        ``longitude`` (deg), ``range`` (m), ``incidence`` (rad); units in ``.attrs['units']``. Needs pandas.
+
+        Examples
+        --------
+        >>> import quatdyn.sensors as se
+        >>> hit = se.intersect([7e6, 0.0, 0.0], [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])   # the second ray misses
+        >>> df = hit.to_pandas()
+        >>> df["range"].round(3).tolist(), df.attrs["units"]["incidence"]
+        ([621863.0, nan], 'rad')
+        """
         from ._pandas import XYZ, frame
 
         return frame([("point_ecef", self.point_ecef.reshape(-1, 3), "m", XYZ),
@@ -114,7 +131,15 @@ class Intercept:
 @dataclass(frozen=True)
 class Look:
     """Directions in the sensor frame: ``off_boresight`` and ``clock`` (from +x_s toward +y_s), in the unit
-    asked for, ``direction_s`` (…, 3) unit vectors, ``in_view``."""
+    asked for, ``direction_s`` (…, 3) unit vectors, ``in_view``.
+
+    Examples
+    --------
+    >>> import quatdyn.sensors as se
+    >>> look = se.Sensor(half_angle=10.0).look([[0.0, 0.0, 1.0], [0.0, 1.0, 1.0]])   # boresight +z
+    >>> look.off_boresight.round(6), look.in_view, look.angle_unit
+    (array([ 0., 45.]), array([ True, False]), 'deg')
+    """
 
     off_boresight: F64
     clock: F64
@@ -126,7 +151,15 @@ class Look:
     def to_pandas(self) -> Any:
         """One row per direction (leading dimensions flattened in C order): ``off_boresight``, ``clock`` (in
         :attr:`angle_unit`), ``direction_s_x…z`` and ``in_view`` (1.0 or 0.0); units in ``.attrs['units']``.
-        Needs pandas."""
+        Needs pandas.
+
+        Examples
+        --------
+        >>> import quatdyn.sensors as se
+        >>> df = se.Sensor(half_angle=10.0).look([[0.0, 0.0, 1.0], [0.0, 1.0, 1.0]], deg=False).to_pandas()
+        >>> df["in_view"].tolist(), df.attrs["units"]["off_boresight"]
+        ([1.0, 0.0], 'rad')
+        """
         from ._pandas import XYZ, frame
 
         return frame([("off_boresight", self.off_boresight.reshape(-1), self.angle_unit, None),
@@ -138,7 +171,16 @@ class Look:
 def intersect(origin_ecef: Any, direction_ecef: Any, earth: Any = "wgs84") -> Intercept:
     """The first point where each ray origin + t·direction (t > 0) meets the surface: the quadratic in
     coordinates scaled to the unit sphere (`quatdyn_frames::sensor::Spheroid::intersect`). ``earth`` is
-    'wgs84', a sphere's radius or (a, b). A ray that starts on or inside the surface is an :class:`InputError`."""
+    'wgs84', a sphere's radius or (a, b). A ray that starts on or inside the surface is an :class:`InputError`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.sensors as se
+    >>> hit = se.intersect([0.0, 0.0, 7e6], [0.0, 0.0, -1.0])              # over the pole, on WGS-84
+    >>> round(float(hit.range), 3), round(float(hit.latitude), 9)         # 7000 km − the polar radius
+    (643247.686, 90.0)
+    """
     a, b = _spheroid(earth)
     o, d = np.broadcast_arrays(_rows3(origin_ecef, "origin_ecef"), _rows3(direction_ecef, "direction_ecef"))
     shape = o.shape[:-1]
@@ -154,7 +196,18 @@ def intersect(origin_ecef: Any, direction_ecef: Any, earth: Any = "wgs84") -> In
 
 def limb(origin_ecef: Any, n: int = 360, earth: Any = "wgs84") -> F64:
     """``n`` points (n, 3) of the visible horizon seen from ``origin_ecef`` (outside the surface): exact for the
-    ellipsoid (the tangent circle of the unit sphere, scaled back)."""
+    ellipsoid (the tangent circle of the unit sphere, scaled back).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.sensors as se
+    >>> pts = se.limb([7e6, 0.0, 0.0], n=8, earth=6378137.0)
+    >>> pts.shape, np.round(np.linalg.norm(pts, axis=1) / 6378137.0, 12)    # on the sphere
+    ((8, 3), array([1., 1., 1., 1., 1., 1., 1., 1.]))
+    >>> np.round(np.degrees(np.arccos(pts[:3, 0] / 6378137.0)), 6)        # each arccos(R/r) from the sub-point
+    array([24.333512, 24.333512, 24.333512])
+    """
     a, b = _spheroid(earth)
     o = _rows3(origin_ecef, "origin_ecef").reshape(3)
     if n < 1:
@@ -165,7 +218,15 @@ def limb(origin_ecef: Any, n: int = 360, earth: Any = "wgs84") -> F64:
 class Sensor:
     """A sensor on a body: mounting ``q_bs`` (sensor → body, (w, x, y, z); default: sensor axes = body axes)
     and a cone (``half_angle``) or rectangular (``half_x``, ``half_y``) field of view, in degrees unless
-    ``deg=False``."""
+    ``deg=False``.
+
+    Examples
+    --------
+    >>> import quatdyn.sensors as se
+    >>> cam = se.Sensor.along([-1.0, 0.0, 0.0], half_x=5.0, half_y=3.0)   # looking along −x_b
+    >>> cam.in_view([[-1.0, 0.05, 0.0], [-1.0, 0.0, 0.1]])               # 2.9° off in y_b: in; 5.7° in z_b: out
+    array([ True, False])
+    """
 
     def __init__(self, q_bs: Any = (1.0, 0.0, 0.0, 0.0), *, half_angle: float | None = None,
                  half_x: float | None = None, half_y: float | None = None, deg: bool = True) -> None:
@@ -186,13 +247,22 @@ class Sensor:
 
     @classmethod
     def along(cls, boresight_b: Any, **fov: Any) -> Sensor:
-        """A sensor whose boresight is the body direction ``boresight_b`` (the shortest rotation from +z)."""
+        """A sensor whose boresight is the body direction ``boresight_b`` (the shortest rotation from +z).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.sensors as se
+        >>> np.round(se.Sensor.along([1.0, 0.0, 0.0], half_angle=20.0).boresight_b, 12)
+        array([1., 0., 0.])
+        """
         b = _rows3(boresight_b, "boresight_b").reshape(3)
         r = Rotation.align_vectors(b[None] / np.linalg.norm(b), [[0.0, 0.0, 1.0]])[0]
         return cls(r.as_quat(scalar_first=True), **fov)
 
     @property
     def boresight_b(self) -> F64:
+        """The boresight +z_s in body axes."""
         return Rotation.from_quat(self.q_bs, scalar_first=True).apply([0.0, 0.0, 1.0])
 
     def __repr__(self) -> str:
@@ -202,7 +272,16 @@ class Sensor:
         return f"Sensor(q_bs={np.round(self.q_bs, 6).tolist()}, {fov})"
 
     def look(self, dirs_b: Any, deg: bool = True) -> Look:
-        """Angles of body-axes directions (…, 3) in the sensor frame and whether each is in view."""
+        """Angles of body-axes directions (…, 3) in the sensor frame and whether each is in view.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.sensors as se
+        >>> look = se.Sensor(half_angle=30.0).look([1.0, 0.0, 1.0])
+        >>> round(float(look.off_boresight), 9), round(float(look.clock), 9), bool(look.in_view)
+        (45.0, 0.0, False)
+        """
         d = _rows3(dirs_b, "dirs_b")
         out = _k.sensor_look(self.q_bs.tolist(), self._fov, np.ascontiguousarray(d.reshape(-1, 3)))
         s = d.shape[:-1]
@@ -211,11 +290,28 @@ class Sensor:
                     (out[:, 5] == 1.0).reshape(s), "deg" if deg else "rad")
 
     def in_view(self, dirs_b: Any) -> NDArray[np.bool_]:
+        """Whether body-axes directions (…, 3) are inside the field of view.
+
+        Examples
+        --------
+        >>> import quatdyn.sensors as se
+        >>> se.Sensor(half_angle=30.0).in_view([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])
+        array([ True, False])
+        """
         return self.look(dirs_b).in_view
 
     def sees(self, target_ecef: Any, r_ecef: Any, q_eb: Any, earth: Any = "wgs84") -> NDArray[np.bool_]:
         """Whether ECEF points are in view from a body at ``r_ecef`` with attitude ``q_eb`` (…, 4): inside the
-        field of view and not behind the Earth (the line of sight meets the surface no nearer than the point)."""
+        field of view and not behind the Earth (the line of sight meets the surface no nearer than the point).
+
+        Examples
+        --------
+        >>> import quatdyn.sensors as se
+        >>> nadir = se.Sensor.along([-1.0, 0.0, 0.0], half_angle=60.0)     # body x_b up: looking down
+        >>> sat, q_eb = [7e6, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]
+        >>> nadir.sees([[6378137.0, 0.0, 0.0], [-6378137.0, 0.0, 0.0]], sat, q_eb)   # the sub-point; the far side
+        array([ True, False])
+        """
         t = _rows3(target_ecef, "target_ecef")
         r = _rows3(r_ecef, "r_ecef")
         los = t - r
@@ -228,6 +324,15 @@ class Sensor:
 
     def boresight_intercept(self, r_ecef: Any, q_eb: Any, earth: Any = "wgs84") -> Intercept:
         """Where the boresight meets the surface from bodies at ``r_ecef`` (…, 3) with attitudes ``q_eb``
-        (…, 4): ground point, slant range, incidence (NaN where it misses)."""
+        (…, 4): ground point, slant range, incidence (NaN where it misses).
+
+        Examples
+        --------
+        >>> import quatdyn.sensors as se
+        >>> nadir = se.Sensor.along([-1.0, 0.0, 0.0], half_angle=10.0)
+        >>> hit = nadir.boresight_intercept([7e6, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+        >>> round(float(hit.latitude), 9), round(float(hit.range), 3)
+        (0.0, 621863.0)
+        """
         rot = Rotation.from_quat(np.asarray(q_eb, dtype=np.float64), scalar_first=True)
         return intersect(r_ecef, rot.apply(self.boresight_b), earth)
