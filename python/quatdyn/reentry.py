@@ -69,7 +69,15 @@ CONVENTIONS: dict[str, str] = {
 
 class Scenario:
     """A validated TOML scenario, parsed once and held in Rust. ``Scenario()`` is the study's default entry;
-    ``Scenario.from_file(path)``. It pickles (as its text), so it can be sent to Dask workers."""
+    ``Scenario.from_file(path)``. It pickles (as its text), so it can be sent to Dask workers.
+
+    Examples
+    --------
+    >>> from quatdyn.flight import Scenario
+    >>> s = Scenario('[entry]\\naltitude = "100 km"\\nspeed = "6.5 km/s"')
+    >>> s.info()["entry_altitude"], s.info()["name"]
+    (100000.0, 'warhead')
+    """
 
     def __init__(self, text: str = "") -> None:
         if not isinstance(text, str):
@@ -95,6 +103,16 @@ class Scenario:
 
     @classmethod
     def from_file(cls, path: str | pathlib.Path) -> "Scenario":
+        """A scenario read from a TOML file; a :class:`quatdyn.ScenarioError` names the file, the key and the line.
+
+        Examples
+        --------
+        >>> import quatdyn
+        >>> from quatdyn.flight import Scenario
+        >>> s = Scenario.from_file("examples/nesc/case02.toml")
+        >>> s.info()["rigid"]
+        True
+        """
         p = pathlib.Path(path)
         try:
             text = p.read_text(encoding="utf-8")
@@ -108,11 +126,26 @@ class Scenario:
             raise ScenarioError(str(e), key=e.key, line=e.line, column=e.column, file=str(p)) from None
 
     def info(self, case: str | None = None) -> dict[str, Any]:
-        """Vehicle name, entry and stop altitudes (m) and output formats of this scenario (or of preset ``case``)."""
+        """Vehicle name, entry and stop altitudes (m) and output formats of this scenario (or of preset ``case``).
+
+        Examples
+        --------
+        >>> from quatdyn.flight import Scenario
+        >>> Scenario().info("empty")["name"], Scenario().info()["stop_altitude"]
+        ('empty', 0.0)
+        """
         return dict(self._core.info(_case(case)))
 
     def resolved(self, case: str | None = None) -> str:
-        """The scenario with every default filled in and the vehicle (or preset ``case``) expanded, in SI."""
+        """The scenario with every default filled in and the vehicle (or preset ``case``) expanded, in SI.
+
+        Examples
+        --------
+        >>> from quatdyn.flight import Scenario
+        >>> text = Scenario().resolved("window")
+        >>> "[vehicle]" in text and "window" in text
+        True
+        """
         return str(self._core.resolved(_case(case)))
 
     def __repr__(self) -> str:
@@ -181,7 +214,15 @@ def _scenario(s: Scenario | str | pathlib.Path | None) -> Scenario:
 class VehicleProperties:
     """Mass properties (body axes, about the CG) and geometry of a vehicle, with hypersonic derivatives. A rigid
     vehicle (``model = "rigid"``, docs/flight.md) has no geometry: its half angle, radii and length are NaN and
-    its reference area and length are those of its coefficients."""
+    its reference area and length are those of its coefficients.
+
+    Examples
+    --------
+    >>> import quatdyn.reentry as reentry
+    >>> v = reentry.vehicle("warhead")
+    >>> round(v.mass, 2), round(v.length, 3), round(v.half_angle_deg, 1)
+    (152.96, 1.624, 8.0)
+    """
 
     name: str
     mass: float
@@ -211,7 +252,15 @@ class VehicleProperties:
 
 
 def vehicle(case: str | None = None, scenario: Scenario | str | None = None, mach: float = 20.0) -> VehicleProperties:
-    """Mass properties of preset ``case`` (or of the scenario's vehicle), derivatives at ``mach``."""
+    """Mass properties of preset ``case`` (or of the scenario's vehicle), derivatives at ``mach``.
+
+    Examples
+    --------
+    >>> import quatdyn.reentry as reentry
+    >>> v = reentry.vehicle("window")
+    >>> v.name, bool(v.cg_offset > 0)                     # the window moves the CG off the axis
+    ('window', True)
+    """
     d = _scenario(scenario)._core.vehicle(_case(case), float(mach))
     return VehicleProperties(
         name=d["name"],
@@ -298,7 +347,15 @@ class EntryResult:
         return {"mach": "Mach floor", "time": "time limit"}.get(self.stopped_by, self.stopped_by)
 
     def file_metadata(self) -> dict[str, str]:
-        """Metadata written into Parquet and CSV files (units per column, frames, conventions, scenario)."""
+        """Metadata written into Parquet and CSV files (units per column, frames, conventions, scenario).
+
+        Examples
+        --------
+        >>> import quatdyn.reentry as reentry
+        >>> meta = reentry.run(case="empty").file_metadata()
+        >>> sorted(meta)[:3]
+        ['quatdyn.case', 'quatdyn.conventions', 'quatdyn.created']
+        """
         meta = {
             "quatdyn.case": self.case,
             "quatdyn.stopped_by": self.stopped_by,
@@ -312,7 +369,18 @@ class EntryResult:
         return meta
 
     def to_parquet(self, path: str | pathlib.Path) -> pathlib.Path:
-        """Writes the time series as Parquet; units and descriptions are also on each field's metadata."""
+        """Writes the time series as Parquet; units and descriptions are also on each field's metadata.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> import quatdyn.reentry as reentry
+        >>> res = reentry.run(case="empty")
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     back = reentry.read_result(res.to_parquet(pathlib.Path(d) / "empty.parquet"))
+        >>> bool((back["altitude"] == res["altitude"]).all()), back.units["altitude"]
+        (True, 'm')
+        """
         from ._files import write_parquet
 
         return write_parquet(path, ((n, self.units[n], self.descriptions[n], v) for n, v in self.columns.items()),
@@ -321,7 +389,20 @@ class EntryResult:
     def to_csv(self, path: str | pathlib.Path) -> pathlib.Path:
         """Writes the time series as CSV: '#'-comment header lines with the metadata, then a header row of
         ``name [unit]`` and one row per sample (``numpy.loadtxt(path, delimiter=',', skiprows=...)``, or pandas
-        with ``comment='#'``)."""
+        with ``comment='#'``).
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> import numpy as np
+        >>> import quatdyn.reentry as reentry
+        >>> res = reentry.run(case="empty")
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     path = res.to_csv(pathlib.Path(d) / "empty.csv")
+        ...     header = [line for line in path.read_text().splitlines() if not line.startswith("#")][0]
+        >>> header.split(",")[:3]
+        ['t [s]', 'altitude [m]', 'latitude [deg]']
+        """
         from ._files import atomic_path
 
         p = pathlib.Path(path)
@@ -346,7 +427,17 @@ class EntryResult:
 
     def write(self, out_dir: str | pathlib.Path, formats: Iterable[str] = ("parquet", "csv")) -> list[pathlib.Path]:
         """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json`` (the case
-        name with anything but letters, digits, ``_ . -`` replaced by ``_``)."""
+        name as :func:`file_stem` makes it).
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> import quatdyn.reentry as reentry
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     names = sorted(p.name for p in reentry.run(case="empty").write(d, ("parquet",)))
+        >>> names
+        ['empty.parquet', 'empty.scenario.toml', 'empty.summary.json']
+        """
         from ._files import write_text_atomic
 
         # a single format given as a str is that format, not its letters; refuse before creating anything
@@ -371,7 +462,15 @@ class EntryResult:
 
 
 def file_stem(name: str) -> str:
-    """A case name as a file-name stem: anything but letters, digits, ``_ . -`` replaced by ``_``."""
+    """A case name as a file-name stem: each run of characters other than letters, digits and ``_ . -`` replaced by one ``_``, dots and
+    underscores stripped from the ends ("vehicle" if nothing is left).
+
+    Examples
+    --------
+    >>> import quatdyn.reentry as reentry
+    >>> reentry.file_stem("warhead, 2° hotter")
+    'warhead_2_hotter'
+    """
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("._") or "vehicle"
 
 
@@ -383,7 +482,15 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
         progress: Callable[[float, float], Any] | None = None) -> EntryResult:
     """Runs one entry of ``scenario`` (default: the study's standard entry) with preset ``case`` as the vehicle
     (default: the scenario's vehicle). ``progress(t, altitude)`` is called about every 0.5 % of the descent;
-    returning False cancels the run (ValueError), an exception it raises propagates."""
+    returning False cancels the run (ValueError), an exception it raises propagates.
+
+    Examples
+    --------
+    >>> import quatdyn.reentry as reentry
+    >>> res = reentry.run(case="warhead")
+    >>> res.stopped_by, round(res.summary["flight_time"], 1), round(res.summary["peak_axial_load"], 1)
+    ('altitude', 41.9, 52.6)
+    """
     sc = _scenario(scenario)
     table, summary, resolved, stopped = sc._core.run(_case(case), progress)
     names = [c[0] for c in COLUMNS]
@@ -403,7 +510,17 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
 
 
 def read_result(path: str | pathlib.Path) -> EntryResult:
-    """Reads a result written by :meth:`EntryResult.to_parquet` back (columns, units, summary, scenario)."""
+    """Reads a result written by :meth:`EntryResult.to_parquet` back (columns, units, summary, scenario).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import quatdyn.reentry as reentry
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     back = reentry.read_result(reentry.run(case="window").to_parquet(pathlib.Path(d) / "w.parquet"))
+    >>> back.case, len(back) > 1000
+    ('window', True)
+    """
     from ._files import meta_json, read_parquet
 
     p = pathlib.Path(path)
@@ -485,7 +602,16 @@ def _format_value(v: float) -> str:
 
 
 def summary_rows(results: "Iterable[EntryResult]") -> list[tuple[str, str, list[str]]]:
-    """(label, unit, one formatted cell per result) for each row of :data:`SUMMARY_ROWS`."""
+    """(label, unit, one formatted cell per result) for each row of :data:`SUMMARY_ROWS`.
+
+    Examples
+    --------
+    >>> import quatdyn.reentry as reentry
+    >>> rows = reentry.summary_rows([reentry.run(case="empty"), reentry.run(case="warhead")])
+    >>> label, unit, cells = rows[0]
+    >>> label, unit, len(cells)
+    ('mass', 'kg', 2)
+    """
     rs = list(results)
     rigid = bool(rs) and all(not math.isfinite(r.summary.get("length", math.nan)) for r in rs)
     rows = []
@@ -501,7 +627,16 @@ def summary_rows(results: "Iterable[EntryResult]") -> list[tuple[str, str, list[
 
 
 def atmosphere(altitude: ArrayLike, density_scale: float = 1.0) -> dict[str, F64]:
-    """U.S. Standard Atmosphere 1976 at geometric altitudes (m): density, pressure, temperature, speed_of_sound."""
+    """U.S. Standard Atmosphere 1976 at geometric altitudes (m): density, pressure, temperature, speed_of_sound.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.reentry as reentry
+    >>> air = reentry.atmosphere([0.0, 11000.0])
+    >>> np.round(air["density"], 5), np.round(air["temperature"], 2)        # USSA76 Table I
+    (array([1.225 , 0.3648]), array([288.15, 216.77]))
+    """
     s = _k.ussa76_state(altitude, float(density_scale))
     return {"density": s[..., 0], "pressure": s[..., 1], "temperature": s[..., 2], "speed_of_sound": s[..., 3]}
 
@@ -509,7 +644,16 @@ def atmosphere(altitude: ArrayLike, density_scale: float = 1.0) -> dict[str, F64
 def newtonian_coefficients(alpha: ArrayLike, case: str | None = None, scenario: Scenario | str | None = None,
                            mach: float = 20.0, cp_max: float | None = None, deg: bool = True) -> dict[str, F64]:
     """Modified-Newtonian C_A, C_N and C_m (about the CG, per base diameter) of a vehicle at total angles of
-    attack ``alpha`` (degrees unless ``deg=False``); ``cp_max`` None uses the stagnation value at ``mach``."""
+    attack ``alpha`` (degrees unless ``deg=False``); ``cp_max`` None uses the stagnation value at ``mach``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.reentry as reentry
+    >>> c = reentry.newtonian_coefficients([0.0, 5.0], case="empty")
+    >>> sorted(c), bool(c["c_n"][0] == 0.0), bool(c["c_n"][1] > 0.0)
+    (['c_a', 'c_m', 'c_n'], True, True)
+    """
     v = vehicle(case, scenario)
     if not math.isfinite(v.length):
         raise InputError(f"vehicle {v.name!r} is a rigid body without geometry: Newtonian coefficients need a "
