@@ -50,7 +50,18 @@ _MC_KEYS = {"runs", "seed", "sampling", "chunk", "keep_histories", "history_inte
 
 
 class SpecError(ScenarioError):
-    """An invalid Monte Carlo spec (raised before any run); a :class:`quatdyn.ScenarioError`."""
+    """An invalid Monte Carlo spec (raised before any run); a :class:`quatdyn.ScenarioError`.
+
+    Examples
+    --------
+    >>> import quatdyn.montecarlo as mc
+    >>> bad = '[montecarlo]\\nruns = 10\\n[dispersion.speed]\\nkey = "entry.speed"\\ndistribution = "normal"\\n'
+    >>> try:
+    ...     mc.load(bad)
+    ... except mc.SpecError as e:
+    ...     print(e.key)
+    dispersion.speed
+    """
 
 
 def _qty(text: Any, unit: str, where: str) -> float:
@@ -436,7 +447,15 @@ def _int(v: Any, where: str, low: int) -> int:
 
 def load(scenario_text: str, runs: int | None = None, seed: int | None = None, chunk: int | None = None,
          sampling: str | None = None) -> Study:
-    """Parses and validates a study; every error is a :class:`SpecError` naming the table and key."""
+    """Parses and validates a study; every error is a :class:`SpecError` naming the table and key.
+
+    Examples
+    --------
+    >>> import quatdyn.montecarlo as mc
+    >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=100, seed=1)
+    >>> study.runs, len(study.dispersions)
+    (100, 12)
+    """
     from .reentry import Scenario
 
     base = Scenario(scenario_text)  # the scenario itself first, errors naming key and line

@@ -53,11 +53,40 @@ MAIN_FIGURES = ("downrange", "crossrange", "impact_speed", "impact_time", "peak_
 
 class StudyError(QuatdynError):
     """A study that cannot start or continue: an output directory holding another study, a damaged manifest,
-    a task that failed on a worker."""
+    a task that failed on a worker.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import quatdyn.montecarlo as mc
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     _ = (pathlib.Path(d) / "manifest.json").write_text("{ not json")
+    ...     try:
+    ...         mc.read(d)
+    ...     except mc.StudyError as e:
+    ...         print(type(e).__name__)
+    StudyError
+    """
 
 
 class StudyInterrupted(Exception):
-    """Ctrl-C (or a progress callback's KeyboardInterrupt) stopped the study; complete part files are kept."""
+    """Ctrl-C (or a progress callback's KeyboardInterrupt) stopped the study; complete part files are kept.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.montecarlo as mc
+    >>> def stop_after_first_chunk(done, failed, total):
+    ...     if done > 0:
+    ...         raise KeyboardInterrupt                        # as Ctrl-C would
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     try:
+    ...         mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1,
+    ...                progress=stop_after_first_chunk)
+    ...     except mc.StudyInterrupted as e:
+    ...         print(e.done_chunks, "of", e.total_chunks, "chunks kept; run again with resume=True")
+    1 of 2 chunks kept; run again with resume=True
+    """
 
     def __init__(self, done_chunks: int, total_chunks: int, out: pathlib.Path) -> None:
         super().__init__(f"interrupted with {done_chunks} of {total_chunks} chunks written to {out}; "
@@ -190,7 +219,16 @@ def _run_entry(table: Any, run_id: int, study: Study, stopped_by: str, figures: 
 
 
 def scenario_of(study: Study, run_id: int) -> str:
-    """The resolved scenario of run ``run_id`` (its dispersed values written in)."""
+    """The resolved scenario of run ``run_id`` (its dispersed values written in).
+
+    Examples
+    --------
+    >>> import quatdyn.montecarlo as mc
+    >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=10)
+    >>> text = mc.scenario_of(study, 3)                       # run 3 alone, as an ordinary scenario
+    >>> "[entry]" in text, text == mc.scenario_of(study, 3)
+    (True, True)
+    """
     if not 0 <= run_id < study.runs:
         raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
     x = study.inputs(run_id, run_id + 1)[0]
@@ -254,6 +292,16 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     failed_runs, total_runs)`` is called as chunks complete. Everything is validated before anything runs or is
     written (:class:`SpecError`); an interrupted study raises :class:`StudyInterrupted` and keeps its
     complete part files.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.montecarlo as mc
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     res = mc.run("examples/montecarlo_warhead.toml", runs=16, chunk=8, out=d, workers=2)
+    >>> fp = res.summary()["footprint"]
+    >>> len(res.runs), sorted(fp)[:3]
+    (16, ['bias', 'cep50', 'cep90'])
     """
     from . import __version__
     from ._files import write_text_atomic
@@ -302,7 +350,10 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
             start, stop = study.chunk_range(c)
             done_runs, failed = done_runs + stop - start, failed + bad
     if progress:
-        progress(done_runs, failed, study.runs)
+        try:
+            progress(done_runs, failed, study.runs)
+        except KeyboardInterrupt:  # before any chunk is sent: nothing to lose, the same exception as later
+            raise StudyInterrupted(study.n_chunks - len(todo), study.n_chunks, outp) from None
     t0 = time.perf_counter()
     spent = {"sampling": 0.0, "runs": 0.0}
     if todo:
@@ -445,7 +496,17 @@ def _study_text(scenario: Any) -> tuple[str, str]:
 
 @dataclass
 class MonteCarloResult:
-    """A study on disk: its manifest, the runs table (``runs``, pandas), the nominal figures, and statistics."""
+    """A study on disk: its manifest, the runs table (``runs``, pandas), the nominal figures, and statistics.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.montecarlo as mc
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     res = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
+    >>> len(res.runs), res.n_failed, res.units["downrange"], res.inputs[:2]
+    (8, 0, 'm', ['flight_path_angle', 'speed'])
+    """
 
     path: pathlib.Path
     manifest: dict[str, Any]
@@ -467,10 +528,21 @@ class MonteCarloResult:
 
     @property
     def units(self) -> dict[str, str]:
+        """The unit of each column of the runs table (SI; "1" for a ratio, "" for text)."""
         return {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in self.table.schema}
 
     def to_pandas(self) -> Any:
-        """The runs table as a pandas DataFrame (:attr:`runs`, units in ``.attrs['units']``)."""
+        """The runs table as a pandas DataFrame (:attr:`runs`, units in ``.attrs['units']``).
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> import quatdyn.montecarlo as mc
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     df = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1).to_pandas()
+        >>> df.shape[0], df.attrs["units"]["impact_speed"]
+        (8, 'm/s')
+        """
         return self.runs
 
     def _repr_html_(self) -> str:
@@ -488,22 +560,46 @@ class MonteCarloResult:
 
     @property
     def figures(self) -> list[str]:
+        """The figures of merit the study records (its ``[montecarlo] figures``, or :data:`MAIN_FIGURES`)."""
         return [f[0] for f in self.manifest["figures"]]
 
     @property
     def inputs(self) -> list[str]:
+        """The names of the dispersed inputs, in the runs table's order."""
         return list(self.manifest["inputs"])
 
     def column(self, name: str) -> Any:
+        """One column of the runs table as float64 (NaN where a run failed).
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> import quatdyn.montecarlo as mc
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     res = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
+        >>> res.column("impact_speed").shape
+        (8,)
+        """
         return self.table.column(name).to_numpy(zero_copy_only=False).astype(np.float64)
 
     @property
     def n_failed(self) -> int:
+        """The number of runs whose status is not "ok"."""
         return int(sum(1 for s in self.table.column("status").to_pylist() if s != "ok"))
 
     def summary(self) -> dict[str, Any]:
         """Per figure of merit: mean, σ, percentiles with intervals, min/max, NaNs; the footprint; the
-        sensitivity (Spearman ρ of each main figure on each input); the failures."""
+        sensitivity (Spearman ρ of each main figure on each input); the failures.
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> import quatdyn.montecarlo as mc
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     s = mc.run("examples/montecarlo_warhead.toml", runs=16, chunk=8, out=d, workers=1).summary()
+        >>> sorted(s), s["runs"]
+        (['confidence', 'failed', 'failures', 'figures', 'footprint', 'runs', 'sensitivity', 'units'], 16)
+        """
         if self._summary is None:
             self._summary = self._compute_summary()
         return dict(self._summary)
@@ -524,7 +620,18 @@ class MonteCarloResult:
 
 
 def read(path: str | pathlib.Path) -> MonteCarloResult:
-    """Reads a study directory written by :func:`run` (complete or not: the parts present)."""
+    """Reads a study directory written by :func:`run` (complete or not: the parts present).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.montecarlo as mc
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     first = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
+    ...     again = mc.read(d)
+    >>> bool((again.column("downrange") == first.column("downrange")).all())
+    True
+    """
     with needs("study", "Monte Carlo studies"):
         import pyarrow as pa
         import pyarrow.parquet as pq
@@ -553,7 +660,18 @@ def read(path: str | pathlib.Path) -> MonteCarloResult:
 def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float], bool | None]:
     """Replays run ``run_id`` of the study in ``path`` alone, with its full time history: (an
     :class:`quatdyn.reentry.EntryResult`, its figures, whether inputs and figures equal the study's row bit for
-    bit — None when that row is not written yet)."""
+    bit — None when that row is not written yet).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.montecarlo as mc
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     study = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
+    ...     result, figures, identical = mc.rerun(d, 5)               # run 5 again, with its time history
+    >>> identical, result["t"].size > 1000
+    (True, True)
+    """
     study = _study_from(pathlib.Path(path))
     try:
         res: MonteCarloResult | None = read(path)

@@ -143,6 +143,21 @@ def test_interrupted_study_resumes_to_the_same_results(tmp_path, reference, dask
     assert_same_rows(reference, mc.run(study(), out=out, client=dask_client, resume=True))
 
 
+def test_interrupt_from_the_first_progress_call_is_a_study_interrupted(tmp_path, reference, dask_client) -> None:
+    """The progress callback is first called before any chunk is sent; its KeyboardInterrupt there is the same
+    StudyInterrupted as later, and the study resumes from nothing to the reference."""
+    out = tmp_path / "s"
+
+    def stop_at_once(done: int, failed: int, total: int) -> None:
+        raise KeyboardInterrupt
+
+    with pytest.raises(mc.StudyInterrupted, match="--resume") as e:
+        mc.run(study(), out=out, client=dask_client, progress=stop_at_once)
+    assert e.value.done_chunks == 0 and not list((out / "runs").glob("part-*"))
+    assert no_temporaries(out)
+    assert_same_rows(reference, mc.run(study(), out=out, client=dask_client, resume=True))
+
+
 def test_resume_keeps_the_study_chunking(tmp_path, reference, dask_client) -> None:
     out = tmp_path / "s"
 
