@@ -50,6 +50,17 @@ def velocity_frame_attitude(result: "EntryResult") -> Rotation:
     and air-relative heading/flight-path angle (R_ned_w = R_z(ψ)·R_y(γ), CONVENTIONS.md "Re-entry study").
 
     The angle between x_b and x_w is the total angle of attack: 90° nose-right of the velocity puts x_w on −y_b.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.reentry as reentry
+    >>> import quatdyn.viz as viz
+    >>> res = reentry.run(case="warhead")
+    >>> r_wb = viz.velocity_frame_attitude(res)
+    >>> x_b = r_wb.apply([1.0, 0.0, 0.0])                   # the nose in the velocity frame
+    >>> bool(np.allclose(np.degrees(np.arccos(x_b[:, 0])), res["alpha_total"], atol=1e-6))   # its angle is α_t
+    True
     """
     deg = np.radians
     r_nb = Rotation.from_euler("ZYX", np.column_stack([deg(result["yaw"]), deg(result["pitch"]),
@@ -61,7 +72,17 @@ def velocity_frame_attitude(result: "EntryResult") -> Rotation:
 
 def nose_rosette_deg(r_wb: Rotation) -> F64:
     """x_b on the unit sphere about the velocity in azimuthal equidistant projection (N, 2) in degrees: the
-    distance from the centre is α_t, first column toward +y_w, second toward −z_w (up)."""
+    distance from the centre is α_t, first column toward +y_w, second toward −z_w (up).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation
+    >>> import quatdyn.viz as viz
+    >>> r_wb = Rotation.from_euler("z", [[5.0]], degrees=True)          # nose 5° to the right of the velocity
+    >>> np.round(viz.nose_rosette_deg(r_wb), 9)
+    array([[ 5., -0.]])
+    """
     x_b_w = np.asarray(r_wb.as_matrix())[:, :, 0]
     lateral = np.hypot(x_b_w[:, 1], x_b_w[:, 2])
     alpha = np.degrees(np.arctan2(lateral, x_b_w[:, 0]))
@@ -76,6 +97,14 @@ def sphere_cone_mesh(half_angle: float, base_radius: float, nose_radius: float, 
 
     The cap is the sphere of radius r_n centred at x = −r_n, tangent to the cone at x = −r_n(1 − sin θ_c),
     r = r_n cos θ_c (the geometry of quatdyn-sim's ``SphereCone``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.viz as viz
+    >>> v, tri = viz.sphere_cone_mesh(np.radians(10.0), 0.25, 0.025, 1.6)
+    >>> round(float(v[:, 0].max()), 12), round(float(v[:, 0].min()), 3), round(float(np.hypot(v[:, 1], v[:, 2]).max()), 3)
+    (0.0, -1.6, 0.25)
     """
     # the cap's meridian from the tip to the tangency, polar angle 0 … 90° − θ_c
     prof = [(-nose_radius * (1.0 - math.cos(b)), nose_radius * math.sin(b))
@@ -105,7 +134,15 @@ def sphere_cone_mesh(half_angle: float, base_radius: float, nose_radius: float, 
 
 
 def box_mesh(half_extents: "Sequence[float] | F64") -> tuple[F64, NDArray[np.int64]]:
-    """A box about the origin with the given half extents along x_b, y_b, z_b: 8 vertices, 12 triangles."""
+    """A box about the origin with the given half extents along x_b, y_b, z_b: 8 vertices, 12 triangles.
+
+    Examples
+    --------
+    >>> import quatdyn.viz as viz
+    >>> v, tri = viz.box_mesh([1.0, 0.5, 0.25])
+    >>> v.shape, tri.shape, v.max(axis=0)
+    ((8, 3), (12, 3), array([1.  , 0.5 , 0.25]))
+    """
     a, b, c = (float(v) for v in half_extents)
     v = np.array([[sx * a, sy * b, sz * c] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
     quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
@@ -120,7 +157,17 @@ class Scene:
     display frame (velocity, or angular momentum) named ``arrow_label``; ``trail_d`` the nose/axis tip at every
     sample (display frame) so a frame can show the path since the previous one; ``captions`` per frame;
     ``rosette_deg`` (re-entry) the nose direction about the velocity per sample (:func:`nose_rosette_deg`), drawn
-    as an inset that scales itself so a coning of hundredths of a degree is seen."""
+    as an inset that scales itself so a coning of hundredths of a degree is seen.
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> import quatdyn.viz as viz
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+    >>> scene = viz.attitude_scene(res, inertia=[1.0, 2.0, 3.0], n_frames=20)
+    >>> len(scene.frames), scene.triangles.shape, scene.arrow_label
+    (20, (12, 3), 'H')
+    """
 
     title: str
     frame_name: str
@@ -138,16 +185,47 @@ class Scene:
     rosette_deg: F64 | None = None
 
     def axis_label(self, axis: str) -> str:
-        """``x_w (m)`` for a one-letter frame name, else ``x (m)``."""
+        """``x_w (m)`` for a one-letter frame name, else ``x (m)``.
+
+        Examples
+        --------
+        >>> import quatdyn.reentry as reentry
+        >>> import quatdyn.viz as viz
+        >>> viz.reentry_scene(reentry.run(case="empty"), n_frames=10).axis_label("x")
+        'x_w (m)'
+        """
         return f"{axis}_{self.frame_name} (m)" if len(self.frame_name) == 1 else f"{axis} (m)"
 
     def vertices(self, k: int) -> F64:
-        """Mesh vertices at frame k in the display frame (m about the CG)."""
+        """Mesh vertices at frame k in the display frame (m about the CG).
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> import quatdyn.viz as viz
+        >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.0, 0.0, 1.0], (0.0, 10.0))
+        >>> scene = viz.attitude_scene(res, n_frames=5)
+        >>> scene.vertices(0).shape                              # the box's 8 corners in the reference frame
+        (8, 3)
+        """
         return np.asarray(self.r_db[int(self.frames[k])].apply(self.vertices_b))
 
     def body_axes(self, k: int) -> F64:
         """(3, 3): rows are x_b, y_b, z_b at frame k in the display frame, ``axis_lengths`` long (out of the
-        body, so they stay visible)."""
+        body, so they stay visible).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.dynamics as dyn
+        >>> import quatdyn.viz as viz
+        >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.0, 0.0, 0.0], (0.0, 1.0))
+        >>> axes = viz.attitude_scene(res, n_frames=2).body_axes(1)
+        >>> np.round(axes / np.linalg.norm(axes, axis=1)[:, None], 12)    # not turning: the reference axes
+        array([[1., 0., 0.],
+               [0., 1., 0.],
+               [0., 0., 1.]])
+        """
         return np.asarray(self.r_db[int(self.frames[k])].as_matrix()).T * np.asarray(self.axis_lengths)[:, None]
 
     def _since_last(self, k: int, max_points: int) -> NDArray[np.int64]:
@@ -156,12 +234,33 @@ class Scene:
         return np.unique(np.linspace(i0, i1, min(max_points, i1 - i0 + 1)).round().astype(np.int64))
 
     def trail(self, k: int, max_points: int = 200) -> F64:
-        """Tip path from the previous frame to frame k (every sample, thinned to ``max_points``)."""
+        """Tip path from the previous frame to frame k (every sample, thinned to ``max_points``).
+
+        Examples
+        --------
+        >>> import quatdyn.dynamics as dyn
+        >>> import quatdyn.viz as viz
+        >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+        >>> scene = viz.attitude_scene(res, n_frames=10)
+        >>> trail = scene.trail(5, max_points=50)
+        >>> trail.shape[1], len(trail) <= 50
+        (3, True)
+        """
         return self.trail_d[self._since_last(k, max_points)]
 
     def rosette(self, k: int, max_points: int = 400) -> tuple[F64, float]:
         """The nose direction (deg, right +y_w, up −z_w) from the previous frame to frame k, and a half-width
-        for the inset's axes that holds it (at least 0.01°, rounded up to 1, 2 or 5 × 10ⁿ)."""
+        for the inset's axes that holds it (at least 0.01°, rounded up to 1, 2 or 5 × 10ⁿ).
+
+        Examples
+        --------
+        >>> import quatdyn.reentry as reentry
+        >>> import quatdyn.viz as viz
+        >>> scene = viz.reentry_scene(reentry.run(case="warhead"), n_frames=10)
+        >>> points, half_width = scene.rosette(1)
+        >>> points.shape[1], half_width >= 0.01
+        (2, True)
+        """
         if self.rosette_deg is None:
             raise InputError("this scene has no rosette")
         pts = self.rosette_deg[self._since_last(k, max_points)]
@@ -199,7 +298,18 @@ def _vehicle_of(result: "EntryResult") -> "VehicleProperties":
 
 def exaggerate_swing(r_wb: Rotation, factor: float) -> Rotation:
     """R_wb with the tilt of x_b away from x_w (the swing, angle α_t) multiplied by ``factor`` and the rotation
-    about x_b (the twist) kept: R = R_swing·R_twist, R_swing the shortest rotation taking x_w to x_b."""
+    about x_b (the twist) kept: R = R_swing·R_twist, R_swing the shortest rotation taking x_w to x_b.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatdyn import Rotation
+    >>> import quatdyn.viz as viz
+    >>> r = viz.exaggerate_swing(Rotation.from_euler("zx", [[0.5, 30.0]], degrees=True), 10.0)
+    >>> x_b = r.apply([1.0, 0.0, 0.0])
+    >>> np.round(np.degrees(np.arccos(x_b[:, 0])), 9)           # the 0.5° tilt drawn as 5°
+    array([5.])
+    """
     if factor == 1.0:
         return r_wb
     x_b = np.asarray(r_wb.as_matrix())[:, :, 0]
@@ -216,7 +326,16 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
                   exaggerate: float = 1.0) -> Scene:
     """The cone in the velocity frame w for a re-entry result (vehicle geometry from its scenario).
     ``exaggerate`` > 1 multiplies the drawn angle between x_b and the velocity (the title says so; the captions
-    keep the true α_t) so a coning of tenths of a degree can be seen."""
+    keep the true α_t) so a coning of tenths of a degree can be seen.
+
+    Examples
+    --------
+    >>> import quatdyn.reentry as reentry
+    >>> import quatdyn.viz as viz
+    >>> scene = viz.reentry_scene(reentry.run(case="window"), n_frames=30, exaggerate=5.0)
+    >>> len(scene.frames), scene.frame_name, "×5" in scene.title or "5" in scene.title
+    (30, 'w', True)
+    """
     _check_exaggerate(exaggerate)
     if len(result) < 2:
         raise InputError("the result has fewer than two samples; nothing to animate")
@@ -245,7 +364,16 @@ def reentry_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = N
 
 def equivalent_box(mass: float, inertia: Any) -> tuple[F64, F64]:
     """Half extents and axes (columns, body axes) of the uniform box with the same mass and principal moments:
-    a box 2a × 2b × 2c has I1 = m(b² + c²)/3 and cyclic, so a² = 3(I2 + I3 − I1)/(2m)."""
+    a box 2a × 2b × 2c has I1 = m(b² + c²)/3 and cyclic, so a² = 3(I2 + I3 − I1)/(2m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.viz as viz
+    >>> half, axes = viz.equivalent_box(12.0, np.diag([5.0, 8.0, 5.0]))     # a 2 m × 1 m × 2 m box of 12 kg
+    >>> np.round(half, 12), np.abs(axes[:, 2])                    # half extents along the principal axes
+    (array([1. , 1. , 0.5]), array([0., 1., 0.]))
+    """
     j, r_bp = np.linalg.eigh(np.asarray(inertia, dtype=np.float64))
     if np.linalg.det(r_bp) < 0:
         r_bp[:, 2] = -r_bp[:, 2]
@@ -255,7 +383,16 @@ def equivalent_box(mass: float, inertia: Any) -> tuple[F64, F64]:
 
 def flight_scene(result: "EntryResult", vehicle: "VehicleProperties | None" = None, n_frames: int = 150) -> Scene:
     """A rigid vehicle (no geometry) drawn as its equivalent uniform box (:func:`equivalent_box`) turned by its
-    attitude relative to local NED (the yaw/pitch/roll columns); the arrow is the air-relative velocity."""
+    attitude relative to local NED (the yaw/pitch/roll columns); the arrow is the air-relative velocity.
+
+    Examples
+    --------
+    >>> import quatdyn.flight as flight
+    >>> import quatdyn.viz as viz
+    >>> scene = viz.flight_scene(flight.run("examples/nesc/case02.toml"), n_frames=12)
+    >>> len(scene.frames), scene.triangles.shape
+    (12, (12, 3))
+    """
     if len(result) < 2:
         raise InputError("the result has fewer than two samples; nothing to animate")
     v = vehicle if vehicle is not None else _vehicle_of(result)
@@ -284,7 +421,17 @@ def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int 
                    title: str = "attitude") -> Scene:
     """A box with the inertia's proportions (the uniform box with the same principal moments, along the
     principal axes) turned by the integrated q (body → reference); the arrow is the angular momentum direction
-    in the reference frame. Without ``inertia`` a 1 × 0.7 × 0.4 box along the body axes."""
+    in the reference frame. Without ``inertia`` a 1 × 0.7 × 0.4 box along the body axes.
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> import quatdyn.viz as viz
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+    >>> scene = viz.attitude_scene(res, inertia=[1.0, 2.0, 3.0], n_frames=15, title="tennis racket")
+    >>> scene.title, len(scene.captions)
+    ('tennis racket', 15)
+    """
     from .dynamics import _inertia
 
     q = np.asarray(result.q_nb)
@@ -313,7 +460,15 @@ def attitude_scene(result: "AttitudeResult", inertia: Any = None, n_frames: int 
 
 def ffmpeg_executable() -> str | None:
     """An ffmpeg to write MP4 with: ``$QUATDYN_FFMPEG``, then ``ffmpeg`` on PATH, then imageio-ffmpeg's binary
-    (``pip install quatdyn[video]``); None if there is none."""
+    (``pip install quatdyn[video]``); None if there is none.
+
+    Examples
+    --------
+    >>> import quatdyn.viz as viz
+    >>> exe = viz.ffmpeg_executable()                         # None when MP4 cannot be written here
+    >>> exe is None or "ffmpeg" in exe.lower()
+    True
+    """
     env = os.environ.get("QUATDYN_FFMPEG")
     if env:
         return env if shutil.which(env) else None
@@ -345,7 +500,20 @@ def _shade(tri: F64) -> F64:
 def write_animation(scene: Scene, gif: str | pathlib.Path | None = None, mp4: str | pathlib.Path | None = None,
                     fps: int = 15, size_px: tuple[int, int] = (640, 480)) -> list[pathlib.Path]:
     """Renders the scene once per frame (matplotlib 3D, Agg) into a GIF (Pillow) and/or an MP4 (H.264,
-    yuv420p, through ffmpeg; ValueError if none is found — see :func:`ffmpeg_executable`). Returns the paths."""
+    yuv420p, through ffmpeg; ValueError if none is found — see :func:`ffmpeg_executable`). Returns the paths.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import quatdyn.dynamics as dyn
+    >>> import quatdyn.viz as viz
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     paths = viz.write_animation(viz.attitude_scene(res, n_frames=3), gif=pathlib.Path(d) / "spin.gif",
+    ...                                 size_px=(160, 120))
+    ...     print([p.name for p in paths], paths[0].read_bytes()[:6])
+    ['spin.gif'] b'GIF89a'
+    """
     from PIL import Image
 
     from .plotting import _pyplot
@@ -495,7 +663,17 @@ def _plotly_go() -> Any:
 def plotly_animation(scene: Scene) -> Any:
     """An interactive plotly figure of the scene: the mesh, body axes, arrow and the tip's path since the
     previous frame (re-entry: and the nose-direction inset), with play/pause buttons and a time slider; drag to
-    rotate, scroll to zoom."""
+    rotate, scroll to zoom.
+
+    Examples
+    --------
+    >>> import quatdyn.dynamics as dyn
+    >>> import quatdyn.viz as viz
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+    >>> fig = viz.plotly_animation(viz.attitude_scene(res, n_frames=10))    # in Jupyter: shown inline
+    >>> len(fig.frames), type(fig).__name__
+    (10, 'Figure')
+    """
     go = _plotly_go()
     e = scene.extent
     tri = scene.triangles
