@@ -501,7 +501,7 @@ class DualQuaternion:
     array([1., 0., 0.])
     """
 
-    __slots__ = ("array",)
+    __slots__ = {"array": "The (..., 8) float64 array: the real part (w, x, y, z), then the dual part."}
     array: F64
 
     def __init__(self, array: Any) -> None:

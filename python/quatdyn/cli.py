@@ -379,6 +379,14 @@ def _positive_float(text: str) -> float:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """The ``quatdyn`` command with ``argv`` (default: ``sys.argv[1:]``); returns the exit status: 0 on success, 2 with one line on standard error for bad input or a failed run (``--debug`` shows the traceback instead).
+
+    Examples
+    --------
+    >>> from quatdyn.cli import main
+    >>> main(["view", "no-such-result.parquet"])               # the one-line error goes to stderr
+    2
+    """
     p = argparse.ArgumentParser(prog="quatdyn", description="quaternion rigid-body toolkit")
     p.add_argument("--debug", action="store_true", help="show the traceback of an error instead of one line")
     sub = p.add_subparsers(dest="command", required=True)

@@ -46,7 +46,16 @@ def run(scenario: Scenario | str | pathlib.Path, progress: Callable[[float, floa
     """Runs ``scenario`` (TOML text, a path, or a :class:`Scenario`) of any vehicle, rigid or sphere-cone.
 
     ``progress(t, altitude)`` is called as the run goes; returning False cancels it, an exception it raises
-    propagates. Raises ``ScenarioError`` (naming the key and line) for a bad scenario."""
+    propagates. Raises ``ScenarioError`` (naming the key and line) for a bad scenario.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import quatdyn.flight as flight
+    >>> res = flight.run("examples/nesc/case02.toml")             # NASA's tumbling brick (NESC check case 2)
+    >>> res["t"][-1], np.round(np.degrees(res["p"][0]), 6)        # 30 s; the initial roll rate, deg/s
+    (np.float64(30.0), np.float64(10.0))
+    """
     if isinstance(scenario, str) and "\n" not in scenario and scenario.endswith(".toml"):
         scenario = pathlib.Path(scenario)
     return _run(_scenario(scenario), None, progress=progress)

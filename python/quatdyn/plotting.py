@@ -31,7 +31,18 @@ _STYLE = {
 
 def plot_kinematics_accuracy(result: dict[str, Any], path: str | pathlib.Path) -> pathlib.Path:
     """Three panels from :func:`quatdyn.dynamics.kinematics_accuracy`: the exact pitch angle, the attitude error of
-    each kinematics and its constraint error (‖q‖ − 1, ‖AᵀA − I‖), on log scales. Returns the PNG path."""
+    each kinematics and its constraint error (‖q‖ − 1, ‖AᵀA − I‖), on log scales. Returns the PNG path.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> import quatdyn.dynamics as dyn
+    >>> from quatdyn.plotting import plot_kinematics_accuracy
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     png = plot_kinematics_accuracy(dyn.kinematics_accuracy(t_end=10.0), pathlib.Path(d) / "accuracy.png")
+    ...     print(png.name, png.read_bytes()[1:4])
+    accuracy.png b'PNG'
+    """
     import numpy as np
 
     plt = _pyplot()
@@ -75,7 +86,18 @@ def _save(fig: Any, path: pathlib.Path, dpi: int = 100) -> pathlib.Path:
 def plot_attitude(result: Any, path: str | pathlib.Path, title: str = "attitude simulation") -> pathlib.Path:
     """Four panels for a :class:`quatdyn.dynamics.AttitudeResult`: the quaternion components (scalar first),
     ‖q‖ − 1, the relative kinetic-energy error (E − E₀)/E₀ and the inertial angular-momentum error
-    ‖H − H₀‖/‖H₀‖ (both zero for a torque-free body). Returns the PNG path."""
+    ‖H − H₀‖/‖H₀‖ (both zero for a torque-free body). Returns the PNG path.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> import quatdyn.dynamics as dyn
+    >>> from quatdyn.plotting import plot_attitude
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     print(plot_attitude(res, pathlib.Path(d) / "spin.png", title="tennis racket").name)
+    spin.png
+    """
     import numpy as np
 
     plt = _pyplot()
@@ -304,7 +326,18 @@ def _finish(ax: Any) -> None:
 def plot_reentry(results: Sequence[Any], out_dir: str | pathlib.Path, dashboards: bool = True) -> list[pathlib.Path]:
     """PNG plots of re-entry results (:class:`quatdyn.reentry.EntryResult`): ``reentry_<figure>.png`` with every
     case overlaid (figures in :data:`REENTRY_FIGURES`), and with ``dashboards`` one ``<case>_dashboard.png`` of
-    all panels per case. Returns the paths."""
+    all panels per case. Returns the paths.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.reentry as reentry
+    >>> from quatdyn.plotting import REENTRY_FIGURES, plot_reentry
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     pngs = plot_reentry([reentry.run(case="empty"), reentry.run(case="warhead")], d, dashboards=False)
+    >>> len(pngs) == len(REENTRY_FIGURES)
+    True
+    """
     plt = _pyplot()
     rs = list(results)
     if not rs:
@@ -359,7 +392,17 @@ _FLIGHT_PANELS: tuple[tuple[tuple[str, ...], str, str], ...] = (
 def plot_flight(results: Sequence[Any], out_dir: str | pathlib.Path) -> list[pathlib.Path]:
     """One ``<case>_flight.png`` per result (:class:`quatdyn.reentry.EntryResult` of any vehicle): altitude,
     NED velocity, Euler angles, body rates, Mach, dynamic pressure, aerodynamic loads, α and β against time,
-    and the ground track. Returns the paths."""
+    and the ground track. Returns the paths.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.flight as flight
+    >>> from quatdyn.plotting import plot_flight
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     print([p.name for p in plot_flight([flight.run("examples/nesc/case02.toml")], d)])
+    ['nesc-02-tumbling-brick_flight.png']
+    """
     plt = _pyplot()
     rs = list(results)
     if not rs:

@@ -284,7 +284,17 @@ def vehicle(case: str | None = None, scenario: Scenario | str | None = None, mac
 @dataclass
 class EntryResult:
     """One entry: the time series (``columns[name]`` arrays, ``units[name]``), the summary (SI values and units),
-    the resolved scenario and why the run stopped."""
+    the resolved scenario and why the run stopped.
+
+    Examples
+    --------
+    >>> import quatdyn.reentry as reentry
+    >>> res = reentry.run(case="empty")
+    >>> res.case, res.stopped_by, res.units["altitude"], round(float(res["altitude"][0]), 6)
+    ('empty', 'altitude', 'm', 120000.0)
+    >>> round(res.summary["flight_time"], 3), res.summary_units["flight_time"]
+    (58.231, 's')
+    """
 
     case: str
     columns: dict[str, F64]

@@ -127,7 +127,20 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
                    title: str = "quatdyn re-entry study", exaggerate: float = 1.0) -> pathlib.Path:
     """Writes the self-contained ``report.html`` for re-entry results: summary table, mass properties, the PNGs
     given (embedded), one interactive 3D animation per case (``n_frames`` frames), the scenarios, and a list of
-    the other ``files`` written beside it."""
+    the other ``files`` written beside it.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import quatdyn.reentry as reentry
+    >>> from quatdyn.report import reentry_report
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     page = reentry_report([reentry.run(case="empty")], pathlib.Path(d) / "report.html", n_frames=4)
+    ...     html = page.read_text()
+    >>> import re
+    >>> "Plotly.newPlot" in html, re.search(r'<script[^>]+src="https?:', html) is None   # plotly.js inlined
+    (True, True)
+    """
     from . import reentry as rt
     from .viz import _vehicle_of, plotly_animation, reentry_scene
 
@@ -177,7 +190,19 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
                         log: Callable[[str], Any] | None = None) -> list[pathlib.Path]:
     """PNG plots, per-case GIF/MP4 (``video`` in :data:`VIDEO_CHOICES`) and ``report.html`` into ``out_dir``;
     ``exaggerate`` multiplies the drawn tilt from the velocity in the animations. ``log(message)`` is told what
-    is being written. Returns every path written."""
+    is being written. Returns every path written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.reentry as reentry
+    >>> from quatdyn.report import write_reentry_views
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     paths = write_reentry_views([reentry.run(case="empty")], d, video="none", n_frames=4)
+    ...     names = sorted(p.name for p in paths)
+    >>> "report.html" in names, any(n.endswith(".png") for n in names)
+    (True, True)
+    """
     from .plotting import plot_flight, plot_reentry
     from .viz import reentry_scene, write_animation
 
@@ -208,7 +233,18 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
 
 def check_view_options(video: str, n_frames: int, exaggerate: float = 1.0, report: bool = True) -> None:
     """Fails before any work when the pictures cannot be made: an unknown ``video`` choice, fewer than two
-    frames, an exaggeration outside 1–100, matplotlib missing (or plotly, for the report)."""
+    frames, an exaggeration outside 1–100, matplotlib missing (or plotly, for the report).
+
+    Examples
+    --------
+    >>> from quatdyn.report import check_view_options
+    >>> check_view_options("gif", 30)                          # fine: returns None
+    >>> try:
+    ...     check_view_options("avi", 30)
+    ... except ValueError as e:
+    ...     print(type(e).__name__)
+    InputError
+    """
     from .plotting import _pyplot
     from .viz import _check_exaggerate, _check_frames, _plotly_go
 
@@ -233,7 +269,18 @@ def _video_targets(video: str, say: Callable[[str], Any]) -> tuple[bool, bool]:
 
 
 def result_kind(path: str | pathlib.Path) -> str:
-    """"attitude" or "reentry" for a Parquet file written by quatdyn (ValueError otherwise)."""
+    """"attitude" or "reentry" for a Parquet file written by quatdyn (ValueError otherwise).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> import quatdyn.dynamics as dyn
+    >>> from quatdyn.report import result_kind
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 0.0, 0.0], (0.0, 1.0), t_eval=[0.0, 1.0])
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     print(result_kind(res.to_parquet(pathlib.Path(d) / "spin.parquet")))
+    attitude
+    """
     with needs("study", "the HTML report"):
         import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
@@ -253,7 +300,19 @@ def result_kind(path: str | pathlib.Path) -> str:
 def write_attitude_views(result: "AttitudeResult", out_dir: str | pathlib.Path, inertia: Any = None,
                          video: str = "auto", n_frames: int = 150, title: str = "quatdyn attitude simulation",
                          log: Callable[[str], Any] | None = None) -> list[pathlib.Path]:
-    """``attitude.png``, the GIF/MP4 of the body in the reference frame and ``report.html`` into ``out_dir``."""
+    """``attitude.png``, the GIF/MP4 of the body in the reference frame and ``report.html`` into ``out_dir``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import quatdyn.dynamics as dyn
+    >>> from quatdyn.report import write_attitude_views
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     names = sorted(p.name for p in write_attitude_views(res, d, inertia=[1.0, 2.0, 3.0], video="none", n_frames=4))
+    >>> names
+    ['attitude.png', 'report.html']
+    """
     from .plotting import plot_attitude
     from .viz import attitude_scene, write_animation
 
@@ -278,7 +337,19 @@ def attitude_report(result: "AttitudeResult", path: str | pathlib.Path, inertia:
                     png: pathlib.Path | None = None) -> pathlib.Path:
     """A self-contained HTML page for an attitude-only simulation: the quaternion, ‖q‖ − 1, energy and
     momentum-error plot (``png`` if already drawn) and the body (a box with the inertia's proportions) animated
-    in the reference frame."""
+    in the reference frame.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> import quatdyn.dynamics as dyn
+    >>> from quatdyn.report import attitude_report
+    >>> res = dyn.simulate_attitude([1.0, 2.0, 3.0], [1, 0, 0, 0], [0.1, 2.0, 0.1], (0.0, 10.0))
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     page = attitude_report(res, pathlib.Path(d) / "spin.html", inertia=[1.0, 2.0, 3.0], n_frames=4)
+    ...     print(page.name, page.stat().st_size > 100_000)
+    spin.html True
+    """
     import tempfile
 
     from .plotting import plot_attitude

@@ -147,6 +147,9 @@ def test_every_documented_member_has_a_docstring() -> None:
                 if _is_data(raw):
                     continue
                 doc = getattr(raw, "__doc__", None) or getattr(value, "__doc__", None)
+                if type(raw).__name__ == "member_descriptor":  # a slot: its doc is the __slots__ dict's value
+                    slots = next(vars(k)["__slots__"] for k in obj.__mro__ if name in vars(k))
+                    doc = slots.get(name) if isinstance(slots, dict) else None
                 if not doc or doc == type(value).__doc__:
                     bare.append(f"{qual}.{name}")
     assert not bare, f"{len(bare)} public names without a docstring: {bare}"
