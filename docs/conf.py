@@ -95,6 +95,7 @@ html_theme_options = {
     "footer_end": [],
     "secondary_sidebar_items": ["page-toc"],
 }
+html_context = {"default_mode": "light"}  # an empty mode is logged as an error by the theme
 html_sidebars = {"index": [], "getting-started": []}
 
 

@@ -9,6 +9,7 @@ window's asymmetry trims the body and couples pitch into roll.
 """
 
 import matplotlib.pyplot as plt
+import numpy as np
 
 import quatdyn.reentry as reentry
 
@@ -21,7 +22,7 @@ for case, res in results.items():
     axes[0, 0].plot(res["speed"] / 1e3, km, label=case)
     axes[0, 1].semilogx(res["alpha_total"].clip(1e-3), km, label=case)
     axes[1, 0].plot(res["axial_load"], km, label=case)
-    axes[1, 1].plot(res["t"], res["p"] / (2 * 3.141592653589793), label=case)
+    axes[1, 1].plot(res["t"], res["p"] / (2 * np.pi), label=case)
 axes[0, 0].set(xlabel="speed [km/s]", ylabel="altitude [km]", title="speed")
 axes[0, 1].set(xlabel="total angle of attack [deg]", ylabel="altitude [km]", title="angle of attack")
 axes[1, 0].set(xlabel="axial load [g]", ylabel="altitude [km]", title="deceleration")

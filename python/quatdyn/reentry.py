@@ -472,8 +472,9 @@ class EntryResult:
 
 
 def file_stem(name: str) -> str:
-    """A case name as a file-name stem: each run of characters other than letters, digits and ``_ . -`` replaced by one ``_``, dots and
-    underscores stripped from the ends ("vehicle" if nothing is left).
+    """A case name as a file-name stem: each run of characters other than letters, digits, underscores, dots and
+    hyphens replaced by one underscore, dots and underscores stripped from the ends ("vehicle" if nothing is
+    left).
 
     Examples
     --------

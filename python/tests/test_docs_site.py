@@ -234,6 +234,7 @@ def test_site_in_headless_chromium(site: pathlib.Path) -> None:
                     page.wait_for_selector(".plotly-graph-div .main-svg", timeout=30_000)
                     plots = page.evaluate("document.querySelectorAll('.plotly-graph-div').length")
                     assert plots == 1, plots
+                    page.locator(".plotly-graph-div").scroll_into_view_if_needed()
                 page.screenshot(path=str(OUT / shot), full_page=False)
                 page.close()
                 outside = [u for u in requests if not u.startswith(("file://", "data:", "blob:", "about:"))]
