@@ -46,6 +46,8 @@ templates_path = ["_templates"]
 autosummary_generate = True
 autosummary_imported_members = True
 autodoc_typehints = "signature"
+# the package's annotations are strings (from __future__ import annotations): show the aliases, not their expansions
+autodoc_type_aliases = {"ArrayLike": "numpy.typing.ArrayLike", "F64": "numpy.ndarray", "Any": "Any"}
 autodoc_member_order = "bysource"
 numpydoc_show_class_members = False
 numpydoc_xref_param_type = False

@@ -4,6 +4,15 @@
 scalar-last quaternions by default). ``Quaternion`` is the seeds' algebra on numpy arrays, scalar first
 (w, x, y, z), Hamilton product; ``DualQuaternion`` likewise for rigid motions. Conventions: CONVENTIONS.md. Every error quatdyn raises on purpose is a
 ``QuatdynError`` (a ``ValueError``): see ``quatdyn.errors``.
+
+Examples
+--------
+>>> import numpy as np
+>>> import quatdyn
+>>> r = quatdyn.Rotation.from_euler("ZYX", [90, 0, 0], degrees=True)      # scipy's interface
+>>> q = quatdyn.Quaternion.from_rotation(r)                              # the seeds' algebra, scalar first
+>>> bool(np.allclose(r.apply([1.0, 0.0, 0.0]), q.rotate([1.0, 0.0, 0.0])))
+True
 """
 
 from ._quatdyn import __version__

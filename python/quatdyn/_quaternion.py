@@ -318,7 +318,7 @@ class Quaternion:
     conjugate = conj
 
     def norm(self) -> F64:
-        """Length |Q| = √(q₀² + q₁² + q₂² + q₃²), scaled by the largest component first so that tiny (1e-200) and
+        """Length ‖Q‖ = √(q₀² + q₁² + q₂² + q₃²), scaled by the largest component first so that tiny (1e-200) and
         huge (1e200) quaternions neither underflow to 0 nor overflow to ∞.
 
         Examples
@@ -377,7 +377,7 @@ class Quaternion:
         return Quaternion._raw(self.conj()._q / n[..., None] / n[..., None])
 
     def normalized(self) -> Quaternion:
-        """Q/|Q|. Raises ValueError for zero or non-finite quaternions.
+        """Q/‖Q‖. Raises ValueError for zero or non-finite quaternions.
 
         Examples
         --------
@@ -396,7 +396,7 @@ class Quaternion:
         return Quaternion._raw(_k.q_unary(self._q, op, float(t)))
 
     def exp(self) -> Quaternion:
-        """e^q = e^w (cos|v| + v̂ sin|v|).
+        """e^q = e^w (cos‖v‖ + v̂ sin‖v‖).
 
         Examples
         --------
@@ -409,7 +409,7 @@ class Quaternion:
         return self._unary("exp")
 
     def log(self) -> Quaternion:
-        """Principal logarithm ln|q| + v̂·atan2(|v|, w); ValueError for zero (negative reals take the i axis).
+        """Principal logarithm ln‖q‖ + v̂·atan2(‖v‖, w); ValueError for zero (negative reals take the i axis).
 
         Examples
         --------

@@ -635,7 +635,7 @@ class DualQuaternion:
         return DualQuaternion._raw(_k.dq_unary(self.array, "inverse"))
 
     def normalize(self) -> DualQuaternion:
-        """The nearest unit dual quaternion (|r| = 1, r ⟂ d).
+        """The nearest unit dual quaternion (‖r‖ = 1, r ⟂ d).
 
         Examples
         --------
@@ -646,7 +646,7 @@ class DualQuaternion:
         return DualQuaternion._raw(_k.dq_unary(self.array, "normalize"))
 
     def norm(self) -> F64:
-        """The dual-number norm, (..., 2): |r| and ⟨r, d⟩/|r|.
+        """The dual-number norm, (..., 2): ‖r‖ and ⟨r, d⟩/‖r‖.
 
         Examples
         --------

@@ -383,7 +383,7 @@ class Rotation:
     def align_vectors(
         a: Any, b: Any, weights: Any = None, return_sensitivity: bool = False
     ) -> tuple[Rotation, float] | tuple[Rotation, float, F64]:
-        """Rotation C minimizing Σ wᵢ |aᵢ − C bᵢ|² (Wahba's problem; SVD per Markley 1988).
+        """Rotation C minimizing Σ wᵢ ‖aᵢ − C bᵢ‖² (Wahba's problem; SVD per Markley 1988).
 
         Examples
         --------

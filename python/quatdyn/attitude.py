@@ -860,7 +860,7 @@ class Bingham:
 
     def sample(self, n: int, *, seed: Any = None) -> F64:
         """(n, 4) quaternions: ACG-envelope rejection (Kent, Ganeiber & Mardia 2018, §3): with A = −M diag(z) Mᵀ
-        (eigenvalues λᵢ = −zᵢ ≥ 0) and b solving Σ 1/(b + 2λᵢ) = 1, draw x = y/|y|, y ~ N(0, Ω⁻¹), Ω = I + 2A/b,
+        (eigenvalues λᵢ = −zᵢ ≥ 0) and b solving Σ 1/(b + 2λᵢ) = 1, draw x = y/‖y‖, y ~ N(0, Ω⁻¹), Ω = I + 2A/b,
         and accept with probability exp(−xᵀAx)·(xᵀΩx)²·e^{(4 − b)/2}·(b/4)².
 
         Examples

@@ -1,6 +1,14 @@
 """The ``quatdyn`` command line: ``quatdyn accuracy`` (seed 001's kinematics comparison), ``quatdyn track`` (the
 radar tracker), ``quatdyn reentry`` (the re-entry cone study, ``--report`` for plots, animations and HTML),
-``quatdyn montecarlo`` (dispersion studies on Dask) and ``quatdyn view`` (the same views of saved results)."""
+``quatdyn montecarlo`` (dispersion studies on Dask) and ``quatdyn view`` (the same views of saved results).
+
+Examples
+--------
+>>> import subprocess, sys
+>>> done = subprocess.run([sys.executable, "-m", "quatdyn", "view", "no-such.parquet"], capture_output=True, text=True)
+>>> done.returncode, done.stderr.strip()                    # bad input: exit status 2 and one line
+(2, 'quatdyn: error: no such result file: no-such.parquet')
+"""
 
 from __future__ import annotations
 

@@ -11,6 +11,15 @@ Options of a run are a :class:`PropagationOptions` (validated once, picklable) o
 
 Each propagation is one call into Rust. Python callables (torques, loads, events) are accepted for prototyping;
 they are called several times per step with the GIL held, so such runs are much slower than the built-in models.
+
+Examples
+--------
+>>> import numpy as np
+>>> import quatdyn.dynamics as dyn
+>>> body = dyn.MassProperties.solid_cylinder(10.0, 0.2, 1.0)
+>>> res = dyn.simulate_attitude(body, [1, 0, 0, 0], [0.0, 0.0, 3.0], (0.0, 10.0), t_eval=[0.0, 10.0])
+>>> np.round(res.omega_b[-1], 12)                       # a steady spin about the symmetry axis
+array([0., 0., 3.])
 """
 
 from __future__ import annotations

@@ -5,6 +5,14 @@ geodetic and local-frame functions, as in pymap3d), radians otherwise; positions
 over leading dimensions. ECEF = ITRS (WGS-84 axes); ECI = GCRS, or the launch-epoch inertial frame for simulations.
 Rotations come back as :class:`quatdyn.Quaternion` (scalar first) mapping the second-named frame's vectors into the
 first (``q_itrs_gcrs`` maps GCRS vectors to ITRS).
+
+Examples
+--------
+>>> import numpy as np
+>>> import quatdyn.frames as fr
+>>> xyz = fr.geodetic_to_ecef(34.0, -117.5, 400.0)
+>>> np.round(fr.ecef_to_geodetic(xyz), 6)                           # WGS-84 there and back
+array([  34. , -117.5,  400. ])
 """
 
 from __future__ import annotations

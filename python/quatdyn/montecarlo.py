@@ -18,6 +18,13 @@ Output directory::
     runs/part-NNNNNN.parquet   one row per run: run_id, inputs (SI), status, message, figures of merit
     histories/run-NNNNNN.parquet   kept time histories (decimated)
     summary.json         statistics;  with report: report.html and PNGs
+
+Examples
+--------
+>>> import quatdyn.montecarlo as mc
+>>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=200)
+>>> study.runs, study.n_chunks, [d.name for d in study.dispersions][:3]
+(200, 25, ['flight_path_angle', 'speed', 'heading'])
 """
 
 from __future__ import annotations

@@ -1,4 +1,15 @@
-"""Static plots (matplotlib, Agg backend, PNG). matplotlib is an optional dependency: ``pip install quatdyn[plot]``."""
+"""Static plots (matplotlib, Agg backend, PNG). matplotlib is an optional dependency: ``pip install quatdyn[plot]``.
+
+Examples
+--------
+>>> import pathlib, tempfile
+>>> import quatdyn.dynamics as dyn
+>>> from quatdyn import plotting
+>>> with tempfile.TemporaryDirectory() as d:
+...     png = plotting.plot_kinematics_accuracy(dyn.kinematics_accuracy(t_end=5.0), pathlib.Path(d) / "k.png")
+...     print(png.suffix)
+.png
+"""
 
 from __future__ import annotations
 

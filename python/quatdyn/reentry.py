@@ -8,6 +8,14 @@ Conventions (CONVENTIONS.md): body axes x_b forward along the symmetry axis, ori
 inertial frame i is ECEF frozen at entry (flat Earth: east-north-up at the entry point); attitude ``q_ib``
 scalar-first Hamilton, body → i; Euler angles are yaw-pitch-roll (intrinsic z-y'-x'') of body relative to the
 local NED frame; SI units except columns suffixed or labelled in degrees.
+
+Examples
+--------
+>>> import quatdyn.reentry as reentry
+>>> reentry.PRESETS
+('empty', 'window', 'warhead')
+>>> round(reentry.run(case="warhead").summary["peak_axial_load"], 1)   # g
+52.6
 """
 
 from __future__ import annotations

@@ -3,6 +3,12 @@ and the interactive 3D animation (plotly.js inlined, images as data URIs), so it
 
 ``write_reentry_views`` is what ``quatdyn reentry --report`` and ``quatdyn view`` run: the PNG plots, the GIF
 (and MP4 when an ffmpeg is found) per case, and ``report.html``.
+
+Examples
+--------
+>>> import quatdyn.report as report
+>>> report.VIDEO_CHOICES
+('auto', 'gif', 'mp4', 'all', 'none')
 """
 
 from __future__ import annotations

@@ -6,6 +6,16 @@ measurement update after whitening a correlated R, Thornton time update) and "sr
 filter by Householder triangularization; unknown initial components allowed through
 :meth:`KalmanFilter.from_information`). All give the same answer on well-conditioned problems (to 1e-10 against
 FilterPy in the tests) and differ when the arithmetic is hard: see docs/tracking.md.
+
+Examples
+--------
+>>> import numpy as np
+>>> import quatdyn.tracking as tr
+>>> F, Q = tr.constant_velocity(1.0, 1e-3)
+>>> zs = np.arange(10.0) + 0.1 * np.random.default_rng(0).standard_normal(10)
+>>> fits = [tr.run([0.0, 1.0], np.eye(2), F, Q, [[1.0, 0.0]], [[0.01]], zs, method=m).x[-1] for m in tr.METHODS]
+>>> bool(np.allclose(fits, fits[0], atol=1e-10))                  # the four forms agree
+True
 """
 
 from __future__ import annotations

@@ -4,6 +4,14 @@
 Conventions (CONVENTIONS.md): velocity frame w with x_w along the air-relative velocity and z_w toward local
 down in the vertical plane, so R_nw = R_z(heading)·R_y(flight-path angle) from NED; body axes x_b out of the
 nose; ``q_wb`` rotates body vectors into w. Scene coordinates are metres about the CG.
+
+Examples
+--------
+>>> import quatdyn.reentry as reentry
+>>> import quatdyn.viz as viz
+>>> scene = viz.reentry_scene(reentry.run(case="warhead"), n_frames=20)
+>>> scene.frame_name, len(scene.frames)
+('w', 20)
 """
 
 from __future__ import annotations

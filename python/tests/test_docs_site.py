@@ -156,10 +156,10 @@ def test_every_documented_member_has_a_docstring() -> None:
 
 
 def test_every_public_callable_has_an_example() -> None:
-    """Every documented function, class and method shows at least one example (`>>>`), and make test runs
-    them (pytest --doctest-modules). Properties and constants are described, not exemplified: the class's
+    """Every public module, function, class and method shows at least one example (`>>>`), and make test
+    runs them (pytest --doctest-modules). Properties and constants are described, not exemplified: the class's
     example shows them."""
-    bare = []
+    bare = [m for m in public_modules() if ">>>" not in (importlib.import_module(m).__doc__ or "")]
     for qual, obj in _api_objects():
         if not (inspect.isclass(obj) or callable(obj)):
             continue
@@ -196,8 +196,17 @@ def test_site_has_every_page(site: pathlib.Path) -> None:
                  "api/index", "auto_examples/index", "rust"]:
         assert (site / f"{page}.html").is_file(), page
     for module, names in documented().items():
+        mod = importlib.import_module(module)
         for name in names:
-            assert (site / "api" / "generated" / f"{module}.{name}.html").is_file(), f"{module}.{name}"
+            page = site / "api" / "generated" / f"{module}.{name}.html"
+            assert page.is_file(), f"{module}.{name}"
+            obj = getattr(mod, name)
+            # an alias (flight.FlightResult = reentry.EntryResult) is a pointer to the class's own page
+            if inspect.isclass(obj) and not issubclass(obj, BaseException) and obj.__name__ == name:
+                html = page.read_text()
+                missing = [m for m, _, raw in _members(obj) if not _is_data(raw)
+                           and f'id="{module}.{name}.{m}"' not in html]
+                assert not missing, f"{module}.{name}'s page leaves out {missing}"
     examples = sorted((ROOT / "examples" / "gallery").glob("plot_*.py"))
     assert len(examples) >= 8
     for ex in examples:
