@@ -85,7 +85,16 @@ def _qty(text: Any, unit: str, where: str) -> float:
 @dataclass(frozen=True)
 class Dispersion:
     """One dispersed input: its scenario keys (one, or the components of a vector), distribution and parameters
-    in SI. ``columns`` names its columns in the runs table."""
+    in SI. ``columns`` names its columns in the runs table.
+
+    Examples
+    --------
+    >>> import quatdyn.montecarlo as mc
+    >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=100)
+    >>> d = study.dispersions[0]
+    >>> d.name, d.key, d.distribution, d.columns
+    ('flight_path_angle', 'entry.flight_path_angle', 'normal', ('flight_path_angle',))
+    """
 
     name: str
     key: str
@@ -98,10 +107,22 @@ class Dispersion:
 
     @property
     def n_uniforms(self) -> int:
+        """How many unit uniforms one run of this dispersion consumes (2 for a cone, 1 per key otherwise)."""
         return {"cone": 2, "bingham": 1}.get(self.distribution, len(self.keys))
 
     def values(self, u: F64) -> F64:
-        """(n, n_uniforms) uniforms in (0, 1) → (n, len(keys)) SI values."""
+        """(n, n_uniforms) uniforms in (0, 1) → (n, len(keys)) SI values.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.montecarlo as mc
+        >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=100)
+        >>> speed = next(d for d in study.dispersions if d.name == "speed")            # normal, σ = 10 m/s
+        >>> np.round(speed.values(np.array([[0.5], [0.8413447460685429]])) - speed.nominal, 6)   # the median and +1σ
+        array([[ 0.],
+               [10.]])
+        """
         with needs("montecarlo", "Monte Carlo sampling"):
             from scipy import stats  # type: ignore[import-untyped]
 
@@ -149,7 +170,15 @@ class Dispersion:
         raise AssertionError(d)
 
     def describe(self) -> dict[str, Any]:
-        """JSON-ready description (written into the runs table's metadata)."""
+        """JSON-ready description (written into the runs table's metadata).
+
+        Examples
+        --------
+        >>> import quatdyn.montecarlo as mc
+        >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=100)
+        >>> sorted(study.dispersions[0].describe())
+        ['columns', 'distribution', 'key', 'nominal', 'params', 'unit']
+        """
         return {"key": self.key, "unit": self.unit, "distribution": self.distribution,
                 "nominal": list(self.nominal), "params": jsonable(self.params), "columns": list(self.columns)}
 
@@ -169,7 +198,15 @@ def jsonable(v: Any) -> Any:
 
 @dataclass(frozen=True)
 class Study:
-    """A validated Monte Carlo study: the scenario (TOML text), its dispersions and the run settings."""
+    """A validated Monte Carlo study: the scenario (TOML text), its dispersions and the run settings.
+
+    Examples
+    --------
+    >>> import quatdyn.montecarlo as mc
+    >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=100, seed=7, chunk=10)
+    >>> study.runs, study.seed, study.n_chunks, study.sampling
+    (100, 7, 10, 'random')
+    """
 
     scenario: str
     resolved: str
@@ -195,22 +232,43 @@ class Study:
 
     @property
     def keys(self) -> list[str]:
+        """The scenario keys the dispersions set, in order (a vector dispersion contributes one per component)."""
         return [k for d in self.dispersions for k in d.keys]
 
     @property
     def columns(self) -> list[str]:
+        """The names of the dispersed inputs' columns in the runs table, in order."""
         return [c for d in self.dispersions for c in d.columns]
 
     @property
     def n_chunks(self) -> int:
+        """The number of Dask tasks (chunks of ``chunk`` runs) the study is split into."""
         return -(-self.runs // self.chunk)
 
     def chunk_range(self, c: int) -> tuple[int, int]:
+        """The run ids ``[start, stop)`` of chunk ``c``.
+
+        Examples
+        --------
+        >>> import quatdyn.montecarlo as mc
+        >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=25, chunk=10)
+        >>> [study.chunk_range(c) for c in range(study.n_chunks)]
+        [(0, 10), (10, 20), (20, 25)]
+        """
         return c * self.chunk, min(self.runs, (c + 1) * self.chunk)
 
     def describe(self) -> dict[str, Any]:
         """Everything that decides the results, JSON-ready (its hash identifies the study). Not the chunking:
-        results do not depend on it."""
+        results do not depend on it.
+
+        Examples
+        --------
+        >>> import quatdyn.montecarlo as mc
+        >>> text = open("examples/montecarlo_warhead.toml").read()
+        >>> a, b = mc.load(text, runs=50, chunk=5), mc.load(text, runs=50, chunk=25)
+        >>> a.describe() == b.describe(), a.spec_hash == b.spec_hash        # chunking does not change the results
+        (True, True)
+        """
         return {"runs": self.runs, "seed": self.seed, "sampling": self.sampling,
                 "dispersions": {d.name: d.describe() for d in self.dispersions},
                 "correlation": {"names": list(self.correlation_names), "matrix": [list(r) for r in self.correlation]},
@@ -219,12 +277,23 @@ class Study:
 
     @property
     def spec_hash(self) -> str:
+        """SHA-256 of :meth:`describe`: the same hash, the same results."""
         text = json.dumps(self.describe(), sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()
 
     # ---- sampling ----
     def uniforms(self, start: int, stop: int) -> F64:
-        """(stop − start, D) unit uniforms of runs start … stop − 1; D = Σ n_uniforms."""
+        """(stop − start, D) unit uniforms of runs start … stop − 1; D = Σ n_uniforms.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.montecarlo as mc
+        >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=100)
+        >>> u = study.uniforms(10, 20)
+        >>> u.shape[0], bool(((u > 0) & (u < 1)).all()), bool(np.array_equal(u[:5], study.uniforms(10, 15)))
+        (10, True, True)
+        """
         dim = sum(d.n_uniforms for d in self.dispersions)
         n = stop - start
         if self.sampling == "sobol":
@@ -253,7 +322,18 @@ class Study:
         return np.clip(u, 1e-300, 1.0 - 2.0 ** -53)
 
     def inputs(self, start: int, stop: int) -> F64:
-        """(n, len(columns)) SI inputs of runs start … stop − 1."""
+        """(n, len(columns)) SI inputs of runs start … stop − 1.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import quatdyn.montecarlo as mc
+        >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=4000, seed=1)
+        >>> x = study.inputs(0, 4000)
+        >>> j = study.columns.index("speed")
+        >>> x.shape[1] == len(study.columns), bool(abs(x[:, j].std() - 10.0) < 0.5)       # σ = 10 m/s
+        (True, True)
+        """
         with needs("montecarlo", "Monte Carlo sampling"):
             from scipy import stats  # type: ignore[import-untyped]
 

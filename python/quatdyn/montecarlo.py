@@ -44,11 +44,11 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _quatdyn as _k
-from ._mcspec import SpecError, Study, jsonable, load
+from ._mcspec import Dispersion, SpecError, Study, jsonable, load
 from .errors import QuatdynError
 from ._extras import needs
 
-__all__ = ["scenario_of", "MAIN_FIGURES", "FORMAT", "MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
+__all__ = ["Dispersion", "Study", "scenario_of", "MAIN_FIGURES", "FORMAT", "MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
 
 #: the study directory's format, written into its manifest.json
 FORMAT = "quatdyn-montecarlo/1"
