@@ -54,14 +54,18 @@ def documented() -> dict[str, list[str]]:
     return out
 
 
-def documented_objects() -> dict[int, str]:
-    objs: dict[int, str] = {}
+
+
+def _api_objects() -> list[tuple[str, Any]]:
+    """(qualified name, object) of each object the API pages document, once (the first page naming it)."""
+    seen: dict[int, tuple[str, Any]] = {}
     for module, names in documented().items():
         mod = importlib.import_module(module)
         for name in names:
             assert hasattr(mod, name), f"the API reference lists {module}.{name}, which does not exist"
-            objs[id(getattr(mod, name))] = f"{module}.{name}"
-    return objs
+            obj = getattr(mod, name)
+            seen.setdefault(id(obj), (f"{module}.{name}", obj))
+    return list(seen.values())
 
 
 def test_every_public_module_has_an_api_page() -> None:
@@ -94,8 +98,8 @@ def test_api_reference_covers_dir(module: str) -> None:
         defined_here = (getattr(obj, "__module__", None) == module if hasattr(obj, "__module__")
                         and not _is_data(obj) else re.search(rf"^{name}\s*[:=]", source, re.M) is not None)
         assert not defined_here, f"{module}.{name} is defined there and public but is not in __all__"
-    objs = documented_objects()
-    missing = sorted(n for n in exported if id(getattr(mod, n)) not in objs)
+    documented_ids = {id(obj) for _, obj in _api_objects()}
+    missing = sorted(n for n in exported if id(getattr(mod, n)) not in documented_ids)
     assert not missing, f"public but not in the API reference: {module}.{missing}"
     listed = set(documented().get(module, []))
     assert listed <= exported, f"documented but not public: {sorted(listed - exported)}"
@@ -118,14 +122,6 @@ def _is_data(raw: Any) -> bool:
     return raw is None or isinstance(raw, (int, float, str, tuple, frozenset))
 
 
-def _api_objects() -> list[tuple[str, Any]]:
-    seen: dict[int, tuple[str, Any]] = {}
-    for module, names in documented().items():
-        mod = importlib.import_module(module)
-        for name in names:
-            obj = getattr(mod, name)
-            seen.setdefault(id(obj), (f"{module}.{name}", obj))
-    return list(seen.values())
 
 
 def test_every_documented_member_has_a_docstring() -> None:
