@@ -35,8 +35,8 @@ from ._arrays import f64
 from ._rotation import Rotation
 from .errors import InputError
 
-__all__ = ["METHODS", "AttitudeSolution", "Bingham", "MEKF", "MEKFRun", "TangentNormal", "Update", "davenport", "foam", "quest", "simulate_gyro",
-           "simulate_star_tracker", "simulate_vectors", "solve", "svd", "triad"]
+__all__ = ["MEKF", "METHODS", "AttitudeSolution", "Bingham", "MEKFRun", "TangentNormal", "Update", "davenport", "foam",
+           "quest", "simulate_gyro", "simulate_star_tracker", "simulate_vectors", "solve", "svd", "triad"]
 
 F64 = NDArray[np.float64]
 #: the solvers of Wahba's problem :func:`solve` takes as ``method``

@@ -41,21 +41,9 @@ from ._quaternion import Quaternion
 from ._rotation import Rotation
 from .errors import InputError, ResultFileError
 
-__all__ = ["EventRecord", 
-    "ATTITUDE_COLUMNS",
-    "AttitudeResult",
-    "MassProperties",
-    "PrincipalAxes",
-    "PropagationOptions",
-    "SixDofResult",
-    "kinematics_accuracy",
-    "read_attitude_result",
-    "simulate",
-    "simulate_attitude",
-    "stop_below_radius",
-    "torque_free_axisymmetric",
-    "torque_free_jacobi",
-]
+__all__ = ["ATTITUDE_COLUMNS", "AttitudeResult", "EventRecord", "MassProperties", "PrincipalAxes", "PropagationOptions",
+           "SixDofResult", "kinematics_accuracy", "read_attitude_result", "simulate", "simulate_attitude",
+           "stop_below_radius", "torque_free_axisymmetric", "torque_free_jacobi"]
 
 F64 = NDArray[np.float64]
 _METHODS = ("rk4", "rkmk4", "rk45", "dop853")

@@ -31,37 +31,11 @@ from ._arrays import floats
 from ._quaternion import Quaternion
 from .errors import InputError
 
-__all__ = ["gcrs_to_itrs_matrix", 
-    "MU_EARTH",
-    "OMEGA_EARTH",
-    "Epoch",
-    "OrbitalElements",
-    "RadarFace",
-    "aer_to_ecef",
-    "aer_to_enu",
-    "ecef_to_aer",
-    "ecef_to_enu",
-    "ecef_to_geodetic",
-    "ecef_to_launch",
-    "ecef_to_ned",
-    "earth_rotation_angle",
-    "elements_to_state",
-    "enu_to_aer",
-    "enu_to_ecef",
-    "gast",
-    "gcrs_to_itrs",
-    "geodetic_to_ecef",
-    "gmst",
-    "gravity_ecef",
-    "gravity_gcrs",
-    "itrs_to_gcrs",
-    "launch_to_ecef",
-    "mean_to_true_anomaly",
-    "ned_to_ecef",
-    "q_itrs_gcrs",
-    "solve_kepler",
-    "state_to_elements",
-]
+__all__ = ["MU_EARTH", "OMEGA_EARTH", "Epoch", "OrbitalElements", "RadarFace", "aer_to_ecef", "aer_to_enu",
+           "earth_rotation_angle", "ecef_to_aer", "ecef_to_enu", "ecef_to_geodetic", "ecef_to_launch", "ecef_to_ned",
+           "elements_to_state", "enu_to_aer", "enu_to_ecef", "gast", "gcrs_to_itrs", "gcrs_to_itrs_matrix",
+           "geodetic_to_ecef", "gmst", "gravity_ecef", "gravity_gcrs", "itrs_to_gcrs", "launch_to_ecef",
+           "mean_to_true_anomaly", "ned_to_ecef", "q_itrs_gcrs", "solve_kepler", "state_to_elements"]
 
 F64 = NDArray[np.float64]
 #: the Earth's gravitational parameter GM (m³/s², WGS-84 / EGM2008)

@@ -48,7 +48,8 @@ from ._mcspec import Dispersion, SpecError, Study, jsonable, load
 from .errors import QuatdynError
 from ._extras import needs
 
-__all__ = ["Dispersion", "Study", "scenario_of", "MAIN_FIGURES", "FORMAT", "MonteCarloResult", "SpecError", "StudyError", "StudyInterrupted", "load", "read", "rerun", "run"]
+__all__ = ["FORMAT", "MAIN_FIGURES", "Dispersion", "MonteCarloResult", "SpecError", "Study", "StudyError",
+           "StudyInterrupted", "load", "read", "rerun", "run", "scenario_of"]
 
 #: the study directory's format, written into its manifest.json
 FORMAT = "quatdyn-montecarlo/1"

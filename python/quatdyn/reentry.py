@@ -37,20 +37,8 @@ from ._extras import needs
 from ._pandas import frame, html_num, html_table
 from .errors import InputError, ResultFileError, ScenarioError
 
-__all__ = ["file_stem", "CONVENTIONS", 
-    "PRESETS",
-    "COLUMNS",
-    "EntryResult",
-    "SUMMARY_ROWS",
-    "Scenario",
-    "VehicleProperties",
-    "atmosphere",
-    "newtonian_coefficients",
-    "read_result",
-    "summary_rows",
-    "run",
-    "vehicle",
-]
+__all__ = ["COLUMNS", "CONVENTIONS", "PRESETS", "SUMMARY_ROWS", "EntryResult", "Scenario", "VehicleProperties",
+           "atmosphere", "file_stem", "newtonian_coefficients", "read_result", "run", "summary_rows", "vehicle"]
 
 F64 = NDArray[np.float64]
 #: the built-in cases: the names :func:`run` takes as ``case`` and ``[vehicle] preset`` takes

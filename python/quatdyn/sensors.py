@@ -30,7 +30,8 @@ from ._rotation import Rotation
 from .errors import InputError
 from .frames import ecef_to_geodetic
 
-__all__ = ["IGRF_RADIUS", "IGRF13_DIPOLE_2020", "Intercept", "Look", "Sensor", "WGS84", "dipole_field", "intersect", "limb"]
+__all__ = ["IGRF13_DIPOLE_2020", "IGRF_RADIUS", "WGS84", "Intercept", "Look", "Sensor", "dipole_field", "intersect",
+           "limb"]
 
 F64 = NDArray[np.float64]
 #: the WGS-84 ellipsoid's equatorial and polar radii (m)

@@ -31,19 +31,8 @@ from . import _quatdyn as _k
 from ._arrays import floats
 from .errors import InputError
 
-__all__ = ["METHODS", 
-    "ExtendedKalmanFilter",
-    "KalmanFilter",
-    "RadarTracker",
-    "TrackResult",
-    "chi2_bounds",
-    "constant_acceleration",
-    "constant_velocity",
-    "nees",
-    "run",
-    "singer",
-    "van_loan",
-]
+__all__ = ["METHODS", "ExtendedKalmanFilter", "KalmanFilter", "RadarTracker", "TrackResult", "chi2_bounds",
+           "constant_acceleration", "constant_velocity", "nees", "run", "singer", "van_loan"]
 
 F64 = NDArray[np.float64]
 #: the numerical forms of the Kalman filter (``method`` of :class:`KalmanFilter` and :func:`run`)

@@ -36,19 +36,9 @@ if TYPE_CHECKING:
     from .dynamics import AttitudeResult
     from .reentry import EntryResult, VehicleProperties
 
-__all__ = ["flight_scene", "equivalent_box", 
-    "Scene",
-    "attitude_scene",
-    "box_mesh",
-    "exaggerate_swing",
-    "nose_rosette_deg",
-    "ffmpeg_executable",
-    "plotly_animation",
-    "reentry_scene",
-    "sphere_cone_mesh",
-    "velocity_frame_attitude",
-    "write_animation",
-]
+__all__ = ["Scene", "attitude_scene", "box_mesh", "equivalent_box", "exaggerate_swing", "ffmpeg_executable",
+           "flight_scene", "nose_rosette_deg", "plotly_animation", "reentry_scene", "sphere_cone_mesh",
+           "velocity_frame_attitude", "write_animation"]
 
 F64 = NDArray[np.float64]
 
