@@ -92,7 +92,9 @@ nostd:
 C_DIR := crates/quatdyn-c
 C_MANIFEST := --manifest-path $(C_DIR)/Cargo.toml
 C_OUT := $(C_DIR)/target/ffi
-C_STRICT := -std=c11 -Wall -Wextra -Werror -pedantic
+C_STRICT := -std=c11 -Wall -Wextra -Werror -pedantic -Wredundant-decls
+# the C test again under AddressSanitizer and UndefinedBehaviorSanitizer where the compiler has them
+C_SAN := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g
 c-lib:
 	$(CARGO) rustc --quiet --profile ffi $(C_MANIFEST) -p quatdyn-c --crate-type staticlib,cdylib
 
@@ -114,6 +116,12 @@ test-c:
 	$(CC) $(C_STRICT) -I $(C_DIR)/include -I $(C_OUT) $(C_DIR)/tests/c/test_quatdyn.c -L $(C_OUT) -lquatdyn_c -lm \
 		-Wl,-rpath,$(abspath $(C_OUT)) -o $(C_OUT)/test_quatdyn_shared
 	$(C_OUT)/test_quatdyn_shared
+	@if echo 'int main(void){return 0;}' | $(CC) $(C_SAN) -x c - -o $(C_OUT)/san_probe >/dev/null 2>&1; then \
+		$(CC) $(C_STRICT) $(C_SAN) -I $(C_DIR)/include -I $(C_OUT) $(C_DIR)/tests/c/test_quatdyn.c \
+			$(C_OUT)/libquatdyn_c.a -lm -o $(C_OUT)/test_quatdyn_san && \
+		ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1 $(C_OUT)/test_quatdyn_san && \
+		echo "test-c: the C test passed under ASan and UBSan"; \
+	else echo "test-c: $(CC) has no ASan/UBSan; the sanitized C test skipped"; fi
 	$(CXX) -std=c++11 -Wall -Wextra -Werror -pedantic -I $(C_DIR)/include $(C_DIR)/tests/c/header.cpp \
 		$(C_OUT)/libquatdyn_c.a -o $(C_OUT)/header_cpp
 	$(C_OUT)/header_cpp

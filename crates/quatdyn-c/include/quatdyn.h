@@ -40,16 +40,22 @@ typedef enum QdStatus {
   QD_STATUS_BAD_SEQUENCE = 6,
   // A state or measurement size is 0 or above QD_KF_CAPACITY.
   QD_STATUS_BAD_DIMENSION = 7,
-  // P, Q or R is not positive (semi-)definite, or a U-D weight d is negative.
+  // P, Q or R is not positive semi-definite, or a U-D weight d is negative.
   QD_STATUS_NOT_POSITIVE_DEFINITE = 8,
   // The innovation covariance HPHᵀ + R is singular.
   QD_STATUS_SINGULAR = 9,
-  // The inertia tensor is not symmetric positive definite.
+  // The inertia tensor is not a body's: not symmetric positive definite, or its principal moments break the
+  // triangle inequality I_a ≤ I_b + I_c (tr(J)/2·I − J ⪰ 0 fails).
   QD_STATUS_BAD_INERTIA = 10,
   // A parameter is out of range (a negative stabilization gain).
   QD_STATUS_BAD_PARAMETER = 11,
   // Finite inputs gave a non-finite result.
   QD_STATUS_OVERFLOW = 12,
+  // Q or R is not symmetric (to 1e-9 (double) or 64ε (float) of its largest entry).
+  QD_STATUS_NOT_SYMMETRIC = 13,
+  // R is singular: the U-D update whitens by R's Cholesky factor and needs R positive definite (the Joseph
+  // update takes a singular R).
+  QD_STATUS_NOISE_SINGULAR = 14,
 } QdStatus;
 
 // An inertia tensor J_b about the CG in body axes (kg·m², row-major), its inverse and, when J_b is diagonal
@@ -172,7 +178,7 @@ enum QdStatus qd_quat_to_ypr_d(const double *q,
 // qd_quat_to_ypr_d in single precision.
 enum QdStatus qd_quat_to_ypr_f(const float *q, float *ypr, int32_t *gimbal_lock);
 
-// out = exp(r/2) for the rotation vector r = θ·axis (3, rad). Wraps `UnitQuaternion::from_rotation_vector`.
+// out = exp(r/2) for the rotation vector r = θ·axis (3, rad), for any finite r whose length is finite; QD_STATUS_OVERFLOW when |r| is beyond the type's range. Wraps `UnitQuaternion::from_rotation_vector`.
 enum QdStatus qd_quat_from_rotvec_d(const double *r,
                                     double *out);
 
@@ -219,7 +225,7 @@ enum QdStatus qd_attitude_rk4_f(const float *q_nb,
                                 float gain,
                                 float *out);
 
-// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite) and fills *out with it, its inverse and the principal-axis coefficients. Wraps `eom::Inertia::new`.
+// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite, principal moments obeying the triangle inequality, `eom::is_physical`) and fills *out with it, its inverse and the principal-axis coefficients; QD_STATUS_OVERFLOW when those overflow. Wraps `eom::Inertia::new`.
 enum QdStatus qd_inertia_init_d(const double *j_b,
                                 struct QdInertiaD *out);
 
@@ -260,8 +266,8 @@ enum QdStatus qd_rigid_step_f(const struct QdInertiaF *body,
                               float *q_out,
                               float *omega_out);
 
-// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be ⪰ 0. Wraps
-// `fixed::predict`.
+// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be symmetric (the
+// symmetrization only removes rounding) and ⪰ 0. Wraps `fixed::predict`.
 enum QdStatus qd_kf_predict_d(size_t n,
                               double *x,
                               double *p,
@@ -271,7 +277,7 @@ enum QdStatus qd_kf_predict_d(size_t n,
 // qd_kf_predict_d in single precision.
 enum QdStatus qd_kf_predict_f(size_t n, float *x, float *p, const float *phi, const float *q);
 
-// Kalman measurement update in Joseph's form, in place on x (n) and P (n×n): z (m), H (m×n), R (m×m). innovation (m) and nis (1) are written when not null. Wraps `fixed::joseph_update`.
+// Kalman measurement update in Joseph's form, in place on x (n) and P (n×n): z (m), H (m×n), R (m×m, symmetric ⪰ 0; a singular R is taken while HPHᵀ + R is not). innovation (m) and nis (1) are written when not null. Wraps `fixed::joseph_update`.
 enum QdStatus qd_kf_update_joseph_d(size_t n,
                                     size_t m,
                                     double *x,
@@ -324,7 +330,7 @@ enum QdStatus qd_kf_predict_ud_f(size_t n,
                                  const float *phi,
                                  const float *q);
 
-// U-D measurement update in place on x, U, d (Bierman's scalar updates after whitening R by its Cholesky factor); arguments as qd_kf_update_joseph. Wraps `fixed::ud_update`.
+// U-D measurement update in place on x, U, d (Bierman's scalar updates after whitening R by its Cholesky factor); arguments as qd_kf_update_joseph, but R must be positive definite (QD_STATUS_NOISE_SINGULAR otherwise). Wraps `fixed::ud_update`.
 enum QdStatus qd_kf_update_ud_d(size_t n,
                                 size_t m,
                                 double *x,
@@ -347,8 +353,6 @@ enum QdStatus qd_kf_update_ud_f(size_t n,
                                 const float *r,
                                 float *innovation,
                                 float *nis);
-
-extern void abort(void);
 
 #ifdef __cplusplus
 }  // extern "C"

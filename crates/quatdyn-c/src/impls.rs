@@ -22,6 +22,7 @@ impl From<RotError> for QdStatus {
             RotError::Reflection => QdStatus::Reflection,
             RotError::BadSequence => QdStatus::BadSequence,
             RotError::BadInertia => QdStatus::BadInertia,
+            RotError::Overflow => QdStatus::Overflow,
             _ => QdStatus::BadParameter,
         }
     }
@@ -35,6 +36,8 @@ impl From<FixedError> for QdStatus {
             FixedError::NotPositiveDefinite => QdStatus::NotPositiveDefinite,
             FixedError::Singular => QdStatus::Singular,
             FixedError::Overflow => QdStatus::Overflow,
+            FixedError::NotSymmetric => QdStatus::NotSymmetric,
+            FixedError::NoiseSingular => QdStatus::NoiseSingular,
         }
     }
 }
@@ -377,12 +380,9 @@ pub unsafe fn kf_predict<T: Real>(n: usize, x: *mut T, p: *mut T, phi: *const T,
         rd_mat(phi, n, n, &mut f)?;
         rd_mat(q, n, n, &mut qm)?;
     }
-    // Q ⪰ 0, as the U-D prediction (which factors it) and quatdyn-est's filters require; fixed::predict leaves
-    // that check to callers that make it once for a constant Q
-    {
-        let (mut uq, mut dq) = (zeros(), [T::zero(); CAPACITY]);
-        fixed::ud_factor_into(&qm, n, &mut uq, &mut dq)?;
-    }
+    // Q symmetric and ⪰ 0, as the U-D prediction (which factors it) and quatdyn-est's filters require;
+    // fixed::predict leaves that check to callers that make it once for a constant Q
+    fixed::check_covariance(&qm, n)?;
     fixed::predict_in_place(&mut xv, &mut pm, &f, &qm, n)?;
     unsafe {
         wr(x, &xv[..n]);

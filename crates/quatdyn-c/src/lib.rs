@@ -41,16 +41,22 @@ pub enum QdStatus {
     BadSequence = 6,
     /// A state or measurement size is 0 or above QD_KF_CAPACITY.
     BadDimension = 7,
-    /// P, Q or R is not positive (semi-)definite, or a U-D weight d is negative.
+    /// P, Q or R is not positive semi-definite, or a U-D weight d is negative.
     NotPositiveDefinite = 8,
     /// The innovation covariance HPHᵀ + R is singular.
     Singular = 9,
-    /// The inertia tensor is not symmetric positive definite.
+    /// The inertia tensor is not a body's: not symmetric positive definite, or its principal moments break the
+    /// triangle inequality I_a ≤ I_b + I_c (tr(J)/2·I − J ⪰ 0 fails).
     BadInertia = 10,
     /// A parameter is out of range (a negative stabilization gain).
     BadParameter = 11,
     /// Finite inputs gave a non-finite result.
     Overflow = 12,
+    /// Q or R is not symmetric (to 1e-9 (double) or 64ε (float) of its largest entry).
+    NotSymmetric = 13,
+    /// R is singular: the U-D update whitens by R's Cholesky factor and needs R positive definite (the Joseph
+    /// update takes a singular R).
+    NoiseSingular = 14,
 }
 
 /// The largest state (n) and measurement (m) sizes of the Kalman functions.
@@ -99,11 +105,13 @@ pub extern "C" fn qd_status_message(status: i32) -> *const c_char {
         5 => c"matrix has non-positive determinant (a reflection), not a rotation",
         6 => c"Euler sequence must be 3 of 'xyz' (extrinsic) or 'XYZ' (intrinsic), no axis repeated consecutively",
         7 => c"size is 0 or larger than QD_KF_CAPACITY",
-        8 => c"covariance is not positive (semi-)definite",
+        8 => c"P, Q or R is not positive semi-definite, or a U-D weight d is negative",
         9 => c"innovation covariance is singular",
-        10 => c"inertia tensor must be symmetric positive definite",
+        10 => c"inertia tensor must be symmetric positive definite with principal moments obeying the triangle inequality",
         11 => c"parameter out of range",
-        12 => c"result overflowed",
+        12 => c"finite inputs gave a result beyond the type's range",
+        13 => c"Q or R is not symmetric",
+        14 => c"R is singular: the U-D update needs R positive definite",
         _ => c"unknown status",
     };
     s.as_ptr()
@@ -257,7 +265,7 @@ pub unsafe extern "C" fn qd_quat_to_ypr_f(q: *const f32, ypr: *mut f32, gimbal_l
     status(unsafe { impls::quat_to_ypr(q, ypr, gimbal_lock) })
 }
 
-/// out = exp(r/2) for the rotation vector r = θ·axis (3, rad). Wraps `UnitQuaternion::from_rotation_vector`.
+/// out = exp(r/2) for the rotation vector r = θ·axis (3, rad), for any finite r whose length is finite; QD_STATUS_OVERFLOW when |r| is beyond the type's range. Wraps `UnitQuaternion::from_rotation_vector`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_from_rotvec_d(r: *const f64, out: *mut f64) -> QdStatus {
     status(unsafe { impls::quat_from_rotvec(r, out) })
@@ -341,7 +349,7 @@ pub unsafe extern "C" fn qd_attitude_rk4_f(
     status(unsafe { impls::attitude_rk4(q_nb, omega_b_start, omega_b_end, dt, gain, out) })
 }
 
-/// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite) and fills *out with it, its inverse and the principal-axis coefficients. Wraps `eom::Inertia::new`.
+/// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite, principal moments obeying the triangle inequality, `eom::is_physical`) and fills *out with it, its inverse and the principal-axis coefficients; QD_STATUS_OVERFLOW when those overflow. Wraps `eom::Inertia::new`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_inertia_init_d(j_b: *const f64, out: *mut QdInertiaD) -> QdStatus {
     status(unsafe { impls::inertia_init(j_b, out.cast()) })
@@ -407,8 +415,8 @@ pub unsafe extern "C" fn qd_rigid_step_f(
     status(unsafe { impls::rigid_step(body.cast(), q_nb, omega_b, torque_b, dt, gain, q_out, omega_out) })
 }
 
-/// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be ⪰ 0. Wraps
-/// `fixed::predict`.
+/// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be symmetric (the
+/// symmetrization only removes rounding) and ⪰ 0. Wraps `fixed::predict`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_kf_predict_d(
     n: usize,
@@ -432,7 +440,7 @@ pub unsafe extern "C" fn qd_kf_predict_f(
     status(unsafe { impls::kf_predict(n, x, p, phi, q) })
 }
 
-/// Kalman measurement update in Joseph's form, in place on x (n) and P (n×n): z (m), H (m×n), R (m×m). innovation (m) and nis (1) are written when not null. Wraps `fixed::joseph_update`.
+/// Kalman measurement update in Joseph's form, in place on x (n) and P (n×n): z (m), H (m×n), R (m×m, symmetric ⪰ 0; a singular R is taken while HPHᵀ + R is not). innovation (m) and nis (1) are written when not null. Wraps `fixed::joseph_update`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_kf_update_joseph_d(
     n: usize,
@@ -514,7 +522,7 @@ pub unsafe extern "C" fn qd_kf_predict_ud_f(
     status(unsafe { impls::kf_predict_ud(n, x, u, d, phi, q) })
 }
 
-/// U-D measurement update in place on x, U, d (Bierman's scalar updates after whitening R by its Cholesky factor); arguments as qd_kf_update_joseph. Wraps `fixed::ud_update`.
+/// U-D measurement update in place on x, U, d (Bierman's scalar updates after whitening R by its Cholesky factor); arguments as qd_kf_update_joseph, but R must be positive definite (QD_STATUS_NOISE_SINGULAR otherwise). Wraps `fixed::ud_update`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_kf_update_ud_d(
     n: usize,

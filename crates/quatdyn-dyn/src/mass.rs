@@ -14,7 +14,8 @@ use quatdyn_rot::UnitQuaternion;
 
 use crate::error::{check_finite, DynError};
 
-/// Relative tolerance for the symmetry check and the triangle inequality.
+/// Relative tolerance for the symmetry check and positive semi-definiteness (the triangle inequality is the
+/// core's `eom::is_physical`, to 1e-9 of the trace).
 const REL_TOL: f64 = 1e-9;
 
 /// Mass, CG and inertia about the CG of a rigid body, all in one body frame b.
@@ -66,7 +67,8 @@ fn validate_inertia(j: &[[f64; 3]; 3]) -> Result<Mat3<f64>, DynError> {
     if ev[0] < -tol {
         return Err(DynError::NotPositiveDefinite(ev[0]));
     }
-    if ev[2] > ev[0] + ev[1] + tol {
+    // the core's rule (tr(J)/2·I − J ⪰ 0, by Sylvester), which the C ABI and the attitude step apply too
+    if !quatdyn_rot::eom::is_physical(&sym) {
         return Err(DynError::TriangleInequality([ev[0], ev[1], ev[2]]));
     }
     Ok(sym)

@@ -405,6 +405,8 @@ fn update_error(e: fixed::FixedError) -> EstError {
         fixed::FixedError::Singular => EstError::Singular("innovation covariance S"),
         fixed::FixedError::Overflow => EstError::Overflow("the measurement update"),
         fixed::FixedError::NotPositiveDefinite => EstError::NotPositiveDefinite("R"),
+        fixed::FixedError::NotSymmetric => EstError::BadParameter("R is not symmetric"),
+        fixed::FixedError::NoiseSingular => EstError::Singular("R (the U-D form whitens by its Cholesky factor)"),
         _ => EstError::NonFinite("the measurement update's inputs"),
     }
 }

@@ -24,8 +24,13 @@ pub enum FixedError {
     Dimension,
     /// An input holds NaN or ±∞.
     NonFinite,
-    /// A covariance that must be positive (semi-)definite is not: P, Q or R.
+    /// A covariance that must be positive semi-definite is not (P, Q or R), or a U-D weight d is negative.
     NotPositiveDefinite,
+    /// Q or R is not symmetric (beyond [`symmetry_tolerance`] of its largest entry).
+    NotSymmetric,
+    /// R is singular: the U-D update whitens z by R's Cholesky factor, so it needs R positive definite (Joseph's
+    /// form takes a singular R).
+    NoiseSingular,
     /// The innovation covariance S = HPHᵀ + R is singular.
     Singular,
     /// Finite inputs gave a non-finite result (magnitudes near the type's range).
@@ -322,6 +327,34 @@ pub fn thornton<T: Real, const N: usize>(
     }
 }
 
+/// The relative asymmetry |a_ij − a_ji| / max|a| that a noise covariance may carry from rounding: 1e-9 in f64,
+/// 64ε (7.6e-6) in f32.
+#[must_use]
+pub fn symmetry_tolerance<T: Real>() -> T {
+    T::c(1e-9).max(T::c(64.0) * T::epsilon())
+}
+
+/// A noise covariance (Q or R, leading n×n) as the filters take it: finite, symmetric to
+/// [`symmetry_tolerance`], and positive semi-definite ([`ud_factor`] of its symmetric part succeeds).
+pub fn check_covariance<T: Real, const N: usize>(a: &Sq<T, N>, n: usize) -> Result<(), FixedError> {
+    dims::<N>(n, 1)?;
+    check_block(a, n, n)?;
+    let scale = a[..n].iter().flat_map(|r| r[..n].iter()).fold(T::zero(), |m, v| m.max(v.abs()));
+    let tol = symmetry_tolerance::<T>() * scale;
+    let mut sym = *a;
+    for i in 0..n {
+        for j in i + 1..n {
+            if (a[i][j] - a[j][i]).abs() > tol {
+                return Err(FixedError::NotSymmetric);
+            }
+            let v = (a[i][j] + a[j][i]) * T::c(0.5);
+            (sym[i][j], sym[j][i]) = (v, v);
+        }
+    }
+    let (mut u, mut d) = (zeros(), [T::zero(); N]);
+    ud_factor_into(&sym, n, &mut u, &mut d)
+}
+
 /// U D Uᵀ factorization of a symmetric positive semi-definite P (Bierman 1977, Appendix V.A); a zero pivot
 /// leaves its column of U at the unit vector, and admits no coupling to it (|p_ij|² ≤ p_ii·p_jj).
 pub fn ud_factor<T: Real, const N: usize>(p: &Sq<T, N>, n: usize) -> Result<(Sq<T, N>, [T; N]), FixedError> {
@@ -380,8 +413,8 @@ pub fn ud_covariance<T: Real, const N: usize>(u: &Sq<T, N>, d: &[T; N], n: usize
     mul_t_sym(&ud, u, n, n)
 }
 
-/// Time update x⁻ = Φx, P⁻ = ΦPΦᵀ + (Q + Qᵀ)/2 (Gelb 1974, Table 4.2-1), P⁻ exactly symmetric. Q ⪰ 0 is the
-/// caller's to check (once, with [`ud_factor`], for a constant Q).
+/// Time update x⁻ = Φx, P⁻ = ΦPΦᵀ + (Q + Qᵀ)/2 (Gelb 1974, Table 4.2-1), P⁻ exactly symmetric. Q is the
+/// caller's to check (once, with [`check_covariance`], for a constant Q).
 pub fn predict<T: Real, const N: usize>(
     x: &[T; N],
     p: &Sq<T, N>,
@@ -458,11 +491,9 @@ pub fn joseph_update_in_place<T: Real, const N: usize>(
     check_block(p, n, n)?;
     check_block(h, m, n)?;
     check_block(r, m, m)?;
-    // one work matrix: R's Cholesky check, then A = I − KH
-    let mut work = *r;
-    if !cholesky(&mut work, m) {
-        return Err(FixedError::NotPositiveDefinite);
-    }
+    // R ⪰ 0 and symmetric; a singular R (a noise-free measurement) is fine while S = HPHᵀ + R is not
+    check_covariance(r, m)?;
+    let mut work = zeros();
     let mut g = Gain { k: zeros(), pht: zeros(), innovation: [T::zero(); N], nis: T::zero() };
     kalman_gain_into(x, p, z, h, r, n, m, &mut g)?;
     let (kg, nu, nis) = (&g.k, g.innovation, g.nis);
@@ -585,6 +616,7 @@ pub fn ud_predict_in_place<T: Real, const N: usize>(
     finite(&[&x[..n], &d[..n]])?;
     check_block(u, n, n)?;
     check_block(phi, n, n)?;
+    check_covariance(q, n)?;
     let (mut uq, mut dq) = (zeros(), [T::zero(); N]);
     ud_factor_into(q, n, &mut uq, &mut dq)?;
     if d[..n].iter().any(|v| *v < T::zero()) {
@@ -622,9 +654,10 @@ pub fn whiten_into<T: Real, const N: usize>(
     lr: &mut Sq<T, N>,
     hw: &mut Sq<T, N>,
 ) -> Result<(), FixedError> {
+    check_covariance(r, m)?;
     *lr = *r;
     if !cholesky(lr, m) {
-        return Err(FixedError::NotPositiveDefinite);
+        return Err(FixedError::NoiseSingular);
     }
     *hw = *h;
     for c in 0..n {

@@ -10,6 +10,49 @@ use crate::kinematics::qdot_stabilized_sq;
 use crate::vector::{cross, det, mat_vec, Mat3, Vec3};
 use crate::{Quaternion, Real, RotError};
 
+/// The relative tolerance of [`is_physical`]: 1e-9 of tr(J) in f64, 64ε (7.6e-6) in f32.
+#[must_use]
+pub fn physical_tolerance<T: Real>() -> T {
+    T::c(1e-9).max(T::c(64.0) * T::epsilon())
+}
+
+/// Whether a symmetric J (kg·m²) is a body's inertia as far as its principal moments go: each moment at most the
+/// sum of the other two, I_a ≤ I_b + I_c, to [`physical_tolerance`] of tr(J). With λ the moments,
+/// tr(J)/2·I − J has the eigenvalues (λ_b + λ_c − λ_a)/2, so the test is tr(J)/2·I − J ⪰ 0, made without an
+/// eigen-decomposition by Sylvester's criterion for semi-definiteness: every principal minor of
+/// A = tr(J)/2·I − J + tol·I is ≥ 0, to rounding (Horn & Johnson, *Matrix Analysis*, 2nd ed., Theorem 7.2.5).
+/// Whether J itself is positive (semi-)definite is the caller's other check.
+///
+/// ```
+/// use quatdyn_rot::eom::is_physical;
+/// assert!(is_physical(&[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2.0]])); // a thin disc: 2 = 1 + 1
+/// assert!(!is_physical(&[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 100.0]]));
+/// ```
+#[must_use]
+pub fn is_physical<T: Real>(j: &[[T; 3]; 3]) -> bool {
+    // scaled by the largest entry first, so neither the minors nor their rounding bounds overflow
+    let big = j.iter().flatten().fold(T::zero(), |m, v| m.max(v.abs()));
+    if !(big > T::zero() && big.is_finite()) {
+        return false;
+    }
+    let j: [[T; 3]; 3] = j.map(|row| row.map(|v| v / big));
+    let s = (j[0][0] + j[1][1] + j[2][2]) * T::c(0.5);
+    if s <= T::zero() {
+        return false;
+    }
+    let shift = s * (T::one() + T::c(2.0) * physical_tolerance::<T>());
+    let a: [[T; 3]; 3] = core::array::from_fn(|r| {
+        core::array::from_fn(|c| if r == c { shift - j[r][c] } else { -(j[r][c] + j[c][r]) * T::c(0.5) })
+    });
+    // a principal minor of order k may fall below 0 by its rounding, 64ε·s^k: a rod's A has two eigenvalues of
+    // order tol, whose product is below the rounding of the 2×2 minors
+    let e = T::c(64.0) * T::epsilon();
+    let minor = |p: usize, q: usize| a[p][p] * a[q][q] - a[p][q] * a[q][p];
+    (0..3).all(|i| a[i][i] >= -e * s)
+        && [(0, 1), (0, 2), (1, 2)].iter().all(|&(p, q)| minor(p, q) >= -e * s * s)
+        && det(&a) >= -e * s * s * s
+}
+
 /// An inertia tensor with its inverse, and for principal axes (a diagonal tensor) the coefficients that make
 /// Euler's equations six multiplications (Landau & Lifshitz, *Mechanics*, §36 eq. 36.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,40 +65,52 @@ pub struct Inertia<T> {
 
 impl<T: Real> Inertia<T> {
     /// From J_b (kg·m²): finite, symmetric to 8ε of its largest entry, positive definite (Sylvester's leading
-    /// minors). The inverse is the adjugate over the determinant. The triangle inequality of the principal
-    /// moments is not checked (it needs an eigen-decomposition).
+    /// minors) and physical ([`is_physical`]: the triangle inequality of the principal moments). The inverse is the
+    /// adjugate over the determinant. [`RotError::BadInertia`] for a tensor that is not a body's,
+    /// [`RotError::Overflow`] when the inverse or the principal-axis coefficients overflow.
     ///
     /// ```
-    /// use quatdyn_rot::eom::Inertia;
+    /// use quatdyn_rot::{eom::Inertia, RotError};
     /// // spin about the intermediate axis of diag(1, 2, 3): ω̇_y = (J_z − J_x)/J_y · ω_z ω_x = 1 · 0.1 · 1
     /// let body = Inertia::new([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]]).unwrap();
     /// let wd = body.omega_dot(&[1.0, 0.0, 0.1], &[0.0; 3]);
     /// assert!((wd[1] - 0.1_f64).abs() < 1e-15);
+    /// // no body has diag(1, 1, 3): 3 > 1 + 1
+    /// let e = Inertia::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 3.0]]);
+    /// assert_eq!(e, Err(RotError::BadInertia));
     /// ```
     pub fn new(j_b: [[T; 3]; 3]) -> Result<Self, RotError> {
         if !j_b.iter().flatten().all(|v| v.is_finite()) {
             return Err(RotError::NonFinite);
         }
+        // the checks and the adjugate on J/max|J|, so neither a large nor a tiny tensor under- or overflows in
+        // its minors; only the inverse and the coefficients, which are the result, can overflow
         let scale = j_b.iter().flatten().fold(T::zero(), |m, v| m.max(v.abs()));
-        let tol = T::c(8.0) * T::epsilon() * scale;
-        let asym = [(0, 1), (0, 2), (1, 2)].iter().any(|&(i, k)| (j_b[i][k] - j_b[k][i]).abs() > tol);
-        let minor2 = j_b[0][0] * j_b[1][1] - j_b[0][1] * j_b[1][0];
-        let d = det(&j_b);
-        if asym || j_b[0][0] <= T::zero() || minor2 <= T::zero() || d <= T::zero() {
+        if scale == T::zero() {
             return Err(RotError::BadInertia);
         }
-        let c = |a: usize, b: usize, e: usize, f: usize| j_b[a][b] * j_b[e][f] - j_b[a][f] * j_b[e][b];
-        // adjugate (transposed cofactors) / det
+        let jn = j_b.map(|row| row.map(|v| v / scale));
+        let tol = T::c(8.0) * T::epsilon();
+        let asym = [(0, 1), (0, 2), (1, 2)].iter().any(|&(i, k)| (jn[i][k] - jn[k][i]).abs() > tol);
+        let minor2 = jn[0][0] * jn[1][1] - jn[0][1] * jn[1][0];
+        let d = det(&jn);
+        if asym || jn[0][0] <= T::zero() || minor2 <= T::zero() || d <= T::zero() || !is_physical(&jn) {
+            return Err(RotError::BadInertia);
+        }
+        let c = |a: usize, b: usize, e: usize, f: usize| jn[a][b] * jn[e][f] - jn[a][f] * jn[e][b];
+        // J⁻¹ = adj(J/s) / (det(J/s)·s), the adjugate being the transposed cofactors
         let adj = [
             [c(1, 1, 2, 2), c(0, 2, 2, 1), c(0, 1, 1, 2)],
             [c(1, 2, 2, 0), c(0, 0, 2, 2), c(0, 2, 1, 0)],
             [c(1, 0, 2, 1), c(0, 1, 2, 0), c(0, 0, 1, 1)],
         ];
-        let inv = adj.map(|row| row.map(|v| v / d));
-        if !inv.iter().flatten().all(|v| v.is_finite()) {
-            return Err(RotError::BadInertia);
+        let inv = adj.map(|row| row.map(|v| v / d / scale));
+        let body = Self::from_parts(j_b, inv);
+        let coefficients = body.principal.is_none_or(|(a, b)| a.iter().chain(&b).all(|v| v.is_finite()));
+        if !inv.iter().flatten().all(|v| v.is_finite()) || !coefficients {
+            return Err(RotError::Overflow);
         }
-        Ok(Self::from_parts(j_b, inv))
+        Ok(body)
     }
 
     /// From J_b and an inverse the caller computed (and checked) itself; derives the principal-axis form.

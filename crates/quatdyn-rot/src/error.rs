@@ -24,8 +24,12 @@ pub enum RotError {
     NotRigid,
     /// A dual quaternion (or quaternion) that must be unit is not, within the tolerance asked for.
     NotUnit,
-    /// An inertia tensor is not symmetric positive definite (or its inverse overflows).
+    /// An inertia tensor is not physical: not symmetric positive definite, or its principal moments break the
+    /// triangle inequality I_a ≤ I_b + I_c.
     BadInertia,
+    /// Finite inputs give a result that is not representable (|r| of a rotation vector, an inertia's inverse or
+    /// coefficients beyond the type's range).
+    Overflow,
     /// The input is too degenerate to define an answer (e.g. no vectors, all weights zero, lengths differ).
     Degenerate,
 }
@@ -44,7 +48,11 @@ impl fmt::Display for RotError {
             RotError::Singular => "representation is singular at this rotation",
             RotError::NotRigid => "the last row of a rigid transform matrix must be [0, 0, 0, 1]",
             RotError::NotUnit => "not a unit dual quaternion (|real| = 1 and real ⟂ dual)",
-            RotError::BadInertia => "inertia tensor must be symmetric positive definite",
+            RotError::BadInertia => {
+                "inertia tensor must be symmetric positive definite with principal moments obeying the triangle \
+                 inequality I_a <= I_b + I_c"
+            }
+            RotError::Overflow => "finite inputs overflow the result",
             RotError::Degenerate => "input is degenerate",
         })
     }

@@ -133,12 +133,35 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     /// From the rotation vector θ·u (rad): q = exp(θ/2·u), with sin(θ/2)/θ by Taylor series near 0.
+    ///
+    /// Any finite r whose length θ is finite gives its unit quaternion: where θ² overflows (|r| beyond about
+    /// 1e154 in f64, 1e19 in f32) θ is taken from r scaled by its largest component. [`RotError::Overflow`] only
+    /// when θ itself is beyond the type's range.
+    ///
+    /// ```
+    /// use quatdyn_rot::{RotError, UnitQuaternion};
+    /// let q = UnitQuaternion::from_rotation_vector([1e200, 0.0, 0.0]).unwrap();
+    /// assert_eq!(q.to_array(), [(5e199f64).cos(), (5e199f64).sin(), 0.0, 0.0]);
+    /// let e = UnitQuaternion::from_rotation_vector([1.7e308, 1.7e308, 0.0]);
+    /// assert_eq!(e, Err(RotError::Overflow));
+    /// ```
     pub fn from_rotation_vector(r: impl Into<Vec3<T>>) -> Result<Self, RotError> {
         let r: Vec3<T> = r.into();
         if !vector::all_finite(r) {
             return Err(RotError::NonFinite);
         }
-        Ok(Self::exp_map(&r))
+        if vector::dot(&r, &r).is_finite() {
+            return Ok(Self::exp_map(&r));
+        }
+        let big = r[0].abs().max(r[1].abs()).max(r[2].abs());
+        let u = vector::scale(&r, T::one() / big);
+        let n = vector::norm(&u);
+        let theta = big * n;
+        if !theta.is_finite() {
+            return Err(RotError::Overflow);
+        }
+        let (s, c) = (theta * T::c(0.5)).sin_cos();
+        Ok(UnitQuaternion(Quaternion::from_parts(c, vector::scale(&u, s / n))))
     }
 
     /// Exp map so(3) → SO(3), q = (cos ½θ, sin(½θ)/θ·r), on a rotation vector the caller knows is finite (no check;

@@ -406,5 +406,86 @@ mod embedded_steps {
         assert_eq!(e([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]), RotError::BadInertia);
         assert_eq!(e([[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), RotError::BadInertia);
         assert_eq!(e([[f64::NAN, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), RotError::NonFinite);
+        // positive definite, but no body: one moment above the sum of the other two (the defect report's cases)
+        assert_eq!(e([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 3.0]]), RotError::BadInertia);
+        assert_eq!(e([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 100.0]]), RotError::BadInertia);
+        assert_eq!(e([[1e300, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-10]]), RotError::BadInertia);
+        // physical, but 1/J overflows: refused rather than stored as ∞ (the step would then fail on its own)
+        assert_eq!(e([[1e-310, 0.0, 0.0], [0.0, 1e-310, 0.0], [0.0, 0.0, 1e-310]]), RotError::Overflow);
+        let f = |j| Inertia::<f32>::new(j).unwrap_err();
+        assert_eq!(f([[1e30, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-10]]), RotError::BadInertia);
+        assert_eq!(f([[1e-40, 0.0, 0.0], [0.0, 1e-40, 0.0], [0.0, 0.0, 1e-40]]), RotError::Overflow);
     }
+
+    #[test]
+    fn extreme_but_physical_inertias_are_kept() {
+        // a thin disc (I_z = I_x + I_y exactly), rotated so that the minors carry rounding; and magnitudes far
+        // from 1, whose determinant alone would under- or overflow (1e-120³, 1e120³)
+        let r = UnitQuaternion::from_axis_angle([1.0, 2.0, 3.0], 0.7).unwrap().to_matrix().0;
+        let rotated = |d: [f64; 3]| -> [[f64; 3]; 3] {
+            core::array::from_fn(|i| core::array::from_fn(|k| (0..3).map(|l| r[i][l] * d[l] * r[k][l]).sum()))
+        };
+        for scale in [1e-120, 1.0, 1e120] {
+            let disc = Inertia::new(rotated([scale, scale, 2.0 * scale])).unwrap();
+            let product = quatdyn_rot::vector::mat_mul(&disc.j_b().0, &disc.j_inv_b().0);
+            assert!(quatdyn_rot::vector::mat_max_abs_diff(&product, &quatdyn_rot::vector::identity3()) < 1e-13);
+        }
+        // 1 + 1e-10 above the sum is inside the 1e-9·tr(J) tolerance, 1 + 1e-8 is not
+        assert!(Inertia::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2.0 + 1e-10]]).is_ok());
+        assert_eq!(
+            Inertia::new([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2.0 + 1e-8]]).unwrap_err(),
+            RotError::BadInertia
+        );
+    }
+
+    #[test]
+    fn the_sylvester_rule_is_the_triangle_inequality_of_the_moments() {
+        // independent of the rule's algebra: J = R·diag(λ)·Rᵀ with λ chosen, compared with λ_max ≤ λ_a + λ_b
+        // directly, away from the tolerance band; 2000 seeded draws
+        use quatdyn_rot::eom::is_physical;
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            let lam = [next() * 10.0 + 1e-3, next() * 10.0 + 1e-3, next() * 20.0 + 1e-3];
+            let axis = [next() - 0.5, next() - 0.5, next() - 0.5];
+            let r = UnitQuaternion::from_axis_angle(axis, next() * 6.0).unwrap().to_matrix().0;
+            let j: [[f64; 3]; 3] = core::array::from_fn(|i| {
+                core::array::from_fn(|k| (0..3).map(|l| r[i][l] * lam[l] * r[k][l]).sum())
+            });
+            let mut s = lam;
+            s.sort_by(f64::total_cmp);
+            let margin = s[0] + s[1] - s[2];
+            if margin.abs() > 1e-6 * (s[0] + s[1] + s[2]) {
+                assert_eq!(is_physical(&j), margin > 0.0, "λ = {lam:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_rotation_vector_beyond_the_squared_range_gives_its_quaternion() {
+    // |r|² overflows beyond ~1.3e154 (f64) and ~1.8e19 (f32); θ itself is still representable, and for r on one
+    // axis it is exact, so q = (cos θ/2, sin θ/2, 0, 0) with libm's own cos and sin of that θ/2
+    let q = UnitQuaternion::from_rotation_vector([1e200, 0.0, 0.0]).unwrap().to_array();
+    assert_eq!(q, [(5e199f64).cos(), (5e199f64).sin(), 0.0, 0.0]);
+    let q = UnitQuaternion::<f32>::from_rotation_vector([0.0, 0.0, -1e20]).unwrap().to_array();
+    assert_eq!(q, [(5e19f32).cos(), 0.0, 0.0, -(5e19f32).sin()]);
+    // any direction: unit norm and the vector part along r
+    for r in [[1e308, 1e308, 1e308], [1.7e308, -1e300, 3e200], [2e154, 2e154, -2e154]] {
+        let q = UnitQuaternion::from_rotation_vector(r).unwrap().to_array();
+        let n: f64 = q.iter().map(|v| v * v).sum();
+        assert!((n - 1.0).abs() < 4e-16, "{r:?}: |q|² = {n}");
+        let big = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let u = r.map(|v| v / big);
+        let cross = [q[2] * u[2] - q[3] * u[1], q[3] * u[0] - q[1] * u[2], q[1] * u[1] - q[2] * u[0]];
+        assert!(cross.iter().all(|c| c.abs() < 1e-15), "{r:?}: {q:?}");
+    }
+    // θ itself beyond the range
+    assert_eq!(UnitQuaternion::from_rotation_vector([1.7e308, 1.7e308, 0.0]), Err(RotError::Overflow));
+    assert_eq!(UnitQuaternion::<f32>::from_rotation_vector([3e38, 3e38, 0.0]), Err(RotError::Overflow));
 }

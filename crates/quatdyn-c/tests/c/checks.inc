@@ -121,14 +121,17 @@ static void S(golden)(void) {
         static REAL x[12], p[144], u[144], d[12], nu[12], nis;
         size_t c, at = 0;
         for (c = 0; c < S(G_kf_CASES); c++) {
-            size_t n, m, k = 0, nn;
+            size_t n, m, k = 0, nn, span;
             const REAL *x0, *p0, *phi, *q, *z, *h, *rr;
             S(load)(rec, &S(G_kf)[at], 2);
             n = (size_t)rec[0];
             m = (size_t)rec[1];
             nn = n * n;
-            S(load)(rec, &S(G_kf)[at], 2 + n + 3 * nn + m + m * n + m * m + 2 * n + 2 * nn + 2 * n + m + 1 + nn + n +
-                                           2 * (n + nn + n) + m + 1 + nn);
+            /* a bound on the record's length, cut at the table's end (the last record is shorter than the bound) */
+            span = 2 + n + 3 * nn + m + m * n + m * m + 2 * n + 2 * nn + 2 * n + m + 1 + nn + n + 2 * (n + nn + n) + m +
+                   1 + nn;
+            if (span > sizeof(S(G_kf)) / sizeof(BITS) - at) span = sizeof(S(G_kf)) / sizeof(BITS) - at;
+            S(load)(rec, &S(G_kf)[at], span);
             k = 2;
             x0 = rec + k; k += n;
             p0 = rec + k; k += nn;
@@ -198,14 +201,28 @@ static void S(errors)(void) {
     const REAL rot180[9] = {1, 0, 0, 0, -1, 0, 0, 0, -1}, skewed[9] = {1, 0.1f, 0, 0, 1, 0, 0, 0, 1};
     const REAL mirror[9] = {1, 0, 0, 0, 1, 0, 0, 0, -1};
     const REAL j_ok[9] = {1, 0, 0, 0, 2, 0, 0, 0, 3}, j_asym[9] = {1, 0.5f, 0, 0, 2, 0, 0, 0, 3};
-    const REAL j_neg[9] = {1, 0, 0, 0, -2, 0, 0, 0, 3};
+    const REAL j_neg[9] = {1, 0, 0, 0, -2, 0, 0, 0, 3}, j_triangle[9] = {1, 0, 0, 0, 1, 0, 0, 0, 3};
+    const REAL j_triangle100[9] = {1, 0, 0, 0, 1, 0, 0, 0, 100}, j_disc[9] = {1, 0, 0, 0, 1, 0, 0, 0, 2};
+    REAL j_extreme[9] = {0, 0, 0, 0, 1, 0, 0, 0, 0}, j_tiny[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    REAL rv_axis[3] = {0, 0, 0}, rv_any[3], rv_over[3], r0[1] = {0}, rasym[4] = {1, 0.5f, -0.5f, 1};
+    REAL qasym[4] = {1, 5, -5, 1};
     S(INERTIA) body, untouched;
     int32_t lock = 7;
     REAL x[2] = {0, 0}, p[4] = {1, 0, 0, 1}, phi[4] = {1, 0.1f, 0, 1}, q[4] = {0, 0, 0, 0.01f};
     REAL h[2] = {1, 0}, rr[1] = {1}, z[1] = {0.5f}, rneg[1] = {-1}, u[4] = {1, 0, 0, 1}, d[2] = {1, 1};
     REAL pneg[1] = {-1}, h1[1] = {1}, x1[1] = {0}, qbad[4] = {1, 2, 2, 1}, dneg[2] = {1, -1};
+    REAL z2[2] = {0, 0}, i2[4] = {1, 0, 0, 1};
     big[0] = (REAL)(sizeof(REAL) == sizeof(double) ? 1e200 : 1e30);
     nan4[0] = one[0]; nan4[1] = (REAL)NAN; nan4[2] = 0; nan4[3] = 0;
+    /* double: 1e300 and 1e-10 (the report's case), 1e-310 (1/J overflows); float: 1e30, 1e-10 and 1e-40 */
+    j_extreme[0] = (REAL)(sizeof(REAL) == sizeof(double) ? 1e300 : 1e30);
+    j_extreme[8] = (REAL)1e-10;
+    j_tiny[0] = j_tiny[4] = j_tiny[8] = (REAL)(sizeof(REAL) == sizeof(double) ? 1e-310 : 1e-40);
+    /* |r|² overflows (beyond ~1e154 / ~1e19), |r| does not; then |r| beyond the range */
+    rv_axis[0] = (REAL)(sizeof(REAL) == sizeof(double) ? 1e200 : 1e20);
+    rv_any[0] = rv_any[1] = rv_any[2] = (REAL)(sizeof(REAL) == sizeof(double) ? 1e308 : 1e20);
+    rv_over[0] = rv_over[1] = (REAL)(sizeof(REAL) == sizeof(double) ? 1.7e308 : 3e38);
+    rv_over[2] = 0;
 
     S(fill)(o, 16);
     S(expect)("quat_mul null a", S(qd_quat_mul)(NULL, one, o), QD_STATUS_NULL_POINTER, o, 4);
@@ -248,6 +265,26 @@ static void S(errors)(void) {
     S(expect)("quat_to_ypr zero", S(qd_quat_to_ypr)(zero4, o, &lock), QD_STATUS_ZERO_NORM, o, 3);
     S(expect)("quat_from_rotvec NaN", S(qd_quat_from_rotvec)(nan4, o), QD_STATUS_NON_FINITE, o, 4);
     S(expect)("quat_to_rotvec zero", S(qd_quat_to_rotvec)(zero4, o), QD_STATUS_ZERO_NORM, o, 3);
+    S(expect)("quat_from_rotvec |r| overflow", S(qd_quat_from_rotvec)(rv_over, o), QD_STATUS_OVERFLOW, o, 4);
+    S(ok)("quat_from_rotvec huge on an axis", 0, S(qd_quat_from_rotvec)(rv_axis, o2));
+    checks++;
+    /* on an axis θ is exact: q = (cos θ/2, sin θ/2, 0, 0) by the C library's own cos and sin */
+    if (fabs((double)o2[0] - cos(0.5 * (double)rv_axis[0])) > (sizeof(REAL) == sizeof(double) ? 1e-15 : 1e-6) ||
+        fabs((double)o2[1] - sin(0.5 * (double)rv_axis[0])) > (sizeof(REAL) == sizeof(double) ? 1e-15 : 1e-6) ||
+        o2[2] != 0 || o2[3] != 0) {
+        failures++;
+        fprintf(stderr, "FAIL quat_from_rotvec_%s: huge r on x gave (%g, %g, %g, %g)\n", SUFFIX, (double)o2[0],
+                (double)o2[1], (double)o2[2], (double)o2[3]);
+    }
+    S(ok)("quat_from_rotvec huge", 0, S(qd_quat_from_rotvec)(rv_any, o2));
+    checks++;
+    /* any direction: a unit quaternion with equal vector components (r along (1, 1, 1)) */
+    if (fabs((double)(o2[0] * o2[0] + o2[1] * o2[1] + o2[2] * o2[2] + o2[3] * o2[3]) - 1) > 1e-6 || o2[1] != o2[2] ||
+        o2[2] != o2[3] || o2[0] != o2[0]) {
+        failures++;
+        fprintf(stderr, "FAIL quat_from_rotvec_%s: huge r gave (%g, %g, %g, %g)\n", SUFFIX, (double)o2[0],
+                (double)o2[1], (double)o2[2], (double)o2[3]);
+    }
     S(expect)("quat_slerp NaN t", S(qd_quat_slerp)(one, one, (REAL)NAN, o), QD_STATUS_NON_FINITE, o, 4);
     S(expect)("quat_slerp zero q1", S(qd_quat_slerp)(one, zero4, 0.5f, o), QD_STATUS_ZERO_NORM, o, 4);
     S(expect)("attitude_exact NaN rate", S(qd_attitude_exact)(one, nan4 + 1, 0.01f, o), QD_STATUS_NON_FINITE, o, 4);
@@ -267,7 +304,15 @@ static void S(errors)(void) {
     S(expect)("inertia_init negative", S(qd_inertia_init)(j_neg, &body), QD_STATUS_BAD_INERTIA, body.j_inv_b, 9);
     S(expect)("inertia_init NaN", S(qd_inertia_init)(nan4, &body), QD_STATUS_NON_FINITE, body.j_b, 9);
     S(expect)("inertia_init null", S(qd_inertia_init)(j_ok, NULL), QD_STATUS_NULL_POINTER, body.j_b, 9);
+    /* positive definite but no body's (3 > 1 + 1), and the defect report's 1e300 / 1e-10 tensor */
+    S(expect)("inertia_init triangle", S(qd_inertia_init)(j_triangle, &body), QD_STATUS_BAD_INERTIA, body.j_b, 9);
+    S(expect)("inertia_init triangle 100", S(qd_inertia_init)(j_triangle100, &body), QD_STATUS_BAD_INERTIA, body.j_b,
+              9);
+    S(expect)("inertia_init extreme", S(qd_inertia_init)(j_extreme, &body), QD_STATUS_BAD_INERTIA, body.j_inv_b, 9);
+    /* physical, but 1/J beyond the range: refused at init, not at the first step */
+    S(expect)("inertia_init overflow", S(qd_inertia_init)(j_tiny, &body), QD_STATUS_OVERFLOW, body.j_inv_b, 9);
     (void)untouched;
+    S(ok)("inertia_init disc", 0, S(qd_inertia_init)(j_disc, &body));
     S(ok)("inertia_init", 0, S(qd_inertia_init)(j_ok, &body));
     S(expect)("euler_step NaN rate", S(qd_euler_step)(&body, nan4 + 1, v, 0.01f, o), QD_STATUS_NON_FINITE, o, 3);
     S(expect)("euler_step null body", S(qd_euler_step)(NULL, v, v, 0.01f, o), QD_STATUS_NULL_POINTER, o, 3);
@@ -295,11 +340,27 @@ static void S(errors)(void) {
     S(expect)("kf_update_ud negative d", S(qd_kf_update_ud)(2, 1, x, u, dneg, z, h, rr, NULL, NULL),
               QD_STATUS_NOT_POSITIVE_DEFINITE, o, 0);
     S(expect)("ud_covariance n = 0", S(qd_ud_covariance)(0, u, d, p), QD_STATUS_BAD_DIMENSION, o, 0);
+    S(expect)("kf_predict asymmetric Q", S(qd_kf_predict)(2, x, p, phi, qasym), QD_STATUS_NOT_SYMMETRIC, o, 0);
+    S(expect)("kf_predict_ud asymmetric Q", S(qd_kf_predict_ud)(2, x, u, d, phi, qasym), QD_STATUS_NOT_SYMMETRIC, o,
+              0);
+    S(expect)("kf_update_joseph asymmetric R", S(qd_kf_update_joseph)(2, 2, x, p, z2, i2, rasym, NULL, NULL),
+              QD_STATUS_NOT_SYMMETRIC, o, 0);
+    S(expect)("kf_update_ud R = 0", S(qd_kf_update_ud)(2, 1, x, u, d, z, h, r0, NULL, NULL), QD_STATUS_NOISE_SINGULAR,
+              o, 0);
     /* the filter state is what it was before the refused calls */
     checks++;
     if (x[0] != 0 || x[1] != 0 || p[0] != 1 || p[1] != 0 || p[3] != 1 || u[1] != 0 || d[0] != 1 || d[1] != 1 ||
         x1[0] != 0 || pneg[0] != -1) {
         failures++;
         fprintf(stderr, "FAIL kf_%s: a refused call changed the filter state\n", SUFFIX);
+    }
+    /* R = 0 (a noise-free measurement) is positive semi-definite and S = HPHᵀ = 1: Joseph takes it, and the
+     * update is the exact x⁺ = z, P⁺ = diag(0, 1) */
+    S(ok)("kf_update_joseph R = 0", 0, S(qd_kf_update_joseph)(2, 1, x, p, z, h, r0, NULL, NULL));
+    checks++;
+    if (x[0] != z[0] || x[1] != 0 || p[0] != 0 || p[1] != 0 || p[2] != 0 || p[3] != 1) {
+        failures++;
+        fprintf(stderr, "FAIL kf_update_joseph_%s R = 0: x = (%g, %g), P = (%g, %g, %g, %g)\n", SUFFIX, (double)x[0],
+                (double)x[1], (double)p[0], (double)p[1], (double)p[2], (double)p[3]);
     }
 }

@@ -3,6 +3,7 @@
  * -pedantic. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h> /* before quatdyn.h: the header must not redeclare what the C library declares */
 #include <string.h>
 
 #include "golden.h"
@@ -36,7 +37,7 @@ int main(void) {
     golden_f();
     errors_d();
     errors_f();
-    for (s = 0; s <= 12; s++) {
+    for (s = 0; s <= 14; s++) {
         checks++;
         if (qd_status_message(s) == NULL || strcmp(qd_status_message(s), "unknown status") == 0) {
             failures++;
