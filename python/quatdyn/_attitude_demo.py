@@ -16,6 +16,7 @@ from . import dynamics as dyn
 from .tracking import chi2_bounds
 from ._files import save_figure
 from ._rotation import Rotation
+from .errors import InputError
 from .sensors import dipole_field
 
 ARCSEC = math.pi / 180 / 3600
@@ -26,6 +27,10 @@ SUN_SIGMA = math.radians(0.05)
 MAG_SIGMA = math.radians(0.5)
 SUN_ECI = np.array([0.9, 0.4, 0.17]) / np.linalg.norm([0.9, 0.4, 0.17])
 OMEGA_EARTH = 7.292115e-5  # rad/s (WGS-84)
+# the shortest run with a sun/field pair to start from (0.5 s) and each sensor once after it (1.0 s, 1.5 s), and
+# the longest kept in memory (one day at 10 Hz: about 0.4 GB a run)
+MIN_DURATION = 2.0
+MAX_DURATION = 86400.0
 
 
 def truth(duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -67,7 +72,11 @@ def one_run(q_true: np.ndarray, omega: np.ndarray, field: np.ndarray, rng: np.ra
 
 
 def simulate(runs: int = 20, duration: float = 1200.0, seed: int = 19) -> dict[str, Any]:
-    """``runs`` Monte Carlo runs on the same truth; the first is kept for the time plots."""
+    """``runs`` Monte Carlo runs on the same truth; the first is kept for the time plots. ``duration`` in
+    [MIN_DURATION, MAX_DURATION] s."""
+    if not MIN_DURATION <= duration <= MAX_DURATION:
+        raise InputError(f"`duration` is {duration:g} s; the demo runs from {MIN_DURATION:g} s to "
+                         f"{MAX_DURATION:g} s", argument="duration")
     q_true, omega, field = truth(duration)
     rng = np.random.default_rng(seed)
     nees, first, first_bias = [], None, None

@@ -333,11 +333,19 @@ def _p0(p0: Any, sigma_attitude0: float | None, sigma_bias0: float | None, calib
     if sigma_attitude0 is None or sigma_bias0 is None:
         raise InputError(f"give `p0` ({n}, {n}) or both `sigma_attitude0` (rad) and `sigma_bias0` (rad/s)",
                          argument="p0")
-    d = [sigma_attitude0**2] * 3 + [sigma_bias0**2] * 3
+    named = {"sigma_attitude0": sigma_attitude0, "sigma_bias0": sigma_bias0}
     if calibrate:
         if sigma_scale0 is None or sigma_misalignment0 is None:
             raise InputError("gyro calibration needs `sigma_scale0` and `sigma_misalignment0` (or `p0`)",
                              argument="sigma_scale0")
+        named.update(sigma_scale0=sigma_scale0, sigma_misalignment0=sigma_misalignment0)
+    for name, value in named.items():
+        # squared below: a negative σ would pass as its magnitude, a zero one as a singular P0
+        v = float(value)
+        if not (np.isfinite(v) and v > 0.0):
+            raise InputError(f"`{name}` is {v:g}; a standard deviation must be positive and finite", argument=name)
+    d = [sigma_attitude0**2] * 3 + [sigma_bias0**2] * 3
+    if calibrate:
         d += [sigma_scale0**2 if i % 4 == 0 else sigma_misalignment0**2 for i in range(9)]
     elif sigma_scale0 is not None or sigma_misalignment0 is not None:
         raise InputError("`sigma_scale0` and `sigma_misalignment0` need `calibrate=True`", argument="calibrate")
@@ -519,7 +527,8 @@ class MEKF:
             star_tracker: tuple[Any, Any] | None = None, t0: float = 0.0) -> MEKFRun:
         """A whole run in one call (Rust, without the GIL). Sample k at t_k = t0 + k·dt: the measurements at
         t_k, the posterior recorded, then propagation with ``gyro[k]`` (N, 3) over dt. ``vectors`` =
-        (body (N, M, 3), reference (N, M, 3) or (M, 3), sigma (M,)); ``star_tracker`` = (q_nb (N, 4), cov
+        (body (N, M, 3), reference (N, M, 3) or (M, 3), sigma (M,)), or for one vector per sample (body (N, 3),
+        reference (N, 3) or (3,), sigma); ``star_tracker`` = (q_nb (N, 4), cov
         (3, 3)); a row starting with NaN is a missing measurement. The filter ends at t0 + N·dt; on an error it
         is left as it was.
 
@@ -543,7 +552,11 @@ class MEKF:
         if vectors is not None:
             vb = np.ascontiguousarray(vectors[0], dtype=np.float64)
             vr = np.asarray(vectors[1], dtype=np.float64)
-            if vr.ndim == 2 and vb.ndim == 3:
+            if vb.ndim == 2 and vb.shape[0] == n:
+                # one vector per sample, (N, 3): M = 1; its reference (N, 3) per sample or (3,) for all
+                vb = vb[:, None, :]
+                vr = vr[:, None, :] if vr.ndim == 2 and vr.shape[0] == n else vr
+            if vr.ndim in (1, 2) and vb.ndim == 3 and vr.shape[-1:] == (3,) and vr.shape[:-1] in ((), vb.shape[1:2]):
                 vr = np.broadcast_to(vr, vb.shape)
             kw.update(vec_body=vb, vec_reference=np.ascontiguousarray(vr),
                       vec_sigma=np.ascontiguousarray(np.atleast_1d(np.asarray(vectors[2], dtype=np.float64))))
@@ -915,7 +928,7 @@ class Bingham:
         if x.ndim != 2 or x.shape[0] < 4:
             raise InputError("fit needs at least 4 quaternions (n, 4)", argument="q")
         s, m = np.linalg.eigh(x.T @ x / x.shape[0])
-        s = np.clip(s, 1e-300, None)
+        s = np.clip(s, 0.0, None)  # rounding can leave a zero eigenvalue slightly negative
         return cls(m, _k.bingham_fit_z((s / s.sum()).tolist()))
 
     @classmethod

@@ -386,6 +386,19 @@ def _positive_float(text: str) -> float:
     return v
 
 
+def _attitude_duration(text: str) -> float:
+    from ._attitude_demo import MAX_DURATION, MIN_DURATION
+
+    v = _positive_float(text)
+    if v < MIN_DURATION:
+        raise argparse.ArgumentTypeError(f"must be at least {MIN_DURATION:g} s (the filter starts from the first sun "
+                                         "and field pair at 0.5 s and needs each sensor once after it), got {text}")
+    if v > MAX_DURATION:
+        raise argparse.ArgumentTypeError(f"must be at most {MAX_DURATION:g} s (one day at 10 Hz; memory grows with "
+                                         f"the duration), got {text}")
+    return v
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """The ``quatdyn`` command with ``argv`` (default: ``sys.argv[1:]``); returns the exit status: 0 on success, 2 with one line on standard error for bad input or a failed run (``--debug`` shows the traceback instead).
 
@@ -413,7 +426,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     e = sub.add_parser("attitude", help="the MEKF on a tumbling spacecraft (gyro, star tracker, sun sensor, "
                        "magnetometer): estimate vs truth with ±3σ, NEES/NIS against χ² bands, PNG plots")
     e.add_argument("--runs", type=_positive_int, default=20, help="Monte Carlo runs")
-    e.add_argument("--duration", type=_positive_float, default=1200.0, help="simulated time per run (s)")
+    e.add_argument("--duration", type=_attitude_duration, default=1200.0,
+                   help="simulated time per run (s), from 2 s to one day")
     e.add_argument("--out", default="out", help="output directory")
     _add_force(e)
     e.set_defaults(run=_attitude)

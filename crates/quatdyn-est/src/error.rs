@@ -6,6 +6,9 @@ use core::fmt;
 pub enum EstError {
     /// Matrix or vector dimensions do not fit together (explains which).
     Shape(String),
+    /// An input's value is outside its domain (explains which: a vector that is not unit, a weight ≤ 0, an
+    /// asymmetric covariance); numbers in `%g` form.
+    Value(String),
     /// An input contained NaN or ±∞ (names it).
     NonFinite(&'static str),
     /// A covariance that must be positive definite is not (names it).
@@ -18,7 +21,8 @@ pub enum EstError {
     BadParameter(&'static str),
     /// The data do not determine the answer (explains why: parallel vectors, a single vector).
     Degenerate(&'static str),
-    /// A step's result overflowed f64 (names the step); the filter was left as it was.
+    /// A step's result overflowed f64 (names the step). A filter's step that overflows leaves the filter as it
+    /// was.
     Overflow(&'static str),
 }
 
@@ -26,6 +30,7 @@ impl fmt::Display for EstError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             EstError::Shape(w) => write!(f, "shape mismatch: {w}"),
+            EstError::Value(w) => f.write_str(w),
             EstError::NonFinite(w) => write!(f, "{w} contains NaN or infinity"),
             EstError::NotPositiveDefinite(w) => write!(f, "{w} is not positive definite"),
             EstError::Singular(w) => write!(f, "{w} is singular"),
@@ -33,9 +38,7 @@ impl fmt::Display for EstError {
                 f.write_str("the information matrix is singular: some state components are not determined yet")
             }
             EstError::BadParameter(w) | EstError::Degenerate(w) => write!(f, "{w}"),
-            EstError::Overflow(w) => {
-                write!(f, "{w} overflowed f64 (inputs of extreme magnitude); the filter is unchanged")
-            }
+            EstError::Overflow(w) => write!(f, "{w} overflowed f64 (inputs of extreme magnitude)"),
         }
     }
 }

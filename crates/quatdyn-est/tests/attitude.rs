@@ -134,16 +134,27 @@ fn degenerate_and_bad_input_are_errors() {
             solve(solver, &[x, [-1.0, 0.0, 0.0]], &[y, [0.0, -1.0, 0.0]], &[1.0, 1.0]),
             Err(EstError::Degenerate(_))
         ));
-        assert!(matches!(solve(solver, &[x, y], &[x, y], &[1.0, 0.0]), Err(EstError::Shape(_))), "zero weight");
-        assert!(matches!(solve(solver, &[x, y], &[x, y], &[1.0, -1.0]), Err(EstError::Shape(_))));
-        assert!(matches!(solve(solver, &[x, y], &[x, y], &[1.0, f64::NAN]), Err(EstError::Shape(_))));
-        assert!(matches!(solve(solver, &[x, [0.0, f64::NAN, 0.0]], &[x, y], &[1.0, 1.0]), Err(EstError::Shape(_))));
+        assert!(matches!(solve(solver, &[x, y], &[x, y], &[1.0, 0.0]), Err(EstError::Value(_))), "zero weight");
+        assert!(matches!(solve(solver, &[x, y], &[x, y], &[1.0, -1.0]), Err(EstError::Value(_))));
+        assert!(matches!(solve(solver, &[x, y], &[x, y], &[1.0, f64::NAN]), Err(EstError::Value(_))));
+        assert!(matches!(solve(solver, &[x, [0.0, f64::NAN, 0.0]], &[x, y], &[1.0, 1.0]), Err(EstError::Value(_))));
         assert!(
-            matches!(solve(solver, &[x, [0.0, 2.0, 0.0]], &[x, y], &[1.0, 1.0]), Err(EstError::Shape(_))),
+            matches!(solve(solver, &[x, [0.0, 2.0, 0.0]], &[x, y], &[1.0, 1.0]), Err(EstError::Value(_))),
             "non-unit"
         );
-        assert!(matches!(solve(solver, &[x, [0.0, 0.0, 0.0]], &[x, y], &[1.0, 1.0]), Err(EstError::Shape(_))), "zero");
+        assert!(matches!(solve(solver, &[x, [0.0, 0.0, 0.0]], &[x, y], &[1.0, 1.0]), Err(EstError::Value(_))), "zero");
         assert!(matches!(solve(solver, &[x, y], &[x], &[1.0, 1.0]), Err(EstError::Shape(_))), "counts");
+        // value errors say what is wrong with the value, in %g, and not "shape mismatch"
+        let msg = |r: Result<_, EstError>| r.map(|_| ()).unwrap_err().to_string();
+        assert_eq!(
+            msg(solve(solver, &[x, [0.0, 2.0, 0.0]], &[x, y], &[1.0, 1.0])),
+            "body vector 1 has norm 2; unit vectors expected (normalize them)"
+        );
+        assert_eq!(
+            msg(solve(solver, &[x, y], &[x, y], &[1.0, -2.5e-7])),
+            "weight 1 is -2.5e-07; weights must be positive and finite (1/σ²)"
+        );
+        assert_eq!(msg(solve(solver, &[], &[], &[])), "no vector pairs: Wahba's problem needs at least two");
     }
     let z = [0.0, 0.0, 1.0];
     assert!(matches!(solve(Solver::Triad, &[x, y, z], &[x, y, z], &[1.0; 3]), Err(EstError::Shape(_))));

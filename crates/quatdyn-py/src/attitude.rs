@@ -6,6 +6,7 @@ use pyo3::prelude::*;
 use quatdyn_est::attitude::mekf::{CalibratedMekf, GyroNoise, Mekf, MekfN};
 use quatdyn_est::attitude::wahba::{solve, Solver};
 use quatdyn_est::EstError;
+use quatdyn_rot::display::G;
 use quatdyn_rot::UnitQuaternion;
 
 use crate::errors;
@@ -22,12 +23,25 @@ fn guarded<T>(what: &str, f: impl FnOnce() -> Result<T, EstError>) -> PyResult<T
     }
 }
 
+/// A shape as numpy prints it, `(10, 3)`, from the leading dimensions `read` returns and the tail.
+fn shape_text(lead: &[usize], tail: &[usize]) -> String {
+    let dims: Vec<String> = lead.iter().chain(tail).map(usize::to_string).collect();
+    match dims.len() {
+        1 => format!("({},)", dims[0]),
+        _ => format!("({})", dims.join(", ")),
+    }
+}
+
 /// The numbers of `obj` and its leading shape, checked to end in `tail`.
 fn read(obj: &Bound<'_, PyAny>, name: &str, tail: &[usize]) -> PyResult<(Vec<f64>, Vec<usize>)> {
     let a = ro(obj)?;
     let shape = a.shape().to_vec();
     if shape.len() < tail.len() || shape[shape.len() - tail.len()..] != *tail {
-        return Err(errors::input(format!("Expected `{name}` with shape (..., {tail:?}), got {shape:?}.")));
+        return Err(errors::input(format!(
+            "Expected `{name}` with shape (..., {}), got {}.",
+            tail.iter().map(usize::to_string).collect::<Vec<_>>().join(", "),
+            shape_text(&shape, &[])
+        )));
     }
     let s = a.as_slice().map_err(|_| errors::input(format!("`{name}` must be contiguous")))?;
     Ok((s.to_vec(), shape[..shape.len() - tail.len()].to_vec()))
@@ -71,17 +85,28 @@ fn wahba<'py>(
     let name = if sigma { "sigma" } else { "weights" };
     let (mut v, _) = read(values, name, &[])?;
     let n = b.len() / 3;
+    if n < 2 || r.len() != b.len() {
+        // the pairs before the weights: with no pairs, a count of weights would name the wrong argument
+        let refused = guarded("wahba", || solve(solver, &vec3s(&b), &vec3s(&r), &vec![1.0; n])).err();
+        return Err(refused.unwrap_or_else(|| errors::internal("wahba accepted fewer than two pairs (please report)")));
+    }
     if v.len() == 1 && n > 1 {
         v = vec![v[0]; n];
     }
     if v.len() != n {
-        return Err(errors::input(format!("Expected {n} values of `{name}`, got {}.", v.len())));
+        return Err(errors::input(format!("Expected {n} values of `{name}` (one per vector pair), got {}.", v.len())));
     }
     if sigma {
         for (i, x) in v.iter_mut().enumerate() {
+            if !(x.is_finite() && *x > 0.0) {
+                return Err(errors::input(format!("`sigma` item {i} is {}; σ must be positive and finite (rad)", G(*x))));
+            }
             let w = 1.0 / (*x * *x);
-            if !(x.is_finite() && *x > 0.0 && w.is_finite()) {
-                return Err(errors::input(format!("`sigma` item {i} is {x}; σ must be positive and finite (rad)")));
+            if !w.is_finite() {
+                return Err(errors::input(format!("`sigma` item {i} = {} rad is too small: 1/σ² overflows", G(*x))));
+            }
+            if w == 0.0 {
+                return Err(errors::input(format!("`sigma` item {i} = {} rad is too large: 1/σ² underflows to 0", G(*x))));
             }
             *x = w;
         }
@@ -148,7 +173,11 @@ fn run_filter<const N: usize>(f: &mut MekfN<N>, d: &RunData) -> Result<Recorded,
         nis_v: vec![f64::NAN; n * m],
         nis_s: vec![f64::NAN; n],
     };
-    let at = |k: usize, e: EstError| EstError::Shape(format!("sample {k}: {e}"));
+    // the sample named in front of the core's own message (a value error stays one: no "shape mismatch")
+    let at = |k: usize, e: EstError| match e {
+        EstError::Shape(w) => EstError::Shape(format!("sample {k}: {w}")),
+        other => EstError::Value(format!("sample {k}: {other}")),
+    };
     for k in 0..n {
         for j in 0..m {
             let i = 3 * (k * m + j);
@@ -339,7 +368,7 @@ impl MekfCore {
     ) -> PyResult<RunOut<'py>> {
         let (g, lead) = read(gyro, "gyro", &[3])?;
         if lead.len() != 1 {
-            return Err(errors::input(format!("Expected `gyro` with shape (N, 3), got {lead:?} + (3,).")));
+            return Err(errors::input(format!("Expected `gyro` with shape (N, 3), got {}.", shape_text(&lead, &[3]))));
         }
         let n = lead[0];
         let (vb, vr, vs, m) = match (vec_body, vec_reference, vec_sigma) {
@@ -350,7 +379,10 @@ impl MekfCore {
                 if lb.len() != 2 || lb[0] != n || lr != lb || ls != [lb[1]] {
                     return Err(errors::input(format!(
                         "Expected `vec_body` and `vec_reference` of shape (N, M, 3) with N = {n} and `vec_sigma` \
-                         of shape (M,); got {lb:?}, {lr:?} and {ls:?}."
+                         of shape (M,); got {}, {} and {}.",
+                        shape_text(&lb, &[3]),
+                        shape_text(&lr, &[3]),
+                        shape_text(&ls, &[])
                     )));
                 }
                 (vb, vr, vs, lb[1])
@@ -364,7 +396,9 @@ impl MekfCore {
                 let (sc, lc) = read(c, "st_cov", &[3, 3])?;
                 if lq != [n] || !lc.is_empty() {
                     return Err(errors::input(format!(
-                        "Expected `st_q` of shape ({n}, 4) and `st_cov` (3, 3); got {lq:?} and {lc:?}."
+                        "Expected `st_q` of shape ({n}, 4) and `st_cov` (3, 3); got {} and {}.",
+                        shape_text(&lq, &[4]),
+                        shape_text(&lc, &[3, 3])
                     )));
                 }
                 (sq, mat3(&sc))

@@ -32,7 +32,10 @@ pub fn physical_tolerance<T: Real>() -> T {
 pub fn is_physical<T: Real>(j: &[[T; 3]; 3]) -> bool {
     // scaled by the largest entry first, so neither the minors nor their rounding bounds overflow
     let big = j.iter().flatten().fold(T::zero(), |m, v| m.max(v.abs()));
-    if !(big > T::zero() && big.is_finite()) {
+    if big == T::zero() {
+        return true; // a point mass about itself: 0 ≤ 0 + 0
+    }
+    if !big.is_finite() {
         return false;
     }
     let j: [[T; 3]; 3] = j.map(|row| row.map(|v| v / big));

@@ -22,6 +22,7 @@
 #![forbid(unsafe_code)]
 
 pub mod branchless;
+pub mod display;
 pub mod dual;
 pub mod eom;
 mod error;

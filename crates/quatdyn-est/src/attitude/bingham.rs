@@ -181,17 +181,27 @@ pub fn adaptive_gk<const N: usize>(
     }
 }
 
+/// A scatter eigenvalue at or below this (rounding of E[q qᵀ] in f64) has no finite maximum-likelihood z.
+const ZERO_SCATTER: f64 = 1e-15;
+
 /// The maximum-likelihood z (sorted as the eigenvalues `s` of the scatter matrix E[q qᵀ], with z = 0 for the
 /// largest) solving E_z\[qᵢ²\] = sᵢ (Bingham 1974), by Newton in log(−zᵢ) from the concentrated limit zᵢ ≈ −1/(2sᵢ),
-/// the Jacobian by central differences of the exact moments. `s` must be positive and sum to 1.
+/// the Jacobian by central differences of the exact moments. `s` must be non-negative and sum to 1; an eigenvalue ≤ 1e-15 (zero scatter) is [`EstError::Degenerate`].
 pub fn fit_z(s: [f64; 4]) -> Result<[f64; 4], EstError> {
-    if !s.iter().all(|v| v.is_finite() && *v > 0.0) || (s.iter().sum::<f64>() - 1.0).abs() > 1e-9 {
-        return Err(EstError::BadParameter("scatter eigenvalues must be positive and sum to 1"));
+    if !s.iter().all(|v| v.is_finite() && *v >= 0.0) || (s.iter().sum::<f64>() - 1.0).abs() > 1e-9 {
+        return Err(EstError::BadParameter("scatter eigenvalues must be non-negative and sum to 1"));
     }
     let mut order = [0usize, 1, 2, 3];
     order.sort_by(|&i, &j| s[i].total_cmp(&s[j]));
     let top = order[3];
     let free: [usize; 3] = [order[0], order[1], order[2]];
+    // z ≈ −1/(2s) in the concentrated limit: a scatter at rounding level has no finite concentration
+    if s[free[0]] <= ZERO_SCATTER {
+        return Err(EstError::Degenerate(
+            "the samples have (near) zero scatter about some axis (all alike, or on a great circle): the Bingham \
+             concentration is unbounded",
+        ));
+    }
     let mut eta = [0.0; 3];
     for k in 0..3 {
         eta[k] = (1.0 / (2.0 * s[free[k]])).max(1e-6).ln();

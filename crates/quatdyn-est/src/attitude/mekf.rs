@@ -21,6 +21,7 @@
 //! has H = [[b̂×], 0] with b̂ = R_bn,est r; a quaternion measurement q̃_nb = q_nb ⊗ Exp(v) has ν = Log(q̂* ⊗ q̃)
 //! and H = [I, 0].
 
+use quatdyn_rot::display::G;
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
 use quatdyn_rot::UnitQuaternion;
 
@@ -145,7 +146,7 @@ fn unit3(v: &[f64; 3], what: &'static str) -> Result<Vector3<f64>, EstError> {
     let v = finite3(v, what)?;
     let n = v.norm();
     if (n - 1.0).abs() > UNIT_TOL {
-        return Err(EstError::Shape(format!("{what} has norm {n}; a unit vector is expected (normalize it)")));
+        return Err(EstError::Value(format!("{what} has norm {}; a unit vector is expected (normalize it)", G(n))));
     }
     Ok(v)
 }
@@ -156,7 +157,7 @@ fn symmetric_pd<const N: usize>(p: &SMatrix<f64, N, N>, what: &'static str) -> R
     }
     let s = 0.5 * (p + p.transpose());
     if (s - p).abs().max() > 1e-9 * p.abs().max() {
-        return Err(EstError::Shape(format!("{what} is not symmetric")));
+        return Err(EstError::Value(format!("{what} is not symmetric")));
     }
     s.cholesky().ok_or(EstError::NotPositiveDefinite(what))?;
     Ok(s)
@@ -315,7 +316,7 @@ impl<const N: usize> MekfN<N> {
             return Err(EstError::NonFinite("the quaternion measurement covariance"));
         }
         if (r - r.transpose()).abs().max() > 1e-9 * r.abs().max() {
-            return Err(EstError::Shape("the quaternion measurement covariance is not symmetric".into()));
+            return Err(EstError::Value("the quaternion measurement covariance is not symmetric".into()));
         }
         r.cholesky().ok_or(EstError::NotPositiveDefinite("the quaternion measurement covariance"))?;
         let nu = Vector3::from(self.q_nb.rotation_to(&q_meas_nb).to_rotation_vector().0);

@@ -16,6 +16,7 @@
 //! estimation of spacecraft attitude"). One vector, or vectors all parallel, leave the rotation about them free:
 //! that is an error ([`EstError::Degenerate`]), never a silent answer.
 
+use quatdyn_rot::display::G;
 use nalgebra::{Matrix3, Matrix4, SymmetricEigen, Vector3};
 use quatdyn_rot::{Quaternion, UnitQuaternion};
 
@@ -77,11 +78,14 @@ struct Problem {
 fn unit(v: &[f64; 3], what: &'static str, i: usize) -> Result<Vector3<f64>, EstError> {
     let v = Vector3::from(*v);
     if !v.iter().all(|x| x.is_finite()) {
-        return Err(EstError::Shape(format!("{what} vector {i} contains NaN or infinity")));
+        return Err(EstError::Value(format!("{what} vector {i} contains NaN or infinity")));
     }
     let n = v.norm();
     if (n - 1.0).abs() > UNIT_TOL {
-        return Err(EstError::Shape(format!("{what} vector {i} has norm {n}; unit vectors expected (normalize them)")));
+        return Err(EstError::Value(format!(
+            "{what} vector {i} has norm {}; unit vectors expected (normalize them)",
+            G(n)
+        )));
     }
     Ok(v)
 }
@@ -97,7 +101,11 @@ impl Problem {
             )));
         }
         if n < 2 {
-            return Err(EstError::Degenerate("one vector pair leaves the rotation about it undetermined"));
+            return Err(EstError::Degenerate(if n == 0 {
+                "no vector pairs: Wahba's problem needs at least two"
+            } else {
+                "one vector pair leaves the rotation about it undetermined: give at least two"
+            }));
         }
         let mut p = Problem {
             body: Vec::with_capacity(n),
@@ -110,7 +118,10 @@ impl Problem {
         for i in 0..n {
             let w = weights[i];
             if !(w.is_finite() && w > 0.0) {
-                return Err(EstError::Shape(format!("weight {i} is {w}; weights must be positive and finite (1/σ²)")));
+                return Err(EstError::Value(format!(
+                    "weight {i} is {}; weights must be positive and finite (1/σ²)",
+                    G(w)
+                )));
             }
             let (b, r) = (unit(&body[i], "body", i)?, unit(&reference[i], "reference", i)?);
             p.b += (w / total) * b * r.transpose();

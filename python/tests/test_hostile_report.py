@@ -1,0 +1,78 @@
+"""The second hostile user's findings (issue 31, F1–F25 at c328313), one test per finding that reaches Python: each
+failed on c328313. The C ABI's findings (F1, F2, F3, F18) are tested from C (crates/quatdyn-c/tests/c) and in the
+Rust core (crates/quatdyn-rot/tests/edge_cases.rs)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from quatdyn import attitude as at
+from quatdyn.cli import main
+from quatdyn.errors import InputError
+
+B = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
+R = [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]
+
+
+@pytest.mark.parametrize("solver", [at.triad, at.davenport, at.quest, at.foam, at.svd])
+def test_f8_static_solver_messages_name_the_real_problem(solver) -> None:
+    with pytest.raises(InputError, match=r"^no vector pairs: Wahba's problem needs at least two$"):
+        solver(np.zeros((0, 3)), np.zeros((0, 3)))
+    with pytest.raises(InputError, match=r"^`sigma` item 0 = 1e-200 rad is too small: 1/σ² overflows$"):
+        solver(B, R, sigma=[1e-200, 1e-200])
+    with pytest.raises(InputError, match=r"^`sigma` item 0 = 1e\+200 rad is too large: 1/σ² underflows to 0$"):
+        solver(B, R, sigma=[1e200, 1e200])
+    with pytest.raises(InputError, match=r"^body vector 0 has norm 0; unit vectors expected"):
+        solver([[0, 0, 0], [0, 1, 0]], R)
+    with pytest.raises(InputError, match=r"^body vector 0 contains NaN or infinity$"):
+        solver([[np.nan, 0, 0], [0, 1, 0]], R)
+    with pytest.raises(InputError, match=r"^body vector 0 has norm 2; unit vectors expected"):
+        solver(2 * np.array(B), R)
+
+
+def test_f9_mekf_refuses_a_negative_sigma_and_takes_one_vector_per_sample() -> None:
+    for kw in ({"sigma_attitude0": -0.01, "sigma_bias0": 1e-4}, {"sigma_attitude0": 0.01, "sigma_bias0": -1e-4},
+               {"sigma_attitude0": 0.0, "sigma_bias0": 1e-4}):
+        with pytest.raises(InputError, match=r"must be positive and finite"):
+            at.MEKF([1, 0, 0, 0], sigma_v=3e-6, sigma_u=3e-9, **kw)
+    gyro = np.tile([0.0, 0.0, 0.01], (10, 1))
+    def f() -> at.MEKF:  # a run moves the filter to its end: each run from a new one
+        return at.MEKF([1, 0, 0, 0], sigma_v=3e-6, sigma_u=3e-9, sigma_attitude0=0.01, sigma_bias0=1e-4)
+
+    x = np.tile([1.0, 0.0, 0.0], (10, 1))
+    one = f().run(gyro, 0.1, vectors=(x, x, 1e-3))
+    many = f().run(gyro, 0.1, vectors=(x[:, None, :], x[:, None, :], [1e-3]))
+    np.testing.assert_array_equal(one.q_nb, many.q_nb)
+    with pytest.raises(InputError, match=r"got \(10, 2, 3\), \(10, 2, 3\) and \(1,\)\.$"):
+        f().run(gyro, 0.1, vectors=(np.tile(x[:, None, :], (1, 2, 1)), np.tile(x[:, None, :], (1, 2, 1)), [1e-3]))
+    bad = gyro.copy()
+    bad[5, 0] = np.nan
+    with pytest.raises(InputError, match=r"^sample 5: omega_meas_b contains NaN or infinity$"):
+        f().run(bad, 0.1)
+
+
+def test_f19_bingham_errors_speak_of_the_distribution() -> None:
+    with pytest.raises(InputError) as e:
+        at.Bingham(np.eye(4), [-1e300, -1e300, -1e300, 0])
+    assert "filter" not in str(e.value)
+    with pytest.raises(InputError, match=r"zero scatter .* concentration is unbounded"):
+        at.Bingham.fit(np.tile([1.0, 0.0, 0.0, 0.0], (100, 1)))
+
+
+@pytest.mark.parametrize(("duration", "message"), [("0.15", "at least 2 s"), ("0.5", "at least 2 s"),
+                                                    ("1", "at least 2 s"), ("1e-9", "at least 2 s"),
+                                                    ("1e12", "at most 86400 s")])
+def test_f20_attitude_duration_is_checked_against_what_the_demo_runs(duration, message, capsys, tmp_path) -> None:
+    with pytest.raises(SystemExit) as e:
+        main(["attitude", "--runs", "1", "--duration", duration, "--out", str(tmp_path), "--force"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    # argparse's usage, then the one line
+    assert err[-1].startswith("quatdyn attitude: error: argument --duration: ") and message in err[-1], err
+    assert sum("error" in line for line in err) == 1
+    assert not list(tmp_path.iterdir())
+
+
+def test_f20_the_shortest_duration_runs(tmp_path) -> None:
+    assert main(["attitude", "--runs", "1", "--duration", "2", "--out", str(tmp_path), "--force"]) == 0
