@@ -21,7 +21,8 @@ from ._rigid import DualQuaternion, RigidTransform
 from ._rotation import Rotation, Slerp
 from ._spline import RotationSpline
 from .errors import (InputError, IntegrationError, InternalError, MissingExtraError, QuatdynError, ResultFileError,
-                     ScenarioError, ZeroNormError)
+                     ScenarioError, ZeroNormError, ZeroWeightsError)
 
 __all__ = ["DualQuaternion", "InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError",
-           "Quaternion", "ResultFileError", "RigidTransform", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "ZeroNormError", "__version__"]
+           "Quaternion", "ResultFileError", "RigidTransform", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "ZeroNormError",
+           "ZeroWeightsError", "__version__"]

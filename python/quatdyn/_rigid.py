@@ -531,7 +531,8 @@ class DualQuaternion:
 
     @staticmethod
     def from_rigid(transform: RigidTransform | Any) -> DualQuaternion:
-        """The unit dual quaternion of a :class:`RigidTransform` (or of (..., 4, 4) matrices).
+        """The unit dual quaternion of a :class:`RigidTransform`, scipy's ``RigidTransform`` or (..., 4, 4)
+        matrices.
 
         Examples
         --------
@@ -542,11 +543,16 @@ class DualQuaternion:
         >>> np.round(d.real, 6), np.round(d.dual, 6)          # d = ½ t ⊗ r
         (array([0.707107, 0.      , 0.      , 0.707107]), array([-1.06066 ,  1.06066 ,  0.353553,  1.06066 ]))
         """
-        tf = transform if isinstance(transform, RigidTransform) else RigidTransform.from_matrix(transform)
+        if isinstance(transform, RigidTransform):
+            tf = transform
+        elif hasattr(transform, "as_matrix") and not isinstance(transform, np.ndarray):
+            tf = RigidTransform.from_matrix(transform.as_matrix())  # scipy's RigidTransform, or any such
+        else:
+            tf = RigidTransform.from_matrix(transform)
         return DualQuaternion._raw(tf.as_dual_quat(scalar_first=True))
 
     def to_rigid(self) -> RigidTransform:
-        """The rigid transform of (the normalized) self.
+        """The rigid transform of the normalized self; a zero real part is an :class:`InputError`.
 
         Examples
         --------
@@ -554,7 +560,9 @@ class DualQuaternion:
         >>> DualQuaternion.from_parts([2.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]).to_rigid().translation   # normalized first
         array([1., 0., 0.])
         """
-        return RigidTransform.from_dual_quat(self.array, scalar_first=True)
+        # normalized here, so a zero real part is refused as by normalize() (scipy's from_dual_quat would give
+        # the identity rotation)
+        return RigidTransform.from_dual_quat(self.normalize().array, scalar_first=True)
 
     @property
     def real(self) -> F64:
@@ -657,7 +665,7 @@ class DualQuaternion:
         return _k.dq_norm(self.array)
 
     def transform_point(self, points: Any) -> F64:
-        """Points moved by unit dual quaternions: σ(1 + εp)σ̄*.
+        """Points moved by the dual quaternions, normalized first (as :meth:`to_rigid`): σ(1 + εp)σ̄*.
 
         Examples
         --------
@@ -670,7 +678,7 @@ class DualQuaternion:
         return _k.dq_transform_point(self.array, f64(points, "points"))
 
     def sclerp(self, other: DualQuaternion, s: float) -> DualQuaternion:
-        """Screw linear interpolation from self (s = 0) to other (s = 1) of unit dual quaternions.
+        """Screw linear interpolation from self (s = 0) to other (s = 1), both normalized first.
 
         Examples
         --------

@@ -18,7 +18,7 @@ import numpy as np
 
 from . import _quatdyn as _k
 from ._arrays import F64, f64
-from .errors import InputError
+from .errors import InputError, ZeroWeightsError
 from ._extras import needs
 
 _DEG = np.pi / 180.0
@@ -770,7 +770,7 @@ class Rotation:
             w = None
         if axis is None:
             if w is not None and not np.any(w > 0):
-                raise InputError("`weights` must not all be zero.")
+                raise ZeroWeightsError("`weights` sum to zero, can't be normalized.")
             m = _k.mean(q.reshape(-1, 4), None if w is None else w.reshape(-1))
             return Rotation._raw(m)
         axes = (axis,) if isinstance(axis, (int, np.integer)) else axis
@@ -779,9 +779,12 @@ class Rotation:
         if axes and (min(axes) < -nd or max(axes) > nd - 1):
             raise InputError(f"axis {axis} is out of bounds for rotation with shape {q.shape[:-1]}.")
         axes = tuple(sorted({int(a) % nd for a in axes}))
+        keep = tuple(i for i in range(nd) if i not in axes)
+        if w is not None and np.any(w.sum(axis=axes) == 0):
+            # a zero weight sum leaves Σ wᵢ qᵢ qᵢᵀ = 0, whose "dominant" eigenvector is arbitrary
+            raise ZeroWeightsError("`weights` sum to zero over the averaged axes, can't be normalized.")
         wq = q if w is None else q * w[..., None]
         k = np.einsum("...i,...j->...ij", wq, q)
-        keep = tuple(i for i in range(nd) if i not in axes)
         k = np.moveaxis(k, keep + axes, tuple(range(nd)))
         k = k.reshape(k.shape[: len(keep)] + (-1, 4, 4)).mean(axis=-3)
         _, v = np.linalg.eigh(k)

@@ -346,6 +346,7 @@ def _p0(p0: Any, sigma_attitude0: float | None, sigma_bias0: float | None, calib
             raise InputError(f"`{name}` is {v:g}; a standard deviation must be positive and finite", argument=name)
     d = [sigma_attitude0**2] * 3 + [sigma_bias0**2] * 3
     if calibrate:
+        assert sigma_scale0 is not None and sigma_misalignment0 is not None  # checked above
         d += [sigma_scale0**2 if i % 4 == 0 else sigma_misalignment0**2 for i in range(9)]
     elif sigma_scale0 is not None or sigma_misalignment0 is not None:
         raise InputError("`sigma_scale0` and `sigma_misalignment0` need `calibrate=True`", argument="calibrate")

@@ -24,7 +24,7 @@ from __future__ import annotations
 import re
 
 __all__ = ["InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError", "ResultFileError",
-           "ScenarioError", "ZeroNormError"]
+           "ScenarioError", "ZeroNormError", "ZeroWeightsError"]
 
 
 class QuatdynError(ValueError):
@@ -173,4 +173,21 @@ class ZeroNormError(InputError, ZeroDivisionError):
     ... except ZeroDivisionError as e:                 # also a quatdyn.InputError
     ...     print(type(e).__name__, e)
     ZeroNormError inverse of a zero quaternion
+    """
+
+
+class ZeroWeightsError(InputError, ZeroDivisionError):
+    """The weights of a mean sum to zero (over the axes averaged), so it cannot be normalized: an
+    :class:`InputError` that is also the ``ZeroDivisionError`` scipy's ``RigidTransform.mean`` raises.
+    ``Rotation.mean`` and ``RigidTransform.mean`` raise it alike.
+
+    Examples
+    --------
+    >>> import quatdyn
+    >>> r = quatdyn.Rotation.from_rotvec([[0.1, 0.0, 0.0], [0.0, 0.2, 0.0]])
+    >>> try:
+    ...     r.mean(weights=[0.0, 0.0])
+    ... except ZeroDivisionError as e:                 # also a quatdyn.InputError
+    ...     print(type(e).__name__, e)
+    ZeroWeightsError `weights` sum to zero, can't be normalized.
     """

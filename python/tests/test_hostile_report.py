@@ -76,3 +76,56 @@ def test_f20_attitude_duration_is_checked_against_what_the_demo_runs(duration, m
 
 def test_f20_the_shortest_duration_runs(tmp_path) -> None:
     assert main(["attitude", "--runs", "1", "--duration", "2", "--out", str(tmp_path), "--force"]) == 0
+
+
+def test_f10_a_mean_whose_weights_sum_to_zero_is_refused_everywhere() -> None:
+    import scipy.spatial.transform as st
+
+    from quatdyn import RigidTransform, Rotation
+    from quatdyn.errors import ZeroWeightsError
+
+    x = [[0.1, 0.2, 0.3, 1, 2, 3], [0.3, 0.1, -0.2, 0, 1, 0]]
+    with pytest.raises(ZeroDivisionError):  # scipy 1.17's type, the oracle
+        st.RigidTransform.from_exp_coords(x).mean(weights=[0, 0])
+    for call in (lambda: RigidTransform.from_exp_coords(x).mean(weights=[0, 0]),
+                 lambda: Rotation.from_rotvec(np.array(x)[:, :3]).mean(weights=[0, 0]),
+                 lambda: Rotation.from_rotvec(np.array(x)[:, :3]).mean(weights=[0, 0], axis=0),
+                 lambda: Rotation.from_rotvec(np.ones((2, 2, 3))).mean(weights=[[1, 2], [0, 0]], axis=1)):
+        with pytest.raises(ZeroWeightsError, match="sum to zero") as e:
+            call()
+        assert isinstance(e.value, InputError) and isinstance(e.value, ZeroDivisionError)
+
+
+def test_f11_a_huge_but_finite_rotation_vector_gives_its_rotation() -> None:
+    from quatdyn import RigidTransform, Rotation
+
+    # θ = 1e200 rad on x is exact: R = R_x(1e200), with numpy's own cos and sin as the oracle; J_l(φ)·ρ → ρ_x x̂
+    c, s = np.cos(1e200), np.sin(1e200)
+    m = RigidTransform.from_exp_coords([1e200, 0, 0, 1, 2, 3]).as_matrix()
+    np.testing.assert_allclose(m[:3, :3], [[1, 0, 0], [0, c, -s], [0, s, c]], atol=1e-15)
+    np.testing.assert_allclose(m[:3, 3], [1.0, 0.0, 0.0], atol=1e-15)
+    np.testing.assert_array_equal(Rotation.from_rotvec([1e200, 0, 0]).as_matrix(), m[:3, :3])
+    for call, name in ((lambda: RigidTransform.from_exp_coords([1.7e308, 1.7e308, 0, 1, 2, 3]), "exp_coords"),
+                       (lambda: Rotation.from_rotvec([1.7e308, 1.7e308, 0]), "rot_vec")):
+        with pytest.raises(InputError, match="finite, but its size overflows") as e:
+            call()
+        assert e.value.argument == name
+
+
+def test_f12_dual_quaternion_errors_name_it_and_scipy_transforms_are_taken() -> None:
+    import scipy.spatial.transform as st
+
+    from quatdyn import DualQuaternion, RigidTransform
+
+    m = [[1, 0, 0, 1], [0, -1, 0, 2], [0, 0, -1, 3], [0, 0, 0, 1]]
+    d = DualQuaternion.from_rigid(m)
+    # a scaled σ is normalized by transform_point as by to_rigid (and scipy's from_dual_quat): one behaviour
+    np.testing.assert_allclose(DualQuaternion(2 * d.array).transform_point([1, 1, 1]),
+                               st.RigidTransform.from_matrix(m).apply([1, 1, 1]), atol=1e-15)
+    np.testing.assert_array_equal(DualQuaternion.from_rigid(st.RigidTransform.from_matrix(m)).array, d.array)
+    np.testing.assert_array_equal(DualQuaternion.from_rigid(RigidTransform.from_matrix(m)).array, d.array)
+    zero_real = DualQuaternion(np.r_[0, 0, 0, 0, 1, 0, 0, 0.0])
+    for call in (zero_real.normalize, zero_real.to_rigid, lambda: zero_real.transform_point([1, 2, 3])):
+        with pytest.raises(InputError, match="zero norm") as e:
+            call()
+        assert e.value.argument == "dual_quat"

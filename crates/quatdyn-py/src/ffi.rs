@@ -69,8 +69,21 @@ impl ItemReason for RotError {
             RotError::Reflection => {
                 format!("Non-positive determinant (left-handed or null coordinate frame) in rotation matrix {i}.")
             }
+            RotError::Overflow => {
+                format!("`{what}` item {i} is finite, but its size overflows float64 (a norm beyond 1.8e308).")
+            }
             other => format!("`{what}` item {i}: {other}"),
         }
+    }
+}
+
+/// An item's error blamed on a named argument rather than on the kernel's default one (the dual quaternions of
+/// a point transform, not the points).
+pub struct Blame<E = RotError>(pub &'static str, pub E);
+
+impl<E: ItemReason> ItemReason for Blame<E> {
+    fn message(self, _: &str, i: usize) -> String {
+        self.1.message(self.0, i)
     }
 }
 
@@ -388,7 +401,7 @@ impl<'py> Paired<'py> {
 /// The shape of every paired kernel: item i of `a` (KA numbers) with item i of `b` (KB numbers), where either
 /// operand may hold a single item that pairs with all; the result has numpy's broadcast leading shape.
 #[inline(always)]
-pub fn map2<'py, const KA: usize, const KB: usize, const O: usize, F>(
+pub fn map2<'py, const KA: usize, const KB: usize, const O: usize, E, F>(
     py: Python<'py>,
     (a, b): (&Bound<'py, PyAny>, &Bound<'py, PyAny>),
     names: [&str; 2],
@@ -397,13 +410,14 @@ pub fn map2<'py, const KA: usize, const KB: usize, const O: usize, F>(
     f: F,
 ) -> PyResult<Out<'py>>
 where
-    F: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], RotError> + Sync + Send,
+    E: ItemReason,
+    F: Fn([f64; KA], [f64; KB]) -> Result<[f64; O], E> + Sync + Send,
 {
     let p = Paired::new((a, b), names, items, [&[KA], &[KB]])?;
     let (sa, sb) = p.slices()?;
     let (na, nb, n) = (sa.len() / KA, sb.len() / KB, p.n);
     let shape = with_last(&p.lead, 0, out_tail);
-    run::<O, RotError, _>(
+    run::<O, E, _>(
         py,
         &shape,
         n,

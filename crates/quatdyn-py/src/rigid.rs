@@ -38,7 +38,7 @@ fn m16_of(t: &RigidTransform<f64>) -> M16 {
 /// Newton step of the polar decomposition, R ← (3R − R Rᵀ R)/2 (Higham 1986), as scipy renormalizes its product.
 #[pyfunction]
 fn rt_compose<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map2::<16, 16, 16, _>(py, (a, b), ["a", "b"], ["transforms", "transforms"], &[16], |a, b| {
+    map2::<16, 16, 16, RotError, _>(py, (a, b), ["a", "b"], ["transforms", "transforms"], &[16], |a, b| {
         let mut r = [[0.0; 3]; 3];
         let mut t = [a[3], a[7], a[11]];
         for i in 0..3 {
@@ -192,7 +192,7 @@ fn rt_from_dual_quat<'py>(py: Python<'py>, dq: &Bound<'py, PyAny>, scalar_first:
 /// The Hamilton product of dual quaternions (..., 8), scalar-first parts, either side one item.
 #[pyfunction]
 fn dq_mul<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map2::<8, 8, 8, _>(py, (a, b), ["a", "b"], ["dual quaternions", "dual quaternions"], &[8], |a, b| {
+    map2::<8, 8, 8, RotError, _>(py, (a, b), ["a", "b"], ["dual quaternions", "dual quaternions"], &[8], |a, b| {
         Ok((DualQuaternion::from_array(a) * DualQuaternion::from_array(b)).to_array())
     })
 }
@@ -223,17 +223,23 @@ fn dq_norm<'py>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
 /// Points (..., 3) moved by unit dual quaternions (..., 8): σ (1 + εp) σ̄*.
 #[pyfunction]
 fn dq_transform_point<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, p: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map2::<8, 3, 3, _>(py, (a, p), ["dual_quat", "points"], ["dual quaternions", "points"], &[3], |d, p| {
-        Ok(*RigidTransform::from_dual_quaternion(DualQuaternion::from_array(d), 1e-9)?.transform_point(p))
+    map2::<8, 3, 3, _, _>(py, (a, p), ["dual_quat", "points"], ["dual quaternions", "points"], &[3], |d, p| {
+        // normalized first, as to_rigid and scipy's from_dual_quat do; a zero real part is the dual
+        // quaternion's fault, not the points'
+        let tf = DualQuaternion::from_array(d).normalize().map_err(|e| Blame("dual_quat", e))?;
+        if !p.iter().all(|v| v.is_finite()) {
+            return Err(Blame("points", RotError::NonFinite));
+        }
+        Ok(*tf.transform_point(p))
     })
 }
 
 /// ScLERP between unit dual quaternions at fractions s (paired, either side one item).
 #[pyfunction]
 fn dq_sclerp<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, s: f64) -> PyResult<Out<'py>> {
-    map2::<8, 8, 8, _>(py, (a, b), ["a", "b"], ["dual quaternions", "dual quaternions"], &[8], |a, b| {
-        let ta = RigidTransform::from_dual_quaternion(DualQuaternion::from_array(a), 1e-9)?;
-        let tb = RigidTransform::from_dual_quaternion(DualQuaternion::from_array(b), 1e-9)?;
+    map2::<8, 8, 8, RotError, _>(py, (a, b), ["a", "b"], ["dual quaternions", "dual quaternions"], &[8], |a, b| {
+        let ta = DualQuaternion::from_array(a).normalize()?;
+        let tb = DualQuaternion::from_array(b).normalize()?;
         Ok(ta.sclerp(&tb, s)?.dual_quaternion().to_array())
     })
 }

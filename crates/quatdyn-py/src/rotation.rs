@@ -575,7 +575,7 @@ fn align_vectors<'py>(
 /// Hamilton products of (w, x, y, z) quaternions, either operand may have one item.
 #[pyfunction]
 fn q_mul<'py>(py: Python<'py>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Out<'py>> {
-    map2::<4, 4, 4, _>(py, (p, q), ["p", "q"], ["quaternions", "quaternions"], &[4], |a, b| {
+    map2::<4, 4, 4, RotError, _>(py, (p, q), ["p", "q"], ["quaternions", "quaternions"], &[4], |a, b| {
         Ok((Quaternion::from_array(a) * Quaternion::from_array(b)).to_array())
     })
 }
@@ -609,7 +609,7 @@ fn q_rotate<'py>(
     vectors: &Bound<'py, PyAny>,
     frame: bool,
 ) -> PyResult<Out<'py>> {
-    map2::<4, 3, 3, _>(py, (q, vectors), ["q", "v"], ["quaternions", "vectors"], &[3], |a, v| {
+    map2::<4, 3, 3, RotError, _>(py, (q, vectors), ["q", "v"], ["quaternions", "vectors"], &[3], |a, v| {
         let u = UnitQuaternion::new_normalize(Quaternion::from_array(a))?;
         Ok(if frame { *u.transform_frame(v) } else { *u.rotate_vector(v) })
     })

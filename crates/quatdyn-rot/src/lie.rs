@@ -34,10 +34,28 @@ fn coefficients<T: Real>(theta: T) -> (T, T, T) {
 }
 
 fn jac<T: Real>(phi: &[T; 3], k1: impl Fn(T, T, T) -> (T, T)) -> Mat3<T> {
-    let (a, b, c) = coefficients(vector::norm(phi));
+    let theta = vector::norm(phi);
+    if !(theta * theta * theta).is_finite() {
+        return jac_huge(phi, k1);
+    }
+    let (a, b, c) = coefficients(theta);
     let (c1, c2) = k1(a, b, c);
     let s = skew(phi);
     mat_add(&mat_add(&identity3(), &mat_scale(&s, c1)), &mat_scale(&mat_mul(&s, &s), c2))
+}
+
+/// The Jacobians where θ³ (or θ² inside |φ|) overflows: on the unit axis u = φ/θ, with A·θ = (1 − cos θ)/θ and
+/// B·θ² = 1 − sin θ/θ, so that J_l = I + (Aθ)[u]× + (Bθ²)[u]×² stays finite (J_l → I + [u]×², the projector's
+/// negative, as θ → ∞). C belongs to the inverses, defined only for |φ| < 2π: it is not formed here.
+fn jac_huge<T: Real>(phi: &[T; 3], k1: impl Fn(T, T, T) -> (T, T)) -> Mat3<T> {
+    let big = phi[0].abs().max(phi[1].abs()).max(phi[2].abs());
+    let v = vector::scale(phi, T::one() / big);
+    let n = vector::norm(&v);
+    let (theta, u) = (big * n, vector::scale(&v, T::one() / n));
+    let (s, co) = theta.sin_cos();
+    let (c1, c2) = k1((T::one() - co) / theta, T::one() - s / theta, T::nan());
+    let su = skew(&u);
+    mat_add(&mat_add(&identity3(), &mat_scale(&su, c1)), &mat_scale(&mat_mul(&su, &su), c2))
 }
 
 /// Right Jacobian J_r(φ): Exp(φ + δ) ≈ Exp(φ) ⊗ Exp(J_r(φ)·δ).
