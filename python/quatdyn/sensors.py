@@ -28,7 +28,6 @@ from . import _quatdyn as _k
 from ._arrays import f64
 from ._rotation import Rotation
 from .errors import InputError
-from .frames import ecef_to_geodetic
 
 __all__ = ["IGRF13_DIPOLE_2020", "IGRF_RADIUS", "WGS84", "Intercept", "Look", "Sensor", "dipole_field", "intersect",
            "limb"]
@@ -60,9 +59,13 @@ def dipole_field(r_ecef: Any, coefficients: tuple[float, float, float] = IGRF13_
     r = _rows3(r_ecef, "r_ecef")
     g10, g11, h11 = coefficients
     g = np.array([g11, h11, g10]) * 1e-9
-    rn = np.linalg.norm(r, axis=-1, keepdims=True)
-    if np.any(rn == 0) or not np.all(np.isfinite(rn)):
-        raise InputError("`r_ecef` must be finite and non-zero", argument="r_ecef")
+    if not np.all(np.isfinite(r)):
+        raise InputError("`r_ecef` contains NaN or infinity", argument="r_ecef")
+    # |r| through r/max|rᵢ|: the squares of a far but finite position (1e300 m) would overflow
+    big = np.max(np.abs(r), axis=-1, keepdims=True)
+    if np.any(big == 0):
+        raise InputError("`r_ecef` holds the geocentre, where the dipole field is undefined", argument="r_ecef")
+    rn = big * np.linalg.norm(r / big, axis=-1, keepdims=True)
     u = r / rn
     return np.asarray((IGRF_RADIUS / rn) ** 3 * (3 * np.sum(u * g, axis=-1, keepdims=True) * u - g))
 
@@ -90,8 +93,8 @@ def _rows3(v: Any, name: str) -> F64:
 @dataclass(frozen=True)
 class Intercept:
     """Where lines of sight meet the surface (arrays over the rays; NaN where a ray misses): ``point_ecef``
-    (…, 3), geodetic ``latitude``/``longitude`` (deg; on a sphere: of the WGS-84 geodetic coordinates of the
-    point), ``range`` (m) and ``incidence`` — the angle between the reversed line of sight and the surface normal
+    (…, 3), geodetic ``latitude``/``longitude`` on the body intersected (deg; on a sphere the geocentric
+    latitude), ``range`` (m) and ``incidence`` — the angle between the reversed line of sight and the surface normal
     (rad; 0 = looking straight down the normal).
 
     Examples
@@ -172,7 +175,9 @@ class Look:
 def intersect(origin_ecef: Any, direction_ecef: Any, earth: Any = "wgs84") -> Intercept:
     """The first point where each ray origin + t·direction (t > 0) meets the surface: the quadratic in
     coordinates scaled to the unit sphere (`quatdyn_frames::sensor::Spheroid::intersect`). ``earth`` is
-    'wgs84', a sphere's radius or (a, b). A ray that starts on or inside the surface is an :class:`InputError`.
+    'wgs84', a sphere's radius or (a, b); the latitude and longitude are geodetic on that body (on a sphere the
+    geocentric latitude), the incidence atan2(|n × d|, n·d). A ray that starts on or inside the surface is an
+    :class:`InputError`.
 
     Examples
     --------
@@ -186,12 +191,9 @@ def intersect(origin_ecef: Any, direction_ecef: Any, earth: Any = "wgs84") -> In
     o, d = np.broadcast_arrays(_rows3(origin_ecef, "origin_ecef"), _rows3(direction_ecef, "direction_ecef"))
     shape = o.shape[:-1]
     out = _k.spheroid_intersect(np.ascontiguousarray(np.concatenate([o, d], axis=-1).reshape(-1, 6)), a, b)
-    p = out[:, :3]
-    lla = np.full_like(p, np.nan)
-    hit = ~np.isnan(out[:, 3])
-    if hit.any():
-        lla[hit] = ecef_to_geodetic(p[hit])
-    return Intercept(p.reshape(shape + (3,)), lla[:, 0].reshape(shape), lla[:, 1].reshape(shape),
+    # latitude and longitude on the body intersected (its normal's elevation), from the kernel, for any size
+    lat, lon = np.degrees(out[:, 5]), np.degrees(out[:, 6])
+    return Intercept(out[:, :3].reshape(shape + (3,)), lat.reshape(shape), lon.reshape(shape),
                      out[:, 3].reshape(shape), out[:, 4].reshape(shape))
 
 
@@ -258,7 +260,12 @@ class Sensor:
         array([1., 0., 0.])
         """
         b = _rows3(boresight_b, "boresight_b").reshape(3)
-        r = Rotation.align_vectors(b[None] / np.linalg.norm(b), [[0.0, 0.0, 1.0]])[0]
+        if not np.all(np.isfinite(b)):
+            raise InputError("`boresight_b` contains NaN or infinity", argument="boresight_b")
+        big = np.max(np.abs(b))
+        if big == 0:
+            raise InputError("`boresight_b` has zero length: it gives no direction", argument="boresight_b")
+        r = Rotation.align_vectors((b / big)[None], [[0.0, 0.0, 1.0]])[0]
         return cls(r.as_quat(scalar_first=True), **fov)
 
     @property

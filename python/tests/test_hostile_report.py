@@ -129,3 +129,43 @@ def test_f12_dual_quaternion_errors_name_it_and_scipy_transforms_are_taken() -> 
         with pytest.raises(InputError, match="zero norm") as e:
             call()
         assert e.value.argument == "dual_quat"
+
+
+def test_f13_latitude_is_the_intersected_bodys_for_any_size() -> None:
+    import pymap3d
+
+    from quatdyn import sensors as se
+
+    # a sphere: the geocentric latitude asin(z/R), exact through the centre (45°)
+    h = se.intersect([1e7, 0, 1e7], [-1, 0, -1], earth=6378137.0)
+    assert h.latitude == pytest.approx(45.0, abs=1e-12) and h.longitude == 0.0
+    moon = 1737400.0
+    h = se.intersect([moon + 1e5, 0, 0], [-1, 0.05, 0.05], earth=moon)
+    assert h.latitude == pytest.approx(np.degrees(np.arcsin(h.point_ecef[2] / moon)), abs=1e-12)
+    assert h.longitude == pytest.approx(np.degrees(np.arctan2(h.point_ecef[1], h.point_ecef[0])), abs=1e-12)
+    # a 1 km sphere and a (1000, 990) m spheroid: pymap3d's geodetic coordinates on that ellipsoid are the oracle
+    h = se.intersect([2000, 0, 0], [-1, 0.1, 0], earth=1000.0)
+    assert h.latitude == 0.0 and h.longitude == pytest.approx(np.degrees(np.arctan2(h.point_ecef[1], h.point_ecef[0])))
+    ell = pymap3d.Ellipsoid(semimajor_axis=1000.0, semiminor_axis=990.0)
+    for o, d in (([2000, 0, 1000], [-1, 0, -0.3]), ([2000, 300, 1000], [-1, -0.2, -0.4])):
+        h = se.intersect(o, d, earth=(1000.0, 990.0))
+        lat, lon, alt = pymap3d.ecef2geodetic(*h.point_ecef, ell=ell)
+        assert h.latitude == pytest.approx(lat, abs=1e-9) and h.longitude == pytest.approx(lon, abs=1e-9)
+        assert abs(alt) < 1e-9
+    # and WGS-84 as before, against pymap3d's default ellipsoid
+    h = se.intersect([1e7, 2e6, 3e6], [-1, -0.1, -0.35])
+    lat, lon, _ = pymap3d.ecef2geodetic(*h.point_ecef)
+    assert h.latitude == pytest.approx(lat, abs=1e-9) and h.longitude == pytest.approx(lon, abs=1e-9)
+
+
+def test_f14_incidence_at_nadir_is_zero_and_messages_name_the_problem() -> None:
+    from quatdyn import sensors as se
+
+    a = 6378137.0
+    assert se.intersect([a + 1e6, 0, 0], [-1, 0, 0]).incidence == 0.0
+    assert se.intersect([1e7, 0, 1e7], [-1, 0, -1], earth=a).incidence == 0.0
+    with pytest.raises(InputError, match=r"^`boresight_b` has zero length"):
+        se.Sensor.along([0, 0, 0], half_angle=5)
+    np.testing.assert_array_equal(se.dipole_field([1e300, 0, 0]), [0.0, 0.0, 0.0])  # (a/r)³ underflows, finite
+    with pytest.raises(InputError, match=r"geocentre"):
+        se.dipole_field([0.0, 0.0, 0.0])

@@ -167,5 +167,5 @@ def test_dipole_field_is_minus_the_gradient_of_the_igrf_degree_one_potential() -
     eq /= np.linalg.norm(eq)
     assert np.linalg.norm(sensors.dipole_field(a * eq)) == pytest.approx(np.linalg.norm(m), rel=1e-12)
     assert np.linalg.norm(sensors.dipole_field(a * pole)) == pytest.approx(2 * np.linalg.norm(m), rel=1e-12)
-    with pytest.raises(InputError, match="non-zero"):
+    with pytest.raises(InputError, match="geocentre"):
         sensors.dipole_field([0.0, 0.0, 0.0])

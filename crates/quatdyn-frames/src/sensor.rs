@@ -30,6 +30,11 @@ pub struct Intercept {
     pub range: f64,
     /// Angle between the reversed line of sight and the surface's outward normal there (rad; 0 = straight down).
     pub incidence: f64,
+    /// Geodetic latitude of the point on this spheroid (rad): the elevation of its normal above the equator, so
+    /// on a sphere the geocentric latitude. Any size of body; exact on the surface (no iteration).
+    pub latitude: f64,
+    /// Longitude of the point (rad), east of the x axis.
+    pub longitude: f64,
 }
 
 impl Spheroid {
@@ -77,8 +82,12 @@ impl Spheroid {
         let t = c / (-b + disc.sqrt());
         let p = [origin[0] + t * u[0], origin[1] + t * u[1], origin[2] + t * u[2]];
         let n = self.normal(&p);
-        let incidence = dot(&n.0, &[-u[0], -u[1], -u[2]]).clamp(-1.0, 1.0).acos();
-        Ok(Some(Intercept { point: Vec3(p), range: t, incidence }))
+        let back = [-u[0], -u[1], -u[2]];
+        // atan2(|n × d|, n·d): exact at nadir, where arccos of a dot product near 1 errs by √ε
+        let incidence = norm(&cross(&n.0, &back)).atan2(dot(&n.0, &back));
+        let latitude = n[2].atan2(n[0].hypot(n[1]));
+        let longitude = p[1].atan2(p[0]);
+        Ok(Some(Intercept { point: Vec3(p), range: t, incidence, latitude, longitude }))
     }
 
     /// `n` points of the limb seen from `origin` (outside): where the lines of sight graze the surface. In the

@@ -241,15 +241,16 @@ pub fn gravity_ecef<'py>(py: Python<'py>, xyz: &Bound<'py, PyAny>, degree: usize
     map_frames::<3, 3, _>(py, xyz, "xyz", &[3], &[3], move |r| g.acceleration(&r).map(Into::into))
 }
 
-/// Lines of sight (N, 6) = (origin, direction) against the spheroid (a, b): (N, 5) = (point, range, incidence),
+/// Lines of sight (N, 6) = (origin, direction) against the spheroid (a, b): (N, 7) = (point, range, incidence,
+/// geodetic latitude and longitude on that spheroid in rad),
 /// NaN where the line misses or points away.
 #[pyfunction]
 pub fn spheroid_intersect<'py>(py: Python<'py>, rays: &Bound<'py, PyAny>, a: f64, b: f64) -> PyResult<Out<'py>> {
     let sph = Spheroid::new(a, b).map_err(frame_err)?;
-    map_frames::<6, 5, _>(py, rays, "rays", &[6], &[5], move |r| {
+    map_frames::<6, 7, _>(py, rays, "rays", &[6], &[7], move |r| {
         Ok(match sph.intersect(&[r[0], r[1], r[2]], &[r[3], r[4], r[5]])? {
-            Some(i) => [i.point[0], i.point[1], i.point[2], i.range, i.incidence],
-            None => [f64::NAN; 5],
+            Some(i) => [i.point[0], i.point[1], i.point[2], i.range, i.incidence, i.latitude, i.longitude],
+            None => [f64::NAN; 7],
         })
     })
 }
