@@ -182,6 +182,52 @@ fn sharp_cone_newtonian_closed_form() {
     }
 }
 
+/// C_N and C_m about the nose tip of a Newtonian sphere-cone (C_p,max = 2) at α ≤ θ_c, where nothing is shadowed,
+/// in closed form and independently of the surface integration. Every pressure force lies along its surface
+/// normal, so a cone ring's force passes through the axis point s/cos θ_c behind the cone's virtual apex (s its
+/// slant distance) and the spherical cap's through the sphere's centre; the normal force per projected area is
+/// cos²θ_c sin 2α on the cone (the sharp-cone result) and the cap's total is (π/2) r_n² cos⁴θ_c sin 2α (from
+/// ∫(d̂·n̂)² n̂ dΩ over the cap, half-angle 90° − θ_c). So, with r_t = r_n cos θ_c the tangency radius,
+/// C_N = sin 2α cos²θ_c (1 − r_t²/(2 r_b²)), and the moment is that of the frustum's force at its centroid
+/// (2/3)(s_b³ − s_t³)/((s_b² − s_t²) cos θ_c) behind the apex, r_n/sin θ_c − r_n ahead of the tip, plus the cap's
+/// at r_n behind the tip.
+fn sphere_cone_closed_form(th: f64, rb: f64, rn: f64, alpha: f64) -> (f64, f64) {
+    let rt = rn * th.cos();
+    let s2a = (2.0 * alpha).sin();
+    let n_frustum = PI * (rb * rb - rt * rt) * th.cos().powi(2) * s2a;
+    let n_cap = PI / 2.0 * rn * rn * th.cos().powi(4) * s2a;
+    let (st, sb) = (rt / th.sin(), rb / th.sin());
+    let x_frustum = 2.0 / 3.0 * (sb.powi(3) - st.powi(3)) / ((sb * sb - st * st) * th.cos()) - (rn / th.sin() - rn);
+    let area = PI * rb * rb;
+    let c_n = (n_frustum + n_cap) / area;
+    let c_m = -(n_frustum * x_frustum + n_cap * rn) / (area * 2.0 * rb);
+    (c_n, c_m)
+}
+
+#[test]
+fn sphere_cone_loads_match_the_closed_form_newtonian_integral() {
+    // through `loads`, the dimensional force and moment the 6-DOF integrates: q∞ S C_N and q∞ S d C_m (d the base
+    // diameter), so a scaling slip in the moment (a 0.1 % one was once invisible) fails here at 1e-12
+    let (q, mach) = (12_345.0, 20.0);
+    for (deg, rb, rn) in [(8.0f64, 0.3, 0.05), (10.0, 0.25, 0.02), (15.0, 0.4, 0.12), (10.0, 0.25, 0.0)] {
+        let th = deg.to_radians();
+        let g = SphereCone::new(th, rb, rn).unwrap();
+        let aero = NewtonianAero::new(g, CpMax::Fixed(2.0), PitchDamping::Coefficient(0.0), 0.0).unwrap();
+        assert!((g.reference_length() - 2.0 * rb).abs() < 1e-15 && (g.reference_area() - PI * rb * rb).abs() < 1e-15);
+        for frac in [0.1, 0.4, 0.75, 1.0] {
+            let alpha = frac * th;
+            let (c_n, c_m) = sphere_cone_closed_form(th, rb, rn, alpha);
+            let speed = 3000.0;
+            let v_b = [speed * alpha.cos(), 0.0, speed * alpha.sin()];
+            let l = aero.loads(&v_b, &[0.0; 3], &[0.0; 3], q, mach);
+            let (s, d) = (PI * rb * rb, 2.0 * rb);
+            let (n, m) = (-l.force_b[2] / (q * s), l.moment_b[1] / (q * s * d));
+            assert!((n - c_n).abs() < 1e-12 * c_n.abs().max(1e-3), "C_N at {deg}°, α {alpha}: {n} vs {c_n}");
+            assert!((m - c_m).abs() < 1e-12 * c_m.abs().max(1e-3), "C_m at {deg}°, α {alpha}: {m} vs {c_m}");
+        }
+    }
+}
+
 #[test]
 fn stagnation_pressure_coefficient() {
     // NACA Report 1135, normal-shock table (γ = 1.4): p0₂/p₁ = 5.640 (M 2), 32.65 (M 5), 129.2 (M 10)

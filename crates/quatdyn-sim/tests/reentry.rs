@@ -137,9 +137,10 @@ fn pitch_frequency_at_a_fixed_flight_condition() {
     assert!(ups.len() >= 8, "{} crossings", ups.len());
     let measured = TAU * (ups.len() - 1) as f64 / (ups.last().unwrap() - ups[0]);
     println!("pitch frequency: simulated {measured:.6} rad/s vs linear theory {omega:.6} rad/s");
-    // measured 7.3e-5: the 1° oscillation is not quite linear (the frequency falls with amplitude as ~α²)
+    // measured 7.3e-5: the 1° oscillation is not quite linear (the frequency falls with amplitude as ~α²); the
+    // bound is twice that, below the 5e-4 a 0.1 % error in the restoring moment would add
     let e = (measured - omega).abs() / omega;
-    assert!(e < 1e-3, "measured {measured} rad/s vs {omega} rad/s: {e:.2e} (measured 7.3e-5)");
+    assert!(e < 1.5e-4, "measured {measured} rad/s vs {omega} rad/s: {e:.2e} (measured 7.3e-5)");
 }
 
 #[test]
