@@ -29,6 +29,49 @@ def atomic_path(path: str | pathlib.Path) -> Iterator[pathlib.Path]:
         tmp.unlink(missing_ok=True)
 
 
+@contextlib.contextmanager
+def atomic_set(paths: Iterable[str | pathlib.Path], stale: Iterable[str | pathlib.Path] = ()) -> Iterator[
+        list[pathlib.Path]]:
+    """Temporaries beside each of ``paths`` (as :func:`atomic_path`), renamed onto them together when the block
+    succeeds, and the files of the set that were not rewritten (``stale``) removed: the set is replaced as a whole.
+    Ctrl-C and SIGTERM are held back while the names change, so an interrupt leaves the old set or the new one,
+    never a mix; on a failure or an interrupt inside the block every temporary is removed and the old set stays.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatdyn._files import atomic_set
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     a, b = pathlib.Path(d) / "run.csv", pathlib.Path(d) / "run.json"
+    ...     with atomic_set([a, b]) as (ta, tb):
+    ...         _ = ta.write_text("t\n"), tb.write_text("{}")
+    ...     sorted(p.name for p in pathlib.Path(d).iterdir())
+    ['run.csv', 'run.json']
+    """
+    import signal
+    import threading
+
+    targets = [pathlib.Path(p) for p in paths]
+    temps = [p.with_name(f".{p.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp{p.suffix}") for p in targets]
+    try:
+        yield temps
+        held = {signal.SIGINT, signal.SIGTERM}
+        # only the main thread receives signals in CPython; elsewhere nothing can interrupt between the renames
+        block = hasattr(signal, "pthread_sigmask") and threading.current_thread() is threading.main_thread()
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, held) if block else None
+        try:
+            for tmp, p in zip(temps, targets):
+                os.replace(tmp, p)
+            for old_file in stale:
+                pathlib.Path(old_file).unlink(missing_ok=True)
+        finally:
+            if old is not None:
+                signal.pthread_sigmask(signal.SIG_SETMASK, old)
+    finally:
+        for tmp in temps:
+            tmp.unlink(missing_ok=True)
+
+
 def writable_dir(path: str | pathlib.Path) -> pathlib.Path:
     """``path`` as an output directory, created, checked writable before any work: an ``InputError`` naming it
     otherwise (a file in the way, no permission)."""

@@ -146,9 +146,14 @@ def plot_tornado(res: "MonteCarloResult", path: pathlib.Path, outputs: tuple[str
 
 
 def plot_convergence(res: "MonteCarloResult", path: pathlib.Path, name: str = "peak_axial_load",
-                     p: float = 0.99) -> pathlib.Path:
+                     p: float = 0.99) -> pathlib.Path | None:
+    """The percentile's estimate and interval against the number of runs; None (no picture) when no run gave
+    the figure a value (every run failed, say)."""
+    v = res.column(name)
+    if not np.isfinite(v).any():
+        return None
     plt = _plt()
-    c = st.convergence(res.column(name), p, res.confidence)
+    c = st.convergence(v, p, res.confidence)
     fig, ax = plt.subplots(figsize=(7, 4))
     n = np.array(c["n"])
     ax.plot(n, c["estimate"], "o-", ms=3, label=f"p{p * 100:g} estimate")
@@ -172,7 +177,7 @@ def footprint_figure(res: "MonteCarloResult") -> Any:
 
     go = _plotly_go()
     x, y = res.column("downrange"), res.column("crossrange")
-    ids = res.table.column("run_id").to_numpy()
+    ids = res.column("run_id").astype(np.int64)
     ok = np.isfinite(x) & np.isfinite(y)
     fig = go.Figure(go.Scattergl(x=x[ok], y=y[ok], mode="markers", marker={"size": 5, "opacity": 0.6},
                                  text=[f"run {i}" for i in ids[ok]], name="impacts",
@@ -203,6 +208,9 @@ def montecarlo_section(res: "MonteCarloResult", pngs: list[pathlib.Path]) -> str
             for d, v in _spec(res).items()]
     head = (f"<p>{s['runs']} runs ({m['sampling']} sampling, seed {m['seed']}, {m['n_chunks']} chunks of "
             f"{m['chunk']}), {s['failed']} failed; spec hash <code>{html.escape(m['spec_hash'][:16])}</code>.</p>")
+    if s["failed"] == s["runs"]:
+        head += (f"<p><b>0 of {s['runs']} runs succeeded</b>: every run failed, so there are no figures of merit "
+                 "to plot; the failures are listed below.</p>")
     parts = [head, "<h3>Dispersions (SI)</h3>",
              _table(["name", "key", "distribution", "parameters", "unit"], spec, numeric_from=9)]
     parts += ["<h3>Figures of merit</h3>",
@@ -217,8 +225,11 @@ def montecarlo_section(res: "MonteCarloResult", pngs: list[pathlib.Path]) -> str
                   f"{_fmt(e['semi_axes'][0])} × {_fmt(e['semi_axes'][1])}", "", "") for e in fp["ellipses"]]
         parts += ["<h3>Footprint</h3>", _table(["quantity", "unit", "value", "lower", "upper"], rows, numeric_from=2)]
     if s["failures"]:
+        more = s["failed"] - len(s["failures"])
         parts += ["<h3>Failed runs</h3>", _table(["run id", "message"], [(str(i), msg) for i, msg in s["failures"]],
                                                   numeric_from=9)]
+        if more > 0:
+            parts.append(f"<p>… and {more} more (the runs table's <code>message</code> column has them all).</p>")
     from .report import _figure_div
 
     parts += ["<h3>Footprint (interactive: hover for the run id to pass to <code>--rerun</code>)</h3>",
@@ -255,7 +266,9 @@ def write_report(res: "MonteCarloResult", out: pathlib.Path,
     for fn, name in ((plot_footprint, "footprint"), (plot_distributions, "distributions"),
                      (plot_tornado, "tornado"), (plot_convergence, "convergence")):
         log(f"plotting {name}")
-        pngs.append(fn(res, out / f"{name}.png"))
+        png = fn(res, out / f"{name}.png")
+        if png is not None:
+            pngs.append(png)
     intro = (f"<p>Monte Carlo dispersion study of <code>{html.escape(str(res.path))}</code>. Inputs in SI; "
              "ellipses from the sample covariance with the two-dimensional χ² scale; percentile intervals from "
              "order statistics (docs/montecarlo.md).</p>")

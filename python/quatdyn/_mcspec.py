@@ -37,7 +37,18 @@ DISTRIBUTIONS = ("normal", "uniform", "triangular", "lognormal", "choice")
 SAMPLING = ("random", "lhs", "sobol")
 #: vector dispersions: key → component keys (body y–z CG shift; body-axis rotation vector after the angles)
 VECTOR_KEYS = {"vehicle.cg_offset": ("y", "z"), "attitude.rotation_error": ("x", "y", "z")}
+#: where a start from [initial] keeps what an [entry] start keeps under another key
+INITIAL_ALIASES = {"attitude.rotation_error": "initial.rotation_error"}
 DEFAULT_CHUNK = 32
+
+
+@functools.lru_cache(maxsize=64)
+def _lhs_permutation(seed: int, col: int, runs: int) -> NDArray[np.int64]:
+    """The Latin hypercube's strata order of one sampled column, the same for every chunk: made once per worker
+    process (a chunk used to redraw it, O(runs) for each of its few runs)."""
+    perm = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(1, col))).permutation(runs)
+    perm.setflags(write=False)  # shared by every chunk through the cache
+    return perm
 
 
 def default_chunk(runs: int) -> int:
@@ -45,6 +56,12 @@ def default_chunk(runs: int) -> int:
     studies so that there are about 64 tasks to balance over the workers, but never below 8 runs."""
     return min(DEFAULT_CHUNK, max(8, -(-runs // 64)))
 DEFAULT_ALPHA_ALTITUDES = ("60 km", "30 km", "10 km")
+#: the limits of a study's size: run ids exact in float64 (2^53), scipy's 30-bit Sobol' sequence, the LHS
+#: permutations held per dispersed value (80 MB each at the limit), kept histories (a file each)
+MAX_RUNS = 2**53
+MAX_SOBOL_RUNS = 2**30
+MAX_LHS_RUNS = 10**7
+MAX_KEPT = 100_000
 _MC_KEYS = {"runs", "seed", "sampling", "chunk", "keep_histories", "history_interval", "alpha_altitudes",
             "correlation", "confidence"}
 
@@ -62,6 +79,11 @@ class SpecError(ScenarioError):
     ...     print(e.key)
     dispersion.speed
     """
+
+
+def _shown(value: float, unit: str) -> str:
+    """An SI value for a message, in %g with its unit ("2 kg", or "0.3" for a plain number)."""
+    return f"{value:g} {unit}" if unit else f"{value:g}"
 
 
 def _qty(text: Any, unit: str, where: str) -> float:
@@ -315,9 +337,7 @@ class Study:
                 u[j] = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(0, i))).random(dim)
             if self.sampling == "lhs":
                 for col in range(dim):
-                    perm = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(1, col))).permutation(
-                        self.runs)
-                    u[:, col] = (perm[start:stop] + u[:, col]) / self.runs
+                    u[:, col] = (_lhs_permutation(self.seed, col, self.runs)[start:stop] + u[:, col]) / self.runs
         # keep strictly inside (0, 1): the inverse CDFs are infinite at the ends
         return np.clip(u, 1e-300, 1.0 - 2.0 ** -53)
 
@@ -366,6 +386,8 @@ def _suggest(key: str, known: list[str]) -> str:
 def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nominal: float) -> Dispersion:
     where = f"dispersion.{name}"
     dist = t.get("distribution")
+    if dist is None:
+        raise SpecError(f"{where}: missing `distribution`; expected one of {', '.join(DISTRIBUTIONS)}")
     if dist not in DISTRIBUTIONS:
         raise SpecError(f"{where}.distribution = {dist!r}: expected one of {', '.join(DISTRIBUTIONS)}")
     allowed = {"normal": {"mean", "sigma", "low", "high"}, "uniform": {"low", "high", "half_width", "mean"},
@@ -420,7 +442,8 @@ def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nomina
         if not lo < hi:
             raise SpecError(f"{where}: low ({t['low']}) must be below high ({t['high']})")
         if not lo <= mode <= hi:
-            raise SpecError(f"{where}: the mode ({mode:g} SI) must lie within [low, high]")
+            raise SpecError(f"{where}: the mode ({_shown(mode, unit)}) must lie within [low, high] = "
+                            f"[{_shown(lo, unit)}, {_shown(hi, unit)}]")
         p = {"low": lo, "high": hi, "mode": mode}
     elif dist == "lognormal":
         # ln X ~ N(μ, s²): from (median, sigma_log) or from the mean and σ of X (s² = ln(1 + σ²/m²))
@@ -430,7 +453,7 @@ def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nomina
             if isinstance(s, bool) or not isinstance(s, (int, float)) or not s > 0:
                 raise SpecError(f"{where}.sigma_log must be a number > 0 (the σ of ln X)")
             if not med > 0:
-                raise SpecError(f"{where}: a lognormal needs a positive median, got {med:g} SI")
+                raise SpecError(f"{where}: a lognormal needs a positive median, got {_shown(med, unit)}")
             p = {"mu_log": math.log(med), "sigma_log": float(s)}
         else:
             m, sd = q("mean", nominal), q("sigma")
@@ -458,7 +481,9 @@ def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nomina
 def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str, tuple[str, float]]) -> Dispersion:
     where = f"dispersion.{name}"
     comps = VECTOR_KEYS[key]
-    keys = tuple(f"{key}.{c}" for c in comps)
+    # a start from [initial] (a rigid vehicle's) holds its attitude error there, not under [attitude]
+    setting = key if f"{key}.{comps[0]}" in params else INITIAL_ALIASES.get(key, key)
+    keys = tuple(f"{setting}.{c}" for c in comps)
     unit = params[keys[0]][0]
     nominal = tuple(params[k][1] for k in keys)
     dist = t.get("distribution")
@@ -554,6 +579,15 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     sampling = sampling or mc.get("sampling", "random")
     if sampling not in SAMPLING:
         raise SpecError(f"montecarlo.sampling = {sampling!r}: expected one of {', '.join(SAMPLING)}")
+    if runs > MAX_RUNS:
+        raise SpecError(f"montecarlo.runs = {runs} is more than any run id can hold: at most {MAX_RUNS} (2^53, "
+                        "the run ids exact in the float64 and int64 columns of the runs table)")
+    if sampling == "sobol" and runs > MAX_SOBOL_RUNS:
+        raise SpecError(f"montecarlo.runs = {runs}: Sobol' sampling gives at most {MAX_SOBOL_RUNS} points (2^30, "
+                        "scipy's 30-bit sequence); use random sampling for more")
+    if sampling == "lhs" and runs > MAX_LHS_RUNS:
+        raise SpecError(f"montecarlo.runs = {runs}: Latin hypercube sampling holds a permutation of every run per "
+                        f"dispersed value, so at most {MAX_LHS_RUNS} runs; use random or sobol for more")
     chunk_given = chunk is not None or "chunk" in mc
     chunk = _int(chunk if chunk is not None else mc.get("chunk", default_chunk(runs)), "montecarlo.chunk", 1)
     conf = mc.get("confidence", 0.95)
@@ -579,7 +613,10 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
         count, listed = keep, []
     if not isinstance(listed, list):
         raise SpecError(bad_keep)
-    ids = set(range(min(_int(count, "montecarlo.keep_histories count", 0), runs)))
+    count = _int(count, "montecarlo.keep_histories count", 0)
+    if min(count, runs) + len(listed) > MAX_KEPT:
+        raise SpecError(f"montecarlo.keep_histories: at most {MAX_KEPT} kept histories (each is a file of its own)")
+    ids = set(range(min(count, runs)))
     for i in listed:
         if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < runs:
             raise SpecError(f"montecarlo.keep_histories: run id {i!r} is not an integer in 0 … {runs - 1}")

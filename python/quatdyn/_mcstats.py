@@ -29,21 +29,26 @@ ELLIPSE_PROBABILITIES = (0.5, 0.9, 0.99)
 
 def quantile_interval(x: ArrayLike, p: float, confidence: float = 0.95) -> tuple[float, float, float]:
     """(estimate, lower, upper) of the p-quantile (0 < p < 1) of the finite values of ``x``."""
-    with needs("montecarlo", "Monte Carlo statistics"):
-        from scipy import stats  # type: ignore[import-untyped]
-
     v = np.sort(np.asarray(x, dtype=np.float64))
     v = v[np.isfinite(v)]
     n = v.size
     if n == 0:
         return math.nan, math.nan, math.nan
     est = float(np.quantile(v, p))
-    a = (1.0 - confidence) / 2.0
-    lo = int(stats.binom.ppf(a, n, p))
-    hi = int(stats.binom.ppf(1.0 - a, n, p)) + 1
+    lo, hi = interval_ranks(n, p, confidence)
     lower = float(v[lo - 1]) if lo >= 1 else math.nan
     upper = float(v[hi - 1]) if hi <= n else math.nan
     return est, lower, upper
+
+
+def interval_ranks(n: int, p: float, confidence: float = 0.95) -> tuple[int, int]:
+    """The 1-based order statistics (l, u) bounding the p-quantile of n values with coverage ≥ ``confidence``:
+    l = B⁻¹((1 − c)/2; n, p), u = B⁻¹((1 + c)/2; n, p) + 1 (Conover §3.2); l < 1 or u > n is an open bound."""
+    with needs("montecarlo", "Monte Carlo statistics"):
+        from scipy import stats  # type: ignore[import-untyped]
+
+    a = (1.0 - confidence) / 2.0
+    return int(stats.binom.ppf(a, n, p)), int(stats.binom.ppf(1.0 - a, n, p)) + 1
 
 
 def describe(x: ArrayLike, confidence: float = 0.95) -> dict[str, Any]:
@@ -62,8 +67,12 @@ def describe(x: ArrayLike, confidence: float = 0.95) -> dict[str, Any]:
 def ellipse(points: ArrayLike, probability: float) -> dict[str, Any]:
     """The ``probability`` ellipse of 2-D points from their sample mean and covariance (χ²₂ scale)."""
     xy = np.asarray(points, dtype=np.float64)
-    m = xy.mean(axis=0)
-    s = np.cov(xy, rowvar=False)
+    return ellipse_of(xy.mean(axis=0), np.cov(xy, rowvar=False), probability)
+
+
+def ellipse_of(m: ArrayLike, s: ArrayLike, probability: float) -> dict[str, Any]:
+    """The ``probability`` ellipse of a bivariate normal with mean ``m`` and covariance ``s`` (χ²₂ scale)."""
+    m, s = np.asarray(m, dtype=np.float64), np.asarray(s, dtype=np.float64)
     w, v = np.linalg.eigh(s)
     k2 = -2.0 * math.log1p(-probability)  # χ²₂ quantile in closed form
     semi = np.sqrt(np.maximum(w, 0.0) * k2)

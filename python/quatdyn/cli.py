@@ -249,26 +249,32 @@ def _montecarlo(args: argparse.Namespace) -> int:
         console.print(f"  wrote {path}  (view it with: quatdyn view {path})")
         return 0
     t0 = time.perf_counter()
-    with Progress(TextColumn("[bold]runs"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[failed]}"),
-                  TextColumn("{task.fields[rate]}"), TimeRemainingColumn(), console=console) as bar:
-        task = bar.add_task("runs", total=None, failed="", rate="")
-        first: list[float] = []  # runs already done (a resume) and when the engine reported first
+    # the bar appears with the engine's first report, after the study is validated and set up: a bad spec is
+    # one line on its own
+    bar = Progress(TextColumn("[bold]runs"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[failed]}"),
+                   TextColumn("{task.fields[rate]}"), TimeRemainingColumn(), console=console)
+    task = bar.add_task("runs", total=None, failed="", rate="")
+    first: list[float] = []  # runs already done (a resume) and when the engine reported first
 
-        def progress(done: int, failed: int, total: int) -> None:
-            if not first:
-                first.extend((done, time.perf_counter()))
-            el = time.perf_counter() - first[1]
-            rate = (done - first[0]) / el if el > 0 else 0.0
-            bar.update(task, completed=done, total=total, failed=f"{failed} failed",
-                       rate=f"{rate:6.1f} runs/s" if done > first[0] else "")
+    def progress(done: int, failed: int, total: int) -> None:
+        if not first:
+            first.extend((done, time.perf_counter()))
+            bar.start()
+        el = time.perf_counter() - first[1]
+        rate = (done - first[0]) / el if el > 0 else 0.0
+        bar.update(task, completed=done, total=total, failed=f"{failed} failed",
+                   rate=f"{rate:6.1f} runs/s" if done > first[0] else "")
 
-        try:
-            res = mc.run(args.scenario, runs=args.runs, seed=args.seed, out=args.out, workers=args.workers,
-                         scheduler=args.scheduler, scheduler_file=args.scheduler_file, chunk=args.chunk,
-                         resume=args.resume, progress=progress)
-        except mc.StudyInterrupted as e:
-            print(f"quatdyn: {e}", file=sys.stderr)
-            return 130
+    try:
+        res = mc.run(args.scenario, runs=args.runs, seed=args.seed, out=args.out, workers=args.workers,
+                     scheduler=args.scheduler, scheduler_file=args.scheduler_file, chunk=args.chunk,
+                     resume=args.resume, progress=progress)
+    except mc.StudyInterrupted as e:
+        bar.stop()
+        print(f"quatdyn: {e}", file=sys.stderr)
+        return 130
+    finally:
+        bar.stop()
     wall = time.perf_counter() - t0
     from ._mcplots import summary_rows
 
@@ -289,10 +295,11 @@ def _montecarlo(args: argparse.Namespace) -> int:
                       f"99 % ellipse {fp['ellipses'][2]['semi_axes'][0]:.1f} × {fp['ellipses'][2]['semi_axes'][1]:.1f} m")
     se = res.session
     if se.get("chunks_run"):
-        busy = se["worker_run_seconds"] + se["worker_sampling_seconds"]
+        busy = se["worker_run_seconds"] + se["worker_sampling_seconds"] + se["worker_startup_seconds"]
         console.print(f"engine: {se['engine_wall_seconds']:.1f} s for {se['chunks_run']} chunks; workers spent "
-                      f"{se['worker_run_seconds']:.1f} s running and {se['worker_sampling_seconds']:.2f} s sampling "
-                      f"({busy / max(se['engine_wall_seconds'], 1e-9):.2f} worker-seconds per second)")
+                      f"{se['worker_run_seconds']:.2f} s running, {se['worker_sampling_seconds']:.2f} s sampling and "
+                      f"{se['worker_startup_seconds']:.2f} s starting up (their one-time imports; "
+                      f"{busy / max(se['engine_wall_seconds'], 1e-9):.2f} worker-seconds per second)")
     console.print(f"wrote {res.path}/ (runs/: {res.manifest['n_chunks']} Parquet parts; summary.json)")
     if args.report:
         from ._mcplots import write_report
@@ -490,10 +497,11 @@ def _one_line(e: BaseException) -> str:
     if isinstance(e, OSError) and e.strerror:
         return f"{e.filename + ': ' if e.filename else ''}{e.strerror}"
     text = str(e)
-    if isinstance(e, ScenarioError) and e.line is not None:
+    if isinstance(e, ScenarioError) and (e.line is not None or e.file is not None):
+        # file, line and key each once: FILE:LINE:COLUMN: KEY: REASON (the key left out where the reason names it)
         where = ":".join(str(x) for x in (e.file, e.line, e.column) if x is not None)
-        verdict = text.strip().splitlines()[-1].strip()
-        return f"{where}: {e.key + ': ' if e.key else ''}{verdict}"
+        key = f"{e.key}: " if e.key and not e.reason.startswith(e.key) else ""
+        return f"{where}: {key}{e.reason}"
     return " ".join(part.strip() for part in text.splitlines() if part.strip())
 
 

@@ -57,7 +57,11 @@ class ScenarioError(QuatdynError):
     """
 
     def __init__(self, message: str, *, key: str | None = None, line: int | None = None, column: int | None = None,
-                 file: str | None = None) -> None:
+                 file: str | None = None, reason: str | None = None) -> None:
+        #: What is wrong, without where: the parser's verdict (the message's last line) with no "scenario:"
+        #: prefix and no "(line N)" suffix; the command line prints it once after FILE:LINE:COLUMN and the key.
+        self.reason = reason if reason is not None else re.sub(
+            r"^(?:scenario: )|\s*\(line \d+\)$", "", message.strip().splitlines()[-1].strip() if message.strip() else "")
         m = re.search(r"line (\d+), column (\d+)", message)
         if m and line is None:
             line, column = int(m.group(1)), int(m.group(2))

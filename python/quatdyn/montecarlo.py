@@ -39,7 +39,7 @@ import pathlib
 import time
 import uuid
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 import numpy as np
 
@@ -115,6 +115,8 @@ def _run_chunk(study: Study, c: int, frame: list[float] | None, version: str | N
     if version is not None and version != __version__:
         raise QuatdynError(f"this worker runs quatdyn {__version__}, the client {version}: install the same "
                            "version on every worker")
+    t_start = time.perf_counter()
+    _sampling_modules()
     t0 = time.perf_counter()
     start, stop = study.chunk_range(c)
     x = study.inputs(start, stop)
@@ -125,7 +127,15 @@ def _run_chunk(study: Study, c: int, frame: list[float] | None, version: str | N
                                             list(study.alpha_altitudes), keep)
     return {"chunk": c, "start": start, "inputs": x, "figures": np.asarray(fig), "status": status,
             "histories": {start + j: h for j, h in enumerate(hist) if h is not None},
-            "seconds": {"sampling": t1 - t0, "runs": time.perf_counter() - t1}}
+            "seconds": {"startup": t0 - t_start, "sampling": t1 - t0, "runs": time.perf_counter() - t1}}
+
+
+def _sampling_modules() -> None:
+    """The modules sampling needs, imported once per worker process: timed as start-up, not as the sampling of
+    its first chunk (about a second of scipy.stats imports, which would dwarf a small study's sampling)."""
+    with needs("montecarlo", "Monte Carlo sampling"):
+        import scipy.stats  # type: ignore[import-untyped]  # noqa: F401
+        import scipy.stats.qmc  # type: ignore[import-untyped]  # noqa: F401
 
 
 _MALLOC_TUNED = False
@@ -151,6 +161,48 @@ def _keep_freed_memory() -> None:
 
 def _part_path(out: pathlib.Path, c: int) -> pathlib.Path:
     return out / "runs" / f"part-{c:06d}.parquet"
+
+
+def _listed_parts(runs_dir: pathlib.Path) -> dict[int, str]:
+    """The part files in ``runs_dir`` by chunk number, from one listing of the directory (hidden temporaries and
+    anything else skipped)."""
+    found: dict[int, str] = {}
+    try:
+        with os.scandir(runs_dir) as it:
+            for e in it:
+                n = e.name
+                if n.startswith("part-") and n.endswith(".parquet") and n[5:-8].isdigit():
+                    found[int(n[5:-8])] = n
+    except FileNotFoundError:
+        pass
+    return found
+
+
+def _history_path(out: pathlib.Path, run_id: int) -> pathlib.Path:
+    return out / "histories" / f"run-{run_id:06d}.parquet"
+
+
+def _complete_chunks(out: pathlib.Path, study: Study) -> tuple[set[int], int, int]:
+    """(the complete chunks, their runs, their failed runs) of a study being resumed: one listing of runs/, then
+    each part found checked (spec hash, run ids) and, since a part is its chunk's "done" mark, the chunk's kept
+    histories looked for; a chunk missing any is run again."""
+    import bisect
+
+    keep = sorted(study.keep_ids)
+    complete, runs, failed = set(), 0, 0
+    for c, name in sorted(_listed_parts(out / "runs").items()):
+        if c >= study.n_chunks:
+            continue
+        bad = _part_failures(out / "runs" / name, study, c)
+        if bad is None:
+            continue
+        start, stop = study.chunk_range(c)
+        kept = keep[bisect.bisect_left(keep, start):bisect.bisect_left(keep, stop)]
+        if not all(_history_path(out, rid).is_file() for rid in kept):
+            continue
+        complete.add(c)
+        runs, failed = runs + stop - start, failed + bad
+    return complete, runs, failed
 
 
 def _schema_metadata(study: Study, figures: list[tuple[str, str, str]]) -> dict[str, str]:
@@ -216,13 +268,19 @@ def _part_failures(path: pathlib.Path, study: Study, c: int) -> int | None:
 def _run_entry(table: Any, run_id: int, study: Study, stopped_by: str, figures: dict[str, float],
                units: dict[str, str]) -> Any:
     """Run ``run_id``'s time history (rows × COLUMNS) as a re-entry result: `quatdyn view` reads it, its summary
-    is the run's figures of merit."""
-    from .reentry import COLUMNS, EntryResult
+    is the run's figures of merit and its own (dispersed) vehicle's mass properties, as a flight's summary has."""
+    from .reentry import COLUMNS, EntryResult, Scenario, vehicle
 
+    text = scenario_of(study, run_id)
+    v = vehicle(None, Scenario(text))
+    own = {"mass": (v.mass, "kg"), "length": (v.length, "m"), "cg_station": (v.cg_station, "m"),
+           "cg_offset": (v.cg_offset, "m"), "principal_axis_tilt": (v.principal_axis_tilt_deg, "deg"),
+           **{f"principal_moment_{i + 1}": (float(m), "kg*m^2") for i, m in enumerate(v.principal_moments)}}
     return EntryResult(case=f"run {run_id}", columns={c[0]: np.ascontiguousarray(table[:, i])
                                                       for i, c in enumerate(COLUMNS)},
                        units={c[0]: c[1] for c in COLUMNS}, descriptions={c[0]: c[2] for c in COLUMNS},
-                       summary=dict(figures), summary_units=dict(units), scenario=scenario_of(study, run_id),
+                       summary={**{k: x for k, (x, _) in own.items()}, **figures},
+                       summary_units={**{k: u for k, (_, u) in own.items()}, **units}, scenario=text,
                        stopped_by=stopped_by, metadata={"quatdyn.spec_hash": study.spec_hash})
 
 
@@ -249,6 +307,9 @@ def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_f
         import distributed
     if client is not None:
         return client, []
+    if scheduler_file and not os.path.isfile(scheduler_file):
+        # Dask's client would wait for the file to appear, without limit
+        raise StudyError(f"{scheduler_file}: no such scheduler file (dask scheduler --scheduler-file writes it)")
     if scheduler or scheduler_file:
         try:
             c = distributed.Client(scheduler, scheduler_file=scheduler_file, timeout="20s")
@@ -311,9 +372,7 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     >>> len(res.runs), sorted(fp)[:3]
     (16, ['bias', 'cep50', 'cep90'])
     """
-    from . import __version__
     from ._files import write_text_atomic
-    from .reentry import Scenario, run as run_entry
 
     text, default_out = _study_text(scenario)
     study = load(text, runs=runs, seed=seed, chunk=chunk, sampling=sampling)
@@ -329,55 +388,64 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
                              f"{study.chunk}; resume it without --chunk")
         study = dataclasses.replace(study, chunk=int(manifest["chunk"]))
     figures = _figure_columns(study)
-    if manifest is None:
-        nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.core, list(study.alpha_altitudes))
-        # without a nominal impact (a time or Mach stop) there is no footprint origin: offsets stay NaN
-        frame_or_none = list(nom_frame) if stopped == "altitude" else None
-        for sub in ("runs", "histories"):
-            (outp / sub).mkdir(parents=True, exist_ok=True)
-        nominal = run_entry(Scenario(study.resolved))
-        nominal.case = "nominal"
-        nominal.to_parquet(outp / "nominal.parquet")
-        write_text_atomic(outp / "study.toml", text)
-        write_text_atomic(outp / "scenario.toml", study.resolved)
-        write_text_atomic(outp / "spec.json", json.dumps(study.describe(), indent=1))
-        manifest = {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
-                    "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
-                    "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                    "impact_frame": frame_or_none, "nominal_stopped_by": stopped,
-                    "nominal": jsonable({n: v for (n, _, _), v in zip(figures, nom_fig)}),
-                    "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
-        write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
-    frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
-    todo, done_runs, failed = [], 0, 0
-    for c in range(study.n_chunks):
-        bad = _part_failures(_part_path(outp, c), study, c)
-        if bad is None:
-            todo.append(c)
-        else:
-            start, stop = study.chunk_range(c)
-            done_runs, failed = done_runs + stop - start, failed + bad
-    if progress:
-        try:
-            progress(done_runs, failed, study.runs)
-        except KeyboardInterrupt:  # before any chunk is sent: nothing to lose, the same exception as later
-            raise StudyInterrupted(study.n_chunks - len(todo), study.n_chunks, outp) from None
+    complete, done_runs, failed = _complete_chunks(outp, study) if manifest is not None else (set(), 0, 0)
+    n_todo = study.n_chunks - len(complete)
     t0 = time.perf_counter()
-    spent = {"sampling": 0.0, "runs": 0.0}
-    if todo:
-        cl, owned = _client(client, workers, scheduler, scheduler_file)
-        try:
+    spent = {"startup": 0.0, "sampling": 0.0, "runs": 0.0}
+    # the cluster is reached before anything is written: a scheduler that cannot be reached leaves no study
+    cl, owned = _client(client, workers, scheduler, scheduler_file) if n_todo else (None, [])
+    try:
+        if manifest is None:
+            manifest = _set_up(outp, study, text, figures)
+        frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
+        if progress:
+            try:
+                progress(done_runs, failed, study.runs)
+            except KeyboardInterrupt:  # before any chunk is sent: nothing to lose, the same exception as later
+                raise StudyInterrupted(len(complete), study.n_chunks, outp) from None
+        if n_todo:
             t0 = time.perf_counter()  # the engine's own time, after any cluster start
-            spent = _execute(cl, study, outp, figures, frame, todo, done_runs, failed, progress, max_in_flight)
-        finally:
-            for o in owned:
-                o.close()
+            todo = (c for c in range(study.n_chunks) if c not in complete)
+            spent = _execute(cl, study, outp, figures, frame, todo, len(complete), done_runs, failed, progress,
+                             max_in_flight)
+    finally:
+        for o in owned:
+            o.close()
     result = read(outp)
-    result.session = {"chunks_run": len(todo), "engine_wall_seconds": time.perf_counter() - t0,
-                      "worker_sampling_seconds": spent["sampling"], "worker_run_seconds": spent["runs"]}
+    result.session = {"chunks_run": n_todo, "engine_wall_seconds": time.perf_counter() - t0,
+                      "worker_sampling_seconds": spent["sampling"], "worker_run_seconds": spent["runs"],
+                      "worker_startup_seconds": spent["startup"]}
     write_text_atomic(outp / "summary.json", json.dumps(jsonable({**result.summary(), "session": result.session}),
                                                         indent=1))
     return result
+
+
+def _set_up(outp: pathlib.Path, study: Study, text: str, figures: list[tuple[str, str, str]]) -> dict[str, Any]:
+    """A new study's directory: the nominal flown and written, the study, resolved scenario and spec, then the
+    manifest last (a directory with part files but no manifest is not taken for a study)."""
+    from . import __version__
+    from ._files import write_text_atomic
+    from .reentry import Scenario, run as run_entry
+
+    nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.core, list(study.alpha_altitudes))
+    # without a nominal impact (a time or Mach stop) there is no footprint origin: offsets stay NaN
+    frame_or_none = list(nom_frame) if stopped == "altitude" else None
+    for sub in ("runs", "histories"):
+        (outp / sub).mkdir(parents=True, exist_ok=True)
+    nominal = run_entry(Scenario(study.resolved))
+    nominal.case = "nominal"
+    nominal.to_parquet(outp / "nominal.parquet")
+    write_text_atomic(outp / "study.toml", text)
+    write_text_atomic(outp / "scenario.toml", study.resolved)
+    write_text_atomic(outp / "spec.json", json.dumps(study.describe(), indent=1))
+    manifest = {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
+                "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
+                "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                "impact_frame": frame_or_none, "nominal_stopped_by": stopped,
+                "nominal": jsonable({n: v for (n, _, _), v in zip(figures, nom_fig)}),
+                "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
+    write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
+    return manifest
 
 
 class _CtrlC:
@@ -417,10 +485,11 @@ class _CtrlC:
 
 
 def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, str, str]], frame: list[float] | None,
-             todo: list[int], done_runs: int, failed: int, progress: Callable[[int, int, int], Any] | None,
-             max_in_flight: int | None) -> dict[str, float]:
-    """Submits the chunks in ``todo`` with at most ``max_in_flight`` outstanding, writing parts as they finish;
-    returns the seconds the workers spent sampling and running, summed over the chunks."""
+             todo: Iterator[int], written: int, done_runs: int, failed: int,
+             progress: Callable[[int, int, int], Any] | None, max_in_flight: int | None) -> dict[str, float]:
+    """Submits the chunks ``todo`` yields (lazily: a study of 10⁸ runs starts at once, in flat memory) with at
+    most ``max_in_flight`` outstanding, writing each finished chunk's kept histories and then its part file (the
+    chunk's "done" mark); returns the seconds the workers spent starting up, sampling and running."""
     with needs("montecarlo", "Monte Carlo studies"):
         from distributed import as_completed
 
@@ -441,8 +510,7 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
             in_flight[f] = c
             ac.add(f)
 
-    written = len(set(range(study.n_chunks)) - set(todo))
-    spent = {"sampling": 0.0, "runs": 0.0}
+    spent = {"startup": 0.0, "sampling": 0.0, "runs": 0.0}
     stop = _CtrlC()
     try:
         for _ in range(limit):
@@ -462,13 +530,13 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
                 fut.release()
                 for k in spent:
                     spent[k] += res["seconds"][k]
-                _write_part(out, study, figures, res)
                 for rid, h in res["histories"].items():
                     j = rid - res["start"]
                     ok, why = res["status"][j]
                     row = {n: float(v) for (n, _, _), v in zip(figures, res["figures"][j])}
                     _run_entry(h, rid, study, why if ok else "failed", row, {n: u for n, u, _ in figures}).to_parquet(
-                        out / "histories" / f"run-{rid:06d}.parquet")
+                        _history_path(out, rid))
+                _write_part(out, study, figures, res)  # last: a part on disk means the whole chunk is
                 written += 1
                 done_runs += len(res["status"])
                 failed += sum(1 for s in res["status"] if not s[0])
@@ -504,7 +572,9 @@ def _study_text(scenario: Any) -> tuple[str, str]:
 
 @dataclass
 class MonteCarloResult:
-    """A study on disk: its manifest, the runs table (``runs``, pandas), the nominal figures, and statistics.
+    """A study on disk: its manifest, its part files, the runs table (``table``, pyarrow; ``runs``, pandas: both
+    read on first use), the nominal figures, and statistics (``summary``, streamed from the parts: the client's
+    memory does not grow with the number of runs).
 
     Examples
     --------
@@ -518,12 +588,24 @@ class MonteCarloResult:
 
     path: pathlib.Path
     manifest: dict[str, Any]
-    table: Any
+    #: the part files, in run-id order
+    parts: list[pathlib.Path]
     confidence: float = 0.95
+    _table: Any = field(default=None, repr=False)
     _runs: Any = field(default=None, repr=False)
     _summary: Any = field(default=None, repr=False)
     #: this session's timing (``run`` only): chunks run, engine wall time, worker seconds sampling and running
     session: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def table(self) -> Any:
+        """The whole runs table as one pyarrow Table, sorted by run id (read from the parts on first use)."""
+        if self._table is None:
+            with needs("study", "Monte Carlo studies"):
+                import pyarrow as pa
+
+            self._table = pa.concat_tables(_read_part(f) for f in self.parts).sort_by("run_id")
+        return self._table
 
     @property
     def runs(self) -> Any:
@@ -537,7 +619,8 @@ class MonteCarloResult:
     @property
     def units(self) -> dict[str, str]:
         """The unit of each column of the runs table (SI; "1" for a ratio, "" for text)."""
-        return {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in self.table.schema}
+        schema = self._table.schema if self._table is not None else _part_schema(self.parts[0])
+        return {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in schema}
 
     def to_pandas(self) -> Any:
         """The runs table as a pandas DataFrame (:attr:`runs`, units in ``.attrs['units']``).
@@ -577,7 +660,8 @@ class MonteCarloResult:
         return list(self.manifest["inputs"])
 
     def column(self, name: str) -> Any:
-        """One column of the runs table as float64 (NaN where a run failed).
+        """One column of the runs table as float64 in run-id order (NaN where a run failed), read from the parts
+        alone when the whole table is not in memory.
 
         Examples
         --------
@@ -588,12 +672,17 @@ class MonteCarloResult:
         >>> res.column("impact_speed").shape
         (8,)
         """
-        return self.table.column(name).to_numpy(zero_copy_only=False).astype(np.float64)
+        from ._mcstream import part_batches
+
+        if self._table is not None:
+            return self._table.column(name).to_numpy(zero_copy_only=False).astype(np.float64)
+        return np.concatenate([t.column(name).to_numpy(zero_copy_only=False).astype(np.float64)
+                               for t in _guarded(part_batches(self.parts, [name]))])
 
     @property
     def n_failed(self) -> int:
         """The number of runs whose status is not "ok"."""
-        return int(sum(1 for s in self.table.column("status").to_pylist() if s != "ok"))
+        return int(self.summary()["failed"])
 
     def summary(self) -> dict[str, Any]:
         """Per figure of merit: mean, σ, percentiles with intervals, min/max, NaNs; the footprint; the
@@ -614,17 +703,43 @@ class MonteCarloResult:
 
     def _compute_summary(self) -> dict[str, Any]:
         from . import _mcstats as st
+        from ._mcstream import scan
 
-        figs = {n: st.describe(self.column(n), self.confidence) for n in self.figures}
-        fp = st.footprint(self.column("downrange"), self.column("crossrange"), self.confidence)
-        ins = {n: self.column(n) for n in self.inputs}
-        outs = {n: self.column(n) for n in MAIN_FIGURES if n in self.figures}
-        fails = [(int(i), m) for i, s, m in zip(self.table.column("run_id").to_pylist(),
-                                                self.table.column("status").to_pylist(),
-                                                self.table.column("message").to_pylist()) if s != "ok"]
-        return {"runs": self.table.num_rows, "failed": len(fails), "failures": fails[:20], "figures": figs,
-                "footprint": fp, "sensitivity": st.sensitivity(ins, outs) if ins else {},
-                "confidence": self.confidence, "units": self.units}
+        outs = [n for n in MAIN_FIGURES if n in self.figures]
+        s = scan(self.parts, self.figures, self.inputs, outs, self.confidence, st.PERCENTILES, st.interval_ranks,
+                 st.ellipse_of, st.ELLIPSE_PROBABILITIES, st.sensitivity, wrap=_guarded)
+        return {**s, "confidence": self.confidence, "units": self.units}
+
+
+def _read_part(f: pathlib.Path) -> Any:
+    """One part file as a pyarrow Table, its page checksums verified; a damaged one is a StudyError."""
+    with needs("study", "Monte Carlo studies"):
+        import pyarrow.parquet as pq
+
+    try:
+        return pq.read_table(f, page_checksum_verification=True)
+    except Exception as e:  # a damaged part: resume recomputes it
+        raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
+
+
+def _part_schema(f: pathlib.Path) -> Any:
+    with needs("study", "Monte Carlo studies"):
+        import pyarrow.parquet as pq
+
+    try:
+        return pq.ParquetFile(f).schema_arrow
+    except Exception as e:
+        raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
+
+
+def _guarded(batches: Any) -> Any:
+    """The batches of a scan; a damaged part file among them is a StudyError naming the study."""
+    try:
+        yield from batches
+    except StudyError:
+        raise
+    except Exception as e:
+        raise StudyError(f"a part file is damaged ({e}); run the study again with --resume to recompute it") from None
 
 
 def read(path: str | pathlib.Path) -> MonteCarloResult:
@@ -640,10 +755,6 @@ def read(path: str | pathlib.Path) -> MonteCarloResult:
     >>> bool((again.column("downrange") == first.column("downrange")).all())
     True
     """
-    with needs("study", "Monte Carlo studies"):
-        import pyarrow as pa
-        import pyarrow.parquet as pq
-
     p = pathlib.Path(path)
     mf = p / "manifest.json"
     try:
@@ -652,17 +763,12 @@ def read(path: str | pathlib.Path) -> MonteCarloResult:
         raise StudyError(f"{p} is not a quatdyn Monte Carlo study ({mf}: {e})") from None
     if manifest.get("format") != FORMAT:
         raise StudyError(f"{mf}: unknown format {manifest.get('format')!r}")
-    parts = sorted((p / "runs").glob("part-*.parquet"))
-    tables = []
-    for f in parts:
-        try:
-            tables.append(pq.read_table(f, page_checksum_verification=True))
-        except Exception as e:  # a damaged part: resume recomputes it
-            raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
-    if not tables:
+    parts = [p / "runs" / n for _, n in sorted(_listed_parts(p / "runs").items())]
+    if not parts:
         raise StudyError(f"{p} holds no complete chunk yet")
-    table = pa.concat_tables(tables).sort_by("run_id")
-    return MonteCarloResult(p, manifest, table, float(manifest.get("confidence", 0.95)))
+    for f in parts:  # each footer (the pages' checksums are checked where the statistics read them)
+        _part_schema(f)
+    return MonteCarloResult(p, manifest, parts, float(manifest.get("confidence", 0.95)))
 
 
 def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float], bool | None]:

@@ -119,7 +119,7 @@ class Scenario:
         try:
             return cls(text)
         except ScenarioError as e:
-            raise ScenarioError(str(e), key=e.key, line=e.line, column=e.column, file=str(p)) from None
+            raise ScenarioError(str(e), key=e.key, line=e.line, column=e.column, file=str(p), reason=e.reason) from None
 
     def info(self, case: str | None = None) -> dict[str, Any]:
         """Vehicle name, entry and stop altitudes (m) and output formats of this scenario (or of preset ``case``).
@@ -177,7 +177,7 @@ def _with_key(e: ScenarioError, text: str) -> ScenarioError:
         line = _line_of(e.key, text) if e.key else None
         if line is None:
             return e
-        return ScenarioError(f"{e} (line {line})", key=e.key, line=line)
+        return ScenarioError(f"{e} (line {line})", key=e.key, line=line, reason=e.reason)
     lines = text.splitlines()
     if not 1 <= e.line <= len(lines):
         return e
@@ -187,7 +187,7 @@ def _with_key(e: ScenarioError, text: str) -> ScenarioError:
     key = ".".join(x for x in (table, name.group(1) if name else None) if x) or None
     if key is None or (e.key is not None and not key.endswith(e.key)):
         return e
-    return ScenarioError(str(e), key=key, line=e.line, column=e.column)
+    return ScenarioError(str(e), key=key, line=e.line, column=e.column, reason=e.reason)
 
 
 def _case(case: str | None) -> str | None:
@@ -433,7 +433,8 @@ class EntryResult:
 
     def write(self, out_dir: str | pathlib.Path, formats: Iterable[str] = ("parquet", "csv")) -> list[pathlib.Path]:
         """Writes ``<case>.parquet``, ``<case>.csv``, ``<case>.scenario.toml`` and ``<case>.summary.json`` (the case
-        name as :func:`file_stem` makes it).
+        name as :func:`file_stem` makes it) as one set: all replaced together or none (an interrupt leaves the old
+        set), and a data file of a format not asked for now is removed so the set describes one flight.
 
         Examples
         --------
@@ -444,7 +445,7 @@ class EntryResult:
         >>> names
         ['empty.parquet', 'empty.scenario.toml', 'empty.summary.json']
         """
-        from ._files import write_text_atomic
+        from ._files import atomic_set
 
         # a single format given as a str is that format, not its letters; refuse before creating anything
         formats = [formats] if isinstance(formats, str) else list(formats)
@@ -456,15 +457,21 @@ class EntryResult:
             raise InputError(f"output directory {d} is a file", argument="out_dir")
         d.mkdir(parents=True, exist_ok=True)
         stem = self.file_stem
-        out = []
-        if "parquet" in formats:
-            out.append(self.to_parquet(d / f"{stem}.parquet"))
-        if "csv" in formats:
-            out.append(self.to_csv(d / f"{stem}.csv"))
-        sc = write_text_atomic(d / f"{stem}.scenario.toml", self.scenario)
-        sj = write_text_atomic(d / f"{stem}.summary.json", json.dumps(
-            {k: {"value": _json_num(v), "unit": self.summary_units[k]} for k, v in self.summary.items()}, indent=1))
-        return out + [sc, sj]
+        data = [d / f"{stem}.{fmt}" for fmt in ("parquet", "csv") if fmt in formats]
+        paths = data + [d / f"{stem}.scenario.toml", d / f"{stem}.summary.json"]
+        # the four files describe one flight: replaced together, and a format not written now is not left behind
+        # from an earlier run
+        stale = [d / f"{stem}.{fmt}" for fmt in ("parquet", "csv") if fmt not in formats]
+        with atomic_set(paths, stale) as temps:
+            for path, tmp in zip(paths, temps):
+                if path.suffix == ".parquet":
+                    self.to_parquet(tmp)
+                elif path.suffix == ".csv":
+                    self.to_csv(tmp)
+            temps[-2].write_text(self.scenario, encoding="utf-8")
+            temps[-1].write_text(json.dumps({k: {"value": _json_num(v), "unit": self.summary_units[k]}
+                                             for k, v in self.summary.items()}, indent=1), encoding="utf-8")
+        return paths
 
 
 def file_stem(name: str) -> str:
@@ -598,6 +605,14 @@ _CONE_ROWS = frozenset({"cg_station", "cg_offset", "static_margin", "ballistic_c
                         "pitch_frequency_at_peak_q", "spin_at_peak_q"})
 
 
+#: rows that count things, shown as integers
+_COUNT_ROWS = frozenset({"n_steps"})
+
+
+def _format_count(v: float) -> str:
+    return "-" if v != v else f"{int(v)}"
+
+
 def _format_value(v: float) -> str:
     """A summary number with 4–5 significant digits ('-' for NaN)."""
     if v != v:
@@ -626,7 +641,11 @@ def summary_rows(results: "Iterable[EntryResult]") -> list[tuple[str, str, list[
         if rigid and key in _CONE_ROWS:
             continue
         if key is None:
-            cells = ["/".join(f"{r.summary[f'principal_moment_{i}']:.3g}" for i in (1, 2, 3)) for r in rs]
+            # a per-run file of a study (rerun, kept history) carries no mass properties: "-" as for NaN
+            moments = [[r.summary.get(f"principal_moment_{i}", math.nan) for i in (1, 2, 3)] for r in rs]
+            cells = ["-" if any(m != m for m in ms) else "/".join(f"{m:.3g}" for m in ms) for ms in moments]
+        elif key in _COUNT_ROWS:
+            cells = [_format_count(r.summary.get(key, math.nan)) for r in rs]
         else:
             cells = [_format_value(r.summary.get(key, float("nan")) * scale) for r in rs]
         rows.append((label, unit, cells))

@@ -171,8 +171,11 @@ def reentry_report(results: Sequence["EntryResult"], path: str | pathlib.Path, p
             "▶ play, ❚❚ pause, drag the slider to scrub, drag the scene to rotate, scroll to zoom. The orange "
             "line is the nose's (the box's x_b tip's) path since the previous frame.</p>")
     for k, (r, v) in enumerate(zip(rs, vehicles)):
-        anim += f"<h3>{html.escape(r.case)}</h3>" + _figure_div(plotly_animation(reentry_scene(r, v, n_frames, exaggerate)),
-                                                                f"anim-{k}")
+        anim += f"<h3>{html.escape(r.case)}</h3>"
+        if len(r) < 2:  # a flight that stopped where it started (on the ground, not climbing)
+            anim += f"<p>{html.escape(r.stop_description)} at t = 0: one sample, nothing to animate.</p>"
+            continue
+        anim += _figure_div(plotly_animation(reentry_scene(r, v, n_frames, exaggerate)), f"anim-{k}")
     conventions = _table(["item", "convention"], [[k, v] for k, v in rt.CONVENTIONS.items()], numeric_from=9)
     scen = "".join(f"<details><summary>{html.escape(r.case)} (resolved, every default filled in)</summary>"
                    f"<pre>{html.escape(r.scenario)}</pre></details>" for r in rs)
@@ -225,7 +228,9 @@ def write_reentry_views(results: Sequence["EntryResult"], out_dir: str | pathlib
     written: list[pathlib.Path] = list(pngs)
     want_gif, want_mp4 = _video_targets(video, say)
     for r in rs:
-        if want_gif or want_mp4:
+        if (want_gif or want_mp4) and len(r) < 2:
+            say(f"no animation of {r.case}: it stopped where it started (one sample)")
+        elif want_gif or want_mp4:
             say(f"writing animation {r.case}")
             written += write_animation(reentry_scene(r, n_frames=n_frames, exaggerate=exaggerate),
                                        gif=out / f"{r.file_stem}.gif" if want_gif else None,

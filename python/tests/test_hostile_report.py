@@ -169,3 +169,278 @@ def test_f14_incidence_at_nadir_is_zero_and_messages_name_the_problem() -> None:
     np.testing.assert_array_equal(se.dipole_field([1e300, 0, 0]), [0.0, 0.0, 0.0])  # (a/r)³ underflows, finite
     with pytest.raises(InputError, match=r"geocentre"):
         se.dipole_field([0.0, 0.0, 0.0])
+
+
+# ---------------------------------------------------------------- flight, view and Monte Carlo (F4–F7, F15–F17, F21–F25)
+
+BALL = """
+[vehicle]
+model = "rigid"
+name = "ball"
+mass = "1 kg"
+cg = ["0 m", "0 m", "0 m"]
+inertia = { xx = "0.01 kg*m^2", yy = "0.01 kg*m^2", zz = "0.01 kg*m^2" }
+reference_area = "0.01 m^2"
+
+[aerodynamics]
+model = "coefficients"
+C_D = 0.5
+
+[initial]
+altitude = "500 m"
+velocity_ned = ["0 m/s", "0 m/s", "0 m/s"]
+
+[stop]
+time = "20 s"
+
+[output]
+interval = "0.5 s"
+"""
+STUDY = BALL + """
+[montecarlo]
+runs = 8
+seed = 3
+chunk = 4
+
+[dispersion.cd]
+key = "aerodynamics.C_D"
+distribution = "uniform"
+low = 0.4
+high = 0.6
+"""
+
+
+def one_line(capsys) -> str:
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    return err[0]
+
+
+def test_f4_an_interrupted_rewrite_leaves_the_old_result_set(tmp_path, monkeypatch) -> None:
+    from quatdyn import flight
+
+    old = flight.run(BALL)
+    old.write(tmp_path)
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    new = flight.run(BALL.replace("C_D = 0.5", "C_D = 2.0"))
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(np, "savetxt", interrupted)  # the CSV, the second file of four
+    with pytest.raises(KeyboardInterrupt):
+        new.write(tmp_path)
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before  # all four as they were, no temporary
+    monkeypatch.undo()
+    # a rewrite in one format leaves no file of the other one describing the older flight
+    new.write(tmp_path, formats=("parquet",))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ball.parquet", "ball.scenario.toml", "ball.summary.json"]
+    assert "C_D = 2.0" in (tmp_path / "ball.scenario.toml").read_text()
+
+
+@pytest.mark.parametrize(("table", "message"), [
+    ('C_m = { mach = [0.5, 2.0], alpha = [0, 10], values = [[0.0, -0.02], [0.0, -0.01]] }',
+     'aerodynamics.C_m: alpha: 0 needs a unit: write it as a string, e.g. "0 deg"'),
+    ('C_m = { mach = [0.5, 2.0], alpha = ["0 m", "10 m"], values = [[0.0, -0.02], [0.0, -0.01]] }',
+     "aerodynamics.C_m: alpha: '0 m' is a length, expected an angle (rad, deg, °)"),
+    ('C_L = { mach = ["0.5 m/s", "1.0 m/s"], values = [0.3, 0.5] }',
+     'aerodynamics.C_L: mach is dimensionless: write plain numbers, got "0.5 m/s"'),
+    ('C_L = { mach = [0.5, 1.0], values = ["0.3", 0.5] }',
+     'aerodynamics.C_L: values holds the string "0.3": coefficients are plain numbers'),
+])
+def test_f5_a_table_error_says_what_is_wrong_with_which_entry(table, message, tmp_path, capsys) -> None:
+    f = tmp_path / "t.toml"
+    f.write_text(BALL.replace("C_D = 0.5", f"C_D = 0.5\n{table}"))
+    assert main(["fly", str(f), "--out", str(tmp_path / "o")]) == 2
+    line = one_line(capsys)
+    assert line.startswith(f"quatdyn: error: {f}:13:7: ") and message in line, line
+
+
+def test_f6_a_huge_study_starts_at_once_and_a_resume_lists_runs_once(tmp_path, monkeypatch, dask_client) -> None:
+    from quatdyn import montecarlo as mc
+
+    checked: list[int] = []
+    real = mc._part_failures
+    monkeypatch.setattr(mc, "_part_failures", lambda path, study, c: checked.append(c) or real(path, study, c))
+
+    def stop_at_once(done, failed, total):
+        raise KeyboardInterrupt
+
+    with pytest.raises(mc.StudyInterrupted):
+        mc.run(STUDY, runs=10**8, out=tmp_path / "big", client=dask_client, progress=stop_at_once)
+    assert checked == []  # a new study probes no part file
+    for c in (0, 7):  # two chunks of another run of the same study, on disk
+        (tmp_path / "big" / "runs" / f"part-{c:06d}.parquet").write_bytes(b"not parquet")
+    with pytest.raises(mc.StudyInterrupted):
+        mc.run(STUDY, runs=10**8, out=tmp_path / "big", client=dask_client, resume=True, progress=stop_at_once)
+    assert checked == [0, 7]  # only what the listing found
+    with pytest.raises(mc.SpecError, match="more than any run id can hold"):
+        mc.load(STUDY, runs=2**53 + 1)
+    with pytest.raises(mc.SpecError, match="Sobol' sampling gives at most"):
+        mc.load(STUDY, runs=2**30 + 1, sampling="sobol")
+
+
+def test_f7_a_chunk_without_its_kept_histories_is_run_again(tmp_path, dask_client) -> None:
+    from quatdyn import montecarlo as mc
+
+    text = STUDY.replace("chunk = 4", "chunk = 4\nkeep_histories = [1, 6]")
+    res = mc.run(text, out=tmp_path / "s", client=dask_client)
+    h1 = res.path / "histories" / "run-000001.parquet"
+    kept = h1.read_bytes()
+    h1.unlink()  # as a kill between a part file and its histories left it (part files used to come first)
+    seen: list[int] = []
+    again = mc.run(text, out=tmp_path / "s", client=dask_client, resume=True, progress=lambda d, f, t: seen.append(d))
+    assert seen[0] == 4  # chunk 1 (runs 4–7) kept; chunk 0, whose history was missing, run again
+    assert h1.read_bytes() == kept and len(again.runs) == 8
+
+
+def test_f15_f16_a_cluster_that_cannot_be_reached_leaves_no_study(tmp_path, monkeypatch, capsys) -> None:
+    import distributed
+
+    from quatdyn import montecarlo as mc
+
+    f = tmp_path / "s.toml"
+    f.write_text(STUDY)
+    out = tmp_path / "o"
+    assert main(["montecarlo", str(f), "--scheduler-file", str(tmp_path / "none.json"), "--out", str(out)]) == 2
+    assert "none.json: no such scheduler file" in one_line(capsys) and not out.exists()
+
+    def unreachable(*args, **kwargs):
+        raise OSError("Timed out trying to connect to tcp://127.0.0.1:1")
+
+    monkeypatch.setattr(distributed, "Client", unreachable)
+    with pytest.raises(mc.StudyError, match="cannot reach the Dask scheduler"):
+        mc.run(STUDY, out=out, scheduler="tcp://127.0.0.1:1")
+    assert not out.exists()  # so the corrected command starts afresh
+
+
+def test_f17_attitude_and_cg_dispersions_work_on_a_rigid_vehicle(tmp_path, dask_client) -> None:
+    from scipy.spatial.transform import Rotation as R
+
+    from quatdyn import montecarlo as mc
+    from quatdyn import reentry as rt
+
+    text = STUDY.replace("yaw", "yaw") + """
+[dispersion.att]
+key = "attitude.rotation_error"
+distribution = "normal"
+sigma = ["1 deg", "2 deg", "3 deg"]
+
+[dispersion.cg]
+key = "vehicle.cg_offset"
+distribution = "normal"
+sigma = "1 cm"
+"""
+    res = mc.run(text, out=tmp_path / "s", client=dask_client)
+    assert res.n_failed == 0 and set(res.inputs) >= {"att_x", "att_y", "att_z", "cg_y", "cg_z"}
+    study = mc.load(text)
+    row = res.runs.iloc[3]
+    v = rt.vehicle(None, rt.Scenario(mc.scenario_of(study, 3)))
+    np.testing.assert_array_equal(v.cg_b, [0.0, row["cg_y"], row["cg_z"]])  # the CG moved in y–z
+    entry, _, same = mc.rerun(res.path, 3)
+    assert same
+    # the initial attitude is the 3-2-1 one (all zero here) times Exp(δθ_b): scipy's rotation of the row's δθ
+    want = R.from_rotvec([row["att_x"], row["att_y"], row["att_z"]]).as_euler("ZYX", degrees=True)
+    np.testing.assert_allclose([entry["yaw"][0], entry["pitch"][0], entry["roll"][0]], want, atol=1e-9)
+
+
+def test_f21_gravity_none_on_a_flat_earth_is_honoured_and_a_round_model_refused(capsys, tmp_path) -> None:
+    from quatdyn import flight
+
+    flat = BALL.replace('model = "coefficients"\nC_D = 0.5', 'model = "none"') + \
+        '[earth]\nmodel = "flat"\nrotating = false\ngravity = "none"\n'
+    r = flight.run(flat)
+    assert np.all(r["v_down"] == 0.0) and np.all(r["altitude"] == 500.0)  # no force at all: it stays put
+    assert 'g = "0 m/s^2"' in r.scenario and "gravity" not in r.scenario.split("[earth]")[1].split("[")[0]
+    f = tmp_path / "j2.toml"
+    f.write_text(flat.replace('gravity = "none"', 'gravity = "j2"'))
+    assert main(["fly", str(f), "--out", str(tmp_path / "o")]) == 2
+    assert 'earth.gravity = "j2" belongs to a round Earth' in one_line(capsys)
+
+
+def test_f22_view_opens_rerun_files_and_kept_histories(tmp_path, dask_client) -> None:
+    from quatdyn import montecarlo as mc
+
+    for name, text in (("rigid", STUDY.replace("chunk = 4", "chunk = 4\nkeep_histories = [0]")),
+                       ("cone", "[vehicle]\npreset = \"warhead\"\n[output]\ninterval = \"0.05 s\"\n[integrator]\n"
+                                "rtol = 1e-6\natol = 1e-6\n[montecarlo]\nruns = 2\nkeep_histories = [0]\n"
+                                "[dispersion.m]\nkey = \"vehicle.component.warhead.mass\"\n"
+                                "distribution = \"normal\"\nsigma = \"1 kg\"\n")):
+        f = tmp_path / f"{name}.toml"
+        f.write_text(text)
+        out = tmp_path / name
+        assert main(["montecarlo", str(f), "--out", str(out), "--workers", "1"]) == 0
+        assert main(["montecarlo", str(f), "--out", str(out), "--rerun", "1"]) == 0
+        for p in (out / "rerun" / "run-000001.parquet", out / "histories" / "run-000000.parquet"):
+            assert main(["view", str(p), "--video", "none", "--out", str(tmp_path / f"v-{name}-{p.parent.name}")]) == 0
+        html = (tmp_path / f"v-{name}-rerun" / "report.html").read_text()
+        assert ("dashboard" in html) == (name == "cone")  # a cone is drawn as a cone, a rigid body as a flight
+
+
+def test_f23_the_report_of_a_study_whose_every_run_failed_lists_the_failures(tmp_path, capsys) -> None:
+    f = tmp_path / "s.toml"
+    f.write_text(STUDY.replace('key = "aerodynamics.C_D"\ndistribution = "uniform"\nlow = 0.4\nhigh = 0.6',
+                               'key = "vehicle.mass"\ndistribution = "uniform"\nlow = "-3 kg"\nhigh = "-1 kg"'))
+    out = tmp_path / "o"
+    assert main(["montecarlo", str(f), "--out", str(out), "--workers", "1", "--report"]) == 0
+    html = (out / "report.html").read_text()
+    assert "0 of 8 runs succeeded" in html and html.count("vehicle.mass must be positive") == 8
+    assert not (out / "convergence.png").exists() and (out / "footprint.png").exists()
+
+
+def test_f24_messages_say_file_key_and_line_once_with_units_and_short_numbers(tmp_path, capsys) -> None:
+    from quatdyn import montecarlo as mc
+
+    for edit, want in ((('mass = "1 kg"', 'mass = "-1 kg"'), ":5: vehicle.mass must be positive, got -1 kg"),
+                       (('mass = "1 kg"', 'mass = "-1.9224253081500668e307 kg"'),
+                        ":5: vehicle.mass must be positive, got -1.92243e+307 kg"),
+                       (('reference_area = "0.01 m^2"', 'reference_area = "-0.01 m^2"'),
+                        ":8: vehicle.reference_area must be positive, got -0.01 m^2")):
+        f = tmp_path / "s.toml"
+        f.write_text(BALL.replace(*edit))
+        assert main(["fly", str(f), "--out", str(tmp_path / "o")]) == 2
+        line = one_line(capsys)
+        assert line == f"quatdyn: error: {f}{want}", line
+    tri = STUDY.replace('distribution = "uniform"\nlow = 0.4\nhigh = 0.6',
+                        'distribution = "triangular"\nlow = 0.4\nhigh = 0.6\nmode = 0.7')
+    with pytest.raises(mc.SpecError, match=r"the mode \(0\.7\) must lie within \[low, high\] = \[0\.4, 0\.6\]$"):
+        mc.load(tri)
+    tri = STUDY.replace('key = "aerodynamics.C_D"\ndistribution = "uniform"\nlow = 0.4\nhigh = 0.6',
+                        'key = "vehicle.mass"\ndistribution = "triangular"\nlow = "1 kg"\nhigh = "3 kg"\n'
+                        'mode = "4 kg"')
+    with pytest.raises(mc.SpecError, match=r"the mode \(4 kg\) must lie within \[low, high\] = \[1 kg, 3 kg\]$"):
+        mc.load(tri)
+    with pytest.raises(mc.SpecError, match=r"^dispersion.cd: missing `distribution`; expected one of normal"):
+        mc.load(STUDY.replace('distribution = "uniform"\n', ""))
+    from quatdyn import flight, reentry as rt
+
+    steps = dict((label, cells) for label, _, cells in rt.summary_rows([flight.run(BALL)]))["integrator steps"]
+    assert steps[0].isdigit(), steps
+    # a bad spec is one line, with no progress bar drawn before it
+    f = tmp_path / "bad.toml"
+    f.write_text(STUDY.replace('distribution = "uniform"', 'distribution = "gaussian"'))
+    assert main(["montecarlo", str(f), "--out", str(tmp_path / "b")]) == 2
+    captured = capsys.readouterr()
+    assert "runs" not in captured.out and "distribution = 'gaussian'" in captured.err.strip()
+
+
+def test_f24_worker_start_up_is_not_booked_as_sampling(tmp_path, dask_client) -> None:
+    from quatdyn import montecarlo as mc
+
+    s = mc.run(STUDY, out=tmp_path / "s", client=dask_client).session
+    assert set(s) >= {"worker_startup_seconds", "worker_sampling_seconds", "worker_run_seconds"}
+
+
+@pytest.mark.parametrize(("v_down", "stops"), [("10 m/s", True), ("0 m/s", True), ("-10 m/s", False)])
+def test_f25_a_start_on_the_ground_that_is_not_climbing_stops_at_once(v_down, stops) -> None:
+    from quatdyn import flight
+
+    text = BALL.replace('model = "coefficients"\nC_D = 0.5', 'model = "none"').replace(
+        'altitude = "500 m"', 'altitude = "0 m"').replace('["0 m/s", "0 m/s", "0 m/s"]', f'["0 m/s", "0 m/s", "{v_down}"]')
+    r = flight.run(text)
+    assert r.stopped_by == "altitude" and np.all(r["altitude"] >= -1e-6)
+    if stops:
+        assert len(r) == 1 and r["t"][-1] == 0.0
+    else:  # thrown up at 10 m/s from the equator: back after 2v/γ_e, WGS-84's normal gravity there
+        # (gravitation less the centrifugal term, 9.7803253359 m/s², NIMA TR8350.2 Table 3.4)
+        assert r["t"][-1] == pytest.approx(2 * 10 / 9.7803253359, rel=1e-4)

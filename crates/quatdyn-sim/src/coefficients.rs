@@ -14,6 +14,7 @@
 //! the ends of each axis (no extrapolation).
 
 use crate::error::{bad, SimError};
+use quatdyn_rot::display::G;
 use quatdyn_rot::vector::Vec3;
 
 /// Linear interpolation in sorted `x` (strictly increasing), clamped at both ends; returns (index, weight).
@@ -58,7 +59,7 @@ fn check_axis(key: &str, axis: &str, x: &[f64]) -> Result<(), SimError> {
         return Err(bad(format!("{key}.{axis} is empty")));
     }
     if let Some(v) = x.iter().find(|v| !v.is_finite()) {
-        return Err(bad(format!("{key}.{axis} has a value that is not finite ({v})")));
+        return Err(bad(format!("{key}.{axis} has a value that is not finite ({})", G(*v))));
     }
     if let Some(i) = (1..x.len()).find(|&i| x[i] <= x[i - 1]) {
         return Err(bad(format!(
@@ -72,7 +73,7 @@ fn check_axis(key: &str, axis: &str, x: &[f64]) -> Result<(), SimError> {
 
 fn check_values(key: &str, v: &[f64]) -> Result<(), SimError> {
     match v.iter().find(|v| !v.is_finite()) {
-        Some(x) => Err(bad(format!("{key}.values has a value that is not finite ({x})"))),
+        Some(x) => Err(bad(format!("{key}.values has a value that is not finite ({})", G(*x)))),
         None => Ok(()),
     }
 }
@@ -82,7 +83,7 @@ impl Coefficient {
     pub fn validate(&self, key: &str) -> Result<(), SimError> {
         match self {
             Coefficient::Constant(c) if c.is_finite() => Ok(()),
-            Coefficient::Constant(c) => Err(bad(format!("{key} = {c} is not finite"))),
+            Coefficient::Constant(c) => Err(bad(format!("{key} = {} is not finite", G(*c)))),
             Coefficient::Mach { mach, values } => {
                 check_axis(key, "mach", mach)?;
                 if values.len() != mach.len() {
@@ -156,9 +157,11 @@ pub struct Reference {
 
 impl Reference {
     pub fn validate(&self) -> Result<(), SimError> {
-        for (k, v) in [("reference_area", self.area), ("reference_span", self.span), ("reference_chord", self.chord)] {
+        for (k, v, unit) in
+            [("reference_area", self.area, "m^2"), ("reference_span", self.span, "m"), ("reference_chord", self.chord, "m")]
+        {
             if !(v.is_finite() && v > 0.0) {
-                return Err(bad(format!("vehicle.{k} must be positive, got {v}")));
+                return Err(bad(format!("vehicle.{k} must be positive, got {} {unit}", G(v))));
             }
         }
         Ok(())

@@ -13,6 +13,7 @@ use quatdyn_dyn::attitude::RigidBody;
 use quatdyn_dyn::error::DynError;
 use quatdyn_dyn::ode::{solve, Event, Method, Options};
 use quatdyn_dyn::sixdof::{LoadModel, Loads, RigidState, SixDofOde};
+use quatdyn_rot::display::G;
 use quatdyn_rot::vector::{cross, dot, norm, normalize, scale, sub, Vec3};
 use quatdyn_rot::UnitQuaternion;
 
@@ -73,6 +74,9 @@ pub struct InitialState {
     /// Body rates p, q, r (rad/s), relative to the inertial frame, or to the Earth when `rates_relative_to_earth`.
     pub body_rates: Vec3<f64>,
     pub rates_relative_to_earth: bool,
+    /// A small rotation δθ_b (rad, body axes) applied after yaw, pitch and roll: q_ned,b ⊗ Exp(δθ_b), the
+    /// initial-attitude error a Monte Carlo study disperses (zero by default).
+    pub rotation_error_b: Vec3<f64>,
 }
 
 /// How a run starts.
@@ -259,7 +263,7 @@ impl EntryCase {
         }
         if let Some(dt) = i.dt {
             if !(dt.is_finite() && dt > 0.0) {
-                return Err(bad(format!("integrator.step must be positive, got {dt} s")));
+                return Err(bad(format!("integrator.step must be positive, got {} s", G(dt))));
             }
         }
         // scipy's floor for rtol (100 ε): below it the error control asks for digits f64 does not have
@@ -309,7 +313,7 @@ impl EntryCase {
         }
         // meteors, the fastest natural entries, arrive below 72 km/s
         if e.speed > MAX_ENTRY_SPEED {
-            return Err(bad(format!("entry.speed = {} m/s is beyond {MAX_ENTRY_SPEED} m/s", e.speed)));
+            return Err(bad(format!("entry.speed = {} m/s is beyond {MAX_ENTRY_SPEED} m/s", G(e.speed))));
         }
         for (n, v) in [
             ("attitude.total_angle_of_attack", a.alpha_total),
@@ -350,6 +354,9 @@ impl EntryCase {
             ("initial.body_rates[0]", w[0]),
             ("initial.body_rates[1]", w[1]),
             ("initial.body_rates[2]", w[2]),
+            ("initial.rotation_error.x", s.rotation_error_b[0]),
+            ("initial.rotation_error.y", s.rotation_error_b[1]),
+            ("initial.rotation_error.z", s.rotation_error_b[2]),
         ] {
             if !x.is_finite() {
                 return Err(bad(format!("{n} must be finite")));
@@ -360,7 +367,7 @@ impl EntryCase {
         }
         let speed = norm(v);
         if speed > MAX_ENTRY_SPEED {
-            return Err(bad(format!("initial.velocity_ned: {speed} m/s is beyond {MAX_ENTRY_SPEED} m/s")));
+            return Err(bad(format!("initial.velocity_ned: {} m/s is beyond {MAX_ENTRY_SPEED} m/s", G(speed))));
         }
         check_rates("initial.body_rates", w)
     }
@@ -395,16 +402,19 @@ impl EntryCase {
     }
 
     /// r_i = r_ecef(φ, λ, h) at t = 0; v_i = C_i,ned·v_ned + ω_E ẑ × r_i; q_ib = q_i,ned ⊗ q_ned,b with
-    /// q_ned,b = R_z(ψ)·R_y(θ)·R_x(φ) (3-2-1); Earth-relative rates get ω_E added: ω_b = ω_b,e + C_bi·ω_E ẑ.
+    /// q_ned,b = R_z(ψ)·R_y(θ)·R_x(φ)·Exp(δθ_b) (3-2-1, then the rotation error); Earth-relative rates get ω_E added: ω_b = ω_b,e + C_bi·ω_E ẑ.
     fn state_from_initial(&self, s: &InitialState) -> Result<[f64; 13], SimError> {
         let r_i = self.earth.position(s.latitude, s.longitude, s.altitude)?;
         let q_i_ned = self.earth.q_i_ned(0.0, s.latitude, s.longitude);
         let v_e_i = q_i_ned.rotate_vector(s.velocity_ned);
         let w = self.earth.omega();
         let v_i = Vec3([v_e_i[0] - w * r_i[1], v_e_i[1] + w * r_i[0], v_e_i[2]]);
-        let q_ned_b = UnitQuaternion::about_axis(2, s.yaw)
+        let mut q_ned_b = UnitQuaternion::about_axis(2, s.yaw)
             * UnitQuaternion::about_axis(1, s.pitch)
             * UnitQuaternion::about_axis(0, s.roll);
+        if s.rotation_error_b != [0.0; 3] {
+            q_ned_b = q_ned_b * UnitQuaternion::exp_map(&s.rotation_error_b);
+        }
         let q_ib = q_i_ned * q_ned_b;
         let mut omega_b = s.body_rates;
         if s.rates_relative_to_earth {
@@ -516,6 +526,27 @@ impl EntryCase {
                 -1,
                 false,
             ));
+        }
+        // a start at (or below) the stop altitude that is not climbing has nothing to fly: the event below looks
+        // for the altitude falling through the stop altitude and would never see it fall from there
+        if let Start::Initial(s) = &self.start {
+            if s.altitude <= stop_alt && s.velocity_ned[2] >= 0.0 {
+                drop(events);
+                // the steps are kept beside the samples only with an output interval (as `record_steps`)
+                let (step_t, step_y) =
+                    if self.output_dt.is_some() { (vec![0.0], vec![y0]) } else { (Vec::new(), Vec::new()) };
+                return Ok(Trajectory {
+                    t: vec![0.0],
+                    y: vec![y0],
+                    fuze: None,
+                    step_t,
+                    step_y,
+                    stopped_by: StopReason::Altitude,
+                    n_steps: 0,
+                    n_rejected: 0,
+                    n_rhs: 0,
+                });
+            }
         }
         let sol = solve(&mut ode, (0.0, self.stop.time), y0, &opts, &mut events);
         drop(events);

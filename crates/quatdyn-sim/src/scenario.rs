@@ -3,6 +3,7 @@
 //! docs/reentry.md (the study's standard entry). [`Scenario::to_toml`] writes the scenario back with every
 //! default filled in and the vehicle expanded to its geometry, in SI.
 
+use quatdyn_rot::display::G;
 use serde::{Deserialize, Serialize};
 
 use quatdyn_dyn::ode::Method;
@@ -147,6 +148,9 @@ pub struct InitialSection {
     pub body_rates: [AngularRate; 3],
     /// "inertial" or "earth".
     pub body_rates_relative_to: String,
+    /// A rotation error δθ_b applied after yaw, pitch and roll (what `attitude.rotation_error` disperses for a
+    /// start from `[initial]`).
+    pub rotation_error: RotationErrorSection,
 }
 
 impl Default for InitialSection {
@@ -161,6 +165,7 @@ impl Default for InitialSection {
             roll: Angle(0.0),
             body_rates: [AngularRate(0.0); 3],
             body_rates_relative_to: "inertial".into(),
+            rotation_error: RotationErrorSection::default(),
         }
     }
 }
@@ -358,8 +363,10 @@ pub struct EarthSection {
     /// "wgs84", "sphere" (with `radius`) or "flat".
     pub model: String,
     pub rotating: bool,
-    /// "j2", "j4", "point" or "none" (round Earths); the flat Earth uses `g`.
-    pub gravity: String,
+    /// "j2" (the default), "j4", "point" or "none" on a round Earth; on the flat Earth only "none" (no gravity),
+    /// which sets g to 0 — otherwise it has the uniform `g`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gravity: Option<String>,
     pub g: Acceleration,
     /// The sphere's radius.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -376,7 +383,7 @@ impl Default for EarthSection {
         Self {
             model: "wgs84".into(),
             rotating: true,
-            gravity: "j2".into(),
+            gravity: None,
             g: Acceleration(9.806_65),
             radius: None,
             mu: None,
@@ -408,9 +415,7 @@ impl<'de> Deserialize<'de> for CoefficientValue {
         match toml::Value::deserialize(d)? {
             toml::Value::Float(x) => Ok(CoefficientValue::Constant(x)),
             toml::Value::Integer(i) => Ok(CoefficientValue::Constant(i as f64)),
-            v @ toml::Value::Table(_) => CoefficientTable::deserialize(v)
-                .map(CoefficientValue::Table)
-                .map_err(|e| D::Error::custom(format!("in the coefficient table: {}", e.to_string().trim_end()))),
+            toml::Value::Table(t) => CoefficientTable::from_toml(t).map(CoefficientValue::Table).map_err(D::Error::custom),
             other => Err(D::Error::custom(format!(
                 "expected a number or a table {{ mach = [...], values = [...] }} (optionally with alpha), got {}",
                 other.type_str()
@@ -426,6 +431,70 @@ pub struct CoefficientTable {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub alpha: Option<Vec<Angle>>,
     pub values: TableValues,
+}
+
+impl CoefficientTable {
+    /// The table read entry by entry, so that an error names the entry and what is wrong with it ("alpha: 0
+    /// needs a unit, e.g. "0 deg"", "mach is dimensionless: …") rather than serde's innermost type message.
+    fn from_toml(t: toml::Table) -> Result<Self, String> {
+        if let Some(k) = t.keys().find(|k| !["mach", "alpha", "values"].contains(&k.as_str())) {
+            return Err(format!("unknown entry `{k}` in the coefficient table (expected mach, alpha and values)"));
+        }
+        let array = |key: &str| -> Result<Vec<toml::Value>, String> {
+            match t.get(key) {
+                Some(toml::Value::Array(a)) => Ok(a.clone()),
+                Some(other) => Err(format!("{key} must be an array, got a {}", other.type_str())),
+                None => Err(format!("the coefficient table needs `{key}`")),
+            }
+        };
+        let number = |key: &str, v: &toml::Value| -> Result<f64, String> {
+            match v {
+                toml::Value::Float(x) => Ok(*x),
+                toml::Value::Integer(i) => Ok(*i as f64),
+                toml::Value::String(s) if key == "mach" => {
+                    Err(format!("mach is dimensionless: write plain numbers, got \"{s}\""))
+                }
+                toml::Value::String(s) => {
+                    Err(format!("{key} holds the string \"{s}\": coefficients are plain numbers"))
+                }
+                other => Err(format!("{key} holds a {}: expected plain numbers", other.type_str())),
+            }
+        };
+        let mach = array("mach")?.iter().map(|v| number("mach", v)).collect::<Result<Vec<_>, _>>()?;
+        let alpha = match t.get("alpha") {
+            None => None,
+            Some(_) => Some(
+                array("alpha")?
+                    .iter()
+                    .map(|v| match v {
+                        toml::Value::String(s) => parse_quantity(s, Dim::Angle).map(Angle).map_err(|e| format!("alpha: {e}")),
+                        toml::Value::Float(_) | toml::Value::Integer(_) => {
+                            Err(format!("alpha: {v} needs a unit: write it as a string, e.g. \"{v} deg\""))
+                        }
+                        other => Err(format!("alpha holds a {}: expected angles such as \"5 deg\"", other.type_str())),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+        };
+        let rows = array("values")?;
+        let values = if rows.iter().all(|v| matches!(v, toml::Value::Array(_))) && !rows.is_empty() {
+            TableValues::Two(
+                rows.iter()
+                    .map(|row| match row {
+                        toml::Value::Array(r) => r.iter().map(|v| number("values", v)).collect(),
+                        _ => unreachable!("checked above"),
+                    })
+                    .collect::<Result<Vec<_>, _>>()?,
+            )
+        } else if rows.iter().any(|v| matches!(v, toml::Value::Array(_))) {
+            return Err("values mixes numbers and rows: give one number per Mach number, or one row per Mach \
+                        number (with alpha)"
+                .into());
+        } else {
+            TableValues::One(rows.iter().map(|v| number("values", v)).collect::<Result<_, _>>()?)
+        };
+        Ok(CoefficientTable { mach, alpha, values })
+    }
 }
 
 /// One value per Mach number, or one row (per angle of attack) per Mach number.
@@ -779,7 +848,6 @@ impl Scenario {
             ("base", v.base.is_some()),
             ("window", v.window.is_some()),
             ("component", !v.component.is_empty()),
-            ("cg_offset", v.cg_offset.is_some()),
         ];
         if let Some((k, _)) = geometric.iter().find(|(_, given)| *given) {
             return Err(sc(format!(
@@ -791,9 +859,16 @@ impl Scenario {
             sc("vehicle.inertia is missing: model = \"rigid\" needs it (xx, yy, zz; products xy, yz, xz)")
         })?;
         if !(mass.is_finite() && mass > 0.0) {
-            return Err(sc(format!("vehicle.mass must be positive, got {mass} kg")));
+            return Err(sc(format!("vehicle.mass must be positive, got {} kg", G(mass))));
         }
-        let cg = v.cg.map_or([0.0; 3], |c| [c[0].0, c[1].0, c[2].0]);
+        let mut cg = v.cg.map_or([0.0; 3], |c| [c[0].0, c[1].0, c[2].0]);
+        // a CG offset shifts the given CG in the body y–z plane, as it shifts a sphere-cone's
+        if let Some(o) = v.cg_offset {
+            if !(o.y.0.is_finite() && o.z.0.is_finite()) {
+                return Err(sc("vehicle.cg_offset must be finite"));
+            }
+            cg = [cg[0], cg[1] + o.y.0, cg[2] + o.z.0];
+        }
         let mp = MassProperties::new(mass, cg, inertia.tensor())
             .map_err(|e| sc(format!("vehicle.inertia is not a valid inertia tensor: {e}")))?;
         let name = v.name.clone().unwrap_or_else(|| "rigid".into());
@@ -975,16 +1050,26 @@ impl Scenario {
             if e.mu.is_some() || e.j2.is_some() {
                 return Err(sc("earth: mu and j2 belong to a round Earth; the flat Earth uses `g`"));
             }
-            Earth::Flat { g: e.g.0 }
+            match e.gravity.as_deref() {
+                None => Earth::Flat { g: e.g.0 },
+                Some("none") => Earth::Flat { g: 0.0 },
+                Some(other) => {
+                    return Err(sc(format!(
+                        "earth.gravity = \"{other}\" belongs to a round Earth; the flat Earth has a uniform `g` \
+                         (or gravity = \"none\" for none)"
+                    )))
+                }
+            }
         } else {
-            one_of("earth.gravity", &e.gravity, &["j2", "j4", "point", "none"])?;
+            let gravity_model = e.gravity.as_deref().unwrap_or("j2");
+            one_of("earth.gravity", gravity_model, &["j2", "j4", "point", "none"])?;
             let radius = match (e.model.as_str(), e.radius) {
                 ("sphere", Some(r)) if r.0.is_finite() && r.0 > 0.0 => Some(r.0),
-                ("sphere", Some(r)) => return Err(sc(format!("earth.radius must be positive, got {} m", r.0))),
+                ("sphere", Some(r)) => return Err(sc(format!("earth.radius must be positive, got {} m", G(r.0)))),
                 ("sphere", None) => return Err(sc("earth.radius is missing: model = \"sphere\" needs it")),
                 _ => None,
             };
-            let mut gravity = match e.gravity.as_str() {
+            let mut gravity = match gravity_model {
                 "j2" => Some(ZonalGravity::j2()),
                 "j4" => Some(ZonalGravity::j4()),
                 "point" => Some(ZonalGravity::point_mass()),
@@ -1034,6 +1119,11 @@ impl Scenario {
                     roll: i.roll.0,
                     body_rates: quatdyn_rot::Vec3([w[0].0, w[1].0, w[2].0]),
                     rates_relative_to_earth: i.body_rates_relative_to == "earth",
+                    rotation_error_b: quatdyn_rot::Vec3([
+                        i.rotation_error.x.0,
+                        i.rotation_error.y.0,
+                        i.rotation_error.z.0,
+                    ]),
                 })
             }
             (None, en, t) => {
@@ -1096,6 +1186,14 @@ impl Scenario {
     /// written out, in SI units.
     pub fn to_toml(&self, case: Option<&str>) -> Result<String, SimError> {
         let mut s = self.clone();
+        // the gravity in effect written out: a round Earth's model, or the flat Earth's g (0 for "none")
+        if s.earth.model == "flat" {
+            if s.earth.gravity.take().as_deref() == Some("none") {
+                s.earth.g = Acceleration(0.0);
+            }
+        } else {
+            s.earth.gravity.get_or_insert_with(|| "j2".into());
+        }
         if s.initial.is_none() {
             s.entry.get_or_insert_with(EntrySection::default);
             s.attitude.get_or_insert_with(AttitudeSection::default);
@@ -1105,6 +1203,8 @@ impl Scenario {
             v.model = Some("rigid".into());
             v.name.get_or_insert_with(|| "rigid".into());
             v.cg.get_or_insert([Length(0.0); 3]);
+            // written out, so that a Monte Carlo study can disperse it as for a sphere-cone
+            v.cg_offset.get_or_insert_with(CgOffsetSection::default);
             return toml::to_string(&s).map_err(|e| sc(format!("cannot write the scenario: {e}")));
         }
         let spec = self.vehicle_spec(case)?;

@@ -4,6 +4,8 @@
 
 use core::fmt;
 
+use quatdyn_rot::display::G;
+
 use serde::de::{self, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -259,6 +261,7 @@ impl Visitor<'_> for QVisitor {
     }
 
     fn visit_f64<E: de::Error>(self, v: f64) -> Result<f64, E> {
+        let v = G(v);
         Err(E::custom(format!("{v} needs a unit: write it as a string, e.g. \"{v} {}\"", self.0.si())))
     }
 }

@@ -5,6 +5,7 @@
 use core::f64::consts::PI;
 
 use quatdyn_dyn::mass::MassProperties;
+use quatdyn_rot::display::G;
 use quatdyn_rot::UnitQuaternion;
 
 use crate::aero::SphereCone;
@@ -130,7 +131,7 @@ fn positive(name: &str, v: f64) -> Result<(), SimError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(bad(format!("{name} must be finite and positive, got {v}")))
+        Err(bad(format!("{name} must be finite and positive, got {}", G(v))))
     }
 }
 
