@@ -7,8 +7,10 @@
    not grow with N). The same chunk calls made in this process, without Dask, are printed for comparison.
 2. Scaling: the same study on 2 workers; goal ≥ 1.8× one worker.
 3. Throughput: runs per second for 10⁴ warhead runs on 2 workers (``--large``; ≈ 5 min here).
-4. Client memory: peak RSS of the client process while the engine runs, for 10³, 10⁴, 10⁵ runs of a short
-   flight (entry at 3 km, so the engine, not the physics, dominates); goal: flat in N.
+4. Client memory: peak RSS of the client process over the whole call (the engine and the statistics streamed
+   from the parts after it), for 10³, 10⁴, 10⁵ runs of a short flight (entry at 3 km, so the engine, not the
+   physics, dominates); with ``--large`` also 10³ and 10⁶ runs of a 0.1 ms pebble drop (issue 31's goal: the
+   peak at 10⁶ within 1.2× of that at 10³).
 5. Per-task overhead: trivial tasks through the same bounded submit/as_completed loop; from it the number of
    workers one scheduler can keep busy at the default chunk.
 
@@ -51,6 +53,71 @@ sigma = "0.5 kg"
 """
 
 
+#: a 20 m drop of a 1 kg pebble through an exponential atmosphere over a flat Earth: about 0.1 ms a run, so that
+#: 10⁶ runs take a couple of minutes on two workers and the engine and the statistics, not the physics, dominate
+PEBBLE = """
+[vehicle]
+model = "rigid"
+name = "pebble"
+mass = "1 kg"
+inertia = { xx = "0.01 kg*m^2", yy = "0.01 kg*m^2", zz = "0.01 kg*m^2" }
+reference_area = "0.01 m^2"
+[aerodynamics]
+model = "coefficients"
+C_D = 0.5
+[initial]
+altitude = "20 m"
+velocity_ned = ["5 m/s", "0 m/s", "0 m/s"]
+[earth]
+model = "flat"
+rotating = false
+[atmosphere]
+model = "exponential"
+[integrator]
+rtol = 1e-6
+atol = 1e-6
+[output]
+interval = "1 s"
+[montecarlo]
+seed = 1
+chunk = 1000
+[dispersion.cd]
+key = "aerodynamics.C_D"
+distribution = "normal"
+sigma = 0.05
+[dispersion.m]
+key = "vehicle.mass"
+distribution = "uniform"
+low = "0.9 kg"
+high = "1.1 kg"
+"""
+
+
+class PeakRss:
+    """The client's peak RSS over a block, sampled every 20 ms by a thread (the statistics after the engine
+    included, which no progress callback sees)."""
+
+    def __enter__(self) -> "PeakRss":
+        import threading
+
+        self.peak = rss_mib()
+        self.start = self.peak
+        self._stop = threading.Event()
+
+        def sample() -> None:
+            while not self._stop.wait(0.02):
+                self.peak = max(self.peak, rss_mib())
+
+        self._thread = threading.Thread(target=sample, daemon=True)
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join()
+        self.peak = max(self.peak, rss_mib())
+
+
 def rss_mib() -> float:
     with open("/proc/self/status") as f:
         for line in f:
@@ -70,12 +137,12 @@ def cluster(n: int):  # type: ignore[no-untyped-def]
 def native_time(text: str, runs: int) -> float:
     """The runs' native time alone: the chunk calls of the study in this process."""
     s = mc.load(text, runs=runs)
-    frame = list(_k.montecarlo_nominal(s.resolved, list(s.alpha_altitudes))[1])
+    frame = list(_k.montecarlo_nominal(s.core, list(s.alpha_altitudes))[1])
     x = s.inputs(0, s.runs)
     t0 = time.perf_counter()
     for c in range(s.n_chunks):
         a, b = s.chunk_range(c)
-        _k.montecarlo_chunk(s.resolved, s.keys, x[a:b].ravel().tolist(), frame, list(s.alpha_altitudes),
+        _k.montecarlo_chunk(s.core, s.keys, x[a:b].ravel().tolist(), frame, list(s.alpha_altitudes),
                             [None] * (b - a))
     return time.perf_counter() - t0
 
@@ -109,7 +176,8 @@ def per_task_overhead(client, n: int = 2000) -> float:  # type: ignore[no-untype
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=600, help="runs for the overhead and scaling studies")
-    ap.add_argument("--large", action="store_true", help="also 10⁴ warhead runs on 2 workers")
+    ap.add_argument("--large", action="store_true",
+                    help="also 10⁴ warhead runs on 2 workers, and client memory at 10⁶ pebble drops")
     ap.add_argument("--memory-max", type=int, default=100_000, help="largest N of the memory study")
     args = ap.parse_args()
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="quatdyn-mc-bench-"))
@@ -148,14 +216,29 @@ def main() -> None:
         for runs in (1_000, 10_000, 100_000):
             if runs > args.memory_max:
                 break
-            peak = [rss_mib()]
             out = tmp / f"mem{runs}"
             t0 = time.perf_counter()
-            mc.run(SHORT, runs=runs, out=out, client=c2, progress=lambda d, f, t: peak.append(rss_mib()))
-            print(f"client peak RSS while running {runs:>7} short runs: {max(peak):7.1f} MiB "
-                  f"(start {peak[0]:.1f} MiB; {time.perf_counter() - t0:.1f} s, "
+            with PeakRss() as m:
+                mc.run(SHORT, runs=runs, out=out, client=c2)
+            print(f"client peak RSS over a study of {runs:>7} short runs: {m.peak:7.1f} MiB "
+                  f"(start {m.start:.1f} MiB; {time.perf_counter() - t0:.1f} s, "
                   f"{len(list((out / 'runs').glob('part-*')))} parts)")
             shutil.rmtree(out)
+        if args.large:
+            peaks = {}
+            mc.run(PEBBLE, runs=1_000, out=tmp / "warm", client=c2)
+            shutil.rmtree(tmp / "warm")
+            for runs in (1_000, 1_000_000):
+                out = tmp / f"pebble{runs}"
+                t0 = time.perf_counter()
+                with PeakRss() as m:
+                    res = mc.run(PEBBLE, runs=runs, out=out, client=c2)
+                peaks[runs] = m.peak
+                print(f"client peak RSS over a study of {runs:>9} pebble drops: {m.peak:7.1f} MiB (start "
+                      f"{m.start:.1f} MiB; {time.perf_counter() - t0:.1f} s, {res.manifest['n_chunks']} parts; "
+                      f"statistics streamed from them)", flush=True)
+                shutil.rmtree(out)
+            print(f"  10⁶ / 10³: {peaks[1_000_000] / peaks[1_000]:.3f}× (goal ≤ 1.2×)")
         c2.close()
         cl2.close()
     finally:

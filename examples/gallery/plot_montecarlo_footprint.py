@@ -21,8 +21,10 @@ import quatdyn.montecarlo as mc
 study = pathlib.Path("../montecarlo_warhead.toml")  # the gallery runs from examples/gallery
 with tempfile.TemporaryDirectory() as out:
     res = mc.run(study, runs=64, chunk=16, out=pathlib.Path(out) / "warhead", workers=2)
-summary = res.summary()
-x, y = res.column("downrange"), res.column("crossrange")
+    # the statistics come with the result; the columns and the table are read from the study directory
+    summary = res.summary()
+    x, y = res.column("downrange"), res.column("crossrange")
+    runs = res.runs
 
 # %%
 fig, ax = plt.subplots(figsize=(7, 5.5))
@@ -47,4 +49,4 @@ fig.tight_layout()
 
 # %%
 # The runs as a table (pandas), one row per run with its sampled inputs and figures of merit:
-res.runs[["downrange", "crossrange", "impact_speed", "peak_axial_load"]].describe()
+runs[["downrange", "crossrange", "impact_speed", "peak_axial_load"]].describe()

@@ -44,7 +44,7 @@ def atomic_set(paths: Iterable[str | pathlib.Path], stale: Iterable[str | pathli
     >>> with tempfile.TemporaryDirectory() as d:
     ...     a, b = pathlib.Path(d) / "run.csv", pathlib.Path(d) / "run.json"
     ...     with atomic_set([a, b]) as (ta, tb):
-    ...         _ = ta.write_text("t\n"), tb.write_text("{}")
+    ...         _ = ta.write_text("t"), tb.write_text("{}")
     ...     sorted(p.name for p in pathlib.Path(d).iterdir())
     ['run.csv', 'run.json']
     """

@@ -51,6 +51,26 @@ def _lhs_permutation(seed: int, col: int, runs: int) -> NDArray[np.int64]:
     return perm
 
 
+def balanced_chunk(runs: int, workers: int, per_task: float = 0.2) -> int:
+    """The chunk a new study takes when none is given, once the cluster's ``workers`` (threads) are known: the
+    size up to :data:`DEFAULT_CHUNK` that finishes soonest — the last round of tasks full, and ``per_task`` runs'
+    worth of overhead per task (about 10 ms against a 45 ms warhead run) — among those leaving every worker at
+    least 8 tasks to balance uneven runs over. 200 runs on 2 workers: 20 tasks of 10 (25 of 8 left one worker the
+    last task alone).
+
+    >>> balanced_chunk(200, 2), balanced_chunk(600, 2), balanced_chunk(10_000, 2), balanced_chunk(5, 4)
+    (10, 30, 25, 1)
+    """
+    workers = max(1, workers)
+    top = max(1, min(DEFAULT_CHUNK, runs // (8 * workers) or 1))
+
+    def finish(c: int) -> tuple[float, int]:
+        tasks = -(-runs // c)
+        return -(-tasks // workers) * c + per_task * tasks / workers, -c
+
+    return min(range(1, top + 1), key=finish)
+
+
 def default_chunk(runs: int) -> int:
     """32 runs per task (≈ 2 s of warhead runs: Dask's per-task cost of a few ms is then < 0.5 %), fewer for small
     studies so that there are about 64 tasks to balance over the workers, but never below 8 runs."""

@@ -14,6 +14,7 @@ rank-correlation sensitivity and convergence. Formulas in docs/montecarlo.md.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any
 
@@ -41,6 +42,7 @@ def quantile_interval(x: ArrayLike, p: float, confidence: float = 0.95) -> tuple
     return est, lower, upper
 
 
+@functools.lru_cache(maxsize=1024)
 def interval_ranks(n: int, p: float, confidence: float = 0.95) -> tuple[int, int]:
     """The 1-based order statistics (l, u) bounding the p-quantile of n values with coverage ≥ ``confidence``:
     l = B⁻¹((1 − c)/2; n, p), u = B⁻¹((1 + c)/2; n, p) + 1 (Conover §3.2); l < 1 or u > n is an open bound."""
@@ -102,19 +104,30 @@ def footprint(downrange: ArrayLike, crossrange: ArrayLike, confidence: float = 0
 
 
 def sensitivity(inputs: dict[str, F64], outputs: dict[str, F64]) -> dict[str, dict[str, float]]:
-    """Spearman rank correlation ρ[output][input] over rows where both are finite (NaN if constant)."""
+    """Spearman rank correlation ρ[output][input] over rows where both are finite (NaN if constant or fewer
+    than 3 rows): Pearson's correlation of the average ranks, each column ranked once per output's rows."""
     with needs("montecarlo", "Monte Carlo statistics"):
         from scipy import stats  # type: ignore[import-untyped]
 
+    def rho(rx: F64, ry: F64) -> float:
+        dx, dy = rx - rx.mean(), ry - ry.mean()
+        return float(np.dot(dx, dy) / math.sqrt(np.dot(dx, dx) * np.dot(dy, dy)))
+
+    names = list(inputs)
     res: dict[str, dict[str, float]] = {}
     for on, y in outputs.items():
         res[on] = {}
-        for name, x in inputs.items():
-            ok = np.isfinite(x) & np.isfinite(y)
+        rows = np.isfinite(y)
+        ry = stats.rankdata(y[rows]) if rows.sum() >= 3 and np.ptp(y[rows]) > 0 else None
+        for name in names:
+            x = inputs[name]
+            ok = rows & np.isfinite(x)
             if ok.sum() < 3 or np.ptp(x[ok]) == 0 or np.ptp(y[ok]) == 0:
                 res[on][name] = math.nan
+            elif ry is not None and ok.sum() == rows.sum():  # the output's rows: its ranks serve every input
+                res[on][name] = rho(stats.rankdata(x[rows]), ry)
             else:
-                res[on][name] = float(stats.spearmanr(x[ok], y[ok]).statistic)
+                res[on][name] = rho(stats.rankdata(x[ok]), stats.rankdata(y[ok]))
     return res
 
 

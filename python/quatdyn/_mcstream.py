@@ -4,7 +4,7 @@ batch of parts at a time, so the client's memory is flat in the number of runs.
 - Moments (count, mean, M2) merged batch by batch (Chan, Golub & LeVeque 1979, "Updating formulae and a pairwise
   algorithm for computing sample variances", eq. 2.1), and the bivariate co-moment of the footprint likewise.
 - Order statistics exact, by narrowing: each finite float64 maps to a 64-bit key in the same order (the sign bit
-  set for x ≥ 0, every bit flipped for x < 0); pass 1 counts the top 16 key bits, and each later pass either
+  set for x ≥ 0, every bit flipped for x < 0); pass 1 counts the top 14 key bits, and each later pass either
   counts the next 12 bits inside the bucket that holds a wanted rank or, once that bucket holds at most
   ``GATHER`` values, gathers and sorts them. A bucket narrowed to all 64 bits is one value. Quantiles then
   interpolate between the two order statistics around numpy's virtual index, by numpy's own formula ("linear",
@@ -30,9 +30,9 @@ F64 = NDArray[np.float64]
 GATHER = 1 << 12
 #: runs (by run id) the rank correlations are computed over
 SPEARMAN_ROWS = 1 << 16
-#: parts read and processed together: enough rows for numpy to work on, few enough for flat memory
-BATCH_PARTS = 64
-_FIRST_BITS, _NEXT_BITS = 16, 12
+#: rows read and processed together: enough for numpy to work on, few enough for flat memory (a few MB)
+BATCH_ROWS = 8192
+_FIRST_BITS, _NEXT_BITS = 14, 12
 
 
 def order_keys(x: F64) -> NDArray[np.uint64]:
@@ -139,7 +139,7 @@ class _Bucket:
 
 class OrderStatistics:
     """The exact order statistics ``ranks`` (0-based, of the finite values) of one column, narrowed pass by pass
-    from the 16-bit histogram of pass 1 (:meth:`first`, then :meth:`feed` per batch and :meth:`settle` per pass)."""
+    from the 14-bit histogram of pass 1 (:meth:`first`, then :meth:`feed` per batch and :meth:`settle` per pass)."""
 
     def __init__(self) -> None:
         self.first_hist = np.zeros(1 << _FIRST_BITS, dtype=np.int64)
@@ -147,14 +147,14 @@ class OrderStatistics:
         self.found: dict[int, float] = {}
 
     def count(self, v: F64) -> None:
-        """Pass 1: the top 16 key bits of the finite values."""
+        """Pass 1: the top 14 key bits of the finite values."""
         f = v[np.isfinite(v)]
         if f.size:
             top = (order_keys(f) >> np.uint64(64 - _FIRST_BITS)).astype(np.int64)
             self.first_hist += np.bincount(top, minlength=1 << _FIRST_BITS)
 
     def want(self, ranks: set[int]) -> None:
-        """After pass 1: the ranks to find, each placed in its 16-bit bucket."""
+        """After pass 1: the ranks to find, each placed in its 14-bit bucket."""
         self._place(ranks, self.first_hist, prefix=0, bits=0, step=_FIRST_BITS, base={r: r for r in ranks})
         self.first_hist = np.zeros(0, dtype=np.int64)
 
@@ -210,17 +210,25 @@ class OrderStatistics:
                 self._place(set(b.offsets), hist, b.prefix, b.bits, step, b.offsets)
 
 
-def part_batches(paths: list[pathlib.Path], columns: list[str], batch: int = BATCH_PARTS) -> Iterator[Any]:
-    """The parts, in run-id order, ``batch`` at a time as one pyarrow table of ``columns`` (page checksums
-    verified)."""
+def part_batches(paths: list[pathlib.Path], columns: list[str], rows: int | None = None) -> Iterator[Any]:
+    """The parts, in run-id order, as pyarrow tables of ``columns`` of about ``rows`` rows each (whole parts;
+    default :data:`BATCH_ROWS`), page checksums verified, read on this thread (no pool of readers' buffers)."""
     with needs("study", "Monte Carlo studies"):
         import pyarrow as pa  # type: ignore[import-untyped]
         import pyarrow.parquet as pq  # type: ignore[import-untyped]
 
-    for i in range(0, len(paths), batch):
-        tables = [pq.ParquetFile(p, page_checksum_verification=True).read(columns=columns)
-                  for p in paths[i:i + batch]]
-        yield pa.concat_tables(tables)
+    limit = BATCH_ROWS if rows is None else rows
+    tables: list[Any] = []
+    held = 0
+    for p in paths:
+        t = pq.ParquetFile(p, page_checksum_verification=True).read(columns=columns, use_threads=False)
+        tables.append(t)
+        held += t.num_rows
+        if held >= limit:
+            yield pa.concat_tables(tables).combine_chunks()
+            tables, held = [], 0
+    if tables:
+        yield pa.concat_tables(tables).combine_chunks()
 
 
 def scan(paths: list[pathlib.Path], figures: list[str], inputs: list[str], outputs: list[str],

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import dataclasses
 import datetime
+import functools
 import json
 import logging
 import math
@@ -44,7 +45,7 @@ from typing import Any, Callable, Iterator
 import numpy as np
 
 from . import _quatdyn as _k
-from ._mcspec import Dispersion, SpecError, Study, jsonable, load
+from ._mcspec import Dispersion, SpecError, Study, balanced_chunk, jsonable, load
 from .errors import QuatdynError
 from ._extras import needs
 
@@ -368,8 +369,9 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     >>> import quatdyn.montecarlo as mc
     >>> with tempfile.TemporaryDirectory() as d:
     ...     res = mc.run("examples/montecarlo_warhead.toml", runs=16, chunk=8, out=d, workers=2)
-    >>> fp = res.summary()["footprint"]
-    >>> len(res.runs), sorted(fp)[:3]
+    ...     fp = res.summary()["footprint"]
+    ...     n = len(res.runs)                             # the table is read from the study directory
+    >>> n, sorted(fp)[:3]
     (16, ['bias', 'cep50', 'cep90'])
     """
     from ._files import write_text_atomic
@@ -390,24 +392,38 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     figures = _figure_columns(study)
     complete, done_runs, failed = _complete_chunks(outp, study) if manifest is not None else (set(), 0, 0)
     n_todo = study.n_chunks - len(complete)
-    t0 = time.perf_counter()
     spent = {"startup": 0.0, "sampling": 0.0, "runs": 0.0}
     # the cluster is reached before anything is written: a scheduler that cannot be reached leaves no study
     cl, owned = _client(client, workers, scheduler, scheduler_file) if n_todo else (None, [])
     try:
+        set_up: Callable[[], None] | None = None
         if manifest is None:
-            manifest = _set_up(outp, study, text, figures)
+            assert cl is not None  # a new study has every chunk to run
+            if not study.chunk_given:  # the results do not depend on it: sized to the cluster reached
+                study = dataclasses.replace(study, chunk=balanced_chunk(study.runs, sum(cl.nthreads().values())))
+                n_todo = study.n_chunks
+            manifest = _nominal_manifest(study, figures)
+            set_up = functools.partial(_write_set_up, outp, study, text, manifest)
         frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
-        if progress:
-            try:
+
+        def started() -> None:
+            """Once the first chunks are out: the new study's files (the nominal's time history among them,
+            written while the workers run), then the first progress report."""
+            if set_up is not None:
+                set_up()
+            if progress:
                 progress(done_runs, failed, study.runs)
-            except KeyboardInterrupt:  # before any chunk is sent: nothing to lose, the same exception as later
-                raise StudyInterrupted(len(complete), study.n_chunks, outp) from None
+
+        t0 = time.perf_counter()  # the engine's own time, after any cluster start
         if n_todo:
-            t0 = time.perf_counter()  # the engine's own time, after any cluster start
             todo = (c for c in range(study.n_chunks) if c not in complete)
-            spent = _execute(cl, study, outp, figures, frame, todo, len(complete), done_runs, failed, progress,
-                             max_in_flight)
+            spent = _execute(cl, study, outp, figures, frame, todo, len(complete), done_runs, failed, started,
+                             progress, max_in_flight)
+        else:
+            try:
+                started()
+            except KeyboardInterrupt:
+                raise StudyInterrupted(len(complete), study.n_chunks, outp) from None
     finally:
         for o in owned:
             o.close()
@@ -420,16 +436,27 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     return result
 
 
-def _set_up(outp: pathlib.Path, study: Study, text: str, figures: list[tuple[str, str, str]]) -> dict[str, Any]:
-    """A new study's directory: the nominal flown and written, the study, resolved scenario and spec, then the
-    manifest last (a directory with part files but no manifest is not taken for a study)."""
+def _nominal_manifest(study: Study, figures: list[tuple[str, str, str]]) -> dict[str, Any]:
+    """A new study's manifest: the nominal flown for its impact frame (the footprint's origin) and figures."""
     from . import __version__
-    from ._files import write_text_atomic
-    from .reentry import Scenario, run as run_entry
 
     nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.core, list(study.alpha_altitudes))
     # without a nominal impact (a time or Mach stop) there is no footprint origin: offsets stay NaN
     frame_or_none = list(nom_frame) if stopped == "altitude" else None
+    return {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
+            "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
+            "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+            "impact_frame": frame_or_none, "nominal_stopped_by": stopped,
+            "nominal": jsonable({n: v for (n, _, _), v in zip(figures, nom_fig)}),
+            "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
+
+
+def _write_set_up(outp: pathlib.Path, study: Study, text: str, manifest: dict[str, Any]) -> None:
+    """A new study's directory: the nominal's time history, the study, resolved scenario and spec, then the
+    manifest last (a directory with part files but no manifest is not taken for a study)."""
+    from ._files import write_text_atomic
+    from .reentry import Scenario, run as run_entry
+
     for sub in ("runs", "histories"):
         (outp / sub).mkdir(parents=True, exist_ok=True)
     nominal = run_entry(Scenario(study.resolved))
@@ -438,14 +465,7 @@ def _set_up(outp: pathlib.Path, study: Study, text: str, figures: list[tuple[str
     write_text_atomic(outp / "study.toml", text)
     write_text_atomic(outp / "scenario.toml", study.resolved)
     write_text_atomic(outp / "spec.json", json.dumps(study.describe(), indent=1))
-    manifest = {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
-                "runs": study.runs, "chunk": study.chunk, "n_chunks": study.n_chunks, "sampling": study.sampling,
-                "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                "impact_frame": frame_or_none, "nominal_stopped_by": stopped,
-                "nominal": jsonable({n: v for (n, _, _), v in zip(figures, nom_fig)}),
-                "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
     write_text_atomic(outp / "manifest.json", json.dumps(manifest, indent=1))
-    return manifest
 
 
 class _CtrlC:
@@ -485,11 +505,12 @@ class _CtrlC:
 
 
 def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, str, str]], frame: list[float] | None,
-             todo: Iterator[int], written: int, done_runs: int, failed: int,
+             todo: Iterator[int], written: int, done_runs: int, failed: int, started: Callable[[], None],
              progress: Callable[[int, int, int], Any] | None, max_in_flight: int | None) -> dict[str, float]:
     """Submits the chunks ``todo`` yields (lazily: a study of 10⁸ runs starts at once, in flat memory) with at
     most ``max_in_flight`` outstanding, writing each finished chunk's kept histories and then its part file (the
-    chunk's "done" mark); returns the seconds the workers spent starting up, sampling and running."""
+    chunk's "done" mark); ``started`` runs once the first chunks are out. Returns the seconds the workers spent
+    starting up, sampling and running."""
     with needs("montecarlo", "Monte Carlo studies"):
         from distributed import as_completed
 
@@ -502,11 +523,14 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
     ac = as_completed()
     in_flight: dict[Any, int] = {}
 
+    # the study (its parsed scenario, its dispersions) sent to every worker once, not pickled into each task
+    shared = cl.scatter(study, broadcast=True, hash=False)
+
     def submit() -> None:
         c = next(pending, None)
         if c is not None:
             # unique keys: chunks are distinct calls Dask must not deduplicate; retried as is if a worker dies
-            f = cl.submit(_run_chunk, study, c, frame, __version__, key=f"{tag}-{c:06d}", pure=False)
+            f = cl.submit(_run_chunk, shared, c, frame, __version__, key=f"{tag}-{c:06d}", pure=False)
             in_flight[f] = c
             ac.add(f)
 
@@ -515,6 +539,7 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
     try:
         for _ in range(limit):
             submit()
+        started()
         while in_flight:
             stop.check()
             ready = ac.next_batch(block=False)
@@ -582,7 +607,8 @@ class MonteCarloResult:
     >>> import quatdyn.montecarlo as mc
     >>> with tempfile.TemporaryDirectory() as d:
     ...     res = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
-    >>> len(res.runs), res.n_failed, res.units["downrange"], res.inputs[:2]
+    ...     n = len(res.runs)
+    >>> n, res.n_failed, res.units["downrange"], res.inputs[:2]
     (8, 0, 'm', ['flight_path_angle', 'speed'])
     """
 
@@ -669,7 +695,8 @@ class MonteCarloResult:
         >>> import quatdyn.montecarlo as mc
         >>> with tempfile.TemporaryDirectory() as d:
         ...     res = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
-        >>> res.column("impact_speed").shape
+        ...     shape = res.column("impact_speed").shape
+        >>> shape
         (8,)
         """
         from ._mcstream import part_batches
@@ -686,7 +713,8 @@ class MonteCarloResult:
 
     def summary(self) -> dict[str, Any]:
         """Per figure of merit: mean, σ, percentiles with intervals, min/max, NaNs; the footprint; the
-        sensitivity (Spearman ρ of each main figure on each input); the failures.
+        sensitivity (Spearman ρ of each main figure on each input, and the runs it was computed over); the
+        failures. Streamed from the part files (the runs table is not read).
 
         Examples
         --------
@@ -695,7 +723,7 @@ class MonteCarloResult:
         >>> with tempfile.TemporaryDirectory() as d:
         ...     s = mc.run("examples/montecarlo_warhead.toml", runs=16, chunk=8, out=d, workers=1).summary()
         >>> sorted(s), s["runs"]
-        (['confidence', 'failed', 'failures', 'figures', 'footprint', 'runs', 'sensitivity', 'units'], 16)
+        (['confidence', 'failed', 'failures', 'figures', 'footprint', 'runs', 'sensitivity', 'sensitivity_runs', 'units'], 16)
         """
         if self._summary is None:
             self._summary = self._compute_summary()
@@ -718,6 +746,8 @@ def _read_part(f: pathlib.Path) -> Any:
 
     try:
         return pq.read_table(f, page_checksum_verification=True)
+    except FileNotFoundError:
+        raise StudyError(f"{f} no longer exists: the study directory changed after it was read") from None
     except Exception as e:  # a damaged part: resume recomputes it
         raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
 
@@ -752,7 +782,8 @@ def read(path: str | pathlib.Path) -> MonteCarloResult:
     >>> with tempfile.TemporaryDirectory() as d:
     ...     first = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
     ...     again = mc.read(d)
-    >>> bool((again.column("downrange") == first.column("downrange")).all())
+    ...     same = bool((again.column("downrange") == first.column("downrange")).all())
+    >>> same
     True
     """
     p = pathlib.Path(path)

@@ -165,12 +165,16 @@ def test_resume_keeps_the_study_chunking(tmp_path, reference, dask_client) -> No
         if done > 0:
             raise KeyboardInterrupt
 
+    from quatdyn._mcspec import balanced_chunk
+
+    # no chunk given: a new study is chunked for the cluster it reaches (24 runs on two workers: 1), and keeps it
+    k = balanced_chunk(24, sum(dask_client.nthreads().values()))
     with pytest.raises(mc.StudyInterrupted):
-        mc.run(study(chunk=None), out=out, client=dask_client, progress=stop)  # default chunk: 8 for 24 runs
-    with pytest.raises(mc.StudyError, match="chunked by 8 runs, not 5"):
+        mc.run(study(chunk=None), out=out, client=dask_client, progress=stop)
+    with pytest.raises(mc.StudyError, match=f"chunked by {k} runs, not 5"):
         mc.run(study(chunk=None), out=out, client=dask_client, resume=True, chunk=5)
     res = mc.run(study(chunk=None), out=out, client=dask_client, resume=True)
-    assert len(list((out / "runs").glob("part-*"))) == 3
+    assert len(list((out / "runs").glob("part-*"))) == -(-24 // k) and res.manifest["chunk"] == k
     assert res.manifest["spec_hash"] == reference.manifest["spec_hash"]  # chunking is not part of the study
     assert_same_rows(reference, res)
 

@@ -48,7 +48,7 @@ def write_parts(d: pathlib.Path, cols: dict[str, np.ndarray], chunk: int) -> lis
 def test_streamed_statistics_equal_the_in_memory_ones(tmp_path, monkeypatch) -> None:
     # small gather and batch sizes, so that 20 000 values exercise the refinement passes and many batches
     monkeypatch.setattr(ms, "GATHER", 64)
-    monkeypatch.setattr(ms, "BATCH_PARTS", 7)
+    monkeypatch.setattr(ms, "BATCH_ROWS", 2000)
     cols = columns(20_000, 4)
     paths = write_parts(tmp_path, cols, 333)
     figures = ["packed", "ties", "wide", "with_nan", "constant", "downrange", "crossrange"]

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy import stats
 import pytest
 from scipy import integrate, optimize, stats
 
@@ -107,6 +108,13 @@ def test_rank_sensitivity_of_a_known_monotone_model() -> None:
     s = st.sensitivity({"a": a, "b": b, "c": np.ones(5000)}, {"y": np.exp(3 * a), "z": -(b**3)})
     assert s["y"]["a"] == pytest.approx(1.0, abs=1e-12) and s["z"]["b"] == pytest.approx(-1.0, abs=1e-12)
     assert abs(s["y"]["b"]) < 4 / math.sqrt(5000) and math.isnan(s["y"]["c"])
+    # and scipy's spearmanr as the oracle on a mixed case with ties and missing outputs
+    y = np.round(np.exp(a) + b, 1)
+    y[::7] = np.nan
+    ok = np.isfinite(y)
+    s = st.sensitivity({"a": a, "b": np.round(b, 1)}, {"y": y})
+    for name, x in (("a", a), ("b", np.round(b, 1))):
+        assert s["y"][name] == pytest.approx(stats.spearmanr(x[ok], y[ok]).statistic, rel=1e-13, abs=1e-15)
 
 
 def test_convergence_curve_tightens() -> None:
