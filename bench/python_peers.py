@@ -4,8 +4,10 @@
 Prints ns per item (N = 1e6) and ns per call (N = 1), and the speed-up over scipy, then the hot kernels over
 N = 1e3 … 1e7 (1e7 with --large). Not a test: nothing here asserts a time.
 Run: make bench-python  (or .venv/bin/python bench/python_peers.py [--quick] [--large]).
-Goals (issues 3 and 18): ≥ 10x scipy for apply, compose, from_quat, as_matrix, from_euler at every N, ≤ 2 ns/item
-for apply and compose at N = 1e4, as_euler ≥ 8x at 1e6; ≥ 15x scipy per single call.
+Goals (issues 3, 18 and 31): ≥ 10x scipy for apply, compose, from_quat, as_matrix, from_euler at every N, ≤ 2 ns/item
+for apply and compose at N = 1e4, as_euler ≥ 8x at 1e6; the single calls as_quat, as_matrix, as_euler and inv
+within 1.5× of a native call that only returns a fresh array (the floor), RigidTransform.apply at 10⁶ at ≥ 80 % of
+numpy's copy bandwidth for the same bytes, from_matrix at 10⁶ ≥ 15× scipy — each printed against its floor.
 """
 
 from __future__ import annotations
@@ -116,6 +118,62 @@ def sweep(sizes: list[int], min_time: float) -> None:
         print(f"{n:>8.0e} " + " ".join(f"{c:>17}" for c in fcells), flush=True)
 
 
+#: the single calls held to the native floor (issue 31): the result's shape for bench_floor(k, j)
+SINGLE_FLOOR = {"as_quat": (4, 0), "as_matrix": (3, 3), "as_euler": (3, 0), "inv": (4, 0)}
+
+
+def interleaved(fns: dict[str, object], rounds: int = 15, calls: int = 2000) -> dict[str, float]:
+    """Best ns per call of each function, the functions timed in turn round after round: the machine's drifts
+    (large on a shared 2-core VM) then hit every one alike, so their ratios hold."""
+    best = {n: float("inf") for n in fns}
+    for _ in range(rounds):
+        for n, f in fns.items():
+            t0 = time.perf_counter()
+            for _ in range(calls):
+                f()  # type: ignore[operator]
+            best[n] = min(best[n], (time.perf_counter() - t0) / calls * 1e9)
+    return best
+
+
+def floors() -> None:
+    """Each goal against its floor, measured in the same run: a single call against one call into the extension
+    that returns a fresh array of the result's shape and does nothing else (≤ 1.5×); a memory-bound batch of 10⁶
+    against numpy copying the same bytes (≥ 80 % of its bandwidth); from_matrix at 10⁶ against scipy (≥ 15×)."""
+    k = quatdyn._quatdyn
+    ops, _ = cases(1)
+    fns: dict[str, object] = {f"floor {shape}": (lambda s=shape: k.bench_floor(*s)) for shape in set(SINGLE_FLOOR.values())}
+    fns.update({name: ops[name][0] for name in SINGLE_FLOOR})
+    fns.update({f"scipy {name}": ops[name][1] for name in SINGLE_FLOOR})
+    t = interleaved(fns)
+    print("\nsingle calls against the native floor (goal ≤ 1.5×)")
+    print(f"{'operation':<10} {'ns/call':>9} {'floor':>8} {'ratio':>7} {'vs scipy':>9}")
+    for name, shape in SINGLE_FLOOR.items():
+        f = t[f"floor {shape}"]
+        print(f"{name:<10} {t[name]:9.1f} {f:8.1f} {t[name] / f:6.2f}× {t[f'scipy {name}'] / t[name]:8.1f}×")
+
+    from scipy.spatial.transform import RigidTransform as ST
+
+    n = 1_000_000
+    rng = np.random.default_rng(3)
+    m = SR.random(n, rng=rng).as_matrix()
+    tr, v = rng.normal(size=(n, 3)), rng.normal(size=(n, 3))
+    qt = quatdyn.RigidTransform.from_components(tr, QR.from_matrix(m))
+    st = ST.from_components(tr, SR.from_matrix(m))
+    moved = qt.as_matrix().nbytes + v.nbytes + v.nbytes  # read the transforms and the points, write the points
+    src = np.zeros(moved // 16)  # a copy of half the bytes reads and writes them all
+    dst = np.empty_like(src)
+    t_apply = best_ns(lambda: qt.apply(v), n, 1.0)
+    t_copy = best_ns(lambda: np.copyto(dst, src), n, 1.0)
+    t_scipy = best_ns(lambda: st.apply(v), n, 1.0)
+    print(f"\nRigidTransform.apply, 10⁶: {t_apply:.2f} ns/item, {moved / n / t_apply:.1f} GB/s; numpy copying the "
+          f"same {moved / n:.0f} B/item {moved / n / t_copy:.1f} GB/s: {t_copy / t_apply * 100:.0f} % of it (goal ≥ 80 %); "
+          f"{t_scipy / t_apply:.1f}× scipy")
+    ops, _ = cases(n)
+    fq, fs, _ = ops["from_matrix"]
+    tq, ts = best_ns(fq, n, 1.0), best_ns(fs, n, 1.0)
+    print(f"Rotation.from_matrix, 10⁶: {tq:.2f} ns/item, {ts / tq:.1f}× scipy (goal ≥ 15×)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter timing windows")
@@ -134,6 +192,8 @@ def main() -> None:
             tn = best_ns(fn, items, min_time) if fn is not None else float("nan")
             tn_s = f"{tn:10.1f}" if tn == tn else f"{'-':>10}"
             print(f"{name:<14} {tq:10.1f} {ts:10.1f} {tn_s} {ts / tq:8.1f}x")
+    if not args.sweep:
+        floors()
     sweep([1000, 10_000, 100_000, 1_000_000] + ([10_000_000] if args.large else []), min_time)
 
 

@@ -519,6 +519,8 @@ class Rotation:
         >>> r.as_quat(), r.as_quat(canonical=True, scalar_first=True)
         (array([ 0.        ,  0.        , -0.70710678, -0.70710678]), array([ 0.70710678, -0.        , -0.        ,  0.70710678]))
         """
+        if not (canonical or scalar_first):  # the common call: one copy, nothing else
+            return self._quat.copy()
         q = _canonical(self._quat) if canonical else self._quat.copy()
         if scalar_first:
             q = np.roll(q, 1, axis=-1)
@@ -693,7 +695,9 @@ class Rotation:
         >>> np.round((r * r.inv()).magnitude(), 12)
         np.float64(0.0)
         """
-        return Rotation._raw(_k.inv(self._quat))
+        r = _new(Rotation)  # as _raw, without its call
+        r._quat = _k.inv(self._quat)
+        return r
 
     def magnitude(self) -> Any:
         """The rotation angles in [0, π] (rad).

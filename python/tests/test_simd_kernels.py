@@ -200,3 +200,17 @@ def test_every_instruction_set_gives_the_same_bits(tmp_path):
         out[level] = np.load(path)
     assert out[""].tobytes() == out["avx2"].tobytes()
     assert out[""].tobytes() == out["none"].tobytes()
+
+
+@pytest.mark.parametrize("n", [1, 3, 4, 9, 4097])
+def test_from_matrix_vector_path_gives_the_scalar_paths_bits(n):
+    # a batch of rotation matrices takes the SIMD loop; the same batch with one non-orthogonal matrix added is
+    # recomputed by the scalar path (from_matrix_tol, renormalized, scipy's sign): every item must agree bit for
+    # bit, and with scipy 1.17 to rounding
+    m = SciPyRotation.from_quat(_quats(n, 40 + n)).as_matrix()
+    # 180° turns and a near-identity: Day's pivots and the sign rule at their edges
+    m[: min(n, 3)] = [np.diag([1.0, -1.0, -1.0]), np.diag([-1.0, 1.0, -1.0]), np.eye(3)][: min(n, 3)]
+    fast = Rotation.from_matrix(m).as_quat()
+    slow = Rotation.from_matrix(np.concatenate([m, [np.diag([1.0, 1.0, 1.0 + 1e-6])]])).as_quat()[:n]
+    np.testing.assert_array_equal(fast, slow)
+    np.testing.assert_allclose(fast, SciPyRotation.from_matrix(m).as_quat(), rtol=0, atol=4e-16)

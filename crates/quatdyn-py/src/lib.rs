@@ -36,6 +36,14 @@ fn num_threads() -> usize {
     rayon::current_num_threads()
 }
 
+/// The floor of a single call (bench/python_peers.py): one call into the extension that returns a fresh float64
+/// array of shape (k,) (j = 0) or (k, j) of zeros, and does nothing else.
+#[pyfunction]
+fn bench_floor(py: Python<'_>, k: usize, j: usize) -> Bound<'_, numpy::PyArrayDyn<f64>> {
+    let shape: &[usize] = if j == 0 { &[k] } else { &[k, j] };
+    numpy::PyArrayDyn::<f64>::zeros(py, numpy::ndarray::IxDyn(shape), false)
+}
+
 #[pymodule]
 fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -50,5 +58,6 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     rotation::register(m)?;
     rigid::register(m)?;
     m.add_function(wrap_pyfunction!(num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(bench_floor, m)?)?;
     Ok(())
 }

@@ -87,25 +87,33 @@ fn as_matrix<'py>(py: Python<'py>, quat: &Bound<'py, PyAny>) -> PyResult<Out<'py
 /// not the identity within 1e-12 is first replaced by its nearest rotation (the polar factor, as scipy does).
 #[pyfunction]
 fn from_matrix<'py>(py: Python<'py>, matrix: &Bound<'py, PyAny>, assume_valid: bool) -> PyResult<Out<'py>> {
-    map1::<9, 4, _>(
-        py,
-        matrix,
-        "matrix",
-        &[3, 3],
-        &[4],
-        #[inline(always)]
-        |v| {
-            let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
-            if assume_valid {
-                return Ok(xyzw_markley(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
-            }
-            match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
-                Err(RotError::NotOrthogonal) => nearest_rotation(&m),
-                other => other,
-            }
-            .map(xyzw_markley)
-        },
-    )
+    let scalar = |v: &[f64; 9]| {
+        let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+        if assume_valid {
+            return Ok(xyzw_markley(UnitQuaternion::from_matrix_unchecked(&m).renormalized()));
+        }
+        match UnitQuaternion::from_matrix_tol(&m, 1e-12) {
+            Err(RotError::NotOrthogonal) => nearest_rotation(&m),
+            other => other,
+        }
+        .map(xyzw_markley)
+    };
+    if assume_valid {
+        return map1::<9, 4, _>(py, matrix, "matrix", &[3, 3], &[4], |v| scalar(&v));
+    }
+    // rotation matrices as they come (orthogonal to 1e-12, det +1) in SIMD; a chunk holding any other is
+    // recomputed by the scalar path, which projects or names it
+    let arr = ro(matrix)?;
+    let s = slice(&arr, "matrix", &[3, 3])?;
+    let items = s.as_chunks::<9>().0;
+    run_chunks::<4, RotError, _>(py, &with_last(&shape_of(&arr), 2, &[4]), items.len(), "matrix", |start, chunk| {
+        let out = chunk.as_chunks_mut::<4>().0;
+        let m = &items[start..start + out.len()];
+        if simd::from_matrix_chunk(m, out) {
+            return Ok(());
+        }
+        fill(start, chunk, &|i| scalar(&m[i - start]).map_err(|e| ItemError(i, e)))
+    })
 }
 
 /// The SVD projection, kept out of line: it is rare, and inlined it would bloat the per-item loop.

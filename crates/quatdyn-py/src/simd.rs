@@ -355,6 +355,83 @@ pub fn matrix_chunk(q: &[[f64; 4]], out: &mut [[f64; 9]]) {
     }
 }
 
+/// The quaternion (x, y, z, w) of a rotation matrix (9, row-major) with scipy's sign, by the scalar path's
+/// formulas in its order — `UnitQuaternion::from_matrix_tol` at 1e-12 (Day's pivot, here chosen by selects, not
+/// branches), `renormalized`, `markley_sign` — and whether the item is one that path takes as it is: finite,
+/// det > 0, MᵀM within 1e-12 of I, |q|² in the fast range. Any other (a matrix to project by SVD, or an error) is
+/// the scalar path's.
+#[inline(always)]
+pub fn from_matrix_item(v: &[f64; 9]) -> ([f64; 4], bool) {
+    let [m00, m01, m02, m10, m11, m12, m20, m21, m22] = *v;
+    let finite = v.iter().fold(true, |a, x| a & x.is_finite());
+    // det = m₀ · (m₁ × m₂), as vector::det
+    let det = m00 * (m11 * m22 - m12 * m21) + m01 * (m12 * m20 - m10 * m22) + m02 * (m10 * m21 - m11 * m20);
+    // (MᵀM)ᵢⱼ = Σₖ mₖᵢ mₖⱼ (vector::mat_mul of the transpose); symmetric, so six entries
+    let g = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (c0, c1, c2) = ([m00, m10, m20], [m01, m11, m21], [m02, m12, m22]);
+    let off = (g(c0, c0) - 1.0)
+        .abs()
+        .max((g(c1, c1) - 1.0).abs())
+        .max((g(c2, c2) - 1.0).abs())
+        .max(g(c0, c1).abs())
+        .max(g(c0, c2).abs())
+        .max(g(c1, c2).abs());
+    // Day's four candidates (w, x, y, z), each with its 4·(component)² pivot
+    let tx = 1.0 + m00 - m11 - m22;
+    let ty = 1.0 - m00 + m11 - m22;
+    let tz = 1.0 - m00 - m11 + m22;
+    let tw = 1.0 + m00 + m11 + m22;
+    let qx = [m21 - m12, tx, m01 + m10, m02 + m20];
+    let qy = [m02 - m20, m01 + m10, ty, m12 + m21];
+    let qz = [m10 - m01, m02 + m20, m12 + m21, tz];
+    let qw = [tw, m21 - m12, m02 - m20, m10 - m01];
+    let pick = |a: [f64; 4], b: [f64; 4], c: bool| core::array::from_fn::<f64, 4, _>(|i| if c { a[i] } else { b[i] });
+    let (low_z, x_over_y, z_over_w) = (m22 < 0.0, m00 > m11, m00 < -m11);
+    let q = pick(pick(qx, qy, x_over_y), pick(qz, qw, z_over_w), low_z);
+    let t = if low_z {
+        if x_over_y {
+            tx
+        } else {
+            ty
+        }
+    } else if z_over_w {
+        tz
+    } else {
+        tw
+    };
+    let k = (0.5 / t.sqrt()).copysign(q[0]);
+    let q = q.map(|c| c * k);
+    // renormalized: q · (1/|q|), |q|² as Quaternion::dot sums it (w first)
+    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    let r = 1.0 / n2.sqrt();
+    let [w, x, y, z] = q.map(|c| c * r);
+    // scipy's sign: the component of largest magnitude positive, ties to the first of x, y, z, w
+    let mut big = x;
+    for c in [y, z, w] {
+        big = if c.abs() > big.abs() { c } else { big };
+    }
+    let s = if big < 0.0 { -1.0 } else { 1.0 };
+    ([x * s, y * s, z * s, w * s], finite & (det > 0.0) & (off <= 1e-12) & unit_range(n2))
+}
+
+/// [`from_matrix_item`] over a chunk, compiled for AVX2/AVX-512 when the CPU has them; false when an item needs
+/// the scalar path.
+pub fn from_matrix_chunk(m: &[[f64; 9]], out: &mut [[f64; 4]]) -> bool {
+    vectorized(
+        Width::Avx512,
+        #[inline(always)]
+        move || {
+            let mut ok = true;
+            for (o, m) in out.iter_mut().zip(m) {
+                let (q, good) = from_matrix_item(m);
+                *o = q;
+                ok &= good;
+            }
+            ok
+        },
+    )
+}
+
 /// p ⊗ q and |p ⊗ q|² on registers of any width, with [`compose_item`]'s operations in its order (no fused
 /// multiply-add): `[x, y, z, w, n²]`.
 #[cfg(target_arch = "x86_64")]
