@@ -402,8 +402,8 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
             if not study.chunk_given:  # the results do not depend on it: sized to the cluster reached
                 study = dataclasses.replace(study, chunk=balanced_chunk(study.runs, sum(cl.nthreads().values())))
                 n_todo = study.n_chunks
-            manifest = _nominal_manifest(study, figures)
-            set_up = functools.partial(_write_set_up, outp, study, text, manifest)
+            manifest, nominal = _nominal_manifest(study, figures)
+            set_up = functools.partial(_write_set_up, outp, study, text, manifest, nominal)
         frame = None if manifest["impact_frame"] is None else [float(x) for x in manifest["impact_frame"]]
 
         def started() -> None:
@@ -436,11 +436,15 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     return result
 
 
-def _nominal_manifest(study: Study, figures: list[tuple[str, str, str]]) -> dict[str, Any]:
-    """A new study's manifest: the nominal flown for its impact frame (the footprint's origin) and figures."""
+def _nominal_manifest(study: Study, figures: list[tuple[str, str, str]]) -> tuple[dict[str, Any], Any]:
+    """A new study's manifest (the nominal's impact frame, the footprint's origin, and its figures) and the
+    nominal's time history as a result, from one flight."""
     from . import __version__
+    from .reentry import _result
 
-    nom_fig, nom_frame, stopped = _k.montecarlo_nominal(study.core, list(study.alpha_altitudes))
+    nom_fig, nom_frame, stopped, table, summary, resolved = _k.montecarlo_nominal(study.core,
+                                                                                   list(study.alpha_altitudes))
+    nominal = _result("nominal", table, summary, resolved, stopped)
     # without a nominal impact (a time or Mach stop) there is no footprint origin: offsets stay NaN
     frame_or_none = list(nom_frame) if stopped == "altitude" else None
     return {"format": FORMAT, "version": __version__, "spec_hash": study.spec_hash, "seed": study.seed,
@@ -448,19 +452,16 @@ def _nominal_manifest(study: Study, figures: list[tuple[str, str, str]]) -> dict
             "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
             "impact_frame": frame_or_none, "nominal_stopped_by": stopped,
             "nominal": jsonable({n: v for (n, _, _), v in zip(figures, nom_fig)}),
-            "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}
+            "figures": [list(f) for f in figures], "inputs": study.columns, "confidence": study.confidence}, nominal
 
 
-def _write_set_up(outp: pathlib.Path, study: Study, text: str, manifest: dict[str, Any]) -> None:
+def _write_set_up(outp: pathlib.Path, study: Study, text: str, manifest: dict[str, Any], nominal: Any) -> None:
     """A new study's directory: the nominal's time history, the study, resolved scenario and spec, then the
     manifest last (a directory with part files but no manifest is not taken for a study)."""
     from ._files import write_text_atomic
-    from .reentry import Scenario, run as run_entry
 
     for sub in ("runs", "histories"):
         (outp / sub).mkdir(parents=True, exist_ok=True)
-    nominal = run_entry(Scenario(study.resolved))
-    nominal.case = "nominal"
     nominal.to_parquet(outp / "nominal.parquet")
     write_text_atomic(outp / "study.toml", text)
     write_text_atomic(outp / "scenario.toml", study.resolved)

@@ -27,7 +27,7 @@ import math
 import pathlib
 import re
 from dataclasses import dataclass, field
-from typing import Any, Callable, Iterable
+from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -507,9 +507,14 @@ def run(scenario: Scenario | str | pathlib.Path | None = None, case: str | None 
     """
     sc = _scenario(scenario)
     table, summary, resolved, stopped = sc._core.run(_case(case), progress)
+    return _result(case or str(sc._core.info(None)["name"]), table, summary, resolved, stopped)
+
+
+def _result(name: str, table: F64, summary: Sequence[tuple[str, float, str]], resolved: str,
+            stopped: str) -> EntryResult:
+    """An EntryResult from a native run's table (rows × COLUMNS), summary items, resolved scenario and stop."""
     names = [c[0] for c in COLUMNS]
     cols = {n: np.ascontiguousarray(table[:, i]) for i, n in enumerate(names)}
-    name = case or str(sc._core.info(None)["name"])
     return EntryResult(
         case=name,
         columns=cols,

@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 use quatdyn_sim::entry::COLUMNS;
 use quatdyn_sim::montecarlo::{envelope_name, figures, run_chunk, ChunkSpec, ImpactFrame, Template, FIGURES};
 use quatdyn_sim::units::{dim_of_si, parse_quantity};
+use quatdyn_sim::summary::Summary;
 use quatdyn_sim::SimError;
 
 use crate::errors;
@@ -51,24 +52,36 @@ fn parse_quantity_si(text: &str, si_unit: &str) -> PyResult<f64> {
     parse_quantity(text, dim).map_err(errors::input)
 }
 
-/// The nominal run: (its figures with downrange/crossrange zero, its impact frame (9 floats), stop reason).
+/// The nominal run, flown once for both its uses: (its figures with downrange/crossrange zero, its impact frame
+/// (9 floats), stop reason) and, as `ScenarioCore.run` gives them, its time history (rows × COLUMNS), summary
+/// items and resolved scenario (what `nominal.parquet` holds).
 #[pyfunction]
-fn montecarlo_nominal(
-    py: Python<'_>,
-    scenario: &Bound<'_, PyScenario>,
+fn montecarlo_nominal<'py>(
+    py: Python<'py>,
+    scenario: &Bound<'py, PyScenario>,
     alpha_altitudes: Vec<f64>,
-) -> PyResult<(Vec<f64>, [f64; 9], &'static str)> {
+) -> PyResult<NominalOut<'py>> {
     let sc = scenario.get();
-    guarded(py, "the nominal run", || {
+    let resolved = guarded(py, "the scenario writer", || sc.inner.to_toml(None))?.map_err(err)?;
+    let (f, frame, stopped, rows, summary) = guarded(py, "the nominal run", || {
         let case = sc.inner.to_case(None)?;
         let traj = case.run()?;
         let steps = case.step_table(&traj)?;
         let frame = ImpactFrame::at_end(&case, &steps)?;
         let f = figures(&case, &traj, &steps, Some(&frame), &alpha_altitudes);
-        Ok::<_, SimError>((f, frame.to_array(), traj.stopped_by.as_str()))
+        let rows = case.table(&traj)?;
+        let summary = Summary::new(&case, &traj, &steps);
+        Ok::<_, SimError>((f, frame.to_array(), traj.stopped_by.as_str(), rows, summary))
     })?
-    .map_err(err)
+    .map_err(err)?;
+    let n = rows.len();
+    let flat: Vec<f64> = rows.iter().flat_map(|r| r.to_array()).collect();
+    let arr = Array2::from_shape_vec((n, COLUMNS.len()), flat).map_err(|_| errors::internal("the nominal table"))?;
+    Ok((f, frame, stopped, arr.into_pyarray(py), summary.items(), resolved))
 }
+
+type NominalOut<'py> =
+    (Vec<f64>, [f64; 9], &'static str, Bound<'py, PyArray2<f64>>, Vec<(String, f64, &'static str)>, String);
 
 /// The resolved scenario (SI, every default) with `values` replacing the values of `keys`.
 #[pyfunction]
