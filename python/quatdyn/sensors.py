@@ -176,7 +176,7 @@ def intersect(origin_ecef: Any, direction_ecef: Any, earth: Any = "wgs84") -> In
     """The first point where each ray origin + t·direction (t > 0) meets the surface: the quadratic in
     coordinates scaled to the unit sphere (`quatdyn_frames::sensor::Spheroid::intersect`). ``earth`` is
     'wgs84', a sphere's radius or (a, b); the latitude and longitude are geodetic on that body (on a sphere the
-    geocentric latitude), the incidence atan2(|n × d|, n·d). A ray that starts on or inside the surface is an
+    geocentric latitude), the incidence atan2(‖n × d‖, n·d). A ray that starts on or inside the surface is an
     :class:`InputError`.
 
     Examples
