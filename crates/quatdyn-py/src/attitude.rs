@@ -99,14 +99,20 @@ fn wahba<'py>(
     if sigma {
         for (i, x) in v.iter_mut().enumerate() {
             if !(x.is_finite() && *x > 0.0) {
-                return Err(errors::input(format!("`sigma` item {i} is {}; σ must be positive and finite (rad)", G(*x))));
+                return Err(errors::input(format!(
+                    "`sigma` item {i} is {}; σ must be positive and finite (rad)",
+                    G(*x)
+                )));
             }
             let w = 1.0 / (*x * *x);
             if !w.is_finite() {
                 return Err(errors::input(format!("`sigma` item {i} = {} rad is too small: 1/σ² overflows", G(*x))));
             }
             if w == 0.0 {
-                return Err(errors::input(format!("`sigma` item {i} = {} rad is too large: 1/σ² underflows to 0", G(*x))));
+                return Err(errors::input(format!(
+                    "`sigma` item {i} = {} rad is too large: 1/σ² underflows to 0",
+                    G(*x)
+                )));
             }
             *x = w;
         }

@@ -454,9 +454,8 @@ mod embedded_steps {
             let lam = [next() * 10.0 + 1e-3, next() * 10.0 + 1e-3, next() * 20.0 + 1e-3];
             let axis = [next() - 0.5, next() - 0.5, next() - 0.5];
             let r = UnitQuaternion::from_axis_angle(axis, next() * 6.0).unwrap().to_matrix().0;
-            let j: [[f64; 3]; 3] = core::array::from_fn(|i| {
-                core::array::from_fn(|k| (0..3).map(|l| r[i][l] * lam[l] * r[k][l]).sum())
-            });
+            let j: [[f64; 3]; 3] =
+                core::array::from_fn(|i| core::array::from_fn(|k| (0..3).map(|l| r[i][l] * lam[l] * r[k][l]).sum()));
             let mut s = lam;
             s.sort_by(f64::total_cmp);
             let margin = s[0] + s[1] - s[2];

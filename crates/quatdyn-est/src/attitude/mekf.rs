@@ -21,8 +21,8 @@
 //! has H = [[b̂×], 0] with b̂ = R_bn,est r; a quaternion measurement q̃_nb = q_nb ⊗ Exp(v) has ν = Log(q̂* ⊗ q̃)
 //! and H = [I, 0].
 
-use quatdyn_rot::display::G;
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
+use quatdyn_rot::display::G;
 use quatdyn_rot::UnitQuaternion;
 
 use nalgebra::{DMatrix, DVector};

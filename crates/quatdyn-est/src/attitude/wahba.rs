@@ -16,8 +16,8 @@
 //! estimation of spacecraft attitude"). One vector, or vectors all parallel, leave the rotation about them free:
 //! that is an error ([`EstError::Degenerate`]), never a silent answer.
 
-use quatdyn_rot::display::G;
 use nalgebra::{Matrix3, Matrix4, SymmetricEigen, Vector3};
+use quatdyn_rot::display::G;
 use quatdyn_rot::{Quaternion, UnitQuaternion};
 
 use crate::error::EstError;
