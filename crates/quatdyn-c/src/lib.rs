@@ -107,7 +107,9 @@ pub extern "C" fn qd_status_message(status: i32) -> *const c_char {
         7 => c"size is 0 or larger than QD_KF_CAPACITY",
         8 => c"P, Q or R is not positive semi-definite, or a U-D weight d is negative",
         9 => c"innovation covariance is singular",
-        10 => c"inertia tensor must be symmetric positive definite with principal moments obeying the triangle inequality",
+        10 => {
+            c"inertia tensor must be symmetric positive definite with principal moments obeying the triangle inequality"
+        }
         11 => c"parameter out of range",
         12 => c"finite inputs gave a result beyond the type's range",
         13 => c"Q or R is not symmetric",
