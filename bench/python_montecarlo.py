@@ -142,7 +142,7 @@ def native_time(text: str, runs: int) -> float:
     t0 = time.perf_counter()
     for c in range(s.n_chunks):
         a, b = s.chunk_range(c)
-        _k.montecarlo_chunk(s.core, s.keys, x[a:b].ravel().tolist(), frame, list(s.alpha_altitudes),
+        _k.montecarlo_chunk(s.core, list(s.setters), x[a:b].ravel().tolist(), frame, list(s.alpha_altitudes),
                             [None] * (b - a))
     return time.perf_counter() - t0
 

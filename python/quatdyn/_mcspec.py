@@ -16,7 +16,6 @@ import functools
 import hashlib
 import json
 import math
-import tomllib
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -24,7 +23,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _quatdyn as _k
-from ._rotation import Rotation
+from ._mcdist import (SCALAR, BinghamError, Choice, Cone, Distribution, LogNormal, Normal, Table, Triangular,
+                      TruncatedNormal, Uniform, VectorNormal, correlation, shown)
 from .errors import ScenarioError
 from ._extras import needs
 
@@ -101,56 +101,43 @@ class SpecError(ScenarioError):
     """
 
 
-def _shown(value: float, unit: str) -> str:
-    """An SI value for a message, in %g with its unit ("2 kg", or "0.3" for a plain number)."""
-    return f"{value:g} {unit}" if unit else f"{value:g}"
-
-
-def _qty(text: Any, unit: str, where: str) -> float:
-    """A scenario quantity in SI for a key whose SI unit is ``unit`` ("" = a plain number)."""
-    if unit == "":
-        if isinstance(text, bool) or not isinstance(text, (int, float)):
-            raise SpecError(f"{where} = {text!r}: expected a number")
-        v = float(text)
-    else:
-        if not isinstance(text, str):
-            raise SpecError(f"{where} = {text!r}: expected a quantity with a unit in {unit}, e.g. \"1 {unit}\"")
-        try:
-            v = float(_k.parse_quantity_si(text, unit))
-        except ValueError as e:
-            raise SpecError(f"{where}: {e}") from None
-    if not math.isfinite(v):
-        raise SpecError(f"{where} = {text!r} is not finite")
-    return v
-
-
 @dataclass(frozen=True)
 class Dispersion:
-    """One dispersed input: its scenario keys (one, or the components of a vector), distribution and parameters
-    in SI. ``columns`` names its columns in the runs table.
+    """One dispersed input: its scenario keys (one, or the components of a vector), its distribution (``law``, a
+    :mod:`quatdyn._mcdist` class with typed SI parameters) and the setters of its keys. ``columns`` names its
+    columns in the runs table.
 
     Examples
     --------
     >>> import quatdyn.montecarlo as mc
     >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=100)
     >>> d = study.dispersions[0]
-    >>> d.name, d.key, d.distribution, d.columns
-    ('flight_path_angle', 'entry.flight_path_angle', 'normal', ('flight_path_angle',))
+    >>> d.name, d.key, d.distribution, d.columns, type(d.law).__name__
+    ('flight_path_angle', 'entry.flight_path_angle', 'normal', ('flight_path_angle',), 'Normal')
     """
 
     name: str
     key: str
     unit: str
-    distribution: str
+    law: Distribution
     nominal: tuple[float, ...]
-    params: dict[str, Any]
     keys: tuple[str, ...]
     columns: tuple[str, ...]
 
     @property
+    def distribution(self) -> str:
+        """The distribution's name as the file gives it."""
+        return self.law.name
+
+    @property
+    def params(self) -> dict[str, Any]:
+        """The distribution's parameters in SI, as the manifest records them."""
+        return self.law.params()
+
+    @property
     def n_uniforms(self) -> int:
         """How many unit uniforms one run of this dispersion consumes (2 for a cone, 1 per key otherwise)."""
-        return {"cone": 2, "bingham": 1}.get(self.distribution, len(self.keys))
+        return self.law.n_uniforms(len(self.keys))
 
     def values(self, u: F64) -> F64:
         """(n, n_uniforms) uniforms in (0, 1) → (n, len(keys)) SI values.
@@ -165,51 +152,7 @@ class Dispersion:
         array([[ 0.],
                [10.]])
         """
-        with needs("montecarlo", "Monte Carlo sampling"):
-            from scipy import stats  # type: ignore[import-untyped]
-
-        p = self.params
-        d = self.distribution
-        if d == "normal" and "correlation" in p:
-            # a vector normal with correlated components: δ = mean + σ ⊙ (L z), L Lᵀ = R
-            z = stats.norm.ppf(u) @ np.linalg.cholesky(np.asarray(p["correlation"])).T
-            return np.asarray(np.asarray(p["mean"]) + np.asarray(p["sigma"]) * z, dtype=np.float64)
-        if d == "normal":
-            mean, sigma = np.asarray(p["mean"]), np.asarray(p["sigma"])
-            if "low" in p or "high" in p:
-                lo, hi = (np.asarray(p["low"]) - mean) / sigma, (np.asarray(p["high"]) - mean) / sigma
-                return np.asarray(stats.truncnorm.ppf(u, lo, hi, loc=mean, scale=sigma), dtype=np.float64)
-            return np.asarray(mean + sigma * stats.norm.ppf(u), dtype=np.float64)
-        if d == "uniform":
-            return np.asarray(p["low"] + u * (p["high"] - p["low"]), dtype=np.float64)
-        if d == "triangular":
-            lo, hi, mode = p["low"], p["high"], p["mode"]
-            return np.asarray(stats.triang.ppf(u, (mode - lo) / (hi - lo), loc=lo, scale=hi - lo), dtype=np.float64)
-        if d == "lognormal":
-            return np.asarray(np.exp(p["mu_log"] + p["sigma_log"] * stats.norm.ppf(u)), dtype=np.float64)
-        if d == "choice":
-            idx = np.searchsorted(np.cumsum(p["probabilities"])[:-1], u, side="right")
-            return np.asarray(np.asarray(p["values"])[idx], dtype=np.float64)
-        if d == "cone":
-            # nose direction uniform on the spherical cap of half-angle θ: cos θ' ~ U[cos θ, 1], azimuth ~ U[0, 2π);
-            # the tilt is a rotation by θ' about the body axis (0, −sin φ, cos φ) ⊥ x_b
-            c = 1.0 - u[:, 0] * (1.0 - math.cos(p["half_angle"]))
-            th, ph = np.arccos(np.clip(c, -1.0, 1.0)), 2.0 * math.pi * u[:, 1]
-            return np.column_stack([np.zeros_like(th), -th * np.sin(ph), th * np.cos(ph)])
-        if d == "bingham":
-            # the Bingham distribution of the error quaternion about the identity (quatdyn.attitude.Bingham, its
-            # concentrations zᵢ = −2/σᵢ² from the tangent-normal match); a rejection sampler needs a variable
-            # number of draws, so each run's one uniform seeds its own generator (reproducible per run id, but
-            # not stratified by LHS or Sobol)
-            from .attitude import Bingham
-
-            b = Bingham(np.eye(4)[:, [1, 2, 3, 0]], [-2.0 / s**2 for s in p["sigma"]] + [0.0])
-            out = np.empty((u.shape[0], 3))
-            for i, ui in enumerate(u[:, 0]):
-                q = b.sample(1, seed=int(ui * 2.0**53))[0]
-                out[i] = Rotation.from_quat(q, scalar_first=True).as_rotvec()
-            return out
-        raise AssertionError(d)
+        return self.law.values(u)
 
     def describe(self) -> dict[str, Any]:
         """JSON-ready description (written into the runs table's metadata).
@@ -265,12 +208,19 @@ class Study:
     confidence: float = 0.95
     #: whether ``chunk`` was asked for (file or argument) rather than defaulted; a resume keeps the study's own
     chunk_given: bool = False
+    #: each key's setter in the resolved scenario (:attr:`keys` order), resolved once at load
+    setters: tuple[int, ...] = ()
     _chol: Any = field(default=None, compare=False, repr=False)
+    _core: Any = field(default=None, compare=False, repr=False)
 
-    @functools.cached_property
+    def __post_init__(self) -> None:
+        if self._core is None:
+            object.__setattr__(self, "_core", _k.ScenarioCore(self.scenario))
+
+    @property
     def core(self) -> Any:
-        """The resolved scenario parsed once (Rust), what the kernels run."""
-        return _k.ScenarioCore(self.resolved)
+        """The scenario parsed once (Rust, resolved there once), what the kernels run; it pickles as its text."""
+        return self._core
 
     @property
     def keys(self) -> list[str]:
@@ -352,9 +302,13 @@ class Study:
                 warnings.simplefilter("ignore", UserWarning)  # the balance warning for n not a power of two
                 u = sob.random(n)[:, :dim]
         else:
-            u = np.empty((n, dim))
-            for j, i in enumerate(range(start, stop)):
-                u[j] = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(0, i))).random(dim)
+            if self.seed < 2**64:
+                # numpy's SeedSequence and PCG64, natively (quatdyn_sim::sampling): no generator object per run
+                u = _k.montecarlo_uniforms(self.seed, start, stop, dim)
+            else:
+                u = np.empty((n, dim))
+                for j, i in enumerate(range(start, stop)):
+                    u[j] = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(0, i))).random(dim)
             if self.sampling == "lhs":
                 for col in range(dim):
                     u[:, col] = (_lhs_permutation(self.seed, col, self.runs)[start:stop] + u[:, col]) / self.runs
@@ -394,111 +348,43 @@ class Study:
         return np.hstack(out) if out else np.empty((stop - start, 0))
 
 
-def _parameters(scenario: Scenario) -> dict[str, tuple[str, float]]:
-    return {k: (u, v) for k, u, v in _k.montecarlo_parameters(scenario._core)}
-
-
 def _suggest(key: str, known: list[str]) -> str:
     near = difflib.get_close_matches(key, known, n=1, cutoff=0.5)
     return f"; did you mean `{near[0]}`?" if near else ""
 
 
-def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nominal: float) -> Dispersion:
+class _Refuser:
+    """Builds the :class:`SpecError` of a key of the study file: "key: reason", with the key's line and column."""
+
+    def __init__(self, core: Any) -> None:
+        self.core = core
+
+    def __call__(self, key: str, reason: str) -> "SpecError":
+        at = self.core.locate(key) if key else None
+        line, column, end_line, end_column = at if at else (None, None, None, None)
+        return SpecError(f"{key}: {reason}" if key else reason, key=key or None, line=line, column=column,
+                         end_line=end_line, end_column=end_column, reason=reason)
+
+
+def _scalar_dispersion(name: str, t: dict[str, Any], key: str, unit: str, nominal: float,
+                       refuse: _Refuser) -> Dispersion:
     where = f"dispersion.{name}"
     dist = t.get("distribution")
     if dist is None:
-        raise SpecError(f"{where}: missing `distribution`; expected one of {', '.join(DISTRIBUTIONS)}")
-    if dist not in DISTRIBUTIONS:
-        raise SpecError(f"{where}.distribution = {dist!r}: expected one of {', '.join(DISTRIBUTIONS)}")
-    allowed = {"normal": {"mean", "sigma", "low", "high"}, "uniform": {"low", "high", "half_width", "mean"},
-               "triangular": {"low", "high", "mode"}, "lognormal": {"median", "sigma_log", "mean", "sigma"},
-               "choice": {"values", "probabilities"}}[dist]
-    extra = set(t) - allowed - {"key", "distribution"}
+        raise refuse(where, f"missing `distribution`; expected one of {', '.join(DISTRIBUTIONS)}")
+    if dist not in SCALAR:
+        raise refuse(f"{where}.distribution", f"{dist!r}: expected one of {', '.join(DISTRIBUTIONS)}")
+    law = SCALAR[dist]
+    extra = set(t) - law.entries - {"key", "distribution"}
     if extra:
-        raise SpecError(f"{where}: {', '.join(sorted(extra))} not used by a {dist} distribution "
-                        f"(it takes {', '.join(sorted(allowed))})")
-
-    def q(k: str, default: float | None = None) -> float:
-        if k not in t:
-            if default is None:
-                raise SpecError(f"{where}: a {dist} distribution needs `{k}`")
-            return default
-        v = _qty(t[k], unit, f"{where}.{k}")
-        return v
-
-    p: dict[str, Any]
-    if dist == "normal":
-        mean, sigma = q("mean", nominal), q("sigma")
-        if not sigma > 0:
-            raise SpecError(f"{where}.sigma must be > 0, got {t['sigma']!r}")
-        p = {"mean": mean, "sigma": sigma}
-        if "low" in t or "high" in t:
-            lo, hi = q("low", -math.inf), q("high", math.inf)
-            if "low" in t and "high" in t and not lo < hi:
-                raise SpecError(f"{where}: low ({t['low']}) must be below high ({t['high']})")
-            with needs("montecarlo", "Monte Carlo sampling"):
-                from scipy import stats  # type: ignore[import-untyped]
-
-            mass = stats.norm.cdf((hi - mean) / sigma) - stats.norm.cdf((lo - mean) / sigma)
-            if not mass > 1e-12:
-                raise SpecError(f"{where}: the truncation [{t.get('low', '-inf')}, {t.get('high', 'inf')}] holds no "
-                                f"probability of N({mean:g}, {sigma:g}) (mass {mass:.3g})")
-            p.update(low=lo, high=hi)
-    elif dist == "uniform":
-        if "half_width" in t:
-            if "low" in t or "high" in t:
-                raise SpecError(f"{where}: give `low`/`high` or `half_width`, not both")
-            hw, c = q("half_width"), q("mean", nominal)
-            if not hw > 0:
-                raise SpecError(f"{where}.half_width must be > 0")
-            lo, hi = c - hw, c + hw
-        else:
-            lo, hi = q("low"), q("high")
-        if not lo < hi:
-            raise SpecError(f"{where}: low ({t.get('low', lo)}) must be below high ({t.get('high', hi)})")
-        p = {"low": lo, "high": hi}
-    elif dist == "triangular":
-        lo, hi, mode = q("low"), q("high"), q("mode", nominal)
-        if not lo < hi:
-            raise SpecError(f"{where}: low ({t['low']}) must be below high ({t['high']})")
-        if not lo <= mode <= hi:
-            raise SpecError(f"{where}: the mode ({_shown(mode, unit)}) must lie within [low, high] = "
-                            f"[{_shown(lo, unit)}, {_shown(hi, unit)}]")
-        p = {"low": lo, "high": hi, "mode": mode}
-    elif dist == "lognormal":
-        # ln X ~ N(μ, s²): from (median, sigma_log) or from the mean and σ of X (s² = ln(1 + σ²/m²))
-        if "sigma_log" in t:
-            med = q("median", nominal)
-            s = t["sigma_log"]
-            if isinstance(s, bool) or not isinstance(s, (int, float)) or not s > 0:
-                raise SpecError(f"{where}.sigma_log must be a number > 0 (the σ of ln X)")
-            if not med > 0:
-                raise SpecError(f"{where}: a lognormal needs a positive median, got {_shown(med, unit)}")
-            p = {"mu_log": math.log(med), "sigma_log": float(s)}
-        else:
-            m, sd = q("mean", nominal), q("sigma")
-            if not (m > 0 and sd > 0):
-                raise SpecError(f"{where}: a lognormal needs mean > 0 and sigma > 0")
-            s2 = math.log1p((sd / m) ** 2)
-            p = {"mu_log": math.log(m) - s2 / 2, "sigma_log": math.sqrt(s2)}
-    else:
-        vals, probs = t.get("values"), t.get("probabilities")
-        if not isinstance(vals, list) or not vals:
-            raise SpecError(f"{where}: a choice needs a non-empty `values` list")
-        v = [_qty(x, unit, f"{where}.values[{i}]") for i, x in enumerate(vals)]
-        if probs is None:
-            pr = [1.0 / len(v)] * len(v)
-        else:
-            if not isinstance(probs, list) or len(probs) != len(v):
-                raise SpecError(f"{where}: `probabilities` needs one number per value ({len(v)})")
-            pr = [float(x) for x in probs]
-            if any(not (x >= 0) for x in pr) or abs(sum(pr) - 1.0) > 1e-9:
-                raise SpecError(f"{where}: probabilities must be >= 0 and sum to 1 (sum {sum(pr):.12g})")
-        p = {"values": v, "probabilities": pr}
-    return Dispersion(name, key, unit, dist, (nominal,), p, (key,), (name,))
+        raise refuse(where, f"{', '.join(sorted(extra))} not used by a {dist} distribution "
+                            f"(it takes {', '.join(sorted(law.entries))})")
+    d = law.read(Table(where, t, unit, nominal, refuse))
+    return Dispersion(name, key, unit, d, (nominal,), (key,), (name,))
 
 
-def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str, tuple[str, float]]) -> Dispersion:
+def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str, tuple[str, float]],
+                       refuse: _Refuser) -> Dispersion:
     where = f"dispersion.{name}"
     comps = VECTOR_KEYS[key]
     # a start from [initial] (a rigid vehicle's) holds its attitude error there, not under [attitude]
@@ -508,71 +394,59 @@ def _vector_dispersion(name: str, t: dict[str, Any], key: str, params: dict[str,
     nominal = tuple(params[k][1] for k in keys)
     dist = t.get("distribution")
     cols = tuple(f"{name}_{c}" for c in comps)
-    allowed = ("normal", "cone", "bingham") if key == "attitude.rotation_error" else ("normal",)
+    laws: dict[str, Any] = {"normal": VectorNormal, "cone": Cone, "bingham": BinghamError}
+    allowed = tuple(laws) if key == "attitude.rotation_error" else ("normal",)
     if dist not in allowed:
-        raise SpecError(f"{where}.distribution = {dist!r}: `{key}` takes {' or '.join(allowed)}")
-    used = {"normal": {"sigma", "mean", "correlation"}, "cone": {"half_angle"}, "bingham": {"sigma"}}[str(dist)]
-    extra = set(t) - {"key", "distribution"} - used
+        raise refuse(f"{where}.distribution", f"{dist!r}: `{key}` takes {' or '.join(allowed)}")
+    law = laws[str(dist)]
+    extra = set(t) - {"key", "distribution"} - law.entries
     if extra:
-        raise SpecError(f"{where}: {', '.join(sorted(extra))} not used by a {dist} {key} dispersion")
+        raise refuse(where, f"{', '.join(sorted(extra))} not used by a {dist} {key} dispersion")
+    tab = Table(where, t, unit, 0.0, refuse)
     if dist == "cone":
         if any(nominal):
-            raise SpecError(f"{where}: a cone dispersion needs a zero nominal {key}")
-        th = _qty(t.get("half_angle"), unit, f"{where}.half_angle") if "half_angle" in t else None
+            raise refuse(where, f"a cone dispersion needs a zero nominal {key}")
+        th = tab.quantity("half_angle", t["half_angle"]) if "half_angle" in t else None
         if th is None or not 0 < th <= math.pi:
-            raise SpecError(f"{where}: a cone needs `half_angle` in (0, 180] deg")
-        return Dispersion(name, key, unit, "cone", nominal, {"half_angle": th}, keys, cols)
+            raise refuse(where, "a cone needs `half_angle` in (0, 180] deg")
+        return Dispersion(name, key, unit, Cone(th), nominal, keys, cols)
     if dist == "bingham" and any(nominal):
-        raise SpecError(f"{where}: a bingham dispersion needs a zero nominal {key}")
+        raise refuse(where, f"a bingham dispersion needs a zero nominal {key}")
     if "sigma" not in t:
-        raise SpecError(f"{where}: a normal {key} dispersion needs `sigma` (one value or one per axis)")
+        raise refuse(where, f"a normal {key} dispersion needs `sigma` (one value or one per axis)")
     raw = t["sigma"] if isinstance(t["sigma"], list) else [t["sigma"]] * len(comps)
     if len(raw) != len(comps):
-        raise SpecError(f"{where}.sigma: one value or {len(comps)} ({', '.join(comps)})")
-    sig = [_qty(x, unit, f"{where}.sigma") for x in raw]
-    if any(not s > 0 for s in sig):
-        raise SpecError(f"{where}.sigma must be > 0")
-    mean = list(nominal)
+        raise refuse(f"{where}.sigma", f"one value or {len(comps)} ({', '.join(comps)})")
+    sig = tuple(tab.quantity("sigma", x) for x in raw)
+    if any(not x > 0 for x in sig):
+        raise refuse(f"{where}.sigma", "must be > 0")
+    mean = nominal
     if "mean" in t:
         if not isinstance(t["mean"], list) or len(t["mean"]) != len(comps):
-            raise SpecError(f"{where}.mean: {len(comps)} values ({', '.join(comps)})")
-        mean = [_qty(x, unit, f"{where}.mean") for x in t["mean"]]
+            raise refuse(f"{where}.mean", f"{len(comps)} values ({', '.join(comps)})")
+        mean = tuple(tab.quantity("mean", x) for x in t["mean"])
     if dist == "bingham":
-        return Dispersion(name, key, unit, "bingham", nominal, {"sigma": sig}, keys, cols)
-    normal: dict[str, Any] = {"mean": mean, "sigma": sig}
+        return Dispersion(name, key, unit, BinghamError(sig), nominal, keys, cols)
+    corr = None
     if "correlation" in t:
-        normal["correlation"] = _correlation(t["correlation"], len(comps), f"{where}.correlation")
-    return Dispersion(name, key, unit, "normal", nominal, normal, keys, cols)
+        corr = correlation(t["correlation"], len(comps), lambda r: refuse(f"{where}.correlation", r))
+    return Dispersion(name, key, unit, VectorNormal(mean, sig, corr), nominal, keys, cols)
 
 
-def _correlation(v: Any, k: int, where: str) -> list[list[float]]:
-    """A k×k correlation matrix: symmetric, unit diagonal, positive definite."""
-    try:
-        r = np.array(v, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise SpecError(f"{where}: expected a {k}×{k} matrix of numbers") from None
-    if r.shape != (k, k) or not np.all(np.isfinite(r)):
-        raise SpecError(f"{where}: expected a {k}×{k} matrix of numbers")
-    if not np.allclose(r, r.T, atol=0, rtol=0) or not np.all(np.diag(r) == 1.0):
-        raise SpecError(f"{where} must be symmetric with a unit diagonal")
-    try:
-        np.linalg.cholesky(r)
-    except np.linalg.LinAlgError:
-        raise SpecError(f"{where} must be positive definite") from None
-    return r.tolist()
-
-
-def _int(v: Any, where: str, low: int) -> int:
+def _int(v: Any, where: str, low: int, refuse: _Refuser) -> int:
     if isinstance(v, bool) or not isinstance(v, int):
-        raise SpecError(f"{where} = {v!r}: expected an integer")
+        raise refuse(where, f"{v!r}: expected an integer")
     if v < low:
-        raise SpecError(f"{where} must be >= {low}, got {v}")
+        raise refuse(where, f"must be >= {low}, got {v}")
     return v
 
 
 def load(scenario_text: str, runs: int | None = None, seed: int | None = None, chunk: int | None = None,
          sampling: str | None = None) -> Study:
-    """Parses and validates a study; every error is a :class:`SpecError` naming the table and key.
+    """Parses and validates a study; every error is a :class:`SpecError` naming the key (and its line).
+
+    The file is read once, in Rust, with the scenario; its ``[montecarlo]`` and ``[dispersion.NAME]`` tables come
+    from that reading, and each dispersed key resolves here to its setter.
 
     Examples
     --------
@@ -584,65 +458,66 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     from .reentry import Scenario
 
     base = Scenario(scenario_text)  # the scenario itself first, errors naming key and line
+    core = base._core
+    refuse = _Refuser(core)
     resolved = base.resolved()
-    doc = tomllib.loads(scenario_text)
-    mc = doc.get("montecarlo", {})
-    disp = doc.get("dispersion", {})
-    if not isinstance(mc, dict) or not isinstance(disp, dict):
-        raise SpecError("[montecarlo] and [dispersion.NAME] must be tables")
+    mc, disp = core.study_tables()
     unknown = set(mc) - _MC_KEYS
     if unknown:
         u = sorted(unknown)[0]
-        raise SpecError(f"montecarlo.{u} is not a Monte Carlo setting{_suggest(u, sorted(_MC_KEYS))}")
-    runs = _int(runs if runs is not None else mc.get("runs", 100), "montecarlo.runs", 1)
-    seed = _int(seed if seed is not None else mc.get("seed", 0), "montecarlo.seed", 0)
+        raise refuse(f"montecarlo.{u}", f"is not a Monte Carlo setting{_suggest(u, sorted(_MC_KEYS))}")
+    runs = _int(runs if runs is not None else mc.get("runs", 100), "montecarlo.runs", 1, refuse)
+    seed = _int(seed if seed is not None else mc.get("seed", 0), "montecarlo.seed", 0, refuse)
     sampling = sampling or mc.get("sampling", "random")
     if sampling not in SAMPLING:
-        raise SpecError(f"montecarlo.sampling = {sampling!r}: expected one of {', '.join(SAMPLING)}")
+        raise refuse("montecarlo.sampling", f"{sampling!r}: expected one of {', '.join(SAMPLING)}")
     if runs > MAX_RUNS:
-        raise SpecError(f"montecarlo.runs = {runs} is more than any run id can hold: at most {MAX_RUNS} (2^53, "
-                        "the run ids exact in the float64 and int64 columns of the runs table)")
+        raise refuse("montecarlo.runs", f"{runs} is more than any run id can hold: at most {MAX_RUNS} (2^53, the "
+                                        "run ids exact in the float64 and int64 columns of the runs table)")
     if sampling == "sobol" and runs > MAX_SOBOL_RUNS:
-        raise SpecError(f"montecarlo.runs = {runs}: Sobol' sampling gives at most {MAX_SOBOL_RUNS} points (2^30, "
-                        "scipy's 30-bit sequence); use random sampling for more")
+        raise refuse("montecarlo.runs", f"{runs}: Sobol' sampling gives at most {MAX_SOBOL_RUNS} points (2^30, "
+                                        "scipy's 30-bit sequence); use random sampling for more")
     if sampling == "lhs" and runs > MAX_LHS_RUNS:
-        raise SpecError(f"montecarlo.runs = {runs}: Latin hypercube sampling holds a permutation of every run per "
-                        f"dispersed value, so at most {MAX_LHS_RUNS} runs; use random or sobol for more")
+        raise refuse("montecarlo.runs", f"{runs}: Latin hypercube sampling holds a permutation of every run per "
+                                        f"dispersed value, so at most {MAX_LHS_RUNS} runs; use random or sobol "
+                                        "for more")
     chunk_given = chunk is not None or "chunk" in mc
-    chunk = _int(chunk if chunk is not None else mc.get("chunk", default_chunk(runs)), "montecarlo.chunk", 1)
+    chunk = _int(chunk if chunk is not None else mc.get("chunk", default_chunk(runs)), "montecarlo.chunk", 1,
+                 refuse)
     conf = mc.get("confidence", 0.95)
     if isinstance(conf, bool) or not isinstance(conf, (int, float)) or not 0 < conf < 1:
-        raise SpecError(f"montecarlo.confidence = {conf!r}: expected a number in (0, 1)")
+        raise refuse("montecarlo.confidence", f"{conf!r}: expected a number in (0, 1)")
     alts = mc.get("alpha_altitudes", list(DEFAULT_ALPHA_ALTITUDES))
+    mct = Table("montecarlo", mc, "m", 0.0, refuse)
     if not isinstance(alts, list):
-        raise SpecError("montecarlo.alpha_altitudes: expected a list of altitudes such as [\"30 km\"]")
-    alpha_alt = tuple(_qty(a, "m", "montecarlo.alpha_altitudes") for a in alts)
-    interval = _qty(mc.get("history_interval", "0.05 s"), "s", "montecarlo.history_interval")
+        raise refuse("montecarlo.alpha_altitudes", "expected a list of altitudes such as [\"30 km\"]")
+    alpha_alt = tuple(mct.quantity("alpha_altitudes", a) for a in alts)
+    interval = Table("montecarlo", mc, "s", 0.0, refuse).quantity("history_interval",
+                                                                 mc.get("history_interval", "0.05 s"))
     if not interval > 0:
-        raise SpecError("montecarlo.history_interval must be > 0")
+        raise refuse("montecarlo.history_interval", "must be > 0")
     keep = mc.get("keep_histories", 0)
-    bad_keep = ("montecarlo.keep_histories: a count of runs (the first N), a list of run ids, or "
-                "{ count = N, runs = [ids] }")
+    bad_keep = "a count of runs (the first N), a list of run ids, or { count = N, runs = [ids] }"
     if isinstance(keep, dict):
         if set(keep) - {"count", "runs"}:
-            raise SpecError(bad_keep)
+            raise refuse("montecarlo.keep_histories", bad_keep)
         count, listed = keep.get("count", 0), keep.get("runs", [])
     elif isinstance(keep, list):
         count, listed = 0, keep
     else:
         count, listed = keep, []
     if not isinstance(listed, list):
-        raise SpecError(bad_keep)
-    count = _int(count, "montecarlo.keep_histories count", 0)
+        raise refuse("montecarlo.keep_histories", bad_keep)
+    count = _int(count, "montecarlo.keep_histories", 0, refuse)
     if min(count, runs) + len(listed) > MAX_KEPT:
-        raise SpecError(f"montecarlo.keep_histories: at most {MAX_KEPT} kept histories (each is a file of its own)")
+        raise refuse("montecarlo.keep_histories", f"at most {MAX_KEPT} kept histories (each is a file of its own)")
     ids = set(range(min(count, runs)))
     for i in listed:
         if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < runs:
-            raise SpecError(f"montecarlo.keep_histories: run id {i!r} is not an integer in 0 … {runs - 1}")
+            raise refuse("montecarlo.keep_histories", f"run id {i!r} is not an integer in 0 … {runs - 1}")
         ids.add(i)
 
-    params = _parameters(base)
+    params = {k: (u, v) for k, u, v in _k.montecarlo_parameters(core)}
     known = sorted(set(params) | set(VECTOR_KEYS))
     ds: list[Dispersion] = []
     used: dict[str, str] = {}
@@ -650,26 +525,26 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     for name, t in disp.items():
         where = f"dispersion.{name}"
         if not isinstance(t, dict):
-            raise SpecError(f"{where} must be a table with `key` and `distribution`")
+            raise refuse(where, "must be a table with `key` and `distribution`")
         if not name.isidentifier():
-            raise SpecError(f"{where}: the name must be a plain identifier (letters, digits, _)")
+            raise refuse(where, "the name must be a plain identifier (letters, digits, _)")
         key = t.get("key")
         if not isinstance(key, str):
-            raise SpecError(f"{where} needs `key` = a scenario key such as \"entry.flight_path_angle\"")
+            raise refuse(where, "needs `key` = a scenario key such as \"entry.flight_path_angle\"")
         if key not in known:
-            raise SpecError(f"{where}.key = \"{key}\" is not a numeric scenario key{_suggest(key, known)}")
+            raise refuse(f"{where}.key", f"\"{key}\" is not a numeric scenario key{_suggest(key, known)}")
         if key in VECTOR_KEYS:
-            d = _vector_dispersion(name, t, key, params)
+            d = _vector_dispersion(name, t, key, params, refuse)
         else:
             unit, nominal = params[key]
-            d = _scalar_dispersion(name, t, key, unit, nominal)
+            d = _scalar_dispersion(name, t, key, unit, nominal, refuse)
         for col in d.columns:
             if col in reserved:
-                raise SpecError(f"{where}: the name gives a column `{col}` that the runs table already has "
-                                "(a figure of merit or run_id/status/stopped_by/message); rename the dispersion")
+                raise refuse(where, f"the name gives a column `{col}` that the runs table already has (a figure "
+                                    "of merit or run_id/status/stopped_by/message); rename the dispersion")
         for k in d.keys:
             if k in used:
-                raise SpecError(f"{where}: `{k}` is already dispersed by dispersion.{used[k]}")
+                raise refuse(where, f"`{k}` is already dispersed by dispersion.{used[k]}")
             used[k] = name
         ds.append(d)
 
@@ -677,43 +552,44 @@ def load(scenario_text: str, runs: int | None = None, seed: int | None = None, c
     corr: tuple[tuple[float, ...], ...] = ()
     chol = None
     if "correlation" in mc:
+        where = "montecarlo.correlation"
         c = mc["correlation"]
         if not isinstance(c, dict) or set(c) != {"names", "matrix"}:
-            raise SpecError("montecarlo.correlation needs exactly `names` (dispersions) and `matrix` (rows)")
+            raise refuse(where, "needs exactly `names` (dispersions) and `matrix` (rows)")
         names, mat = c["names"], c["matrix"]
         by = {d.name: d for d in ds}
         if not isinstance(names, list) or len(set(names)) != len(names) or len(names) < 2:
-            raise SpecError("montecarlo.correlation.names: two or more distinct dispersion names")
+            raise refuse(f"{where}.names", "two or more distinct dispersion names")
         for n in names:
             if n not in by:
-                raise SpecError(f"montecarlo.correlation.names: no dispersion named {n!r}"
-                                f"{_suggest(str(n), list(by))}")
+                raise refuse(f"{where}.names", f"no dispersion named {n!r}{_suggest(str(n), list(by))}")
             if len(by[n].keys) != 1:
-                raise SpecError(f"montecarlo.correlation.names: {n!r} is a vector dispersion; correlate scalars")
+                raise refuse(f"{where}.names", f"{n!r} is a vector dispersion; correlate scalars")
         try:
             r = np.array(mat, dtype=np.float64)
         except (TypeError, ValueError):
-            raise SpecError("montecarlo.correlation.matrix must be a square table of numbers") from None
+            raise refuse(f"{where}.matrix", "must be a square table of numbers") from None
         size = len(names)
         if r.shape != (size, size):
-            raise SpecError(f"montecarlo.correlation.matrix must be {size}×{size} (one row per name), got shape "
-                            f"{r.shape}")
+            raise refuse(f"{where}.matrix", f"must be {size}×{size} (one row per name), got shape {r.shape}")
         if not np.all(np.isfinite(r)) or not np.allclose(r, r.T, atol=1e-12, rtol=0):
-            raise SpecError("montecarlo.correlation.matrix must be finite and symmetric")
+            raise refuse(f"{where}.matrix", "must be finite and symmetric")
         if not np.allclose(np.diag(r), 1.0, atol=1e-12, rtol=0) or np.any(np.abs(r) > 1):
-            raise SpecError("montecarlo.correlation.matrix needs ones on the diagonal and |ρ| <= 1")
+            raise refuse(f"{where}.matrix", "needs ones on the diagonal and |ρ| <= 1")
         try:
             chol = np.linalg.cholesky(r)
         except np.linalg.LinAlgError:
             w = np.linalg.eigvalsh(r).min()
-            raise SpecError(f"montecarlo.correlation.matrix is not positive definite (smallest eigenvalue "
-                            f"{w:.3g}): not a valid correlation matrix") from None
+            raise refuse(f"{where}.matrix", f"is not positive definite (smallest eigenvalue {w:.3g}): not a valid "
+                                            "correlation matrix") from None
         order = {d.name: i for i, d in enumerate(ds)}
         perm = sorted(range(size), key=lambda i: order[names[i]])  # canonical order: that of the dispersions
         corr_names = tuple(names[i] for i in perm)
         corr = tuple(tuple(float(r[i, j]) for j in perm) for i in perm)
         chol = np.linalg.cholesky(np.array(corr))
-    return Study(scenario=scenario_text, resolved=resolved, runs=runs, seed=seed, sampling=sampling, chunk=chunk, chunk_given=chunk_given,
-                 dispersions=tuple(ds), correlation_names=corr_names, correlation=corr,
+    keys = [k for d in ds for k in d.keys]
+    setters = tuple(_k.montecarlo_setters(core, keys))
+    return Study(scenario=scenario_text, resolved=resolved, runs=runs, seed=seed, sampling=sampling, chunk=chunk,
+                 chunk_given=chunk_given, dispersions=tuple(ds), correlation_names=corr_names, correlation=corr,
                  keep_ids=tuple(sorted(ids)), history_interval=interval, alpha_altitudes=alpha_alt,
-                 confidence=float(conf), _chol=chol)
+                 confidence=float(conf), setters=setters, _chol=chol, _core=core)

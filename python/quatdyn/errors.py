@@ -42,8 +42,9 @@ class QuatdynError(ValueError):
 
 
 class ScenarioError(QuatdynError):
-    """An invalid scenario: the message names the key; ``key``, ``line``, ``column`` (1-based) and ``file`` are
-    set when known.
+    """An invalid scenario, with where and why as fields (as pydantic-core's line errors): ``key`` (the dotted key
+    path), ``line``, ``column``, ``end_line``, ``end_column`` (1-based, the span of the value or of the table
+    missing a key), ``value`` (as the file writes it), ``reason`` (what is wrong, without where) and ``file``.
 
     Examples
     --------
@@ -52,25 +53,26 @@ class ScenarioError(QuatdynError):
     >>> try:
     ...     Scenario('[entry]\\nspeed = "fast"')
     ... except quatdyn.ScenarioError as e:
-    ...     print(e.key, e.line, e.column)
-    entry.speed 2 9
+    ...     print(e.key, e.line, e.column, e.value)
+    entry.speed 2 9 "fast"
     """
 
     def __init__(self, message: str, *, key: str | None = None, line: int | None = None, column: int | None = None,
-                 file: str | None = None, reason: str | None = None) -> None:
-        #: What is wrong, without where: the parser's verdict (the message's last line) with no "scenario:"
-        #: prefix and no "(line N)" suffix; the command line prints it once after FILE:LINE:COLUMN and the key.
-        self.reason = reason if reason is not None else re.sub(
-            r"^(?:scenario: )|\s*\(line \d+\)$", "", message.strip().splitlines()[-1].strip() if message.strip() else "")
-        m = re.search(r"line (\d+), column (\d+)", message)
-        if m and line is None:
-            line, column = int(m.group(1)), int(m.group(2))
-        if key is None:
-            k = re.search(r"(?:unknown field|missing field) `([^`]+)`", message) or re.match(
-                r"(?:scenario: )?([A-Za-z_][\w]*(?:\.[\w]+)+)(?: =|:| needs| must|\b)", message)
-            key = k.group(1) if k else None
-        self.key, self.line, self.column, self.file = key, line, column, file
+                 file: str | None = None, reason: str | None = None, value: str | None = None,
+                 end_line: int | None = None, end_column: int | None = None) -> None:
+        #: What is wrong, without where; the command line prints it once after FILE:LINE:COLUMN and the key.
+        self.reason = reason if reason is not None else message
+        self.key, self.line, self.column, self.file, self.value = key, line, column, file, value
+        self.end_line, self.end_column = end_line, end_column
         super().__init__(f"{file}: {message}" if file else message)
+
+    def in_file(self, file: str) -> "ScenarioError":
+        """This error, said of ``file`` (same fields; the class kept, as for a Monte Carlo :class:`SpecError`)."""
+        e = type(self).__new__(type(self))
+        ScenarioError.__init__(e, str(self), key=self.key, line=self.line, column=self.column, file=file,
+                               reason=self.reason, value=self.value, end_line=self.end_line,
+                               end_column=self.end_column)
+        return e
 
 
 class InputError(QuatdynError):

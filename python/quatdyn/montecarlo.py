@@ -124,7 +124,7 @@ def _run_chunk(study: Study, c: int, frame: list[float] | None, version: str | N
     kept = set(study.keep_ids)
     keep = [study.history_interval if i in kept else None for i in range(start, stop)]
     t1 = time.perf_counter()
-    fig, status, hist = _k.montecarlo_chunk(study.core, study.keys, x.ravel().tolist(), frame,
+    fig, status, hist = _k.montecarlo_chunk(study.core, list(study.setters), x.ravel().tolist(), frame,
                                             list(study.alpha_altitudes), keep)
     return {"chunk": c, "start": start, "inputs": x, "figures": np.asarray(fig), "status": status,
             "histories": {start + j: h for j, h in enumerate(hist) if h is not None},
@@ -299,7 +299,7 @@ def scenario_of(study: Study, run_id: int) -> str:
     if not 0 <= run_id < study.runs:
         raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
     x = study.inputs(run_id, run_id + 1)[0]
-    return str(_k.montecarlo_scenario(study.core, study.keys, x.tolist()))
+    return str(_k.montecarlo_scenario(study.core, list(study.setters), x.tolist()))
 
 
 def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_file: str | None) -> tuple[Any, list[Any]]:
@@ -827,7 +827,7 @@ def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float],
         raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
     x = study.inputs(run_id, run_id + 1)
     frame = json.loads((pathlib.Path(path) / "manifest.json").read_text(encoding="utf-8"))["impact_frame"]
-    fig, status, hist = _k.montecarlo_chunk(study.core, study.keys, x.ravel().tolist(), frame,
+    fig, status, hist = _k.montecarlo_chunk(study.core, list(study.setters), x.ravel().tolist(), frame,
                                             list(study.alpha_altitudes), [0.0])
     names = [f[0] for f in _figure_columns(study)]
     figures = {n: float(v) for n, v in zip(names, np.asarray(fig)[0])}

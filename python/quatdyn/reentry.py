@@ -78,10 +78,7 @@ class Scenario:
     def __init__(self, text: str = "") -> None:
         if not isinstance(text, str):
             raise TypeError("scenario text must be a str")
-        try:
-            self._core = _k.ScenarioCore(text)
-        except ScenarioError as e:
-            raise _with_key(e, text) from None
+        self._core = _k.ScenarioCore(text)
 
     @property
     def text(self) -> str:
@@ -119,7 +116,7 @@ class Scenario:
         try:
             return cls(text)
         except ScenarioError as e:
-            raise ScenarioError(str(e), key=e.key, line=e.line, column=e.column, file=str(p), reason=e.reason) from None
+            raise e.in_file(str(p)) from None
 
     def info(self, case: str | None = None) -> dict[str, Any]:
         """Vehicle name, entry and stop altitudes (m) and output formats of this scenario (or of preset ``case``).
@@ -150,44 +147,6 @@ class Scenario:
     def _repr_html_(self) -> str:
         """Jupyter's view: the resolved scenario (every default filled in, in SI) as TOML."""
         return f"<div><b>Scenario</b> (resolved)<pre>{html.escape(self.resolved())}</pre></div>"
-
-
-def _line_of(key: str, text: str) -> int | None:
-    """The 1-based line where dotted ``key`` is set (``name =`` under its ``[table]``, or the table's header);
-    for a key inside an inline table or a missing key, the line of the nearest enclosing key that is there."""
-    lines = text.splitlines()
-    while key:
-        table, _, name = key.rpartition(".")
-        current = ""
-        for i, line in enumerate(lines, 1):
-            if m := re.match(r"\s*\[+\s*([\w.-]+)\s*\]+", line):
-                current = m.group(1)
-                if current == key:
-                    return i
-            elif current == table and re.match(rf"\s*{re.escape(name)}\s*=", line):
-                return i
-        key = table
-    return None
-
-
-def _with_key(e: ScenarioError, text: str) -> ScenarioError:
-    """``e`` with its dotted key found from the line the TOML parser names: the nearest ``[table]`` header above
-    and the ``name =`` on that line; or, for an error found after parsing that names its key, the key's line."""
-    if e.line is None:
-        line = _line_of(e.key, text) if e.key else None
-        if line is None:
-            return e
-        return ScenarioError(f"{e} (line {line})", key=e.key, line=line, reason=e.reason)
-    lines = text.splitlines()
-    if not 1 <= e.line <= len(lines):
-        return e
-    name = re.match(r"\s*([A-Za-z_][\w-]*)\s*=", lines[e.line - 1])
-    table = next((m.group(1) for l in reversed(lines[:e.line - 1])
-                  if (m := re.match(r"\s*\[+\s*([\w.-]+)\s*\]+", l))), None)
-    key = ".".join(x for x in (table, name.group(1) if name else None) if x) or None
-    if key is None or (e.key is not None and not key.endswith(e.key)):
-        return e
-    return ScenarioError(str(e), key=key, line=e.line, column=e.column, reason=e.reason)
 
 
 def _case(case: str | None) -> str | None:

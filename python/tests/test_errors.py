@@ -41,17 +41,26 @@ def test_no_bare_value_or_runtime_error_is_raised_in_the_package() -> None:
     ('[entry]\nspeed = 7\n', "entry.speed", 2, 9),
     ('title = "t"\n[attitude]\nspin_rate = "2 m"\n', "attitude.spin_rate", 3, 13),
     ('[entry]\nsped = "7 m/s"\n', "entry.sped", 2, 1),
-    # found after parsing: the key's own line, or its table's header when the key is missing
-    ('[vehicle]\npreset = "wrhead"\n', "vehicle.preset", 2, None),
-    ('[vehicle]\nmodel = "rigid"\n\n[stop]\ntime = "1 s"\n', "vehicle.mass", 1, None),
+    ('[vehicle]\npreset = "wrhead"\n', "vehicle.preset", 2, 10),
+    # found after parsing: the key's value, or its table's header when the key is missing
+    ('[vehicle]\nmodel = "rigid"\n\n[stop]\ntime = "1 s"\n', "vehicle.mass", 1, 1),
     ('[aerodynamics]\nmodel = "coefficients"\nC_D = { mach = [0.5, 0.4], values = [1.0, 2.0] }\n',
-     "aerodynamics.C_D.mach", 3, None),
+     "aerodynamics.C_D.mach", 3, 16),
 ])
 def test_scenario_error_names_key_line_and_column(text: str, key: str, line: int | None,
                                                    column: int | None) -> None:
     with pytest.raises(quatdyn.ScenarioError) as e:
         rt.Scenario(text)
     assert (e.value.key, e.value.line, e.value.column) == (key, line, column)
+
+
+def test_scenario_error_fields_are_the_value_its_span_and_the_reason() -> None:
+    with pytest.raises(quatdyn.ScenarioError) as e:
+        rt.Scenario('[entry]\nspeed = "-7 km/s"\n')
+    f = e.value
+    assert (f.key, f.value, f.reason) == ("entry.speed", '"-7 km/s"', "must be positive")
+    assert (f.line, f.column, f.end_line, f.end_column) == (2, 9, 2, 18)
+    assert str(f) == "entry.speed: must be positive (line 2, column 9)"
 
 
 def test_scenario_error_names_the_file(tmp_path: pathlib.Path) -> None:

@@ -136,9 +136,9 @@ def test_bad_vehicles_name_key_and_line_and_write_nothing(tmp_path: pathlib.Path
 def test_wind_profile_with_repeated_altitudes_is_refused() -> None:
     text = _nesc.scenario_path(8).read_text().replace('altitude = ["0 ft", "30000 ft"]',
                                                       'altitude = ["0 ft", "0 ft"]')
-    with pytest.raises(ScenarioError, match="wind_profile.altitude must be strictly increasing") as e:
+    with pytest.raises(ScenarioError, match="altitudes must be strictly increasing") as e:
         flight.run(text)
-    assert e.value.line is not None
+    assert e.value.key == "atmosphere.wind_profile" and e.value.line is not None
 
 
 def test_fly_is_interrupted_cleanly(tmp_path: pathlib.Path) -> None:

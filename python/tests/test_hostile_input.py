@@ -100,7 +100,7 @@ def test_norms_neither_underflow_nor_overflow() -> None:
 @pytest.mark.parametrize("text, phrase", [
     ('[attitude]\nspin_rate = "1e6 rev/s"\n', "beyond 100 rev/s"),  # (4) ran for hours
     ('[entry]\nspeed = "1e308 m/s"\n', "beyond 100000 m/s"),  # (14) said "altitude is NaN or infinite"
-    ('[integrator]\nmethod = "rk4"\nstep = "-1 ms"\n', "integrator.step must be positive"),  # (14) "5000000 steps"
+    ('[integrator]\nmethod = "rk4"\nstep = "-1 ms"\n', "integrator.step: must be positive"),  # (14) "5000000 steps"
     ('[integrator]\nrtol = 1e-20\n', "below what f64 can deliver"),  # (5)
 ])
 def test_scenarios_that_would_run_for_hours_or_mislead_are_refused(text: str, phrase: str) -> None:
@@ -171,7 +171,7 @@ def test_view_refuses_a_damaged_result_and_writes_nothing(tmp_path: pathlib.Path
     ('[vehicle]\npreset = "empty"\n[vehicle.shell]\ndensity = "1450 kg/m^3"\nthickness = "10 m"\n',
      "not below the base radius"),
     ('[vehicle]\nname = "x"\n[vehicle.base]\ndensity = "2700 kg/m^3"\nthickness = "4 mm"\n',
-     "without a preset both [vehicle.geometry] and [vehicle.shell] are required"),
+     "vehicle.geometry: is missing: without a preset a vehicle needs its geometry"),
 ])
 def test_vehicles_that_cannot_be_built_are_refused(text: str, phrase: str) -> None:
     # (12) a 3 m component in a 0.25 m cone, a 10 m shell, and a name + base silently taken as the warhead

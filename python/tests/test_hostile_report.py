@@ -355,7 +355,7 @@ def test_f21_gravity_none_on_a_flat_earth_is_honoured_and_a_round_model_refused(
     f = tmp_path / "j2.toml"
     f.write_text(flat.replace('gravity = "none"', 'gravity = "j2"'))
     assert main(["fly", str(f), "--out", str(tmp_path / "o")]) == 2
-    assert 'earth.gravity = "j2" belongs to a round Earth' in one_line(capsys)
+    assert 'earth.gravity: "j2" belongs to a round Earth' in one_line(capsys)
 
 
 def test_f22_view_opens_rerun_files_and_kept_histories(tmp_path, dask_client) -> None:
@@ -384,18 +384,18 @@ def test_f23_the_report_of_a_study_whose_every_run_failed_lists_the_failures(tmp
     out = tmp_path / "o"
     assert main(["montecarlo", str(f), "--out", str(out), "--workers", "1", "--report"]) == 0
     html = (out / "report.html").read_text()
-    assert "0 of 8 runs succeeded" in html and html.count("vehicle.mass must be positive") == 8
+    assert "0 of 8 runs succeeded" in html and html.count("vehicle.mass: must be positive") == 8
     assert not (out / "convergence.png").exists() and (out / "footprint.png").exists()
 
 
 def test_f24_messages_say_file_key_and_line_once_with_units_and_short_numbers(tmp_path, capsys) -> None:
     from quatdyn import montecarlo as mc
 
-    for edit, want in ((('mass = "1 kg"', 'mass = "-1 kg"'), ":5: vehicle.mass must be positive, got -1 kg"),
+    for edit, want in ((('mass = "1 kg"', 'mass = "-1 kg"'), ":5:8: vehicle.mass: must be positive, got -1 kg"),
                        (('mass = "1 kg"', 'mass = "-1.9224253081500668e307 kg"'),
-                        ":5: vehicle.mass must be positive, got -1.92243e+307 kg"),
+                        ":5:8: vehicle.mass: must be positive, got -1.92243e+307 kg"),
                        (('reference_area = "0.01 m^2"', 'reference_area = "-0.01 m^2"'),
-                        ":8: vehicle.reference_area must be positive, got -0.01 m^2")):
+                        ":8:18: vehicle.reference_area: must be positive, got -0.01 m^2")):
         f = tmp_path / "s.toml"
         f.write_text(BALL.replace(*edit))
         assert main(["fly", str(f), "--out", str(tmp_path / "o")]) == 2
@@ -421,7 +421,7 @@ def test_f24_messages_say_file_key_and_line_once_with_units_and_short_numbers(tm
     f.write_text(STUDY.replace('distribution = "uniform"', 'distribution = "gaussian"'))
     assert main(["montecarlo", str(f), "--out", str(tmp_path / "b")]) == 2
     captured = capsys.readouterr()
-    assert "runs" not in captured.out and "distribution = 'gaussian'" in captured.err.strip()
+    assert "runs" not in captured.out and "dispersion.cd.distribution: 'gaussian'" in captured.err.strip()
 
 
 def test_f24_worker_start_up_is_not_booked_as_sampling(tmp_path, dask_client) -> None:

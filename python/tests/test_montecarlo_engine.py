@@ -354,7 +354,8 @@ sigma = "0.02 deg"
 """
     res = mc.run(text, out=tmp_path / "lin", client=dask_client)
     g0 = math.radians(-25)
-    fig, status, _ = _k.montecarlo_chunk(mc.load(text).core, ["entry.flight_path_angle"], [g0 + sigma, g0 - sigma],
+    study = mc.load(text)
+    fig, status, _ = _k.montecarlo_chunk(study.core, list(study.setters), [g0 + sigma, g0 - sigma],
                                          res.manifest["impact_frame"], [], [None, None])
     i = [f[0] for f in res.manifest["figures"]].index("downrange")
     slope = (fig[0][i] - fig[1][i]) / (2 * sigma)

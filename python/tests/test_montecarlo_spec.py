@@ -10,9 +10,12 @@ import pickle
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy import stats
 
 from mc_cases import FAST
+from quatdyn import _quatdyn as _k
 from quatdyn import montecarlo as mc
 from quatdyn._mcspec import load
 
@@ -35,7 +38,7 @@ BAD = [
      "did you mean `entry.flight_path_angle`"),
     ('[dispersion.m]\nkey = "vehicle.component.warhed.mass"\ndistribution = "normal"\nsigma = "1 kg"\n',
      "did you mean `vehicle.component.warhead.mass`"),
-    (GAMMA.replace('"0.1 deg"', '"-0.1 deg"'), "sigma must be > 0"),
+    (GAMMA.replace('"0.1 deg"', '"-0.1 deg"'), "dispersion.gamma.sigma: must be > 0"),
     (GAMMA.replace('"0.1 deg"', '"0.1 m"'), "is a length, expected an angle"),
     (GAMMA.replace('"0.1 deg"', "0.1"), "expected a quantity with a unit"),
     (GAMMA + 'low = "-20 deg"\nhigh = "-30 deg"\n', "low (-20 deg) must be below high (-30 deg)"),
@@ -48,7 +51,7 @@ BAD = [
     ('[dispersion.s]\nkey = "entry.speed"\ndistribution = "triangular"\nlow = "6 km/s"\nhigh = "6.5 km/s"\n',
      "the mode"),
     ('[dispersion.d]\nkey = "atmosphere.density_scale"\ndistribution = "lognormal"\nsigma_log = -1\n',
-     "sigma_log must be a number > 0"),
+     "dispersion.d.sigma_log: must be a number > 0"),
     ('[dispersion.d]\nkey = "atmosphere.density_scale"\ndistribution = "choice"\nvalues = [0.9, 1.1]\n'
      'probabilities = [0.5, 0.6]\n', "sum to 1"),
     ('[dispersion.a]\nkey = "attitude.rotation_error"\ndistribution = "cone"\n', "needs `half_angle`"),
@@ -61,10 +64,10 @@ BAD = [
 ]
 
 BAD_MC = [
-    ("runs = 0", "montecarlo.runs must be >= 1"),
-    ("runs = -5", "montecarlo.runs must be >= 1"),
+    ("runs = 0", "montecarlo.runs: must be >= 1"),
+    ("runs = -5", "montecarlo.runs: must be >= 1"),
     ("runs = 2.5", "expected an integer"),
-    ("chunk = 0", "montecarlo.chunk must be >= 1"),
+    ("chunk = 0", "montecarlo.chunk: must be >= 1"),
     ('sampling = "halton"', "expected one of random, lhs, sobol"),
     ("rns = 10", "did you mean `runs`"),
     ("keep_histories = [99]\nruns = 10", "run id 99"),
@@ -101,7 +104,7 @@ def test_bad_montecarlo_settings_are_refused(tmp_path: pathlib.Path, line: str, 
 
 
 def test_runs_argument_is_checked_like_the_file(tmp_path: pathlib.Path) -> None:
-    with pytest.raises(mc.SpecError, match="montecarlo.runs must be >= 1"):
+    with pytest.raises(mc.SpecError, match="montecarlo.runs: must be >= 1"):
         mc.run(study("", GAMMA), runs=0, out=tmp_path / "s")
     assert not (tmp_path / "s").exists()
 
@@ -287,3 +290,19 @@ def test_bad_attitude_dispersions_are_refused(extra: str, phrase: str) -> None:
 
     with pytest.raises(SpecError, match=phrase):
         load(study("runs = 10", '[dispersion.a]\nkey = "attitude.rotation_error"\n' + extra))
+
+
+@given(seed=st.integers(0, 2**64 - 1), run=st.integers(0, 2**53 - 1), dim=st.integers(1, 40))
+@settings(max_examples=300, deadline=None)
+def test_native_run_uniforms_are_numpys_seed_sequence_and_pcg64(seed: int, run: int, dim: int) -> None:
+    # numpy as the oracle: the generator a run of a "random" study used to build for itself
+    want = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(0, run))).random(dim)
+    got = _k.montecarlo_uniforms(seed, run, run + 1, dim)[0]
+    assert got.tobytes() == want.tobytes()
+
+
+def test_a_seed_beyond_64_bits_takes_numpys_own_generator() -> None:
+    s = load(study("runs = 3", GAMMA), seed=2**64 + 5)
+    u = s.uniforms(0, 3)
+    want = [np.random.default_rng(np.random.SeedSequence(2**64 + 5, spawn_key=(0, i))).random(1) for i in range(3)]
+    assert np.array_equal(u, np.clip(np.array(want), 1e-300, 1.0 - 2.0**-53))

@@ -194,7 +194,7 @@ def test_written_files_carry_the_interface_control_data(warhead: rt.EntryResult,
         ('[atmosphere]\nmodel = "msis"', ["atmosphere.model", "ussa76"]),
         ('[[vehicle.component]]\nname = "w"\nshape = "cylinder"\nmass = "1 kg"', ["missing field", "station"]),
         ('[vehicle]\npreset = "full"', ["empty, window, warhead"]),
-        ("[entry\n", ["TOML parse error"]),
+        ("[entry\n", ["unclosed table", "line 1"]),
     ],
 )
 def test_bad_scenarios_name_the_problem(text: str, words: list[str]) -> None:

@@ -1,15 +1,17 @@
-//! Kernels of `quatdyn.montecarlo`: a scenario's parameters by key, the nominal run's impact frame and a chunk of
-//! runs with replaced values in one call without the GIL (a Dask task). Only plain Python values cross: the
-//! scenario as a `ScenarioCore` (it pickles as its text), keys, flat value lists, so every task argument pickles.
+//! Kernels of `quatdyn.montecarlo`: a scenario's parameters by key, their setters (resolved once, at load), the
+//! nominal run's impact frame and a chunk of runs with replaced values in one call without the GIL (a Dask task).
+//! Only plain Python values cross: the scenario as a `ScenarioCore` (it pickles as its text and is resolved once
+//! per process), setter indices, flat value lists, so every task argument pickles.
 
 use crate::reentry::PyScenario;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
 use quatdyn_sim::entry::COLUMNS;
-use quatdyn_sim::montecarlo::{envelope_name, figures, run_chunk, ChunkSpec, ImpactFrame, Template, FIGURES};
-use quatdyn_sim::units::{dim_of_si, parse_quantity};
+use quatdyn_sim::montecarlo::{envelope_name, figures, run_chunk, ChunkSpec, ImpactFrame, Setter, Template, FIGURES};
+use quatdyn_sim::sampling::run_uniforms;
 use quatdyn_sim::summary::Summary;
+use quatdyn_sim::units::{dim_of_si, parse_quantity};
 use quatdyn_sim::SimError;
 
 use crate::errors;
@@ -19,19 +21,27 @@ fn err(e: SimError) -> PyErr {
     errors::from_sim(e)
 }
 
-fn template(scenario: &PyScenario) -> Result<Template, SimError> {
-    Template::new(&scenario.inner)
+/// (key, SI unit or "", nominal SI value) of every number in the resolved scenario, sorted by key.
+#[pyfunction]
+fn montecarlo_parameters(scenario: &Bound<'_, PyScenario>) -> Vec<(String, &'static str, f64)> {
+    scenario.get().template.parameters().into_iter().map(|p| (p.key, p.unit, p.value)).collect()
 }
 
-/// (key, SI unit or "", nominal SI value) of every number in the resolved scenario.
+/// The setter of each key (its index among the resolved scenario's numbers); raises ScenarioError naming an
+/// unknown key.
 #[pyfunction]
-fn montecarlo_parameters(
-    py: Python<'_>,
-    scenario: &Bound<'_, PyScenario>,
-) -> PyResult<Vec<(String, &'static str, f64)>> {
-    let sc = scenario.get();
-    let t = guarded(py, "the scenario parameters", || template(sc))?.map_err(err)?;
-    Ok(t.parameters().into_iter().map(|p| (p.key, p.unit, p.value)).collect())
+fn montecarlo_setters(scenario: &Bound<'_, PyScenario>, keys: Vec<String>) -> PyResult<Vec<usize>> {
+    let s = scenario.get().template.setters(&keys).map_err(err)?;
+    Ok(s.into_iter().map(|s| s.0).collect())
+}
+
+/// Setters from indices, each checked against the scenario's count of numbers.
+fn setters(t: &Template, idx: &[usize]) -> PyResult<Vec<Setter>> {
+    let n = t.parameters().len();
+    match idx.iter().find(|&&i| i >= n) {
+        Some(i) => Err(errors::input(format!("setter {i} is beyond the scenario's {n} numbers"))),
+        None => Ok(idx.iter().map(|&i| Setter(i)).collect()),
+    }
 }
 
 /// (name, unit, description) of the figures of merit, the α_t envelopes at `alpha_altitudes` (m) last.
@@ -62,9 +72,9 @@ fn montecarlo_nominal<'py>(
     alpha_altitudes: Vec<f64>,
 ) -> PyResult<NominalOut<'py>> {
     let sc = scenario.get();
-    let resolved = guarded(py, "the scenario writer", || sc.inner.to_toml(None))?.map_err(err)?;
+    let resolved = guarded(py, "the scenario writer", || sc.template.resolved().write())?.map_err(err)?;
     let (f, frame, stopped, rows, summary) = guarded(py, "the nominal run", || {
-        let case = sc.inner.to_case(None)?;
+        let case = sc.template.resolved().to_case(None)?;
         let traj = case.run()?;
         let steps = case.step_table(&traj)?;
         let frame = ImpactFrame::at_end(&case, &steps)?;
@@ -83,23 +93,36 @@ fn montecarlo_nominal<'py>(
 type NominalOut<'py> =
     (Vec<f64>, [f64; 9], &'static str, Bound<'py, PyArray2<f64>>, Vec<(String, f64, &'static str)>, String);
 
-/// The resolved scenario (SI, every default) with `values` replacing the values of `keys`.
+/// The resolved scenario (SI, every default) with `values` at `setters`, as TOML.
 #[pyfunction]
 fn montecarlo_scenario(
     py: Python<'_>,
     scenario: &Bound<'_, PyScenario>,
-    keys: Vec<String>,
+    setters: Vec<usize>,
     values: Vec<f64>,
 ) -> PyResult<String> {
-    if keys.len() != values.len() {
-        return Err(errors::input("keys and values differ in length"));
+    if setters.len() != values.len() {
+        return Err(errors::input("setters and values differ in length"));
     }
-    let sc = scenario.get();
-    guarded(py, "the scenario writer", || {
-        let t = template(sc).map_err(err)?;
-        let kv: Vec<(String, f64)> = keys.into_iter().zip(values).collect();
-        t.with_values(&kv).and_then(|s| s.to_toml(None)).map_err(err)
-    })?
+    let t = &scenario.get().template;
+    let set = self::setters(t, &setters)?;
+    guarded(py, "the scenario writer", || t.scenario(&set, &values).write().map_err(err))?
+}
+
+/// Runs `start … stop − 1`'s `dim` unit uniforms each, (n, dim): numpy's
+/// `default_rng(SeedSequence(seed, spawn_key=(0, i))).random(dim)` bit for bit, without a generator per run.
+#[pyfunction]
+fn montecarlo_uniforms<'py>(
+    py: Python<'py>,
+    seed: u64,
+    start: u64,
+    stop: u64,
+    dim: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n = usize::try_from(stop.saturating_sub(start)).map_err(|_| errors::input("too many runs"))?;
+    let flat: Vec<f64> = py.detach(|| (start..stop).flat_map(|i| run_uniforms(seed, i, dim)).collect());
+    let a = Array2::from_shape_vec((n, dim), flat).map_err(|_| errors::internal("internal error: uniforms"))?;
+    Ok(a.into_pyarray(py))
 }
 
 type ChunkOut<'py> = (Bound<'py, PyArray2<f64>>, Vec<(bool, String)>, Vec<Option<Bound<'py, PyArray2<f64>>>>);
@@ -108,33 +131,34 @@ type ChunkOut<'py> = (Bound<'py, PyArray2<f64>>, Vec<(bool, String)>, Vec<Option
 /// (ok, stop reason or error message), per run its history (rows, len(COLUMNS)) decimated to `keep[i]` seconds
 /// or None). A run's failure is recorded, never raised; a bad `keys`/`values` shape raises.
 #[pyfunction]
-#[pyo3(signature = (scenario, keys, values, frame, alpha_altitudes, keep))]
+#[pyo3(signature = (scenario, setters, values, frame, alpha_altitudes, keep))]
 fn montecarlo_chunk<'py>(
     py: Python<'py>,
     scenario: &Bound<'_, PyScenario>,
-    keys: Vec<String>,
+    setters: Vec<usize>,
     values: Vec<f64>,
     frame: Option<[f64; 9]>,
     alpha_altitudes: Vec<f64>,
     keep: Vec<Option<f64>>,
 ) -> PyResult<ChunkOut<'py>> {
     let n = keep.len();
-    if values.len() != n * keys.len() {
+    if values.len() != n * setters.len() {
         return Err(errors::input(format!(
-            "values has {} numbers; {} runs of {} keys need {}",
+            "values has {} numbers; {} runs of {} setters need {}",
             values.len(),
             n,
-            keys.len(),
-            n * keys.len()
+            setters.len(),
+            n * setters.len()
         )));
     }
-    let t = template(scenario.get()).map_err(err)?;
+    let t = &scenario.get().template;
+    let set = self::setters(t, &setters)?;
     let spec = ChunkSpec {
-        keys: &keys,
+        setters: &set,
         frame: frame.as_ref().map(ImpactFrame::from_array),
         alpha_altitudes: &alpha_altitudes,
     };
-    let outs = guarded(py, "the Monte Carlo chunk", || run_chunk(&t, &spec, &values, &keep))?;
+    let outs = guarded(py, "the Monte Carlo chunk", || run_chunk(t, &spec, &values, &keep))?;
     let m = FIGURES.len() + alpha_altitudes.len();
     let flat: Vec<f64> = outs.iter().flat_map(|o| o.figures.iter().copied()).collect();
     let fig = Array2::from_shape_vec((n, m), flat).map_err(|_| errors::internal("internal error: figure table"))?;
@@ -160,6 +184,8 @@ fn montecarlo_chunk<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(montecarlo_parameters, m)?)?;
+    m.add_function(wrap_pyfunction!(montecarlo_setters, m)?)?;
+    m.add_function(wrap_pyfunction!(montecarlo_uniforms, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_figures, m)?)?;
     m.add_function(wrap_pyfunction!(parse_quantity_si, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_nominal, m)?)?;

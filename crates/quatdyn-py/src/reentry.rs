@@ -11,6 +11,8 @@ use pyo3::types::{PyBool, PyDict, PyList};
 use quatdyn_sim::aero::{CpMax, NewtonianAero, PitchDamping, SphereCone};
 use quatdyn_sim::atmosphere::Atmosphere;
 use quatdyn_sim::entry::COLUMNS;
+use quatdyn_sim::montecarlo::Template;
+use quatdyn_sim::scenario::error::position;
 use quatdyn_sim::scenario::Scenario;
 use quatdyn_sim::summary::{derivatives, Summary};
 use quatdyn_sim::vehicle::{principal_axis_tilt, PRESETS};
@@ -29,19 +31,43 @@ fn err(e: SimError) -> PyErr {
     errors::from_sim(e)
 }
 
-fn internal(what: &str) -> PyErr {
-    errors::internal(format!("internal error in {what} (please report)"))
-}
-
-fn caught<T>(what: &str, f: impl FnOnce() -> Result<T, SimError>) -> PyResult<T> {
+/// A panic as an `InternalError`, an error as the Python exception its kind maps to, located in `text`.
+fn caught_in<T>(what: &str, text: &str, f: impl FnOnce() -> Result<T, SimError>) -> PyResult<T> {
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
-        Ok(r) => r.map_err(err),
+        Ok(r) => r.map_err(|e| errors::from_sim_in(e, Some(text))),
         Err(_) => Err(internal(what)),
     }
 }
 
-fn parse(text: &str) -> PyResult<Scenario> {
-    caught("the scenario parser", || Scenario::from_toml(text))
+fn internal(what: &str) -> PyErr {
+    errors::internal(format!("internal error in {what} (please report)"))
+}
+
+/// A TOML value as the Python value `tomllib` gives (datetimes as their text).
+fn toml_to_py<'py>(py: Python<'py>, v: &toml::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        toml::Value::String(s) => s.into_pyobject(py)?.into_any(),
+        toml::Value::Integer(i) => i.into_pyobject(py)?.into_any(),
+        toml::Value::Float(x) => x.into_pyobject(py)?.into_any(),
+        toml::Value::Boolean(b) => PyBool::new(py, *b).to_owned().into_any(),
+        toml::Value::Datetime(d) => d.to_string().into_pyobject(py)?.into_any(),
+        toml::Value::Array(a) => {
+            let l = PyList::empty(py);
+            for x in a {
+                l.append(toml_to_py(py, x)?)?;
+            }
+            l.into_any()
+        }
+        toml::Value::Table(t) => table_to_py(py, t)?.into_any(),
+    })
+}
+
+fn table_to_py<'py>(py: Python<'py>, t: &toml::Table) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (k, v) in t {
+        d.set_item(k, toml_to_py(py, v)?)?;
+    }
+    Ok(d)
 }
 
 #[pyfunction]
@@ -63,6 +89,8 @@ type RunOut<'py> = (Bound<'py, PyArray2<f64>>, Vec<(String, f64, &'static str)>,
 pub struct PyScenario {
     text: String,
     pub inner: Scenario,
+    /// Resolved once: what a Monte Carlo study lists, disperses and runs.
+    pub template: Template,
 }
 
 #[pymethods]
@@ -70,7 +98,29 @@ impl PyScenario {
     /// Parses and validates `text`; raises `ScenarioError` naming the key.
     #[new]
     fn py_new(text: &str) -> PyResult<Self> {
-        Ok(PyScenario { text: text.to_owned(), inner: parse(text)? })
+        let (inner, template) = caught_in("the scenario parser", text, || {
+            let s = Scenario::from_toml(text)?;
+            let t = Template::new(&s)?;
+            Ok((s, t))
+        })?;
+        Ok(PyScenario { text: text.to_owned(), inner, template })
+    }
+
+    /// The `[montecarlo]` and `[dispersion]` tables as dicts (empty when absent), read with the scenario.
+    fn study_tables<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
+        let empty = toml::Table::new();
+        Ok((
+            table_to_py(py, self.inner.montecarlo.as_ref().unwrap_or(&empty))?,
+            table_to_py(py, self.inner.dispersion.as_ref().unwrap_or(&empty))?,
+        ))
+    }
+
+    /// (line, column, end line, end column), 1-based, of the value at dotted `path` in the text (the innermost
+    /// key of it there), or None.
+    fn locate(&self, path: &str) -> Option<(usize, usize, usize, usize)> {
+        let r = quatdyn_sim::scenario::error::span_of_path(&self.text, path)?;
+        let (a, b) = (position(&self.text, r.start), position(&self.text, r.end));
+        Some((a.line, a.column, b.line, b.column))
     }
 
     /// The TOML text it was parsed from.
@@ -86,29 +136,29 @@ impl PyScenario {
     /// The scenario with every default written out and the vehicle (or preset `case`) expanded, in SI.
     #[pyo3(signature = (case=None))]
     fn resolved(&self, case: Option<&str>) -> PyResult<String> {
-        caught("the scenario writer", || self.inner.to_toml(case))
+        caught_in("the scenario writer", &self.text, || self.inner.to_toml(case))
     }
 
     /// Facts of a scenario the front end needs: vehicle name, entry and stop altitudes (m), output formats.
     #[pyo3(signature = (case=None))]
     fn info<'py>(&self, py: Python<'py>, case: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
         let s = &self.inner;
-        let name = caught("the scenario", || s.vehicle_name(case))?;
+        let name = caught_in("the scenario", &self.text, || s.vehicle_name(case))?;
         let d = PyDict::new(py);
         d.set_item("name", name)?;
         d.set_item("entry_altitude", s.start_altitude())?;
         d.set_item("stop_time", s.stop.time.0)?;
         d.set_item("title", s.title.clone())?;
-        d.set_item("rigid", case.is_none() && caught("the scenario", || s.is_rigid())?)?;
+        d.set_item("rigid", case.is_none() && s.is_rigid())?;
         d.set_item("stop_altitude", s.stop.altitude.0)?;
-        d.set_item("formats", s.output.formats.clone())?;
+        d.set_item("formats", s.output.formats.iter().map(|f| f.as_str()).collect::<Vec<_>>())?;
         Ok(d)
     }
 
     /// Mass properties, geometry and hypersonic derivatives of the scenario's vehicle (or of preset `case`).
     #[pyo3(signature = (case=None, mach=20.0))]
     fn vehicle<'py>(&self, py: Python<'py>, case: Option<&str>, mach: f64) -> PyResult<Bound<'py, PyDict>> {
-        let c = caught("the vehicle builder", || self.inner.to_case(case))?;
+        let c = caught_in("the vehicle builder", &self.text, || self.inner.to_case(case))?;
         let v = &c.vehicle;
         let m = &v.mass;
         let pa = m.principal_axes();
@@ -159,8 +209,8 @@ impl PyScenario {
     #[pyo3(signature = (case=None, progress=None))]
     fn run<'py>(&self, py: Python<'py>, case: Option<&str>, progress: Option<Py<PyAny>>) -> PyResult<RunOut<'py>> {
         let s = &self.inner;
-        let c = caught("the scenario", || s.to_case(case))?;
-        let resolved = caught("the scenario writer", || s.to_toml(case))?;
+        let c = caught_in("the scenario", &self.text, || s.to_case(case))?;
+        let resolved = caught_in("the scenario writer", &self.text, || s.to_toml(case))?;
         let py_error: Mutex<Option<PyErr>> = Mutex::new(None);
         let result = guarded(py, "the re-entry run", || {
             let mut report = |t: f64, h: f64| -> bool {

@@ -75,7 +75,7 @@ impl Atmosphere {
             {
                 Ok(())
             }
-            _ => Err(crate::error::bad("atmosphere parameters must be finite and positive")),
+            _ => Err(crate::error::invalid(crate::error::Field::Atmosphere, "must be finite and positive")),
         }
     }
 

@@ -13,7 +13,7 @@
 //! A coefficient is a constant, a table in Mach, or a table in Mach and α, linearly interpolated and clamped at
 //! the ends of each axis (no extrapolation).
 
-use crate::error::{bad, SimError};
+use crate::error::{invalid, Field, SimError};
 use quatdyn_rot::display::G;
 use quatdyn_rot::vector::Vec3;
 
@@ -54,65 +54,70 @@ impl Default for Coefficient {
     }
 }
 
-fn check_axis(key: &str, axis: &str, x: &[f64]) -> Result<(), SimError> {
+fn check_axis(name: &'static str, axis: &'static str, x: &[f64]) -> Result<(), SimError> {
+    let field = Field::Coefficient(name, Some(axis));
     if x.is_empty() {
-        return Err(bad(format!("{key}.{axis} is empty")));
+        return Err(invalid(field, "is empty"));
     }
     if let Some(v) = x.iter().find(|v| !v.is_finite()) {
-        return Err(bad(format!("{key}.{axis} has a value that is not finite ({})", G(*v))));
+        return Err(invalid(field, format!("has a value that is not finite ({})", G(*v))));
     }
     if let Some(i) = (1..x.len()).find(|&i| x[i] <= x[i - 1]) {
-        return Err(bad(format!(
-            "{key}.{axis} must be strictly increasing: entry {i} ({}) follows {}",
-            x[i],
-            x[i - 1]
-        )));
+        return Err(invalid(
+            field,
+            format!("must be strictly increasing: entry {i} ({}) follows {}", G(x[i]), G(x[i - 1])),
+        ));
     }
     Ok(())
 }
 
-fn check_values(key: &str, v: &[f64]) -> Result<(), SimError> {
+fn check_values(name: &'static str, v: &[f64]) -> Result<(), SimError> {
     match v.iter().find(|v| !v.is_finite()) {
-        Some(x) => Err(bad(format!("{key}.values has a value that is not finite ({})", G(*x)))),
+        Some(x) => Err(invalid(
+            Field::Coefficient(name, Some("values")),
+            format!("has a value that is not finite ({})", G(*x)),
+        )),
         None => Ok(()),
     }
 }
 
 impl Coefficient {
-    /// Checks the table's axes (sorted, finite) and that the values match them; `key` names it in errors.
-    pub fn validate(&self, key: &str) -> Result<(), SimError> {
+    /// Checks the table's axes (sorted, finite) and that the values match them; `name` ("C_D") names it in errors.
+    pub fn validate(&self, name: &'static str) -> Result<(), SimError> {
+        let field = Field::Coefficient(name, None);
         match self {
             Coefficient::Constant(c) if c.is_finite() => Ok(()),
-            Coefficient::Constant(c) => Err(bad(format!("{key} = {} is not finite", G(*c)))),
+            Coefficient::Constant(c) => Err(invalid(field, format!("{} is not finite", G(*c)))),
             Coefficient::Mach { mach, values } => {
-                check_axis(key, "mach", mach)?;
+                check_axis(name, "mach", mach)?;
                 if values.len() != mach.len() {
-                    return Err(bad(format!(
-                        "{key}: {} values for {} Mach numbers (one value per Mach number)",
-                        values.len(),
-                        mach.len()
-                    )));
+                    return Err(invalid(
+                        field,
+                        format!("{} values for {} Mach numbers (one value per Mach number)", values.len(), mach.len()),
+                    ));
                 }
-                check_values(key, values)
+                check_values(name, values)
             }
             Coefficient::MachAlpha { mach, alpha, values } => {
-                check_axis(key, "mach", mach)?;
-                check_axis(key, "alpha", alpha)?;
+                check_axis(name, "mach", mach)?;
+                check_axis(name, "alpha", alpha)?;
                 if values.len() != mach.len() {
-                    return Err(bad(format!(
-                        "{key}: {} rows of values for {} Mach numbers (one row per Mach number)",
-                        values.len(),
-                        mach.len()
-                    )));
+                    return Err(invalid(
+                        field,
+                        format!(
+                            "{} rows of values for {} Mach numbers (one row per Mach number)",
+                            values.len(),
+                            mach.len()
+                        ),
+                    ));
                 }
                 if let Some((i, r)) = values.iter().enumerate().find(|(_, r)| r.len() != alpha.len()) {
-                    return Err(bad(format!(
-                        "{key}: row {i} of values has {} entries for {} angles of attack",
-                        r.len(),
-                        alpha.len()
-                    )));
+                    return Err(invalid(
+                        field,
+                        format!("row {i} of values has {} entries for {} angles of attack", r.len(), alpha.len()),
+                    ));
                 }
-                values.iter().try_for_each(|r| check_values(key, r))
+                values.iter().try_for_each(|r| check_values(name, r))
             }
         }
     }
@@ -157,11 +162,13 @@ pub struct Reference {
 
 impl Reference {
     pub fn validate(&self) -> Result<(), SimError> {
-        for (k, v, unit) in
-            [("reference_area", self.area, "m^2"), ("reference_span", self.span, "m"), ("reference_chord", self.chord, "m")]
-        {
+        for (f, v, unit) in [
+            (Field::ReferenceArea, self.area, "m^2"),
+            (Field::ReferenceSpan, self.span, "m"),
+            (Field::ReferenceChord, self.chord, "m"),
+        ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(bad(format!("vehicle.{k} must be positive, got {} {unit}", G(v))));
+                return Err(invalid(f, format!("must be positive, got {} {unit}", G(v))));
             }
         }
         Ok(())
@@ -219,7 +226,7 @@ impl CoefficientAero {
     }
 
     pub fn validate(&self) -> Result<(), SimError> {
-        self.named().iter().try_for_each(|(k, c)| c.validate(&format!("aerodynamics.{k}")))
+        self.named().iter().try_for_each(|(k, c)| c.validate(k))
     }
 
     /// Force (N, body axes) and moment about the CG (N·m, body axes) for the air-relative velocity `v_b`

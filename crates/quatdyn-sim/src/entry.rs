@@ -20,7 +20,7 @@ use quatdyn_rot::UnitQuaternion;
 use crate::aero::{total_angle_of_attack, AeroLoads, Aerodynamics};
 use crate::atmosphere::{AirState, Atmosphere};
 pub use crate::environment::{Earth, Wind};
-use crate::error::{bad, SimError};
+use crate::error::{bad, invalid, Field, SimError};
 use crate::vehicle::Vehicle;
 
 /// Most integrator steps a run may take (a normal entry takes 2–5 thousand).
@@ -210,13 +210,13 @@ impl EntryCase {
     }
 
     /// Checks everything a run needs that the types do not: the entry state, the stop conditions, the
-    /// integrator settings and the output grid. Messages name the scenario keys (docs/reentry.md).
+    /// integrator settings and the output grid. An error names the [`Field`] (the scenario layer, its key).
     pub fn validate(&self) -> Result<(), SimError> {
         self.atmosphere.validate()?;
         self.wind.validate()?;
         if let Earth::Sphere { radius, .. } = self.earth {
             if !(radius.is_finite() && radius > 0.0) {
-                return Err(bad("earth.radius must be positive"));
+                return Err(invalid(Field::SphereRadius, "must be positive"));
             }
         }
         match &self.start {
@@ -226,114 +226,127 @@ impl EntryCase {
         let st = &self.stop;
         if let Some(m) = st.mach {
             if !(m.is_finite() && m > 0.0) {
-                return Err(bad("stop.mach must be positive"));
+                return Err(invalid(Field::StopMach, "must be positive"));
             }
             // the run stops once Mach ≤ stop.mach: at or above the entry Mach it would stop before it starts
             if let Start::Entry { entry: e, .. } = &self.start {
                 let entry_mach = e.speed / self.atmosphere.at(e.altitude)?.speed_of_sound;
                 if m >= entry_mach {
-                    return Err(bad(format!(
-                        "stop.mach = {m} is not below the entry Mach number {entry_mach:.2}: the run would end at once"
-                    )));
+                    return Err(invalid(
+                        Field::StopMach,
+                        format!(
+                            "{} is not below the entry Mach number {entry_mach:.2}: the run would end at once",
+                            G(m)
+                        ),
+                    ));
                 }
             }
         }
         if !(st.time.is_finite() && st.time > 0.0) {
-            return Err(bad("stop.time must be positive"));
+            return Err(invalid(Field::StopTime, "must be positive"));
         }
         match &self.start {
             Start::Entry { entry: e, .. } if st.altitude >= e.altitude => {
-                return Err(bad("stop.altitude must be below entry.altitude"));
+                return Err(invalid(Field::StopAltitude, "must be below the entry altitude"));
             }
             // a start on the ground (stop.altitude = initial.altitude) flies until it comes back down to it
             Start::Initial(s) if st.altitude > s.altitude => {
-                return Err(bad("stop.altitude must not be above initial.altitude"));
+                return Err(invalid(Field::StopAltitude, "must not be above the initial altitude"));
             }
             _ => {}
         }
         let i = &self.integrator;
         if !i.method.is_adaptive() && i.dt.is_none() {
-            return Err(bad(format!("integrator: the fixed-step method {:?} needs `step`", i.method)));
+            return Err(invalid(Field::IntegratorMethod, format!("the fixed-step method {:?} needs a step", i.method)));
         }
-        if !(i.rtol > 0.0 && i.atol >= 0.0 && i.rtol.is_finite() && i.atol.is_finite()) {
-            return Err(bad("integrator: rtol must be > 0 and atol >= 0"));
+        if !(i.rtol > 0.0 && i.rtol.is_finite()) {
+            return Err(invalid(Field::Rtol, format!("must be positive and finite, got {}", G(i.rtol))));
+        }
+        if !(i.atol >= 0.0 && i.atol.is_finite()) {
+            return Err(invalid(Field::Atol, format!("must be >= 0 and finite, got {}", G(i.atol))));
         }
         if i.max_step.is_nan() || i.max_step <= 0.0 {
-            return Err(bad("integrator.max_step must be positive"));
+            return Err(invalid(Field::MaxStep, "must be positive"));
         }
         if let Some(dt) = i.dt {
             if !(dt.is_finite() && dt > 0.0) {
-                return Err(bad(format!("integrator.step must be positive, got {} s", G(dt))));
+                return Err(invalid(Field::Step, format!("must be positive, got {} s", G(dt))));
             }
         }
         // scipy's floor for rtol (100 ε): below it the error control asks for digits f64 does not have
         if i.rtol < 100.0 * f64::EPSILON {
-            return Err(bad(format!(
-                "integrator.rtol = {:e} is below what f64 can deliver (at least {:.1e})",
-                i.rtol,
-                100.0 * f64::EPSILON
-            )));
+            return Err(invalid(
+                Field::Rtol,
+                format!("{} is below what f64 can deliver (at least {})", G(i.rtol), G(100.0 * f64::EPSILON)),
+            ));
         }
         // a step size that cannot reach the time limit within MAX_STEPS is refused up front, not after minutes
         let smallest = if i.method.is_adaptive() { i.max_step } else { i.dt.unwrap_or(i.max_step) };
         if smallest.is_nan() || smallest <= 0.0 || st.time / smallest > MAX_STEPS as f64 {
-            return Err(bad(format!(
-                "integrator: a step of {smallest} s needs more than {MAX_STEPS} steps to reach stop.time = {} s",
-                st.time
-            )));
+            let field = if i.method.is_adaptive() { Field::MaxStep } else { Field::Step };
+            return Err(invalid(
+                field,
+                format!(
+                    "a step of {} s needs more than {MAX_STEPS} steps to reach the time limit of {} s",
+                    G(smallest),
+                    G(st.time)
+                ),
+            ));
         }
         if let Some(dt) = self.output_dt {
             if !(dt.is_finite() && dt > 0.0) {
-                return Err(bad("output.interval must be positive"));
+                return Err(invalid(Field::OutputInterval, "must be positive"));
             }
             if st.time / dt > MAX_SAMPLES as f64 {
-                return Err(bad(format!(
-                    "output.interval {dt} s gives more than {MAX_SAMPLES} samples up to stop.time"
-                )));
+                return Err(invalid(
+                    Field::OutputInterval,
+                    format!("{} s gives more than {MAX_SAMPLES} samples up to the time limit", G(dt)),
+                ));
             }
         }
         Ok(())
     }
 
     fn validate_entry(e: &EntryState, a: &InitialAttitude) -> Result<(), SimError> {
-        for (n, v) in [
-            ("entry.altitude", e.altitude),
-            ("entry.speed", e.speed),
-            ("entry.flight_path_angle", e.flight_path_angle),
-            ("entry.heading", e.heading),
-            ("entry.latitude", e.latitude),
-            ("entry.longitude", e.longitude),
+        for (f, v) in [
+            (Field::EntryAltitude, e.altitude),
+            (Field::EntrySpeed, e.speed),
+            (Field::EntryFlightPathAngle, e.flight_path_angle),
+            (Field::EntryHeading, e.heading),
+            (Field::EntryLatitude, e.latitude),
+            (Field::EntryLongitude, e.longitude),
+            (Field::AngleOfAttack, a.alpha_total),
+            (Field::AttackPlane, a.alpha_plane),
+            (Field::AttitudeRoll, a.roll),
+            (Field::SpinRate, a.omega_b[0]),
+            (Field::PitchRate, a.omega_b[1]),
+            (Field::YawRate, a.omega_b[2]),
         ] {
             if !v.is_finite() {
-                return Err(bad(format!("{n} must be finite")));
+                return Err(invalid(f, "must be finite"));
             }
         }
+        if !a.rotation_error_b.iter().all(|v| v.is_finite()) {
+            return Err(invalid(Field::AttitudeRotationError, "must be finite"));
+        }
         if e.speed <= 0.0 {
-            return Err(bad("entry.speed must be positive"));
+            return Err(invalid(Field::EntrySpeed, "must be positive"));
         }
         // meteors, the fastest natural entries, arrive below 72 km/s
         if e.speed > MAX_ENTRY_SPEED {
-            return Err(bad(format!("entry.speed = {} m/s is beyond {MAX_ENTRY_SPEED} m/s", G(e.speed))));
+            return Err(invalid(Field::EntrySpeed, format!("{} m/s is beyond {MAX_ENTRY_SPEED} m/s", G(e.speed))));
         }
-        for (n, v) in [
-            ("attitude.total_angle_of_attack", a.alpha_total),
-            ("attitude.plane", a.alpha_plane),
-            ("attitude.roll", a.roll),
-            ("attitude.spin_rate", a.omega_b[0]),
-            ("attitude.pitch_rate", a.omega_b[1]),
-            ("attitude.yaw_rate", a.omega_b[2]),
-        ] {
-            if !v.is_finite() {
-                return Err(bad(format!("{n} must be finite")));
-            }
+        for (f, w) in
+            [(Field::SpinRate, a.omega_b[0]), (Field::PitchRate, a.omega_b[1]), (Field::YawRate, a.omega_b[2])]
+        {
+            check_rate(f, w)?;
         }
-        check_rates("attitude", &a.omega_b)?;
         if e.latitude.abs() > PI / 2.0 {
-            return Err(bad("entry.latitude must be within ±90 deg"));
+            return Err(invalid(Field::EntryLatitude, "must be within ±90 deg"));
         }
         // beyond ±90° the angle would describe a flight backwards along `heading`
         if e.flight_path_angle.abs() > PI / 2.0 {
-            return Err(bad("entry.flight_path_angle must be within ±90 deg (negative: descending)"));
+            return Err(invalid(Field::EntryFlightPathAngle, "must be within ±90 deg (negative: descending)"));
         }
         Ok(())
     }
@@ -341,35 +354,35 @@ impl EntryCase {
     fn validate_initial(s: &InitialState) -> Result<(), SimError> {
         let v = &s.velocity_ned;
         let w = &s.body_rates;
-        for (n, x) in [
-            ("initial.latitude", s.latitude),
-            ("initial.longitude", s.longitude),
-            ("initial.altitude", s.altitude),
-            ("initial.velocity_ned[0]", v[0]),
-            ("initial.velocity_ned[1]", v[1]),
-            ("initial.velocity_ned[2]", v[2]),
-            ("initial.yaw", s.yaw),
-            ("initial.pitch", s.pitch),
-            ("initial.roll", s.roll),
-            ("initial.body_rates[0]", w[0]),
-            ("initial.body_rates[1]", w[1]),
-            ("initial.body_rates[2]", w[2]),
-            ("initial.rotation_error.x", s.rotation_error_b[0]),
-            ("initial.rotation_error.y", s.rotation_error_b[1]),
-            ("initial.rotation_error.z", s.rotation_error_b[2]),
+        for (f, x) in [
+            (Field::InitialLatitude, s.latitude),
+            (Field::InitialLongitude, s.longitude),
+            (Field::InitialAltitude, s.altitude),
+            (Field::InitialYaw, s.yaw),
+            (Field::InitialPitch, s.pitch),
+            (Field::InitialRoll, s.roll),
         ] {
             if !x.is_finite() {
-                return Err(bad(format!("{n} must be finite")));
+                return Err(invalid(f, "must be finite"));
+            }
+        }
+        for (f, xs) in [
+            (Field::InitialVelocity, v),
+            (Field::InitialBodyRates, w),
+            (Field::InitialRotationError, &s.rotation_error_b),
+        ] {
+            if !xs.iter().all(|x| x.is_finite()) {
+                return Err(invalid(f, "must be finite"));
             }
         }
         if s.latitude.abs() > PI / 2.0 {
-            return Err(bad("initial.latitude must be within ±90 deg"));
+            return Err(invalid(Field::InitialLatitude, "must be within ±90 deg"));
         }
         let speed = norm(v);
         if speed > MAX_ENTRY_SPEED {
-            return Err(bad(format!("initial.velocity_ned: {} m/s is beyond {MAX_ENTRY_SPEED} m/s", G(speed))));
+            return Err(invalid(Field::InitialVelocity, format!("{} m/s is beyond {MAX_ENTRY_SPEED} m/s", G(speed))));
         }
-        check_rates("initial.body_rates", w)
+        w.iter().try_for_each(|&r| check_rate(Field::InitialBodyRates, r))
     }
 
     /// Initial 6-DOF state [r_i, v_i, q_ib, ω_b] (after [`validate`](Self::validate)).
@@ -396,7 +409,7 @@ impl EntryCase {
             * UnitQuaternion::about_axis(1, a.alpha_total)
             * UnitQuaternion::about_axis(0, a.roll);
         let q_err = UnitQuaternion::from_rotation_vector(a.rotation_error_b)
-            .map_err(|_| bad("attitude.rotation_error must be finite"))?;
+            .map_err(|_| invalid(Field::AttitudeRotationError, "must be finite"))?;
         let q_ib = (q_iw * q_wb * q_err).quaternion();
         Ok(RigidState { r_i, v_i: quatdyn_rot::Vec3(v_i), q_ib, omega_b: a.omega_b }.to_array())
     }
@@ -585,17 +598,20 @@ impl EntryCase {
     }
 }
 
-/// Refuses body rates beyond [`MAX_BODY_RATE`]; spin-stabilized entry vehicles turn a few rev/s, and 100 rev/s
+/// Refuses a body rate beyond [`MAX_BODY_RATE`]; spin-stabilized entry vehicles turn a few rev/s, and 100 rev/s
 /// would need ~10⁵ steps per minute of flight.
-fn check_rates(key: &str, omega_b: &[f64; 3]) -> Result<(), SimError> {
-    match omega_b.iter().find(|w| w.abs() > MAX_BODY_RATE) {
-        Some(w) => Err(bad(format!(
-            "{key}: a body rate of {:.4} rev/s is beyond {:.0} rev/s",
-            w / core::f64::consts::TAU,
-            MAX_BODY_RATE / core::f64::consts::TAU
-        ))),
-        None => Ok(()),
+fn check_rate(field: Field, w: f64) -> Result<(), SimError> {
+    if w.abs() > MAX_BODY_RATE {
+        return Err(invalid(
+            field,
+            format!(
+                "a body rate of {} rev/s is beyond {} rev/s",
+                G(w / core::f64::consts::TAU),
+                G(MAX_BODY_RATE / core::f64::consts::TAU)
+            ),
+        ));
     }
+    Ok(())
 }
 
 /// q_iw of the velocity frame (x_w along v, z_w toward `down_i` in the vertical plane).

@@ -12,7 +12,8 @@ use quatdyn_frames::gravity::ZonalGravity;
 use quatdyn_rot::vector::Vec3;
 use quatdyn_rot::UnitQuaternion;
 
-use crate::error::{bad, SimError};
+use crate::error::{bad, invalid, Field, SimError};
+use quatdyn_rot::display::G;
 
 /// The Earth model.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -211,26 +212,30 @@ impl Wind {
         match self {
             Wind::Calm => Ok(()),
             Wind::Steady(w) if w.iter().all(|c| c.is_finite()) => Ok(()),
-            Wind::Steady(_) => Err(bad("atmosphere.wind_ned must be finite")),
+            Wind::Steady(_) => Err(invalid(Field::SteadyWind, "must be finite")),
             Wind::Profile { altitude, ned } => {
                 if altitude.is_empty() || altitude.len() != ned.len() {
-                    return Err(bad(format!(
-                        "atmosphere.wind_profile: {} altitudes for {} wind vectors (north, east and down need one \
-                         value per altitude)",
-                        altitude.len(),
-                        ned.len()
-                    )));
+                    return Err(invalid(
+                        Field::WindProfile,
+                        format!(
+                            "{} altitudes for {} wind vectors (north, east and down need one value per altitude)",
+                            altitude.len(),
+                            ned.len()
+                        ),
+                    ));
                 }
                 if altitude.iter().chain(ned.iter().flat_map(|w| w.0.iter())).any(|v| !v.is_finite()) {
-                    return Err(bad("atmosphere.wind_profile has a value that is not finite"));
+                    return Err(invalid(Field::WindProfile, "has a value that is not finite"));
                 }
                 if let Some(i) = (1..altitude.len()).find(|&i| altitude[i] <= altitude[i - 1]) {
-                    return Err(bad(format!(
-                        "atmosphere.wind_profile.altitude must be strictly increasing: entry {i} ({} m) follows \
-                         {} m",
-                        altitude[i],
-                        altitude[i - 1]
-                    )));
+                    return Err(invalid(
+                        Field::WindProfile,
+                        format!(
+                            "the altitudes must be strictly increasing: entry {i} ({} m) follows {} m",
+                            G(altitude[i]),
+                            G(altitude[i - 1])
+                        ),
+                    ));
                 }
                 Ok(())
             }

@@ -8,8 +8,9 @@
 //! - [`environment`]: the Earth models (WGS-84, sphere, flat) and the wind;
 //! - [`entry`]: the 6-DOF entry run on quatdyn-dyn's integrators, with impact/time/Mach stops and output table;
 //! - [`summary`]: the study's figures of merit (peak deceleration, α envelope, pitch frequency, trim);
-//! - [`scenario`]: TOML scenarios with explicit units;
-//! - [`montecarlo`]: parameters by key, runs with replaced values and their figures of merit (Monte Carlo).
+//! - [`scenario`]: TOML scenarios with explicit units: schema, build, resolve, write, parameters by key;
+//! - [`montecarlo`]: a scenario resolved once, runs with replaced values and their figures of merit (Monte Carlo);
+//! - [`sampling`]: each run's unit uniforms, numpy's `SeedSequence` and PCG64 bit for bit.
 //!
 //! Conventions (CONVENTIONS.md): body axes x_b forward (out of the nose), origin at the nose tip; q_ib
 //! scalar-first Hamilton, body → inertial; SI units.
@@ -31,6 +32,7 @@ pub mod entry;
 pub mod environment;
 pub mod error;
 pub mod montecarlo;
+pub mod sampling;
 pub mod scenario;
 pub mod summary;
 pub mod table;

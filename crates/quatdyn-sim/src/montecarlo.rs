@@ -1,20 +1,16 @@
-//! Monte Carlo support: a scenario's numeric parameters by dotted key, the scenario with some of them replaced,
-//! and one run's figures of merit (impact point relative to the nominal's, peaks, α_t envelope at chosen
-//! altitudes). Sampling and the engine live in Python (`quatdyn.montecarlo`, on Dask); a chunk of runs is one
-//! call into [`run_chunk`].
+//! Monte Carlo support: a scenario resolved once, runs with some of its numbers replaced, and one run's figures
+//! of merit (impact point relative to the nominal's, peaks, α_t envelope at chosen altitudes). Sampling and
+//! the engine live in Python (`quatdyn.montecarlo`, on Dask); a chunk of runs is one call into [`run_chunk`].
 //!
-//! Keys are those of the resolved scenario (every default written out, the vehicle expanded):
-//! `entry.flight_path_angle`, `vehicle.shell.thickness_nose`, `atmosphere.density_scale`, and a component by
-//! name, `vehicle.component.warhead.mass`. Values are SI (angles in rad).
+//! Keys are those of the resolved scenario ([`crate::scenario::params`]): `entry.flight_path_angle`,
+//! `vehicle.shell.thickness_nose`, a component by name, `vehicle.component.warhead.mass`. Values are SI.
 //!
 //! ```
 //! use quatdyn_sim::montecarlo::Template;
 //! use quatdyn_sim::scenario::Scenario;
 //! let t = Template::new(&Scenario::default()).unwrap();
-//! let p = t.parameters();
-//! let gamma = p.iter().find(|p| p.key == "entry.flight_path_angle").unwrap();
-//! assert!((gamma.value - (-25f64).to_radians()).abs() < 1e-15 && gamma.unit == "rad");
-//! let s = t.with_values(&[("entry.flight_path_angle".into(), -0.5)]).unwrap();
+//! let set = t.setters(&["entry.flight_path_angle".to_string()]).unwrap();
+//! let s = t.scenario(&set, &[-0.5]);
 //! assert_eq!(s.entry.unwrap().flight_path_angle.0, -0.5);
 //! ```
 
@@ -25,106 +21,59 @@ use quatdyn_rot::vector::{dot, Vec3};
 
 use crate::entry::{Earth, EntryCase, Trajectory};
 use crate::error::SimError;
+pub use crate::scenario::params::{Parameter, Setter};
 use crate::scenario::Scenario;
+pub use crate::summary::alpha_envelope;
 use crate::table::Row;
-use crate::units::parse_any;
 
-fn sc(msg: impl Into<String>) -> SimError {
-    SimError::Scenario(msg.into())
-}
-
-/// One numeric scenario value: its dotted key, SI unit ("" when dimensionless) and nominal value in SI.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Parameter {
-    pub key: String,
-    pub unit: &'static str,
-    pub value: f64,
-}
-
-/// A resolved scenario as a TOML table, parsed once and copied per run.
+/// A scenario resolved once (every default written in, the vehicle expanded), copied per run.
 #[derive(Clone, Debug)]
 pub struct Template {
-    table: toml::Table,
+    resolved: Scenario,
 }
 
 impl Template {
     pub fn new(s: &Scenario) -> Result<Self, SimError> {
-        let text = s.to_toml(None)?;
-        let table = text.parse::<toml::Table>().map_err(|e| sc(format!("resolved scenario: {e}")))?;
-        Ok(Self { table })
+        Ok(Self { resolved: s.resolved(None)? })
     }
 
-    /// Every number and quantity of the resolved scenario, sorted by key.
+    /// The resolved scenario.
+    #[must_use]
+    pub fn resolved(&self) -> &Scenario {
+        &self.resolved
+    }
+
+    /// Every number of the resolved scenario, sorted by key.
     #[must_use]
     pub fn parameters(&self) -> Vec<Parameter> {
-        let mut out = Vec::new();
-        collect("", &self.table, &mut out);
-        out
+        self.resolved.parameters()
     }
 
-    /// The scenario with `values` (key, SI value) replacing the resolved ones; validated like a parsed file.
+    /// The setter of each key (once, at load).
+    pub fn setters(&self, keys: &[String]) -> Result<Vec<Setter>, SimError> {
+        self.resolved.setters(keys)
+    }
+
+    /// The resolved scenario with `values` at `setters`.
+    #[must_use]
+    pub fn scenario(&self, setters: &[Setter], values: &[f64]) -> Scenario {
+        let mut s = self.resolved.clone();
+        s.apply(setters, values);
+        s
+    }
+
+    /// The runnable case with `values` at `setters`, validated as a parsed file is.
+    pub fn case(&self, setters: &[Setter], values: &[f64]) -> Result<EntryCase, SimError> {
+        self.scenario(setters, values).to_case(None)
+    }
+
+    /// The scenario with `values` (key, SI value) replacing the resolved ones, validated as a parsed file is.
     pub fn with_values(&self, values: &[(String, f64)]) -> Result<Scenario, SimError> {
-        let mut t = self.table.clone();
-        for (key, v) in values {
-            let leaf = find_mut(&mut t, key).ok_or_else(|| sc(format!("unknown parameter key `{key}`")))?;
-            *leaf = match leaf {
-                toml::Value::String(s) => match parse_any(s) {
-                    // `{:e}` is the shortest representation that parses back to the same f64
-                    Some((_, dim)) => toml::Value::String(format!("{v:e} {}", dim.si())),
-                    None => return Err(sc(format!("`{key}` is not a number"))),
-                },
-                toml::Value::Float(_) => toml::Value::Float(*v),
-                _ => return Err(sc(format!("`{key}` is not a number"))),
-            };
-        }
-        Scenario::from_toml(&toml::to_string(&t).map_err(|e| sc(format!("cannot write the scenario: {e}")))?)
-    }
-}
-
-fn collect(prefix: &str, t: &toml::Table, out: &mut Vec<Parameter>) {
-    for (k, v) in t {
-        let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
-        match v {
-            toml::Value::Float(x) => out.push(Parameter { key, unit: "", value: *x }),
-            toml::Value::String(s) => {
-                if let Some((x, dim)) = parse_any(s) {
-                    out.push(Parameter { key, unit: dim.si(), value: x });
-                }
-            }
-            toml::Value::Table(sub) => collect(&key, sub, out),
-            // arrays of tables carrying a `name` (the vehicle's components) are addressed by that name
-            toml::Value::Array(items) => {
-                for it in items {
-                    if let Some(sub) = it.as_table() {
-                        if let Some(name) = sub.get("name").and_then(|n| n.as_str()) {
-                            collect(&format!("{key}.{name}"), sub, out);
-                        }
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-}
-
-fn find_mut<'a>(t: &'a mut toml::Table, key: &str) -> Option<&'a mut toml::Value> {
-    let (head, rest) = match key.split_once('.') {
-        Some((h, r)) => (h, Some(r)),
-        None => (key, None),
-    };
-    let v = t.get_mut(head)?;
-    match (v, rest) {
-        (v @ (toml::Value::Float(_) | toml::Value::String(_)), None) => Some(v),
-        (toml::Value::Table(sub), Some(r)) => find_mut(sub, r),
-        (toml::Value::Array(items), Some(r)) => {
-            let (name, field) = r.split_once('.')?;
-            items
-                .iter_mut()
-                .filter_map(|i| i.as_table_mut())
-                .find(|i| i.get("name").and_then(|n| n.as_str()) == Some(name))
-                .and_then(|i| find_mut(i, field))
-        }
-        _ => None,
+        let keys: Vec<String> = values.iter().map(|(k, _)| k.clone()).collect();
+        let v: Vec<f64> = values.iter().map(|(_, v)| *v).collect();
+        let s = self.scenario(&self.setters(&keys)?, &v);
+        s.to_case(None)?;
+        Ok(s)
     }
 }
 
@@ -182,16 +131,6 @@ impl ImpactFrame {
         let d = [r_e[0] - self.origin_e[0], r_e[1] - self.origin_e[1], r_e[2] - self.origin_e[2]];
         (dot(&d, &self.downrange_e), dot(&d, &self.crossrange_e))
     }
-}
-
-/// The largest α_t (rad) among samples within ±1 km of `altitude` (NaN when the run never passed there).
-#[must_use]
-pub fn alpha_envelope(rows: &[Row], altitude: f64) -> f64 {
-    rows.iter()
-        .filter(|r| (r.altitude - altitude).abs() <= 1e3)
-        .map(|r| r.alpha_total)
-        .fold(f64::NAN, f64::max)
-        .to_radians()
 }
 
 /// Name of the α_t-envelope figure at `altitude` (m): `alpha_envelope_30km`, `alpha_envelope_2.5km`.
@@ -292,10 +231,11 @@ pub struct RunOutput {
     pub history: Option<Vec<Row>>,
 }
 
-/// What a chunk needs besides its values: the parameter keys, the impact frame, the envelope altitudes.
+/// What a chunk needs besides its values: the setters of the dispersed numbers, the impact frame, the envelope
+/// altitudes.
 #[derive(Clone, Debug)]
 pub struct ChunkSpec<'a> {
-    pub keys: &'a [String],
+    pub setters: &'a [Setter],
     pub frame: Option<ImpactFrame>,
     pub alpha_altitudes: &'a [f64],
 }
@@ -307,8 +247,7 @@ type Outcome = (Vec<f64>, &'static str, Option<Vec<Row>>);
 pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Option<f64>) -> RunOutput {
     let n_fig = FIGURES.len() + spec.alpha_altitudes.len();
     let attempt = || -> Result<Outcome, SimError> {
-        let kv: Vec<(String, f64)> = spec.keys.iter().cloned().zip(values.iter().copied()).collect();
-        let mut case = t.with_values(&kv)?.to_case(None)?;
+        let mut case = t.case(spec.setters, values)?;
         // the figures come from the integrator's steps; output samples are only worth their dense-output work
         // when the run's history is kept (the steps, and so the figures, are the same either way)
         if keep.is_none() {
@@ -332,7 +271,7 @@ pub fn run_values(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: Opti
 /// the runs it cannot fill fail); `keep[i]` = keep run i's history at that interval.
 #[must_use]
 pub fn run_chunk(t: &Template, spec: &ChunkSpec<'_>, values: &[f64], keep: &[Option<f64>]) -> Vec<RunOutput> {
-    let k = spec.keys.len();
+    let k = spec.setters.len();
     let n_fig = FIGURES.len() + spec.alpha_altitudes.len();
     keep.iter()
         .enumerate()

@@ -145,7 +145,7 @@ impl Summary {
         let (i_al, al) = peak(rows, |r| r.axial_load);
         let (i_q, qmax) = peak(rows, |r| r.dynamic_pressure);
         let last = rows.last().copied().unwrap_or(Row::NAN);
-        let envelope = [60e3, 30e3, 10e3].map(|h| (h, crate::montecarlo::alpha_envelope(rows, h)));
+        let envelope = [60e3, 30e3, 10e3].map(|h| (h, alpha_envelope(rows, h)));
         let resonance = roll_resonance_altitude(rows);
         let m = &case.vehicle.mass;
         let cg = m.cg_b();
@@ -242,4 +242,14 @@ impl Summary {
         ]);
         v
     }
+}
+
+/// The largest α_t (rad) among samples within ±1 km of `altitude` (NaN when the run never passed there).
+#[must_use]
+pub fn alpha_envelope(rows: &[Row], altitude: f64) -> f64 {
+    rows.iter()
+        .filter(|r| (r.altitude - altitude).abs() <= 1e3)
+        .map(|r| r.alpha_total)
+        .fold(f64::NAN, f64::max)
+        .to_radians()
 }

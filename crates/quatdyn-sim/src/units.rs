@@ -221,26 +221,19 @@ fn example(dim: Dim) -> &'static str {
     }
 }
 
-/// How a value is written back: SI, except angles in degrees, with the fewest decimals that parse back to the
-/// same radians ("-30 deg", not "-29.999999999999996 deg").
+/// How a value is written back so that it reads back bit for bit: SI, except angles in degrees when a decimal
+/// in degrees reads back to the same radians ("-30 deg", not "-29.999999999999996 deg"), else in radians.
 fn written(dim: Dim, v: f64) -> String {
     match dim {
-        Dim::Angle => format!("{} deg", degrees(v)),
+        Dim::Angle => degrees(v).map_or_else(|| format!("{v} rad"), |d| format!("{d} deg")),
         _ => format!("{} {}", v, dim.si()),
     }
 }
 
-/// The shortest decimal degrees d with d·π/180 == `rad` exactly (as [`parse_quantity`] reads it), else the
-/// shortest representation of rad·180/π.
-fn degrees(rad: f64) -> String {
+/// The shortest decimal degrees d with d·π/180 == `rad` exactly (as [`parse_quantity`] reads it).
+fn degrees(rad: f64) -> Option<String> {
     let d = rad.to_degrees();
-    for decimals in 0..=15 {
-        let s = format!("{d:.decimals$}");
-        if s.parse::<f64>().map(|x| x * DEG) == Ok(rad) {
-            return s;
-        }
-    }
-    format!("{d}")
+    (0..=17).map(|decimals| format!("{d:.decimals$}")).find(|s| s.parse::<f64>().map(|x| x * DEG) == Ok(rad))
 }
 
 struct QVisitor(Dim);
@@ -283,7 +276,26 @@ macro_rules! quantity {
                 s.serialize_str(&written($dim, self.0))
             }
         }
+
+        impl Quantity for $name {
+            const DIM: Dim = $dim;
+
+            fn si(&self) -> f64 {
+                self.0
+            }
+
+            fn si_mut(&mut self) -> &mut f64 {
+                &mut self.0
+            }
+        }
     };
+}
+
+/// A scenario quantity: its dimension, and its SI value to read or set (what a Monte Carlo dispersion sets).
+pub trait Quantity {
+    const DIM: Dim;
+    fn si(&self) -> f64;
+    fn si_mut(&mut self) -> &mut f64;
 }
 
 #[cfg(test)]
@@ -298,6 +310,9 @@ mod tests {
             assert_eq!(w, format!("{deg} deg"));
             assert_eq!(parse_quantity(&w, Dim::Angle).unwrap().to_bits(), rad.to_bits());
         }
+        // an angle no decimal in degrees reads back to exactly is written in radians
+        let w = written(Dim::Angle, 0.1_f64.next_up());
+        assert_eq!(parse_quantity(&w, Dim::Angle).unwrap().to_bits(), 0.1_f64.next_up().to_bits(), "{w}");
         // a radian value no short decimal of degrees reaches still reads back exactly
         let rad = 0.123_456_789_012_345_67_f64;
         assert_eq!(parse_quantity(&written(Dim::Angle, rad), Dim::Angle).unwrap().to_bits(), rad.to_bits());

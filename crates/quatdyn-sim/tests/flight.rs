@@ -12,11 +12,18 @@ fn rows(text: &str) -> Vec<Row> {
     case.table(&traj).unwrap()
 }
 
-fn error(text: &str) -> String {
+/// The key path and reason of the error `text` is refused with.
+fn error(text: &str) -> (String, String) {
     match Scenario::from_toml(text) {
-        Ok(_) => panic!("accepted:\n{text}"),
-        Err(e) => e.to_string(),
+        Err(quatdyn_sim::SimError::Scenario(e)) => (e.path, e.reason),
+        other => panic!("expected a scenario error, got {other:?} for\n{text}"),
     }
+}
+
+/// `text` is refused at `path` with a reason that contains `why`.
+fn refused(text: &str, path: &str, why: &str) {
+    let (p, r) = error(text);
+    assert!(p == path && r.contains(why), "expected {path}: …{why}…, got {p}: {r}");
 }
 
 /// A rigid body of `mass` in a uniform atmosphere (ρ = 1.2 kg/m³, exponential with a 10¹² m scale height) over
@@ -256,51 +263,55 @@ time = "200 s"
 fn bad_vehicles_are_named_with_their_key() {
     let base = still_air("", "C_D = 0.1", "", 1.0);
     let not_pd = base.replace(r#"xx = "0.02 kg*m^2""#, r#"xx = "-0.02 kg*m^2""#);
-    assert!(error(&not_pd).contains("vehicle.inertia is not a valid inertia tensor"), "{}", error(&not_pd));
+    refused(&not_pd, "vehicle.inertia", "is not a valid inertia tensor");
     let triangle = base.replace(r#"zz = "0.06 kg*m^2""#, r#"zz = "0.09 kg*m^2""#);
-    assert!(error(&triangle).contains("triangle inequality"), "{}", error(&triangle));
+    refused(&triangle, "vehicle.inertia", "triangle inequality");
     let area = base.replace(r#"reference_area = "0.01 m^2""#, r#"reference_area = "-0.01 m^2""#);
-    assert!(error(&area).contains("vehicle.reference_area must be positive"), "{}", error(&area));
+    refused(&area, "vehicle.reference_area", "must be positive, got -0.01 m^2");
     let span = base.replace(r#"reference_span = "0.2 m""#, r#"reference_span = "0 m""#);
-    assert!(error(&span).contains("vehicle.reference_span must be positive"), "{}", error(&span));
+    refused(&span, "vehicle.reference_span", "must be positive");
     let no_mass = base.replace("mass = \"2 kg\"\n", "");
-    assert!(error(&no_mass).contains("vehicle.mass is missing"), "{}", error(&no_mass));
+    refused(&no_mass, "vehicle.mass", "is missing");
     let geometry = base.replace("model = \"rigid\"\n", "model = \"rigid\"\npreset = \"empty\"\n");
-    assert!(error(&geometry).contains("vehicle.preset: a rigid vehicle"), "{}", error(&geometry));
+    refused(&geometry, "vehicle.preset", "a rigid vehicle");
     let newtonian = base.replace("model = \"coefficients\"\nC_D = 0.1", "model = \"newtonian\"");
-    assert!(error(&newtonian).contains("needs a sphere-cone"), "{}", error(&newtonian));
+    refused(&newtonian, "aerodynamics.model", "needs a sphere-cone");
     let model = base.replace("model = \"rigid\"", "model = \"brick\"");
-    assert!(error(&model).contains("vehicle.model = \"brick\" is not one of"), "{}", error(&model));
+    refused(&model, "vehicle.model", "\"brick\" is not one of sphere-cone, rigid");
 }
 
 #[test]
 fn bad_tables_and_winds_are_named_with_their_key() {
     let with = |aero: &str| still_air("", aero, "", 1.0);
     let unsorted = with("C_D = { mach = [0.5, 0.4], values = [1.0, 2.0] }");
-    assert!(error(&unsorted).contains("aerodynamics.C_D.mach must be strictly increasing"), "{}", error(&unsorted));
+    refused(&unsorted, "aerodynamics.C_D.mach", "must be strictly increasing: entry 1 (0.4) follows 0.5");
     let mismatched = with("C_D = { mach = [0.5, 0.9, 1.2], values = [1.0, 2.0] }");
-    assert!(error(&mismatched).contains("aerodynamics.C_D: 2 values for 3 Mach numbers"), "{}", error(&mismatched));
+    refused(&mismatched, "aerodynamics.C_D", "2 values for 3 Mach numbers");
     let rows2 = with(r#"C_m = { mach = [0.5, 0.9], alpha = ["0 deg", "5 deg"], values = [[1.0, 2.0], [1.0]] }"#);
-    assert!(error(&rows2).contains("row 1 of values has 1 entries for 2 angles"), "{}", error(&rows2));
+    refused(&rows2, "aerodynamics.C_m", "row 1 of values has 1 entries for 2 angles");
     let no_alpha = with("C_m = { mach = [0.5, 0.9], values = [[1.0, 2.0], [1.0, 3.0]] }");
-    assert!(error(&no_alpha).contains("need an `alpha` axis"), "{}", error(&no_alpha));
+    refused(&no_alpha, "aerodynamics.C_m.values", "need an `alpha` axis");
     let bare_alpha = with("C_m = { mach = [0.5], alpha = [0.0, 5.0], values = [[1.0, 2.0]] }");
-    assert!(error(&bare_alpha).contains("needs a unit"), "{}", error(&bare_alpha));
+    refused(&bare_alpha, "aerodynamics.C_m", "needs a unit");
     let wrong_model = still_air("", "", "", 1.0).replace("model = \"coefficients\"\n", "model = \"none\"\nC_D = 0.2\n");
-    assert!(error(&wrong_model).contains("belong to model = \"coefficients\""), "{}", error(&wrong_model));
+    refused(&wrong_model, "aerodynamics.model", "belong to model = \"coefficients\"");
     let repeated = still_air("", "", "", 1.0).replace(
         "[integrator]",
         "[atmosphere.wind_profile]\naltitude = [\"0 m\", \"500 m\", \"500 m\"]\nnorth = [\"0 m/s\", \"1 m/s\", \"2 m/s\"]\n\
          east = [\"0 m/s\", \"0 m/s\", \"0 m/s\"]\ndown = [\"0 m/s\", \"0 m/s\", \"0 m/s\"]\n[integrator]",
     );
-    assert!(error(&repeated).contains("wind_profile.altitude must be strictly increasing"), "{}", error(&repeated));
+    refused(
+        &repeated,
+        "atmosphere.wind_profile",
+        "altitudes must be strictly increasing: entry 2 (500 m) follows 500 m",
+    );
     let short = repeated.replace("north = [\"0 m/s\", \"1 m/s\", \"2 m/s\"]", "north = [\"0 m/s\"]");
-    assert!(error(&short).contains("3 altitudes but 1 north"), "{}", error(&short));
+    refused(&short, "atmosphere.wind_profile", "3 altitudes but 1 north");
     let both = still_air("", "", "", 1.0).replace("[initial]", "[entry]\naltitude = \"100 km\"\n[initial]");
-    assert!(error(&both).contains("[initial] replaces [entry]"), "{}", error(&both));
+    refused(&both, "entry", "[initial] replaces [entry]");
     let sphere =
         still_air("", "", "", 1.0).replace("model = \"flat\"", "model = \"sphere\"").replace("rotating = false\n", "");
-    assert!(error(&sphere).contains("earth.radius is missing"), "{}", error(&sphere));
+    refused(&sphere, "earth.radius", "is missing");
 }
 
 #[test]

@@ -32,7 +32,7 @@ fn every_dimensional_key_is_listed_in_si_and_replaced_exactly() {
     assert_eq!(get("atmosphere.density_scale").unit, "");
     assert_eq!(get("attitude.spin_rate").value, 2.0 * core::f64::consts::TAU);
     assert!(p.iter().all(|p| p.value.is_finite()));
-    // values travel as shortest round-trip decimal strings: awkward doubles come back bit for bit
+    // values are set as they are: awkward doubles arrive bit for bit
     for v in [0.1 + 0.2, -0.436_332_312_998_582_4, 1e-300, -1.234_567_890_123_456_7] {
         let s = t
             .with_values(&[("entry.flight_path_angle".into(), v), ("atmosphere.density_scale".into(), v.abs())])
@@ -43,9 +43,9 @@ fn every_dimensional_key_is_listed_in_si_and_replaced_exactly() {
     let s = t.with_values(&[("vehicle.component.warhead.mass".into(), 100.0)]).unwrap();
     assert_eq!(s.vehicle.component.iter().find(|c| c.name == "warhead").unwrap().mass.0, 100.0);
     let e = t.with_values(&[("vehicle.component.warhed.mass".into(), 1.0)]).unwrap_err().to_string();
-    assert!(e.contains("unknown parameter key `vehicle.component.warhed.mass`"), "{e}");
+    assert_eq!(e, "vehicle.component.warhed.mass: is not a number of the resolved scenario");
     let e = t.with_values(&[("integrator.method".into(), 1.0)]).unwrap_err().to_string();
-    assert!(e.contains("not a number"), "{e}");
+    assert_eq!(e, "integrator.method: is not a number of the resolved scenario");
 }
 
 #[test]
@@ -94,7 +94,8 @@ fn chunk_equals_its_runs_alone_and_failures_are_recorded() {
     let nominal = Scenario::from_toml(FAST).unwrap().to_case(None).unwrap();
     let traj = nominal.run().unwrap();
     let frame = ImpactFrame::at_end(&nominal, &nominal.step_table(&traj).unwrap()).unwrap();
-    let spec = ChunkSpec { keys: &keys, frame: Some(frame), alpha_altitudes: &alts };
+    let setters = t.setters(&keys).unwrap();
+    let spec = ChunkSpec { setters: &setters, frame: Some(frame), alpha_altitudes: &alts };
     // the second run has a negative shell: the vehicle is invalid, the run fails with the reason
     let values = [-0.44, 0.03, -0.43, -0.001, -0.45, 0.031];
     let out = run_chunk(&t, &spec, &values, &[None, None, Some(0.5)]);

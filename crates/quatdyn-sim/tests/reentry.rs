@@ -264,37 +264,49 @@ fn the_three_cases_of_seed_001() {
 
 #[test]
 fn scenario_errors_name_the_key() {
-    let err = |t: &str| match Scenario::from_toml(t) {
-        Err(SimError::Scenario(m)) => m,
-        other => panic!("expected a scenario error for {t:?}, got {other:?}"),
-    };
-    let m = err("[entry]\naltitude = \"7 km/s\"");
-    assert!(m.contains("altitude") && m.contains("speed") && m.contains("length"), "{m}");
-    let m = err("[entry]\naltitud = \"120 km\"");
-    assert!(m.contains("unknown field") && m.contains("altitud"), "{m}");
-    let m = err("[entry]\nspeed = 7000");
-    assert!(m.contains("needs a unit"), "{m}");
-    let m = err("[entry]\nspeed = \"7 furlongs\"");
-    assert!(m.contains("unknown unit 'furlongs'"), "{m}");
-    // without a preset a vehicle section needs geometry and shell (docs/reentry.md); with one it replaces the preset's
-    let m = err("[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"\nstation = \"0.9 m\"\nradius = \"0.1 m\"\nlength = \"0.1 m\"");
-    assert!(m.contains("without a preset both [vehicle.geometry] and [vehicle.shell] are required"), "{m}");
-    let m = err(
-        "[vehicle]\npreset = \"warhead\"\n[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"",
-    );
-    assert!(m.contains("missing field") && m.contains("station"), "{m}");
-    let m = err("[vehicle]\npreset = \"warhead\"\n[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"\nstation = \"0.5 m\"");
-    assert!(m.contains("needs `radius`"), "{m}");
-    let m = err("[vehicle]\npreset = \"full\"");
-    assert!(m.contains("not one of empty, window, warhead"), "{m}");
-    let m = err("[earth]\nmodel = \"flat\"");
-    assert!(m.contains("rotating = false"), "{m}");
-    let m = err("[vehicle]\npreset = \"window\"\n[vehicle.window]\nslant_start = \"0.01 m\"\nslant_end = \"0.3 m\"\nazimuth_start = \"0 deg\"\nazimuth_end = \"30 deg\"\ndensity = \"2000 kg/m^3\"\nthickness = \"1 cm\"");
-    assert!(m.contains("window slant range"), "{m}");
-    let m = err("[integrator]\nmethod = \"rk4\"");
-    assert!(m.contains("needs `step`"), "{m}");
-    let m = err("[integrator]\nmax_step = \"1e-9 s\"");
-    assert!(m.contains("needs more than") && m.contains("stop.time"), "{m}");
+    // (text, key path, part of the reason, line of the span, the value as written)
+    let comp = "[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"\nstation = \"0.9 m\"\nradius = \"0.1 m\"\nlength = \"0.1 m\"";
+    let window = "[vehicle]\npreset = \"window\"\n[vehicle.window]\nslant_start = \"0.01 m\"\nslant_end = \"0.3 m\"\nazimuth_start = \"0 deg\"\nazimuth_end = \"30 deg\"\ndensity = \"2000 kg/m^3\"\nthickness = \"1 cm\"";
+    type Case<'a> = (&'a str, &'a str, &'a str, Option<usize>, Option<&'a str>);
+    let cases: &[Case<'_>] = &[
+        ("[entry]\naltitude = \"7 km/s\"", "entry.altitude", "is a speed, expected a length", Some(2), Some("\"7 km/s\"")),
+        ("[entry]\naltitud = \"120 km\"", "entry.altitud", "unknown field `altitud`", Some(2), Some("altitud")),
+        ("[entry]\nspeed = 7000", "entry.speed", "needs a unit", Some(2), Some("7000")),
+        ("[entry]\nspeed = \"7 furlongs\"", "entry.speed", "unknown unit 'furlongs'", Some(2), None),
+        // without a preset a vehicle section needs geometry and shell (docs/reentry.md)
+        (comp, "vehicle.geometry", "is missing: without a preset", Some(1), None),
+        (
+            "[vehicle]\npreset = \"warhead\"\n[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"",
+            "vehicle.component.w.station",
+            "missing field `station`",
+            Some(3),
+            None,
+        ),
+        (
+            "[vehicle]\npreset = \"warhead\"\n[[vehicle.component]]\nname = \"w\"\nshape = \"cylinder\"\nmass = \"10 kg\"\nstation = \"0.5 m\"",
+            "vehicle.component.w.radius",
+            "shape \"cylinder\" needs it",
+            Some(3),
+            None,
+        ),
+        ("[vehicle]\npreset = \"full\"", "vehicle.preset", "is not one of empty, window, warhead", Some(2), Some("\"full\"")),
+        ("[earth]\nmodel = \"flat\"", "earth.rotating", "rotating = false", Some(1), None),
+        (window, "vehicle", "window slant range", Some(1), None),
+        ("[integrator]\nmethod = \"rk4\"", "integrator.method", "needs a step", Some(2), Some("\"rk4\"")),
+        ("[integrator]\nmax_step = \"1e-9 s\"", "integrator.max_step", "needs more than", Some(2), Some("\"1e-9 s\"")),
+        ("[stop]\ntime = \"-1 s\"", "stop.time", "must be positive", Some(2), Some("\"-1 s\"")),
+    ];
+    for &(text, path, why, line, value) in cases {
+        let e = match Scenario::from_toml(text) {
+            Err(SimError::Scenario(e)) => e,
+            other => panic!("expected a scenario error for {text:?}, got {other:?}"),
+        };
+        assert!(e.path == path && e.reason.contains(why), "{text:?}: {} / {}", e.path, e.reason);
+        assert_eq!(e.span.map(|s| s.0.line), line, "{text:?}: {e:?}");
+        if value.is_some() {
+            assert_eq!(e.value.as_deref(), value, "{text:?}");
+        }
+    }
 }
 
 #[test]
