@@ -1,7 +1,7 @@
 //! TOML scenarios, one job per module: [`schema`] reads the file into typed sections (units into SI, every model
 //! choice an enum); [`build`] checks what the types cannot say — which tables go together — while it builds the
-//! engine's [`EntryCase`], whose own `validate` checks every value's range by [`Field`](crate::error::Field),
-//! named back as its key by [`keys`]; [`resolve`] fills in the defaults and expands the vehicle; [`write`] writes
+//! engine's [`EntryCase`](crate::entry::EntryCase), whose own `validate` checks every value's range by [`Field`](crate::error::Field),
+//! named back as its key by [`keys`]; [`resolve`] fills in the defaults and expands the vehicle; [`write`](mod@write) writes
 //! the resolved scenario back to TOML; [`params`] lists its numbers by key and sets them (Monte Carlo).
 //!
 //! Every error is a [`ScenarioError`]: key path, reason, offending value and line/column span as fields.

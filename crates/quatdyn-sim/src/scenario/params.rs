@@ -1,6 +1,6 @@
 //! The numbers of a resolved scenario by key — `entry.flight_path_angle`, `vehicle.shell.thickness_nose`, a
 //! component by name (`vehicle.component.warhead.mass`) — and setting them in place: what a Monte Carlo
-//! dispersion disperses. Each section lists its numeric fields once ([`numbers!`]); a key resolves once to a
+//! dispersion disperses. Each section lists its numeric fields once (`numbers!`); a key resolves once to a
 //! [`Setter`], the number's place in that walk, and a run sets its values on a copy of the parsed scenario —
 //! no text, no re-parse. Values are SI (angles in rad).
 //!

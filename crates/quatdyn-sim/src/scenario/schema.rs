@@ -114,7 +114,7 @@ impl InertiaSection {
     }
 }
 
-/// `[initial]`: a start relative to the Earth (see [`InitialState`]).
+/// `[initial]`: a start relative to the Earth (see [`InitialState`](crate::entry::InitialState)).
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct InitialSection {
@@ -164,7 +164,7 @@ impl Default for CgOffsetSection {
     }
 }
 
-/// A rotation vector in body axes applied after the three attitude angles (see [`InitialAttitude`]).
+/// A rotation vector in body axes applied after the three attitude angles (see [`InitialAttitude`](crate::entry::InitialAttitude)).
 #[derive(Clone, Copy, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RotationErrorSection {
