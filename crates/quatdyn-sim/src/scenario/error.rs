@@ -1,28 +1,9 @@
-//! A scenario's errors as data, as pydantic-core's line errors: the key path, the span in the text, the value
-//! as written and the reason, each a field, so that no reader has to take a message apart.
+//! Where a scenario's errors stand in its text: the span of a key path, the key path at a byte, and
+//! [`ScenarioError::located`] (the error type itself is [`crate::error::ScenarioError`]).
 
-use core::fmt;
 use core::ops::Range;
 
-/// A 1-based line and column (in characters) of a scenario text.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Position {
-    pub line: usize,
-    pub column: usize,
-}
-
-/// Why a scenario was refused, and where.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ScenarioError {
-    /// The dotted key path ("vehicle.mass", "aerodynamics.C_m.alpha"); empty for the file as a whole.
-    pub path: String,
-    /// What is wrong, without the path ("must be positive, got -1 kg").
-    pub reason: String,
-    /// The offending value as the file writes it, when there is one.
-    pub value: Option<String>,
-    /// Where the value (or, missing, the key's table) stands: start and end.
-    pub span: Option<(Position, Position)>,
-}
+pub use crate::error::{Position, ScenarioError};
 
 impl ScenarioError {
     /// An error about `path` (a key path, or "" for the file), its span still to be found ([`Self::located`]).
@@ -43,19 +24,6 @@ impl ScenarioError {
         self
     }
 }
-
-impl fmt::Display for ScenarioError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let at = self.span.map(|(p, _)| format!(" (line {}, column {})", p.line, p.column)).unwrap_or_default();
-        if self.path.is_empty() {
-            write!(f, "{}{at}", self.reason)
-        } else {
-            write!(f, "{}: {}{at}", self.path, self.reason)
-        }
-    }
-}
-
-impl std::error::Error for ScenarioError {}
 
 /// The 1-based line and column of byte offset `at`.
 #[must_use]
