@@ -137,12 +137,12 @@ def cluster(n: int):  # type: ignore[no-untyped-def]
 def native_time(text: str, runs: int) -> float:
     """The runs' native time alone: the chunk calls of the study in this process."""
     s = mc.load(text, runs=runs)
-    frame = list(_k.montecarlo_nominal(s.core, list(s.alpha_altitudes))[1])
+    frame = list(_k.montecarlo_nominal(s.core._core, list(s.alpha_altitudes))[1])
     x = s.inputs(0, s.runs)
     t0 = time.perf_counter()
     for c in range(s.n_chunks):
         a, b = s.chunk_range(c)
-        _k.montecarlo_chunk(s.core, list(s.setters), x[a:b].ravel().tolist(), frame, list(s.alpha_altitudes),
+        _k.montecarlo_chunk(s.core._core, list(s.setters), x[a:b].ravel().tolist(), frame, list(s.alpha_altitudes),
                             [None] * (b - a))
     return time.perf_counter() - t0
 

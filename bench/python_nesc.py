@@ -12,7 +12,8 @@ import os
 import tempfile
 import time
 
-from quatdyn import _nesc, flight
+from quatdyn import flight
+from quatdyn.studies import nesc as _nesc
 from quatdyn import reentry as rt
 
 REPEATS = 7

@@ -15,13 +15,10 @@ Examples
 True
 """
 
-from ._quatdyn import __version__
-from ._quaternion import Quaternion
-from ._rigid import DualQuaternion, RigidTransform
-from ._rotation import Rotation, Slerp
-from ._spline import RotationSpline
-from .errors import (InputError, IntegrationError, InternalError, MissingExtraError, QuatdynError, ResultFileError,
-                     ScenarioError, ZeroNormError, ZeroWeightsError)
+from quatdyn._quatdyn import __version__
+from quatdyn.transform import DualQuaternion, Quaternion, RigidTransform, Rotation, RotationSpline, Slerp
+from quatdyn.errors import (InputError, IntegrationError, InternalError, MissingExtraError, QuatdynError, ResultFileError,
+                             ScenarioError, ZeroNormError, ZeroWeightsError)
 
 __all__ = ["DualQuaternion", "InputError", "IntegrationError", "InternalError", "MissingExtraError", "QuatdynError",
            "Quaternion", "ResultFileError", "RigidTransform", "Rotation", "RotationSpline", "ScenarioError", "Slerp", "ZeroNormError",

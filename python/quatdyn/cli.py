@@ -22,15 +22,15 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from .errors import InputError, ResultFileError
-from ._extras import needs
+from quatdyn.errors import InputError, ResultFileError
+from quatdyn._core.extras import needs
 
 
 def _accuracy(args: argparse.Namespace) -> int:
-    from .dynamics import kinematics_accuracy
-    from .plotting import plot_kinematics_accuracy
+    from quatdyn.dynamics import kinematics_accuracy
+    from quatdyn.views.plotting import plot_kinematics_accuracy
 
-    from ._files import refuse_existing
+    from quatdyn._core.files import refuse_existing
 
     refuse_existing([pathlib.Path(args.out) / "kinematics_accuracy.png"], args.force)
     res = kinematics_accuracy(t_end=args.t_end, dt=args.dt, stabilization=args.gain)
@@ -48,9 +48,9 @@ def _accuracy(args: argparse.Namespace) -> int:
 
 
 def _track(args: argparse.Namespace) -> int:
-    from . import _track_demo as demo
+    from quatdyn.studies import track_demo as demo
 
-    from ._files import refuse_existing
+    from quatdyn._core.files import refuse_existing
 
     refuse_existing([pathlib.Path(args.out) / n for n in ("tracking_errors.png", "tracking_consistency.png")],
                     args.force)
@@ -63,9 +63,9 @@ def _track(args: argparse.Namespace) -> int:
 
 
 def _attitude(args: argparse.Namespace) -> int:
-    from . import _attitude_demo as demo
+    from quatdyn.studies import attitude_demo as demo
 
-    from ._files import refuse_existing
+    from quatdyn._core.files import refuse_existing
 
     refuse_existing([pathlib.Path(args.out) / n for n in ("attitude_estimate.png", "attitude_consistency.png")],
                     args.force)
@@ -77,76 +77,78 @@ def _attitude(args: argparse.Namespace) -> int:
     return 0
 
 
-def _reentry(args: argparse.Namespace) -> int:
+def _study(args: argparse.Namespace) -> Any:
+    """The study type a command runs: its own (``quatdyn reentry``, ``quatdyn fly``) or ``--study``."""
+    from quatdyn.studies import framework
+
+    return framework.load_study(getattr(args, "study", None) or args.study_name)
+
+
+def _run_study(args: argparse.Namespace) -> int:
+    """``quatdyn <verb>`` and ``quatdyn run --study``: a study's scenario run (each of its cases), the summary
+    table, the result files and, with --report, its views — the same for every study."""
     import time
 
     with needs("study", "the quatdyn command line"):
         from rich.console import Console
         from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn
 
-    from . import reentry as rt
+    from quatdyn._core.files import refuse_existing, writable_dir
+    from quatdyn.studies.framework import file_stem
 
+    kind = _study(args)
     if args.report:  # refuse before anything runs or is written
-        from .report import check_view_options
+        from quatdyn.views.report import check_view_options
 
         check_view_options(args.video, args.frames, args.exaggerate)
-    scenario = rt.Scenario.from_file(args.scenario) if args.scenario else rt.Scenario()
+    scenario = kind.load_file(args.scenario) if args.scenario else kind.default_scenario()
+    if scenario is None:
+        raise InputError(f"the {kind.name} study needs a scenario file")
+    requested = getattr(args, "case", None)
     if args.show_scenario:
-        case = None if args.case in (None, "all") else args.case
-        print(scenario.resolved(case), end="")
+        print(kind.resolved(scenario, None if requested in (None, "all") else requested), end="")
         return 0
-    if args.case == "all" or (args.case is None and not args.scenario):
-        cases: list[str | None] = list(rt.PRESETS)
-    elif args.case is None:
-        cases = [None]
-    else:
-        cases = [args.case]
-    from ._files import refuse_existing, writable_dir
-
-    out = writable_dir(args.out)  # before the runs, not after them
+    cases = kind.cases(scenario, requested, has_file=bool(args.scenario))
+    names = [kind.case_name(scenario, c) for c in cases]
+    stems = [file_stem(n) for n in names]
+    out = writable_dir(args.out or pathlib.Path("out") / kind.name / stems[0])  # before the runs, not after them
     if args.format is None:
-        formats = tuple(scenario.info()["formats"])
+        formats = kind.formats(scenario)
     else:
         formats = ("parquet", "csv") if args.format == "all" else (args.format,)
-    infos = [scenario.info(case) for case in cases]
-    stems = [rt.file_stem(case or str(info["name"])) for case, info in zip(cases, infos)]
     refuse_existing([out / f"{s}{ext}" for s in stems
                      for ext in [f".{f}" for f in formats] + [".scenario.toml", ".summary.json"]]
                     + ([out / "report.html"] if args.report else []), args.force)
     console = Console()
     results = []
-    with Progress(TextColumn("[bold]{task.description:<8}"), BarColumn(), TextColumn("{task.fields[alt]:>9}"),
+    with Progress(TextColumn("[bold]{task.description:<8}"), BarColumn(), TextColumn("{task.fields[now]:>10}"),
                   TimeElapsedColumn(), console=console, transient=False) as bar:
-        for case, info in zip(cases, infos):
-            h0, h1 = float(info["entry_altitude"]), float(info["stop_altitude"])
-            label = case or str(info["name"])
-            task = bar.add_task(label, total=h0 - h1, alt="")
+        for case, name in zip(cases, names):
+            total, _ = kind.progress_total(scenario, case)
+            task = bar.add_task(name, total=total, now="")
 
-            def progress(t: float, h: float, task: TaskID = task) -> None:
-                bar.update(task, completed=max(0.0, h0 - h), alt=f"{h / 1e3:6.1f} km")
+            def progress(done: float, shown: str, task: TaskID = task) -> None:
+                bar.update(task, completed=done, now=shown)
 
             t0 = time.perf_counter()
-            res = rt.run(scenario, case, progress=progress)
-            wall = time.perf_counter() - t0
-            bar.update(task, completed=h0 - h1, alt=f"{wall * 1e3:5.0f} ms")
+            res = kind.run(scenario, case, progress)
+            bar.update(task, completed=total, now=f"{(time.perf_counter() - t0) * 1e3:6.1f} ms")
             results.append(res)
-    _finish(results, out, formats, args, console, "re-entry cone study (seed 001)")
+    _finish(kind, results, out, formats, args, console, kind.heading(scenario))
     return 0
 
 
-def _finish(results: list[Any], out: pathlib.Path, formats: tuple[str, ...], args: argparse.Namespace,
+def _finish(kind: Any, results: list[Any], out: pathlib.Path, formats: tuple[str, ...], args: argparse.Namespace,
             console: Any, title: str) -> None:
     """The summary table, the result files and (with --report) the views of finished runs."""
     from rich.table import Table
-
-    from . import reentry as rt
 
     table = Table(title=title, show_lines=False)
     table.add_column("quantity")
     table.add_column("unit")
     for r in results:
         table.add_column(r.case, justify="right")
-    for label, unit, cells in rt.summary_rows(results):
+    for label, unit, cells in kind.summary_rows(results):
         table.add_row(label, unit, *cells)
     console.print(table)
     for r in results:
@@ -154,59 +156,15 @@ def _finish(results: list[Any], out: pathlib.Path, formats: tuple[str, ...], arg
         for p in r.write(out, formats):
             console.print(f"  wrote {p}")
     if args.report:
-        _views(results, out, args, console)
+        _views(kind, results, out, args, console)
 
 
-def _fly(args: argparse.Namespace) -> int:
-    import time
+def _views(kind: Any, results: list[Any], out: pathlib.Path, args: argparse.Namespace, console: Any) -> pathlib.Path:
+    """The study's plots, animations and report.html of ``results`` into ``out``."""
+    from quatdyn.studies.framework import ViewOptions
 
-    with needs("study", "the quatdyn command line"):
-        from rich.console import Console
-        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-    from . import flight
-    from . import reentry as rt
-    from ._files import refuse_existing, writable_dir
-
-    if args.report:
-        from .report import check_view_options
-
-        check_view_options(args.video, args.frames, args.exaggerate)
-    scenario = rt.Scenario.from_file(args.scenario)
-    if args.show_scenario:
-        print(scenario.resolved(), end="")
-        return 0
-    info = scenario.info()
-    stem = rt.file_stem(str(info["name"]))
-    out = writable_dir(args.out or pathlib.Path("out") / "flight" / stem)
-    if args.format is None:
-        formats = tuple(info["formats"])
-    else:
-        formats = ("parquet", "csv") if args.format == "all" else (args.format,)
-    refuse_existing([out / f"{stem}{ext}" for ext in [f".{f}" for f in formats] + [".scenario.toml", ".summary.json"]]
-                    + ([out / "report.html"] if args.report else []), args.force)
-    console = Console()
-    t_stop = float(info["stop_time"])
-    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[now]:>10}"),
-                  TimeElapsedColumn(), console=console, transient=False) as bar:
-        task = bar.add_task(str(info["name"]), total=t_stop, now="")
-
-        def progress(t: float, h: float) -> None:
-            bar.update(task, completed=t, now=f"t = {t:6.1f} s")
-
-        t0 = time.perf_counter()
-        res = flight.run(scenario, progress=progress)
-        bar.update(task, completed=t_stop, now=f"{(time.perf_counter() - t0) * 1e3:6.1f} ms")
-    _finish([res], out, formats, args, console, str(info.get("title") or "flight"))
-    return 0
-
-
-def _views(results: list[Any], out: pathlib.Path, args: argparse.Namespace, console: Any) -> pathlib.Path:
-    """Plots, animations and report.html for re-entry ``results`` into ``out``."""
-    from .report import write_reentry_views
-
-    return _listed(console, write_reentry_views(results, out, video=args.video, n_frames=args.frames,
-                                                exaggerate=args.exaggerate, log=_dim(console)))
+    options = ViewOptions(video=args.video, frames=args.frames, exaggerate=args.exaggerate, log=_dim(console))
+    return _listed(console, kind.views(results, out, options))
 
 
 def _dim(console: Any) -> Any:
@@ -233,7 +191,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
         from rich.console import Console
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from . import montecarlo as mc
+    from quatdyn.studies.montecarlo import engine as mc
 
     console = Console()
     if args.rerun is not None:
@@ -241,9 +199,9 @@ def _montecarlo(args: argparse.Namespace) -> int:
         entry, figures, same = mc.rerun(out, args.rerun)
         (out / "rerun").mkdir(exist_ok=True)
         path = entry.to_parquet(out / "rerun" / f"run-{args.rerun:06d}.parquet")
+        shown = [n for n in ("downrange", "crossrange", "peak_axial_load") if n in figures] or list(figures)[:3]
         console.print(f"run {args.rerun}: {entry.stop_description}, {len(entry)} samples; "
-                      f"downrange {figures['downrange']:.1f} m, crossrange {figures['crossrange']:.1f} m, "
-                      f"peak axial load {figures['peak_axial_load']:.2f} g")
+                      + ", ".join(f"{n} {figures[n]:.6g} {entry.summary_units.get(n, '')}".rstrip() for n in shown))
         verdict = {True: "yes, bit for bit", False: "NO", None: "not compared (its chunk is not written yet)"}
         console.print(f"  identical to the study's row: {verdict[same]}")
         console.print(f"  wrote {path}  (view it with: quatdyn view {path})")
@@ -268,7 +226,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
     try:
         res = mc.run(args.scenario, runs=args.runs, seed=args.seed, out=args.out, workers=args.workers,
                      scheduler=args.scheduler, scheduler_file=args.scheduler_file, chunk=args.chunk,
-                     resume=args.resume, progress=progress)
+                     resume=args.resume, progress=progress, study_type=args.study)
     except mc.StudyInterrupted as e:
         bar.stop()
         print(f"quatdyn: {e}", file=sys.stderr)
@@ -276,7 +234,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
     finally:
         bar.stop()
     wall = time.perf_counter() - t0
-    from ._mcplots import summary_rows
+    from quatdyn.studies.montecarlo.report import _main, summary_rows
 
     with needs("study", "the quatdyn command line"):
         from rich.table import Table
@@ -285,7 +243,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
     table = Table(title=f"Monte Carlo: {s['runs']} runs, {s['failed']} failed ({wall:.1f} s)")
     for h in ("figure", "unit", "mean", "σ", "p1", "p50", f"p99 [{res.confidence * 100:g} % interval]"):
         table.add_column(h, justify="left" if h in ("figure", "unit") else "right")
-    for row in summary_rows(s):
+    for row in summary_rows(s, _main(res)):
         table.add_row(*row[:7])  # min and max are in summary.json and the report
     console.print(table)
     fp = s["footprint"]
@@ -302,7 +260,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
                       f"{busy / max(se['engine_wall_seconds'], 1e-9):.2f} worker-seconds per second)")
     console.print(f"wrote {res.path}/ (runs/: {res.manifest['n_chunks']} Parquet parts; summary.json)")
     if args.report:
-        from ._mcplots import write_report
+        from quatdyn.studies.montecarlo.report import write_report
 
         for p in write_report(res, res.path, log=_dim(console)):
             console.print(f"  wrote {p}")
@@ -313,8 +271,8 @@ def _view(args: argparse.Namespace) -> int:
     with needs("study", "the quatdyn command line"):
         from rich.console import Console
 
-    from . import reentry as rt
-    from .report import check_view_options, result_kind, write_attitude_views
+    from quatdyn.studies import framework
+    from quatdyn.views.report import check_view_options, result_kind, write_attitude_views
 
     check_view_options(args.video, args.frames, args.exaggerate)
     paths = [pathlib.Path(p) for p in args.results]
@@ -323,20 +281,24 @@ def _view(args: argparse.Namespace) -> int:
             raise ResultFileError(f"no such result file: {p}", path=str(p))
     kinds = [result_kind(p) for p in paths]
     out = pathlib.Path(args.out) if args.out else paths[0].parent / f"{paths[0].stem}_view"
-    from ._files import refuse_existing
+    from quatdyn._core.files import refuse_existing
 
     refuse_existing([out / "report.html"], args.force)
     console = Console()
     if "attitude" in kinds:
         if len(paths) > 1:
             raise InputError("attitude results are viewed one at a time (re-entry results can be overlaid)")
-        from .dynamics import read_attitude_result
+        from quatdyn.dynamics import read_attitude_result
 
         res, inertia = read_attitude_result(paths[0])
         report = _listed(console, write_attitude_views(res, out, inertia, video=args.video, n_frames=args.frames,
                                                        title=paths[0].stem, log=_dim(console)))
     else:
-        report = _views([rt.read_result(p) for p in paths], out, args, console)
+        results = [framework.read_result(p, args.study) for p in paths]
+        studies = {r.study for r in results}
+        if len(studies) > 1:
+            raise InputError(f"results of different studies ({', '.join(sorted(studies))}) are viewed apart")
+        report = _views(framework.load_study(args.study or results[0].study), results, out, args, console)
     if args.open:
         import webbrowser
 
@@ -346,7 +308,7 @@ def _view(args: argparse.Namespace) -> int:
 
 
 def _add_view_options(p: argparse.ArgumentParser) -> None:
-    from .report import VIDEO_CHOICES
+    from quatdyn.views.report import VIDEO_CHOICES
 
     p.add_argument("--video", choices=VIDEO_CHOICES, default="auto",
                    help="animations per case: GIF, and MP4 when an ffmpeg is found (auto); gif, mp4, all or none")
@@ -394,7 +356,7 @@ def _positive_float(text: str) -> float:
 
 
 def _attitude_duration(text: str) -> float:
-    from ._attitude_demo import MAX_DURATION, MIN_DURATION
+    from quatdyn.studies.attitude_demo import MAX_DURATION, MIN_DURATION
 
     v = _positive_float(text)
     if v < MIN_DURATION:
@@ -444,13 +406,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     r.add_argument("--scenario", default=None, help="TOML scenario file (units explicit; see docs/reentry.md)")
     r.add_argument("--out", default="out/reentry", help="output directory")
     _add_run_outputs(r)
-    r.set_defaults(run=_reentry)
+    r.set_defaults(run=_run_study, study_name="reentry")
     f = sub.add_parser("fly", help="any vehicle's 6-DOF flight from a scenario (rigid or sphere-cone; "
                        "docs/flight.md): summary, Parquet/CSV outputs, report")
     f.add_argument("scenario", help="TOML scenario file (units explicit; see docs/flight.md)")
     f.add_argument("--out", default=None, help="output directory (default: out/flight/<vehicle name>)")
     _add_run_outputs(f)
-    f.set_defaults(run=_fly)
+    f.set_defaults(run=_run_study, study_name="flight")
+    g = sub.add_parser("run", help="any study's scenario (--study: a registered study, MODULE:NAME or FILE.py:NAME; "
+                       "docs/architecture.md): summary, Parquet/CSV outputs, report")
+    g.add_argument("scenario", help="the study's TOML scenario file")
+    g.add_argument("--study", required=True, help="the study: flight, reentry, MODULE:NAME or FILE.py:NAME")
+    g.add_argument("--case", default=None, help="the study's case to run (the re-entry study's: a preset or all)")
+    g.add_argument("--out", default=None, help="output directory (default: out/<study>/<case>)")
+    _add_run_outputs(g)
+    g.set_defaults(run=_run_study, study_name=None)
     m = sub.add_parser("montecarlo", help="dispersion study of a scenario on Dask: runs table, footprint, statistics")
     m.add_argument("scenario", help="study TOML: a scenario with [montecarlo] and [dispersion.NAME] tables")
     m.add_argument("--runs", type=int, default=None, help="number of runs (default: montecarlo.runs)")
@@ -464,6 +434,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     m.add_argument("--rerun", type=int, default=None, metavar="ID",
                    help="replay run ID of the study in --out alone, with its full time history")
     m.add_argument("--report", action="store_true", help="also write PNG plots and report.html into the study")
+    m.add_argument("--study", default="flight",
+                   help="the study the runs are of (default flight: any vehicle's scenario; MODULE:NAME or FILE.py:NAME)")
     m.set_defaults(run=_montecarlo)
     v = sub.add_parser("view", help="plots, animations and report.html for saved results (Parquet)")
     v.add_argument("results", nargs="+",
@@ -471,6 +443,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                    "AttitudeResult.to_parquet file")
     v.add_argument("--out", default=None, help="output directory (default: <first result>_view beside it)")
     v.add_argument("--open", action="store_true", help="open report.html in the default web browser")
+    v.add_argument("--study", default=None,
+                   help="the study that wrote the results (default: the one their files name; MODULE:NAME or FILE.py:NAME)")
     _add_view_options(v)
     _add_force(v)
     v.set_defaults(run=_view)
@@ -492,7 +466,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _one_line(e: BaseException) -> str:
     """An error as one line: a scenario error as FILE:LINE:COLUMN: the parser's last line (its verdict); anything
     else with its line breaks folded."""
-    from .errors import ScenarioError
+    from quatdyn.errors import ScenarioError
 
     if isinstance(e, OSError) and e.strerror:
         return f"{e.filename + ': ' if e.filename else ''}{e.strerror}"

@@ -119,7 +119,7 @@ def _members(cls: type) -> list[tuple[str, Any, Any]]:
 
 
 def _is_data(raw: Any) -> bool:
-    return raw is None or isinstance(raw, (int, float, str, tuple, frozenset))
+    return raw is None or isinstance(raw, (int, float, str, tuple, frozenset, dict))
 
 
 

@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 import quatdyn.dynamics as dyn
+from quatdyn import _quatdyn as _k
 from quatdyn import Quaternion
 
 
@@ -257,7 +258,7 @@ def test_composition_laws_and_placement_round_trip(parts, q):
     qa = np.array(q) / np.linalg.norm(q)
     there = left.placed(qa, (0.3, -0.2, 0.1), frame="a")
     back = there.placed(qa * [1, -1, -1, -1], [0, 0, 0], frame="body").translated(
-        -np.asarray(dyn._k.q_rotate(np.ascontiguousarray(qa * [1, -1, -1, -1]), np.array([0.3, -0.2, 0.1]), False)))
+        -np.asarray(_k.q_rotate(np.ascontiguousarray(qa * [1, -1, -1, -1]), np.array([0.3, -0.2, 0.1]), False)))
     assert np.allclose(back.cg_b, left.cg_b, atol=1e-12)
     assert np.allclose(back.inertia_cg_b, left.inertia_cg_b, atol=1e-12 * np.abs(left.inertia_cg_b).max())
     pa = there.principal_axes()

@@ -14,7 +14,8 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation as ScipyRotation
 
-from quatdyn import _nesc, flight
+from quatdyn import flight
+from quatdyn.studies import nesc as _nesc
 from quatdyn import montecarlo as mc
 from quatdyn import reentry as rt
 from quatdyn.cli import main

@@ -23,6 +23,7 @@ import pytest
 from mc_cases import FAST
 from quatdyn import _quatdyn as _k
 from quatdyn import montecarlo as mc
+from quatdyn.studies.montecarlo import engine
 from quatdyn.cli import main
 
 pytest.importorskip("distributed")
@@ -117,7 +118,7 @@ def test_same_results_for_one_or_two_workers_and_any_chunking(tmp_path, referenc
 def test_a_chunk_run_in_process_equals_the_workers(reference) -> None:
     s = mc.load(study())
     args = pickle.loads(pickle.dumps((s, 1, reference.manifest["impact_frame"])))  # what travels to a worker
-    res = mc._run_chunk(*args)
+    res = engine._run_chunk(*args)
     names = [f[0] for f in reference.manifest["figures"]]
     rows = reference.table.slice(5, 5)
     for j, n in enumerate(names):
@@ -165,7 +166,7 @@ def test_resume_keeps_the_study_chunking(tmp_path, reference, dask_client) -> No
         if done > 0:
             raise KeyboardInterrupt
 
-    from quatdyn._mcspec import balanced_chunk
+    from quatdyn.studies.montecarlo.spec import balanced_chunk
 
     # no chunk given: a new study is chunked for the cluster it reaches (24 runs on two workers: 1), and keeps it
     k = balanced_chunk(24, sum(dask_client.nthreads().values()))
@@ -355,7 +356,7 @@ sigma = "0.02 deg"
     res = mc.run(text, out=tmp_path / "lin", client=dask_client)
     g0 = math.radians(-25)
     study = mc.load(text)
-    fig, status, _ = _k.montecarlo_chunk(study.core, list(study.setters), [g0 + sigma, g0 - sigma],
+    fig, status, _ = _k.montecarlo_chunk(study.core._core, list(study.setters), [g0 + sigma, g0 - sigma],
                                          res.manifest["impact_frame"], [], [None, None])
     i = [f[0] for f in res.manifest["figures"]].index("downrange")
     slope = (fig[0][i] - fig[1][i]) / (2 * sigma)
@@ -367,7 +368,7 @@ sigma = "0.02 deg"
 
 
 def test_report_has_the_monte_carlo_section(reference, tmp_path) -> None:
-    from quatdyn._mcplots import write_report
+    from quatdyn.studies.montecarlo.report import write_report
 
     files = write_report(reference, tmp_path)
     assert {p.name for p in files} == {"footprint.png", "distributions.png", "tornado.png", "convergence.png",

@@ -1,5 +1,5 @@
-"""The study statistics streamed from the part files (quatdyn._mcstream) against the in-memory ones of
-quatdyn._mcstats on the same numbers: order statistics and percentiles bit for bit (numpy's np.quantile is the
+"""The study statistics streamed from the part files (quatdyn.studies.montecarlo.stream) against the in-memory ones of
+quatdyn.studies.montecarlo.stats on the same numbers: order statistics and percentiles bit for bit (numpy's np.quantile is the
 oracle), moments and the footprint to rounding. The data are built to reach every branch of the narrowing:
 heavy ties, values packed in one 16-bit key bucket, negative and zero values, NaNs, a constant column."""
 
@@ -15,8 +15,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as hs
 
-from quatdyn import _mcstats as st
-from quatdyn import _mcstream as ms
+from quatdyn.studies.montecarlo import stats as st
+from quatdyn.studies.montecarlo import stream as ms
 
 
 def columns(n: int, seed: int) -> dict[str, np.ndarray]:

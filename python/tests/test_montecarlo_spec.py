@@ -17,7 +17,7 @@ from scipy import stats
 from mc_cases import FAST
 from quatdyn import _quatdyn as _k
 from quatdyn import montecarlo as mc
-from quatdyn._mcspec import load
+from quatdyn.studies.montecarlo.spec import load
 
 
 
@@ -286,7 +286,7 @@ def test_attitude_dispersions_from_quatdyn_attitude_bingham_and_correlated_norma
     ('distribution = "bingham"\nsigma = "1 deg"\nhalf_angle = "2 deg"\n', "half_angle not used"),
 ])
 def test_bad_attitude_dispersions_are_refused(extra: str, phrase: str) -> None:
-    from quatdyn._mcspec import SpecError
+    from quatdyn.studies.montecarlo.spec import SpecError
 
     with pytest.raises(SpecError, match=phrase):
         load(study("runs = 10", '[dispersion.a]\nkey = "attitude.rotation_error"\n' + extra))

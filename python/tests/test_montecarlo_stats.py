@@ -11,7 +11,7 @@ from scipy import stats
 import pytest
 from scipy import integrate, optimize, stats
 
-from quatdyn import _mcstats as st
+from quatdyn.studies.montecarlo import stats as st
 
 RNG_SEED = 20261215
 COV = np.array([[400.0**2, 0.6 * 400 * 120], [0.6 * 400 * 120, 120.0**2]])

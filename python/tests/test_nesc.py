@@ -1,5 +1,5 @@
 """quatdyn against NASA's NESC 6-DOF check cases (NASA/TM-2015-218675): at every reference sample every compared
-variable lies inside the band the reference tools span, widened by the stated tolerance (quatdyn._nesc). The
+variable lies inside the band the reference tools span, widened by the stated tolerance (quatdyn.studies.nesc). The
 reference time histories are the report's own, copied with their provenance into examples/nesc/reference."""
 
 from __future__ import annotations
@@ -9,7 +9,8 @@ import json
 import numpy as np
 import pytest
 
-from quatdyn import _nesc, flight
+from quatdyn import flight
+from quatdyn.studies import nesc as _nesc
 
 
 @pytest.mark.parametrize("case", _nesc.CASES_WITH_DATA)

@@ -16,7 +16,9 @@ from PIL import Image
 
 from quatdyn import Rotation, dynamics, reentry as rt, report, viz
 from quatdyn.cli import main
-from quatdyn.plotting import REENTRY_FIGURES, _allen_eggers, plot_attitude
+from quatdyn.plotting import REENTRY_FIGURES, plot_attitude
+from quatdyn.studies.flight_views import _allen_eggers
+from quatdyn.views import plotting as views_plotting, viz as views_viz
 
 from conftest import skip_unless_required
 from strategies import quat_arrays
@@ -146,7 +148,7 @@ def test_every_panel_has_units_title_and_legend(results: list[rt.EntryResult], t
     from quatdyn import plotting
 
     seen = []
-    real_save = plotting._save
+    real_save = views_plotting._save
 
     def capture(fig: object, path: pathlib.Path, dpi: int = 100) -> pathlib.Path:
         for ax in fig.axes:  # type: ignore[attr-defined]
@@ -154,7 +156,7 @@ def test_every_panel_has_units_title_and_legend(results: list[rt.EntryResult], t
                 seen.append((path.name, ax.get_title(), ax.get_xlabel(), ax.get_ylabel(), ax.get_legend()))
         return real_save(fig, path, dpi)
 
-    monkeypatch.setattr(plotting, "_save", capture)
+    monkeypatch.setattr(views_plotting, "_save", capture)
     plotting.plot_reentry(results, tmp_path)
     # 10 overlaid panels and one rosette per case, then 11 panels per dashboard
     assert len(seen) == 10 + len(results) + 11 * len(results)
@@ -420,7 +422,7 @@ def test_reentry_report_cli(tmp_path: pathlib.Path, monkeypatch: pytest.MonkeyPa
     def no_plotly() -> None:
         raise ImportError("the interactive animation and report need plotly: pip install 'quatdyn[plot]'")
 
-    monkeypatch.setattr(viz, "_plotly_go", no_plotly)
+    monkeypatch.setattr(views_viz, "_plotly_go", no_plotly)
     base = ["reentry", "--case", "window", "--scenario", str(scenario), "--report"]
     assert main([*base, "--out", str(tmp_path / "p")]) == 2
     assert not (tmp_path / "p").exists()
