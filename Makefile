@@ -98,11 +98,13 @@ C_SAN := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-
 c-lib:
 	$(CARGO) rustc --quiet --profile ffi $(C_MANIFEST) -p quatdyn-c --crate-type staticlib,cdylib
 
-# rewrites the committed header from src/lib.rs (the header test fails when it is stale)
+# rewrites the generated single-precision twins (src/single.rs, from lib.rs's _d functions) and then the committed
+# header from both (the twins and header tests fail when either is stale)
 c-header:
+	QUATDYN_BLESS=1 $(CARGO) test --quiet --release $(C_MANIFEST) -p quatdyn-c-check --test twins
 	QUATDYN_BLESS=1 $(CARGO) test --quiet --release $(C_MANIFEST) -p quatdyn-c-check --test header
 
-# Rust side: header staleness, bit identity with the wrapped core functions. C side: the golden-value test
+# Rust side: header and _f-twin staleness, bit identity with the wrapped core functions. C side: the golden-value test
 # against the static and the shared library, the header as C++, and the f32 example over an hour at 100 Hz,
 # then docs/embedded.md's f32 tables against the example at 1 h and 10⁷ steps, and the example built by CMake
 # (examples/c/CMakeLists.txt, the way docs/embedded.md shows).

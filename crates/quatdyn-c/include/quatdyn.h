@@ -83,123 +83,6 @@ typedef struct QdInertiaF {
 extern "C" {
 #endif // __cplusplus
 
-// A static, NUL-terminated English description of a status value (any int; unknown values get "unknown
-// status").
-const char *qd_status_message(int32_t status);
-
-// The library's version, "MAJOR.MINOR.PATCH", static and NUL-terminated.
-const char *qd_version(void);
-
-// out = a ⊗ b, the Hamilton product (seed 000). a, b, out: 4 each. Wraps `Quaternion * Quaternion`.
-enum QdStatus qd_quat_mul_d(const double *a,
-                            const double *b,
-                            double *out);
-
-// qd_quat_mul_d in single precision.
-enum QdStatus qd_quat_mul_f(const float *a, const float *b, float *out);
-
-// out = q* = (w, −x, −y, −z). Wraps `Quaternion::conj`.
-enum QdStatus qd_quat_conj_d(const double *q, double *out);
-
-// qd_quat_conj_d in single precision.
-enum QdStatus qd_quat_conj_f(const float *q, float *out);
-
-// out = q/|q| (scaled first when |q|² would under- or overflow). QD_STATUS_ZERO_NORM for q = 0. Wraps `UnitQuaternion::new_normalize`.
-enum QdStatus qd_quat_normalize_d(const double *q,
-                                  double *out);
-
-// qd_quat_normalize_d in single precision.
-enum QdStatus qd_quat_normalize_f(const float *q, float *out);
-
-// Point rotation: out = q ⊗ v ⊗ q* (seed 000's L_Q), so v_a = rotate(q_ab, v_b). q (4, normalized on input), v and out (3). Wraps `UnitQuaternion::rotate_vector`.
-enum QdStatus qd_quat_rotate_d(const double *q,
-                               const double *v,
-                               double *out);
-
-// qd_quat_rotate_d in single precision.
-enum QdStatus qd_quat_rotate_f(const float *q, const float *v, float *out);
-
-// Frame rotation: out = q* ⊗ v ⊗ q (seed 000's L_Q*), so v_b = transform(q_ab, v_a). Wraps `UnitQuaternion::transform_frame`.
-enum QdStatus qd_quat_transform_d(const double *q,
-                                  const double *v,
-                                  double *out);
-
-// qd_quat_transform_d in single precision.
-enum QdStatus qd_quat_transform_f(const float *q, const float *v, float *out);
-
-// out (9, row-major) = R with R·v = q ⊗ v ⊗ q*; q normalized on input. Wraps `UnitQuaternion::to_matrix`.
-enum QdStatus qd_quat_to_matrix_d(const double *q,
-                                  double *out);
-
-// qd_quat_to_matrix_d in single precision.
-enum QdStatus qd_quat_to_matrix_f(const float *q, float *out);
-
-// out = the quaternion of R (9, row-major), w ≥ 0; Day's pivot, so 180° is regular. Refuses a non-orthogonal R or a reflection. Wraps `UnitQuaternion::from_matrix`.
-enum QdStatus qd_quat_from_matrix_d(const double *m,
-                                    double *out);
-
-// qd_quat_from_matrix_d in single precision.
-enum QdStatus qd_quat_from_matrix_f(const float *m, float *out);
-
-// out = the quaternion of Euler angles (rad) in `seq`: "ZYX" intrinsic (upper case), "xyz" extrinsic (lower case), any of the 12 axis orders each way, as scipy. Wraps `UnitQuaternion::from_euler`.
-enum QdStatus qd_quat_from_euler_d(const char *seq,
-                                   const double *angles,
-                                   double *out);
-
-// qd_quat_from_euler_d in single precision.
-enum QdStatus qd_quat_from_euler_f(const char *seq, const float *angles, float *out);
-
-// angles (3, rad) of q in `seq`; *gimbal_lock (if not null) is 1 when the middle angle is within 1e-7 rad of its singular value (the third angle is then 0, as scipy). Wraps `UnitQuaternion::to_euler`.
-enum QdStatus qd_quat_to_euler_d(const double *q,
-                                 const char *seq,
-                                 double *angles,
-                                 int32_t *gimbal_lock);
-
-// qd_quat_to_euler_d in single precision.
-enum QdStatus qd_quat_to_euler_f(const float *q,
-                                 const char *seq,
-                                 float *angles,
-                                 int32_t *gimbal_lock);
-
-// out = q_nb of the aerospace 3-2-1 sequence (yaw ψ about z, pitch θ about y′, roll φ about x″; rad), seed 001's ZYX. Wraps `UnitQuaternion::from_yaw_pitch_roll`.
-enum QdStatus qd_quat_from_ypr_d(double yaw,
-                                 double pitch,
-                                 double roll,
-                                 double *out);
-
-// qd_quat_from_ypr_d in single precision.
-enum QdStatus qd_quat_from_ypr_f(float yaw, float pitch, float roll, float *out);
-
-// ypr = (yaw, pitch, roll) (rad) of q_nb; *gimbal_lock (if not null) is 1 at pitch ±90°. Wraps `UnitQuaternion::to_yaw_pitch_roll`.
-enum QdStatus qd_quat_to_ypr_d(const double *q,
-                               double *ypr,
-                               int32_t *gimbal_lock);
-
-// qd_quat_to_ypr_d in single precision.
-enum QdStatus qd_quat_to_ypr_f(const float *q, float *ypr, int32_t *gimbal_lock);
-
-// out = exp(r/2) for the rotation vector r = θ·axis (3, rad), for any finite r whose length is finite; QD_STATUS_OVERFLOW when |r| is beyond the type's range. Wraps `UnitQuaternion::from_rotation_vector`.
-enum QdStatus qd_quat_from_rotvec_d(const double *r,
-                                    double *out);
-
-// qd_quat_from_rotvec_d in single precision.
-enum QdStatus qd_quat_from_rotvec_f(const float *r, float *out);
-
-// out (3) = θ·axis with θ in [0, π]. Wraps `UnitQuaternion::to_rotation_vector`.
-enum QdStatus qd_quat_to_rotvec_d(const double *q, double *out);
-
-// qd_quat_to_rotvec_d in single precision.
-enum QdStatus qd_quat_to_rotvec_f(const float *q, float *out);
-
-// out = slerp(q0, q1, t) on the short path; t outside [0, 1] extrapolates. Wraps `UnitQuaternion::slerp`.
-enum QdStatus qd_quat_slerp_d(const double *q0,
-                              const double *q1,
-                              double t,
-                              double *out);
-
-// qd_quat_slerp_d in single precision.
-enum QdStatus qd_quat_slerp_f(const float *q0, const float *q1, float t, float *out);
-
 // The exact step at constant body rate: out = q_nb ⊗ exp(½ ω_b dt) (omega_b: 3, rad/s; dt: s). q is not normalized: the step keeps its norm to rounding. Wraps `kinematics::step_constant_rate`.
 enum QdStatus qd_attitude_exact_d(const double *q_nb,
                                   const double *omega_b,
@@ -225,13 +108,6 @@ enum QdStatus qd_attitude_rk4_f(const float *q_nb,
                                 float gain,
                                 float *out);
 
-// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite, principal moments obeying the triangle inequality, `eom::is_physical`) and fills *out with it, its inverse and the principal-axis coefficients; QD_STATUS_OVERFLOW when those overflow. Wraps `eom::Inertia::new`.
-enum QdStatus qd_inertia_init_d(const double *j_b,
-                                struct QdInertiaD *out);
-
-// qd_inertia_init_d in single precision.
-enum QdStatus qd_inertia_init_f(const float *j_b, struct QdInertiaF *out);
-
 // One RK4 step of Euler's equations ω̇_b = J⁻¹(τ_b − ω_b × J ω_b), τ_b (3, N·m) constant over dt: omega_out (3). Wraps `eom::Inertia::rk4_omega_step`.
 enum QdStatus qd_euler_step_d(const struct QdInertiaD *body,
                               const double *omega_b,
@@ -246,25 +122,12 @@ enum QdStatus qd_euler_step_f(const struct QdInertiaF *body,
                               float dt,
                               float *omega_out);
 
-// One RK4 step of the coupled (q_nb, ω_b): the stabilized kinematics of qd_attitude_rk4 with gain k ≥ 0 and Euler's equations, τ_b constant. Wraps `eom::Inertia::rk4_step`.
-enum QdStatus qd_rigid_step_d(const struct QdInertiaD *body,
-                              const double *q_nb,
-                              const double *omega_b,
-                              const double *torque_b,
-                              double dt,
-                              double gain,
-                              double *q_out,
-                              double *omega_out);
+// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite, principal moments obeying the triangle inequality, `eom::is_physical`) and fills *out with it, its inverse and the principal-axis coefficients; QD_STATUS_OVERFLOW when those overflow. Wraps `eom::Inertia::new`.
+enum QdStatus qd_inertia_init_d(const double *j_b,
+                                struct QdInertiaD *out);
 
-// qd_rigid_step_d in single precision.
-enum QdStatus qd_rigid_step_f(const struct QdInertiaF *body,
-                              const float *q_nb,
-                              const float *omega_b,
-                              const float *torque_b,
-                              float dt,
-                              float gain,
-                              float *q_out,
-                              float *omega_out);
+// qd_inertia_init_d in single precision.
+enum QdStatus qd_inertia_init_f(const float *j_b, struct QdInertiaF *out);
 
 // Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be symmetric (the
 // symmetrization only removes rounding) and ⪰ 0. Wraps `fixed::predict`.
@@ -276,6 +139,22 @@ enum QdStatus qd_kf_predict_d(size_t n,
 
 // qd_kf_predict_d in single precision.
 enum QdStatus qd_kf_predict_f(size_t n, float *x, float *p, const float *phi, const float *q);
+
+// U-D time update in place: x ← Φx and Thornton's MWGS on (U, d) with Q (n×n, ⪰ 0) factored inside. Wraps `fixed::ud_predict`.
+enum QdStatus qd_kf_predict_ud_d(size_t n,
+                                 double *x,
+                                 double *u,
+                                 double *d,
+                                 const double *phi,
+                                 const double *q);
+
+// qd_kf_predict_ud_d in single precision.
+enum QdStatus qd_kf_predict_ud_f(size_t n,
+                                 float *x,
+                                 float *u,
+                                 float *d,
+                                 const float *phi,
+                                 const float *q);
 
 // Kalman measurement update in Joseph's form, in place on x (n) and P (n×n): z (m), H (m×n), R (m×m, symmetric ⪰ 0; a singular R is taken while HPHᵀ + R is not). innovation (m) and nis (1) are written when not null. Wraps `fixed::joseph_update`.
 enum QdStatus qd_kf_update_joseph_d(size_t n,
@@ -298,37 +177,6 @@ enum QdStatus qd_kf_update_joseph_f(size_t n,
                                     const float *r,
                                     float *innovation,
                                     float *nis);
-
-// P (n×n, symmetric ⪰ 0) = U·diag(d)·Uᵀ with U unit upper triangular (n×n) and d (n). Wraps `fixed::ud_factor`.
-enum QdStatus qd_ud_factor_d(size_t n,
-                             const double *p,
-                             double *u,
-                             double *d);
-
-// qd_ud_factor_d in single precision.
-enum QdStatus qd_ud_factor_f(size_t n, const float *p, float *u, float *d);
-
-// P = U·diag(d)·Uᵀ (n×n). Wraps `fixed::ud_covariance`.
-enum QdStatus qd_ud_covariance_d(size_t n, const double *u, const double *d, double *p);
-
-// qd_ud_covariance_d in single precision.
-enum QdStatus qd_ud_covariance_f(size_t n, const float *u, const float *d, float *p);
-
-// U-D time update in place: x ← Φx and Thornton's MWGS on (U, d) with Q (n×n, ⪰ 0) factored inside. Wraps `fixed::ud_predict`.
-enum QdStatus qd_kf_predict_ud_d(size_t n,
-                                 double *x,
-                                 double *u,
-                                 double *d,
-                                 const double *phi,
-                                 const double *q);
-
-// qd_kf_predict_ud_d in single precision.
-enum QdStatus qd_kf_predict_ud_f(size_t n,
-                                 float *x,
-                                 float *u,
-                                 float *d,
-                                 const float *phi,
-                                 const float *q);
 
 // U-D measurement update in place on x, U, d (Bierman's scalar updates after whitening R by its Cholesky factor); arguments as qd_kf_update_joseph, but R must be positive definite (QD_STATUS_NOISE_SINGULAR otherwise). Wraps `fixed::ud_update`.
 enum QdStatus qd_kf_update_ud_d(size_t n,
@@ -353,6 +201,158 @@ enum QdStatus qd_kf_update_ud_f(size_t n,
                                 const float *r,
                                 float *innovation,
                                 float *nis);
+
+// out = q* = (w, −x, −y, −z). Wraps `Quaternion::conj`.
+enum QdStatus qd_quat_conj_d(const double *q, double *out);
+
+// qd_quat_conj_d in single precision.
+enum QdStatus qd_quat_conj_f(const float *q, float *out);
+
+// out = the quaternion of Euler angles (rad) in `seq`: "ZYX" intrinsic (upper case), "xyz" extrinsic (lower case), any of the 12 axis orders each way, as scipy. Wraps `UnitQuaternion::from_euler`.
+enum QdStatus qd_quat_from_euler_d(const char *seq,
+                                   const double *angles,
+                                   double *out);
+
+// qd_quat_from_euler_d in single precision.
+enum QdStatus qd_quat_from_euler_f(const char *seq, const float *angles, float *out);
+
+// out = the quaternion of R (9, row-major), w ≥ 0; Day's pivot, so 180° is regular. Refuses a non-orthogonal R or a reflection. Wraps `UnitQuaternion::from_matrix`.
+enum QdStatus qd_quat_from_matrix_d(const double *m,
+                                    double *out);
+
+// qd_quat_from_matrix_d in single precision.
+enum QdStatus qd_quat_from_matrix_f(const float *m, float *out);
+
+// out = exp(r/2) for the rotation vector r = θ·axis (3, rad), for any finite r whose length is finite; QD_STATUS_OVERFLOW when |r| is beyond the type's range. Wraps `UnitQuaternion::from_rotation_vector`.
+enum QdStatus qd_quat_from_rotvec_d(const double *r,
+                                    double *out);
+
+// qd_quat_from_rotvec_d in single precision.
+enum QdStatus qd_quat_from_rotvec_f(const float *r, float *out);
+
+// out = q_nb of the aerospace 3-2-1 sequence (yaw ψ about z, pitch θ about y′, roll φ about x″; rad), seed 001's ZYX. Wraps `UnitQuaternion::from_yaw_pitch_roll`.
+enum QdStatus qd_quat_from_ypr_d(double yaw,
+                                 double pitch,
+                                 double roll,
+                                 double *out);
+
+// qd_quat_from_ypr_d in single precision.
+enum QdStatus qd_quat_from_ypr_f(float yaw, float pitch, float roll, float *out);
+
+// out = a ⊗ b, the Hamilton product (seed 000). a, b, out: 4 each. Wraps `Quaternion * Quaternion`.
+enum QdStatus qd_quat_mul_d(const double *a,
+                            const double *b,
+                            double *out);
+
+// qd_quat_mul_d in single precision.
+enum QdStatus qd_quat_mul_f(const float *a, const float *b, float *out);
+
+// out = q/|q| (scaled first when |q|² would under- or overflow). QD_STATUS_ZERO_NORM for q = 0. Wraps `UnitQuaternion::new_normalize`.
+enum QdStatus qd_quat_normalize_d(const double *q,
+                                  double *out);
+
+// qd_quat_normalize_d in single precision.
+enum QdStatus qd_quat_normalize_f(const float *q, float *out);
+
+// Point rotation: out = q ⊗ v ⊗ q* (seed 000's L_Q), so v_a = rotate(q_ab, v_b). q (4, normalized on input), v and out (3). Wraps `UnitQuaternion::rotate_vector`.
+enum QdStatus qd_quat_rotate_d(const double *q,
+                               const double *v,
+                               double *out);
+
+// qd_quat_rotate_d in single precision.
+enum QdStatus qd_quat_rotate_f(const float *q, const float *v, float *out);
+
+// out = slerp(q0, q1, t) on the short path; t outside [0, 1] extrapolates. Wraps `UnitQuaternion::slerp`.
+enum QdStatus qd_quat_slerp_d(const double *q0,
+                              const double *q1,
+                              double t,
+                              double *out);
+
+// qd_quat_slerp_d in single precision.
+enum QdStatus qd_quat_slerp_f(const float *q0, const float *q1, float t, float *out);
+
+// angles (3, rad) of q in `seq`; *gimbal_lock (if not null) is 1 when the middle angle is within 1e-7 rad of its singular value (the third angle is then 0, as scipy). Wraps `UnitQuaternion::to_euler`.
+enum QdStatus qd_quat_to_euler_d(const double *q,
+                                 const char *seq,
+                                 double *angles,
+                                 int32_t *gimbal_lock);
+
+// qd_quat_to_euler_d in single precision.
+enum QdStatus qd_quat_to_euler_f(const float *q,
+                                 const char *seq,
+                                 float *angles,
+                                 int32_t *gimbal_lock);
+
+// out (9, row-major) = R with R·v = q ⊗ v ⊗ q*; q normalized on input. Wraps `UnitQuaternion::to_matrix`.
+enum QdStatus qd_quat_to_matrix_d(const double *q,
+                                  double *out);
+
+// qd_quat_to_matrix_d in single precision.
+enum QdStatus qd_quat_to_matrix_f(const float *q, float *out);
+
+// out (3) = θ·axis with θ in [0, π]. Wraps `UnitQuaternion::to_rotation_vector`.
+enum QdStatus qd_quat_to_rotvec_d(const double *q, double *out);
+
+// qd_quat_to_rotvec_d in single precision.
+enum QdStatus qd_quat_to_rotvec_f(const float *q, float *out);
+
+// ypr = (yaw, pitch, roll) (rad) of q_nb; *gimbal_lock (if not null) is 1 at pitch ±90°. Wraps `UnitQuaternion::to_yaw_pitch_roll`.
+enum QdStatus qd_quat_to_ypr_d(const double *q,
+                               double *ypr,
+                               int32_t *gimbal_lock);
+
+// qd_quat_to_ypr_d in single precision.
+enum QdStatus qd_quat_to_ypr_f(const float *q, float *ypr, int32_t *gimbal_lock);
+
+// Frame rotation: out = q* ⊗ v ⊗ q (seed 000's L_Q*), so v_b = transform(q_ab, v_a). Wraps `UnitQuaternion::transform_frame`.
+enum QdStatus qd_quat_transform_d(const double *q,
+                                  const double *v,
+                                  double *out);
+
+// qd_quat_transform_d in single precision.
+enum QdStatus qd_quat_transform_f(const float *q, const float *v, float *out);
+
+// One RK4 step of the coupled (q_nb, ω_b): the stabilized kinematics of qd_attitude_rk4 with gain k ≥ 0 and Euler's equations, τ_b constant. Wraps `eom::Inertia::rk4_step`.
+enum QdStatus qd_rigid_step_d(const struct QdInertiaD *body,
+                              const double *q_nb,
+                              const double *omega_b,
+                              const double *torque_b,
+                              double dt,
+                              double gain,
+                              double *q_out,
+                              double *omega_out);
+
+// qd_rigid_step_d in single precision.
+enum QdStatus qd_rigid_step_f(const struct QdInertiaF *body,
+                              const float *q_nb,
+                              const float *omega_b,
+                              const float *torque_b,
+                              float dt,
+                              float gain,
+                              float *q_out,
+                              float *omega_out);
+
+// A static, NUL-terminated English description of a status value (any int; unknown values get "unknown
+// status").
+const char *qd_status_message(int32_t status);
+
+// P = U·diag(d)·Uᵀ (n×n). Wraps `fixed::ud_covariance`.
+enum QdStatus qd_ud_covariance_d(size_t n, const double *u, const double *d, double *p);
+
+// qd_ud_covariance_d in single precision.
+enum QdStatus qd_ud_covariance_f(size_t n, const float *u, const float *d, float *p);
+
+// P (n×n, symmetric ⪰ 0) = U·diag(d)·Uᵀ with U unit upper triangular (n×n) and d (n). Wraps `fixed::ud_factor`.
+enum QdStatus qd_ud_factor_d(size_t n,
+                             const double *p,
+                             double *u,
+                             double *d);
+
+// qd_ud_factor_d in single precision.
+enum QdStatus qd_ud_factor_f(size_t n, const float *p, float *u, float *d);
+
+// The library's version, "MAJOR.MINOR.PATCH", static and NUL-terminated.
+const char *qd_version(void);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -7,8 +7,10 @@
 //! inputs (in-place use). Buffers need no alignment. Nothing allocates, nothing keeps state between calls, and
 //! the static library is built with `panic = "abort"`, so no unwind can reach C.
 //!
-//! Each `_d`/`_f` pair is one generic Rust function (`impls`) at `f64`/`f32`; the wrapped core functions are
-//! named in each doc comment, and the checks crate tests the pair bit for bit against them.
+//! Each `_d`/`_f` pair is one generic Rust function (`impls`) at `f64`/`f32`. The `_d` entry points are written
+//! here; their `_f` twins (`single.rs`) are generated from them and checked like the header (`make c-header`).
+//! The wrapped core functions are named in each doc comment, and the checks crate tests the pair bit for bit
+//! against them.
 //!
 //! # Safety
 //! Every pointer argument must be null or point to as many readable (inputs) or writable (outputs) elements as
@@ -20,7 +22,9 @@
 use core::ffi::c_char;
 
 mod impls;
+mod single;
 use impls::status;
+pub use single::*;
 
 /// The result of every call. `QD_STATUS_OK` is 0; any other value means nothing was written.
 #[repr(C)]
@@ -131,21 +135,9 @@ pub unsafe extern "C" fn qd_quat_mul_d(a: *const f64, b: *const f64, out: *mut f
     status(unsafe { impls::quat_mul(a, b, out) })
 }
 
-/// qd_quat_mul_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_mul_f(a: *const f32, b: *const f32, out: *mut f32) -> QdStatus {
-    status(unsafe { impls::quat_mul(a, b, out) })
-}
-
 /// out = q* = (w, −x, −y, −z). Wraps `Quaternion::conj`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_conj_d(q: *const f64, out: *mut f64) -> QdStatus {
-    status(unsafe { impls::quat_conj(q, out) })
-}
-
-/// qd_quat_conj_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_conj_f(q: *const f32, out: *mut f32) -> QdStatus {
     status(unsafe { impls::quat_conj(q, out) })
 }
 
@@ -155,21 +147,9 @@ pub unsafe extern "C" fn qd_quat_normalize_d(q: *const f64, out: *mut f64) -> Qd
     status(unsafe { impls::quat_normalize(q, out) })
 }
 
-/// qd_quat_normalize_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_normalize_f(q: *const f32, out: *mut f32) -> QdStatus {
-    status(unsafe { impls::quat_normalize(q, out) })
-}
-
 /// Point rotation: out = q ⊗ v ⊗ q* (seed 000's L_Q), so v_a = rotate(q_ab, v_b). q (4, normalized on input), v and out (3). Wraps `UnitQuaternion::rotate_vector`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_rotate_d(q: *const f64, v: *const f64, out: *mut f64) -> QdStatus {
-    status(unsafe { impls::quat_rotate(q, v, out, false) })
-}
-
-/// qd_quat_rotate_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_rotate_f(q: *const f32, v: *const f32, out: *mut f32) -> QdStatus {
     status(unsafe { impls::quat_rotate(q, v, out, false) })
 }
 
@@ -179,21 +159,9 @@ pub unsafe extern "C" fn qd_quat_transform_d(q: *const f64, v: *const f64, out: 
     status(unsafe { impls::quat_rotate(q, v, out, true) })
 }
 
-/// qd_quat_transform_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_transform_f(q: *const f32, v: *const f32, out: *mut f32) -> QdStatus {
-    status(unsafe { impls::quat_rotate(q, v, out, true) })
-}
-
 /// out (9, row-major) = R with R·v = q ⊗ v ⊗ q*; q normalized on input. Wraps `UnitQuaternion::to_matrix`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_to_matrix_d(q: *const f64, out: *mut f64) -> QdStatus {
-    status(unsafe { impls::quat_to_matrix(q, out) })
-}
-
-/// qd_quat_to_matrix_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_to_matrix_f(q: *const f32, out: *mut f32) -> QdStatus {
     status(unsafe { impls::quat_to_matrix(q, out) })
 }
 
@@ -203,21 +171,9 @@ pub unsafe extern "C" fn qd_quat_from_matrix_d(m: *const f64, out: *mut f64) -> 
     status(unsafe { impls::quat_from_matrix(m, out) })
 }
 
-/// qd_quat_from_matrix_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_from_matrix_f(m: *const f32, out: *mut f32) -> QdStatus {
-    status(unsafe { impls::quat_from_matrix(m, out) })
-}
-
 /// out = the quaternion of Euler angles (rad) in `seq`: "ZYX" intrinsic (upper case), "xyz" extrinsic (lower case), any of the 12 axis orders each way, as scipy. Wraps `UnitQuaternion::from_euler`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_from_euler_d(seq: *const c_char, angles: *const f64, out: *mut f64) -> QdStatus {
-    status(unsafe { impls::quat_from_euler(seq, angles, out) })
-}
-
-/// qd_quat_from_euler_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_from_euler_f(seq: *const c_char, angles: *const f32, out: *mut f32) -> QdStatus {
     status(unsafe { impls::quat_from_euler(seq, angles, out) })
 }
 
@@ -232,26 +188,9 @@ pub unsafe extern "C" fn qd_quat_to_euler_d(
     status(unsafe { impls::quat_to_euler(q, seq, angles, gimbal_lock) })
 }
 
-/// qd_quat_to_euler_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_to_euler_f(
-    q: *const f32,
-    seq: *const c_char,
-    angles: *mut f32,
-    gimbal_lock: *mut i32,
-) -> QdStatus {
-    status(unsafe { impls::quat_to_euler(q, seq, angles, gimbal_lock) })
-}
-
 /// out = q_nb of the aerospace 3-2-1 sequence (yaw ψ about z, pitch θ about y′, roll φ about x″; rad), seed 001's ZYX. Wraps `UnitQuaternion::from_yaw_pitch_roll`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_from_ypr_d(yaw: f64, pitch: f64, roll: f64, out: *mut f64) -> QdStatus {
-    status(unsafe { impls::quat_from_ypr(yaw, pitch, roll, out) })
-}
-
-/// qd_quat_from_ypr_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_from_ypr_f(yaw: f32, pitch: f32, roll: f32, out: *mut f32) -> QdStatus {
     status(unsafe { impls::quat_from_ypr(yaw, pitch, roll, out) })
 }
 
@@ -261,21 +200,9 @@ pub unsafe extern "C" fn qd_quat_to_ypr_d(q: *const f64, ypr: *mut f64, gimbal_l
     status(unsafe { impls::quat_to_ypr(q, ypr, gimbal_lock) })
 }
 
-/// qd_quat_to_ypr_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_to_ypr_f(q: *const f32, ypr: *mut f32, gimbal_lock: *mut i32) -> QdStatus {
-    status(unsafe { impls::quat_to_ypr(q, ypr, gimbal_lock) })
-}
-
 /// out = exp(r/2) for the rotation vector r = θ·axis (3, rad), for any finite r whose length is finite; QD_STATUS_OVERFLOW when |r| is beyond the type's range. Wraps `UnitQuaternion::from_rotation_vector`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_from_rotvec_d(r: *const f64, out: *mut f64) -> QdStatus {
-    status(unsafe { impls::quat_from_rotvec(r, out) })
-}
-
-/// qd_quat_from_rotvec_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_from_rotvec_f(r: *const f32, out: *mut f32) -> QdStatus {
     status(unsafe { impls::quat_from_rotvec(r, out) })
 }
 
@@ -285,21 +212,9 @@ pub unsafe extern "C" fn qd_quat_to_rotvec_d(q: *const f64, out: *mut f64) -> Qd
     status(unsafe { impls::quat_to_rotvec(q, out) })
 }
 
-/// qd_quat_to_rotvec_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_to_rotvec_f(q: *const f32, out: *mut f32) -> QdStatus {
-    status(unsafe { impls::quat_to_rotvec(q, out) })
-}
-
 /// out = slerp(q0, q1, t) on the short path; t outside [0, 1] extrapolates. Wraps `UnitQuaternion::slerp`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_quat_slerp_d(q0: *const f64, q1: *const f64, t: f64, out: *mut f64) -> QdStatus {
-    status(unsafe { impls::quat_slerp(q0, q1, t, out) })
-}
-
-/// qd_quat_slerp_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_quat_slerp_f(q0: *const f32, q1: *const f32, t: f32, out: *mut f32) -> QdStatus {
     status(unsafe { impls::quat_slerp(q0, q1, t, out) })
 }
 
@@ -310,17 +225,6 @@ pub unsafe extern "C" fn qd_attitude_exact_d(
     omega_b: *const f64,
     dt: f64,
     out: *mut f64,
-) -> QdStatus {
-    status(unsafe { impls::attitude_exact(q_nb, omega_b, dt, out) })
-}
-
-/// qd_attitude_exact_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_attitude_exact_f(
-    q_nb: *const f32,
-    omega_b: *const f32,
-    dt: f32,
-    out: *mut f32,
 ) -> QdStatus {
     status(unsafe { impls::attitude_exact(q_nb, omega_b, dt, out) })
 }
@@ -338,28 +242,9 @@ pub unsafe extern "C" fn qd_attitude_rk4_d(
     status(unsafe { impls::attitude_rk4(q_nb, omega_b_start, omega_b_end, dt, gain, out) })
 }
 
-/// qd_attitude_rk4_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_attitude_rk4_f(
-    q_nb: *const f32,
-    omega_b_start: *const f32,
-    omega_b_end: *const f32,
-    dt: f32,
-    gain: f32,
-    out: *mut f32,
-) -> QdStatus {
-    status(unsafe { impls::attitude_rk4(q_nb, omega_b_start, omega_b_end, dt, gain, out) })
-}
-
 /// Checks J_b (9, row-major, kg·m²: finite, symmetric, positive definite, principal moments obeying the triangle inequality, `eom::is_physical`) and fills *out with it, its inverse and the principal-axis coefficients; QD_STATUS_OVERFLOW when those overflow. Wraps `eom::Inertia::new`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_inertia_init_d(j_b: *const f64, out: *mut QdInertiaD) -> QdStatus {
-    status(unsafe { impls::inertia_init(j_b, out.cast()) })
-}
-
-/// qd_inertia_init_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_inertia_init_f(j_b: *const f32, out: *mut QdInertiaF) -> QdStatus {
     status(unsafe { impls::inertia_init(j_b, out.cast()) })
 }
 
@@ -371,18 +256,6 @@ pub unsafe extern "C" fn qd_euler_step_d(
     torque_b: *const f64,
     dt: f64,
     omega_out: *mut f64,
-) -> QdStatus {
-    status(unsafe { impls::euler_step(body.cast(), omega_b, torque_b, dt, omega_out) })
-}
-
-/// qd_euler_step_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_euler_step_f(
-    body: *const QdInertiaF,
-    omega_b: *const f32,
-    torque_b: *const f32,
-    dt: f32,
-    omega_out: *mut f32,
 ) -> QdStatus {
     status(unsafe { impls::euler_step(body.cast(), omega_b, torque_b, dt, omega_out) })
 }
@@ -402,21 +275,6 @@ pub unsafe extern "C" fn qd_rigid_step_d(
     status(unsafe { impls::rigid_step(body.cast(), q_nb, omega_b, torque_b, dt, gain, q_out, omega_out) })
 }
 
-/// qd_rigid_step_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_rigid_step_f(
-    body: *const QdInertiaF,
-    q_nb: *const f32,
-    omega_b: *const f32,
-    torque_b: *const f32,
-    dt: f32,
-    gain: f32,
-    q_out: *mut f32,
-    omega_out: *mut f32,
-) -> QdStatus {
-    status(unsafe { impls::rigid_step(body.cast(), q_nb, omega_b, torque_b, dt, gain, q_out, omega_out) })
-}
-
 /// Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be symmetric (the
 /// symmetrization only removes rounding) and ⪰ 0. Wraps `fixed::predict`.
 #[no_mangle]
@@ -426,18 +284,6 @@ pub unsafe extern "C" fn qd_kf_predict_d(
     p: *mut f64,
     phi: *const f64,
     q: *const f64,
-) -> QdStatus {
-    status(unsafe { impls::kf_predict(n, x, p, phi, q) })
-}
-
-/// qd_kf_predict_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_kf_predict_f(
-    n: usize,
-    x: *mut f32,
-    p: *mut f32,
-    phi: *const f32,
-    q: *const f32,
 ) -> QdStatus {
     status(unsafe { impls::kf_predict(n, x, p, phi, q) })
 }
@@ -458,43 +304,15 @@ pub unsafe extern "C" fn qd_kf_update_joseph_d(
     status(unsafe { impls::kf_update_joseph(n, m, x, p, z, h, r, innovation, nis) })
 }
 
-/// qd_kf_update_joseph_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_kf_update_joseph_f(
-    n: usize,
-    m: usize,
-    x: *mut f32,
-    p: *mut f32,
-    z: *const f32,
-    h: *const f32,
-    r: *const f32,
-    innovation: *mut f32,
-    nis: *mut f32,
-) -> QdStatus {
-    status(unsafe { impls::kf_update_joseph(n, m, x, p, z, h, r, innovation, nis) })
-}
-
 /// P (n×n, symmetric ⪰ 0) = U·diag(d)·Uᵀ with U unit upper triangular (n×n) and d (n). Wraps `fixed::ud_factor`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_ud_factor_d(n: usize, p: *const f64, u: *mut f64, d: *mut f64) -> QdStatus {
     status(unsafe { impls::ud_factor(n, p, u, d) })
 }
 
-/// qd_ud_factor_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_ud_factor_f(n: usize, p: *const f32, u: *mut f32, d: *mut f32) -> QdStatus {
-    status(unsafe { impls::ud_factor(n, p, u, d) })
-}
-
 /// P = U·diag(d)·Uᵀ (n×n). Wraps `fixed::ud_covariance`.
 #[no_mangle]
 pub unsafe extern "C" fn qd_ud_covariance_d(n: usize, u: *const f64, d: *const f64, p: *mut f64) -> QdStatus {
-    status(unsafe { impls::ud_covariance(n, u, d, p) })
-}
-
-/// qd_ud_covariance_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_ud_covariance_f(n: usize, u: *const f32, d: *const f32, p: *mut f32) -> QdStatus {
     status(unsafe { impls::ud_covariance(n, u, d, p) })
 }
 
@@ -507,19 +325,6 @@ pub unsafe extern "C" fn qd_kf_predict_ud_d(
     d: *mut f64,
     phi: *const f64,
     q: *const f64,
-) -> QdStatus {
-    status(unsafe { impls::kf_predict_ud(n, x, u, d, phi, q) })
-}
-
-/// qd_kf_predict_ud_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_kf_predict_ud_f(
-    n: usize,
-    x: *mut f32,
-    u: *mut f32,
-    d: *mut f32,
-    phi: *const f32,
-    q: *const f32,
 ) -> QdStatus {
     status(unsafe { impls::kf_predict_ud(n, x, u, d, phi, q) })
 }
@@ -537,23 +342,6 @@ pub unsafe extern "C" fn qd_kf_update_ud_d(
     r: *const f64,
     innovation: *mut f64,
     nis: *mut f64,
-) -> QdStatus {
-    status(unsafe { impls::kf_update_ud(n, m, x, u, d, z, h, r, innovation, nis) })
-}
-
-/// qd_kf_update_ud_d in single precision.
-#[no_mangle]
-pub unsafe extern "C" fn qd_kf_update_ud_f(
-    n: usize,
-    m: usize,
-    x: *mut f32,
-    u: *mut f32,
-    d: *mut f32,
-    z: *const f32,
-    h: *const f32,
-    r: *const f32,
-    innovation: *mut f32,
-    nis: *mut f32,
 ) -> QdStatus {
     status(unsafe { impls::kf_update_ud(n, m, x, u, d, z, h, r, innovation, nis) })
 }
