@@ -191,7 +191,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
         from rich.console import Console
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from quatdyn.studies.montecarlo import engine as mc
+    from quatdyn.studies import montecarlo as mc
 
     console = Console()
     if args.rerun is not None:

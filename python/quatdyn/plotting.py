@@ -1,5 +1,5 @@
 """quatdyn.plotting: static plots (matplotlib, Agg backend, PNG) at their stable path — the dynamics'
-(:mod:`quatdyn.views.plotting`) and the flights' (:mod:`quatdyn.studies.flight_views`). matplotlib is an optional
+(:mod:`quatdyn.views.plotting`) and the flights' (:mod:`quatdyn.studies.flight_plots`). matplotlib is an optional
 dependency: ``pip install quatdyn[plot]``.
 
 Examples
@@ -13,8 +13,8 @@ Examples
 .png
 """
 
-from quatdyn.studies import flight_views as _fv
-from quatdyn.studies.flight_views import plot_flight, plot_reentry
+from quatdyn.studies import flight_plots as _fv
+from quatdyn.studies.flight_plots import plot_flight, plot_reentry
 from quatdyn.views.plotting import plot_attitude, plot_kinematics_accuracy
 
 __all__ = ["REENTRY_FIGURES", "plot_attitude", "plot_flight", "plot_kinematics_accuracy", "plot_reentry"]

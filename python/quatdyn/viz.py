@@ -1,7 +1,7 @@
 """quatdyn.viz: the motion seen in 3D at its stable path — the body drawn in the velocity frame (re-entry) or the
 reference frame (attitude), as GIF/MP4 (matplotlib + Pillow, ffmpeg for MP4) and as an interactive plotly
 animation: the scenes and writers of :mod:`quatdyn.views.viz`, the flights' scenes of
-:mod:`quatdyn.studies.flight_views`.
+:mod:`quatdyn.studies.flight_scenes`.
 
 Examples
 --------
@@ -12,8 +12,8 @@ Examples
 ('w', 20)
 """
 
-from quatdyn.studies.flight_views import (exaggerate_swing, flight_scene, nose_rosette_deg, reentry_scene,
-                                          velocity_frame_attitude)
+from quatdyn.studies.flight_scenes import (exaggerate_swing, flight_scene, nose_rosette_deg, reentry_scene,
+                                           velocity_frame_attitude)
 from quatdyn.views.viz import (Scene, attitude_scene, box_mesh, equivalent_box, ffmpeg_executable, plotly_animation,
                                sphere_cone_mesh, write_animation)
 

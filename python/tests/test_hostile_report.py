@@ -258,11 +258,11 @@ def test_f5_a_table_error_says_what_is_wrong_with_which_entry(table, message, tm
 
 def test_f6_a_huge_study_starts_at_once_and_a_resume_lists_runs_once(tmp_path, monkeypatch, dask_client) -> None:
     from quatdyn import montecarlo as mc
-    from quatdyn.studies.montecarlo import engine
+    from quatdyn.studies.montecarlo import store
 
     checked: list[int] = []
-    real = engine._part_failures
-    monkeypatch.setattr(engine, "_part_failures", lambda path, study, c: checked.append(c) or real(path, study, c))
+    real = store.part_failures
+    monkeypatch.setattr(store, "part_failures", lambda path, study, c: checked.append(c) or real(path, study, c))
 
     def stop_at_once(done, failed, total):
         raise KeyboardInterrupt

@@ -17,7 +17,7 @@ from PIL import Image
 from quatdyn import Rotation, dynamics, reentry as rt, report, viz
 from quatdyn.cli import main
 from quatdyn.plotting import REENTRY_FIGURES, plot_attitude
-from quatdyn.studies.flight_views import _allen_eggers
+from quatdyn.studies.flight_plots import _allen_eggers
 from quatdyn.views import plotting as views_plotting, viz as views_viz
 
 from conftest import skip_unless_required

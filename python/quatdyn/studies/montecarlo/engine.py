@@ -40,42 +40,19 @@ import os
 import pathlib
 import time
 import uuid
-from dataclasses import dataclass, field
 from typing import Any, Callable, Iterator
 
 import numpy as np
 
-from quatdyn.studies.montecarlo.spec import Dispersion, SpecError, Study, balanced_chunk, jsonable, load
+from quatdyn.studies.montecarlo.spec import SpecError, Study, balanced_chunk, jsonable, load
 from quatdyn.errors import QuatdynError
 from quatdyn._core.extras import needs
+from quatdyn.studies.montecarlo.store import (FORMAT, StudyError, complete_chunks, context_of, figure_columns,
+                                              history_path, run_entry, write_part)
+from quatdyn.studies.montecarlo.results import MonteCarloResult, read
 
-__all__ = ["FORMAT", "MAIN_FIGURES", "Dispersion", "MonteCarloResult", "SpecError", "Study", "StudyError",
-           "StudyInterrupted", "load", "read", "rerun", "run", "scenario_of"]
+__all__ = ["StudyInterrupted", "run"]
 
-#: the study directory's format, written into its manifest.json
-FORMAT = "quatdyn-montecarlo/1"
-#: the flight study's figures of merit given a summary row (and a footprint) by default
-MAIN_FIGURES = ("downrange", "crossrange", "impact_speed", "impact_time", "peak_axial_load",
-                "peak_axial_load_altitude", "peak_dynamic_pressure", "spin_at_impact", "roll_resonance_altitude",
-                "flight_time")
-
-
-class StudyError(QuatdynError):
-    """A study that cannot start or continue: an output directory holding another study, a damaged manifest,
-    a task that failed on a worker.
-
-    Examples
-    --------
-    >>> import pathlib, tempfile
-    >>> import quatdyn.montecarlo as mc
-    >>> with tempfile.TemporaryDirectory() as d:
-    ...     _ = (pathlib.Path(d) / "manifest.json").write_text("{ not json")
-    ...     try:
-    ...         mc.read(d)
-    ...     except mc.StudyError as e:
-    ...         print(type(e).__name__)
-    StudyError
-    """
 
 
 class StudyInterrupted(Exception):
@@ -101,10 +78,6 @@ class StudyInterrupted(Exception):
         super().__init__(f"interrupted with {done_chunks} of {total_chunks} chunks written to {out}; "
                          "run again with --resume (resume=True) to finish")
         self.done_chunks, self.total_chunks, self.out = done_chunks, total_chunks, out
-
-
-def _figure_columns(study: Study) -> list[tuple[str, str, str]]:
-    return [(f.name, f.unit, f.description) for f in study.study_type.figures(study.settings)]
 
 
 def _run_chunk(study: Study, c: int, frame: Any, version: str | None = None) -> dict[str, Any]:
@@ -158,138 +131,6 @@ def _keep_freed_memory() -> None:
         libc.mallopt(-3, 32 << 20)  # M_MMAP_THRESHOLD
     except (OSError, AttributeError):
         pass
-
-
-def _part_path(out: pathlib.Path, c: int) -> pathlib.Path:
-    return out / "runs" / f"part-{c:06d}.parquet"
-
-
-def _listed_parts(runs_dir: pathlib.Path) -> dict[int, str]:
-    """The part files in ``runs_dir`` by chunk number, from one listing of the directory (hidden temporaries and
-    anything else skipped)."""
-    found: dict[int, str] = {}
-    try:
-        with os.scandir(runs_dir) as it:
-            for e in it:
-                n = e.name
-                if n.startswith("part-") and n.endswith(".parquet") and n[5:-8].isdigit():
-                    found[int(n[5:-8])] = n
-    except FileNotFoundError:
-        pass
-    return found
-
-
-def _history_path(out: pathlib.Path, run_id: int) -> pathlib.Path:
-    return out / "histories" / f"run-{run_id:06d}.parquet"
-
-
-def _complete_chunks(out: pathlib.Path, study: Study) -> tuple[set[int], int, int]:
-    """(the complete chunks, their runs, their failed runs) of a study being resumed: one listing of runs/, then
-    each part found checked (spec hash, run ids) and, since a part is its chunk's "done" mark, the chunk's kept
-    histories looked for; a chunk missing any is run again."""
-    import bisect
-
-    keep = sorted(study.keep_ids)
-    complete, runs, failed = set(), 0, 0
-    for c, name in sorted(_listed_parts(out / "runs").items()):
-        if c >= study.n_chunks:
-            continue
-        bad = _part_failures(out / "runs" / name, study, c)
-        if bad is None:
-            continue
-        start, stop = study.chunk_range(c)
-        kept = keep[bisect.bisect_left(keep, start):bisect.bisect_left(keep, stop)]
-        if not all(_history_path(out, rid).is_file() for rid in kept):
-            continue
-        complete.add(c)
-        runs, failed = runs + stop - start, failed + bad
-    return complete, runs, failed
-
-
-def _schema_metadata(study: Study, figures: list[tuple[str, str, str]]) -> dict[str, str]:
-    from quatdyn import __version__
-
-    return {"quatdyn.kind": "montecarlo-runs", "quatdyn.spec_hash": study.spec_hash, "quatdyn.version": __version__,
-            "quatdyn.seed": str(study.seed),
-            "quatdyn.dispersions": json.dumps({d.name: d.describe() for d in study.dispersions}),
-            "quatdyn.figures": json.dumps({n: {"unit": u, "description": d} for n, u, d in figures})}
-
-
-def _write_part(out: pathlib.Path, study: Study, figures: list[tuple[str, str, str]], res: dict[str, Any]) -> None:
-    with needs("study", "Monte Carlo studies"):
-        import pyarrow as pa  # type: ignore[import-untyped]
-        import pyarrow.parquet as pq  # type: ignore[import-untyped]
-
-    from quatdyn._core.files import atomic_path
-
-    start, n = res["start"], len(res["status"])
-    ok = [s[0] for s in res["status"]]
-    fields = [pa.field("run_id", pa.int64(), metadata={"description": "run index (inputs depend on seed and it)"})]
-    arrays = [pa.array(np.arange(start, start + n, dtype=np.int64))]
-    col = 0
-    for d in study.dispersions:
-        for j, name in enumerate(d.columns):
-            meta = {"unit": d.unit, "key": d.keys[j], "distribution": d.distribution,
-                    "nominal": repr(d.nominal[j])}
-            fields.append(pa.field(name, pa.float64(), metadata=meta))
-            arrays.append(pa.array(res["inputs"][:, col]))
-            col += 1
-    fields += [pa.field("status", pa.string()), pa.field("stopped_by", pa.string()), pa.field("message", pa.string())]
-    arrays += [pa.array(["ok" if o else "failed" for o in ok]),
-               pa.array([s[1] if s[0] else "" for s in res["status"]]),
-               pa.array(["" if s[0] else s[1] for s in res["status"]])]
-    for j, (name, unit, desc) in enumerate(figures):
-        fields.append(pa.field(name, pa.float64(), metadata={"unit": unit, "description": desc}))
-        arrays.append(pa.array(res["figures"][:, j]))
-    table = pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=_schema_metadata(study, figures)))
-    with atomic_path(_part_path(out, res["chunk"])) as tmp:
-        pq.write_table(table, tmp, write_page_checksum=True)
-
-
-def _part_failures(path: pathlib.Path, study: Study, c: int) -> int | None:
-    """The failed runs of a complete part file; None when it is not one (unreadable, another study's, or not
-    exactly chunk c's run ids), so that it is recomputed. Reads run_id and status only."""
-    with needs("study", "Monte Carlo studies"):
-        import pyarrow.parquet as pq
-
-    try:
-        f = pq.ParquetFile(path, page_checksum_verification=True)
-        meta = {k.decode(): v.decode() for k, v in (f.schema_arrow.metadata or {}).items()}
-        if meta.get("quatdyn.spec_hash") != study.spec_hash:
-            return None
-        t = f.read(columns=["run_id", "status"])
-    except Exception:  # any unreadable file is recomputed
-        return None
-    start, stop = study.chunk_range(c)
-    if not np.array_equal(t.column("run_id").to_numpy(), np.arange(start, stop)):
-        return None
-    return sum(1 for x in t.column("status").to_pylist() if x != "ok")
-
-
-def _run_entry(history: Any, run_id: int, study: Study, stopped_by: str, figures: dict[str, float],
-               units: dict[str, str]) -> Any:
-    """Run ``run_id``'s kept time history as a result of its study type (`quatdyn view` reads it), its summary
-    the run's figures of merit."""
-    res = study.study_type.history_result(history, run_id, scenario_of(study, run_id), stopped_by, figures, units)
-    res.metadata = {**res.metadata, "quatdyn.spec_hash": study.spec_hash}
-    return res
-
-
-def scenario_of(study: Study, run_id: int) -> str:
-    """The resolved scenario of run ``run_id`` (its dispersed values written in).
-
-    Examples
-    --------
-    >>> import quatdyn.montecarlo as mc
-    >>> study = mc.load(open("examples/montecarlo_warhead.toml").read(), runs=10)
-    >>> text = mc.scenario_of(study, 3)                       # run 3 alone, as an ordinary scenario
-    >>> "[entry]" in text, text == mc.scenario_of(study, 3)
-    (True, True)
-    """
-    if not 0 <= run_id < study.runs:
-        raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
-    x = study.inputs(run_id, run_id + 1)[0]
-    return study.study_type.scenario_with(study.core, study.setters, x.tolist())
 
 
 def _client(client: Any, workers: int | None, scheduler: str | None, scheduler_file: str | None) -> tuple[Any, list[Any]]:
@@ -380,8 +221,8 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
             raise StudyError(f"--resume: the study in {outp} is chunked by {manifest['chunk']} runs, not "
                              f"{study.chunk}; resume it without --chunk")
         study = dataclasses.replace(study, chunk=int(manifest["chunk"]))
-    figures = _figure_columns(study)
-    complete, done_runs, failed = _complete_chunks(outp, study) if manifest is not None else (set(), 0, 0)
+    figures = figure_columns(study)
+    complete, done_runs, failed = complete_chunks(outp, study) if manifest is not None else (set(), 0, 0)
     n_todo = study.n_chunks - len(complete)
     spent = {"startup": 0.0, "sampling": 0.0, "runs": 0.0}
     # the cluster is reached before anything is written: a scheduler that cannot be reached leaves no study
@@ -395,7 +236,7 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
                 n_todo = study.n_chunks
             manifest, nominal = _nominal_manifest(study, figures)
             set_up = functools.partial(_write_set_up, outp, study, text, manifest, nominal)
-        frame = _context(manifest)
+        frame = context_of(manifest)
 
         def started() -> None:
             """Once the first chunks are out: the new study's files (the nominal's time history among them,
@@ -425,11 +266,6 @@ def run(scenario: Any, runs: int | None = None, seed: int | None = None, out: st
     write_text_atomic(outp / "summary.json", json.dumps(jsonable({**result.summary(), "session": result.session}),
                                                         indent=1))
     return result
-
-
-def _context(manifest: dict[str, Any]) -> Any:
-    """The nominal's context every run is measured against (the flight study's impact frame), from a manifest."""
-    return manifest.get("context", manifest.get("impact_frame"))
 
 
 def _nominal_manifest(study: Study, figures: list[tuple[str, str, str]]) -> tuple[dict[str, Any], Any]:
@@ -557,9 +393,9 @@ def _execute(cl: Any, study: Study, out: pathlib.Path, figures: list[tuple[str, 
                     j = rid - res["start"]
                     ok, why = res["status"][j]
                     row = {n: float(v) for (n, _, _), v in zip(figures, res["figures"][j])}
-                    _run_entry(h, rid, study, why if ok else "failed", row, {n: u for n, u, _ in figures}).to_parquet(
-                        _history_path(out, rid))
-                _write_part(out, study, figures, res)  # last: a part on disk means the whole chunk is
+                    run_entry(h, rid, study, why if ok else "failed", row, {n: u for n, u, _ in figures}).to_parquet(
+                        history_path(out, rid))
+                write_part(out, study, figures, res)  # last: a part on disk means the whole chunk is
                 written += 1
                 done_runs += len(res["status"])
                 failed += sum(1 for s in res["status"] if not s[0])
@@ -593,266 +429,3 @@ def _study_text(scenario: Any) -> tuple[str, str]:
     raise TypeError("scenario: a path, TOML text or a quatdyn.reentry.Scenario")
 
 
-@dataclass
-class MonteCarloResult:
-    """A study on disk: its manifest, its part files, the runs table (``table``, pyarrow; ``runs``, pandas: both
-    read on first use), the nominal figures, and statistics (``summary``, streamed from the parts: the client's
-    memory does not grow with the number of runs).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> import quatdyn.montecarlo as mc
-    >>> with tempfile.TemporaryDirectory() as d:
-    ...     res = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
-    ...     n = len(res.runs)
-    >>> n, res.n_failed, res.units["downrange"], res.inputs[:2]
-    (8, 0, 'm', ['flight_path_angle', 'speed'])
-    """
-
-    path: pathlib.Path
-    manifest: dict[str, Any]
-    #: the part files, in run-id order
-    parts: list[pathlib.Path]
-    confidence: float = 0.95
-    _table: Any = field(default=None, repr=False)
-    _runs: Any = field(default=None, repr=False)
-    _summary: Any = field(default=None, repr=False)
-    #: this session's timing (``run`` only): chunks run, engine wall time, worker seconds sampling and running
-    session: dict[str, Any] = field(default_factory=dict)
-
-    @property
-    def table(self) -> Any:
-        """The whole runs table as one pyarrow Table, sorted by run id (read from the parts on first use)."""
-        if self._table is None:
-            with needs("study", "Monte Carlo studies"):
-                import pyarrow as pa
-
-            self._table = pa.concat_tables(_read_part(f) for f in self.parts).sort_by("run_id")
-        return self._table
-
-    @property
-    def runs(self) -> Any:
-        """One row per run as a pandas DataFrame (units in ``.attrs['units']``)."""
-        if self._runs is None:
-            df = self.table.to_pandas()
-            df.attrs["units"] = self.units
-            self._runs = df
-        return self._runs
-
-    @property
-    def units(self) -> dict[str, str]:
-        """The unit of each column of the runs table (SI; "1" for a ratio, "" for text)."""
-        schema = self._table.schema if self._table is not None else _part_schema(self.parts[0])
-        return {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in schema}
-
-    def to_pandas(self) -> Any:
-        """The runs table as a pandas DataFrame (:attr:`runs`, units in ``.attrs['units']``).
-
-        Examples
-        --------
-        >>> import tempfile
-        >>> import quatdyn.montecarlo as mc
-        >>> with tempfile.TemporaryDirectory() as d:
-        ...     df = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1).to_pandas()
-        >>> df.shape[0], df.attrs["units"]["impact_speed"]
-        (8, 'm/s')
-        """
-        return self.runs
-
-    def _repr_html_(self) -> str:
-        """Jupyter's view: runs and failures, then mean and σ of each figure of merit."""
-        import html
-
-        from quatdyn._core.tables import html_num
-
-        s = self.summary()
-        rows = "".join(f"<tr><th style='text-align:left'>{html.escape(n)}</th><td>{html_num(d['mean'])}</td>"
-                       f"<td>{html_num(d['std'])}</td><td>{html.escape(s['units'].get(n, ''))}</td></tr>"
-                       for n, d in s["figures"].items())
-        return (f"<div><b>MonteCarloResult</b> {html.escape(str(self.path))}: {s['runs']} runs, {s['failed']} failed"
-                f"<table><tr><th>figure</th><th>mean</th><th>σ</th><th>unit</th></tr>{rows}</table></div>")
-
-    @property
-    def figures(self) -> list[str]:
-        """The figures of merit the study records (its ``[montecarlo] figures``, or :data:`MAIN_FIGURES`)."""
-        return [f[0] for f in self.manifest["figures"]]
-
-    @property
-    def inputs(self) -> list[str]:
-        """The names of the dispersed inputs, in the runs table's order."""
-        return list(self.manifest["inputs"])
-
-    def column(self, name: str) -> Any:
-        """One column of the runs table as float64 in run-id order (NaN where a run failed), read from the parts
-        alone when the whole table is not in memory.
-
-        Examples
-        --------
-        >>> import tempfile
-        >>> import quatdyn.montecarlo as mc
-        >>> with tempfile.TemporaryDirectory() as d:
-        ...     res = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
-        ...     shape = res.column("impact_speed").shape
-        >>> shape
-        (8,)
-        """
-        from quatdyn.studies.montecarlo.stream import part_batches
-
-        if self._table is not None:
-            return self._table.column(name).to_numpy(zero_copy_only=False).astype(np.float64)
-        return np.concatenate([t.column(name).to_numpy(zero_copy_only=False).astype(np.float64)
-                               for t in _guarded(part_batches(self.parts, [name]))])
-
-    @property
-    def n_failed(self) -> int:
-        """The number of runs whose status is not "ok"."""
-        return int(self.summary()["failed"])
-
-    def summary(self) -> dict[str, Any]:
-        """Per figure of merit: mean, σ, percentiles with intervals, min/max, NaNs; the footprint; the
-        sensitivity (Spearman ρ of each main figure on each input, and the runs it was computed over); the
-        failures. Streamed from the part files (the runs table is not read).
-
-        Examples
-        --------
-        >>> import tempfile
-        >>> import quatdyn.montecarlo as mc
-        >>> with tempfile.TemporaryDirectory() as d:
-        ...     s = mc.run("examples/montecarlo_warhead.toml", runs=16, chunk=8, out=d, workers=1).summary()
-        >>> sorted(s), s["runs"]
-        (['confidence', 'failed', 'failures', 'figures', 'footprint', 'runs', 'sensitivity', 'sensitivity_runs', 'units'], 16)
-        """
-        if self._summary is None:
-            self._summary = self._compute_summary()
-        return dict(self._summary)
-
-    def _compute_summary(self) -> dict[str, Any]:
-        from quatdyn.studies.montecarlo import stats as st
-        from quatdyn.studies.montecarlo.stream import scan
-
-        outs = [n for n in self.manifest.get("main_figures", MAIN_FIGURES) if n in self.figures]
-        s = scan(self.parts, self.figures, self.inputs, outs, self.confidence, st.PERCENTILES, st.interval_ranks,
-                 st.ellipse_of, st.ELLIPSE_PROBABILITIES, st.sensitivity, wrap=_guarded)
-        return {**s, "confidence": self.confidence, "units": self.units}
-
-
-def _read_part(f: pathlib.Path) -> Any:
-    """One part file as a pyarrow Table, its page checksums verified; a damaged one is a StudyError."""
-    with needs("study", "Monte Carlo studies"):
-        import pyarrow.parquet as pq
-
-    try:
-        return pq.read_table(f, page_checksum_verification=True)
-    except FileNotFoundError:
-        raise StudyError(f"{f} no longer exists: the study directory changed after it was read") from None
-    except Exception as e:  # a damaged part: resume recomputes it
-        raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
-
-
-def _part_schema(f: pathlib.Path) -> Any:
-    with needs("study", "Monte Carlo studies"):
-        import pyarrow.parquet as pq
-
-    try:
-        return pq.ParquetFile(f).schema_arrow
-    except Exception as e:
-        raise StudyError(f"{f} is damaged ({e}); run the study again with --resume to recompute it") from None
-
-
-def _guarded(batches: Any) -> Any:
-    """The batches of a scan; a damaged part file among them is a StudyError naming the study."""
-    try:
-        yield from batches
-    except StudyError:
-        raise
-    except Exception as e:
-        raise StudyError(f"a part file is damaged ({e}); run the study again with --resume to recompute it") from None
-
-
-def read(path: str | pathlib.Path) -> MonteCarloResult:
-    """Reads a study directory written by :func:`run` (complete or not: the parts present).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> import quatdyn.montecarlo as mc
-    >>> with tempfile.TemporaryDirectory() as d:
-    ...     first = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
-    ...     again = mc.read(d)
-    ...     same = bool((again.column("downrange") == first.column("downrange")).all())
-    >>> same
-    True
-    """
-    p = pathlib.Path(path)
-    mf = p / "manifest.json"
-    try:
-        manifest = json.loads(mf.read_text(encoding="utf-8"))
-    except (OSError, ValueError) as e:
-        raise StudyError(f"{p} is not a quatdyn Monte Carlo study ({mf}: {e})") from None
-    if manifest.get("format") != FORMAT:
-        raise StudyError(f"{mf}: unknown format {manifest.get('format')!r}")
-    parts = [p / "runs" / n for _, n in sorted(_listed_parts(p / "runs").items())]
-    if not parts:
-        raise StudyError(f"{p} holds no complete chunk yet")
-    for f in parts:  # each footer (the pages' checksums are checked where the statistics read them)
-        _part_schema(f)
-    return MonteCarloResult(p, manifest, parts, float(manifest.get("confidence", 0.95)))
-
-
-def rerun(path: str | pathlib.Path, run_id: int) -> tuple[Any, dict[str, float], bool | None]:
-    """Replays run ``run_id`` of the study in ``path`` alone, with its full time history: (an
-    :class:`quatdyn.reentry.EntryResult`, its figures, whether inputs and figures equal the study's row bit for
-    bit — None when that row is not written yet).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> import quatdyn.montecarlo as mc
-    >>> with tempfile.TemporaryDirectory() as d:
-    ...     study = mc.run("examples/montecarlo_warhead.toml", runs=8, chunk=4, out=d, workers=1)
-    ...     result, figures, identical = mc.rerun(d, 5)               # run 5 again, with its time history
-    >>> identical, result["t"].size > 1000
-    (True, True)
-    """
-    study = _study_from(pathlib.Path(path))
-    try:
-        res: MonteCarloResult | None = read(path)
-    except StudyError:
-        res = None
-    if not 0 <= run_id < study.runs:
-        raise SpecError(f"run id {run_id} is outside 0 … {study.runs - 1}")
-    x = study.inputs(run_id, run_id + 1)
-    frame = _context(json.loads((pathlib.Path(path) / "manifest.json").read_text(encoding="utf-8")))
-    fig, status, hist = study.study_type.run_chunk(study.core, study.setters, x, frame, study.settings, [0.0])
-    names = [f[0] for f in _figure_columns(study)]
-    figures = {n: float(v) for n, v in zip(names, np.asarray(fig)[0])}
-    ok, why = status[0]
-    if not ok:
-        raise StudyError(f"run {run_id} fails: {why}")
-    table = hist[0]
-    if table is None:
-        raise StudyError(f"run {run_id}: no time history came back (internal error, please report)")
-    entry = _run_entry(table, run_id, study, why, figures, {f[0]: f[1] for f in _figure_columns(study)})
-    same: bool | None = None
-    if res is not None:
-        ids = res.table.column("run_id").to_numpy()
-        k = np.flatnonzero(ids == run_id)
-        if k.size:
-            same = all(np.array_equal(np.float64(figures[n]), res.column(n)[k[0]], equal_nan=True) for n in names)
-            same = same and all(np.array_equal(x[0, j], res.column(cn)[k[0]]) for j, cn in enumerate(study.columns))
-    return entry, figures, same
-
-
-def _study_from(path: pathlib.Path) -> Study:
-    """The study of a directory, rebuilt from study.toml and the manifest's overrides, its hash checked."""
-    try:
-        manifest = json.loads((path / "manifest.json").read_text(encoding="utf-8"))
-        text = (path / "study.toml").read_text(encoding="utf-8")
-    except (OSError, ValueError) as e:
-        raise StudyError(f"{path} is not a quatdyn Monte Carlo study: {e}") from None
-    study = load(text, runs=manifest["runs"], seed=manifest["seed"], chunk=manifest["chunk"],
-                 sampling=manifest["sampling"], study=manifest.get("study", "flight"))
-    if study.spec_hash != manifest["spec_hash"]:
-        raise StudyError(f"{path}: study.toml no longer matches the manifest's spec hash")
-    return study

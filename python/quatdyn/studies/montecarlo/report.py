@@ -16,7 +16,7 @@ from quatdyn._core.files import save_figure
 from quatdyn._core.extras import needs
 
 if TYPE_CHECKING:
-    from quatdyn.studies.montecarlo.engine import MonteCarloResult
+    from quatdyn.studies.montecarlo.results import MonteCarloResult
 
 #: figures shown in tables and plots, with the unit and scale they are shown in
 SHOWN = (("downrange", "m", 1.0), ("crossrange", "m", 1.0), ("impact_speed", "m/s", 1.0),
