@@ -36,7 +36,7 @@ impl RigidBody {
 
     pub fn from_mass_properties(mp: &MassProperties) -> Result<Self, DynError> {
         let j = mp.inertia_cg_b();
-        let m = nalgebra::Matrix3::from_fn(|i, k| j[i][k]);
+        let m = nalgebra::Matrix3::from(j);
         let moments = mp.principal_axes().moments;
         if moments[0] <= 1e-12 * moments[2] {
             return Err(DynError::SingularInertia);

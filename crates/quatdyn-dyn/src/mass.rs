@@ -47,10 +47,6 @@ pub fn point_inertia(d: &[f64; 3]) -> Mat3<f64> {
     quatdyn_rot::Mat3(m)
 }
 
-fn to_na(m: &[[f64; 3]; 3]) -> Matrix3<f64> {
-    Matrix3::from_fn(|i, j| m[i][j])
-}
-
 /// Symmetric, positive semi-definite, triangle inequality. Returns the symmetrized tensor.
 fn validate_inertia(j: &[[f64; 3]; 3]) -> Result<Mat3<f64>, DynError> {
     check_finite("inertia tensor", j.as_flattened())?;
@@ -61,7 +57,7 @@ fn validate_inertia(j: &[[f64; 3]; 3]) -> Result<Mat3<f64>, DynError> {
         return Err(DynError::NotSymmetric(asym / scale));
     }
     let sym = mat_scale(&mat_add(j, &transpose(j)), 0.5);
-    let mut ev: Vec<f64> = SymmetricEigen::new(to_na(&sym)).eigenvalues.iter().copied().collect();
+    let mut ev: Vec<f64> = SymmetricEigen::new(Matrix3::from(sym)).eigenvalues.iter().copied().collect();
     ev.sort_by(f64::total_cmp);
     let tol = REL_TOL * scale;
     if ev[0] < -tol {
@@ -209,7 +205,7 @@ impl MassProperties {
 /// - all equal (sphere-like): q_bp = identity.
 #[must_use]
 pub fn principal_axes(j: &[[f64; 3]; 3], rel_tol: f64) -> PrincipalAxes {
-    let eig = SymmetricEigen::new(to_na(j));
+    let eig = SymmetricEigen::new(Matrix3::from(Mat3(*j)));
     let mut idx = [0usize, 1, 2];
     idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
     let moments = idx.map(|i| eig.eigenvalues[i]);

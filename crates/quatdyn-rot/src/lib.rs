@@ -22,6 +22,7 @@
 #![forbid(unsafe_code)]
 
 pub mod branchless;
+mod convert;
 pub mod display;
 pub mod dual;
 pub mod eom;

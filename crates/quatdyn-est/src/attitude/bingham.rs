@@ -234,7 +234,7 @@ pub fn fit_z(s: [f64; 4]) -> Result<[f64; 4], EstError> {
         }
         let step = jac
             .lu()
-            .solve(&nalgebra::Vector3::new(r[0], r[1], r[2]))
+            .solve(&nalgebra::Vector3::from(quatdyn_rot::Vec3(r)))
             .ok_or(EstError::Degenerate("the Bingham fit's Jacobian is singular (a near-uniform sample?)"))?;
         let mut damp = 1.0;
         for k in 0..3 {

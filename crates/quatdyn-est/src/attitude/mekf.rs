@@ -23,7 +23,7 @@
 
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
 use quatdyn_rot::display::G;
-use quatdyn_rot::UnitQuaternion;
+use quatdyn_rot::{Mat3, UnitQuaternion};
 
 use nalgebra::{DMatrix, DVector};
 
@@ -212,7 +212,7 @@ impl<const N: usize> MekfN<N> {
         if N != 15 {
             return Err(EstError::BadParameter("scale factors and misalignments need the 15-state filter"));
         }
-        let m = Matrix3::from_fn(|i, j| m0[i][j]);
+        let m = Matrix3::from(Mat3(m0));
         if !m.iter().all(|x| x.is_finite()) || (Matrix3::identity() + m).try_inverse().is_none() {
             return Err(EstError::BadParameter("the gyro's I + M must be finite and invertible"));
         }
@@ -311,7 +311,7 @@ impl<const N: usize> MekfN<N> {
         if !q_meas_nb.to_array().iter().all(|x| x.is_finite()) {
             return Err(EstError::NonFinite("the measured quaternion"));
         }
-        let r = Matrix3::from_fn(|i, j| cov[i][j]);
+        let r = Matrix3::from(Mat3(cov));
         if !r.iter().all(|x| x.is_finite()) {
             return Err(EstError::NonFinite("the quaternion measurement covariance"));
         }

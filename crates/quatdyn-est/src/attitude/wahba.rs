@@ -179,8 +179,7 @@ fn mat(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
 
 /// R_bn of q_nb: (R_nb)ᵀ.
 fn r_bn(q_nb: &UnitQuaternion<f64>) -> Matrix3<f64> {
-    let m = q_nb.to_matrix().0;
-    Matrix3::from_fn(|i, j| m[j][i])
+    Matrix3::from(q_nb.to_matrix().transpose())
 }
 
 /// q_nb from Shuster's quaternion (vector x, scalar w) of A = R_bn: with the Hamilton product the components are
