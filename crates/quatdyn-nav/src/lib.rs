@@ -19,6 +19,8 @@
 pub mod earth;
 pub mod increments;
 pub mod mechanization;
+#[cfg(feature = "std")]
+pub mod trajectory;
 
 pub use earth::Wgs84;
 pub use increments::{Coning, Increment};
