@@ -79,10 +79,12 @@ browser:
 nostd:
 	$(CARGO) build -p $(CORE) --no-default-features
 	$(CARGO) build -p quatdyn-est --no-default-features
+	$(CARGO) build -p quatdyn-nav --no-default-features
 	@if rustup target list --installed 2>/dev/null | grep -qx $(NOSTD_TARGET) || \
 		timeout 300 rustup target add $(NOSTD_TARGET) >/dev/null 2>&1; then \
 		$(CARGO) build -p $(CORE) --no-default-features --target $(NOSTD_TARGET) && \
 		$(CARGO) build -p quatdyn-est --no-default-features --target $(NOSTD_TARGET) && \
+		$(CARGO) build -p quatdyn-nav --no-default-features --target $(NOSTD_TARGET) && \
 		$(CARGO) rustc --quiet --profile ffi $(C_MANIFEST) -p quatdyn-c --crate-type staticlib --target $(NOSTD_TARGET) && \
 		python3 tools/c_abi_size.py $(C_DIR)/target/$(NOSTD_TARGET)/ffi/libquatdyn_c.a; \
 	else echo "nostd: $(NOSTD_TARGET) not installed and rustup cannot add it; bare-metal build skipped (host no_std builds passed)"; fi

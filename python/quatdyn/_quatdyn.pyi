@@ -402,3 +402,16 @@ def newtonian_static(
     mach: float = 20.0,
     cp_max: float | None = None,
 ) -> _F64: ...
+def nav_strapdown(
+    t: _F64,
+    delta_theta_b: _F64,
+    delta_v_b: _F64,
+    initial: Sequence[float],
+    samples: int,
+    sculling: bool,
+    exact: bool,
+    wander: bool,
+    held: bool,
+) -> _F64: ...
+def nav_rotation_increments(delta_theta_b: _F64, samples: int) -> _F64: ...
+def nav_imu_from_trajectory(start: Sequence[float], segments: _F64, rate_hz: float) -> tuple[_F64, _F64, _F64]: ...

@@ -86,6 +86,33 @@ fn four_samples_drift_far_less_than_three() {
 }
 
 #[test]
+fn millers_three_sample_coefficients_drift_as_the_fourth_power() {
+    // Miller (1983): δφ = (33/80) Δθ₁ × Δθ₃ + (57/80) Δθ₂ × (Δθ₃ − Δθ₁); it meets the u³ condition of
+    // docs/navigation.md only, so its drift falls as (Ωh)⁴ like the 2-sample algorithm's, not as (Ωh)⁶
+    let miller = |m: usize| {
+        let h = core::f64::consts::TAU / OMEGA / m as f64;
+        let mut q = truth(0.0);
+        for k in 0..200 * m {
+            let d: Vec<[f64; 3]> = (0..3)
+                .map(|i| increment(k as f64 * h + i as f64 * h / 3.0, k as f64 * h + (i + 1) as f64 * h / 3.0))
+                .collect();
+            let c13 = quatdyn_rot::vector::cross(&d[0], &d[2]);
+            let d31 = [d[2][0] - d[0][0], d[2][1] - d[0][1], d[2][2] - d[0][2]];
+            let c2 = quatdyn_rot::vector::cross(&d[1], &d31);
+            let phi: [f64; 3] =
+                core::array::from_fn(|i| d[0][i] + d[1][i] + d[2][i] + 33.0 / 80.0 * c13[i] + 57.0 / 80.0 * c2[i]);
+            q = (q * UnitQuaternion::exp_map(&phi)).renormalized();
+        }
+        let t = (200 * m) as f64 * h;
+        truth(t).angle_to(&q) / t
+    };
+    let (m1, m2) = (miller(14), miller(10));
+    let s = (m2 / m1).ln() / (14.0f64 / 10.0).ln();
+    println!("Miller: slope {s:.3}, {:.0}× Ignagni's 3-sample at Ωh = 0.449", m1 / drift(3, 14));
+    assert!((s - 4.0).abs() < 0.1 && m1 > 50.0 * drift(3, 14));
+}
+
+#[test]
 fn the_truth_is_the_integral_of_the_rate() {
     // q(t+δ) = q(t) ⊗ exp(Δθ) for a short δ: the closed forms above describe one motion
     let (t, d) = (0.3, 1e-6);

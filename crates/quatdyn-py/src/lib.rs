@@ -18,6 +18,7 @@ mod errors;
 mod ffi;
 mod frames;
 mod montecarlo;
+mod nav;
 mod reentry;
 mod rigid;
 mod rotation;
@@ -55,6 +56,7 @@ fn _quatdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     attitude::register(m)?;
     reentry::register(m)?;
     montecarlo::register(m)?;
+    nav::register(m)?;
     rotation::register(m)?;
     rigid::register(m)?;
     m.add_function(wrap_pyfunction!(num_threads, m)?)?;

@@ -1,0 +1,162 @@
+//! Kernels of `quatdyn.navigation`: a whole strapdown run, or the generator's, in one call without the GIL.
+//! A navigation state crosses as 11 numbers: lat, lon (rad), h (m), v_ned (m/s), q_nb (w, x, y, z), wander (rad).
+
+use pyo3::prelude::*;
+use quatdyn_nav::increments::{rotation_vector, Coning};
+use quatdyn_nav::trajectory::{generate, Segment, Start};
+use quatdyn_nav::{Increment, Ins, NavError, NavState, Vertical};
+use quatdyn_rot::{Quaternion, UnitQuaternion};
+
+use crate::errors;
+use crate::ffi::{guarded, ro, slice, to_py, Out};
+
+fn nav_message(e: NavError) -> &'static str {
+    match e {
+        NavError::NonFinite => "NaN or infinity, or a time step that is not positive",
+        NavError::Samples => "the number of samples does not fit the coning algorithm",
+        NavError::BadState => "a latitude beyond ±90° or a zero attitude quaternion",
+    }
+}
+
+fn coning(n: i64) -> PyResult<Coning> {
+    match n {
+        0 => Ok(Coning::PreviousSample),
+        1..=4 => Ok(Coning::Samples(n as usize)),
+        _ => Err(errors::input(format!("coning must be 1–4 samples per update (or 0: previous sample), got {n}"))),
+    }
+}
+
+fn row(s: &NavState<f64>) -> [f64; 11] {
+    let (lat, lon, wander) = s.position();
+    let v = s.v_ned();
+    let q = s.q_nb().to_array();
+    [lat, lon, s.h, v[0], v[1], v[2], q[0], q[1], q[2], q[3], wander]
+}
+
+/// Strapdown over the increments (N, 3) with sample times t (N+1,): one row per update, the initial state first.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+pub fn nav_strapdown<'py>(
+    py: Python<'py>,
+    t: &Bound<'py, PyAny>,
+    delta_theta_b: &Bound<'py, PyAny>,
+    delta_v_b: &Bound<'py, PyAny>,
+    initial: [f64; 10],
+    samples: i64,
+    sculling: bool,
+    exact: bool,
+    wander: bool,
+    held: bool,
+) -> PyResult<Out<'py>> {
+    let c = coning(samples)?;
+    let (mut ta, mut tha, mut dva) = (ro(t)?, ro(delta_theta_b)?, ro(delta_v_b)?);
+    ta.hold()?;
+    tha.hold()?;
+    dva.hold()?;
+    let (ts, th, dv) = (slice(&ta, "t", &[])?, slice(&tha, "delta_theta_b", &[3])?, slice(&dva, "delta_v_b", &[3])?);
+    let n = th.len() / 3;
+    if dv.len() != th.len() || ts.len() != n + 1 {
+        return Err(errors::input(format!(
+            "t has {} times, delta_theta_b {} and delta_v_b {} samples: t needs one more time than samples",
+            ts.len(),
+            n,
+            dv.len() / 3
+        )));
+    }
+    let q = Quaternion::new(initial[6], initial[7], initial[8], initial[9]);
+    let q_nb = UnitQuaternion::new_normalize(q).map_err(|_| errors::input("q_nb has zero norm"))?;
+    let start = NavState::from_geodetic(initial[0], initial[1], initial[2], [initial[3], initial[4], initial[5]], q_nb)
+        .map_err(|e| errors::input(format!("initial state: {}", nav_message(e))))?;
+    let per = c.samples();
+    let updates = n / per;
+    let res = guarded(py, "strapdown", move || -> Result<Vec<f64>, (usize, NavError)> {
+        let mut ins = Ins::new(start, c);
+        ins.sculling = sculling;
+        ins.exact_rotation = exact;
+        ins.wander_azimuth = wander;
+        if held {
+            ins.vertical = Vertical::Held;
+        }
+        let mut out = Vec::with_capacity((updates + 1) * 11);
+        out.extend_from_slice(&row(&ins.state));
+        let mut buf = [Increment::default(); 4];
+        for k in 0..updates {
+            for (i, b) in buf.iter_mut().take(per).enumerate() {
+                let j = k * per + i;
+                *b = Increment {
+                    delta_theta_b: [th[3 * j], th[3 * j + 1], th[3 * j + 2]],
+                    delta_v_b: [dv[3 * j], dv[3 * j + 1], dv[3 * j + 2]],
+                };
+            }
+            let dt = ts[(k + 1) * per] - ts[k * per];
+            ins.step(&buf[..per], dt, None).map_err(|e| (k * per, e))?;
+            out.extend_from_slice(&row(&ins.state));
+        }
+        Ok(out)
+    })?;
+    match res {
+        Ok(v) => to_py(py, v, &[updates + 1, 11]),
+        Err((j, e)) => Err(errors::input(format!("sample {j}: {}", nav_message(e)))),
+    }
+}
+
+/// The N-sample algorithm's rotation vectors of consecutive groups of `samples` increments: (len // N, 3).
+#[pyfunction]
+pub fn nav_rotation_increments<'py>(
+    py: Python<'py>,
+    delta_theta_b: &Bound<'py, PyAny>,
+    samples: i64,
+) -> PyResult<Out<'py>> {
+    let c = coning(samples)?;
+    let mut a = ro(delta_theta_b)?;
+    a.hold()?;
+    let th = slice(&a, "delta_theta_b", &[3])?;
+    let per = c.samples();
+    let groups = th.len() / 3 / per;
+    let v = guarded(py, "rotation_increments", move || {
+        let mut out = Vec::with_capacity(groups * 3);
+        let mut prev: Option<[f64; 3]> = None;
+        for k in 0..groups {
+            let d: Vec<[f64; 3]> = (0..per)
+                .map(|i| {
+                    let j = k * per + i;
+                    [th[3 * j], th[3 * j + 1], th[3 * j + 2]]
+                })
+                .collect();
+            out.extend_from_slice(&rotation_vector(c, &d, prev.as_ref()));
+            prev = d.last().copied();
+        }
+        out
+    })?;
+    to_py(py, v, &[groups, 3])
+}
+
+/// The generator: start (lat, lon rad, h m, speed m/s, heading, pitch rad), segments (K, 4) of (duration s,
+/// accel m/s², yaw rate, pitch rate rad/s), rate Hz → (delta_theta_b (N, 3), delta_v_b (N, 3), truth (N+1, 11)).
+#[pyfunction]
+pub fn nav_imu_from_trajectory<'py>(
+    py: Python<'py>,
+    start: [f64; 6],
+    segments: &Bound<'py, PyAny>,
+    rate_hz: f64,
+) -> PyResult<(Out<'py>, Out<'py>, Out<'py>)> {
+    let a = ro(segments)?;
+    let s = slice(&a, "segments", &[4])?;
+    let segs: Vec<Segment> =
+        s.chunks_exact(4).map(|c| Segment { duration: c[0], accel: c[1], yaw_rate: c[2], pitch_rate: c[3] }).collect();
+    let st = Start { lat: start[0], lon: start[1], h: start[2], speed: start[3], heading: start[4], pitch: start[5] };
+    let g = guarded(py, "imu_from_trajectory", move || generate(&st, &segs, rate_hz))?
+        .map_err(|e| errors::input(format!("trajectory: {}", nav_message(e))))?;
+    let n = g.increments.len();
+    let th: Vec<f64> = g.increments.iter().flat_map(|i| i.delta_theta_b).collect();
+    let dv: Vec<f64> = g.increments.iter().flat_map(|i| i.delta_v_b).collect();
+    let truth: Vec<f64> = g.truth.iter().flat_map(row).collect();
+    Ok((to_py(py, th, &[n, 3])?, to_py(py, dv, &[n, 3])?, to_py(py, truth, &[n + 1, 11])?))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(nav_strapdown, m)?)?;
+    m.add_function(wrap_pyfunction!(nav_rotation_increments, m)?)?;
+    m.add_function(wrap_pyfunction!(nav_imu_from_trajectory, m)?)?;
+    Ok(())
+}

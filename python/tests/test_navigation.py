@@ -1,0 +1,121 @@
+"""quatdyn.navigation against closed forms and scipy: an hour at rest stays put (pyins's thresholds; the exact
+increments and the normal gravity are computed here from TR8350.2's formulas, not by the package); the Schuler
+ring of a north accelerometer bias; the N-sample rotation vectors against scipy's composition of the exact
+classical-coning attitude; bad input named by sample."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation as R
+
+import quatdyn
+from quatdyn import navigation as nav
+
+OMEGA_E = 7.292115e-5  # WGS-84 Earth rate, rad/s (NIMA TR8350.2 Table 3.1)
+A, E2 = 6378137.0, 6.69437999014e-3
+
+
+def somigliana(lat: float, h: float) -> float:
+    """TR8350.2 eq. 4-1 with the height correction of eq. 4-3 (constants of its Tables 3.1 and 3.4)."""
+    s2 = math.sin(lat) ** 2
+    f, m = 1 / 298.257223563, 0.00344978650684
+    g0 = 9.7803253359 * (1 + 0.00193185265241 * s2) / math.sqrt(1 - E2 * s2)
+    return g0 * (1 - 2 / A * (1 + f + m - 2 * f * s2) * h + 3 * h * h / A**2)
+
+
+def at_rest(lat_deg: float, h: float, q_nb: R, dt: float, n: int, bias_b=(0.0, 0.0, 0.0)) -> nav.ImuData:
+    lat = math.radians(lat_deg)
+    w_n = OMEGA_E * np.array([math.cos(lat), 0.0, -math.sin(lat)])
+    f_n = np.array([0.0, 0.0, -somigliana(lat, h)])
+    w_b, f_b = q_nb.inv().apply(w_n), q_nb.inv().apply(f_n) + np.asarray(bias_b)
+    return nav.ImuData(np.arange(n + 1) * dt, np.tile(w_b * dt, (n, 1)), np.tile(f_b * dt, (n, 1)))
+
+
+def wxyz(r: R) -> np.ndarray:
+    x, y, z, w = r.as_quat()
+    return np.array([w, x, y, z])
+
+
+def test_an_hour_at_rest_at_55_north_is_inside_pyins_thresholds() -> None:
+    q = R.from_euler("ZYX", [30.0, 5.0, -3.0], degrees=True)
+    start = nav.NavState(55.0, 37.6, 150.0, [0.0, 0.0, 0.0], wxyz(q))
+    sol = nav.strapdown(start, at_rest(55.0, 150.0, q, 0.1, 36_000), coning=2)
+    rn = A * (1 - E2) / (1 - E2 * math.sin(math.radians(55.0)) ** 2) ** 1.5
+    north = math.radians(sol.lat[-1] - 55.0) * rn
+    east = math.radians(sol.lon[-1] - 37.6) * A * math.cos(math.radians(55.0))
+    assert math.hypot(north, east) < 1e-3
+    assert abs(sol.alt[-1] - 150.0) < 1e-2
+    assert np.hypot(*sol.v_ned[-1, :2]) < 1e-6
+    q_end = R.from_quat(np.roll(sol.q_nb[-1], -1))
+    assert (q_end * q.inv()).magnitude() < math.radians(1e-8)
+    assert sol.t[-1] == pytest.approx(3600.0) and len(sol) == 18_001
+
+
+def test_a_north_accelerometer_bias_rings_at_the_schuler_period() -> None:
+    # (bR/g)(1 − cos ω_s t) at the equator: the first peak at π√(R/g), 2bR/g high
+    b, dt = 100e-6 * 9.80665, 0.1
+    imu = at_rest(0.0, 0.0, R.identity(), dt, 30_000, bias_b=(b, 0.0, 0.0))
+    sol = nav.strapdown(nav.NavState(0.0, 10.0, 0.0, [0, 0, 0], [1, 0, 0, 0]), imu, coning=1, vertical="held")
+    rm, g = A * (1 - E2), somigliana(0.0, 0.0)
+    north = np.radians(sol.lat) * rm
+    k = int(np.argmax(north))
+    assert sol.t[k] == pytest.approx(math.pi * math.sqrt(rm / g), rel=2e-3)
+    assert north[k] == pytest.approx(2 * b * rm / g, rel=1e-2)
+
+
+def test_rotation_vectors_against_scipys_exact_coning_attitude() -> None:
+    # classical coning, q(t) = (cos a/2, 0, sin a/2 cos Ωt, sin a/2 sin Ωt); the increments in closed form
+    a, om, h = 0.05, 4 * math.pi, 0.01
+    t = np.arange(41) * h / 2
+    th = np.column_stack([-om * (1 - math.cos(a)) * np.diff(t), math.sin(a) * np.diff(np.cos(om * t)),
+                          math.sin(a) * np.diff(np.sin(om * t))])
+    truth = R.from_quat(np.column_stack([np.zeros_like(t), math.sin(a / 2) * np.cos(om * t),
+                                         math.sin(a / 2) * np.sin(om * t), np.full_like(t, math.cos(a / 2))]))
+    exact = (truth[:-1:2].inv() * truth[2::2]).as_rotvec()
+    two = nav.rotation_increments(th, samples=2)
+    plain = th[0::2] + th[1::2]
+    err2, err0 = np.abs(two - exact).max(), np.abs(plain - exact).max()
+    # Ignagni: the 2-sample error per update is ~a²(Ωh)⁵/960 against the uncorrected a²(Ωh)³/12
+    assert err2 < 1e-10 and err0 > 100 * err2
+
+
+def test_the_turn_case_of_gnss_ins_sim_43() -> None:
+    start = nav.NavState(32.0, 120.0, 0.0, [100.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+    segs = [nav.Segment.straight(20.0), nav.Segment.turn(10.0, 180.0), nav.Segment.straight(30.0)]
+    imu, truth = nav.imu_from_trajectory(start, segs, rate_hz=100.0)
+    sol = nav.strapdown(start, imu, coning=2)
+    rn = A * (1 - E2) / (1 - E2 * math.sin(math.radians(32.0)) ** 2) ** 1.5
+    re = A / math.sqrt(1 - E2 * math.sin(math.radians(32.0)) ** 2)
+    dn = np.radians(sol.lat - truth.lat[::2]) * rn
+    de = np.radians(sol.lon - truth.lon[::2]) * re * math.cos(math.radians(32.0))
+    assert np.hypot(dn, de).max() < 0.01
+    assert np.abs(sol.v_ned - truth.v_ned[::2]).max() < 1e-4
+    # the geometry: 1000 m south and 2V/ψ̇ = 636.6 m east of the start
+    assert math.radians(truth.lat[-1] - 32.0) * rn == pytest.approx(-1000.0, abs=0.5)
+    assert math.radians(truth.lon[-1] - 120.0) * re * math.cos(math.radians(32.0)) == pytest.approx(
+        2000 / math.pi, abs=0.5)
+
+
+def test_bad_input_names_the_sample() -> None:
+    ok = np.zeros((3, 3))
+    with pytest.raises(quatdyn.InputError, match="does not increase at sample 1") as e:
+        nav.ImuData([0.0, 0.1, 0.1, 0.3], ok, ok)
+    assert e.value.index == 1 and e.value.argument == "t"
+    bad = ok.copy()
+    bad[2, 1] = np.nan
+    with pytest.raises(quatdyn.InputError, match="`delta_v_b` sample 2") as e:
+        nav.ImuData([0.0, 0.1, 0.2, 0.3], ok, bad)
+    assert e.value.index == 2
+    with pytest.raises(quatdyn.InputError, match="one more time"):
+        nav.ImuData([0.0, 0.1], ok, ok)
+    with pytest.raises(quatdyn.InputError, match="beyond ±90°"):
+        nav.NavState(-90.5, 0.0, 0.0, [0, 0, 0], [1, 0, 0, 0])
+    with pytest.raises(quatdyn.InputError, match="coning"):
+        nav.strapdown(nav.NavState(0.0, 0.0, 0.0, [0, 0, 0], [1, 0, 0, 0]), nav.ImuData([0.0, 0.1], ok[:1], ok[:1]),
+                      coning=5)
+    with pytest.raises(quatdyn.InputError, match="roll 0"):
+        nav.imu_from_trajectory(nav.NavState(0.0, 0.0, 0.0, [10.0, 0, 0], wxyz(R.from_euler("x", 5, degrees=True))),
+                                [nav.Segment.straight(1.0)])
