@@ -18,6 +18,8 @@
 
 pub mod earth;
 pub mod increments;
+#[cfg(feature = "std")]
+pub mod ins_gnss;
 pub mod mechanization;
 #[cfg(feature = "std")]
 pub mod trajectory;

@@ -131,6 +131,12 @@ impl<T: Real> Ins<T> {
         }
     }
 
+    /// The same navigator (settings, carried sample) at another state.
+    #[must_use]
+    pub fn with_state(&self, state: NavState<T>) -> Self {
+        Self { state, ..*self }
+    }
+
     /// One update from `samples` (as many as the coning algorithm takes) spanning `dt` seconds, with the
     /// barometric height for [`Vertical::Baro`]. On error nothing changes.
     pub fn step(&mut self, samples: &[Increment<T>], dt: T, baro_h: Option<T>) -> Result<(), NavError> {
