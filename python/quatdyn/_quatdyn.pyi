@@ -415,3 +415,17 @@ def nav_strapdown(
 ) -> _F64: ...
 def nav_rotation_increments(delta_theta_b: _F64, samples: int) -> _F64: ...
 def nav_imu_from_trajectory(start: Sequence[float], segments: _F64, rate_hz: float) -> tuple[_F64, _F64, _F64]: ...
+def nav_ins_gnss(
+    t: _F64,
+    delta_theta_b: _F64,
+    delta_v_b: _F64,
+    initial: Sequence[float],
+    sigma0: Sequence[float],
+    gnss: _F64,
+    noise: Sequence[float],
+    samples: int,
+    method: str,
+    lever_arm_b: Sequence[float],
+    interval: float,
+    smooth: bool,
+) -> tuple[_F64, _F64, _F64, _F64, _F64]: ...

@@ -119,3 +119,92 @@ def test_bad_input_names_the_sample() -> None:
     with pytest.raises(quatdyn.InputError, match="roll 0"):
         nav.imu_from_trajectory(nav.NavState(0.0, 0.0, 0.0, [10.0, 0, 0], wxyz(R.from_euler("x", 5, degrees=True))),
                                 [nav.Segment.straight(1.0)])
+
+
+def _mc_case():
+    start = nav.NavState(45.0, 7.0, 300.0, [20.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+    segs = [nav.Segment.straight(20.0), nav.Segment.turn(10.0, 90.0), nav.Segment.accelerate(10.0, 10.0),
+            nav.Segment.turn(10.0, -90.0), nav.Segment.straight(30.0), nav.Segment.turn(20.0, 180.0),
+            nav.Segment.straight(20.0)]
+    imu, truth = nav.imu_from_trajectory(start, segs, rate_hz=100.0)
+    return start, imu, truth
+
+
+def test_ins_gnss_is_consistent_over_50_runs_of_a_tactical_imu() -> None:
+    # NEES of position and velocity per component, and NIS of the 6-D fixes, averaged over 50 runs at each epoch,
+    # against the two-sided 95 % χ² bands (Bar-Shalom, Li & Kirubarajan 2001, §5.4). The 15-state filter models
+    # the tactical grade without its scale factors, so the truth is drawn without them too.
+    from dataclasses import replace
+
+    from scipy import stats
+
+    start, imu, truth = _mc_case()
+    err = replace(nav.IMU_GRADES["tactical"], gyro_scale=0.0, accel_scale=0.0)
+    runs, sp, sv = 50, 2.0, 0.1
+    k = np.arange(100, len(truth.t), 100)  # 1 Hz fixes
+    lat0 = math.radians(45.0)
+    rn = A * (1 - E2) / (1 - E2 * math.sin(lat0) ** 2) ** 1.5
+    re = A / math.sqrt(1 - E2 * math.sin(lat0) ** 2)
+    sigma0 = [2, 2, 2, 0.1, 0.1, 0.1, 1e-3, 1e-3, 1e-3, *([err.gyro_bias] * 3), *([err.accel_bias] * 3)]
+    nees, nis = [], []
+    for run in range(runs):
+        rng = np.random.default_rng(1000 + run)
+        meas, _ = err.corrupt(imu, seed=run)
+        g = nav.GnssData(truth.t[k], truth.lat[k] + np.degrees(sp * rng.standard_normal(len(k)) / rn),
+                         truth.lon[k] + np.degrees(sp * rng.standard_normal(len(k)) / (re * math.cos(lat0))),
+                         truth.alt[k] + sp * rng.standard_normal(len(k)), sp,
+                         truth.v_ned[k] + sv * rng.standard_normal((len(k), 3)), sv)
+        sol = nav.ins_gnss(start, meas, g, err, sigma0=sigma0)
+        i = np.rint((sol.t - truth.t[0]) * 100).astype(int)
+        e = np.column_stack([np.radians(truth.lat[i] - sol.lat) * rn,
+                             np.radians(truth.lon[i] - sol.lon) * re * math.cos(lat0),
+                             sol.alt - truth.alt[i], truth.v_ned[i] - sol.v_ned])
+        nees.append((e / sol.sigma[:, :6]) ** 2)
+        nis.append(sol.nis)
+    anees = np.mean(nees, axis=0)[10:]  # from 1 s on
+    lo, hi = stats.chi2.ppf([0.025, 0.975], runs) / runs
+    inside = ((anees > lo) & (anees < hi)).mean(axis=0)
+    assert (inside > 0.8).all(), inside
+    assert np.all(np.abs(anees.mean(axis=0) - 1.0) < 0.2), anees.mean(axis=0)
+    anis = np.mean(nis, axis=0)
+    lo6, hi6 = stats.chi2.ppf([0.025, 0.975], 6 * runs) / runs
+    assert ((anis > lo6) & (anis < hi6)).mean() > 0.9
+    assert abs(anis.mean() - 6.0) < 0.3
+
+
+def test_an_imu_record_is_drawn_the_same_from_the_same_seed() -> None:
+    _, imu, _ = _mc_case()
+    a, da = nav.IMU_GRADES["consumer"].corrupt(imu, seed=3)
+    b, db = nav.IMU_GRADES["consumer"].corrupt(imu, seed=3)
+    c, _ = nav.IMU_GRADES["consumer"].corrupt(imu, seed=4)
+    assert np.array_equal(a.delta_theta_b, b.delta_theta_b) and np.array_equal(da["accel_bias"], db["accel_bias"])
+    assert not np.array_equal(a.delta_v_b, c.delta_v_b)
+
+
+def test_allan_deviation_reads_back_the_noise_it_was_made_of() -> None:
+    # white rate noise of ARW N gives σ(τ) = N/√τ; a rate random walk K gives K√(τ/3) (IEEE Std 952-1997, C.1, C.3)
+    rng = np.random.default_rng(5)
+    dt, n = 0.01, 400_000
+    arw, rrw = 2e-4, 3e-6
+    white = arw * math.sqrt(dt) * rng.standard_normal(n)
+    walk = np.cumsum(rrw * math.sqrt(dt) * rng.standard_normal(n)) * dt
+    ad = nav.allan_deviation(white, dt)
+    assert ad.arw == pytest.approx(arw, rel=0.03)
+    ad2 = nav.allan_deviation(walk, dt)
+    assert ad2.rrw == pytest.approx(rrw, rel=0.15)
+    assert ad.slope[:10].mean() == pytest.approx(-0.5, abs=0.05)
+
+
+def test_gnss_and_ins_gnss_refuse_bad_input_by_fix() -> None:
+    with pytest.raises(quatdyn.InputError, match="`sigma_pos` of fix 1 is not positive"):
+        nav.GnssData([1.0, 2.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [[1, 1, 1], [1, 0, 1]])
+    with pytest.raises(quatdyn.InputError, match="`lat` of fix 0"):
+        nav.GnssData([1.0], [95.0], [0.0], [0.0], 1.0)
+    with pytest.raises(quatdyn.InputError, match="does not increase at fix 0"):
+        nav.GnssData([2.0, 1.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], 1.0)
+    start, imu, truth = _mc_case()
+    late = nav.GnssData([1000.0], [45.0], [7.0], [300.0], 1.0)
+    with pytest.raises(quatdyn.InputError, match="outside the IMU's span"):
+        nav.ins_gnss(start, imu, late, nav.IMU_GRADES["tactical"])
+    with pytest.raises(quatdyn.InputError, match="`arw` is -1"):
+        nav.ImuErrors(-1.0, 0.0, 0.0, 0.0)

@@ -2,7 +2,9 @@
 //! A navigation state crosses as 11 numbers: lat, lon (rad), h (m), v_ned (m/s), q_nb (w, x, y, z), wander (rad).
 
 use pyo3::prelude::*;
+use quatdyn_est::filter::Method;
 use quatdyn_nav::increments::{rotation_vector, Coning};
+use quatdyn_nav::ins_gnss::{self, GnssFix, ImuNoise, InsGnssError, Settings};
 use quatdyn_nav::trajectory::{generate, Segment, Start};
 use quatdyn_nav::{Increment, Ins, NavError, NavState, Vertical};
 use quatdyn_rot::{Quaternion, UnitQuaternion};
@@ -154,7 +156,97 @@ pub fn nav_imu_from_trajectory<'py>(
     Ok((to_py(py, th, &[n, 3])?, to_py(py, dv, &[n, 3])?, to_py(py, truth, &[n + 1, 11])?))
 }
 
+fn ins_gnss_message(e: InsGnssError) -> String {
+    match e {
+        InsGnssError::Imu(j, e) => format!("IMU sample {j}: {}", nav_message(e)),
+        InsGnssError::Gnss(i, why) => format!("GNSS fix {i}: {why}"),
+        InsGnssError::Filter(why) => format!("the filter failed: {why}"),
+        InsGnssError::Setting(why) => why.to_string(),
+    }
+}
+
+/// INS/GNSS over a whole run. gnss (K, 13): t, lat, lon (rad), h, σ_pos (3), v_ned (3, NaN if none), σ_vel (3);
+/// noise: arw, vrw, gyro_bias, gyro_bias_tau, accel_bias, accel_bias_tau. Returns (t (M,), rows (M, 11),
+/// biases (M, 6), sigma (M, 15), nis (K, 3): t, NIS, dimension).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+pub fn nav_ins_gnss<'py>(
+    py: Python<'py>,
+    t: &Bound<'py, PyAny>,
+    delta_theta_b: &Bound<'py, PyAny>,
+    delta_v_b: &Bound<'py, PyAny>,
+    initial: [f64; 10],
+    sigma0: [f64; 15],
+    gnss: &Bound<'py, PyAny>,
+    noise: [f64; 6],
+    samples: i64,
+    method: &str,
+    lever_arm_b: [f64; 3],
+    interval: f64,
+    smooth: bool,
+) -> PyResult<(Out<'py>, Out<'py>, Out<'py>, Out<'py>, Out<'py>)> {
+    let c = coning(samples)?;
+    let method = match method {
+        "joseph" => Method::Joseph,
+        "ud" => Method::Ud,
+        other => return Err(errors::input(format!("method must be 'joseph' or 'ud', got {other:?}"))),
+    };
+    let (mut ta, mut tha, mut dva, mut ga) = (ro(t)?, ro(delta_theta_b)?, ro(delta_v_b)?, ro(gnss)?);
+    ta.hold()?;
+    tha.hold()?;
+    dva.hold()?;
+    ga.hold()?;
+    let (ts, th, dv) = (slice(&ta, "t", &[])?, slice(&tha, "delta_theta_b", &[3])?, slice(&dva, "delta_v_b", &[3])?);
+    let gs = slice(&ga, "gnss", &[13])?;
+    let imu: Vec<Increment<f64>> = th
+        .chunks_exact(3)
+        .zip(dv.chunks_exact(3))
+        .map(|(a, b)| Increment { delta_theta_b: [a[0], a[1], a[2]], delta_v_b: [b[0], b[1], b[2]] })
+        .collect();
+    let fixes: Vec<GnssFix> = gs
+        .chunks_exact(13)
+        .map(|g| GnssFix {
+            t: g[0],
+            lat: g[1],
+            lon: g[2],
+            h: g[3],
+            sigma_pos: [g[4], g[5], g[6]],
+            v_ned: if g[7].is_nan() { None } else { Some([g[7], g[8], g[9]]) },
+            sigma_vel: [g[10], g[11], g[12]],
+        })
+        .collect();
+    let q = Quaternion::new(initial[6], initial[7], initial[8], initial[9]);
+    let q_nb = UnitQuaternion::new_normalize(q).map_err(|_| errors::input("q_nb has zero norm"))?;
+    let start = NavState::from_geodetic(initial[0], initial[1], initial[2], [initial[3], initial[4], initial[5]], q_nb)
+        .map_err(|e| errors::input(format!("initial state: {}", nav_message(e))))?;
+    let noise = ImuNoise {
+        arw: noise[0],
+        vrw: noise[1],
+        gyro_bias: noise[2],
+        gyro_bias_tau: noise[3],
+        accel_bias: noise[4],
+        accel_bias_tau: noise[5],
+    };
+    let settings = Settings { coning: c, method, lever_arm_b, interval, smooth };
+    let out = guarded(py, "ins_gnss", move || ins_gnss::run(start, &sigma0, ts, &imu, &fixes, &noise, &settings))?
+        .map_err(|e| errors::input(ins_gnss_message(e)))?;
+    let m = out.epochs.len();
+    let tt: Vec<f64> = out.epochs.iter().map(|e| e.t).collect();
+    let rows: Vec<f64> = out.epochs.iter().flat_map(|e| row(&e.state)).collect();
+    let bias: Vec<f64> = out.epochs.iter().flat_map(|e| e.gyro_bias.into_iter().chain(e.accel_bias)).collect();
+    let sigma: Vec<f64> = out.epochs.iter().flat_map(|e| e.sigma).collect();
+    let nis: Vec<f64> = out.nis.iter().flat_map(|(t, n, d)| [*t, *n, *d as f64]).collect();
+    Ok((
+        to_py(py, tt, &[m])?,
+        to_py(py, rows, &[m, 11])?,
+        to_py(py, bias, &[m, 6])?,
+        to_py(py, sigma, &[m, 15])?,
+        to_py(py, nis, &[out.nis.len(), 3])?,
+    ))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(nav_ins_gnss, m)?)?;
     m.add_function(wrap_pyfunction!(nav_strapdown, m)?)?;
     m.add_function(wrap_pyfunction!(nav_rotation_increments, m)?)?;
     m.add_function(wrap_pyfunction!(nav_imu_from_trajectory, m)?)?;
