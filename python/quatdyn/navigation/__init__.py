@@ -3,11 +3,19 @@ increments, Ignagni's coning and sculling, the mechanization on the position qua
 generator that is its oracle, the IMU error model with three grades and the Allan deviation, and the loosely
 coupled error-state filter with its smoother (docs/navigation.md)."""
 
-from quatdyn.navigation.imu import IMU_GRADES, AllanDeviation, ImuErrors, allan_deviation
-from quatdyn.navigation.ins_gnss import ERROR_STATES, GnssData, InsGnssSolution, ins_gnss
+from quatdyn.navigation import imu as _imu
+from quatdyn.navigation import integrated as _integrated
+from quatdyn.navigation.imu import AllanDeviation, ImuErrors, allan_deviation
+from quatdyn.navigation.integrated import GnssData, InsGnssSolution, ins_gnss
 from quatdyn.navigation.strapdown import ImuData, NavSolution, NavState, rotation_increments, strapdown
 from quatdyn.navigation.trajectory import Segment, imu_from_trajectory
 
 __all__ = ["ERROR_STATES", "IMU_GRADES", "AllanDeviation", "GnssData", "ImuData", "ImuErrors", "InsGnssSolution",
            "NavSolution", "NavState", "Segment", "allan_deviation", "imu_from_trajectory", "ins_gnss",
            "rotation_increments", "strapdown"]
+
+#: Representative IMU grades, ``consumer``, ``tactical`` and ``navigation``, each an :class:`ImuErrors` naming its
+#: source (after Groves 2013, Tables 4.1–4.3, and the datasheets named).
+IMU_GRADES = _imu.IMU_GRADES
+#: (name, unit) of the 15 error states of :func:`ins_gnss`, in order: δr and δv in NED, ψ, δb_g, δb_a.
+ERROR_STATES = _integrated.ERROR_STATES
