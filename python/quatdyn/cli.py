@@ -413,6 +413,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     f.add_argument("--out", default=None, help="output directory (default: out/flight/<vehicle name>)")
     _add_run_outputs(f)
     f.set_defaults(run=_run_study, study_name="flight")
+    nv = sub.add_parser("navigate", help="strapdown INS and INS/GNSS on a trajectory against its exact truth "
+                        "(docs/navigation.md): errors against 3σ, NIS, Parquet/CSV outputs, report")
+    nv.add_argument("scenario", nargs="?", default=None, help="TOML scenario file (default: the study's own flight)")
+    nv.add_argument("--out", default=None, help="output directory (default: out/navigation/<title>)")
+    _add_run_outputs(nv)
+    nv.set_defaults(run=_run_study, study_name="navigation")
     g = sub.add_parser("run", help="any study's scenario (--study: a registered study, MODULE:NAME or FILE.py:NAME; "
                        "docs/architecture.md): summary, Parquet/CSV outputs, report")
     g.add_argument("scenario", help="the study's TOML scenario file")

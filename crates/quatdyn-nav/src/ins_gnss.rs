@@ -259,7 +259,7 @@ pub fn run(
         sigma: sigma_of(p),
     };
     out.epochs.push(record(&ins, &bg, &ba, &kf.p().map_err(|e| InsGnssError::Filter(e.to_string()))?, t[0]));
-    let (mut acc_t, mut acc_f) = (0.0, Vector3::zeros());
+    let (mut acc_t, mut acc_n, mut acc_f) = (0.0, 0usize, Vector3::zeros());
     let mut next_fix = 0usize;
     let updates = imu.len() / per;
     let mut buf = [Increment::default(); 4];
@@ -279,10 +279,12 @@ pub fn run(
         acc_f += c_nb(&ins.state) * dv_b;
         ins.step(&buf[..per], t1 - t0, None).map_err(|e| InsGnssError::Imu(k * per, e))?;
         acc_t += t1 - t0;
+        acc_n += 1;
         let w_b = dth_b / (t1 - t0);
         let fix_due = next_fix < gnss.len() && gnss[next_fix].t <= t1 + 0.5 * (t1 - t0);
         let last = k + 1 == updates;
-        if acc_t + 0.5 * (t1 - t0) < settings.interval && !fix_due && !last {
+        let per_epoch = ((settings.interval / (t1 - t0)).round() as usize).max(1);
+        if acc_n < per_epoch && !fix_due && !last {
             continue;
         }
         // predict over the accumulated interval with F at the mean specific force
@@ -337,6 +339,7 @@ pub fn run(
             steps.push(Step { phi, p_prior, p_post: p_post.clone(), correction });
         }
         acc_t = 0.0;
+        acc_n = 0;
         acc_f = Vector3::zeros();
     }
     if settings.smooth {

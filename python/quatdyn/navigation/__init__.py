@@ -1,7 +1,14 @@
 """quatdyn.navigation: strapdown inertial navigation and INS/GNSS on WGS-84 (Rust: ``quatdyn-nav``) — IMU
 increments, Ignagni's coning and sculling, the mechanization on the position quaternion, the trajectory-to-IMU
 generator that is its oracle, the IMU error model with three grades and the Allan deviation, and the loosely
-coupled error-state filter with its smoother (docs/navigation.md)."""
+coupled error-state filter with its smoother (docs/navigation.md).
+
+>>> import quatdyn.navigation as nav
+>>> s = nav.NavState(55.0, 37.6, 150.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+>>> imu, truth = nav.imu_from_trajectory(s, [nav.Segment.straight(10.0)], rate_hz=10.0)
+>>> float(abs(nav.strapdown(s, imu).lat[-1] - 55.0)) < 1e-12
+True
+"""
 
 from quatdyn.navigation import imu as _imu
 from quatdyn.navigation import integrated as _integrated

@@ -42,7 +42,12 @@ class ImuErrors:
     """An IMU's error figures (1σ, SI): ``arw`` rad/√s, ``vrw`` m/s/√s, ``gyro_bias`` rad/s, ``accel_bias``
     m/s², their correlation times (s; ∞ = a turn-on constant), rate random walks ``gyro_rrw`` rad/s/√s and
     ``accel_rrw`` m/s²/√s, scale factors (fractions), misalignments (rad), quantization of the increments (rad,
-    m/s). ``source`` says where the figures come from."""
+    m/s). ``source`` says where the figures come from.
+
+    >>> e = ImuErrors(arw=1e-4, vrw=1e-3, gyro_bias=1e-5, accel_bias=1e-3, gyro_bias_tau=600.0)
+    >>> e.accel_bias_tau, e.gyro_scale
+    (inf, 0.0)
+    """
 
     arw: float
     vrw: float
@@ -75,7 +80,14 @@ class ImuErrors:
     def corrupt(self, imu: ImuData, seed: int) -> tuple[ImuData, dict[str, F64]]:
         """``imu`` as this sensor reads it, drawn from ``seed`` (the same seed, the same record), and what was
         drawn: the bias histories ``gyro_bias`` and ``accel_bias`` (N, 3) and the matrices I + M
-        (``gyro_matrix``, ``accel_matrix``)."""
+        (``gyro_matrix``, ``accel_matrix``).
+
+        >>> import numpy as np
+        >>> imu = ImuData(np.arange(11) * 0.1, np.zeros((10, 3)), np.zeros((10, 3)))
+        >>> noisy, drawn = ImuErrors(0.0, 0.0, 0.0, 0.01).corrupt(imu, seed=0)
+        >>> bool(np.allclose(noisy.delta_v_b, drawn["accel_bias"] * 0.1))   # a constant bias, nothing else
+        True
+        """
         rng = np.random.default_rng(np.random.SeedSequence(int(seed)))
         dt = np.diff(imu.t)[:, None]
         n = len(imu)
@@ -138,7 +150,13 @@ class AllanDeviation:
     """The overlapping Allan deviation ``adev`` (rad/s, or m/s² for accelerometers) at cluster times ``tau`` (s),
     its log-log ``slope`` at each, and the terms read off it (IEEE Std 952-1997 Annex C): ``arw`` (from the
     −½ slope at τ = 1 s), ``bias_instability`` (the floor / 0.664) and ``rrw`` (from the +½ slope at τ = 3 s);
-    NaN where the record shows no such slope."""
+    NaN where the record shows no such slope.
+
+    >>> import numpy as np
+    >>> ad = allan_deviation(np.random.default_rng(1).standard_normal(10_000) * 0.1, 0.01)
+    >>> ad.tau[0], bool(ad.slope[0] < 0)
+    (np.float64(0.01), True)
+    """
 
     tau: F64
     adev: F64

@@ -55,7 +55,12 @@ def _per_axis(v: Any, k: int, name: str) -> F64:
 class GnssData:
     """GNSS fixes: times ``t`` (K,) s, ``lat``, ``lon`` (degrees), ``alt`` (m), and their 1σ per NED axis
     ``sigma_pos`` (m: one number, 3, or (K, 3)); optionally the velocity ``v_ned`` (K, 3) m/s with
-    ``sigma_vel``. Refused, naming the fix: NaN, times not increasing, |lat| > 90°, σ ≤ 0."""
+    ``sigma_vel``. Refused, naming the fix: NaN, times not increasing, |lat| > 90°, σ ≤ 0.
+
+    >>> g = GnssData([1.0, 2.0], [45.0, 45.0], [7.0, 7.0], [300.0, 300.0], [2.0, 2.0, 4.0])
+    >>> len(g), g.sigma_pos[1].tolist()
+    (2, [2.0, 2.0, 4.0])
+    """
 
     t: F64
     lat: F64
@@ -105,7 +110,12 @@ class GnssData:
         return len(self.t)
 
     def without(self, start: float, stop: float) -> "GnssData":
-        """These fixes with those in [start, stop] s left out (an outage)."""
+        """These fixes with those in [start, stop] s left out (an outage).
+
+        >>> g = GnssData([1.0, 2.0, 3.0], [45.0] * 3, [7.0] * 3, [300.0] * 3, 2.0)
+        >>> g.without(1.5, 2.5).t.tolist()
+        [1.0, 3.0]
+        """
         keep = (self.t < start) | (self.t > stop)
         v = None if self.v_ned is None else np.asarray(self.v_ned).reshape(-1, 3)[keep]
         sv = None if self.sigma_vel is None else _per_axis(self.sigma_vel, len(self.t), "sigma_vel")[keep]
@@ -116,7 +126,16 @@ class GnssData:
 class InsGnssSolution(NavSolution):
     """A :class:`NavSolution` at the filter's epochs, with the IMU bias estimates ``gyro_bias`` (rad/s) and
     ``accel_bias`` (m/s²), (M, 3) each, the error state's 1σ ``sigma`` (M, 15; :data:`ERROR_STATES`), and per
-    GNSS update its time ``nis_t``, normalized innovation squared ``nis`` and its degrees of freedom ``nis_dof``."""
+    GNSS update its time ``nis_t``, normalized innovation squared ``nis`` and its degrees of freedom ``nis_dof``.
+
+    >>> import quatdyn.navigation as nav
+    >>> s = nav.NavState(45.0, 7.0, 300.0, [10.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+    >>> imu, truth = nav.imu_from_trajectory(s, [nav.Segment.straight(5.0)], rate_hz=50.0)
+    >>> g = nav.GnssData(truth.t[50::50], truth.lat[50::50], truth.lon[50::50], truth.alt[50::50], 1.0)
+    >>> sol = nav.ins_gnss(s, imu, g, nav.IMU_GRADES["navigation"])
+    >>> sol.nis_dof.tolist()
+    [3.0, 3.0, 3.0, 3.0, 3.0]
+    """
 
     gyro_bias: F64 = field(default_factory=lambda: np.zeros((0, 3)))
     accel_bias: F64 = field(default_factory=lambda: np.zeros((0, 3)))
@@ -126,7 +145,16 @@ class InsGnssSolution(NavSolution):
     nis_dof: F64 = field(default_factory=lambda: np.zeros(0))
 
     def to_pandas(self) -> Any:
-        """A DataFrame of the epochs (the NIS is per fix, not in it), units in ``.attrs['units']``."""
+        """A DataFrame of the epochs (the NIS is per fix, not in it), units in ``.attrs['units']``.
+
+        >>> import quatdyn.navigation as nav
+        >>> s = nav.NavState(45.0, 7.0, 300.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+        >>> imu, truth = nav.imu_from_trajectory(s, [nav.Segment.straight(2.0)], rate_hz=50.0)
+        >>> g = nav.GnssData([1.0, 2.0], truth.lat[[50, 100]], truth.lon[[50, 100]], truth.alt[[50, 100]], 1.0)
+        >>> df = nav.ins_gnss(s, imu, g, nav.IMU_GRADES["tactical"]).to_pandas()
+        >>> df.attrs["units"]["sigma_psi_d"], "accel_bias_z" in df
+        ('rad', True)
+        """
         base = super().to_pandas()
         more = frame([("gyro_bias", self.gyro_bias, "rad/s", ("x", "y", "z")),
                       ("accel_bias", self.accel_bias, "m/s2", ("x", "y", "z")),
@@ -144,7 +172,16 @@ def ins_gnss(initial: NavState, imu: ImuData, gnss: GnssData, errors: ImuErrors,
     ``errors`` (its white noise and bias figures). ``sigma0`` is the error state's initial 1σ (15 numbers,
     :data:`ERROR_STATES`; default: the first fix's σ, 0.5 m/s, 1°, 1°, 5° and the IMU's bias σ). ``smooth`` runs
     the RTS smoother over the whole run. ``method`` is ``"joseph"`` or ``"ud"``; ``lever_arm_b`` the antenna in
-    body axes (m); ``interval`` the covariance propagation step (s). One row per filter epoch, the start first."""
+    body axes (m); ``interval`` the covariance propagation step (s). One row per filter epoch, the start first.
+
+    >>> import quatdyn.navigation as nav
+    >>> s = nav.NavState(45.0, 7.0, 300.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+    >>> imu, truth = nav.imu_from_trajectory(s, [nav.Segment.straight(3.0)], rate_hz=50.0)
+    >>> g = nav.GnssData([1.0, 2.0, 3.0], truth.lat[::50][1:], truth.lon[::50][1:], truth.alt[::50][1:], 1.0)
+    >>> sol = nav.ins_gnss(s, imu, g, nav.IMU_GRADES["tactical"], smooth=True)
+    >>> len(sol.t), bool(sol.sigma[-1, 0] < 1.0)
+    (35, True)
+    """
     if not isinstance(initial, NavState) or not isinstance(imu, ImuData) or not isinstance(gnss, GnssData):
         raise TypeError("ins_gnss(initial: NavState, imu: ImuData, gnss: GnssData, errors: ImuErrors)")
     if not isinstance(errors, ImuErrors):

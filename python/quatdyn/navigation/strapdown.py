@@ -131,7 +131,13 @@ class NavState:
 class NavSolution:
     """A navigation solution, one row per attitude update (the initial state first): ``t`` (s), ``lat``,
     ``lon`` (degrees), ``alt`` (m), ``v_ned`` (M, 3) m/s, ``q_nb`` (M, 4) scalar first, and the wander angle
-    ``wander`` (degrees; 0 in NED mode)."""
+    ``wander`` (degrees; 0 in NED mode).
+
+    >>> s = NavState(0.0, 0.0, 0.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+    >>> sol = strapdown(s, ImuData([0.0, 0.1], [[0.0, 0.0, 0.0]], [[0.0, 0.0, -0.978]]), coning=1)
+    >>> len(sol), sol.v_ned.shape
+    (2, (2, 3))
+    """
 
     t: F64
     lat: F64
@@ -145,12 +151,23 @@ class NavSolution:
         return len(self.t)
 
     def state(self, i: int) -> NavState:
-        """Row ``i`` as a :class:`NavState`."""
+        """Row ``i`` as a :class:`NavState`.
+
+        >>> s = NavState(10.0, 20.0, 5.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+        >>> round(strapdown(s, ImuData([0.0, 0.1], [[0.0, 0.0, 0.0]], [[0.0, 0.0, -0.978]]), coning=1).state(0).lat, 9)
+        10.0
+        """
         return NavState(float(self.lat[i]), float(self.lon[i]), float(self.alt[i]), self.v_ned[i], self.q_nb[i],
                         float(self.t[i]))
 
     def to_pandas(self) -> Any:
-        """A DataFrame, one column per component, units in ``.attrs['units']``."""
+        """A DataFrame, one column per component, units in ``.attrs['units']``.
+
+        >>> s = NavState(10.0, 20.0, 5.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+        >>> df = strapdown(s, ImuData([0.0, 0.1], [[0.0, 0.0, 0.0]], [[0.0, 0.0, -0.978]]), coning=1).to_pandas()
+        >>> df.attrs["units"]["v_ned_n"], list(df.columns[:3])
+        ('m/s', ['t', 'lat', 'lon'])
+        """
         return frame([("t", self.t, "s", None), ("lat", self.lat, "deg", None), ("lon", self.lon, "deg", None),
                       ("alt", self.alt, "m", None), ("v_ned", self.v_ned, "m/s", ("n", "e", "d")),
                       ("q_nb", self.q_nb, "1", WXYZ), ("wander", self.wander, "deg", None)], "NavSolution.to_pandas")

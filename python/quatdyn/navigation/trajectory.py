@@ -55,22 +55,38 @@ class Segment:
 
     @classmethod
     def straight(cls, duration: float) -> "Segment":
-        """Nothing changes (at rest, or cruising)."""
+        """Nothing changes (at rest, or cruising).
+
+        >>> Segment.straight(5.0).yaw_rate
+        0.0
+        """
         return cls(duration)
 
     @classmethod
     def turn(cls, duration: float, degrees: float) -> "Segment":
-        """A level turn through ``degrees`` (positive to the right)."""
+        """A level turn through ``degrees`` (positive to the right).
+
+        >>> round(Segment.turn(10.0, 90.0).yaw_rate, 6)
+        0.15708
+        """
         return cls(duration, yaw_rate=math.radians(degrees) / duration)
 
     @classmethod
     def climb(cls, duration: float, degrees: float) -> "Segment":
-        """The flight-path angle changed by ``degrees`` (positive up)."""
+        """The flight-path angle changed by ``degrees`` (positive up).
+
+        >>> round(Segment.climb(10.0, 5.0).pitch_rate, 6)
+        0.008727
+        """
         return cls(duration, pitch_rate=math.radians(degrees) / duration)
 
     @classmethod
     def accelerate(cls, duration: float, delta_speed: float) -> "Segment":
-        """The speed changed by ``delta_speed`` m/s."""
+        """The speed changed by ``delta_speed`` m/s.
+
+        >>> Segment.accelerate(10.0, 20.0).accel
+        2.0
+        """
         return cls(duration, accel=delta_speed / duration)
 
 
@@ -79,7 +95,13 @@ def imu_from_trajectory(start: NavState, segments: Sequence[Segment], rate_hz: f
     """The exact increments at ``rate_hz`` of the trajectory from ``start`` through ``segments``, and the true
     state at each sample time (a :class:`NavSolution`, the start first). The start's speed, heading and
     flight-path angle come from its ``v_ned``; at rest, heading and pitch come from its ``q_nb`` (its roll must
-    be 0: the body flies along x)."""
+    be 0: the body flies along x).
+
+    >>> s = NavState(0.0, 0.0, 0.0, [50.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+    >>> imu, truth = imu_from_trajectory(s, [Segment.turn(4.0, 90.0)], rate_hz=50.0)
+    >>> len(imu), round(float(truth.v_ned[-1, 1]), 6)
+    (200, 50.0)
+    """
     if not isinstance(start, NavState):
         raise TypeError("imu_from_trajectory(start: NavState, segments, rate_hz)")
     segs = [s if isinstance(s, Segment) else Segment(*s) for s in segments]

@@ -376,7 +376,8 @@ class StudyType(ABC):
 
 _REGISTRY: dict[str, StudyType] = {}
 _BY_SPEC: dict[str, StudyType] = {}
-_BUILTIN = {"flight": "quatdyn.studies.flight_study:FLIGHT", "reentry": "quatdyn.studies.flight_study:REENTRY"}
+_BUILTIN = {"flight": "quatdyn.studies.flight_study:FLIGHT", "reentry": "quatdyn.studies.flight_study:REENTRY",
+            "navigation": "quatdyn.studies.navigation:NAVIGATION"}
 
 
 def register(study: StudyType) -> StudyType:
