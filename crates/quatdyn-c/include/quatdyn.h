@@ -23,6 +23,18 @@
 // The largest state (n) and measurement (m) sizes of the Kalman functions.
 #define QD_KF_CAPACITY 12
 
+// `QdIns` flags: the matching sculling term.
+#define QD_INS_SCULLING 1
+
+// `QdIns` flags: the exact rotation compensation of Δv (J_l), not the second-order one.
+#define QD_INS_EXACT_ROTATION 2
+
+// `QdIns` flags: the wander-azimuth frame (regular at the poles), not NED.
+#define QD_INS_WANDER 4
+
+// `QdIns` flags: the vertical channel held at the initial height.
+#define QD_INS_HOLD_HEIGHT 8
+
 // The result of every call. `QD_STATUS_OK` is 0; any other value means nothing was written.
 typedef enum QdStatus {
   QD_STATUS_OK = 0,
@@ -79,6 +91,41 @@ typedef struct QdInertiaF {
   int32_t principal;
 } QdInertiaF;
 
+// A strapdown navigator between steps (`quatdyn-nav`'s mechanization): the position quaternion q_ew, the height
+// h (m), the velocity v_w and attitude q_wb in the navigation frame w (NED, or wander azimuth with
+// `QD_INS_WANDER`), the last sample (for the previous-sample coning form), the held height and the settings.
+// Fill it with `qd_ins_init_d`; `qd_ins_step_d` advances it in place and `qd_ins_read_d` gives latitude,
+// longitude, height, v_ned and q_nb.
+typedef struct QdInsD {
+  double q_ew[4];
+  double h;
+  double v_w[3];
+  double q_wb[4];
+  double prev_delta_theta_b[3];
+  double prev_delta_v_b[3];
+  double held_h;
+  double baro_accel;
+  int32_t has_prev;
+  // IMU samples per update, 1–4, or 0 for the one-sample form with the previous sample
+  int32_t samples;
+  int32_t flags;
+} QdInsD;
+
+// The single-precision `QdInsD`.
+typedef struct QdInsF {
+  float q_ew[4];
+  float h;
+  float v_w[3];
+  float q_wb[4];
+  float prev_delta_theta_b[3];
+  float prev_delta_v_b[3];
+  float held_h;
+  float baro_accel;
+  int32_t has_prev;
+  int32_t samples;
+  int32_t flags;
+} QdInsF;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -128,6 +175,53 @@ enum QdStatus qd_inertia_init_d(const double *j_b,
 
 // qd_inertia_init_d in single precision.
 enum QdStatus qd_inertia_init_f(const float *j_b, struct QdInertiaF *out);
+
+// A strapdown navigator at latitude and longitude (rad), height h (m), v_ned (3, m/s) and attitude q_nb (4,
+// normalized here), with `samples` IMU samples per update (1–4; 0: one sample with the previous one) and
+// `flags` (QD_INS_*): out. QD_STATUS_BAD_PARAMETER for |lat| > π/2, samples or flags out of range. Wraps
+// `quatdyn_nav::Ins::new`.
+enum QdStatus qd_ins_init_d(double lat,
+                            double lon,
+                            double h,
+                            const double *v_ned,
+                            const double *q_nb,
+                            int32_t samples,
+                            int32_t flags,
+                            struct QdInsD *out);
+
+// qd_ins_init_d in single precision.
+enum QdStatus qd_ins_init_f(float lat,
+                            float lon,
+                            float h,
+                            const float *v_ned,
+                            const float *q_nb,
+                            int32_t samples,
+                            int32_t flags,
+                            struct QdInsF *out);
+
+// The navigator's latitude, longitude (rad) and height (m) into lla (3), its NED velocity into v_ned (3, m/s)
+// and its attitude q_nb into q_nb (4). Wraps `quatdyn_nav::NavState::{position, v_ned, q_nb}`.
+enum QdStatus qd_ins_read_d(const struct QdInsD *ins,
+                            double *lla,
+                            double *v_ned,
+                            double *q_nb);
+
+// qd_ins_read_d in single precision.
+enum QdStatus qd_ins_read_f(const struct QdInsF *ins, float *lla, float *v_ned, float *q_nb);
+
+// One mechanization update in place: `samples` IMU samples of Δθ_b (3 each, rad) and Δv_b (3 each, m/s) over
+// dt seconds (Ignagni's coning and sculling, WGS-84 gravity, Earth and transport rates). On any error the
+// navigator is unchanged. Wraps `quatdyn_nav::Ins::step`.
+enum QdStatus qd_ins_step_d(struct QdInsD *ins,
+                            const double *delta_theta_b,
+                            const double *delta_v_b,
+                            double dt);
+
+// qd_ins_step_d in single precision.
+enum QdStatus qd_ins_step_f(struct QdInsF *ins,
+                            const float *delta_theta_b,
+                            const float *delta_v_b,
+                            float dt);
 
 // Kalman time update in place: x ← Φx (n), P ← ΦPΦᵀ + (Q + Qᵀ)/2 (n×n, row-major); Q must be symmetric (the
 // symmetrization only removes rounding) and ⪰ 0. Wraps `fixed::predict`.

@@ -5,6 +5,7 @@ use core::ffi::c_char;
 use core::ptr;
 
 use quatdyn_est::fixed::{self, zeros, FixedError, Sq, CAPACITY};
+use quatdyn_nav::{Coning, Increment, Ins, NavError, NavState, Vertical};
 use quatdyn_rot::eom::Inertia;
 use quatdyn_rot::kinematics::{rk4_step_stabilized, step_constant_rate};
 use quatdyn_rot::{EulerSequence, Quaternion, Real, RotError, UnitQuaternion};
@@ -508,6 +509,135 @@ pub unsafe fn kf_update_ud<T: Real>(
         wr_mat(u, &um, n);
         wr(d, &dv[..n]);
         report(innovation, nis, &nu[..m], s);
+    }
+    Ok(())
+}
+
+/// The C struct `QdIns{D,F}` as 20 reals (q_ew, h, v_w, q_wb, the previous sample's Δθ and Δv, the held height,
+/// the barometer loop's estimate) and three i32 after them: has_prev, samples, flags (lib.rs asserts the offsets).
+const INS_REALS: usize = 20;
+
+unsafe fn ins_read_raw<T: Real>(p: *const T) -> R<Ins<T>> {
+    let raw = unsafe { rd::<T, INS_REALS>(p)? };
+    let ints = unsafe { p.add(INS_REALS).cast::<i32>() };
+    let (has_prev, samples, flags) =
+        unsafe { (ptr::read_unaligned(ints), ptr::read_unaligned(ints.add(1)), ptr::read_unaligned(ints.add(2))) };
+    finite(&raw)?;
+    let coning = match samples {
+        0 => Coning::PreviousSample,
+        1..=4 => Coning::Samples(samples as usize),
+        _ => return Err(QdStatus::BadParameter),
+    };
+    let q_ew = UnitQuaternion::new_normalize(Quaternion::new(raw[0], raw[1], raw[2], raw[3]))?;
+    let q_wb = UnitQuaternion::new_normalize(Quaternion::new(raw[8], raw[9], raw[10], raw[11]))?;
+    let state = NavState { q_ew, h: raw[4], v_w: [raw[5], raw[6], raw[7]], q_wb };
+    let mut ins = Ins::new(state, coning);
+    ins.sculling = flags & 1 != 0;
+    ins.exact_rotation = flags & 2 != 0;
+    ins.wander_azimuth = flags & 4 != 0;
+    ins.vertical = if flags & 8 != 0 { Vertical::Held } else { Vertical::Free };
+    ins.held_h = raw[18];
+    ins.baro_accel = raw[19];
+    ins.prev = (has_prev != 0)
+        .then(|| Increment { delta_theta_b: [raw[12], raw[13], raw[14]], delta_v_b: [raw[15], raw[16], raw[17]] });
+    Ok(ins)
+}
+
+unsafe fn ins_write_raw<T: Real>(o: *mut T, ins: &Ins<T>, flags: i32) {
+    let s = &ins.state;
+    let (qe, qb) = (s.q_ew.to_array(), s.q_wb.to_array());
+    let p = ins.prev.unwrap_or_default();
+    let raw: [T; INS_REALS] = [
+        qe[0],
+        qe[1],
+        qe[2],
+        qe[3],
+        s.h,
+        s.v_w[0],
+        s.v_w[1],
+        s.v_w[2],
+        qb[0],
+        qb[1],
+        qb[2],
+        qb[3],
+        p.delta_theta_b[0],
+        p.delta_theta_b[1],
+        p.delta_theta_b[2],
+        p.delta_v_b[0],
+        p.delta_v_b[1],
+        p.delta_v_b[2],
+        ins.held_h,
+        ins.baro_accel,
+    ];
+    let samples = match ins.coning {
+        Coning::PreviousSample => 0,
+        Coning::Samples(n) => n as i32,
+    };
+    unsafe {
+        wr(o, &raw);
+        let ints = o.add(INS_REALS).cast::<i32>();
+        ptr::write_unaligned(ints, i32::from(ins.prev.is_some()));
+        ptr::write_unaligned(ints.add(1), samples);
+        ptr::write_unaligned(ints.add(2), flags);
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn ins_init<T: Real>(
+    lat: T,
+    lon: T,
+    h: T,
+    v: *const T,
+    q: *const T,
+    samples: i32,
+    flags: i32,
+    o: *mut T,
+) -> R {
+    let (v, q, o) = unsafe { (rd::<T, 3>(v)?, rd::<T, 4>(q)?, out(o)?) };
+    finite(&[lat, lon, h])?;
+    finite(&v)?;
+    let q_nb = UnitQuaternion::new_normalize(Quaternion::from_array(q))?;
+    if !(0..=4).contains(&samples) || flags & !15 != 0 {
+        return Err(QdStatus::BadParameter);
+    }
+    let state = NavState::from_geodetic(lat, lon, h, v, q_nb).map_err(|_| QdStatus::BadParameter)?;
+    let coning = if samples == 0 { Coning::PreviousSample } else { Coning::Samples(samples as usize) };
+    let ins = Ins::new(state, coning);
+    unsafe { ins_write_raw(o, &ins, flags) };
+    Ok(())
+}
+
+pub unsafe fn ins_step<T: Real>(p: *mut T, dtheta: *const T, dv: *const T, dt: T) -> R {
+    let p = out(p)?;
+    let mut ins = unsafe { ins_read_raw(p)? };
+    let flags = unsafe { ptr::read_unaligned(p.add(INS_REALS).cast::<i32>().add(2)) };
+    let n = ins.coning.samples();
+    if dtheta.is_null() || dv.is_null() {
+        return Err(QdStatus::NullPointer);
+    }
+    let mut buf = [Increment::default(); 4];
+    for (i, b) in buf.iter_mut().take(n).enumerate() {
+        let (a, c) = unsafe { (rd::<T, 3>(dtheta.add(3 * i))?, rd::<T, 3>(dv.add(3 * i))?) };
+        *b = Increment { delta_theta_b: a, delta_v_b: c };
+    }
+    ins.step(&buf[..n], dt, None).map_err(|e| match e {
+        NavError::NonFinite => QdStatus::NonFinite,
+        _ => QdStatus::BadParameter,
+    })?;
+    let s = &ins.state;
+    finite(&[s.h, s.v_w[0], s.v_w[1], s.v_w[2]])?;
+    unsafe { ins_write_raw(p, &ins, flags) };
+    Ok(())
+}
+
+pub unsafe fn ins_read<T: Real>(p: *const T, lla: *mut T, v: *mut T, q: *mut T) -> R {
+    let ins = unsafe { ins_read_raw(p)? };
+    let (lla, v, q) = (out(lla)?, out(v)?, out(q)?);
+    let (lat, lon, _) = ins.state.position();
+    unsafe {
+        wr(lla, &[lat, lon, ins.state.h]);
+        wr(v, &ins.state.v_ned());
+        wr(q, &ins.state.q_nb().to_array());
     }
     Ok(())
 }

@@ -92,6 +92,57 @@ pub struct QdInertiaF {
     pub principal: i32,
 }
 
+/// A strapdown navigator between steps (`quatdyn-nav`'s mechanization): the position quaternion q_ew, the height
+/// h (m), the velocity v_w and attitude q_wb in the navigation frame w (NED, or wander azimuth with
+/// `QD_INS_WANDER`), the last sample (for the previous-sample coning form), the held height and the settings.
+/// Fill it with `qd_ins_init_d`; `qd_ins_step_d` advances it in place and `qd_ins_read_d` gives latitude,
+/// longitude, height, v_ned and q_nb.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QdInsD {
+    pub q_ew: [f64; 4],
+    pub h: f64,
+    pub v_w: [f64; 3],
+    pub q_wb: [f64; 4],
+    pub prev_delta_theta_b: [f64; 3],
+    pub prev_delta_v_b: [f64; 3],
+    pub held_h: f64,
+    pub baro_accel: f64,
+    pub has_prev: i32,
+    /// IMU samples per update, 1–4, or 0 for the one-sample form with the previous sample
+    pub samples: i32,
+    pub flags: i32,
+}
+
+/// The single-precision `QdInsD`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QdInsF {
+    pub q_ew: [f32; 4],
+    pub h: f32,
+    pub v_w: [f32; 3],
+    pub q_wb: [f32; 4],
+    pub prev_delta_theta_b: [f32; 3],
+    pub prev_delta_v_b: [f32; 3],
+    pub held_h: f32,
+    pub baro_accel: f32,
+    pub has_prev: i32,
+    pub samples: i32,
+    pub flags: i32,
+}
+
+/// `QdIns` flags: the matching sculling term.
+pub const QD_INS_SCULLING: i32 = 1;
+/// `QdIns` flags: the exact rotation compensation of Δv (J_l), not the second-order one.
+pub const QD_INS_EXACT_ROTATION: i32 = 2;
+/// `QdIns` flags: the wander-azimuth frame (regular at the poles), not NED.
+pub const QD_INS_WANDER: i32 = 4;
+/// `QdIns` flags: the vertical channel held at the initial height.
+pub const QD_INS_HOLD_HEIGHT: i32 = 8;
+
+const _: () = assert!(core::mem::offset_of!(QdInsD, has_prev) == 20 * 8);
+const _: () = assert!(core::mem::offset_of!(QdInsF, has_prev) == 20 * 4);
+
 // the step functions read the structs as 24 reals and an i32 (impls::inertia)
 const _: () = assert!(core::mem::offset_of!(QdInertiaD, principal) == 24 * 8);
 const _: () = assert!(core::mem::offset_of!(QdInertiaF, principal) == 24 * 4);
@@ -370,4 +421,43 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
     loop {
         core::hint::spin_loop();
     }
+}
+
+/// A strapdown navigator at latitude and longitude (rad), height h (m), v_ned (3, m/s) and attitude q_nb (4,
+/// normalized here), with `samples` IMU samples per update (1–4; 0: one sample with the previous one) and
+/// `flags` (QD_INS_*): out. QD_STATUS_BAD_PARAMETER for |lat| > π/2, samples or flags out of range. Wraps
+/// `quatdyn_nav::Ins::new`.
+#[allow(clippy::too_many_arguments)]
+#[no_mangle]
+pub unsafe extern "C" fn qd_ins_init_d(
+    lat: f64,
+    lon: f64,
+    h: f64,
+    v_ned: *const f64,
+    q_nb: *const f64,
+    samples: i32,
+    flags: i32,
+    out: *mut QdInsD,
+) -> QdStatus {
+    status(unsafe { impls::ins_init(lat, lon, h, v_ned, q_nb, samples, flags, out.cast()) })
+}
+
+/// One mechanization update in place: `samples` IMU samples of Δθ_b (3 each, rad) and Δv_b (3 each, m/s) over
+/// dt seconds (Ignagni's coning and sculling, WGS-84 gravity, Earth and transport rates). On any error the
+/// navigator is unchanged. Wraps `quatdyn_nav::Ins::step`.
+#[no_mangle]
+pub unsafe extern "C" fn qd_ins_step_d(
+    ins: *mut QdInsD,
+    delta_theta_b: *const f64,
+    delta_v_b: *const f64,
+    dt: f64,
+) -> QdStatus {
+    status(unsafe { impls::ins_step(ins.cast(), delta_theta_b, delta_v_b, dt) })
+}
+
+/// The navigator's latitude, longitude (rad) and height (m) into lla (3), its NED velocity into v_ned (3, m/s)
+/// and its attitude q_nb into q_nb (4). Wraps `quatdyn_nav::NavState::{position, v_ned, q_nb}`.
+#[no_mangle]
+pub unsafe extern "C" fn qd_ins_read_d(ins: *const QdInsD, lla: *mut f64, v_ned: *mut f64, q_nb: *mut f64) -> QdStatus {
+    status(unsafe { impls::ins_read(ins.cast(), lla, v_ned, q_nb) })
 }

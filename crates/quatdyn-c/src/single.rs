@@ -1,10 +1,10 @@
 //! Generated from the `_d` entry points of lib.rs by check/tests/twins.rs; do not edit. Regenerate with
 //! `make c-header`. Each `_f` function is its `_d` twin at f32: the same generic `impls` function.
 
-#![allow(clippy::missing_safety_doc)]
+#![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use crate::impls::{self, status};
-use crate::{QdInertiaF, QdStatus};
+use crate::{QdInertiaF, QdInsF, QdStatus};
 use core::ffi::c_char;
 
 /// qd_quat_mul_d in single precision.
@@ -221,4 +221,36 @@ pub unsafe extern "C" fn qd_kf_update_ud_f(
     nis: *mut f32,
 ) -> QdStatus {
     status(unsafe { impls::kf_update_ud(n, m, x, u, d, z, h, r, innovation, nis) })
+}
+
+/// qd_ins_init_d in single precision.
+#[no_mangle]
+pub unsafe extern "C" fn qd_ins_init_f(
+    lat: f32,
+    lon: f32,
+    h: f32,
+    v_ned: *const f32,
+    q_nb: *const f32,
+    samples: i32,
+    flags: i32,
+    out: *mut QdInsF,
+) -> QdStatus {
+    status(unsafe { impls::ins_init(lat, lon, h, v_ned, q_nb, samples, flags, out.cast()) })
+}
+
+/// qd_ins_step_d in single precision.
+#[no_mangle]
+pub unsafe extern "C" fn qd_ins_step_f(
+    ins: *mut QdInsF,
+    delta_theta_b: *const f32,
+    delta_v_b: *const f32,
+    dt: f32,
+) -> QdStatus {
+    status(unsafe { impls::ins_step(ins.cast(), delta_theta_b, delta_v_b, dt) })
+}
+
+/// qd_ins_read_d in single precision.
+#[no_mangle]
+pub unsafe extern "C" fn qd_ins_read_f(ins: *const QdInsF, lla: *mut f32, v_ned: *mut f32, q_nb: *mut f32) -> QdStatus {
+    status(unsafe { impls::ins_read(ins.cast(), lla, v_ned, q_nb) })
 }

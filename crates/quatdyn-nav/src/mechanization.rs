@@ -107,10 +107,12 @@ pub struct Ins<T> {
     pub wander_azimuth: bool,
     pub vertical: Vertical<T>,
     pub earth: Wgs84<T>,
-    held_h: T,
+    /// the height [`Vertical::Held`] holds, m
+    pub held_h: T,
     /// the barometer loop's acceleration estimate, m/s² (down)
-    baro_accel: T,
-    prev: Option<Increment<T>>,
+    pub baro_accel: T,
+    /// the last sample of the previous update (for [`Coning::PreviousSample`])
+    pub prev: Option<Increment<T>>,
 }
 
 impl<T: Real> Ins<T> {

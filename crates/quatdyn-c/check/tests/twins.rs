@@ -1,5 +1,5 @@
 //! The `_f` functions of the C ABI are generated from the `_d` ones: src/single.rs must be what this test makes
-//! of src/lib.rs today — each `_d` entry point with f64 → f32, QdInertiaD → QdInertiaF and the name's `_d` →
+//! of src/lib.rs today — each `_d` entry point with f64 → f32, QdInertiaD → QdInertiaF, QdInsD → QdInsF and the name's `_d` →
 //! `_f`, the same generic `impls` call inside. `QUATDYN_BLESS=1` rewrites it (`make c-header`, which then
 //! regenerates the header from both).
 
@@ -31,7 +31,8 @@ fn single_twin(double: &str) -> (String, String) {
     let body = double
         .replace(&format!("fn {name_d}("), &format!("fn {name_f}("))
         .replace("f64", "f32")
-        .replace("QdInertiaD", "QdInertiaF");
+        .replace("QdInertiaD", "QdInertiaF")
+        .replace("QdInsD", "QdInsF");
     (name_d.to_string(), body)
 }
 
@@ -39,9 +40,9 @@ fn generate(lib: &str) -> String {
     let mut s = String::from(
         "//! Generated from the `_d` entry points of lib.rs by check/tests/twins.rs; do not edit. Regenerate with\n\
          //! `make c-header`. Each `_f` function is its `_d` twin at f32: the same generic `impls` function.\n\n\
-         #![allow(clippy::missing_safety_doc)]\n\n\
+         #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n\
          use crate::impls::{self, status};\n\
-         use crate::{QdInertiaF, QdStatus};\n\
+         use crate::{QdInertiaF, QdInsF, QdStatus};\n\
          use core::ffi::c_char;\n",
     );
     for double in double_entry_points(lib) {
