@@ -139,26 +139,41 @@ pub fn transport_rate_ned<T: Real>(e: &Wgs84<T>, lat: T, h: T, v_ned: &[T; 3]) -
     [v_ned[1] / (re + h), -v_ned[0] / (rn + h), -v_ned[1] * lat.tan() / (re + h)]
 }
 
-/// The rates of the frame w of `q_ew` carrying velocity v_w, in w axes: (ω_ie^w, ω_ew^w). The horizontal transport
-/// rate is NED's turned by α (its curvature tensor is isotropic at the poles, where α is undefined, so it stays
-/// regular there); the vertical component is NED's when `ned` (α held at 0), else 0 (wander azimuth).
+/// The rates of the frame w of `q_ew` carrying velocity v_w, in w axes, and its latitude: (ω_ie^w, ω_ew^w, φ).
+/// The horizontal transport rate is NED's turned by α (its curvature tensor is isotropic at the poles, where α
+/// is undefined, so it stays regular there); the vertical component is NED's when `ned` (α held at 0), else 0
+/// (wander azimuth). α's sine and cosine come from x_w's components along north and east, with no angle taken.
 #[must_use]
-pub fn frame_rates<T: Real>(e: &Wgs84<T>, q_ew: &UnitQuaternion<T>, h: T, v_w: &[T; 3], ned: bool) -> ([T; 3], [T; 3]) {
+pub fn frame_rates<T: Real>(
+    e: &Wgs84<T>,
+    q_ew: &UnitQuaternion<T>,
+    h: T,
+    v_w: &[T; 3],
+    ned: bool,
+) -> ([T; 3], [T; 3], T) {
     let c = q_ew.to_matrix();
     // ω_ie^w = C_we ω_ie^e, ω_ie^e = (0, 0, Ω)
     let w_ie = [e.omega * c[2][0], e.omega * c[2][1], e.omega * c[2][2]];
-    let p = position_of(q_ew);
-    let (sa, ca) = p.wander.sin_cos();
+    let (dx, dy, dz) = (c[0][2], c[1][2], c[2][2]);
+    let rho_h = (dx * dx + dy * dy).sqrt();
+    let (sp, cp) = (-dz, rho_h); // sin φ, cos φ of the down axis (unit)
+    let lat = sp.atan2(cp);
+    let (sl, cl) = if rho_h > T::zero() { (-dy / rho_h, -dx / rho_h) } else { (T::zero(), T::one()) };
+    let north = [-sp * cl, -sp * sl, cp];
+    let east = [-sl, cl, T::zero()];
+    let xw = [c[0][0], c[1][0], c[2][0]];
+    let ca = north[0] * xw[0] + north[1] * xw[1] + north[2] * xw[2];
+    let sa = east[0] * xw[0] + east[1] * xw[1];
     // v in NED: v_n = R_z(α) v_w
     let v_n = [ca * v_w[0] - sa * v_w[1], sa * v_w[0] + ca * v_w[1], v_w[2]];
-    let (rn, re) = e.radii(p.lat);
+    let (rn, re) = e.radii(lat);
     let rho_n = [v_n[1] / (re + h), -v_n[0] / (rn + h)];
     // back to w: R_z(−α)
     let mut rho = [ca * rho_n[0] + sa * rho_n[1], -sa * rho_n[0] + ca * rho_n[1], T::zero()];
     if ned {
-        rho[2] = -v_n[1] * p.lat.tan() / (re + h);
+        rho[2] = -v_n[1] * sp / (cp * (re + h));
     }
-    (w_ie, rho)
+    (w_ie, rho, lat)
 }
 
 /// The Coriolis and transport term (2ω_ie + ω_ew) × v, m/s² (Groves eq. 5.53).

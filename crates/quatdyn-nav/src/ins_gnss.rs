@@ -10,7 +10,7 @@
 //! - ψ̇ = −[ω_in×] ψ − C_nb δb_g − C_nb w_g;
 //! - δḃ = −δb/τ + w_b (a Gauss–Markov bias of 1σ σ_b: PSD 2σ_b²/τ; τ = ∞ a constant bias).
 //!
-//! F and the noise are held over a filter interval and discretized exactly by Van Loan (`quatdyn-est`). A GNSS
+//! F and the noise are held over a filter interval and discretized exactly (Van Loan's integral, by its series). A GNSS
 //! fix of the antenna at lever arm l_b measures z = p_gnss − (p_ins + C_nb l_b) (H = [I, 0, −[(C_nb l_b)×], 0, 0])
 //! and, when given, v_gnss − (v_ins + C_nb (ω_ib_b × l_b)). The update is Joseph's or U-D (Bierman), then the
 //! estimate is fed back into the navigation state and the IMU bias estimates, and the error state reset.
@@ -20,9 +20,8 @@
 //! P_k^s = P_k⁺ + C_k (P_(k+1)^s − P_(k+1)⁻) C_kᵀ with C_k = P_k⁺ Φ_kᵀ (P_(k+1)⁻)⁻¹ (Rauch, Tung & Striebel 1965),
 //! and d_k is fed into epoch k's state.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, SMatrix, Vector3};
 use quatdyn_est::filter::{KalmanFilter, Method};
-use quatdyn_est::models::van_loan;
 use quatdyn_rot::UnitQuaternion;
 
 use crate::earth::{earth_rate_ned, frame_rates, transport_rate_ned, Wgs84};
@@ -141,6 +140,46 @@ fn model(e: &Wgs84<f64>, s: &NavState<f64>, f_n: &Vector3<f64>, noise: &ImuNoise
     (f, g_m)
 }
 
+/// (Φ, Q) of ẋ = F x + G w, E[w wᵀ] = Q_c δ, over Δt: Φ = exp(FΔt) and Van Loan's (1978) integral
+/// Q = ∫₀^Δt e^(Fτ) W e^(Fᵀτ) dτ, W = G Q_c Gᵀ, both by their series summed to rounding —
+/// Φ = Σ (FΔt)ᵏ/k!, Q = Σ_(k≥1) Δtᵏ/k! Cₖ with C₁ = W, Cₖ₊₁ = F Cₖ + Cₖ Fᵀ (the upper-right block of Van Loan's
+/// exp([[F, W], [0, −Fᵀ]]Δt) times Φᵀ, term by term). ‖FΔt‖ is ~1e-2 over a filter interval, so a dozen terms
+/// reach ε; the loop stops when a term no longer changes the sums. Fixed-size: an epoch allocates nothing here.
+fn van_loan(f: &DMatrix<f64>, w: &SMatrix<f64, N, N>, dt: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+    let f = SMatrix::<f64, N, N>::from_iterator(f.iter().copied());
+    let w = *w;
+    let (mut phi, mut q) = (SMatrix::<f64, N, N>::identity(), w * dt);
+    let (mut term_phi, mut c) = (SMatrix::<f64, N, N>::identity(), w);
+    let mut coeff = dt; // Δtᵏ/k!
+    for k in 1..40 {
+        term_phi = f * term_phi * (dt / k as f64);
+        c = f * c + c * f.transpose();
+        coeff *= dt / (k + 1) as f64;
+        let dq = c * coeff;
+        phi += term_phi;
+        q += dq;
+        if term_phi.amax() <= f64::EPSILON * phi.amax() && dq.amax() <= f64::EPSILON * q.amax() {
+            break;
+        }
+    }
+    let q = (q + q.transpose()) * 0.5;
+    (DMatrix::from_iterator(N, N, phi.iter().copied()), DMatrix::from_iterator(N, N, q.iter().copied()))
+}
+
+/// W = G Q_c Gᵀ of [`model`]: the white noises are isotropic, so C_nb drops out of C_nb (σ²I) C_nbᵀ and W is the
+/// constant diagonal (0, VRW², ARW², the bias drives).
+fn noise_density(noise: &ImuNoise) -> SMatrix<f64, N, N> {
+    let q = psd(noise);
+    let mut w = SMatrix::<f64, N, N>::zeros();
+    for i in 0..3 {
+        w[(3 + i, 3 + i)] = q[(3 + i, 3 + i)];
+        w[(6 + i, 6 + i)] = q[(i, i)];
+        w[(9 + i, 9 + i)] = q[(6 + i, 6 + i)];
+        w[(12 + i, 12 + i)] = q[(9 + i, 9 + i)];
+    }
+    w
+}
+
 fn psd(noise: &ImuNoise) -> DMatrix<f64> {
     let gm = |s: f64, tau: f64| if tau.is_finite() { 2.0 * s * s / tau } else { 0.0 };
     let d = [
@@ -157,7 +196,7 @@ fn feed_back(e: &Wgs84<f64>, ins: &mut Ins<f64>, bg: &mut [f64; 3], ba: &mut [f6
     let s = &mut ins.state;
     let dr = [dx[0], dx[1], dx[2]];
     // the position correction is a small turn of the navigation frame: the transport rate's formula with δr for v
-    let (_, rho) = frame_rates(e, &s.q_ew, s.h, &dr_w(s, &dr), !ins.wander_azimuth);
+    let (_, rho, _) = frame_rates(e, &s.q_ew, s.h, &dr_w(s, &dr), !ins.wander_azimuth);
     s.q_ew = (s.q_ew * UnitQuaternion::exp_map(&rho)).renormalized();
     s.h -= dr[2];
     let dv_w = dr_w(s, &[dx[3], dx[4], dx[5]]);
@@ -245,7 +284,7 @@ pub fn run(
     let p0 = DMatrix::from_diagonal(&DVector::from_iterator(N, sigma0.iter().map(|s| s * s)));
     let mut kf =
         KalmanFilter::new(DVector::zeros(N), p0, settings.method).map_err(|e| InsGnssError::Filter(e.to_string()))?;
-    let qc = psd(noise);
+    let w_noise = noise_density(noise);
     let mut ins = Ins::new(initial, settings.coning);
     let (mut bg, mut ba) = ([0.0; 3], [0.0; 3]);
     let per = settings.coning.samples();
@@ -289,10 +328,18 @@ pub fn run(
         }
         // predict over the accumulated interval with F at the mean specific force
         let f_n = acc_f / acc_t;
-        let (f, g) = model(&e, &ins.state, &f_n, noise);
-        let (phi, q) = van_loan(&f, &g, &qc, acc_t).map_err(|e| InsGnssError::Filter(e.to_string()))?;
-        kf.predict(&phi, &q).map_err(|e| InsGnssError::Filter(e.to_string()))?;
-        let p_prior = kf.p().map_err(|e| InsGnssError::Filter(e.to_string()))?;
+        let (f, _) = model(&e, &ins.state, &f_n, noise);
+        let (phi, q) = van_loan(&f, &w_noise, acc_t);
+        if !phi.iter().chain(q.iter()).all(|v| v.is_finite()) {
+            return Err(InsGnssError::Filter(format!("a non-finite transition at t = {t1} s")));
+        }
+        // Q is symmetric and ⪰ 0 by construction (Van Loan), so the input checks of predict are skipped
+        kf.predict_unchecked(&phi, &q).map_err(|e| InsGnssError::Filter(e.to_string()))?;
+        let p_prior = if settings.smooth {
+            kf.p().map_err(|e| InsGnssError::Filter(e.to_string()))?
+        } else {
+            DMatrix::zeros(0, 0)
+        };
         let mut correction = DVector::zeros(N);
         while next_fix < gnss.len() && gnss[next_fix].t <= t1 + 0.5 * (t1 - t0) {
             let fix = gnss[next_fix];
@@ -376,4 +423,32 @@ fn smooth(e: &Wgs84<f64>, out: &mut Output, steps: &[Step], ins: &Ins<f64>) -> R
         ep.sigma = sigma_of(&ps);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_series_discretization_is_van_loans_matrix_exponential() {
+        // against quatdyn-est's van_loan (nalgebra's exp of the 2n×2n block matrix), on the filter's own model
+        let e = Wgs84::<f64>::new();
+        let q = UnitQuaternion::from_yaw_pitch_roll(0.4, 0.1, -0.2).unwrap();
+        let s = NavState::from_geodetic(0.7, 0.1, 500.0, [80.0, -30.0, 2.0], q).unwrap();
+        let noise = ImuNoise {
+            arw: 3e-4,
+            vrw: 2e-3,
+            gyro_bias: 1e-5,
+            gyro_bias_tau: 600.0,
+            accel_bias: 1e-3,
+            accel_bias_tau: 300.0,
+        };
+        let (f, g) = model(&e, &s, &Vector3::new(1.5, -0.7, -9.8), &noise);
+        for dt in [0.01, 0.1, 1.0] {
+            let (phi, qd) = van_loan(&f, &noise_density(&noise), dt);
+            let (phi2, q2) = quatdyn_est::models::van_loan(&f, &g, &psd(&noise), dt).unwrap();
+            assert!((&phi - &phi2).amax() < 1e-13 * phi2.amax(), "Φ at {dt} s");
+            assert!((&qd - &q2).amax() < 1e-11 * q2.amax(), "Q at {dt} s: {}", (&qd - &q2).amax() / q2.amax());
+        }
+    }
 }

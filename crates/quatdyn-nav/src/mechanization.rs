@@ -66,6 +66,15 @@ impl<T: Real> NavState<T> {
         (p.lat, p.lon, p.wander)
     }
 
+    /// Latitude, longitude, wander angle (rad), v_ned (m/s) and q_nb at once (one reading of q_ew).
+    #[must_use]
+    pub fn geodetic(&self) -> (T, T, T, [T; 3], UnitQuaternion<T>) {
+        let (lat, lon, a) = self.position();
+        let (s, c) = a.sin_cos();
+        let v = &self.v_w;
+        (lat, lon, a, [c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]], UnitQuaternion::about_axis(2, a) * self.q_wb)
+    }
+
     /// The velocity in NED, m/s.
     #[must_use]
     pub fn v_ned(&self) -> [T; 3] {
@@ -195,8 +204,8 @@ impl<T: Real> Ins<T> {
         upsilon: &[T; 3],
         scul: &[T; 3],
         dt: T,
-        r0: ([T; 3], [T; 3]),
-        r1: ([T; 3], [T; 3]),
+        r0: ([T; 3], [T; 3], T),
+        r1: ([T; 3], [T; 3], T),
     ) -> NavState<T> {
         let half = T::c(0.5);
         let mid = |a: &[T; 3], b: &[T; 3]| [half * (a[0] + b[0]), half * (a[1] + b[1]), half * (a[2] + b[2])];
@@ -218,20 +227,14 @@ impl<T: Real> Ins<T> {
         };
         let dv_sf = s0.q_wb.rotate_vector(dv_b);
 
-        // gravity and Coriolis at mid-update: the position of the prediction is used through r1, the height as
-        // the mean
-        let (lat0, _, _) = s0.position();
-        let g = self.earth.gravity(lat0, s0.h);
+        // gravity and Coriolis at mid-update: the latitude and height as the mean of the start's and the
+        // prediction's
+        let g = self.earth.gravity(r0.2, s0.h);
         let v_guess = [s0.v_w[0] + dv_sf[0], s0.v_w[1] + dv_sf[1], s0.v_w[2] + dv_sf[2] + g * dt];
         let v_mid = mid(&s0.v_w, &v_guess);
         let cor = coriolis(&w_ie, &w_ew, &v_mid);
-        let lat_mid = {
-            let q_mid =
-                s0.q_ew * UnitQuaternion::exp_map(&[w_ew[0] * dt * half, w_ew[1] * dt * half, w_ew[2] * dt * half]);
-            position_of(&q_mid).lat
-        };
         let h_mid = s0.h - v_mid[2] * dt * half;
-        let g_mid = self.earth.gravity(lat_mid, h_mid);
+        let g_mid = self.earth.gravity(half * (r0.2 + r1.2), h_mid);
         let v_w = [
             s0.v_w[0] + dv_sf[0] - cor[0] * dt,
             s0.v_w[1] + dv_sf[1] - cor[1] * dt,

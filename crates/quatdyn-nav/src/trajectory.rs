@@ -89,8 +89,7 @@ fn rates(e: &Wgs84<f64>, m: &Motion, dt: f64, y: &Y) -> Y {
     ];
     let q_ew = UnitQuaternion::new_normalize(Quaternion::new(y[0], y[1], y[2], y[3])).unwrap_or_default();
     let h = y[4];
-    let (w_ie, w_ew) = frame_rates(e, &q_ew, h, &v_w, false);
-    let lat = crate::earth::position_of(&q_ew).lat;
+    let (w_ie, w_ew, lat) = frame_rates(e, &q_ew, h, &v_w, false);
     let g = e.gravity(lat, h);
     let cor = cross(&[2.0 * w_ie[0] + w_ew[0], 2.0 * w_ie[1] + w_ew[1], 2.0 * w_ie[2] + w_ew[2]], &v_w);
     let f_w = [dv_w[0] + cor[0], dv_w[1] + cor[1], dv_w[2] + cor[2] - g];

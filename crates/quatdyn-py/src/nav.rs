@@ -29,9 +29,8 @@ fn coning(n: i64) -> PyResult<Coning> {
 }
 
 fn row(s: &NavState<f64>) -> [f64; 11] {
-    let (lat, lon, wander) = s.position();
-    let v = s.v_ned();
-    let q = s.q_nb().to_array();
+    let (lat, lon, wander, v, q_nb) = s.geodetic();
+    let q = q_nb.to_array();
     [lat, lon, s.h, v[0], v[1], v[2], q[0], q[1], q[2], q[3], wander]
 }
 
