@@ -64,8 +64,7 @@ def main() -> None:
     llh = llh if llh.shape[0] != 3 else llh.T
     e_inu = horizontal(np.degrees(llh[:, 0]), np.degrees(llh[:, 1]), truth.lat[: len(llh)], truth.lon[: len(llh)])
     e1 = horizontal(sol1.lat, sol1.lon, truth.lat, truth.lon)
-    e2 = horizontal(sol2.lat, sol2.lon, truth.lat, truth.lon[::1][: len(truth.lon)])  if False else \
-        horizontal(sol2.lat, sol2.lon, truth.lat[::2], truth.lon[::2])
+    e2 = horizontal(sol2.lat, sol2.lon, truth.lat[::2], truth.lon[::2])
     print(f"{'strapdown':<34}{'s':>9}{'× inu':>9}{'max horizontal error':>24}")
     print(f"{'inu.mech (1 sample)':<34}{t_inu:9.3f}{1.0:9.1f}{e_inu:21.3e} m")
     print(f"{'quatdyn strapdown, coning=1':<34}{t1:9.4f}{t_inu / t1:9.1f}{e1:21.3e} m")
@@ -79,11 +78,15 @@ def main() -> None:
     k = np.arange(100, len(truth.t), 100)
     g = nav.GnssData(truth.t[k], truth.lat[k], truth.lon[k], truth.alt[k], 2.0, truth.v_ned[k], 0.1)
     ti, sol = best(lambda: nav.ins_gnss(start, meas, g, err), 3)
+    t_1s, sol_1s = best(lambda: nav.ins_gnss(start, meas, g, err, interval=1.0), 3)
     ts, _ = best(lambda: nav.ins_gnss(start, meas, g, err, smooth=True), 1)
     e_ig = horizontal(sol.lat, sol.lon, truth.lat[np.rint(sol.t * 100).astype(int)],
                       truth.lon[np.rint(sol.t * 100).astype(int)])
     print(f"INS/GNSS, tactical IMU, 1 Hz fixes: {ti:.3f} s ({len(g)} fixes, {len(sol.t)} epochs; goal < 0.5 s), "
           f"max horizontal error {e_ig:.2f} m; with the RTS smoother {ts:.3f} s")
+    e_1s = horizontal(sol_1s.lat, sol_1s.lon, truth.lat[np.rint(sol_1s.t * 100).astype(int)],
+                      truth.lon[np.rint(sol_1s.t * 100).astype(int)])
+    print(f"  covariance propagated every 1 s (interval=1.0): {t_1s:.3f} s, max horizontal error {e_1s:.2f} m")
 
 
 if __name__ == "__main__":
