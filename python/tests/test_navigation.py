@@ -208,3 +208,19 @@ def test_gnss_and_ins_gnss_refuse_bad_input_by_fix() -> None:
         nav.ins_gnss(start, imu, late, nav.IMU_GRADES["tactical"])
     with pytest.raises(quatdyn.InputError, match="`arw` is -1"):
         nav.ImuErrors(-1.0, 0.0, 0.0, 0.0)
+
+
+def test_gyrocompassing_turns_the_heading_by_the_east_bias_over_the_horizontal_earth_rate() -> None:
+    # at rest facing 30° at 45°N, exact increments from the generator plus an east gyro bias ε_E: the heading
+    # comes out atan(ε_E/(Ω cos φ)) off, true minus estimate (Titterton & Weston 2004, eq. 10.15)
+    q = R.from_euler("ZYX", [30.0, 1.0, 0.0], degrees=True)
+    start = nav.NavState(45.0, 7.0, 100.0, [0.0, 0.0, 0.0], wxyz(q))
+    imu, _ = nav.imu_from_trajectory(start, [nav.Segment.straight(60.0)], rate_hz=100.0)
+    eps = math.radians(0.1 / 3600)
+    east_b = q.inv().apply([0.0, eps, 0.0])
+    s = nav.align_coarse(nav.ImuData(imu.t, imu.delta_theta_b + east_b * 0.01, imu.delta_v_b), 45.0, 7.0, 100.0)
+    yaw_est = R.from_quat(np.roll(s.q_nb, -1)).as_euler("ZYX")[0]
+    want = math.atan(eps / (OMEGA_E * math.cos(math.radians(45.0))))
+    assert math.radians(30.0) - yaw_est == pytest.approx(want, rel=1e-3)
+    with pytest.raises(quatdyn.InputError, match="pole"):
+        nav.align_coarse(at_rest(90.0, 0.0, R.identity(), 0.1, 10), 90.0, 0.0, 0.0)

@@ -7,6 +7,7 @@
 //!   Earth and transport rates, and the position quaternion q_en;
 //! - [`mechanization`]: the NED (or wander-azimuth) mechanization on the position quaternion, regular at the poles
 //!   and across the date line, with the vertical channel free, held or barometer-damped;
+//! - [`alignment`]: coarse alignment at rest, levelling and gyrocompassing;
 //! - `trajectory` (feature `std`): the inverse of the mechanization, exact increments from a segment trajectory.
 //!
 //! Conventions (CONVENTIONS.md): Hamilton, scalar first; `q_nb` maps body vectors into the navigation frame,
@@ -16,6 +17,7 @@
 
 #![cfg_attr(not(feature = "std"), no_std)]
 
+pub mod alignment;
 pub mod earth;
 pub mod increments;
 #[cfg(feature = "std")]

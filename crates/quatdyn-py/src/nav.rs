@@ -244,7 +244,16 @@ pub fn nav_ins_gnss<'py>(
     ))
 }
 
+/// Coarse alignment at rest from the mean specific force and rate (body axes): q_nb (w, x, y, z).
+#[pyfunction]
+pub fn nav_coarse_align(f_b: [f64; 3], omega_b: [f64; 3]) -> PyResult<[f64; 4]> {
+    quatdyn_nav::alignment::coarse_align(&f_b, &omega_b).map(|q| q.to_array()).map_err(|_| {
+        errors::input("coarse alignment needs finite means, gravity, and a horizontal Earth rate (none at a pole)")
+    })
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(nav_coarse_align, m)?)?;
     m.add_function(wrap_pyfunction!(nav_ins_gnss, m)?)?;
     m.add_function(wrap_pyfunction!(nav_strapdown, m)?)?;
     m.add_function(wrap_pyfunction!(nav_rotation_increments, m)?)?;

@@ -14,11 +14,11 @@ from quatdyn.navigation import imu as _imu
 from quatdyn.navigation import integrated as _integrated
 from quatdyn.navigation.imu import AllanDeviation, ImuErrors, allan_deviation
 from quatdyn.navigation.integrated import GnssData, InsGnssSolution, ins_gnss
-from quatdyn.navigation.strapdown import ImuData, NavSolution, NavState, rotation_increments, strapdown
+from quatdyn.navigation.strapdown import ImuData, NavSolution, NavState, align_coarse, rotation_increments, strapdown
 from quatdyn.navigation.trajectory import Segment, imu_from_trajectory
 
 __all__ = ["ERROR_STATES", "IMU_GRADES", "AllanDeviation", "GnssData", "ImuData", "ImuErrors", "InsGnssSolution",
-           "NavSolution", "NavState", "Segment", "allan_deviation", "imu_from_trajectory", "ins_gnss",
+           "NavSolution", "NavState", "Segment", "align_coarse", "allan_deviation", "imu_from_trajectory", "ins_gnss",
            "rotation_increments", "strapdown"]
 
 #: Representative IMU grades, ``consumer``, ``tactical`` and ``navigation``, each an :class:`ImuErrors` naming its

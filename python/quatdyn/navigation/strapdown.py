@@ -30,7 +30,7 @@ from quatdyn._core.arrays import floats
 from quatdyn._core.tables import WXYZ, frame
 from quatdyn.errors import InputError
 
-__all__ = ["ImuData", "NavSolution", "NavState", "rotation_increments", "strapdown"]
+__all__ = ["ImuData", "NavSolution", "NavState", "align_coarse", "rotation_increments", "strapdown"]
 
 F64 = NDArray[np.float64]
 
@@ -229,3 +229,28 @@ def rotation_increments(delta_theta_b: Any, samples: int = 2) -> F64:
         raise InputError(f"`delta_theta_b` sample {bad} is NaN or infinite", argument="delta_theta_b", index=bad)
     return np.asarray(_k.nav_rotation_increments(np.ascontiguousarray(th), _coning(samples)))
 
+
+
+def align_coarse(imu: ImuData, lat: float, lon: float, alt: float, *, seconds: float | None = None) -> NavState:
+    """The state of a body at rest at ``lat``, ``lon`` (degrees) and ``alt`` (m) from the first ``seconds`` of
+    ``imu`` (all of it by default): levelling from the mean specific force and gyrocompassing from the mean rate
+    (Groves 2013, §5.6.2). An east gyro bias ε_E turns the heading by atan(ε_E/(Ω cos φ)); the method fails at
+    the poles (an :class:`~quatdyn.InputError`).
+
+    >>> import numpy as np
+    >>> w = 7.292115e-5 * np.array([np.cos(0.8), 0.0, -np.sin(0.8)])      # body axes = NED, at rest
+    >>> imu = ImuData(np.arange(11) * 0.1, np.tile(w * 0.1, (10, 1)), np.tile([0.0, 0.0, -0.9806], (10, 1)))
+    >>> s = align_coarse(imu, np.degrees(0.8), 0.0, 0.0)
+    >>> bool(np.allclose(s.q_nb, [1, 0, 0, 0], atol=1e-9))
+    True
+    """
+    if not isinstance(imu, ImuData):
+        raise TypeError("align_coarse(imu: ImuData, lat, lon, alt)")
+    n = len(imu) if seconds is None else int(np.searchsorted(imu.t, imu.t[0] + float(seconds), side="right")) - 1
+    if n < 1:
+        raise InputError(f"`seconds` = {seconds!r} holds no IMU sample", argument="seconds")
+    span = imu.t[n] - imu.t[0]
+    f = imu.delta_v_b[:n].sum(axis=0) / span
+    w = imu.delta_theta_b[:n].sum(axis=0) / span
+    q = _k.nav_coarse_align([float(x) for x in f], [float(x) for x in w])
+    return NavState(lat, lon, alt, np.zeros(3), np.asarray(q), float(imu.t[0]))
