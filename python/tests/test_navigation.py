@@ -224,3 +224,22 @@ def test_gyrocompassing_turns_the_heading_by_the_east_bias_over_the_horizontal_e
     assert math.radians(30.0) - yaw_est == pytest.approx(want, rel=1e-3)
     with pytest.raises(quatdyn.InputError, match="pole"):
         nav.align_coarse(at_rest(90.0, 0.0, R.identity(), 0.1, 10), 90.0, 0.0, 0.0)
+
+
+def test_fine_alignment_with_zupts_converges_inside_its_own_sigma() -> None:
+    # five minutes at rest at 45°N with a tactical IMU (no scale factors): the tilt and heading errors at the end
+    # inside the filter's 3σ, the velocity held near zero, the tilt σ far below its 0.5° prior (levelling is
+    # observable through the ZUPTs), and the heading σ under the gyrocompass bound σ_ε/(Ω cos φ), 5.4° here
+    q = R.from_euler("ZYX", [120.0, 0.5, 0.0], degrees=True)
+    start = nav.NavState(45.0, 7.0, 100.0, [0.0, 0.0, 0.0], wxyz(q))
+    imu, _ = nav.imu_from_trajectory(start, [nav.Segment.straight(300.0)], rate_hz=100.0)
+    from dataclasses import replace
+
+    err = replace(nav.IMU_GRADES["tactical"], gyro_scale=0.0, accel_scale=0.0)
+    meas, _ = err.corrupt(imu, seed=8)
+    sol = nav.align_fine(meas, 45.0, 7.0, 100.0, err)
+    psi = (q * R.from_quat(np.roll(sol.q_nb[-1], -1)).inv()).as_rotvec()  # C_true = (I + [ψ×]) C_est, NED
+    assert np.all(np.abs(psi) < 3 * sol.sigma[-1, 6:9]), (psi, sol.sigma[-1, 6:9])
+    assert np.abs(sol.v_ned[-1]).max() < 0.05
+    assert np.all(sol.sigma[-1, 6:8] < math.radians(0.5) / 5)
+    assert sol.sigma[-1, 8] < 1.1 * err.gyro_bias / (OMEGA_E * math.cos(math.radians(45.0)))

@@ -46,7 +46,8 @@ pub struct ImuNoise {
 }
 
 /// One GNSS fix: time, geodetic position (rad, m) with its 1σ per NED axis (m), and optionally the NED velocity
-/// with its 1σ (m/s).
+/// with its 1σ (m/s). A latitude of NaN makes it a velocity measurement alone: with v_ned zero, a zero-velocity
+/// update (ZUPT) of a body known to be at rest.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GnssFix {
     pub t: f64,
@@ -267,8 +268,11 @@ pub fn run(
         return Err(InsGnssError::Setting("IMU noise figures must be finite and ≥ 0, correlation times > 0"));
     }
     for (i, g) in gnss.iter().enumerate() {
+        let velocity_only = g.lat.is_nan() && g.v_ned.is_some();
         let vals = [g.t, g.lat, g.lon, g.h];
-        if !vals.iter().all(|v| v.is_finite()) || !g.sigma_pos.iter().all(|s| *s > 0.0 && s.is_finite()) {
+        let pos_ok = velocity_only
+            || (vals.iter().all(|v| v.is_finite()) && g.sigma_pos.iter().all(|s| *s > 0.0 && s.is_finite()));
+        if !g.t.is_finite() || !pos_ok || g.v_ned.is_some_and(|v| !v.iter().all(|x| x.is_finite())) {
             return Err(InsGnssError::Gnss(i, "NaN, or a σ that is not positive"));
         }
         if g.v_ned.is_some() && !g.sigma_vel.iter().all(|s| *s > 0.0 && s.is_finite()) {
@@ -349,27 +353,29 @@ pub fn run(
             let v = Vector3::from(s.v_ned());
             // the state at the fix's time, to first order: back along the velocity by t1 − t_fix
             let lag = t1 - fix.t;
-            let z_pos = ned_offset(&e, &s, fix.lat, fix.lon, fix.h) - c * l + v * lag;
-            let mut rows = 3;
-            if fix.v_ned.is_some() {
-                rows = 6;
-            }
+            // a fix without a position (lat NaN) is a velocity measurement alone: a ZUPT when v_ned is zero
+            let has_pos = !fix.lat.is_nan();
+            let p_rows = if has_pos { 3 } else { 0 };
+            let rows = p_rows + if fix.v_ned.is_some() { 3 } else { 0 };
             let mut h = DMatrix::<f64>::zeros(rows, N);
             let mut z = DVector::<f64>::zeros(rows);
             let mut r = DMatrix::<f64>::zeros(rows, rows);
-            h.view_mut((0, 0), (3, 3)).copy_from(&Matrix3::identity());
-            h.view_mut((0, 6), (3, 3)).copy_from(&(-skew(&(c * l))));
-            z.rows_mut(0, 3).copy_from(&z_pos);
-            for i in 0..3 {
-                r[(i, i)] = fix.sigma_pos[i].powi(2);
+            if has_pos {
+                let z_pos = ned_offset(&e, &s, fix.lat, fix.lon, fix.h) - c * l + v * lag;
+                h.view_mut((0, 0), (3, 3)).copy_from(&Matrix3::identity());
+                h.view_mut((0, 6), (3, 3)).copy_from(&(-skew(&(c * l))));
+                z.rows_mut(0, 3).copy_from(&z_pos);
+                for i in 0..3 {
+                    r[(i, i)] = fix.sigma_pos[i].powi(2);
+                }
             }
             if let Some(vg) = fix.v_ned {
                 let v_arm = c * w_b.cross(&l);
-                h.view_mut((3, 3), (3, 3)).copy_from(&Matrix3::identity());
-                h.view_mut((3, 6), (3, 3)).copy_from(&(-skew(&v_arm)));
-                z.rows_mut(3, 3).copy_from(&(Vector3::from(vg) - v - v_arm));
+                h.view_mut((p_rows, 3), (3, 3)).copy_from(&Matrix3::identity());
+                h.view_mut((p_rows, 6), (3, 3)).copy_from(&(-skew(&v_arm)));
+                z.rows_mut(p_rows, 3).copy_from(&(Vector3::from(vg) - v - v_arm));
                 for i in 0..3 {
-                    r[(3 + i, 3 + i)] = fix.sigma_vel[i].powi(2);
+                    r[(p_rows + i, p_rows + i)] = fix.sigma_vel[i].powi(2);
                 }
             }
             let info = kf.update(&z, &h, &r).map_err(|e| InsGnssError::Filter(e.to_string()))?;

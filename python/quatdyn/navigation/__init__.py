@@ -13,12 +13,12 @@ True
 from quatdyn.navigation import imu as _imu
 from quatdyn.navigation import integrated as _integrated
 from quatdyn.navigation.imu import AllanDeviation, ImuErrors, allan_deviation
-from quatdyn.navigation.integrated import GnssData, InsGnssSolution, ins_gnss
+from quatdyn.navigation.integrated import GnssData, InsGnssSolution, align_fine, ins_gnss
 from quatdyn.navigation.strapdown import ImuData, NavSolution, NavState, align_coarse, rotation_increments, strapdown
 from quatdyn.navigation.trajectory import Segment, imu_from_trajectory
 
 __all__ = ["ERROR_STATES", "IMU_GRADES", "AllanDeviation", "GnssData", "ImuData", "ImuErrors", "InsGnssSolution",
-           "NavSolution", "NavState", "Segment", "align_coarse", "allan_deviation", "imu_from_trajectory", "ins_gnss",
+           "NavSolution", "NavState", "Segment", "align_coarse", "align_fine", "allan_deviation", "imu_from_trajectory", "ins_gnss",
            "rotation_increments", "strapdown"]
 
 #: Representative IMU grades, ``consumer``, ``tactical`` and ``navigation``, each an :class:`ImuErrors` naming its

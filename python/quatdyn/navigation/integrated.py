@@ -32,7 +32,7 @@ from quatdyn.errors import InputError
 from quatdyn.navigation.imu import ImuErrors
 from quatdyn.navigation.strapdown import ImuData, NavSolution, NavState, _coning, _first_bad
 
-__all__ = ["ERROR_STATES", "GnssData", "InsGnssSolution", "ins_gnss"]
+__all__ = ["ERROR_STATES", "GnssData", "InsGnssSolution", "align_fine", "ins_gnss"]
 
 F64 = NDArray[np.float64]
 
@@ -87,7 +87,7 @@ class GnssData:
             sv = _per_axis(self.sigma_vel, k, "sigma_vel")
         for name, a in (("t", t), ("lat", cols[0]), ("lon", cols[1]), ("alt", cols[2]), ("sigma_pos", sp),
                         ("v_ned", v if self.v_ned is not None else np.zeros((k, 3))), ("sigma_vel", sv)):
-            bad = _first_bad(~np.isfinite(a).reshape(k, -1).all(axis=1))
+            bad = _first_bad(~np.isfinite(a).reshape(k, -1).all(axis=1)) if k else None
             if bad is not None:
                 raise InputError(f"`{name}` of fix {bad} is NaN or infinite", argument=name, index=bad)
         for name, a in (("sigma_pos", sp), ("sigma_vel", sv)):
@@ -100,7 +100,8 @@ class GnssData:
         bad = _first_bad(np.diff(t) <= 0.0)
         if bad is not None:
             raise InputError(f"`t` does not increase at fix {bad}", argument="t", index=bad)
-        table = np.column_stack([t, np.radians(cols[0]), np.radians(cols[1]), cols[2], sp, v, sv])
+        table = np.column_stack([t, np.radians(cols[0]), np.radians(cols[1]), cols[2], sp, v, sv]) if k else \
+            np.zeros((0, 13))
         for name, a in (("t", t), ("lat", cols[0]), ("lon", cols[1]), ("alt", cols[2])):
             object.__setattr__(self, name, a)
         object.__setattr__(self, "sigma_pos", sp)
@@ -167,12 +168,14 @@ class InsGnssSolution(NavSolution):
 
 def ins_gnss(initial: NavState, imu: ImuData, gnss: GnssData, errors: ImuErrors, *, sigma0: Any = None,
              smooth: bool = False, coning: int | str = 2, method: str = "joseph", lever_arm_b: Any = (0.0, 0.0, 0.0),
-             interval: float = 0.1) -> InsGnssSolution:
+             interval: float = 0.1, zupt: Any = None) -> InsGnssSolution:
     """INS/GNSS from ``initial`` through ``imu`` with the fixes ``gnss``; the filter models the IMU by
     ``errors`` (its white noise and bias figures). ``sigma0`` is the error state's initial 1σ (15 numbers,
     :data:`ERROR_STATES`; default: the first fix's σ, 0.5 m/s, 1°, 1°, 5° and the IMU's bias σ). ``smooth`` runs
     the RTS smoother over the whole run. ``method`` is ``"joseph"`` or ``"ud"``; ``lever_arm_b`` the antenna in
-    body axes (m); ``interval`` the covariance propagation step (s). One row per filter epoch, the start first.
+    body axes (m); ``interval`` the covariance propagation step (s). ``zupt = (times, sigma)`` adds
+    zero-velocity updates (1σ m/s per axis) at those times, for a body known to be at rest then; a ZUPT at a fix's
+    time is left to the fix. One row per filter epoch, the start first.
 
     >>> import quatdyn.navigation as nav
     >>> s = nav.NavState(45.0, 7.0, 300.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
@@ -202,12 +205,55 @@ def ins_gnss(initial: NavState, imu: ImuData, gnss: GnssData, errors: ImuErrors,
     arm = floats(lever_arm_b, "lever_arm_b").ravel()
     if arm.shape != (3,) or not np.isfinite(arm).all():
         raise InputError("`lever_arm_b` needs 3 finite numbers", argument="lever_arm_b")
+    table = gnss.table
+    if zupt is not None:
+        times, sigma = zupt
+        zt = floats(times, "zupt").ravel()
+        sz = float(sigma)
+        if not (np.isfinite(zt).all() and math.isfinite(sz) and sz > 0.0):
+            raise InputError("`zupt` needs finite times and a σ > 0", argument="zupt")
+        zt = np.setdiff1d(np.unique(zt), gnss.t)
+        if len(zt) and (zt[0] < imu.t[0] or zt[-1] > imu.t[-1]):
+            raise InputError("a ZUPT lies outside the IMU's span", argument="zupt")
+        rows = np.column_stack([zt, np.full((len(zt), 3), np.nan), np.ones((len(zt), 3)), np.zeros((len(zt), 3)),
+                                np.full((len(zt), 3), sz)])
+        table = np.vstack([table.reshape(-1, 13), rows])
+        table = np.ascontiguousarray(table[np.argsort(table[:, 0], kind="stable")])
     e = errors
     noise = [e.arw, e.vrw, max(e.gyro_bias, 0.0), e.gyro_bias_tau, max(e.accel_bias, 0.0), e.accel_bias_tau]
     t, rows, bias, sigma, nis = (np.asarray(a) for a in _k.nav_ins_gnss(
-        imu.t, imu.delta_theta_b, imu.delta_v_b, initial._native(), list(map(float, s0)), gnss.table, noise,
+        imu.t, imu.delta_theta_b, imu.delta_v_b, initial._native(), list(map(float, s0)), table, noise,
         _coning(coning), method, list(map(float, arm)), float(interval), bool(smooth)))
     base = NavSolution._from_rows(initial.t + (t - imu.t[0]), rows)
     return InsGnssSolution(base.t, base.lat, base.lon, base.alt, base.v_ned, base.q_nb, base.wander,
                            bias[:, :3].copy(), bias[:, 3:].copy(), sigma, nis[:, 1].copy(),
                            initial.t + (nis[:, 0] - imu.t[0]), nis[:, 2].copy())
+
+
+def align_fine(imu: ImuData, lat: float, lon: float, alt: float, errors: ImuErrors, *, coarse_seconds: float = 10.0,
+               zupt_rate: float = 10.0, sigma_zupt: float = 0.01, sigma0: Any = None) -> InsGnssSolution:
+    """Fine alignment of a body at rest at ``lat``, ``lon`` (degrees), ``alt`` (m): coarse alignment over the
+    first ``coarse_seconds`` (:func:`~quatdyn.navigation.align_coarse`), then the INS/GNSS filter over the whole
+    record with zero-velocity updates at ``zupt_rate`` Hz (1σ ``sigma_zupt`` m/s). The tilt converges to the
+    accelerometer bias's −b_a/g and the heading to the gyrocompass bound atan(ε_E/(Ω cos φ)); the solution's last
+    row is the aligned state, its ``sigma`` how well.
+
+    >>> import numpy as np, quatdyn.navigation as nav
+    >>> s = nav.NavState(45.0, 7.0, 100.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+    >>> imu, _ = nav.imu_from_trajectory(s, [nav.Segment.straight(30.0)], rate_hz=100.0)
+    >>> sol = nav.align_fine(imu, 45.0, 7.0, 100.0, nav.IMU_GRADES["navigation"])
+    >>> bool(np.abs(sol.v_ned[-1]).max() < 1e-3)
+    True
+    """
+    from quatdyn.navigation.strapdown import align_coarse
+
+    start = align_coarse(imu, lat, lon, alt, seconds=coarse_seconds)
+    rate = float(zupt_rate)
+    if not (math.isfinite(rate) and rate > 0.0):
+        raise InputError(f"`zupt_rate` is {zupt_rate!r}, not a positive rate", argument="zupt_rate")
+    times = imu.t[0] + np.arange(1, int((imu.t[-1] - imu.t[0]) * rate) + 1) / rate
+    empty = GnssData(np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), 1.0)
+    if sigma0 is None:
+        sigma0 = [0.01] * 3 + [0.01] * 3 + [math.radians(0.5), math.radians(0.5), math.radians(5.0)] + \
+            [errors.gyro_bias] * 3 + [errors.accel_bias] * 3
+    return ins_gnss(start, imu, empty, errors, sigma0=sigma0, zupt=(times, sigma_zupt))
