@@ -55,7 +55,7 @@ def _per_axis(v: Any, k: int, name: str) -> F64:
 class GnssData:
     """GNSS fixes: times ``t`` (K,) s, ``lat``, ``lon`` (degrees), ``alt`` (m), and their 1σ per NED axis
     ``sigma_pos`` (m: one number, 3, or (K, 3)); optionally the velocity ``v_ned`` (K, 3) m/s with
-    ``sigma_vel``. Refused, naming the fix: NaN, times not increasing, |lat| > 90°, σ ≤ 0.
+    ``sigma_vel``. Refused, naming the fix: NaN, times not increasing, a latitude beyond ±90°, σ ≤ 0.
 
     >>> g = GnssData([1.0, 2.0], [45.0, 45.0], [7.0, 7.0], [300.0, 300.0], [2.0, 2.0, 4.0])
     >>> len(g), g.sigma_pos[1].tolist()
