@@ -243,3 +243,17 @@ def test_fine_alignment_with_zupts_converges_inside_its_own_sigma() -> None:
     assert np.abs(sol.v_ned[-1]).max() < 0.05
     assert np.all(sol.sigma[-1, 6:8] < math.radians(0.5) / 5)
     assert sol.sigma[-1, 8] < 1.1 * err.gyro_bias / (OMEGA_E * math.cos(math.radians(45.0)))
+
+
+def test_a_barometer_holds_the_vertical_channel_that_an_accelerometer_bias_runs_away() -> None:
+    # at rest for 30 min with a 0.01 m/s² vertical accelerometer bias: free, the height runs away as
+    # (b/2)·t² grown by the channel's instability (beyond b/2·t² = 16 km here); with the barometer at the true
+    # height the third-order loop (Widnall & Sinha 1980) brings the error back under 0.1 m
+    imu = at_rest(45.0, 200.0, R.identity(), 0.1, 18_000, bias_b=(0.0, 0.0, 0.01))
+    start = nav.NavState(45.0, 7.0, 200.0, [0, 0, 0], [1, 0, 0, 0])
+    free = nav.strapdown(start, imu, coning=1)
+    baro = nav.strapdown(start, imu, coning=1, vertical="baro", baro=np.full(len(imu.t), 200.0), baro_tau=60.0)
+    assert abs(free.alt[-1] - 200.0) > 0.5 * 0.01 * 1800.0**2
+    assert abs(baro.alt[-1] - 200.0) < 0.1 and abs(baro.v_ned[-1, 2]) < 1e-3
+    with pytest.raises(quatdyn.InputError, match="needs `baro`"):
+        nav.strapdown(start, imu, vertical="baro")

@@ -48,14 +48,27 @@ pub fn nav_strapdown<'py>(
     exact: bool,
     wander: bool,
     held: bool,
+    baro: Option<&Bound<'py, PyAny>>,
+    tau: f64,
 ) -> PyResult<Out<'py>> {
     let c = coning(samples)?;
+    let mut ba = baro.map(ro).transpose()?;
+    if let Some(b) = ba.as_mut() {
+        b.hold()?;
+    }
+    let bh: Option<Vec<f64>> = match ba.as_ref() {
+        Some(b) => Some(slice(b, "baro", &[])?.to_vec()),
+        None => None,
+    };
     let (mut ta, mut tha, mut dva) = (ro(t)?, ro(delta_theta_b)?, ro(delta_v_b)?);
     ta.hold()?;
     tha.hold()?;
     dva.hold()?;
     let (ts, th, dv) = (slice(&ta, "t", &[])?, slice(&tha, "delta_theta_b", &[3])?, slice(&dva, "delta_v_b", &[3])?);
     let n = th.len() / 3;
+    if bh.as_ref().is_some_and(|b| b.len() != n + 1) {
+        return Err(errors::input("baro needs one height per sample time, like t"));
+    }
     if dv.len() != th.len() || ts.len() != n + 1 {
         return Err(errors::input(format!(
             "t has {} times, delta_theta_b {} and delta_v_b {} samples: t needs one more time than samples",
@@ -77,6 +90,8 @@ pub fn nav_strapdown<'py>(
         ins.wander_azimuth = wander;
         if held {
             ins.vertical = Vertical::Held;
+        } else if bh.is_some() {
+            ins.vertical = Vertical::Baro { tau };
         }
         let mut out = Vec::with_capacity((updates + 1) * 11);
         out.extend_from_slice(&row(&ins.state));
@@ -90,7 +105,8 @@ pub fn nav_strapdown<'py>(
                 };
             }
             let dt = ts[(k + 1) * per] - ts[k * per];
-            ins.step(&buf[..per], dt, None).map_err(|e| (k * per, e))?;
+            let baro_h = bh.as_ref().map(|b| b[(k + 1) * per]);
+            ins.step(&buf[..per], dt, baro_h).map_err(|e| (k * per, e))?;
             out.extend_from_slice(&row(&ins.state));
         }
         Ok(out)

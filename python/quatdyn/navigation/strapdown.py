@@ -187,12 +187,15 @@ def _coning(coning: int | str) -> int:
 
 
 def strapdown(initial: NavState, imu: ImuData, *, coning: int | str = 2, sculling: bool = True,
-              exact_rotation: bool = True, wander_azimuth: bool = False, vertical: str = "free") -> NavSolution:
+              exact_rotation: bool = True, wander_azimuth: bool = False, vertical: str = "free",
+              baro: Any = None, baro_tau: float = 100.0) -> NavSolution:
     """Free-inertial navigation from ``initial`` through ``imu``: ``coning`` IMU samples per attitude update
     (1–4, Ignagni's N-sample algorithms, or ``"previous"`` for the one-sample form with the previous sample),
     with the matching sculling, the exact rotation compensation of Δv (``exact_rotation``; else second order),
-    NED or wander-azimuth (regular at the poles), and the vertical channel ``"free"`` or ``"held"``. Samples that
-    do not fill a last update are left out. One row per update, the initial state first.
+    NED or wander-azimuth (regular at the poles), and the vertical channel ``"free"``, ``"held"`` or ``"baro"``:
+    damped by barometric heights ``baro`` (m, one per sample time, as ``t``) through a third-order loop with its
+    poles at −1/``baro_tau`` (Widnall & Sinha 1980). Samples that do not fill a last update are left out. One row
+    per update, the initial state first.
 
     >>> import quatdyn.navigation as nav
     >>> s = nav.NavState(0.0, 0.0, 0.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
@@ -202,11 +205,24 @@ def strapdown(initial: NavState, imu: ImuData, *, coning: int | str = 2, scullin
     """
     if not isinstance(initial, NavState) or not isinstance(imu, ImuData):
         raise TypeError("strapdown(initial: NavState, imu: ImuData)")
-    if vertical not in ("free", "held"):
-        raise InputError(f"`vertical` must be 'free' or 'held', got {vertical!r}", argument="vertical")
+    if vertical not in ("free", "held", "baro"):
+        raise InputError(f"`vertical` must be 'free', 'held' or 'baro', got {vertical!r}", argument="vertical")
+    baro_h = None
+    if vertical == "baro":
+        if baro is None:
+            raise InputError("`vertical='baro'` needs `baro`, one height per sample time", argument="baro")
+        baro_h = np.ascontiguousarray(floats(baro, "baro").ravel())
+        if baro_h.shape != imu.t.shape:
+            raise InputError(f"`baro` has {baro_h.size} heights for {imu.t.size} sample times", argument="baro")
+        bad = _first_bad(~np.isfinite(baro_h))
+        if bad is not None:
+            raise InputError(f"`baro` sample {bad} is NaN or infinite", argument="baro", index=bad)
+        if not (math.isfinite(baro_tau) and baro_tau > 0.0):
+            raise InputError(f"`baro_tau` is {baro_tau!r}, not a positive time", argument="baro_tau")
     n = _coning(coning)
     rows = np.asarray(_k.nav_strapdown(imu.t, imu.delta_theta_b, imu.delta_v_b, initial._native(), n,
-                                       bool(sculling), bool(exact_rotation), bool(wander_azimuth), vertical == "held"))
+                                       bool(sculling), bool(exact_rotation), bool(wander_azimuth), vertical == "held",
+                                       baro_h, float(baro_tau)))
     per = max(n, 1)
     t = initial.t + (imu.t[::per][: len(rows)] - imu.t[0])
     return NavSolution._from_rows(t, rows)
