@@ -147,14 +147,35 @@ fn model(e: &Wgs84<f64>, s: &NavState<f64>, f_n: &Vector3<f64>, noise: &ImuNoise
 /// exp([[F, W], [0, −Fᵀ]]Δt) times Φᵀ, term by term). ‖FΔt‖ is ~1e-2 over a filter interval, so a dozen terms
 /// reach ε; the loop stops when a term no longer changes the sums. Fixed-size: an epoch allocates nothing here.
 fn van_loan(f: &DMatrix<f64>, w: &SMatrix<f64, N, N>, dt: f64) -> (DMatrix<f64>, DMatrix<f64>) {
-    let f = SMatrix::<f64, N, N>::from_iterator(f.iter().copied());
+    // F has ~40 non-zeros of 225: products with it go entry by entry; Cₖ is symmetric, so Cₖ Fᵀ = (F Cₖ)ᵀ
+    let mut nz = [(0usize, 0usize, 0.0f64); N * N];
+    let mut m = 0;
+    for j in 0..N {
+        for i in 0..N {
+            if f[(i, j)] != 0.0 {
+                nz[m] = (i, j, f[(i, j)]);
+                m += 1;
+            }
+        }
+    }
+    let nz = &nz[..m];
+    let times_f = |a: &SMatrix<f64, N, N>| {
+        let mut out = SMatrix::<f64, N, N>::zeros();
+        for &(i, j, v) in nz {
+            for col in 0..N {
+                out[(i, col)] += v * a[(j, col)];
+            }
+        }
+        out
+    };
     let w = *w;
     let (mut phi, mut q) = (SMatrix::<f64, N, N>::identity(), w * dt);
     let (mut term_phi, mut c) = (SMatrix::<f64, N, N>::identity(), w);
     let mut coeff = dt; // Δtᵏ/k!
     for k in 1..40 {
-        term_phi = f * term_phi * (dt / k as f64);
-        c = f * c + c * f.transpose();
+        term_phi = times_f(&term_phi) * (dt / k as f64);
+        let fc = times_f(&c);
+        c = fc + fc.transpose();
         coeff *= dt / (k + 1) as f64;
         let dq = c * coeff;
         phi += term_phi;
