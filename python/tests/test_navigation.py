@@ -257,3 +257,15 @@ def test_a_barometer_holds_the_vertical_channel_that_an_accelerometer_bias_runs_
     assert abs(baro.alt[-1] - 200.0) < 0.1 and abs(baro.v_ned[-1, 2]) < 1e-3
     with pytest.raises(quatdyn.InputError, match="needs `baro`"):
         nav.strapdown(start, imu, vertical="baro")
+
+
+def test_the_ud_form_gives_the_joseph_forms_answer() -> None:
+    # the two numerical forms of one filter (Bierman's U-D and Joseph's, quatdyn-est) agree to rounding
+    start, imu, truth = _mc_case()
+    err = nav.IMU_GRADES["navigation"]
+    k = np.arange(100, len(truth.t), 100)
+    g = nav.GnssData(truth.t[k], truth.lat[k], truth.lon[k], truth.alt[k], 1.0, truth.v_ned[k], 0.05)
+    a = nav.ins_gnss(start, imu, g, err, method="joseph")
+    b = nav.ins_gnss(start, imu, g, err, method="ud")
+    assert np.abs(a.lat - b.lat).max() * 111e3 < 1e-6 and np.abs(a.sigma - b.sigma).max() < 1e-9
+    assert np.allclose(a.nis, b.nis, rtol=1e-6)
