@@ -13,6 +13,11 @@ _F64 = NDArray[np.float64]
 
 __all__ = [
     "PARALLEL_MIN_ITEMS",
+    "nav_coarse_align",
+    "nav_imu_from_trajectory",
+    "nav_ins_gnss",
+    "nav_rotation_increments",
+    "nav_strapdown",
     "__version__",
     "align_vectors",
     "apply",
