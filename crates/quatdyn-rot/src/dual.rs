@@ -560,7 +560,8 @@ pub fn se3_left_jacobian<T: Real>(xi: &Twist<T>) -> [[T; 6]; 6] {
     blocks(&j, &q_block(&xi.translation, &xi.rotation))
 }
 
-fn blocks<T: Real>(j: &Mat3<T>, q: &Mat3<T>) -> [[T; 6]; 6] {
+/// [[j, 0], [q, j]] from its 3×3 blocks (the Jacobians' shape here, and the adjoint's in `group`).
+pub(crate) fn blocks<T: Real>(j: &Mat3<T>, q: &Mat3<T>) -> [[T; 6]; 6] {
     let mut out = [[T::zero(); 6]; 6];
     for r in 0..3 {
         for c in 0..3 {

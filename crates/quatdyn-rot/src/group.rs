@@ -20,7 +20,7 @@
 //! assert!((halfway(&RigidTransform::identity(), &t).translation()[0] - 1.0).abs() < 1e-15);
 //! ```
 
-use crate::dual::{se3_left_jacobian, se3_right_jacobian, RigidTransform, Twist};
+use crate::dual::{blocks, se3_left_jacobian, se3_right_jacobian, RigidTransform, Twist};
 use crate::lie::{left_jacobian, right_jacobian};
 use crate::vector::{skew, Vec3};
 use crate::{Real, RotError, UnitQuaternion};
@@ -120,16 +120,7 @@ impl<T: Real> LieGroup<T, 6> for RigidTransform<T> {
     /// Ad_(R, t) = [[R, 0], [t×·R, R]] in the (φ, ρ) order (Solà eq. 174, blocks reordered).
     fn adjoint(&self) -> [[T; 6]; 6] {
         let r = self.rotation().to_matrix();
-        let tr = skew(&self.translation()) * r;
-        let mut a = [[T::zero(); 6]; 6];
-        for i in 0..3 {
-            for j in 0..3 {
-                a[i][j] = r[i][j];
-                a[i + 3][j + 3] = r[i][j];
-                a[i + 3][j] = tr[i][j];
-            }
-        }
-        a
+        blocks(&r, &(skew(&self.translation()) * r))
     }
 
     fn right_jacobian(tau: &[T; 6]) -> [[T; 6]; 6] {

@@ -3,6 +3,8 @@
 
 use std::path::Path;
 
+mod common;
+
 #[test]
 fn committed_header_is_current() {
     let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
@@ -14,11 +16,5 @@ fn committed_header_is_current() {
         .generate()
         .expect("cbindgen could not read src/lib.rs")
         .write(&mut generated);
-    let path = crate_dir.join("include/quatdyn.h");
-    if std::env::var_os("QUATDYN_BLESS").is_some() {
-        std::fs::write(&path, &generated).unwrap();
-        return;
-    }
-    let committed = std::fs::read(&path).unwrap_or_default();
-    assert!(committed == generated, "include/quatdyn.h is stale: run `make c-header` and commit it");
+    common::committed_is_current(&crate_dir.join("include/quatdyn.h"), &generated, "include/quatdyn.h");
 }

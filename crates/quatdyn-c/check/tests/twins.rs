@@ -5,6 +5,8 @@
 
 use std::path::Path;
 
+mod common;
+
 /// The `_d` entry points of lib.rs, from `#[no_mangle]` to the closing brace at column 0.
 fn double_entry_points(lib: &str) -> Vec<String> {
     let lines: Vec<&str> = lib.lines().collect();
@@ -58,11 +60,5 @@ fn committed_single_precision_twins_are_current() {
     let lib = std::fs::read_to_string(crate_dir.join("src/lib.rs")).unwrap();
     let generated = generate(&lib);
     assert!(generated.matches("#[no_mangle]").count() >= 25, "found too few _d entry points in src/lib.rs");
-    let path = crate_dir.join("src/single.rs");
-    if std::env::var_os("QUATDYN_BLESS").is_some() {
-        std::fs::write(&path, &generated).unwrap();
-        return;
-    }
-    let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(committed == generated, "src/single.rs is stale: run `make c-header` and commit it");
+    common::committed_is_current(&crate_dir.join("src/single.rs"), generated.as_bytes(), "src/single.rs");
 }
