@@ -19,6 +19,7 @@ demo: develop
 	$(CARGO) run --quiet --release -p $(CORE) --example demo
 	$(CARGO) run --quiet --release -p quatdyn-dyn --example kinematics_accuracy
 	$(PY) -m quatdyn reentry --case all --out out/reentry --report --force
+	$(PY) -m quatdyn navigate examples/navigation/ins_gnss.toml --out out/navigation --report --force
 	rm -rf $(MC_DEMO)
 	$(PY) -m quatdyn montecarlo examples/montecarlo_warhead.toml --runs 64 --out $(MC_DEMO) --report
 
