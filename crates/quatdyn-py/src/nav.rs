@@ -28,6 +28,14 @@ fn coning(n: i64) -> PyResult<Coning> {
     }
 }
 
+/// The 10 numbers of a start (lat, lon rad, h m, v_ned m/s, q_nb w x y z) as a state; q_nb normalized here.
+fn start_state(initial: &[f64; 10]) -> PyResult<NavState<f64>> {
+    let q = Quaternion::new(initial[6], initial[7], initial[8], initial[9]);
+    let q_nb = UnitQuaternion::new_normalize(q).map_err(|_| errors::input("q_nb has zero norm"))?;
+    NavState::from_geodetic(initial[0], initial[1], initial[2], [initial[3], initial[4], initial[5]], q_nb)
+        .map_err(|e| errors::input(format!("initial state: {}", nav_message(e))))
+}
+
 fn row(s: &NavState<f64>) -> [f64; 11] {
     let (lat, lon, wander, v, q_nb) = s.geodetic();
     let q = q_nb.to_array();
@@ -77,10 +85,7 @@ pub fn nav_strapdown<'py>(
             dv.len() / 3
         )));
     }
-    let q = Quaternion::new(initial[6], initial[7], initial[8], initial[9]);
-    let q_nb = UnitQuaternion::new_normalize(q).map_err(|_| errors::input("q_nb has zero norm"))?;
-    let start = NavState::from_geodetic(initial[0], initial[1], initial[2], [initial[3], initial[4], initial[5]], q_nb)
-        .map_err(|e| errors::input(format!("initial state: {}", nav_message(e))))?;
+    let start = start_state(&initial)?;
     let per = c.samples();
     let updates = n / per;
     let res = guarded(py, "strapdown", move || -> Result<Vec<f64>, (usize, NavError)> {
@@ -230,10 +235,7 @@ pub fn nav_ins_gnss<'py>(
             sigma_vel: [g[10], g[11], g[12]],
         })
         .collect();
-    let q = Quaternion::new(initial[6], initial[7], initial[8], initial[9]);
-    let q_nb = UnitQuaternion::new_normalize(q).map_err(|_| errors::input("q_nb has zero norm"))?;
-    let start = NavState::from_geodetic(initial[0], initial[1], initial[2], [initial[3], initial[4], initial[5]], q_nb)
-        .map_err(|e| errors::input(format!("initial state: {}", nav_message(e))))?;
+    let start = start_state(&initial)?;
     let noise = ImuNoise {
         arw: noise[0],
         vrw: noise[1],
